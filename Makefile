@@ -1,0 +1,67 @@
+# eslam front door. `make` builds the CLI at build/eslam; `make help` lists targets.
+BUILD     ?= build
+BUILD_TYPE ?= Release
+JOBS      ?= $(shell nproc 2>/dev/null || echo 2)
+CMAKE_FLAGS ?=
+
+# Debian 12 packages for everything the build, the tests and the tools use.
+APT_PACKAGES := build-essential cmake pkg-config git python3 \
+  verilator yosys \
+  libopencv-dev libeigen3-dev libceres-dev \
+  libgtest-dev libgmock-dev libbenchmark-dev
+
+RTL_PKG   := rtl/eslam_pkg.sv
+RTL_FILES := $(RTL_PKG) $(filter-out $(RTL_PKG),$(sort $(wildcard rtl/*.sv)))
+RTL_TOPS  := $(basename $(notdir $(filter-out $(RTL_PKG),$(RTL_FILES))))
+
+.PHONY: all build setup test lint gen bench clean help
+
+all: build
+
+help:
+	@echo "make setup    install every dependency from Debian packages (apt-get)"
+	@echo "make          build the CLI at $(BUILD)/eslam (and tests, tools)"
+	@echo "make test     build, then run every test through ctest"
+	@echo "make lint     verilator --lint-only -Wall and yosys read on rtl/"
+	@echo "make gen      regenerate the tables shared by RTL and software"
+	@echo "make bench    golden-model extraction against cv::ORB (docs/performance.md)"
+	@echo "make clean    remove $(BUILD)/"
+
+setup:
+	@missing=""; for p in $(APT_PACKAGES); do \
+	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q 'install ok installed' || missing="$$missing $$p"; \
+	done; \
+	if [ -z "$$missing" ]; then echo "setup: all packages present"; exit 0; fi; \
+	echo "setup: installing$$missing"; \
+	SUDO=""; [ "$$(id -u)" -eq 0 ] || SUDO=sudo; \
+	$$SUDO apt-get update && \
+	DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y --no-install-recommends $$missing
+
+$(BUILD)/CMakeCache.txt:
+	@command -v cmake >/dev/null || { echo "cmake not found: run 'make setup' first"; exit 1; }
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) $(CMAKE_FLAGS)
+
+build: $(BUILD)/CMakeCache.txt
+	cmake --build $(BUILD) -j $(JOBS)
+
+test: build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+lint:
+	@command -v verilator >/dev/null || { echo "verilator not found: run 'make setup' first"; exit 1; }
+	@command -v yosys >/dev/null || { echo "yosys not found: run 'make setup' first"; exit 1; }
+	@set -e; for top in $(RTL_TOPS); do \
+	  verilator --lint-only -Wall -Irtl rtl/lint/*.vlt $(RTL_FILES) --top-module $$top; \
+	done
+	@yosys -q -p 'read_verilog -sv $(RTL_FILES); hierarchy -check' 
+	@echo "lint: clean ($(words $(RTL_FILES)) files, tops: $(RTL_TOPS))"
+
+gen: $(BUILD)/CMakeCache.txt
+	cmake --build $(BUILD) --target eslam-gen
+	$(BUILD)/eslam-gen .
+
+bench: build
+	$(BUILD)/eslam_bench --frames 25 --benchmark_min_time=0.3
+
+clean:
+	rm -rf $(BUILD)

@@ -1,0 +1,4 @@
+add_executable(eslam_bench bench_extract.cpp)
+target_link_libraries(eslam_bench PRIVATE eslam_io eslam_model benchmark::benchmark ${OpenCV_LIBS})
+target_include_directories(eslam_bench PRIVATE ${CMAKE_SOURCE_DIR}/sw)
+set_target_properties(eslam_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,0 +1,1 @@
+target_sources(eslam_model PRIVATE image.cpp)

@@ -1,0 +1,89 @@
+#include "feature/extractor.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "common/tables.h"
+#include "feature/descriptor.h"
+#include "feature/fast.h"
+#include "feature/harris.h"
+#include "feature/nms.h"
+#include "feature/orientation.h"
+#include "feature/pyramid.h"
+#include "feature/smooth.h"
+#include "feature/top_n.h"
+
+namespace eslam {
+namespace {
+
+void check_config(const ExtractorConfig& c) {
+  if (c.fast_threshold < 0 || c.fast_threshold > 255)
+    throw std::runtime_error("FAST threshold " + std::to_string(c.fast_threshold) +
+                             " is outside 0..255");
+  if (c.fast_threshold_low < 0 || c.fast_threshold_low > c.fast_threshold)
+    throw std::runtime_error("FAST fallback threshold " + std::to_string(c.fast_threshold_low) +
+                             " is outside 0.." + std::to_string(c.fast_threshold) +
+                             " (it may not exceed the main threshold)");
+  if (c.max_features < 1 || c.max_features > tables::kMaxFeatures)
+    throw std::runtime_error("feature count " + std::to_string(c.max_features) +
+                             " is outside 1.." + std::to_string(tables::kMaxFeatures) +
+                             " (the accelerator's heap size)");
+}
+
+// NMS survivors of one level, with their scores.
+void level_candidates(const GreyImage& img, int level, const ExtractorConfig& cfg,
+                      std::vector<Candidate>& out) {
+  constexpr int border = tables::kFeatureBorder;
+  // Corners one pixel outside the feature area still suppress their neighbours.
+  if (img.width < 2 * (border - 1) + 1 || img.height < 2 * (border - 1) + 1) return;
+  const std::vector<FastCorner> fast =
+      detect_fast9_two(img, cfg.fast_threshold_low, cfg.fast_threshold, border - 1);
+  std::vector<Corner> corners;
+  corners.reserve(fast.size());
+  for (const FastCorner& p : fast)
+    corners.push_back({p.x, p.y, harris_score(img, p.x, p.y), p.strong});
+  for (const Corner& c : suppress_non_maxima(corners, img.width, img.height, border))
+    out.push_back({level, c.x, c.y, c.score, c.strong});
+}
+
+}  // namespace
+
+double level_scale(int level) { return std::pow(1.2, level); }
+
+std::vector<Feature> extract_features(const GreyImage& image, const ExtractorConfig& config) {
+  check_image_size(image.width, image.height);
+  check_config(config);
+  const std::vector<GreyImage> pyramid = build_pyramid(image, tables::kPyramidLevels);
+
+  std::vector<Candidate> candidates;
+  for (int l = 0; l < tables::kPyramidLevels; ++l)
+    level_candidates(pyramid[l], l, config, candidates);
+  const std::vector<Candidate> kept = select_top_n(std::move(candidates), config.max_features);
+
+  std::vector<GreyImage> smoothed(tables::kPyramidLevels);
+  std::vector<Feature> features;
+  features.reserve(kept.size());
+  for (const Candidate& c : kept) {
+    if (smoothed[c.level].pixels.empty()) smoothed[c.level] = smooth_image(pyramid[c.level]);
+    const GreyImage& s = smoothed[c.level];
+    Feature f;
+    f.level = c.level;
+    f.x = c.x;
+    f.y = c.y;
+    f.score = c.score;
+    f.strong = c.strong;
+    const Moments m = centroid_moments(s, c.x, c.y);
+    if (config.descriptor == DescriptorKind::kRsBrief) {
+      f.orientation = rsbrief_orientation_bin(m);
+      f.descriptor = rotate_descriptor(rsbrief_raw(s, c.x, c.y), f.orientation);
+    } else {
+      f.orientation = steered_orientation_bin(m);
+      f.descriptor = steered_brief(s, c.x, c.y, f.orientation);
+    }
+    features.push_back(f);
+  }
+  return features;
+}
+
+}  // namespace eslam

@@ -1,0 +1,1 @@
+target_sources(eslam_model PRIVATE brief_matcher.cpp)

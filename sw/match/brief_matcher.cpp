@@ -1,0 +1,41 @@
+#include "match/brief_matcher.h"
+
+#include <cstring>
+
+namespace eslam {
+
+int hamming_distance(const Descriptor& a, const Descriptor& b) {
+  int d = 0;
+  for (int w = 0; w < 4; ++w) {
+    uint64_t x, y;
+    std::memcpy(&x, a.data() + 8 * w, 8);
+    std::memcpy(&y, b.data() + 8 * w, 8);
+    d += __builtin_popcountll(x ^ y);
+  }
+  return d;
+}
+
+MatchResult match_one(const Descriptor& query, const std::vector<Descriptor>& map) {
+  MatchResult r;
+  for (size_t j = 0; j < map.size(); ++j) {
+    const uint16_t d = static_cast<uint16_t>(hamming_distance(query, map[j]));
+    if (d < r.best_distance) {
+      r.second_distance = r.best_distance;
+      r.best_distance = d;
+      r.best_index = static_cast<uint32_t>(j);
+    } else if (d < r.second_distance) {
+      r.second_distance = d;
+    }
+  }
+  return r;
+}
+
+std::vector<MatchResult> match_descriptors(const std::vector<Descriptor>& queries,
+                                           const std::vector<Descriptor>& map) {
+  std::vector<MatchResult> out;
+  out.reserve(queries.size());
+  for (const Descriptor& q : queries) out.push_back(match_one(q, map));
+  return out;
+}
+
+}  // namespace eslam

@@ -1,0 +1,27 @@
+# One ctest per test file; the tree mirrors sw/.
+add_library(eslam_test_support STATIC support/test_data.cpp support/images.cpp)
+target_include_directories(eslam_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/sw)
+target_link_libraries(eslam_test_support PUBLIC eslam_io eslam_model GTest::gtest)
+
+function(eslam_test file)
+  get_filename_component(name ${file} NAME_WE)
+  add_executable(${name} ${file})
+  target_link_libraries(${name} PRIVATE eslam_test_support GTest::gtest_main ${ARGN})
+  target_compile_definitions(${name} PRIVATE
+    ESLAM_SOURCE_DIR="${CMAKE_SOURCE_DIR}" ESLAM_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES TIMEOUT 600)
+endfunction()
+
+file(GLOB_RECURSE ESLAM_TEST_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.cpp)
+foreach(f ${ESLAM_TEST_FILES})
+  if(f MATCHES "/gen/")
+    eslam_test(${f} eslam_gen)
+  elseif(f MATCHES "/cli/")
+    eslam_test(${f})
+    get_filename_component(name ${f} NAME_WE)
+    add_dependencies(${name} eslam)
+  else()
+    eslam_test(${f})
+  endif()
+endforeach()
