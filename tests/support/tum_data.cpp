@@ -1,4 +1,4 @@
-#include "support/test_data.h"
+#include "support/tum_data.h"
 
 #include <fstream>
 #include <sstream>
