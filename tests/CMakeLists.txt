@@ -14,6 +14,7 @@ function(eslam_test file)
 endfunction()
 
 file(GLOB_RECURSE ESLAM_TEST_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.cpp)
+list(FILTER ESLAM_TEST_FILES EXCLUDE REGEX "/rtl/")
 foreach(f ${ESLAM_TEST_FILES})
   if(f MATCHES "/gen/")
     eslam_test(${f} eslam_gen)
@@ -25,3 +26,5 @@ foreach(f ${ESLAM_TEST_FILES})
     eslam_test(${f})
   endif()
 endforeach()
+
+add_subdirectory(rtl)

@@ -1,0 +1,90 @@
+// SimCtrl: owns time for one verilated model: the clock, the reset (length in
+// cycles) and a cycle timeout. Parts of the harness (memory models, checkers,
+// drivers) hook in at two points of every cycle:
+//   on_sample(): before the rising edge, after the inputs settled: sees exactly
+//                the values the flops are about to sample (which handshakes
+//                complete on this edge);
+//   on_drive():  after the rising edge: sets the inputs for the next cycle, as
+//                a registered driver would.
+// Code that calls tick() may also set inputs between ticks (a drive).
+//
+// The model must have ports clk_i and rst_ni.
+#pragma once
+
+#include <verilated.h>
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace eslam::sim {
+
+template <typename Model>
+class SimCtrl {
+ public:
+  explicit SimCtrl(const std::string& name = "top") : context_(std::make_unique<VerilatedContext>()) {
+    context_->randReset(0);
+    model_ = std::make_unique<Model>(context_.get(), name.c_str());
+    model_->clk_i = 0;
+    model_->rst_ni = 1;
+    model_->eval();
+  }
+  ~SimCtrl() { model_->final(); }
+  SimCtrl(const SimCtrl&) = delete;
+  SimCtrl& operator=(const SimCtrl&) = delete;
+
+  Model& top() { return *model_; }
+  uint64_t cycle() const { return cycle_; }
+
+  void on_sample(std::function<void()> hook) { sample_.push_back(std::move(hook)); }
+  void on_drive(std::function<void()> hook) { drive_.push_back(std::move(hook)); }
+
+  // rst_ni low for `cycles` clock cycles, then high.
+  void reset(int cycles = 4) {
+    model_->rst_ni = 0;
+    model_->eval();
+    for (int i = 0; i < cycles; ++i) tick();
+    model_->rst_ni = 1;
+    model_->eval();
+  }
+
+  // One full clock cycle: settle, sample, rising edge, drive, falling edge.
+  void tick() {
+    model_->eval();
+    for (auto& h : sample_) h();
+    model_->clk_i = 1;
+    model_->eval();
+    for (auto& h : drive_) h();
+    model_->clk_i = 0;
+    model_->eval();
+    ++cycle_;
+    if (timeout_ && cycle_ > timeout_)
+      throw std::runtime_error("simulation timed out after " + std::to_string(timeout_) + " cycles");
+  }
+
+  // Runs until done() is true; throws after `max_cycles` (a hang).
+  void run_until(const std::function<bool()>& done, uint64_t max_cycles) {
+    for (uint64_t i = 0; i < max_cycles; ++i) {
+      if (done()) return;
+      tick();
+    }
+    if (!done())
+      throw std::runtime_error("condition not reached within " + std::to_string(max_cycles) +
+                               " cycles (hang?)");
+  }
+
+  void set_timeout(uint64_t cycles) { timeout_ = cycles; }
+
+ private:
+  std::unique_ptr<VerilatedContext> context_;
+  std::unique_ptr<Model> model_;
+  std::vector<std::function<void()>> sample_;
+  std::vector<std::function<void()>> drive_;
+  uint64_t cycle_ = 0;
+  uint64_t timeout_ = 0;
+};
+
+}  // namespace eslam::sim

@@ -1,0 +1,21 @@
+# RTL unit tests: tests/rtl/test_NAME.cpp drives rtl/eslam_NAME.sv, verilated,
+# against the matching golden-model stage.
+find_package(verilator REQUIRED HINTS /usr/share/verilator)
+
+file(GLOB ESLAM_RTL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(f ${ESLAM_RTL_TESTS})
+  get_filename_component(name ${f} NAME_WE)
+  string(REGEX REPLACE "^test_" "eslam_" module ${name})
+  add_executable(${name} ${f})
+  target_link_libraries(${name} PRIVATE eslam_test_support GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR})
+  verilate(${name}
+    SOURCES ${CMAKE_SOURCE_DIR}/rtl/eslam_pkg.sv ${CMAKE_SOURCE_DIR}/rtl/${module}.sv
+    TOP_MODULE ${module} PREFIX V${module}
+    VERILATOR_ARGS --assert -O2)  # lint (-Wall) is `make lint`'s job
+  # Verilator's own runtime is not -Wall -Wextra clean; keep our warnings for our code.
+  target_include_directories(${name} SYSTEM PRIVATE ${VERILATOR_ROOT}/include)
+  target_compile_options(${name} PRIVATE -Wno-unused-parameter -Wno-format)
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES TIMEOUT 600)
+endforeach()
