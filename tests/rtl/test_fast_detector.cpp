@@ -1,0 +1,129 @@
+// eslam_fast_detector against is_fast9_corner (docs/spec.md, 2) at both
+// thresholds, on windows built to sit on the comparison boundaries and on every
+// window of a real frame, under random input gaps and output stalls.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <deque>
+#include <random>
+#include <vector>
+
+#include "Veslam_fast_detector.h"
+#include "feature/fast.h"
+#include "io/image_io.h"
+#include "sim/sim_ctrl.h"
+#include "support/tum_data.h"
+
+namespace {
+
+struct Window {
+  std::array<uint8_t, 49> px;  // (dy + 3) * 7 + dx + 3
+  int t_hi, t_lo;
+};
+
+struct Flags {
+  bool corner, strong;
+  bool operator==(const Flags& o) const { return corner == o.corner && strong == o.strong; }
+};
+
+Flags golden(const Window& w) {
+  eslam::GreyImage img(7, 7);
+  for (int i = 0; i < 49; ++i) img.pixels[i] = w.px[i];
+  return {eslam::is_fast9_corner(img, 3, 3, w.t_lo), eslam::is_fast9_corner(img, 3, 3, w.t_hi)};
+}
+
+// Streams the windows through the RTL and compares every output in order.
+void run(const std::vector<Window>& windows, uint32_t seed, double p_valid, double p_ready) {
+  eslam::sim::SimCtrl<Veslam_fast_detector> sim;
+  auto& top = sim.top();
+  std::mt19937 rng(seed);
+  std::bernoulli_distribution valid_coin(p_valid), ready_coin(p_ready);
+  std::deque<Flags> expected;
+  size_t next = 0, checked = 0;
+  int mismatches = 0;
+  bool have = false;
+
+  sim.on_sample([&] {
+    if (top.out_valid_o && top.out_ready_i) {
+      ASSERT_FALSE(expected.empty());
+      const Flags got{top.corner_o != 0, top.strong_o != 0};
+      if (!(got == expected.front()) && ++mismatches <= 5) {
+        ADD_FAILURE() << "window " << checked << " (seed " << seed << "): corner " << got.corner
+                      << "/" << expected.front().corner << ", strong " << got.strong << "/"
+                      << expected.front().strong;
+      }
+      expected.pop_front();
+      ++checked;
+    }
+    if (top.in_valid_i && top.in_ready_o) {
+      expected.push_back(golden(windows[next]));
+      have = false;
+      ++next;
+    }
+  });
+  sim.reset();
+  while (checked < windows.size()) {
+    if (!have && next < windows.size() && valid_coin(rng)) have = true;
+    top.in_valid_i = have;
+    if (have) {
+      const Window& w = windows[next];
+      for (int word = 0; word < 13; ++word) top.win_i[word] = 0;
+      for (int i = 0; i < 49; ++i) top.win_i[i / 4] |= uint32_t{w.px[i]} << (8 * (i % 4));
+      top.thresh_hi_i = static_cast<uint8_t>(w.t_hi);
+      top.thresh_lo_i = static_cast<uint8_t>(w.t_lo);
+    }
+    top.out_ready_i = ready_coin(rng);
+    sim.tick();
+    ASSERT_LT(sim.cycle(), 50 * windows.size() + 1000) << "hang, seed " << seed;
+  }
+  EXPECT_EQ(mismatches, 0);
+}
+
+// Circle pixels drawn from the values around v +- t, so that every strict
+// comparison is exercised at its boundary, including arcs across index 15 -> 0.
+std::vector<Window> boundary_windows(int n, uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::vector<Window> out;
+  for (int k = 0; k < n; ++k) {
+    Window w{};
+    for (auto& p : w.px) p = static_cast<uint8_t>(rng());
+    const int v = static_cast<int>(rng() % 256);
+    w.t_hi = static_cast<int>(rng() % 64);
+    w.t_lo = static_cast<int>(rng() % (w.t_hi + 1));
+    if (k % 50 == 0) w.t_hi = w.t_lo = (k % 100 == 0) ? 0 : 255;
+    w.px[24] = static_cast<uint8_t>(v);
+    const int t = (rng() % 2) ? w.t_hi : w.t_lo;
+    const int cand[6] = {v + t + 1, v + t, v - t, v - t - 1, v + t + 5, v - t - 5};
+    for (int idx : {45, 46, 40, 34, 27, 20, 12, 4, 3, 2, 8, 14, 21, 28, 36, 44}) {
+      const int c = cand[rng() % 6];
+      w.px[idx] = static_cast<uint8_t>(std::clamp(c, 0, 255));
+    }
+    out.push_back(w);
+  }
+  return out;
+}
+
+TEST(FastDetectorRtl, BoundaryWindowsFullRate) { run(boundary_windows(20000, 1), 1, 1.0, 1.0); }
+
+TEST(FastDetectorRtl, BoundaryWindowsUnderStalls) {
+  for (uint32_t seed : {2u, 3u, 4u}) run(boundary_windows(5000, seed), seed, 0.7, 0.6);
+}
+
+TEST(FastDetectorRtl, EveryWindowOfARealFrame) {
+  ESLAM_REQUIRE_FRAMES(frames, "rgbd_dataset_freiburg1_desk");
+  const eslam::GreyImage img = eslam::load_grey_image(frames[0]);
+  std::vector<Window> windows;
+  for (int y = 3; y < img.height - 3; ++y)
+    for (int x = 3; x < img.width - 3; ++x) {
+      Window w{};
+      for (int dy = -3; dy <= 3; ++dy)
+        for (int dx = -3; dx <= 3; ++dx) w.px[(dy + 3) * 7 + dx + 3] = img.at(x + dx, y + dy);
+      w.t_hi = 20;
+      w.t_lo = 7;
+      windows.push_back(w);
+    }
+  run(windows, 7, 1.0, 0.9);
+}
+
+}  // namespace
