@@ -1,0 +1,98 @@
+// eslam_orientation_bin: the bin lookup of Orientation Computing (paper
+// section 3.1): intensity-centroid moments to one of 32 bins of 11.25 deg by
+// integer comparisons only (docs/spec.md, 6).
+//
+// Job:        (0, 0) -> 0. Otherwise fold (m10, m01) into quadrant q and a
+//             first-quadrant vector (a, b), a > 0, b >= 0; r = number of i in
+//             0..7 with b * 4096 >= a * ORIENT_TAN_Q12[i]; bin = (8q + r) mod 32.
+// Latency:    2 cycles (fold registered, then the 8 comparisons registered).
+// Throughput: one moment pair per cycle.
+// Stalls:     the pipeline holds while out_valid_o && !out_ready_i;
+//             in_ready_o = !out_valid_o || out_ready_i.
+module eslam_orientation_bin (
+  input  logic               clk_i,
+  input  logic               rst_ni,
+
+  input  logic               in_valid_i,
+  output logic               in_ready_o,
+  input  logic signed [21:0] m10_i,   // |m10| < 2^21
+  input  logic signed [21:0] m01_i,   // |m01| < 2^21
+
+  output logic               out_valid_o,
+  input  logic               out_ready_i,
+  output logic [4:0]         bin_o
+);
+
+  logic        advance;
+  logic        s1_valid_q, s2_valid_q;
+  logic [1:0]  q_d, q_q;
+  logic [20:0] a_d, a_q, b_d, b_q;
+  logic        zero_d, zero_q;
+  logic [4:0]  bin_d, bin_q;
+  logic        unused_sign;  // the negations' top bits: magnitudes fit 21 bits
+
+  assign advance    = !s2_valid_q || out_ready_i;
+  assign in_ready_o = advance;
+
+  // Stage 1: quadrant fold. Magnitudes are below 2^21, so 21 bits hold them.
+  always_comb begin
+    logic signed [22:0] u, v, nu, nv;
+    u      = 23'(m10_i);
+    v      = 23'(m01_i);
+    nu     = -u;
+    nv     = -v;
+    zero_d = (u == 23'sd0) && (v == 23'sd0);
+    unused_sign = ^{nu[22:21], nv[22:21]};
+    if (u > 23'sd0 && v >= 23'sd0) begin
+      q_d = 2'd0; a_d = u[20:0];  b_d = v[20:0];
+    end else if (u <= 23'sd0 && v > 23'sd0) begin
+      q_d = 2'd1; a_d = v[20:0];  b_d = nu[20:0];
+    end else if (u < 23'sd0 && v <= 23'sd0) begin
+      q_d = 2'd2; a_d = nu[20:0]; b_d = nv[20:0];
+    end else begin
+      q_d = 2'd3; a_d = nv[20:0]; b_d = u[20:0];
+    end
+  end
+
+  // Stage 2: r = count of thresholds passed; the bin.
+  always_comb begin
+    logic [37:0] lhs, rhs;
+    logic [3:0]  r;
+    lhs = {5'd0, b_q, 12'd0};
+    r   = 4'd0;
+    for (int i = 0; i < 8; i++) begin
+      rhs = 38'(a_q) * 38'(eslam_pkg::ORIENT_TAN_Q12[17*i +: 17]);
+      r   = r + {3'd0, lhs >= rhs};
+    end
+    bin_d = zero_q ? 5'd0 : 5'({q_q, 3'd0} + {1'b0, r});
+  end
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      s1_valid_q <= 1'b0;
+      s2_valid_q <= 1'b0;
+    end else if (advance) begin
+      s1_valid_q <= in_valid_i;
+      s2_valid_q <= s1_valid_q;
+    end
+  end
+
+  always_ff @(posedge clk_i) begin
+    if (advance) begin
+      q_q    <= q_d;
+      a_q    <= a_d;
+      b_q    <= b_d;
+      zero_q <= zero_d;
+      bin_q  <= bin_d;
+    end
+  end
+
+  assign out_valid_o = s2_valid_q;
+  assign bin_o       = bin_q;
+
+`ifndef SYNTHESIS
+  a_out_stable: assert property (@(posedge clk_i) disable iff (!rst_ni)
+      out_valid_o && !out_ready_i |=> out_valid_o && $stable(bin_o));
+`endif
+
+endmodule
