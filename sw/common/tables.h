@@ -11,7 +11,7 @@ inline constexpr int kPyramidLevels = 4;  // levels of the image pyramid, level 
 inline constexpr int kFastThresholdDefault = 20;  // FAST-9 main threshold after reset (strong corners)
 inline constexpr int kFastThresholdLowDefault = 7;  // FAST-9 fallback threshold after reset (weak corners)
 inline constexpr int kMaxFeatures = 1024;  // heap size: the most features one frame can keep
-inline constexpr int kFeatureBorder = 18;  // features lie at least this far from every level edge
+inline constexpr int kFeatureBorder = 19;  // features lie this far from every edge: patch radius 15 + 9x9 window radius 4
 inline constexpr int kHarrisShift = 11;  // Harris window sums are shifted right by this before products
 inline constexpr int kHarrisKQ10 = 41;  // Harris k = 41 / 1024 (0.04)
 inline constexpr int kSmoothShift = 16;  // smoothed = (sum of w_i w_j I + 2^15) >> 16

@@ -15,7 +15,7 @@
 //   Steered BRIEF, 30 bins of 12 degrees: with B_i = kOrbBoundaryQ14[i], the
 //   direction at (i + 0.5) 12 degrees, the bin is (i + 1) mod 30 for the i with
 //   cross(B_i, m) >= 0 and cross(B_{i+1 mod 30}, m) < 0; (0, 0) is bin 0.
-// Needs FEATURE_BORDER (18) pixels of margin in the original level.
+// Needs FEATURE_BORDER (19) pixels of margin in the original level.
 #pragma once
 
 #include <cstdint>

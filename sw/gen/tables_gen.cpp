@@ -158,7 +158,7 @@ Tables generate_tables() {
       {"FAST_THRESHOLD_DEFAULT", 20, "FAST-9 main threshold after reset (strong corners)"},
       {"FAST_THRESHOLD_LOW_DEFAULT", 7, "FAST-9 fallback threshold after reset (weak corners)"},
       {"MAX_FEATURES", 1024, "heap size: the most features one frame can keep"},
-      {"FEATURE_BORDER", 18, "features lie at least this far from every level edge"},
+      {"FEATURE_BORDER", 19, "features lie this far from every edge: patch radius 15 + 9x9 window radius 4"},
       {"HARRIS_SHIFT", 11, "Harris window sums are shifted right by this before products"},
       {"HARRIS_K_Q10", 41, "Harris k = 41 / 1024 (0.04)"},
       {"SMOOTH_SHIFT", 16, "smoothed = (sum of w_i w_j I + 2^15) >> 16"},
