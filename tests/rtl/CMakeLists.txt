@@ -15,7 +15,7 @@ foreach(f ${ESLAM_RTL_TESTS})
     VERILATOR_ARGS --assert -O2)  # lint (-Wall) is `make lint`'s job
   # Verilator's own runtime is not -Wall -Wextra clean; keep our warnings for our code.
   target_include_directories(${name} SYSTEM PRIVATE ${VERILATOR_ROOT}/include)
-  target_compile_options(${name} PRIVATE -Wno-unused-parameter -Wno-format)
+  target_compile_options(${name} PRIVATE -Wno-unused-parameter -Wno-format -Wno-pedantic)
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES TIMEOUT 600)
 endforeach()
