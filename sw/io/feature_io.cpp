@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/tables.h"
+
 namespace eslam {
 namespace {
 
@@ -80,7 +82,10 @@ std::vector<Feature> read_features(std::istream& in, const std::string& name) {
       if (!(ss >> t)) fail("too few fields");
     if (ss >> extra) fail("too many fields");
     long long v[5];
-    const long long lo[5] = {0, 0, 0, INT32_MIN, 0}, hi[5] = {255, 65535, 65535, INT32_MAX, 255};
+    // The ranges a feature record can hold (docs/spec.md, 10).
+    const long long lo[5] = {0, 0, 0, INT32_MIN, 0};
+    const long long hi[5] = {tables::kPyramidLevels - 1, 65535, 65535, INT32_MAX,
+                             tables::kRsbriefBins - 1};
     const char* what[5] = {"level", "x", "y", "score", "orientation"};
     for (int i = 0; i < 5; ++i)
       if (!parse_int(tok[i], lo[i], hi[i], v[i])) fail(std::string("bad ") + what[i] + " '" + tok[i] + "'");

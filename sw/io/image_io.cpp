@@ -1,6 +1,10 @@
 #include "io/image_io.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
@@ -8,11 +12,44 @@
 #include <stdexcept>
 
 namespace eslam {
+namespace {
+
+// While alive, file descriptor 2 goes to /dev/null: libpng prints its own
+// "libpng error: ..." line for a corrupt file before OpenCV returns an empty
+// image, and errors are reported once, by main. Restored on destruction.
+class QuietStderr {
+ public:
+  QuietStderr() {
+    std::fflush(stderr);
+    saved_ = ::dup(2);
+    const int null_fd = ::open("/dev/null", O_WRONLY);
+    if (saved_ >= 0 && null_fd >= 0) ::dup2(null_fd, 2);
+    if (null_fd >= 0) ::close(null_fd);
+  }
+  ~QuietStderr() {
+    std::fflush(stderr);
+    if (saved_ >= 0) {
+      ::dup2(saved_, 2);
+      ::close(saved_);
+    }
+  }
+  QuietStderr(const QuietStderr&) = delete;
+  QuietStderr& operator=(const QuietStderr&) = delete;
+
+ private:
+  int saved_ = -1;
+};
+
+}  // namespace
 
 GreyImage load_grey_image(const std::string& path) {
   if (!std::ifstream(path, std::ios::binary))
     throw std::runtime_error("cannot open image " + path + ": " + std::strerror(errno));
-  const cv::Mat raw = cv::imread(path, cv::IMREAD_UNCHANGED);
+  cv::Mat raw;
+  {
+    const QuietStderr quiet;
+    raw = cv::imread(path, cv::IMREAD_UNCHANGED);
+  }
   if (raw.empty())
     throw std::runtime_error("cannot decode image " + path +
                              ": the file is corrupt or not in a format OpenCV reads");

@@ -1,0 +1,206 @@
+// Loading frames (io/image_io.h): PNGs written here with OpenCV, loaded back
+// as grey exactly as cvtColor(BGR2GRAY) gives; bad files and sizes rejected
+// with the path (or the size) in the message.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "io/image_io.h"
+
+namespace eslam {
+namespace {
+
+namespace fs = std::filesystem;
+
+class ImageIo : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = fs::temp_directory_path() / ("eslam_test_image_io_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  static void TearDownTestSuite() { fs::remove_all(dir_); }
+
+  static std::string path(const std::string& name) { return (dir_ / name).string(); }
+
+  static std::string write_png(const std::string& name, const cv::Mat& m) {
+    const std::string p = path(name);
+    EXPECT_TRUE(cv::imwrite(p, m)) << p;
+    return p;
+  }
+
+  static std::string write_bytes(const std::string& name, const std::string& bytes) {
+    const std::string p = path(name);
+    std::ofstream out(p, std::ios::binary);
+    out << bytes;
+    return p;
+  }
+
+  static std::string slurp(const std::string& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+
+  static cv::Mat noise(int w, int h, int type, uint64_t seed) {
+    cv::Mat m(h, w, type);
+    cv::RNG rng(seed);
+    rng.fill(m, cv::RNG::UNIFORM, 0, type == CV_16UC1 ? 65536 : 256);
+    return m;
+  }
+
+  // The message of the runtime_error load_grey_image throws ("" when none).
+  static std::string error_of(const std::string& p) {
+    try {
+      load_grey_image(p);
+    } catch (const std::runtime_error& e) {
+      return e.what();
+    } catch (const std::exception& e) {
+      return std::string("WRONG EXCEPTION TYPE: ") + e.what();
+    }
+    return "";
+  }
+
+  static void expect_equal(const GreyImage& img, const cv::Mat& grey) {
+    ASSERT_EQ(grey.type(), CV_8UC1);
+    ASSERT_EQ(img.width, grey.cols);
+    ASSERT_EQ(img.height, grey.rows);
+    ASSERT_EQ(img.pixels.size(), static_cast<size_t>(grey.cols) * grey.rows);
+    int wrong = 0;
+    for (int y = 0; y < grey.rows; ++y)
+      for (int x = 0; x < grey.cols; ++x)
+        if (img.at(x, y) != grey.at<uint8_t>(y, x) && wrong++ < 5)
+          ADD_FAILURE() << "pixel (" << x << ", " << y << "): " << int{img.at(x, y)} << " vs "
+                        << int{grey.at<uint8_t>(y, x)};
+    EXPECT_EQ(wrong, 0);
+  }
+
+  static fs::path dir_;
+};
+
+fs::path ImageIo::dir_;
+
+TEST_F(ImageIo, GreyPngLoadsUnchanged) {
+  const cv::Mat m = noise(97, 71, CV_8UC1, 1);
+  const GreyImage img = load_grey_image(write_png("grey.png", m));
+  expect_equal(img, m);
+}
+
+TEST_F(ImageIo, BgrPngLoadsAsCvtColorBgr2Gray) {
+  const cv::Mat m = noise(123, 65, CV_8UC3, 2);
+  cv::Mat want;
+  cv::cvtColor(m, want, cv::COLOR_BGR2GRAY);
+  const GreyImage img = load_grey_image(write_png("bgr.png", m));
+  expect_equal(img, want);
+  // Channel order matters: a pure blue and a pure red image differ.
+  cv::Mat blue(64, 64, CV_8UC3, cv::Scalar(255, 0, 0)), red(64, 64, CV_8UC3, cv::Scalar(0, 0, 255));
+  const GreyImage b = load_grey_image(write_png("blue.png", blue));
+  const GreyImage r = load_grey_image(write_png("red.png", red));
+  EXPECT_EQ(b.at(0, 0), 29);  // 0.114 * 255
+  EXPECT_EQ(r.at(0, 0), 76);  // 0.299 * 255
+}
+
+TEST_F(ImageIo, BgraPngLoads) {
+  const cv::Mat m = noise(80, 90, CV_8UC4, 3);
+  cv::Mat want;
+  cv::cvtColor(m, want, cv::COLOR_BGRA2GRAY);
+  const GreyImage img = load_grey_image(write_png("bgra.png", m));
+  expect_equal(img, want);
+}
+
+TEST_F(ImageIo, SixteenBitPngRejected) {
+  const std::string p = write_png("depth16.png", noise(640, 480, CV_16UC1, 4));
+  ASSERT_EQ(cv::imread(p, cv::IMREAD_UNCHANGED).depth(), CV_16U);
+  const std::string msg = error_of(p);
+  ASSERT_FALSE(msg.empty()) << "16-bit PNG accepted";
+  EXPECT_NE(msg.find("8 bits"), std::string::npos) << msg;
+  EXPECT_NE(msg.find(p), std::string::npos) << msg;
+}
+
+TEST_F(ImageIo, MissingFileRejectedWithPath) {
+  const std::string p = path("does_not_exist.png");
+  const std::string msg = error_of(p);
+  ASSERT_FALSE(msg.empty());
+  EXPECT_EQ(msg.find("WRONG EXCEPTION TYPE"), std::string::npos) << msg;
+  EXPECT_NE(msg.find(p), std::string::npos) << msg;
+}
+
+TEST_F(ImageIo, EmptyFileRejectedWithPath) {
+  const std::string p = write_bytes("empty.png", "");
+  const std::string msg = error_of(p);
+  ASSERT_FALSE(msg.empty());
+  EXPECT_EQ(msg.find("WRONG EXCEPTION TYPE"), std::string::npos) << msg;
+  EXPECT_NE(msg.find(p), std::string::npos) << msg;
+}
+
+TEST_F(ImageIo, GarbageFileRejectedWithPath) {
+  std::string bytes;
+  for (int i = 0; i < 4096; ++i) bytes += static_cast<char>((i * 131 + 7) & 0xFF);
+  const std::string p = write_bytes("garbage.png", bytes);
+  const std::string msg = error_of(p);
+  ASSERT_FALSE(msg.empty());
+  EXPECT_EQ(msg.find("WRONG EXCEPTION TYPE"), std::string::npos) << msg;
+  EXPECT_NE(msg.find(p), std::string::npos) << msg;
+}
+
+TEST_F(ImageIo, TruncatedPngRejectedWithPath) {
+  const std::string good = write_png("full.png", noise(200, 150, CV_8UC1, 5));
+  const std::string bytes = slurp(good);
+  ASSERT_GT(bytes.size(), 1000u);
+  // Signature and IHDR intact, image data cut short.
+  const std::string p = write_bytes("truncated.png", bytes.substr(0, bytes.size() / 2));
+  const std::string msg = error_of(p);
+  ASSERT_FALSE(msg.empty()) << "truncated PNG accepted";
+  EXPECT_EQ(msg.find("WRONG EXCEPTION TYPE"), std::string::npos) << msg;
+  EXPECT_NE(msg.find(p), std::string::npos) << msg;
+}
+
+TEST_F(ImageIo, PngSignatureOnlyRejected) {
+  const std::string p = write_bytes("sig.png", std::string("\x89PNG\r\n\x1a\n", 8));
+  const std::string msg = error_of(p);
+  ASSERT_FALSE(msg.empty());
+  EXPECT_NE(msg.find(p), std::string::npos) << msg;
+}
+
+TEST_F(ImageIo, TooSmallRejectedNamingTheSize) {
+  for (auto wh : {std::pair<int, int>{63, 64}, {64, 63}, {32, 32}}) {
+    const std::string name = std::to_string(wh.first) + "x" + std::to_string(wh.second);
+    const std::string p = write_png("small_" + name + ".png", noise(wh.first, wh.second, CV_8UC1, 6));
+    const std::string msg = error_of(p);
+    ASSERT_FALSE(msg.empty()) << name << " accepted";
+    EXPECT_NE(msg.find(name), std::string::npos) << msg;
+    EXPECT_NE(msg.find(p), std::string::npos) << msg;
+  }
+}
+
+TEST_F(ImageIo, TooLargeRejectedNamingTheSize) {
+  for (auto wh : {std::pair<int, int>{1281, 100}, {100, 1025}, {1281, 1025}}) {
+    const std::string name = std::to_string(wh.first) + "x" + std::to_string(wh.second);
+    const std::string p = write_png("large_" + name + ".png", noise(wh.first, wh.second, CV_8UC3, 7));
+    const std::string msg = error_of(p);
+    ASSERT_FALSE(msg.empty()) << name << " accepted";
+    EXPECT_NE(msg.find(name), std::string::npos) << msg;
+    EXPECT_NE(msg.find(p), std::string::npos) << msg;
+  }
+}
+
+TEST_F(ImageIo, SizeLimitsAccepted) {
+  const cv::Mat small = noise(64, 64, CV_8UC1, 8);
+  expect_equal(load_grey_image(write_png("64x64.png", small)), small);
+  const cv::Mat large = noise(1280, 1024, CV_8UC1, 9);
+  expect_equal(load_grey_image(write_png("1280x1024.png", large)), large);
+}
+
+}  // namespace
+}  // namespace eslam
