@@ -93,17 +93,27 @@ std::vector<Test> make_rsbrief(SplitMix64& rng) {
   return tests;
 }
 
-// Steered BRIEF as ORB does it: 256 Gaussian pairs of our own, and the table
+// Steered BRIEF as ORB does it: 256 Gaussian pairs of our own (points at least
+// 2 apart, distinct as tests, never one pixel in any rotation), and the table
 // rotated by b * 12 degrees for the 30 orientation bins b.
 std::vector<std::vector<Test>> make_orb(SplitMix64& rng) {
   std::vector<std::array<Point2, 2>> pairs;
   std::vector<Test> base;
   while (static_cast<int>(pairs.size()) < kDescriptorBits) {
     const std::array<Point2, 2> cand{gaussian_point(rng), gaussian_point(rng)};
+    // Near-coincident points would collapse into one pixel in some rotations.
+    if (std::hypot(cand[0].x - cand[1].x, cand[0].y - cand[1].y) < 2.0) continue;
     Test t{};
+    bool collapses = false;
+    for (int b = 0; b < kOrbBins && !collapses; ++b) {
+      rotate_round(cand[0], b * 12.0, t.sx, t.sy);
+      rotate_round(cand[1], b * 12.0, t.dx, t.dy);
+      collapses = degenerate(t);
+    }
+    if (collapses) continue;
     rotate_round(cand[0], 0.0, t.sx, t.sy);
     rotate_round(cand[1], 0.0, t.dx, t.dy);
-    if (degenerate(t) || clashes(base, t)) continue;
+    if (clashes(base, t)) continue;
     base.push_back(t);
     pairs.push_back(cand);
   }
