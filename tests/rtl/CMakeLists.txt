@@ -1,11 +1,12 @@
 # RTL unit tests: tests/rtl/test_NAME.cpp drives rtl/eslam_NAME.sv, verilated,
-# against the matching golden-model stage.
+# against the matching golden-model stage; the ctest is called rtl_NAME.
 find_package(verilator REQUIRED HINTS /usr/share/verilator)
 
 file(GLOB ESLAM_RTL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(f ${ESLAM_RTL_TESTS})
-  get_filename_component(name ${f} NAME_WE)
-  string(REGEX REPLACE "^test_" "eslam_" module ${name})
+  get_filename_component(file ${f} NAME_WE)
+  string(REGEX REPLACE "^test_" "eslam_" module ${file})
+  string(REGEX REPLACE "^test_" "rtl_" name ${file})   # rtl_nms beside the model's test_nms
   add_executable(${name} ${f})
   target_link_libraries(${name} PRIVATE eslam_test_support GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR})
