@@ -32,17 +32,17 @@ void check_config(const ExtractorConfig& c) {
 }
 
 // NMS survivors of one level, with their scores.
-void level_candidates(const GreyImage& img, int level, const ExtractorConfig& cfg,
+void level_candidates(const GreyImage& img, int level, int t_lo, int t_hi,
                       std::vector<Candidate>& out) {
   constexpr int border = tables::kFeatureBorder;
   // Corners one pixel outside the feature area still suppress their neighbours.
   if (img.width < 2 * (border - 1) + 1 || img.height < 2 * (border - 1) + 1) return;
   const std::vector<FastCorner> fast =
-      detect_fast9_two(img, cfg.fast_threshold_low, cfg.fast_threshold, border - 1);
+      detect_fast9_two(img, t_lo, t_hi, border - 1);
   std::vector<Corner> corners;
   corners.reserve(fast.size());
-  for (const FastCorner& p : fast)
-    corners.push_back({p.x, p.y, harris_score(img, p.x, p.y), p.strong});
+  for (const FastCorner& p : fast) corners.push_back({p.x, p.y, 0, p.strong});
+  harris_scores(img, corners);
   for (const Corner& c : suppress_non_maxima(corners, img.width, img.height, border))
     out.push_back({level, c.x, c.y, c.score, c.strong});
 }
@@ -56,9 +56,19 @@ std::vector<Feature> extract_features(const GreyImage& image, const ExtractorCon
   check_config(config);
   const std::vector<GreyImage> pyramid = build_pyramid(image, tables::kPyramidLevels);
 
+  // First the main threshold alone. Weak candidates never suppress a strong
+  // one and always rank below it (nms.h, top_n.h), so when the strong
+  // survivors already fill the N places the fallback threshold cannot change
+  // the result and its (much larger) candidate set is not computed.
+  const int t_hi = config.fast_threshold, t_lo = config.fast_threshold_low;
   std::vector<Candidate> candidates;
   for (int l = 0; l < tables::kPyramidLevels; ++l)
-    level_candidates(pyramid[l], l, config, candidates);
+    level_candidates(pyramid[l], l, t_hi, t_hi, candidates);
+  if (t_lo < t_hi && candidates.size() < static_cast<size_t>(config.max_features)) {
+    candidates.clear();
+    for (int l = 0; l < tables::kPyramidLevels; ++l)
+      level_candidates(pyramid[l], l, t_lo, t_hi, candidates);
+  }
   const std::vector<Candidate> kept = select_top_n(std::move(candidates), config.max_features);
 
   std::vector<GreyImage> smoothed(tables::kPyramidLevels);

@@ -5,10 +5,15 @@
 namespace eslam {
 namespace {
 
-// True when the 16-bit circular mask holds a run of 9 ones.
+// True when the 16-bit circular mask holds a run of 9 ones: unroll the circle
+// to 32 bits, then bit j of r says bits j .. j+1, j .. j+3, j .. j+7 and
+// finally j .. j+8 are all set.
 inline bool has_arc9(uint32_t m) {
-  uint32_t r = m | (m << 16);  // unroll the circle
-  for (int i = 0; i < 8; ++i) r &= r >> 1;
+  const uint32_t u = m | (m << 16);
+  uint32_t r = u & (u >> 1);
+  r &= r >> 2;
+  r &= r >> 4;
+  r &= u >> 8;
   return (r & 0xFFFFu) != 0;
 }
 
@@ -40,36 +45,44 @@ std::vector<FastCorner> detect_fast9_two(const GreyImage& img, int low, int high
     throw std::runtime_error("FAST thresholds " + std::to_string(low) + " / " +
                              std::to_string(high) + " must satisfy 0 <= low <= high <= 255");
   std::vector<FastCorner> out;
-  const int w = img.width;
+  const int x0 = margin, x1 = img.width - margin;
+  if (x1 <= x0) return out;
+  const int n = x1 - x0;
+  // Per row, a vectorisable pass over the compass pixels 0, 4, 8, 12 (any run
+  // of 9 covers two of them) in saturating 8-bit arithmetic: c > min(p + t, 255)
+  // and c < max(p - t, 0) are the exact strict tests, since no c exceeds 255 or
+  // falls below 0. Only pixels that pass get the full scalar test.
+  std::vector<uint8_t> maybe(n);
   int ofs[16];
-  for (int i = 0; i < 16; ++i) ofs[i] = kFastCircle[i][1] * w + kFastCircle[i][0];
+  for (int k = 0; k < 16; ++k) ofs[k] = kFastCircle[k][1] * img.width + kFastCircle[k][0];
   for (int y = margin; y < img.height - margin; ++y) {
-    const uint8_t* row = img.row(y);
-    for (int x = margin; x < w - margin; ++x) {
-      const uint8_t* c = row + x;
-      const int hi = c[0] + low;
-      const int lo = c[0] - low;
-      // A run of 9 covers at least two of the compass pixels 0, 4, 8, 12.
-      const int n_bright = (c[ofs[0]] > hi) + (c[ofs[4]] > hi) + (c[ofs[8]] > hi) + (c[ofs[12]] > hi);
-      const int n_dark = (c[ofs[0]] < lo) + (c[ofs[4]] < lo) + (c[ofs[8]] < lo) + (c[ofs[12]] < lo);
-      if (n_bright < 2 && n_dark < 2) continue;
-      uint32_t bright = 0, dark = 0;
-      for (int i = 0; i < 16; ++i) {
-        bright |= static_cast<uint32_t>(c[ofs[i]] > hi) << i;
-        dark |= static_cast<uint32_t>(c[ofs[i]] < lo) << i;
+    const uint8_t* p = img.row(y) + x0;
+    const uint8_t* c0 = img.row(y + 3) + x0;
+    const uint8_t* c4 = img.row(y) + x0 + 3;
+    const uint8_t* c8 = img.row(y - 3) + x0;
+    const uint8_t* c12 = img.row(y) + x0 - 3;
+    for (int i = 0; i < n; ++i) {
+      const int v = p[i];
+      const uint8_t hi = static_cast<uint8_t>(v + low > 255 ? 255 : v + low);
+      const uint8_t lo = static_cast<uint8_t>(v - low < 0 ? 0 : v - low);
+      const int nb = (c0[i] > hi) + (c4[i] > hi) + (c8[i] > hi) + (c12[i] > hi);
+      const int nd = (c0[i] < lo) + (c4[i] < lo) + (c8[i] < lo) + (c12[i] < lo);
+      maybe[i] = static_cast<uint8_t>((nb >= 2) | (nd >= 2));
+    }
+    for (int i = 0; i < n; ++i) {
+      if (!maybe[i]) continue;
+      const uint8_t* c = p + i;
+      uint32_t b_lo = 0, d_lo = 0, b_hi = 0, d_hi = 0;
+      const int v = c[0];
+      for (int k = 0; k < 16; ++k) {
+        const int q = c[ofs[k]];
+        b_lo |= static_cast<uint32_t>(q > v + low) << k;
+        d_lo |= static_cast<uint32_t>(q < v - low) << k;
+        b_hi |= static_cast<uint32_t>(q > v + high) << k;
+        d_hi |= static_cast<uint32_t>(q < v - high) << k;
       }
-      if (!((n_bright >= 2 && has_arc9(bright)) || (n_dark >= 2 && has_arc9(dark)))) continue;
-      bool strong = true;
-      if (high != low) {
-        const int hi2 = c[0] + high, lo2 = c[0] - high;
-        uint32_t b2 = 0, d2 = 0;
-        for (int i = 0; i < 16; ++i) {
-          b2 |= static_cast<uint32_t>(c[ofs[i]] > hi2) << i;
-          d2 |= static_cast<uint32_t>(c[ofs[i]] < lo2) << i;
-        }
-        strong = has_arc9(b2) || has_arc9(d2);
-      }
-      out.push_back({x, y, strong});
+      if (!has_arc9(b_lo) && !has_arc9(d_lo)) continue;
+      out.push_back({x0 + i, y, has_arc9(b_hi) || has_arc9(d_hi)});
     }
   }
   return out;

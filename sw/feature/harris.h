@@ -9,11 +9,20 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "common/image.h"
 
 namespace eslam {
 
 int32_t harris_score(const GreyImage& img, int x, int y);
+
+struct Corner;  // nms.h
+
+// The same score for many points at once: sets corner.score for every corner,
+// which must be in raster order with 4 pixels of margin. Streams the rows once
+// (gradient products, 7-row running sums), so its cost is per row, not per
+// corner; the result equals harris_score at each point.
+void harris_scores(const GreyImage& img, std::vector<Corner>& corners);
 
 }  // namespace eslam

@@ -11,6 +11,7 @@
 #include "common/image.h"
 #include "common/tables.h"
 #include "feature/harris.h"
+#include "feature/nms.h"
 #include "support/images.h"
 
 namespace {
@@ -308,3 +309,26 @@ TEST(Harris, InvertingOrTransposingKeepsTheScore) {
 }
 
 }  // namespace
+
+// harris_scores (the streaming form the extractor uses) equals harris_score
+// point by point, for dense, sparse and single-row corner sets.
+TEST(HarrisScores, StreamingEqualsPointwise) {
+  for (uint64_t seed : {11u, 12u}) {
+    const eslam::GreyImage img = eslam::test::noise_image(53, 41, seed, seed == 11 ? 0 : 100, 255);
+    for (int step : {1, 3, 17}) {
+      std::vector<eslam::Corner> corners;
+      for (int y = 4; y < img.height - 4; ++y)
+        for (int x = 4; x < img.width - 4; ++x)
+          if ((x * 7 + y * 3) % step == 0) corners.push_back({x, y, 0, true});
+      eslam::harris_scores(img, corners);
+      for (const auto& c : corners)
+        ASSERT_EQ(c.score, eslam::harris_score(img, c.x, c.y)) << "(" << c.x << ", " << c.y << ")";
+    }
+    std::vector<eslam::Corner> one{{20, 30, 0, false}};
+    eslam::harris_scores(img, one);
+    EXPECT_EQ(one[0].score, eslam::harris_score(img, 20, 30));
+    std::vector<eslam::Corner> none;
+    eslam::harris_scores(img, none);
+    EXPECT_TRUE(none.empty());
+  }
+}
