@@ -17,6 +17,18 @@ inline bool has_arc9(uint32_t m) {
   return (r & 0xFFFFu) != 0;
 }
 
+// The FAST-9 test at threshold t for the pixel at c (circle offsets ofs).
+inline bool arc_at(const uint8_t* c, const int* ofs, int t) {
+  const int v = c[0];
+  uint32_t bright = 0, dark = 0;
+  for (int k = 0; k < 16; ++k) {
+    const int q = c[ofs[k]];
+    bright |= static_cast<uint32_t>(q > v + t) << k;
+    dark |= static_cast<uint32_t>(q < v - t) << k;
+  }
+  return has_arc9(bright) || has_arc9(dark);
+}
+
 }  // namespace
 
 bool is_fast9_corner(const GreyImage& img, int x, int y, int threshold) {
@@ -72,17 +84,8 @@ std::vector<FastCorner> detect_fast9_two(const GreyImage& img, int low, int high
     for (int i = 0; i < n; ++i) {
       if (!maybe[i]) continue;
       const uint8_t* c = p + i;
-      uint32_t b_lo = 0, d_lo = 0, b_hi = 0, d_hi = 0;
-      const int v = c[0];
-      for (int k = 0; k < 16; ++k) {
-        const int q = c[ofs[k]];
-        b_lo |= static_cast<uint32_t>(q > v + low) << k;
-        d_lo |= static_cast<uint32_t>(q < v - low) << k;
-        b_hi |= static_cast<uint32_t>(q > v + high) << k;
-        d_hi |= static_cast<uint32_t>(q < v - high) << k;
-      }
-      if (!has_arc9(b_lo) && !has_arc9(d_lo)) continue;
-      out.push_back({x0 + i, y, has_arc9(b_hi) || has_arc9(d_hi)});
+      if (!arc_at(c, ofs, low)) continue;
+      out.push_back({x0 + i, y, high == low || arc_at(c, ofs, high)});
     }
   }
   return out;

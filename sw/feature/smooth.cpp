@@ -20,18 +20,18 @@ GreyImage smooth_image(const GreyImage& img) {
   GreyImage out(img.width, img.height, 0);
   if (img.width < 7 || img.height < 7) return out;
   const int w = img.width;
-  std::vector<int32_t> col(w);  // vertical pass of one row, < 2^16
+  std::vector<uint16_t> col(w);  // vertical pass of one row: at most 256 * 255 < 2^16
   for (int y = 3; y < img.height - 3; ++y) {
     for (int x = 0; x < w; ++x) col[x] = 0;
     for (int j = -3; j <= 3; ++j) {
       const uint8_t* r = img.row(y + j);
-      const int32_t wj = w_taps(j);
-      for (int x = 0; x < w; ++x) col[x] += wj * r[x];
+      const uint16_t wj = static_cast<uint16_t>(w_taps(j));
+      for (int x = 0; x < w; ++x) col[x] = static_cast<uint16_t>(col[x] + wj * r[x]);
     }
     uint8_t* d = &out.at(0, y);
-    const int32_t* c = col.data();
+    const uint16_t* c = col.data();
     for (int x = 3; x < w - 3; ++x) {
-      const int32_t s = wt[0] * c[x - 3] + wt[1] * c[x - 2] + wt[2] * c[x - 1] + wt[3] * c[x] +
+      const uint32_t s = wt[0] * c[x - 3] + wt[1] * c[x - 2] + wt[2] * c[x - 1] + wt[3] * c[x] +
                         wt[4] * c[x + 1] + wt[5] * c[x + 2] + wt[6] * c[x + 3];
       d[x] = static_cast<uint8_t>((s + (1 << 15)) >> 16);
     }
