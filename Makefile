@@ -61,7 +61,7 @@ gen: $(BUILD)/CMakeCache.txt
 	$(BUILD)/eslam-gen .
 
 bench: build
-	$(BUILD)/eslam_bench --frames 25 --benchmark_min_time=0.3
+	$(BUILD)/eslam_bench --frames 25 --benchmark_min_time=0.5
 
 clean:
 	rm -rf $(BUILD)
