@@ -24,5 +24,6 @@ find_package(benchmark REQUIRED)
 set(ESLAM_DEFAULT_DATA "${CMAKE_SOURCE_DIR}/../shared/data/tum")
 
 add_subdirectory(sw)
+add_subdirectory(sim)
 add_subdirectory(tests)
 add_subdirectory(bench)

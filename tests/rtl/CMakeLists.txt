@@ -3,15 +3,20 @@
 find_package(verilator REQUIRED HINTS /usr/share/verilator)
 
 file(GLOB ESLAM_RTL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+# Every RTL file goes to Verilator (the package first); it elaborates only
+# what the tested module instantiates.
+file(GLOB ESLAM_RTL_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/rtl/*.sv)
+list(REMOVE_ITEM ESLAM_RTL_SOURCES ${CMAKE_SOURCE_DIR}/rtl/eslam_pkg.sv)
+list(SORT ESLAM_RTL_SOURCES)
 foreach(f ${ESLAM_RTL_TESTS})
   get_filename_component(file ${f} NAME_WE)
   string(REGEX REPLACE "^test_" "eslam_" module ${file})
   string(REGEX REPLACE "^test_" "rtl_" name ${file})   # rtl_nms beside the model's test_nms
   add_executable(${name} ${f})
-  target_link_libraries(${name} PRIVATE eslam_test_support GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE eslam_test_support GTest::gtest_main eslam_sim)
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR})
   verilate(${name}
-    SOURCES ${CMAKE_SOURCE_DIR}/rtl/eslam_pkg.sv ${CMAKE_SOURCE_DIR}/rtl/${module}.sv
+    SOURCES ${CMAKE_SOURCE_DIR}/rtl/eslam_pkg.sv ${ESLAM_RTL_SOURCES}
     TOP_MODULE ${module} PREFIX V${module}
     VERILATOR_ARGS --assert -O2)  # lint (-Wall) is `make lint`'s job
   # Verilator's own runtime is not -Wall -Wextra clean; keep our warnings for our code.
