@@ -9,7 +9,11 @@
 //             Size x Size window is a register array shifted by one column per
 //             pixel. For the pixel at (x, y) the window centred on
 //             (x - R, y - R), R = (Size - 1) / 2, is emitted when it lies fully
-//             inside the image (x >= 2R, y >= 2R). Window pixel (dx, dy),
+//             inside the image (x >= 2R, y >= 2R); with EmitPartial = 1 also
+//             the windows of the first 2R columns of each row (y >= 2R), whose
+//             left columns still hold the previous row: consumers that keep
+//             running sums along a row need every column (col_o says which
+//             column came in, full_o whether the window is inside). Window pixel (dx, dy),
 //             dx, dy in -R..R, is at [DataW * ((dy + R) * Size + dx + R) +: DataW].
 //             This replaces the paper's three ping-pong cache lines of 8
 //             columns: same job, one read and one write per pixel, any width.
@@ -23,7 +27,8 @@ module eslam_window_buffer #(
   parameter int Size     = 9,     // odd window size
   parameter int DataW    = 8,     // bits per element
   parameter int MaxWidth = 1280,  // longest row
-  parameter int CoordW   = 11     // bits of x and y
+  parameter int CoordW   = 11,    // bits of x and y
+  parameter int EmitPartial = 0     // 1: also emit the windows of the first 2R columns
 ) (
   input  logic                       clk_i,
   input  logic                       rst_ni,
@@ -40,7 +45,9 @@ module eslam_window_buffer #(
   output logic [Size*Size*DataW-1:0] win_o,
   output logic [CoordW-1:0]          x_o,          // centre of the window
   output logic [CoordW-1:0]          y_o,
-  output logic                       row_start_o   // first window of its row (x_o == R)
+  output logic                       row_start_o,  // first window of its row
+  output logic [CoordW-1:0]          col_o,        // the column that came in (x_o + R)
+  output logic                       full_o        // the window lies inside the image
 );
 
   localparam int R     = (Size - 1) / 2;
@@ -62,8 +69,8 @@ module eslam_window_buffer #(
   logic [DataW-1:0]  s1_data_q;
   logic [LineW-1:0]  s1_col_q;                 // the stored column read for s1
   logic [Size*Size*DataW-1:0] win_q;
-  logic [CoordW-1:0] s2_x_q, s2_y_q;
-  logic              s2_emit_q;
+  logic [CoordW-1:0] s2_x_q, s2_y_q, s2_col_q;
+  logic              s2_emit_q, s2_full_q;
 
   logic [Size*DataW-1:0] column;               // stored rows + the new pixel, top first
 
@@ -120,7 +127,9 @@ module eslam_window_buffer #(
       end
       s2_x_q    <= s1_x_q - CoordW'(R);
       s2_y_q    <= s1_y_q - CoordW'(R);
-      s2_emit_q <= (s1_x_q >= CoordW'(2*R)) && (s1_y_q >= CoordW'(2*R));
+      s2_col_q  <= s1_x_q;
+      s2_full_q <= (s1_x_q >= CoordW'(2*R)) && (s1_y_q >= CoordW'(2*R));
+      s2_emit_q <= ((EmitPartial != 0) || (s1_x_q >= CoordW'(2*R))) && (s1_y_q >= CoordW'(2*R));
     end
   end
 
@@ -128,7 +137,9 @@ module eslam_window_buffer #(
   assign win_o       = win_q;
   assign x_o         = s2_x_q;
   assign y_o         = s2_y_q;
-  assign row_start_o = s2_x_q == CoordW'(R);
+  assign col_o       = s2_col_q;
+  assign full_o      = s2_full_q;
+  assign row_start_o = (EmitPartial != 0) ? (s2_col_q == '0) : (s2_col_q == CoordW'(2*R));
 
 `ifndef SYNTHESIS
   a_out_stable: assert property (@(posedge clk_i) disable iff (!rst_ni)

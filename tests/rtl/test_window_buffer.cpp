@@ -44,7 +44,8 @@ void run_frames(eslam::sim::SimCtrl<Veslam_window_buffer>& sim, const eslam::Gre
       const Centre c = expected.front();
       expected.pop_front();
       ++checked;
-      bool ok = top.x_o == c.x && top.y_o == c.y && (top.row_start_o != 0) == (c.x == kR);
+      bool ok = top.x_o == c.x && top.y_o == c.y && (top.row_start_o != 0) == (c.x == kR) &&
+                top.col_o == c.x + kR && top.full_o;
       for (int dy = -kR; dy <= kR && ok; ++dy)
         for (int dx = -kR; dx <= kR && ok; ++dx) {
           const int i = (dy + kR) * kSize + dx + kR;
