@@ -288,6 +288,9 @@ package eslam_pkg;
   // 7-tap smoothing kernel (sigma 2, sums to 256), tap i in bits [8*i +: 8].
   localparam logic [55:0] GAUSS_WEIGHTS = {8'd18, 8'd34, 8'd49, 8'd54, 8'd49, 8'd34, 8'd18};
 
+  // Orientation patch: row dy spans |dx| <= u(|dy|), u(d) in bits [4*d +: 4].
+  localparam logic [63:0] ORIENT_HALF_WIDTH = {4'd0, 4'd5, 4'd7, 4'd9, 4'd10, 4'd11, 4'd12, 4'd12, 4'd13, 4'd13, 4'd14, 4'd14, 4'd14, 4'd14, 4'd14, 4'd15};
+
   localparam int FEATURE_RECORD_BYTES = 48;
   // 48 bytes, little-endian: the first field below is the highest.
   typedef struct packed {

@@ -67,6 +67,9 @@ inline constexpr int32_t kOrientTanQ12[8] = {403, 1243, 2189, 3362, 4991, 7663, 
 // 7-tap smoothing kernel (sigma 2), sums to 256.
 inline constexpr int32_t kGaussWeights[7] = {18, 34, 49, 54, 49, 34, 18};
 
+// Orientation patch: row dy spans |dx| <= kOrientHalfWidth[|dy|] (dx^2 + dy^2 <= 225).
+inline constexpr int32_t kOrientHalfWidth[16] = {15, 14, 14, 14, 14, 14, 13, 13, 12, 12, 11, 10, 9, 7, 5, 0};
+
 // Steered BRIEF, seed 20111106: 256 Gaussian pairs rotated by b * 12 degrees for bin b.
 inline constexpr int8_t kOrbTests[30][256][4] = {
   {  // bin 0

@@ -1,33 +1,18 @@
 #include "feature/orientation.h"
 
-#include <array>
 #include <cstdlib>
 
 #include "common/tables.h"
 
 namespace eslam {
 
-namespace {
-
-// u(dy) for dy = 0..15: the largest u with u^2 + dy^2 <= 15^2.
-constexpr std::array<int, tables::kOrientRadius + 1> make_half_widths() {
-  std::array<int, tables::kOrientRadius + 1> u{};
-  constexpr int r = tables::kOrientRadius;
-  for (int dy = 0; dy <= r; ++dy)
-    while ((u[dy] + 1) * (u[dy] + 1) + dy * dy <= r * r) ++u[dy];
-  return u;
-}
-constexpr std::array<int, tables::kOrientRadius + 1> kHalfWidths = make_half_widths();
-
-}  // namespace
-
-int orientation_patch_half_width(int dy) { return kHalfWidths[std::abs(dy)]; }
+int orientation_patch_half_width(int dy) { return tables::kOrientHalfWidth[std::abs(dy)]; }
 
 Moments centroid_moments(const GreyImage& smoothed, int x, int y) {
   constexpr int r = tables::kOrientRadius;
   Moments m;
   for (int dy = -r; dy <= r; ++dy) {
-    const int u = kHalfWidths[std::abs(dy)];
+    const int u = tables::kOrientHalfWidth[std::abs(dy)];
     const uint8_t* row = smoothed.row(y + dy) + x;
     int64_t row_sum = 0, row_x = 0;
     for (int dx = -u; dx <= u; ++dx) {

@@ -63,6 +63,10 @@ std::string emit_cpp(const Tables& t) {
   o << "};\n\n// 7-tap smoothing kernel (sigma 2), sums to 256.\n"
        "inline constexpr int32_t kGaussWeights[7] = {";
   for (size_t i = 0; i < t.gauss_weights.size(); ++i) o << (i ? ", " : "") << t.gauss_weights[i];
+  o << "};\n\n// Orientation patch: row dy spans |dx| <= kOrientHalfWidth[|dy|] (dx^2 + dy^2 <= 225).\n"
+       "inline constexpr int32_t kOrientHalfWidth[16] = {";
+  for (size_t i = 0; i < t.orient_half_width.size(); ++i)
+    o << (i ? ", " : "") << t.orient_half_width[i];
   o << "};\n\n// Steered BRIEF, seed " << t.orb_seed
     << ": 256 Gaussian pairs rotated by b * 12 degrees for bin b.\n"
        "inline constexpr int8_t kOrbTests[30][256][4] = {\n";

@@ -49,6 +49,9 @@ std::string emit_sv(const Tables& t) {
   o << "};\n\n  // 7-tap smoothing kernel (sigma 2, sums to 256), tap i in bits [8*i +: 8].\n"
        "  localparam logic [55:0] GAUSS_WEIGHTS = {";
   for (int i = 6; i >= 0; --i) o << "8'd" << t.gauss_weights[i] << (i ? ", " : "");
+  o << "};\n\n  // Orientation patch: row dy spans |dx| <= u(|dy|), u(d) in bits [4*d +: 4].\n"
+       "  localparam logic [63:0] ORIENT_HALF_WIDTH = {";
+  for (int i = 15; i >= 0; --i) o << "4'd" << t.orient_half_width[i] << (i ? ", " : "");
   o << "};\n\n";
 
   int feature_bits = 0, match_bits = 0;

@@ -187,6 +187,9 @@ Tables generate_tables() {
   for (int i = 0; i < 8; ++i)
     t.orient_tan_q12[i] = round_symmetric(std::tan((i + 0.5) * 11.25 * kPi / 180.0) * 4096.0);
   t.gauss_weights = make_gauss();
+  for (int dy = 0; dy <= 15; ++dy)
+    while ((t.orient_half_width[dy] + 1) * (t.orient_half_width[dy] + 1) + dy * dy <= 15 * 15)
+      ++t.orient_half_width[dy];
 
   SplitMix64 orb_rng(kOrbSeed);
   t.orb_seed = kOrbSeed;

@@ -41,6 +41,7 @@ struct Tables {
   std::vector<Test> rsbrief;                  // 256 tests, index 8k + j
   std::array<int32_t, 8> orient_tan_q12{};    // tan((i + 0.5) * 11.25 deg) * 4096
   std::array<int32_t, 7> gauss_weights{};     // 1-D smoothing kernel, sums to 256
+  std::array<int32_t, 16> orient_half_width{};  // u(|dy|): largest u, u^2 + dy^2 <= 15^2
 
   uint64_t orb_seed = 0;
   std::vector<std::vector<Test>> orb;               // [30 bins][256 tests]
