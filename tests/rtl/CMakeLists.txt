@@ -3,11 +3,8 @@
 find_package(verilator REQUIRED HINTS /usr/share/verilator)
 
 file(GLOB ESLAM_RTL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-# Every RTL file goes to Verilator (the package first); it elaborates only
-# what the tested module instantiates.
-file(GLOB ESLAM_RTL_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/rtl/*.sv)
-list(REMOVE_ITEM ESLAM_RTL_SOURCES ${CMAKE_SOURCE_DIR}/rtl/eslam_pkg.sv)
-list(SORT ESLAM_RTL_SOURCES)
+# Verilator gets the package and the tested module; the modules it
+# instantiates are found by name in rtl/ (-y), so no other file is parsed.
 # test_MODULE.cpp tests eslam_MODULE with its default parameters;
 # test_MODULE__VARIANT.cpp tests it with the overrides on the file's line
 # "// verilator-params: -GName=value ...".
@@ -26,9 +23,9 @@ foreach(f ${ESLAM_RTL_TESTS})
   target_link_libraries(${name} PRIVATE eslam_test_support GTest::gtest_main eslam_sim)
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR})
   verilate(${name}
-    SOURCES ${CMAKE_SOURCE_DIR}/rtl/eslam_pkg.sv ${ESLAM_RTL_SOURCES}
+    SOURCES ${CMAKE_SOURCE_DIR}/rtl/eslam_pkg.sv ${CMAKE_SOURCE_DIR}/rtl/${module}.sv
     TOP_MODULE ${module} PREFIX V${module}
-    VERILATOR_ARGS --assert -O2 ${params})  # lint (-Wall) is `make lint`'s job
+    VERILATOR_ARGS --assert -O2 -y ${CMAKE_SOURCE_DIR}/rtl ${params})  # lint (-Wall) is `make lint`'s job
   # Verilator's own runtime is not -Wall -Wextra clean; keep our warnings for our code.
   target_include_directories(${name} SYSTEM PRIVATE ${VERILATOR_ROOT}/include)
   target_compile_options(${name} PRIVATE -Wno-unused-parameter -Wno-format -Wno-pedantic)
