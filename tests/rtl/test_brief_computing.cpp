@@ -1,0 +1,77 @@
+// eslam_brief_computing against rsbrief_raw (docs/spec.md, 7) on the 31x31
+// windows of smoothed noise, flat (all ties: every bit 0) and real images,
+// under random gaps and stalls.
+#include <gtest/gtest.h>
+
+#include <deque>
+#include <random>
+
+#include "Veslam_brief_computing.h"
+#include "feature/descriptor.h"
+#include "feature/smooth.h"
+#include "io/image_io.h"
+#include "sim/sim_ctrl.h"
+#include "support/images.h"
+#include "support/tum_data.h"
+
+namespace {
+
+void run(const eslam::GreyImage& s, int step, uint32_t seed, double p_valid, double p_ready) {
+  std::vector<std::pair<int, int>> centres;
+  for (int y = 15; y < s.height - 15; y += step)
+    for (int x = 15; x < s.width - 15; x += step) centres.push_back({x, y});
+  eslam::sim::SimCtrl<Veslam_brief_computing> sim;
+  auto& top = sim.top();
+  std::mt19937 rng(seed);
+  std::bernoulli_distribution valid_coin(p_valid), ready_coin(p_ready);
+  std::deque<eslam::Descriptor> expected;
+  size_t next = 0, checked = 0;
+  int mismatches = 0;
+  bool have = false;
+  sim.on_sample([&] {
+    if (top.out_valid_o && top.out_ready_i) {
+      ASSERT_FALSE(expected.empty());
+      eslam::Descriptor got{};
+      for (int i = 0; i < 32; ++i) got[i] = static_cast<uint8_t>(top.raw_o[i / 4] >> (8 * (i % 4)));
+      if (got != expected.front() && ++mismatches <= 5)
+        ADD_FAILURE() << "window " << checked << " differs, seed " << seed;
+      expected.pop_front();
+      ++checked;
+    }
+    if (top.in_valid_i && top.in_ready_o) {
+      const auto [x, y] = centres[next];
+      expected.push_back(eslam::rsbrief_raw(s, x, y));
+      have = false;
+      ++next;
+    }
+  });
+  sim.reset();
+  while (checked < centres.size()) {
+    if (!have && next < centres.size() && valid_coin(rng)) {
+      have = true;
+      const auto [x, y] = centres[next];
+      for (int i = 0; i < 31 * 31; ++i) {
+        if (i % 4 == 0) top.win_i[i / 4] = 0;
+        top.win_i[i / 4] |= uint32_t{s.at(x + i % 31 - 15, y + i / 31 - 15)} << (8 * (i % 4));
+      }
+    }
+    top.in_valid_i = have;
+    top.out_ready_i = ready_coin(rng);
+    sim.tick();
+    ASSERT_LT(sim.cycle(), 50 * centres.size() + 1000) << "hang, seed " << seed;
+  }
+  EXPECT_EQ(mismatches, 0);
+}
+
+TEST(BriefComputingRtl, NoiseFlatAndSaturated) {
+  run(eslam::smooth_image(eslam::test::noise_image(80, 60, 1)), 1, 1, 1.0, 1.0);
+  run(eslam::test::noise_image(50, 40, 2, 0, 1), 1, 2, 0.7, 0.5);  // many ties
+  run(eslam::GreyImage(40, 40, 77), 1, 3, 1.0, 0.8);             // all ties
+}
+
+TEST(BriefComputingRtl, RealSmoothedFrame) {
+  ESLAM_REQUIRE_FRAMES(frames, "rgbd_dataset_freiburg1_desk");
+  run(eslam::smooth_image(eslam::load_grey_image(frames[2])), 3, 4, 0.9, 0.9);
+}
+
+}  // namespace
