@@ -7,11 +7,14 @@
 //             weak_o) and t_hi (strong_o). Equals cv::FAST(TYPE_9_16).
 //             Window pixel (dx, dy), dx, dy in -3..3, is at bits
 //             [8 * ((dy + 3) * 7 + dx + 3) +: 8] of win_i.
-// Latency:    2 cycles (comparisons registered, then arc detection registered).
+// Latency:    Latency cycles (>= 2: comparisons registered, arc detection
+//             registered, then Latency - 2 delay stages).
 // Throughput: one window per cycle.
 // Stalls:     the whole pipeline holds while out_valid_o && !out_ready_i;
 //             in_ready_o = !out_valid_o || out_ready_i. Bubbles are not squeezed.
-module eslam_fast_detector (
+module eslam_fast_detector #(
+  parameter int Latency = 2   // >= 2: extra stages delay the result, e.g. to run beside the Harris score
+) (
   input  logic         clk_i,
   input  logic         rst_ni,
 
@@ -47,13 +50,17 @@ module eslam_fast_detector (
   endfunction
 
   logic        advance;
-  logic        s1_valid_q, s2_valid_q;
+  logic [Latency-1:0] valid_q;
   logic [15:0] bright_hi_q, dark_hi_q, bright_lo_q, dark_lo_q;
-  logic        corner_q, strong_q;
+  logic [2*Latency-3:0] flags_q;   // {strong, corner} of stage k >= 2 at [2*(k-2) +: 2]
 
   logic [15:0] bright_hi_d, dark_hi_d, bright_lo_d, dark_lo_d;
 
-  assign advance    = !s2_valid_q || out_ready_i;
+  if (Latency < 2) begin : gen_latency_check
+    $error("eslam_fast_detector: Latency must be at least 2");
+  end
+
+  assign advance    = !valid_q[Latency-1] || out_ready_i;
   assign in_ready_o = advance;
 
   // Stage 1: the 64 comparisons, in 10-bit signed arithmetic.
@@ -75,11 +82,12 @@ module eslam_fast_detector (
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      s1_valid_q <= 1'b0;
-      s2_valid_q <= 1'b0;
+      valid_q <= '0;
     end else if (advance) begin
-      s1_valid_q <= in_valid_i;
-      s2_valid_q <= s1_valid_q;
+      valid_q[0] <= in_valid_i;
+      for (int k = 1; k < Latency; k++) begin
+        valid_q[k] <= valid_q[k-1];
+      end
     end
   end
 
@@ -89,15 +97,18 @@ module eslam_fast_detector (
       dark_hi_q   <= dark_hi_d;
       bright_lo_q <= bright_lo_d;
       dark_lo_q   <= dark_lo_d;
-      // Stage 2: arc detection.
-      corner_q    <= has_arc9(bright_lo_q) || has_arc9(dark_lo_q);
-      strong_q    <= has_arc9(bright_hi_q) || has_arc9(dark_hi_q);
+      // Stage 2: arc detection; later stages only delay.
+      flags_q[1:0] <= {has_arc9(bright_hi_q) || has_arc9(dark_hi_q),
+                       has_arc9(bright_lo_q) || has_arc9(dark_lo_q)};
+      for (int k = 1; k < Latency - 1; k++) begin
+        flags_q[2*k +: 2] <= flags_q[2*(k-1) +: 2];
+      end
     end
   end
 
-  assign out_valid_o = s2_valid_q;
-  assign corner_o    = corner_q;
-  assign strong_o    = strong_q;
+  assign out_valid_o = valid_q[Latency-1];
+  assign corner_o    = flags_q[2*(Latency-2)];
+  assign strong_o    = flags_q[2*(Latency-2) + 1];
 
   // Only the circle pixels and the centre are read.
   logic unused_win;

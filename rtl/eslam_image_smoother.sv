@@ -5,11 +5,14 @@
 // Job:        S = (sum_{i,j} w[i] w[j] p(i, j) + 2^15) >> 16, 0..255. Window
 //             pixel (dx, dy), dx, dy in -3..3, is at bits
 //             [8 * ((dy + 3) * 7 + dx + 3) +: 8] of win_i (as eslam_fast_detector).
-// Latency:    2 cycles (column sums registered, then row sum and rounding).
+// Latency:    Latency cycles (>= 2: column sums registered, row sum and
+//             rounding registered, then Latency - 2 delay stages).
 // Throughput: one window per cycle.
 // Stalls:     the pipeline holds while out_valid_o && !out_ready_i;
 //             in_ready_o = !out_valid_o || out_ready_i.
-module eslam_image_smoother (
+module eslam_image_smoother #(
+  parameter int Latency = 2   // >= 2: extra stages delay the result, e.g. to run beside the Harris score
+) (
   input  logic         clk_i,
   input  logic         rst_ni,
 
@@ -23,12 +26,17 @@ module eslam_image_smoother (
 );
 
   logic              advance;
-  logic              s1_valid_q, s2_valid_q;
+  logic [Latency-1:0] valid_q;
   logic [111:0]      col_d, col_q;   // column c at [16*c +: 16]: vertical sums < 256 * 255
-  logic [7:0]        pixel_d, pixel_q;
+  logic [7:0]        pixel_d;
+  logic [8*Latency-9:0] pixel_q;     // stage k >= 2 at [8*(k-2) +: 8]
   logic              unused_low;     // the bits the rounding shift drops
 
-  assign advance    = !s2_valid_q || out_ready_i;
+  if (Latency < 2) begin : gen_latency_check
+    $error("eslam_image_smoother: Latency must be at least 2");
+  end
+
+  assign advance    = !valid_q[Latency-1] || out_ready_i;
   assign in_ready_o = advance;
 
   // Stage 1: one vertical 7-tap sum per window column.
@@ -55,23 +63,27 @@ module eslam_image_smoother (
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      s1_valid_q <= 1'b0;
-      s2_valid_q <= 1'b0;
+      valid_q <= '0;
     end else if (advance) begin
-      s1_valid_q <= in_valid_i;
-      s2_valid_q <= s1_valid_q;
+      valid_q[0] <= in_valid_i;
+      for (int k = 1; k < Latency; k++) begin
+        valid_q[k] <= valid_q[k-1];
+      end
     end
   end
 
   always_ff @(posedge clk_i) begin
     if (advance) begin
-      col_q   <= col_d;
-      pixel_q <= pixel_d;
+      col_q          <= col_d;
+      pixel_q[7:0]   <= pixel_d;
+      for (int k = 1; k < Latency - 1; k++) begin
+        pixel_q[8*k +: 8] <= pixel_q[8*(k-1) +: 8];
+      end
     end
   end
 
-  assign out_valid_o = s2_valid_q;
-  assign pixel_o     = pixel_q;
+  assign out_valid_o = valid_q[Latency-1];
+  assign pixel_o     = pixel_q[8*(Latency-2) +: 8];
 
 `ifndef SYNTHESIS
   a_out_stable: assert property (@(posedge clk_i) disable iff (!rst_ni)
