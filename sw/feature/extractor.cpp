@@ -47,7 +47,38 @@ void level_candidates(const GreyImage& img, int level, int t_lo, int t_hi,
     out.push_back({level, c.x, c.y, c.score, c.strong});
 }
 
+Feature describe(const GreyImage& smoothed, const Candidate& c, DescriptorKind kind) {
+  Feature f;
+  f.level = c.level;
+  f.x = c.x;
+  f.y = c.y;
+  f.score = c.score;
+  f.strong = c.strong;
+  const Moments m = centroid_moments(smoothed, c.x, c.y);
+  if (kind == DescriptorKind::kRsBrief) {
+    f.orientation = rsbrief_orientation_bin(m);
+    f.descriptor = rotate_descriptor(rsbrief_raw(smoothed, c.x, c.y), f.orientation);
+  } else {
+    f.orientation = steered_orientation_bin(m);
+    f.descriptor = steered_brief(smoothed, c.x, c.y, f.orientation);
+  }
+  return f;
+}
+
 }  // namespace
+
+std::vector<Feature> level_features(const GreyImage& level_image, int level,
+                                    const ExtractorConfig& config) {
+  check_config(config);
+  std::vector<Candidate> candidates;
+  level_candidates(level_image, level, config.fast_threshold_low, config.fast_threshold,
+                   candidates);
+  std::vector<Feature> out;
+  if (candidates.empty()) return out;
+  const GreyImage smoothed = smooth_image(level_image);
+  for (const Candidate& c : candidates) out.push_back(describe(smoothed, c, config.descriptor));
+  return out;
+}
 
 double level_scale(int level) { return std::pow(1.2, level); }
 
@@ -76,21 +107,7 @@ std::vector<Feature> extract_features(const GreyImage& image, const ExtractorCon
   features.reserve(kept.size());
   for (const Candidate& c : kept) {
     if (smoothed[c.level].pixels.empty()) smoothed[c.level] = smooth_image(pyramid[c.level]);
-    const GreyImage& s = smoothed[c.level];
-    Feature f;
-    f.level = c.level;
-    f.x = c.x;
-    f.y = c.y;
-    f.score = c.score;
-    f.strong = c.strong;
-    const Moments m = centroid_moments(s, c.x, c.y);
-    if (config.descriptor == DescriptorKind::kRsBrief) {
-      f.orientation = rsbrief_orientation_bin(m);
-      f.descriptor = rotate_descriptor(rsbrief_raw(s, c.x, c.y), f.orientation);
-    } else {
-      f.orientation = steered_orientation_bin(m);
-      f.descriptor = steered_brief(s, c.x, c.y, f.orientation);
-    }
+    const Feature f = describe(smoothed[c.level], c, config.descriptor);
     features.push_back(f);
   }
   return features;

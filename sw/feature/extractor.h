@@ -27,6 +27,13 @@ struct ExtractorConfig {
 // strong before weak, then score descending, then level, y, x.
 std::vector<Feature> extract_features(const GreyImage& image, const ExtractorConfig& config);
 
+// What the accelerator's per-level pipeline hands to the heap for one level
+// image: every NMS survivor in the feature area, in raster order, with its
+// orientation and descriptor (config.fast_threshold_low is always used, as the
+// hardware evaluates both thresholds in one pass). The heap's input.
+std::vector<Feature> level_features(const GreyImage& level_image, int level,
+                                    const ExtractorConfig& config);
+
 // Level scale factor 1.2^level, for mapping coordinates back to level 0.
 double level_scale(int level);
 

@@ -1,0 +1,364 @@
+// eslam_feature_pipeline: the streaming core of the ORB Extractor (paper
+// Fig. 4) for one pyramid level: pixels in, one feature record out for every
+// NMS survivor, in raster order, with orientation and rotated RS-BRIEF
+// descriptor (docs/spec.md 2-7; docs/rtl-architecture.md has the diagram).
+//
+// Job:        Image Cache (9x9 window) -> FAST (two thresholds), Harris score
+//             and Image Smoother in lockstep -> key {candidate, strong, score}
+//             and smoothed pixel per window centre. Keys -> Score Cache (3x3)
+//             -> NMS -> survivor FIFO. Smoothed pixels -> Smoothened Image
+//             Cache (31x31) -> orientation moments and BRIEF Computing in
+//             lockstep -> merged with the survivor FIFO on (x, y) ->
+//             orientation bin -> BRIEF Rotator -> eslam_pkg::feature_rec_t.
+//             The descriptors are computed for every window; only survivors
+//             are kept (the paper's rescheduling: compute, then filter).
+//             The key and smoothed streams cover the centres 4..W-5 x 4..H-5
+//             (a (W-8) x (H-8) image); a survivor is decided about 14 rows
+//             before its 31x31 window arrives, and waits in the FIFO, which is
+//             deep enough for the worst case (survivors have no survivor among
+//             their 8 neighbours: at most a quarter of 16 rows), so the FIFO
+//             can never stall the stream that empties it.
+//             frame_done_o rises when every window of the frame has passed
+//             and the record pipeline is empty; start_i (one cycle, idle)
+//             begins a frame with width_i x height_i (37..1280 x 37..1024).
+// Latency:    about 19 rows of the level plus ~20 cycles, from a pixel to the
+//             record of the feature 19 rows and columns above-left of it.
+// Throughput: one pixel per cycle.
+// Stalls:     out_ready_i low holds the record pipeline; the merge then holds
+//             the descriptor windows, which hold the pixel stream (in_ready_o).
+module eslam_feature_pipeline #(
+  parameter int CoordW    = 11,
+  parameter int MaxWidth  = 1280,
+  parameter int FifoDepth = 8192    // survivors waiting for their window
+) (
+  input  logic              clk_i,
+  input  logic              rst_ni,
+
+  input  logic              start_i,
+  input  logic [CoordW-1:0] width_i,
+  input  logic [CoordW-1:0] height_i,
+  input  logic [1:0]        level_i,
+  input  logic [7:0]        thresh_hi_i,
+  input  logic [7:0]        thresh_lo_i,
+
+  input  logic              in_valid_i,
+  output logic              in_ready_o,
+  input  logic [7:0]        in_data_i,
+
+  output logic              out_valid_o,
+  input  logic              out_ready_i,
+  output logic [383:0]      out_rec_o,     // eslam_pkg::feature_rec_t
+  output logic              frame_done_o
+);
+
+  localparam int Border = eslam_pkg::FEATURE_BORDER;   // 19
+
+  // Sub-image of window centres (4 .. W-5): the key and smoothed streams.
+  logic [CoordW-1:0] sub_w, sub_h;
+  assign sub_w = width_i - CoordW'(8);
+  assign sub_h = height_i - CoordW'(8);
+
+  // ---------------------------------------------------------------- Image Cache
+  logic              w9_valid, w9_ready, w9_row_start, w9_full;
+  logic [647:0]      w9_win;
+  logic [CoordW-1:0] w9_x, w9_y, w9_col;
+
+  eslam_window_buffer #(
+    .Size(9), .DataW(8), .MaxWidth(MaxWidth), .CoordW(CoordW)
+  ) u_image_cache (
+    .clk_i, .rst_ni, .start_i, .width_i,
+    .in_valid_i, .in_ready_o, .in_data_i,
+    .out_valid_o(w9_valid), .out_ready_i(w9_ready), .win_o(w9_win),
+    .x_o(w9_x), .y_o(w9_y), .row_start_o(w9_row_start), .col_o(w9_col), .full_o(w9_full)
+  );
+
+  // The inner 7x7 window for FAST and the smoother.
+  logic [391:0] w7_win;
+  always_comb begin
+    for (int dy = -3; dy <= 3; dy++) begin
+      for (int dx = -3; dx <= 3; dx++) begin
+        w7_win[8 * ((dy + 3) * 7 + dx + 3) +: 8] = w9_win[8 * ((dy + 4) * 9 + dx + 4) +: 8];
+      end
+    end
+  end
+
+  // ------------------------------------ FAST, Harris, smoother: 6-stage lockstep
+  localparam int DetectLatency = 6;
+  logic fast_in_ready, harris_in_ready, smooth_in_ready, pos_in_ready, detect_ready;
+  logic fast_valid, harris_valid, smooth_valid, pos_valid, detect_valid, detect_take;
+  logic fast_corner, fast_strong, harris_full;
+  logic signed [31:0] harris_score;
+  logic [7:0]         smooth_pixel;
+  logic [2*CoordW-1:0] pos_data;
+
+  assign detect_ready = fast_in_ready && harris_in_ready && smooth_in_ready && pos_in_ready;
+  assign w9_ready     = detect_ready;
+
+  eslam_fast_detector #(.Latency(DetectLatency)) u_fast (
+    .clk_i, .rst_ni, .thresh_hi_i, .thresh_lo_i,
+    .in_valid_i(w9_valid && detect_ready), .in_ready_o(fast_in_ready), .win_i(w7_win),
+    .out_valid_o(fast_valid), .out_ready_i(detect_take),
+    .corner_o(fast_corner), .strong_o(fast_strong)
+  );
+
+  eslam_harris_score u_harris (
+    .clk_i, .rst_ni,
+    .in_valid_i(w9_valid && detect_ready), .in_ready_o(harris_in_ready),
+    .win_i(w9_win), .in_row_start_i(w9_row_start),
+    .out_valid_o(harris_valid), .out_ready_i(detect_take),
+    .score_o(harris_score), .full_o(harris_full)
+  );
+
+  eslam_image_smoother #(.Latency(DetectLatency)) u_smoother (
+    .clk_i, .rst_ni,
+    .in_valid_i(w9_valid && detect_ready), .in_ready_o(smooth_in_ready), .win_i(w7_win),
+    .out_valid_o(smooth_valid), .out_ready_i(detect_take), .pixel_o(smooth_pixel)
+  );
+
+  eslam_pipe_delay #(.Width(2 * CoordW), .Stages(DetectLatency)) u_detect_pos (
+    .clk_i, .rst_ni,
+    .in_valid_i(w9_valid && detect_ready), .in_ready_o(pos_in_ready),
+    .in_data_i({w9_y, w9_x}),
+    .out_valid_o(pos_valid), .out_ready_i(detect_take), .out_data_o(pos_data)
+  );
+
+  // Join: the four move in lockstep; take only when all are valid.
+  logic [CoordW-1:0] det_x, det_y;
+  logic              candidate;
+  logic [33:0]       key;
+  logic              key_ready, sm_ready, split_ready;
+
+  assign detect_valid = fast_valid && harris_valid && smooth_valid && pos_valid;
+  assign split_ready  = key_ready && sm_ready;
+  assign detect_take  = detect_valid && split_ready;
+  assign det_x        = pos_data[CoordW-1:0];
+  assign det_y        = pos_data[2*CoordW-1:CoordW];
+  // Candidates: FAST corners at Border - 1 .. W - Border (docs/spec.md, 2).
+  assign candidate    = fast_corner && harris_full &&
+                        (det_x >= CoordW'(Border - 1)) && (det_x <= width_i - CoordW'(Border)) &&
+                        (det_y >= CoordW'(Border - 1)) && (det_y <= height_i - CoordW'(Border));
+  assign key          = {candidate, fast_strong, harris_score};
+
+  // ----------------------------------------------------- Score Cache and NMS
+  logic              w3_valid, w3_ready, w3_row_start, w3_full;
+  logic [305:0]      w3_win;
+  logic [CoordW-1:0] w3_x, w3_y, w3_col;
+
+  eslam_window_buffer #(
+    .Size(3), .DataW(34), .MaxWidth(MaxWidth), .CoordW(CoordW)
+  ) u_score_cache (
+    .clk_i, .rst_ni, .start_i, .width_i(sub_w),
+    .in_valid_i(detect_valid && sm_ready), .in_ready_o(key_ready), .in_data_i(key),
+    .out_valid_o(w3_valid), .out_ready_i(w3_ready), .win_o(w3_win),
+    .x_o(w3_x), .y_o(w3_y), .row_start_o(w3_row_start), .col_o(w3_col), .full_o(w3_full)
+  );
+
+  logic              nms_valid, nms_ready, nms_survive, nms_strong;
+  logic signed [31:0] nms_score;
+  logic [CoordW-1:0] nms_x, nms_y;
+
+  eslam_nms #(.CoordW(CoordW)) u_nms (
+    .clk_i, .rst_ni,
+    .in_valid_i(w3_valid), .in_ready_o(w3_ready), .win_i(w3_win),
+    .x_i(w3_x + CoordW'(4)), .y_i(w3_y + CoordW'(4)),
+    .out_valid_o(nms_valid), .out_ready_i(nms_ready), .survive_o(nms_survive),
+    .strong_o(nms_strong), .score_o(nms_score), .x_o(nms_x), .y_o(nms_y)
+  );
+
+  // Survivors in the feature area wait for their descriptor window.
+  localparam int SurvW = 2 * CoordW + 33;
+  logic             keep_survivor, fifo_push_ready, fifo_pop_valid, fifo_pop_ready;
+  logic [SurvW-1:0] fifo_pop_data;
+  logic [$clog2(FifoDepth):0] fifo_count;
+
+  assign keep_survivor = nms_survive &&
+                         (nms_x >= CoordW'(Border)) && (nms_x < width_i - CoordW'(Border)) &&
+                         (nms_y >= CoordW'(Border)) && (nms_y < height_i - CoordW'(Border));
+  assign nms_ready     = !keep_survivor || fifo_push_ready;
+
+  eslam_sync_fifo #(.Width(SurvW), .Depth(FifoDepth)) u_survivors (
+    .clk_i, .rst_ni, .clear_i(start_i),
+    .push_valid_i(nms_valid && keep_survivor), .push_ready_o(fifo_push_ready),
+    .push_data_i({nms_strong, nms_score, nms_y, nms_x}),
+    .pop_valid_o(fifo_pop_valid), .pop_ready_i(fifo_pop_ready), .pop_data_o(fifo_pop_data),
+    .count_o(fifo_count)
+  );
+
+  // --------------------------------- Smoothened Image Cache, moments, BRIEF
+  logic              w31_valid, w31_ready, w31_row_start, w31_full;
+  logic [7687:0]     w31_win;
+  logic [CoordW-1:0] w31_x, w31_y, w31_col;
+
+  eslam_window_buffer #(
+    .Size(31), .DataW(8), .MaxWidth(MaxWidth), .CoordW(CoordW), .EmitPartial(1)
+  ) u_smooth_cache (
+    .clk_i, .rst_ni, .start_i, .width_i(sub_w),
+    .in_valid_i(detect_valid && key_ready), .in_ready_o(sm_ready), .in_data_i(smooth_pixel),
+    .out_valid_o(w31_valid), .out_ready_i(w31_ready), .win_o(w31_win),
+    .x_o(w31_x), .y_o(w31_y), .row_start_o(w31_row_start), .col_o(w31_col), .full_o(w31_full)
+  );
+
+  logic mom_in_ready, brief_in_ready, desc_valid, desc_take, mom_valid, brief_valid;
+  logic signed [21:0] m10, m01;
+  logic               mom_full;
+  logic [CoordW-1:0]  mom_x, mom_y;
+  logic [255:0]       raw;
+
+  assign w31_ready = mom_in_ready && brief_in_ready;
+
+  eslam_orientation_moments #(.CoordW(CoordW)) u_moments (
+    .clk_i, .rst_ni,
+    .in_valid_i(w31_valid && w31_ready), .in_ready_o(mom_in_ready), .win_i(w31_win),
+    .row_start_i(w31_row_start), .full_i(w31_full), .col_i(w31_col), .y_i(w31_y),
+    .out_valid_o(mom_valid), .out_ready_i(desc_take),
+    .m10_o(m10), .m01_o(m01), .full_o(mom_full), .x_o(mom_x), .y_o(mom_y)
+  );
+
+  eslam_brief_computing #(.Latency(3)) u_brief (
+    .clk_i, .rst_ni,
+    .in_valid_i(w31_valid && w31_ready), .in_ready_o(brief_in_ready), .win_i(w31_win),
+    .out_valid_o(brief_valid), .out_ready_i(desc_take), .raw_o(raw)
+  );
+
+  assign desc_valid = mom_valid && brief_valid;
+
+  // ------------------------------------------ merge windows with survivors
+  // The window centre in level coordinates, and the FIFO head.
+  logic [CoordW-1:0] cx, cy, hx, hy;
+  logic              head_strong;
+  logic [31:0]       head_score;
+  logic              match, head_after, emit, emit_ready;
+
+  assign cx          = mom_x + CoordW'(4);
+  assign cy          = mom_y + CoordW'(4);
+  assign hx          = fifo_pop_data[CoordW-1:0];
+  assign hy          = fifo_pop_data[2*CoordW-1:CoordW];
+  assign head_score  = fifo_pop_data[2*CoordW +: 32];
+  assign head_strong = fifo_pop_data[2*CoordW + 32];
+  assign match       = fifo_pop_valid && (hx == cx) && (hy == cy);
+  assign head_after  = fifo_pop_valid && ((hy > cy) || ((hy == cy) && (hx > cx)));
+
+  // A window is dropped unless it is full and the survivor at its centre is
+  // the FIFO head; it waits while the FIFO is fetching its next word.
+  always_comb begin
+    desc_take      = 1'b0;
+    fifo_pop_ready = 1'b0;
+    emit           = 1'b0;
+    if (desc_valid) begin
+      if (!mom_full || head_after || (!fifo_pop_valid && fifo_count == '0)) begin
+        desc_take = 1'b1;
+      end else if (match) begin
+        emit           = 1'b1;
+        desc_take      = emit_ready;
+        fifo_pop_ready = emit_ready;
+      end else if (fifo_pop_valid) begin
+        // A head behind the windows cannot happen (a_head_not_behind); if it
+        // did, dropping it keeps the stream going instead of hanging.
+        fifo_pop_ready = 1'b1;
+      end
+    end
+  end
+
+  // ----------------------------- orientation bin and BRIEF Rotator, records
+  localparam int SideW = 256 + 2 * CoordW + 33;
+  logic bin_in_ready, side_in_ready, bin_valid, side_valid, bin_take;
+  logic [4:0]       bin;
+  logic [SideW-1:0] side;
+
+  assign emit_ready = bin_in_ready && side_in_ready;
+
+  eslam_orientation_bin u_bin (
+    .clk_i, .rst_ni,
+    .in_valid_i(emit && emit_ready), .in_ready_o(bin_in_ready),
+    .m10_i(m10), .m01_i(m01),
+    .out_valid_o(bin_valid), .out_ready_i(bin_take), .bin_o(bin)
+  );
+
+  eslam_pipe_delay #(.Width(SideW), .Stages(2)) u_bin_side (
+    .clk_i, .rst_ni,
+    .in_valid_i(emit && emit_ready), .in_ready_o(side_in_ready),
+    .in_data_i({raw, head_strong, head_score, hy, hx}),
+    .out_valid_o(side_valid), .out_ready_i(bin_take), .out_data_o(side)
+  );
+
+  logic rot_in_ready, rot_side_ready, rot_valid, rot_side_valid, rec_ready;
+  logic [255:0] desc;
+  logic [2*CoordW+37:0] rot_side;   // {bin, strong, score, y, x}
+
+  assign bin_take  = bin_valid && side_valid && rot_in_ready && rot_side_ready;
+
+  eslam_brief_rotator u_rotator (
+    .clk_i, .rst_ni,
+    .in_valid_i(bin_take), .in_ready_o(rot_in_ready),
+    .in_desc_i(side[SideW-1 -: 256]), .in_bin_i(bin),
+    .out_valid_o(rot_valid), .out_ready_i(rec_ready), .out_desc_o(desc)
+  );
+
+  eslam_pipe_delay #(.Width(2 * CoordW + 38), .Stages(1)) u_rot_side (
+    .clk_i, .rst_ni,
+    .in_valid_i(bin_take), .in_ready_o(rot_side_ready),
+    .in_data_i({bin, side[2*CoordW +: 33], side[2*CoordW-1:0]}),
+    .out_valid_o(rot_side_valid), .out_ready_i(rec_ready), .out_data_o(rot_side)
+  );
+
+  eslam_pkg::feature_rec_t rec;
+  always_comb begin
+    rec             = '0;
+    rec.x           = 16'(rot_side[CoordW-1:0]);
+    rec.y           = 16'(rot_side[2*CoordW-1:CoordW]);
+    rec.level       = {6'd0, level_i};
+    rec.orientation = {3'd0, rot_side[2*CoordW+33 +: 5]};
+    rec.flags       = {7'd0, rot_side[2*CoordW+32]};
+    rec.score       = rot_side[2*CoordW +: 32];
+    rec.descriptor  = desc;
+  end
+
+  assign out_valid_o = rot_valid && rot_side_valid;
+  assign rec_ready   = out_valid_o && out_ready_i;
+  assign out_rec_o   = rec;
+
+  // ------------------------------------------------------------ frame end
+  // Descriptor windows in a frame: every column of the rows 30 .. sub_h - 1.
+  logic [2*CoordW-1:0] windows_left_q, pixels_left_q;
+  logic [7:0]          in_flight_q;   // records between the merge and the output
+  logic                started_q;
+  logic [CoordW-1:0]   sub_rows_30;   // full rows of the smoothed window stream
+  assign sub_rows_30 = sub_h - CoordW'(30);
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      windows_left_q <= '0;
+      pixels_left_q  <= '0;
+      in_flight_q    <= '0;
+      started_q      <= 1'b0;
+    end else if (start_i) begin
+      pixels_left_q  <= (2*CoordW)'(width_i) * (2*CoordW)'(height_i);
+      windows_left_q <= (sub_h > CoordW'(30)) ? (2*CoordW)'(sub_w) * (2*CoordW)'(sub_rows_30)
+                                              : '0;
+      in_flight_q    <= '0;
+      started_q      <= 1'b1;
+    end else begin
+      if (desc_valid && desc_take) begin
+        windows_left_q <= windows_left_q - (2*CoordW)'(1);
+      end
+      if (in_valid_i && in_ready_o) begin
+        pixels_left_q <= pixels_left_q - (2*CoordW)'(1);
+      end
+      in_flight_q <= in_flight_q + 8'(emit && emit_ready) - 8'(out_valid_o && out_ready_i);
+    end
+  end
+
+  assign frame_done_o = started_q && (pixels_left_q == '0) && (windows_left_q == '0) &&
+                        (in_flight_q == '0);
+
+  // Unused window-buffer outputs.
+  logic unused_outputs;
+  assign unused_outputs = ^{w9_col, w9_full, w3_row_start, w3_col, w3_full, w31_x};
+
+`ifndef SYNTHESIS
+  // A survivor always finds its window: the head never falls behind the windows.
+  a_head_not_behind: assert property (@(posedge clk_i) disable iff (!rst_ni)
+      desc_valid && mom_full && fifo_pop_valid |-> match || head_after);
+`endif
+
+endmodule

@@ -1,0 +1,124 @@
+// eslam_feature_pipeline (one pyramid level, pixels in, feature records out)
+// against level_features (sw/feature/extractor.h): every record, in order,
+// bit for bit, on synthetic and real level images, under random input gaps and
+// output stalls.
+#include <gtest/gtest.h>
+
+#include <random>
+#include <vector>
+
+#include "Veslam_feature_pipeline.h"
+#include "feature/extractor.h"
+#include "feature/pyramid.h"
+#include "io/image_io.h"
+#include "io/records.h"
+#include "sim/sim_ctrl.h"
+#include "support/images.h"
+#include "support/tum_data.h"
+
+namespace {
+
+using eslam::Feature;
+
+std::string show(const Feature& f) {
+  return "level " + std::to_string(f.level) + " (" + std::to_string(f.x) + ", " +
+         std::to_string(f.y) + ") score " + std::to_string(f.score) + " strong " +
+         std::to_string(f.strong) + " bin " + std::to_string(f.orientation);
+}
+
+// Runs one frame; returns the cycles from start to frame_done.
+uint64_t run_frame(eslam::sim::SimCtrl<Veslam_feature_pipeline>& sim, const eslam::GreyImage& img,
+                   int level, const eslam::ExtractorConfig& cfg, uint32_t seed, double p_valid,
+                   double p_ready) {
+  auto& top = sim.top();
+  const std::vector<Feature> want = eslam::level_features(img, level, cfg);
+  std::mt19937 rng(seed);
+  std::bernoulli_distribution valid_coin(p_valid), ready_coin(p_ready);
+  top.width_i = static_cast<uint16_t>(img.width);
+  top.height_i = static_cast<uint16_t>(img.height);
+  top.level_i = static_cast<uint8_t>(level);
+  top.thresh_hi_i = static_cast<uint8_t>(cfg.fast_threshold);
+  top.thresh_lo_i = static_cast<uint8_t>(cfg.fast_threshold_low);
+  top.in_valid_i = 0;
+  top.out_ready_i = 0;
+  top.start_i = 1;
+  sim.tick();
+  top.start_i = 0;
+  const uint64_t t0 = sim.cycle();
+  size_t next = 0, got = 0;
+  int mismatches = 0;
+  bool have = false;
+  const uint64_t limit = t0 + 40 * img.pixels.size() + 100000;
+  while (!(top.frame_done_o && next == img.pixels.size())) {
+    if (!have && next < img.pixels.size() && valid_coin(rng)) have = true;
+    top.in_valid_i = have;
+    if (have) top.in_data_i = img.pixels[next];
+    top.out_ready_i = ready_coin(rng);
+    top.eval();
+    if (top.out_valid_o && top.out_ready_i) {
+      eslam::FeatureRecord rec{};
+      for (int i = 0; i < 48; ++i) rec[i] = static_cast<uint8_t>(top.out_rec_o[i / 4] >> (8 * (i % 4)));
+      const Feature f = eslam::unpack_feature(rec);
+      if (got >= want.size()) {
+        if (++mismatches <= 5) ADD_FAILURE() << "extra record " << show(f) << ", seed " << seed;
+      } else if (!(f == want[got])) {
+        if (++mismatches <= 5)
+          ADD_FAILURE() << "record " << got << ": rtl " << show(f) << ", model " << show(want[got])
+                        << (f.descriptor != want[got].descriptor ? " (descriptor differs)" : "")
+                        << ", seed " << seed;
+      }
+      ++got;
+    }
+    if (top.in_valid_i && top.in_ready_o) {
+      have = false;
+      ++next;
+    }
+    sim.tick();
+    if (sim.cycle() > limit) {
+      ADD_FAILURE() << "hang: " << next << " of " << img.pixels.size() << " pixels in, " << got
+                    << " records out, seed " << seed;
+      break;
+    }
+  }
+  EXPECT_EQ(got, want.size()) << img.width << "x" << img.height << ", seed " << seed;
+  std::cout << img.width << "x" << img.height << " level " << level << ": " << got << " records\n";
+  EXPECT_EQ(mismatches, 0);
+  return sim.cycle() - t0;
+}
+
+// Noise with bright squares: many corners, ties at saturated edges.
+eslam::GreyImage blocks(int w, int h, uint64_t seed) {
+  eslam::GreyImage img = eslam::test::noise_image(w, h, seed, 60, 120);
+  for (int k = 0; k < w * h / 400; ++k) {
+    const int x0 = static_cast<int>((seed * 7919 + k * 104729) % (w - 8));
+    const int y0 = static_cast<int>((seed * 31 + k * 7177) % (h - 8));
+    for (int y = y0; y < y0 + 6; ++y)
+      for (int x = x0; x < x0 + 6; ++x) img.at(x, y) = 255;
+  }
+  return img;
+}
+
+TEST(FeaturePipelineRtl, SyntheticLevels) {
+  eslam::sim::SimCtrl<Veslam_feature_pipeline> sim;
+  sim.reset();
+  const eslam::ExtractorConfig cfg;
+  run_frame(sim, blocks(96, 72, 1), 0, cfg, 1, 1.0, 1.0);
+  run_frame(sim, blocks(80, 64, 2), 2, cfg, 2, 0.7, 0.6);
+  run_frame(sim, eslam::GreyImage(64, 64, 128), 1, cfg, 3, 1.0, 1.0);  // flat: no records
+  run_frame(sim, blocks(37, 37, 4), 3, cfg, 4, 1.0, 1.0);              // smallest level
+}
+
+TEST(FeaturePipelineRtl, RealFrameAllLevels) {
+  ESLAM_REQUIRE_FRAMES(frames, "rgbd_dataset_freiburg1_desk");
+  const auto pyramid = eslam::build_pyramid(eslam::load_grey_image(frames[0]), 4);
+  eslam::sim::SimCtrl<Veslam_feature_pipeline> sim;
+  sim.reset();
+  const eslam::ExtractorConfig cfg;
+  for (int l = 0; l < 4; ++l) {
+    const uint64_t cycles = run_frame(sim, pyramid[l], l, cfg, 10 + l, 1.0, l == 1 ? 0.7 : 1.0);
+    std::cout << "level " << l << " " << pyramid[l].width << "x" << pyramid[l].height << ": "
+              << cycles << " cycles\n";
+  }
+}
+
+}  // namespace
