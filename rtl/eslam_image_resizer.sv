@@ -6,8 +6,8 @@
 //             dropped, and the output stops after next_width_o columns and
 //             next_height_o rows, with next = (5 n + 3) / 6 (n / 1.2 rounded
 //             half up). Output pixel (i, j) is source pixel (i + i/5, j + j/5).
-//             The division by 6 is a multiplication by 43691 / 2^18, exact for
-//             every n of the size range (tests/rtl/test_image_resizer.cpp).
+//             The extent is eslam_pkg::next_level_extent (generated with the
+//             spec; exact for every n of the size range, tested).
 // Latency:    1 cycle (registered output).
 // Throughput: one source pixel per cycle; 25 of 36 produce an output.
 // Stalls:     in_ready_o = !out_valid_o || out_ready_i; a dropped pixel is
@@ -34,15 +34,6 @@ module eslam_image_resizer #(
   output logic [7:0]        out_data_o
 );
 
-  // (5 n + 3) / 6 for n < 2^CoordW.
-  function automatic logic [CoordW-1:0] next_extent(input logic [CoordW-1:0] n);
-    logic [CoordW+2:0]  num;
-    logic [CoordW+18:0] prod;
-    num  = (CoordW+3)'(n) * (CoordW+3)'(5) + (CoordW+3)'(3);
-    prod = (CoordW+19)'(num) * (CoordW+19)'(43691);
-    next_extent = CoordW'(prod >> 18);
-  endfunction
-
   logic [CoordW-1:0] x_q;              // source column of the next input
   logic [2:0]        xm_q, ym_q;       // x mod 6, y mod 6
   logic [CoordW-1:0] ox_q, oy_q;       // output position of the next kept pixel
@@ -51,8 +42,8 @@ module eslam_image_resizer #(
   logic              keep;
   logic              load;
 
-  assign next_width_o  = next_extent(width_i);
-  assign next_height_o = next_extent(height_i);
+  assign next_width_o  = CoordW'(eslam_pkg::next_level_extent(11'(width_i)));
+  assign next_height_o = CoordW'(eslam_pkg::next_level_extent(11'(height_i)));
 
   assign in_ready_o = !valid_q || out_ready_i;
   assign load       = in_valid_i && in_ready_o;

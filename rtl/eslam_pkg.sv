@@ -313,4 +313,14 @@ package eslam_pkg;
     logic [31:0] best_index;  // index of the nearest map descriptor, 0xFFFFFFFF for an empty map
   } match_rec_t;
 
+  // Pyramid level extent (docs/spec.md, 1): (5 n + 3) / 6, the division by 6 as a
+  // multiplication by 43691 / 2^18, exact for n < 2^11 (tests/rtl/test_image_resizer.cpp).
+  function automatic logic [10:0] next_level_extent(input logic [10:0] n);
+    logic [13:0] num;
+    logic [29:0] prod;
+    num  = 14'(n) * 14'd5 + 14'd3;
+    prod = 30'(num) * 30'd43691;
+    next_level_extent = 11'(prod >> 18);
+  endfunction
+
 endpackage

@@ -61,6 +61,15 @@ std::string emit_sv(const Tables& t) {
   emit_struct(o, "feature_rec", t.feature_record);
   o << "\n  localparam int MATCH_RECORD_BYTES = " << match_bits / 8 << ";\n";
   emit_struct(o, "match_rec", t.match_record);
+  o << "\n  // Pyramid level extent (docs/spec.md, 1): (5 n + 3) / 6, the division by 6 as a\n"
+       "  // multiplication by 43691 / 2^18, exact for n < 2^11 (tests/rtl/test_image_resizer.cpp).\n"
+       "  function automatic logic [10:0] next_level_extent(input logic [10:0] n);\n"
+       "    logic [13:0] num;\n"
+       "    logic [29:0] prod;\n"
+       "    num  = 14'(n) * 14'd5 + 14'd3;\n"
+       "    prod = 30'(num) * 30'd43691;\n"
+       "    next_level_extent = 11'(prod >> 18);\n"
+       "  endfunction\n";
   o << "\nendpackage\n";
   return o.str();
 }
