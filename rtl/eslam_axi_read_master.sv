@@ -1,0 +1,331 @@
+// eslam_axi_read_master: the AXI Interface, read side (paper Fig. 3): reads a
+// 2-D image region from memory and delivers it as a byte stream in raster
+// order, the pixel source of the ORB Extractor.
+//
+// Job:        on start_i (while idle) the region is latched: height_i rows of
+//             width_i bytes, row y at base_i + y * stride_i. Each row is read
+//             with INCR bursts of 8-byte beats (size 3) of at most 16 beats
+//             (AXI3, the Zynq HP ports) that never cross a 4 KiB boundary.
+//             Rows start on a beat (base_i and stride_i are multiples of 8),
+//             and the bytes past width_i in the last beat of a row are
+//             dropped, so out_* carries exactly width_i * height_i bytes, byte
+//             i of a beat (little-endian) before byte i + 1.
+//             Up to MaxBursts bursts are outstanding. An AR is issued only
+//             when the data FIFO (FifoDepth beats) has room for all its beats
+//             (credits), so m_axi_rready is always high and R never stalls.
+// Status:     busy_o from start_i to the end of the job. done_o and error_o
+//             are levels: set at the end of the job, cleared by the next
+//             start_i. A misaligned base_i or stride_i (not a multiple of 8),
+//             a zero width_i or height_i ends the job at once with error_o
+//             and no bus traffic. An RRESP other than OKAY (SLVERR, DECERR)
+//             sets error_o and stops issuing ARs; that beat and every later
+//             one are dropped, the outstanding bursts drain (RREADY stays
+//             high), the bytes before the failed beat are still delivered, and
+//             the job ends (done_o) with a short stream.
+// Latency:    start_i to ARVALID 2 cycles; an R beat to its first byte on
+//             out_* 2 cycles.
+// Throughput: one byte per cycle (a beat every 8 cycles) sustained: with the
+//             default 4 bursts x 16 beats of credit, read latencies up to
+//             about 300 cycles are hidden.
+// Stalls:     out_valid_o / out_data_o come from a register and hold while
+//             !out_ready_i. AR payload holds until m_axi_arready.
+// Ports:      the AXI signals use the flat Xilinx names (m_axi_*), without the
+//             _i/_o suffix, so the IP packager infers the interface. ID is 0.
+module eslam_axi_read_master #(
+  parameter int MaxBursts = 4,    // outstanding read bursts
+  parameter int FifoDepth = 64,   // data FIFO in beats: a power of two, >= 16
+  parameter int CoordW    = 11    // bits of width and height
+) (
+  input  logic              clk_i,
+  input  logic              rst_ni,
+
+  input  logic              start_i,
+  input  logic [31:0]       base_i,     // first byte of row 0, multiple of 8
+  input  logic [31:0]       stride_i,   // bytes from row to row, multiple of 8
+  input  logic [CoordW-1:0] width_i,    // bytes per row, >= 1
+  input  logic [CoordW-1:0] height_i,   // rows, >= 1
+  output logic              busy_o,
+  output logic              done_o,
+  output logic              error_o,
+
+  output logic              out_valid_o,
+  input  logic              out_ready_i,
+  output logic [7:0]        out_data_o,
+
+  output logic              m_axi_arid,
+  output logic [31:0]       m_axi_araddr,
+  output logic [7:0]        m_axi_arlen,
+  output logic [2:0]        m_axi_arsize,
+  output logic [1:0]        m_axi_arburst,
+  output logic              m_axi_arlock,
+  output logic [3:0]        m_axi_arcache,
+  output logic [2:0]        m_axi_arprot,
+  output logic              m_axi_arvalid,
+  input  logic              m_axi_arready,
+  input  logic              m_axi_rid,
+  input  logic [63:0]       m_axi_rdata,
+  input  logic [1:0]        m_axi_rresp,
+  input  logic              m_axi_rlast,
+  input  logic              m_axi_rvalid,
+  output logic              m_axi_rready
+);
+
+  localparam int PtrW  = $clog2(FifoDepth);
+  localparam int CntW  = PtrW + 1;                 // 0..FifoDepth
+  localparam int OutW  = $clog2(MaxBursts + 1);    // 0..MaxBursts
+  localparam int BeatW = CoordW - 2;               // beats of a row: 1..2^(CoordW-3)
+  localparam int CmpW  = (CntW > 10) ? CntW : 10;  // width of the length comparisons
+
+  if (FifoDepth < 16 || (FifoDepth & (FifoDepth - 1)) != 0) begin : gen_fifo_check
+    $error("eslam_axi_read_master: FifoDepth must be a power of two, at least 16");
+  end
+  if (MaxBursts < 1) begin : gen_bursts_check
+    $error("eslam_axi_read_master: MaxBursts must be at least 1");
+  end
+  if (CoordW < 4) begin : gen_coord_check
+    $error("eslam_axi_read_master: CoordW must be at least 4");
+  end
+
+  // ceil(w / 8): beats of a row of w bytes (rows start on a beat).
+  function automatic logic [BeatW-1:0] beats_of(input logic [CoordW-1:0] w);
+    logic [CoordW:0] sum;
+    sum      = (CoordW+1)'(w) + (CoordW+1)'(7);
+    beats_of = BeatW'(sum >> 3);
+  endfunction
+
+  typedef enum logic [1:0] {
+    StIdle,   // waiting for start_i
+    StRun,    // issuing the bursts of the region
+    StDrain   // every AR issued (or an error): waiting for R and the stream
+  } state_e;
+
+  // Control.
+  state_e            state_q, state_d;
+  logic              error_q, error_d;
+  logic              done_q, done_d;
+  logic [BeatW-1:0]  beats_left_q, beats_left_d;   // beats of the row not yet requested
+  logic [CoordW-1:0] rows_left_q, rows_left_d;     // rows not finished, the current one included
+  logic [OutW-1:0]   outstanding_q, outstanding_d; // ARs issued whose RLAST has not arrived
+  logic [CntW-1:0]   reserved_q, reserved_d;       // FIFO entries held or promised to issued ARs
+  logic [CntW-1:0]   wr_ptr_q, wr_ptr_d;
+  logic [CntW-1:0]   rd_ptr_q, rd_ptr_d;
+  logic              ar_valid_q, ar_valid_d;
+  logic              out_valid_q, out_valid_d;
+  logic [CoordW-1:0] col_q, col_d;                 // column of the next output byte
+
+  // Data.
+  logic [31:0]       addr_q, addr_d;               // address of the next burst
+  logic [31:0]       row_addr_q, row_addr_d;       // start of the current row
+  logic [31:0]       stride_q;
+  logic [CoordW-1:0] width_q;
+  logic [31:0]       ar_addr_q;
+  logic [3:0]        ar_len_q;                     // beats - 1
+  logic [7:0]        out_data_q;
+  logic [63:0]       fifo_q [FifoDepth];
+
+  logic              bad_job;
+  logic [9:0]        to_4k;          // beats to the next 4 KiB boundary, 1..512
+  logic [CmpW-1:0]   burst_len;      // beats of the next burst, 1..16
+  logic [4:0]        burst_beats;
+  logic [CntW-1:0]   credit;         // FIFO entries not held or promised
+  logic              can_issue, ar_load;
+  logic              r_fire, r_ok, push, pop;
+  logic              fifo_empty, out_load, row_end;
+  logic [63:0]       head;
+
+  assign bad_job = (base_i[2:0] != 3'd0) || (stride_i[2:0] != 3'd0) ||
+                   (width_i == '0) || (height_i == '0);
+
+  // Next burst: at most 16 beats, the rest of the row, up to the 4 KiB boundary.
+  assign to_4k = 10'd512 - 10'(addr_q[11:3]);
+  always_comb begin
+    burst_len = CmpW'(16);
+    if (CmpW'(beats_left_q) < burst_len) burst_len = CmpW'(beats_left_q);
+    if (CmpW'(to_4k) < burst_len)        burst_len = CmpW'(to_4k);
+  end
+  assign burst_beats = burst_len[4:0];
+
+  assign credit    = CntW'(FifoDepth) - reserved_q;
+  assign can_issue = !error_q && (!ar_valid_q || m_axi_arready) &&
+                     (outstanding_q < OutW'(MaxBursts)) && (CmpW'(credit) >= burst_len);
+
+  // R: always ready; a beat enters the FIFO while no error has been seen.
+  assign r_fire = m_axi_rvalid && (outstanding_q != '0);
+  assign r_ok   = m_axi_rresp == 2'b00;
+  assign push   = r_fire && r_ok && !error_q;
+
+  // Output: byte col_q[2:0] of the FIFO head; the head is popped after its
+  // last byte or the last byte of the row.
+  assign fifo_empty = wr_ptr_q == rd_ptr_q;
+  assign head       = fifo_q[rd_ptr_q[PtrW-1:0]];
+  assign out_load   = (!out_valid_q || out_ready_i) && !fifo_empty;
+  assign row_end    = col_q == width_q - CoordW'(1);
+  assign pop        = out_load && (row_end || (col_q[2:0] == 3'd7));
+
+  always_comb begin
+    state_d      = state_q;
+    error_d      = error_q;
+    done_d       = done_q;
+    beats_left_d = beats_left_q;
+    rows_left_d  = rows_left_q;
+    addr_d       = addr_q;
+    row_addr_d   = row_addr_q;
+    ar_load      = 1'b0;
+
+    unique case (state_q)
+      StIdle: begin
+        if (start_i) begin
+          done_d  = 1'b0;
+          error_d = 1'b0;
+          if (bad_job) begin
+            error_d = 1'b1;
+            done_d  = 1'b1;
+          end else begin
+            state_d      = StRun;
+            addr_d       = base_i;
+            row_addr_d   = base_i;
+            beats_left_d = beats_of(width_i);
+            rows_left_d  = height_i;
+          end
+        end
+      end
+      StRun: begin
+        if (error_q) begin
+          state_d = StDrain;
+        end else if (can_issue) begin
+          ar_load = 1'b1;
+          if (CmpW'(beats_left_q) == burst_len) begin
+            // Last burst of the row.
+            if (rows_left_q == CoordW'(1)) begin
+              state_d = StDrain;
+            end else begin
+              row_addr_d   = row_addr_q + stride_q;
+              addr_d       = row_addr_q + stride_q;
+              beats_left_d = beats_of(width_q);
+              rows_left_d  = rows_left_q - CoordW'(1);
+            end
+          end else begin
+            addr_d       = addr_q + {24'd0, burst_beats, 3'd0};
+            beats_left_d = beats_left_q - BeatW'(burst_beats);
+          end
+        end
+      end
+      StDrain: begin
+        if (outstanding_q == '0 && fifo_empty && !out_valid_q) begin
+          state_d = StIdle;
+          done_d  = 1'b1;
+        end
+      end
+      default: state_d = StIdle;
+    endcase
+
+    if (r_fire && !r_ok) begin
+      error_d = 1'b1;
+    end
+  end
+
+  always_comb begin
+    outstanding_d = outstanding_q + OutW'(ar_load) - OutW'(r_fire && m_axi_rlast);
+    reserved_d    = reserved_q + (ar_load ? CntW'(burst_beats) : '0) - CntW'(pop);
+    wr_ptr_d      = wr_ptr_q + CntW'(push);
+    rd_ptr_d      = rd_ptr_q + CntW'(pop);
+    if (state_q == StIdle && start_i) begin
+      reserved_d = '0;   // entries of beats dropped after an error
+    end
+
+    ar_valid_d = ar_load || (ar_valid_q && !m_axi_arready);
+
+    out_valid_d = out_load || (out_valid_q && !out_ready_i);
+    col_d       = col_q;
+    if (state_q == StIdle && start_i) begin
+      col_d = '0;
+    end else if (out_load) begin
+      col_d = row_end ? '0 : col_q + CoordW'(1);
+    end
+  end
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      state_q       <= StIdle;
+      error_q       <= 1'b0;
+      done_q        <= 1'b0;
+      beats_left_q  <= '0;
+      rows_left_q   <= '0;
+      outstanding_q <= '0;
+      reserved_q    <= '0;
+      wr_ptr_q      <= '0;
+      rd_ptr_q      <= '0;
+      ar_valid_q    <= 1'b0;
+      out_valid_q   <= 1'b0;
+      col_q         <= '0;
+    end else begin
+      state_q       <= state_d;
+      error_q       <= error_d;
+      done_q        <= done_d;
+      beats_left_q  <= beats_left_d;
+      rows_left_q   <= rows_left_d;
+      outstanding_q <= outstanding_d;
+      reserved_q    <= reserved_d;
+      wr_ptr_q      <= wr_ptr_d;
+      rd_ptr_q      <= rd_ptr_d;
+      ar_valid_q    <= ar_valid_d;
+      out_valid_q   <= out_valid_d;
+      col_q         <= col_d;
+    end
+  end
+
+  always_ff @(posedge clk_i) begin
+    addr_q     <= addr_d;
+    row_addr_q <= row_addr_d;
+    if (state_q == StIdle && start_i) begin
+      stride_q <= stride_i;
+      width_q  <= width_i;
+    end
+    if (ar_load) begin
+      ar_addr_q <= addr_q;
+      ar_len_q  <= 4'(burst_beats - 5'd1);
+    end
+    if (push) begin
+      fifo_q[wr_ptr_q[PtrW-1:0]] <= m_axi_rdata;
+    end
+    if (out_load) begin
+      out_data_q <= head[{col_q[2:0], 3'd0} +: 8];
+    end
+  end
+
+  assign busy_o      = state_q != StIdle;
+  assign done_o      = done_q;
+  assign error_o     = error_q;
+  assign out_valid_o = out_valid_q;
+  assign out_data_o  = out_data_q;
+
+  assign m_axi_arid    = 1'b0;
+  assign m_axi_araddr  = ar_addr_q;
+  assign m_axi_arlen   = {4'd0, ar_len_q};
+  assign m_axi_arsize  = 3'd3;       // 8 bytes
+  assign m_axi_arburst = 2'b01;      // INCR
+  assign m_axi_arlock  = 1'b0;
+  assign m_axi_arcache = 4'b0011;    // normal, non-cacheable, bufferable
+  assign m_axi_arprot  = 3'b000;
+  assign m_axi_arvalid = ar_valid_q;
+  assign m_axi_rready  = 1'b1;
+
+  logic unused_rid;
+  assign unused_rid = m_axi_rid;
+
+`ifndef SYNTHESIS
+  a_ar_stable: assert property (@(posedge clk_i) disable iff (!rst_ni)
+      m_axi_arvalid && !m_axi_arready |=> m_axi_arvalid && $stable({m_axi_araddr, m_axi_arlen}));
+  a_ar_no_4k_cross: assert property (@(posedge clk_i) disable iff (!rst_ni)
+      m_axi_arvalid |-> 13'(m_axi_araddr[11:0]) + {2'd0, m_axi_arlen[7:0] + 8'd1, 3'd0} <= 13'h1000);
+  a_out_stable: assert property (@(posedge clk_i) disable iff (!rst_ni)
+      out_valid_o && !out_ready_i |=> out_valid_o && $stable(out_data_o));
+  a_fifo_no_overflow: assert property (@(posedge clk_i) disable iff (!rst_ni)
+      push |-> (wr_ptr_q - rd_ptr_q) != CntW'(FifoDepth));
+  a_credit: assert property (@(posedge clk_i) disable iff (!rst_ni)
+      (wr_ptr_q - rd_ptr_q) <= reserved_q);
+  a_r_expected: assert property (@(posedge clk_i) disable iff (!rst_ni)
+      m_axi_rvalid |-> outstanding_q != '0);
+`endif
+
+endmodule

@@ -1,0 +1,329 @@
+// eslam_axi_write_master: the AXI Interface, write side (paper Fig. 3): writes
+// a stream of 64-bit words (the feature records, the next pyramid level) to
+// consecutive addresses of a buffer in memory.
+//
+// Job:        on start_i (while idle) base_i and size_i are latched. Word k of
+//             the stream goes to base_i + 8 k, for k < size_i / 8. The words
+//             wait in a FIFO (FifoDepth words); an AW is issued only for words
+//             already in the FIFO, so W follows AW back to back. A burst has
+//             16 beats, or fewer at a 4 KiB boundary and at the end of the
+//             stream (in_last_i) or of the buffer; INCR, size 3, WSTRB all
+//             ones, at most MaxBursts bursts awaiting B.
+// Buffer:     nothing is ever written at or beyond base_i + size_i: the words
+//             past the buffer are accepted and dropped, and overflow_o is set.
+// Status:     busy_o from start_i to the end of the job. done_o, error_o and
+//             overflow_o are levels, set during or at the end of the job and
+//             cleared by the next start_i; done_o rises when the word with
+//             in_last_i has been taken and the B response of the last burst
+//             has arrived. words_written_o counts the words of the bursts
+//             answered OKAY. A BRESP other than OKAY sets error_o and stops
+//             issuing AWs; the W beats of the bursts already issued are sent
+//             and their B responses awaited, the rest of the stream is
+//             accepted and dropped up to in_last_i, and the job ends. A
+//             base_i or size_i that is not a multiple of 8 sets error_o at
+//             start_i: the stream is accepted and dropped, with no bus traffic.
+//             The stream is always taken up to in_last_i, so the producer
+//             never wedges.
+// Latency:    a full burst: its 16th word to AWVALID 2 cycles, WVALID 1 cycle
+//             after AWVALID.
+// Throughput: one word per cycle (in_ready_o high while the FIFO has room).
+// Stalls:     AW and W come from registers and hold until accepted; VALID
+//             never waits for READY. m_axi_bready is always high.
+// Ports:      the AXI signals use the flat Xilinx names (m_axi_*), without the
+//             _i/_o suffix, so the IP packager infers the interface. ID is 0.
+module eslam_axi_write_master #(
+  parameter int MaxBursts = 4,    // bursts awaiting B: a power of two, >= 2
+  parameter int FifoDepth = 32    // data FIFO in words: a power of two, >= 16
+) (
+  input  logic        clk_i,
+  input  logic        rst_ni,
+
+  input  logic        start_i,
+  input  logic [31:0] base_i,           // multiple of 8
+  input  logic [31:0] size_i,           // buffer bytes, multiple of 8
+  output logic        busy_o,
+  output logic        done_o,
+  output logic        error_o,
+  output logic        overflow_o,       // words past the buffer were dropped
+  output logic [31:0] words_written_o,  // words of the bursts answered OKAY
+
+  input  logic        in_valid_i,
+  output logic        in_ready_o,
+  input  logic [63:0] in_data_i,
+  input  logic        in_last_i,        // the last word of the stream
+
+  output logic        m_axi_awid,
+  output logic [31:0] m_axi_awaddr,
+  output logic [7:0]  m_axi_awlen,
+  output logic [2:0]  m_axi_awsize,
+  output logic [1:0]  m_axi_awburst,
+  output logic        m_axi_awlock,
+  output logic [3:0]  m_axi_awcache,
+  output logic [2:0]  m_axi_awprot,
+  output logic        m_axi_awvalid,
+  input  logic        m_axi_awready,
+  output logic [63:0] m_axi_wdata,
+  output logic [7:0]  m_axi_wstrb,
+  output logic        m_axi_wlast,
+  output logic        m_axi_wvalid,
+  input  logic        m_axi_wready,
+  input  logic        m_axi_bid,
+  input  logic [1:0]  m_axi_bresp,
+  input  logic        m_axi_bvalid,
+  output logic        m_axi_bready
+);
+
+  localparam int PtrW = $clog2(FifoDepth);
+  localparam int CntW = PtrW + 1;                 // 0..FifoDepth
+  localparam int QW   = $clog2(MaxBursts);
+  localparam int CmpW = (CntW > 10) ? CntW : 10;  // width of the length comparisons
+
+  if (FifoDepth < 16 || (FifoDepth & (FifoDepth - 1)) != 0) begin : gen_fifo_check
+    $error("eslam_axi_write_master: FifoDepth must be a power of two, at least 16");
+  end
+  if (MaxBursts < 2 || (MaxBursts & (MaxBursts - 1)) != 0) begin : gen_bursts_check
+    $error("eslam_axi_write_master: MaxBursts must be a power of two, at least 2");
+  end
+
+  typedef enum logic [1:0] {
+    StIdle,   // waiting for start_i
+    StRun,    // taking the stream
+    StDrain   // in_last_i taken: last bursts, then the B responses
+  } state_e;
+
+  // Control.
+  state_e          state_q, state_d;
+  logic            error_q, error_d;
+  logic            done_q, done_d;
+  logic            overflow_q, overflow_d;
+  logic [28:0]     capacity_q, capacity_d;       // words of the buffer
+  logic [28:0]     accepted_q, accepted_d;       // words taken into the buffer
+  logic [CntW-1:0] uncommitted_q, uncommitted_d; // FIFO words of no burst yet
+  logic [CntW-1:0] wr_ptr_q, wr_ptr_d;
+  logic [CntW-1:0] rd_ptr_q, rd_ptr_d;
+  logic [QW:0]     bq_wr_q, bq_wr_d;             // burst queue: next free entry
+  logic [QW:0]     bq_w_q, bq_w_d;               // burst whose W beats go out
+  logic [QW:0]     bq_b_q, bq_b_d;               // burst whose B is awaited
+  logic [3:0]      w_beat_q, w_beat_d;           // beat of burst bq_w_q
+  logic            aw_valid_q, aw_valid_d;
+  logic            w_valid_q, w_valid_d;
+  logic [31:0]     words_written_q, words_written_d;
+
+  // Data.
+  logic [31:0]     addr_q, addr_d;               // address of the next burst
+  logic [32:0]     end_q;                        // base + size (for the assertions)
+  logic [31:0]     aw_addr_q;
+  logic [3:0]      aw_len_q;                     // beats - 1
+  logic [63:0]     w_data_q;
+  logic            w_last_q;
+  logic [63:0]     fifo_q [FifoDepth];
+  logic [3:0]      bq_len_q [MaxBursts];         // beats - 1 of each queued burst
+
+  logic            start, drop, in_fire, push, flush;
+  logic [9:0]      to_4k;
+  logic [CmpW-1:0] max_len, burst_len;
+  logic [4:0]      burst_beats;
+  logic [QW:0]     outstanding;
+  logic            aw_load, w_load, w_burst_end, pop;
+  logic            b_fire, b_ok;
+  logic [3:0]      w_len, b_len;
+
+  assign start = state_q == StIdle && start_i;
+
+  // Input: words past the buffer, and every word after an error, are dropped.
+  assign drop       = error_q || (accepted_q == capacity_q);
+  assign in_ready_o = (state_q == StRun) && (drop || (wr_ptr_q - rd_ptr_q) != CntW'(FifoDepth));
+  assign in_fire    = in_valid_i && in_ready_o;
+  assign push       = in_fire && !drop;
+
+  // Next burst: the uncommitted words, at most 16, up to the 4 KiB boundary;
+  // a short burst only when no more words can come.
+  assign flush = (state_q == StDrain) || (accepted_q == capacity_q);
+  assign to_4k = 10'd512 - 10'(addr_q[11:3]);
+  always_comb begin
+    max_len = CmpW'(16);
+    if (CmpW'(to_4k) < max_len) max_len = CmpW'(to_4k);
+    burst_len = max_len;
+    if (CmpW'(uncommitted_q) < burst_len) burst_len = CmpW'(uncommitted_q);
+  end
+  assign burst_beats = burst_len[4:0];
+
+  assign outstanding = bq_wr_q - bq_b_q;
+  assign aw_load     = (state_q != StIdle) && !error_q && (!aw_valid_q || m_axi_awready) &&
+                       (outstanding != (QW+1)'(MaxBursts)) && (uncommitted_q != '0) &&
+                       (CmpW'(uncommitted_q) >= max_len || flush);
+
+  // W: the words of the issued bursts, in order.
+  assign w_len       = bq_len_q[bq_w_q[QW-1:0]];
+  assign w_load      = (!w_valid_q || m_axi_wready) && (bq_w_q != bq_wr_q);
+  assign w_burst_end = w_beat_q == w_len;
+  assign pop         = w_load;
+
+  // B: always ready.
+  assign b_len  = bq_len_q[bq_b_q[QW-1:0]];
+  assign b_fire = m_axi_bvalid && (outstanding != '0);
+  assign b_ok   = m_axi_bresp == 2'b00;
+
+  always_comb begin
+    state_d         = state_q;
+    error_d         = error_q;
+    done_d          = done_q;
+    overflow_d      = overflow_q;
+    capacity_d      = capacity_q;
+    accepted_d      = accepted_q + 29'(push);
+    uncommitted_d   = uncommitted_q + CntW'(push) - (aw_load ? CntW'(burst_beats) : '0);
+    wr_ptr_d        = wr_ptr_q + CntW'(push);
+    rd_ptr_d        = rd_ptr_q + CntW'(pop);
+    addr_d          = aw_load ? addr_q + {24'd0, burst_beats, 3'd0} : addr_q;
+    words_written_d = words_written_q;
+
+    unique case (state_q)
+      StIdle: begin
+        if (start_i) begin
+          state_d         = StRun;
+          error_d         = (base_i[2:0] != 3'd0) || (size_i[2:0] != 3'd0);
+          done_d          = 1'b0;
+          overflow_d      = 1'b0;
+          capacity_d      = size_i[31:3];
+          accepted_d      = '0;
+          uncommitted_d   = '0;
+          wr_ptr_d        = '0;
+          rd_ptr_d        = '0;
+          addr_d          = base_i;
+          words_written_d = '0;
+        end
+      end
+      StRun: begin
+        if (in_fire && !error_q && accepted_q == capacity_q) begin
+          overflow_d = 1'b1;
+        end
+        if (in_fire && in_last_i) begin
+          state_d = StDrain;
+        end
+      end
+      StDrain: begin
+        if (outstanding == '0 && (error_q || uncommitted_q == '0)) begin
+          state_d = StIdle;
+          done_d  = 1'b1;
+        end
+      end
+      default: state_d = StIdle;
+    endcase
+
+    if (b_fire) begin
+      if (b_ok) begin
+        words_written_d = words_written_q + 32'(b_len) + 32'd1;
+      end else begin
+        error_d = 1'b1;
+      end
+    end
+  end
+
+  always_comb begin
+    bq_wr_d    = bq_wr_q + (QW+1)'(aw_load);
+    bq_w_d     = bq_w_q + (QW+1)'(w_load && w_burst_end);
+    bq_b_d     = bq_b_q + (QW+1)'(b_fire);
+    w_beat_d   = w_load ? (w_burst_end ? 4'd0 : w_beat_q + 4'd1) : w_beat_q;
+    aw_valid_d = aw_load || (aw_valid_q && !m_axi_awready);
+    w_valid_d  = w_load || (w_valid_q && !m_axi_wready);
+  end
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      state_q         <= StIdle;
+      error_q         <= 1'b0;
+      done_q          <= 1'b0;
+      overflow_q      <= 1'b0;
+      capacity_q      <= '0;
+      accepted_q      <= '0;
+      uncommitted_q   <= '0;
+      wr_ptr_q        <= '0;
+      rd_ptr_q        <= '0;
+      bq_wr_q         <= '0;
+      bq_w_q          <= '0;
+      bq_b_q          <= '0;
+      w_beat_q        <= '0;
+      aw_valid_q      <= 1'b0;
+      w_valid_q       <= 1'b0;
+      words_written_q <= '0;
+    end else begin
+      state_q         <= state_d;
+      error_q         <= error_d;
+      done_q          <= done_d;
+      overflow_q      <= overflow_d;
+      capacity_q      <= capacity_d;
+      accepted_q      <= accepted_d;
+      uncommitted_q   <= uncommitted_d;
+      wr_ptr_q        <= wr_ptr_d;
+      rd_ptr_q        <= rd_ptr_d;
+      bq_wr_q         <= bq_wr_d;
+      bq_w_q          <= bq_w_d;
+      bq_b_q          <= bq_b_d;
+      w_beat_q        <= w_beat_d;
+      aw_valid_q      <= aw_valid_d;
+      w_valid_q       <= w_valid_d;
+      words_written_q <= words_written_d;
+    end
+  end
+
+  always_ff @(posedge clk_i) begin
+    addr_q <= addr_d;
+    if (start) begin
+      end_q <= 33'(base_i) + 33'(size_i);
+    end
+    if (push) begin
+      fifo_q[wr_ptr_q[PtrW-1:0]] <= in_data_i;
+    end
+    if (aw_load) begin
+      aw_addr_q                   <= addr_q;
+      aw_len_q                    <= 4'(burst_beats - 5'd1);
+      bq_len_q[bq_wr_q[QW-1:0]]   <= 4'(burst_beats - 5'd1);
+    end
+    if (w_load) begin
+      w_data_q <= fifo_q[rd_ptr_q[PtrW-1:0]];
+      w_last_q <= w_burst_end;
+    end
+  end
+
+  assign busy_o          = state_q != StIdle;
+  assign done_o          = done_q;
+  assign error_o         = error_q;
+  assign overflow_o      = overflow_q;
+  assign words_written_o = words_written_q;
+
+  assign m_axi_awid    = 1'b0;
+  assign m_axi_awaddr  = aw_addr_q;
+  assign m_axi_awlen   = {4'd0, aw_len_q};
+  assign m_axi_awsize  = 3'd3;       // 8 bytes
+  assign m_axi_awburst = 2'b01;      // INCR
+  assign m_axi_awlock  = 1'b0;
+  assign m_axi_awcache = 4'b0011;    // normal, non-cacheable, bufferable
+  assign m_axi_awprot  = 3'b000;
+  assign m_axi_awvalid = aw_valid_q;
+  assign m_axi_wdata   = w_data_q;
+  assign m_axi_wstrb   = 8'hff;
+  assign m_axi_wlast   = w_last_q;
+  assign m_axi_wvalid  = w_valid_q;
+  assign m_axi_bready  = 1'b1;
+
+  logic unused_bid;
+  assign unused_bid = m_axi_bid;
+
+`ifndef SYNTHESIS
+  a_aw_stable: assert property (@(posedge clk_i) disable iff (!rst_ni)
+      m_axi_awvalid && !m_axi_awready |=> m_axi_awvalid && $stable({m_axi_awaddr, m_axi_awlen}));
+  a_w_stable: assert property (@(posedge clk_i) disable iff (!rst_ni)
+      m_axi_wvalid && !m_axi_wready |=> m_axi_wvalid && $stable({m_axi_wdata, m_axi_wlast}));
+  a_aw_no_4k_cross: assert property (@(posedge clk_i) disable iff (!rst_ni)
+      m_axi_awvalid |-> 13'(m_axi_awaddr[11:0]) + {2'd0, m_axi_awlen[7:0] + 8'd1, 3'd0} <= 13'h1000);
+  a_aw_in_buffer: assert property (@(posedge clk_i) disable iff (!rst_ni)
+      m_axi_awvalid |-> 33'(m_axi_awaddr) + {22'd0, m_axi_awlen[7:0] + 8'd1, 3'd0} <= end_q);
+  a_fifo_no_overflow: assert property (@(posedge clk_i) disable iff (!rst_ni)
+      push |-> (wr_ptr_q - rd_ptr_q) != CntW'(FifoDepth));
+  a_committed_in_fifo: assert property (@(posedge clk_i) disable iff (!rst_ni)
+      uncommitted_q <= (wr_ptr_q - rd_ptr_q));
+  a_accepted_in_buffer: assert property (@(posedge clk_i) disable iff (!rst_ni)
+      accepted_q <= capacity_q);
+`endif
+
+endmodule

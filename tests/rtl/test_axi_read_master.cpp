@@ -1,0 +1,410 @@
+// eslam_axi_read_master against the AxiMem model (sim/axi_mem.h): the byte
+// stream of image regions of many shapes (widths not a multiple of 8, strides
+// above the width, rows across 4 KiB) equals memory, under read latencies
+// 1 / 20 / 200 and random stalls on every channel and on the consumer; read
+// errors in a frame end it early and cleanly; a bad setup errors without bus
+// traffic; the throughput at latency 100. Also the model's own read-side
+// protocol checks, driven from C++.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <memory>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "Veslam_axi_read_master.h"
+#include "sim/axi_mem.h"
+#include "sim/sim_ctrl.h"
+
+namespace {
+
+using eslam::sim::AxiMem;
+using eslam::sim::AxiMemConfig;
+using eslam::sim::AxiResp;
+using eslam::sim::AxiStalls;
+using Top = Veslam_axi_read_master;
+
+constexpr uint64_t kRegion = 0x10000000;
+constexpr uint64_t kRegionSize = 1 << 20;
+
+std::vector<uint8_t> random_bytes(size_t n, uint64_t seed) {
+  std::vector<uint8_t> v(n);
+  uint64_t s = seed * 0x9e3779b97f4a7c15ull + 1;
+  for (size_t i = 0; i < n; ++i) {
+    s += 0x9e3779b97f4a7c15ull;
+    uint64_t z = s;
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    v[i] = static_cast<uint8_t>(z ^ (z >> 31));
+  }
+  return v;
+}
+
+struct Region {
+  uint64_t base;
+  uint32_t stride;
+  int width, height;
+};
+
+std::string describe(const Region& r) {
+  std::ostringstream s;
+  s << r.width << "x" << r.height << " at 0x" << std::hex << r.base << std::dec << " stride " << r.stride;
+  return s.str();
+}
+
+// The master on one memory, with a consumer whose ready is a seeded coin.
+class Bench {
+ public:
+  Bench(const AxiMemConfig& cfg, double p_ready, uint32_t seed)
+      : mem_(cfg), rng_(seed * 7919u + 13u), ready_(p_ready) {
+    mem_.add_region(kRegion, kRegionSize);
+    mem_.write(kRegion, random_bytes(kRegionSize, seed));
+    mem_.connect(eslam::sim::axi_read_port(sim_.top()));
+    mem_.attach(sim_);
+    sim_.on_sample([this] {
+      Top& t = sim_.top();
+      if (t.out_valid_o && t.out_ready_i) got_.push_back(t.out_data_o);
+    });
+    sim_.on_drive([this] { sim_.top().out_ready_i = ready_(rng_); });
+    sim_.reset();
+  }
+
+  // Named in every failure thrown from run() (the case and its seed).
+  void label(const std::string& text) { label_ = text; }
+  Top& top() { return sim_.top(); }
+  AxiMem& mem() { return mem_; }
+  eslam::sim::SimCtrl<Top>& sim() { return sim_; }
+  const std::vector<uint8_t>& got() const { return got_; }
+
+  // Starts a job; returns the cycles to the end of the job (busy_o low).
+  uint64_t run(const Region& r, uint64_t max_cycles) {
+    got_.clear();
+    Top& t = sim_.top();
+    t.base_i = static_cast<uint32_t>(r.base);
+    t.stride_i = r.stride;
+    t.width_i = static_cast<uint16_t>(r.width);
+    t.height_i = static_cast<uint16_t>(r.height);
+    t.start_i = 1;
+    sim_.tick();
+    t.start_i = 0;
+    const uint64_t t0 = sim_.cycle();
+    try {
+      sim_.run_until([&t] { return !t.busy_o; }, max_cycles);
+    } catch (const std::runtime_error& e) {
+      // A protocol failure or a hang: name the case and the seed.
+      throw std::runtime_error(label_ + ": " + e.what());
+    }
+    return sim_.cycle() - t0 + 1;
+  }
+
+  std::vector<uint8_t> expected(const Region& r) const {
+    std::vector<uint8_t> want;
+    for (int y = 0; y < r.height; ++y) {
+      const std::vector<uint8_t> row = mem_.read(r.base + uint64_t(y) * r.stride, size_t(r.width));
+      want.insert(want.end(), row.begin(), row.end());
+    }
+    return want;
+  }
+
+ private:
+  eslam::sim::SimCtrl<Top> sim_;
+  AxiMem mem_;
+  std::string label_;
+  std::vector<uint8_t> got_;
+  std::mt19937 rng_;
+  std::bernoulli_distribution ready_;
+};
+
+uint64_t cycle_bound(const Region& r, unsigned latency) {
+  const uint64_t beats = uint64_t((r.width + 7) / 8);
+  const uint64_t bursts = uint64_t(r.height) * (beats / 16 + 2);
+  return 40 * uint64_t(r.width) * uint64_t(r.height) + (latency + 100) * bursts + 2000;
+}
+
+// Index of the first mismatch, or -1.
+long first_mismatch(const std::vector<uint8_t>& got, const std::vector<uint8_t>& want) {
+  for (size_t i = 0; i < got.size() && i < want.size(); ++i)
+    if (got[i] != want[i]) return long(i);
+  return got.size() == want.size() ? -1 : long(std::min(got.size(), want.size()));
+}
+
+const std::vector<Region> kRegions = {
+    {kRegion, 64, 64, 16},              // whole beats, stride = width
+    {kRegion + 0x0ff8, 24, 13, 9},      // first row across 4 KiB, 13 = 8 + 5
+    {kRegion + 0x2f00, 4104, 100, 12},  // stride above 4 KiB, rows across it
+    {kRegion + 0x6040, 1336, 1280, 6},  // widest row, stride above width
+    {kRegion + 0x9008, 200, 131, 17},   // 131 = 16 * 8 + 3
+    {kRegion + 0xc080, 16, 7, 30},      // less than a beat per row
+    {kRegion + 0xd000, 8, 1, 40},       // one byte per row
+    {kRegion + 0xe000, 8, 3, 1024},     // tallest
+    {kRegion + 0x10ff0, 4096, 24, 5},   // every row across 4 KiB
+};
+
+TEST(AxiReadMasterRtl, RegionsUnderLatenciesAndStalls) {
+  for (unsigned latency : {1u, 20u, 200u}) {
+    for (double stall : {0.0, 0.3, 0.7}) {
+      for (uint32_t seed : {1u, 2u, 3u}) {
+        AxiMemConfig cfg;
+        cfg.read_latency = latency;
+        cfg.stalls = AxiStalls::all(stall);
+        cfg.seed = seed;
+        const double p_ready = stall == 0.0 ? 1.0 : 1.0 - stall / 2;
+        std::ostringstream what;
+        what << "latency " << latency << ", stall " << stall << ", seed " << seed;
+        SCOPED_TRACE(what.str());
+        auto bench = std::make_unique<Bench>(cfg, p_ready, seed);
+        for (const Region& r : kRegions) {
+          SCOPED_TRACE(describe(r));
+          bench->label(what.str() + ", " + describe(r));
+          bench->run(r, cycle_bound(r, latency));  // back to back, no reset between jobs
+          const std::vector<uint8_t> want = bench->expected(r);
+          ASSERT_EQ(bench->got().size(), want.size());
+          ASSERT_EQ(first_mismatch(bench->got(), want), -1);
+          EXPECT_TRUE(bench->top().done_o);
+          EXPECT_FALSE(bench->top().error_o);
+          EXPECT_TRUE(bench->mem().idle());
+        }
+        EXPECT_EQ(bench->mem().stats().unwritten_reads, 0u);
+        EXPECT_EQ(bench->mem().stats().read_errors, 0u);
+      }
+    }
+  }
+}
+
+TEST(AxiReadMasterRtl, ThroughputAtLatency100) {
+  const Region frame{kRegion, 640, 640, 480};
+  for (unsigned latency : {1u, 100u, 200u}) {
+    AxiMemConfig cfg;
+    cfg.read_latency = latency;
+    Bench bench(cfg, 1.0, 5);
+    const uint64_t cycles = bench.run(frame, cycle_bound(frame, latency));
+    const std::vector<uint8_t> want = bench.expected(frame);
+    ASSERT_EQ(bench.got().size(), want.size());
+    ASSERT_EQ(first_mismatch(bench.got(), want), -1);
+    const double per_byte = double(cycles) / double(want.size());
+    std::printf("read 640x480, latency %u, no stalls: %llu cycles, %.4f cycles/byte\n", latency,
+                static_cast<unsigned long long>(cycles), per_byte);
+    if (latency == 100) {
+      EXPECT_LE(per_byte, 1.2);
+    }
+  }
+  // With stalls on every channel (30 %) the bus still keeps up with the stream.
+  AxiMemConfig cfg;
+  cfg.read_latency = 100;
+  cfg.stalls = AxiStalls::all(0.3);
+  Bench bench(cfg, 1.0, 6);
+  const uint64_t cycles = bench.run(frame, cycle_bound(frame, 100));
+  ASSERT_EQ(bench.got().size(), size_t(640 * 480));
+  std::printf("read 640x480, latency 100, 30%% stalls: %.4f cycles/byte\n", double(cycles) / (640.0 * 480.0));
+}
+
+// One error response in a frame: the bytes before the failed beat are
+// delivered, nothing after it, and the job ends with error_o.
+void run_error_case(const Region& r, uint64_t err_addr, AxiResp resp, size_t delivered, unsigned latency,
+                    double stall, uint32_t seed) {
+  std::ostringstream what;
+  what << describe(r) << ", error at 0x" << std::hex << err_addr << std::dec << ", latency " << latency
+       << ", stall " << stall << ", seed " << seed;
+  SCOPED_TRACE(what.str());
+  AxiMemConfig cfg;
+  cfg.read_latency = latency;
+  cfg.stalls = AxiStalls::all(stall);
+  cfg.seed = seed;
+  Bench bench(cfg, stall == 0.0 ? 1.0 : 0.6, seed);
+  bench.label(what.str());
+  bench.mem().inject_error(err_addr, 8, resp);
+  bench.run(r, cycle_bound(r, latency));
+  const std::vector<uint8_t> want = bench.expected(r);
+  EXPECT_TRUE(bench.top().error_o);
+  EXPECT_TRUE(bench.top().done_o);
+  EXPECT_FALSE(bench.top().out_valid_o);
+  EXPECT_TRUE(bench.mem().idle());  // every burst drained
+  EXPECT_GE(bench.mem().stats().read_errors, 1u);
+  ASSERT_EQ(bench.got().size(), delivered);
+  EXPECT_EQ(first_mismatch(bench.got(), std::vector<uint8_t>(want.begin(), want.begin() + long(delivered))),
+            -1);
+
+  // The next job, without the error, runs normally.
+  bench.mem().clear_errors();
+  bench.run(r, cycle_bound(r, latency));
+  EXPECT_FALSE(bench.top().error_o);
+  EXPECT_TRUE(bench.top().done_o);
+  ASSERT_EQ(bench.got().size(), want.size());
+  EXPECT_EQ(first_mismatch(bench.got(), want), -1);
+}
+
+TEST(AxiReadMasterRtl, ErrorResponseEndsTheFrameCleanly) {
+  const Region r{kRegion + 0x9000, 200, 131, 17};
+  for (unsigned latency : {1u, 20u, 200u}) {
+    for (double stall : {0.0, 0.5}) {
+      for (uint32_t seed : {1u, 2u}) {
+        // Row 9, beat 5: SLVERR in the middle of the frame.
+        run_error_case(r, r.base + 9 * 200 + 40, AxiResp::kSlvErr, 9 * 131 + 40, latency, stall, seed);
+        // DECERR on the very first beat and on the last one.
+        run_error_case(r, r.base, AxiResp::kDecErr, 0, latency, stall, seed);
+        run_error_case(r, r.base + 16 * 200 + 128, AxiResp::kDecErr, 16 * 131 + 128, latency, stall, seed);
+      }
+    }
+  }
+}
+
+TEST(AxiReadMasterRtl, DecodeErrorPastTheEndOfMemory) {
+  // Rows 4..7 lie past the mapped memory, which answers DECERR there.
+  const Region r{kRegion + kRegionSize - 4 * 64, 64, 64, 8};
+  AxiMemConfig cfg;
+  cfg.read_latency = 20;
+  Bench bench(cfg, 1.0, 9);
+  bench.mem().inject_error(kRegion + kRegionSize, 1 << 16, AxiResp::kDecErr);
+  bench.run(r, cycle_bound(r, 20));
+  EXPECT_TRUE(bench.top().error_o);
+  EXPECT_TRUE(bench.top().done_o);
+  EXPECT_TRUE(bench.mem().idle());
+  EXPECT_EQ(bench.got().size(), size_t(4 * 64));
+}
+
+TEST(AxiReadMasterRtl, BadSetupErrorsWithoutTraffic) {
+  const std::vector<Region> bad = {
+      {kRegion + 4, 64, 16, 4},  // base not a multiple of 8
+      {kRegion, 68, 16, 4},      // stride not a multiple of 8
+      {kRegion, 64, 0, 4},       // no columns
+      {kRegion, 64, 16, 0},      // no rows
+  };
+  for (const Region& r : bad) {
+    SCOPED_TRACE(describe(r));
+    Bench bench(AxiMemConfig{}, 1.0, 1);
+    const uint64_t cycles = bench.run(r, 10);
+    EXPECT_LE(cycles, 2u);
+    EXPECT_TRUE(bench.top().error_o);
+    EXPECT_TRUE(bench.top().done_o);
+    for (int i = 0; i < 200; ++i) bench.sim().tick();
+    EXPECT_FALSE(bench.top().m_axi_arvalid);
+    EXPECT_EQ(bench.mem().stats().ar, 0u);
+    EXPECT_TRUE(bench.got().empty());
+  }
+}
+
+// --- The model's read-side checks, driven from C++ -------------------------
+
+struct FakeReadMaster {
+  uint8_t m_axi_arid = 0;
+  uint32_t m_axi_araddr = 0;
+  uint8_t m_axi_arlen = 0, m_axi_arsize = 3, m_axi_arburst = 1, m_axi_arvalid = 0, m_axi_arready = 0;
+  uint8_t m_axi_rid = 0;
+  uint64_t m_axi_rdata = 0;
+  uint8_t m_axi_rresp = 0, m_axi_rlast = 0, m_axi_rvalid = 0, m_axi_rready = 1;
+};
+
+struct FakeBench {
+  explicit FakeBench(const AxiMemConfig& cfg) : mem(cfg) {
+    mem.add_region(kRegion, 1 << 16);
+    mem.connect(eslam::sim::axi_read_port(m));
+    step();  // cycle 0: nothing valid, the model sets its outputs
+  }
+  void step() {
+    mem.sample();
+    mem.drive();
+  }
+  FakeReadMaster m;
+  AxiMem mem;
+};
+
+// Runs f, expecting a std::runtime_error whose message has every part.
+template <typename F>
+void expect_failure(F f, const std::vector<std::string>& parts) {
+  try {
+    f();
+    ADD_FAILURE() << "no protocol failure";
+  } catch (const std::runtime_error& e) {
+    for (const std::string& p : parts)
+      EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << e.what();
+  }
+}
+
+TEST(AxiMemReadChecks, ValidDroppedBeforeReady) {
+  AxiMemConfig cfg;
+  cfg.stalls.ar = 1.0;  // ARREADY never comes
+  FakeBench b(cfg);
+  b.m.m_axi_araddr = kRegion;
+  b.m.m_axi_arvalid = 1;
+  b.step();
+  b.step();
+  b.m.m_axi_arvalid = 0;
+  expect_failure([&] { b.step(); }, {"cycle 3", "AR", "VALID dropped before READY"});
+}
+
+TEST(AxiMemReadChecks, PayloadChangedBeforeReady) {
+  AxiMemConfig cfg;
+  cfg.stalls.ar = 1.0;
+  FakeBench b(cfg);
+  b.m.m_axi_araddr = kRegion;
+  b.m.m_axi_arvalid = 1;
+  b.step();
+  b.m.m_axi_araddr = kRegion + 8;
+  expect_failure([&] { b.step(); }, {"AR", "payload changed"});
+}
+
+TEST(AxiMemReadChecks, BurstRules) {
+  struct Bad {
+    uint32_t addr;
+    uint8_t len, size, burst;
+    std::string why;
+  };
+  for (const Bad& bad : std::vector<Bad>{{uint32_t(kRegion + 0xfc0), 15, 3, 1, "crosses a 4 KiB boundary"},
+                                         {uint32_t(kRegion), 16, 3, 1, "longer than 16 beats"},
+                                         {uint32_t(kRegion), 0, 2, 1, "AxSIZE 2"},
+                                         {uint32_t(kRegion), 0, 3, 2, "AxBURST 2"},
+                                         {uint32_t(kRegion + 4), 0, 3, 1, "not 8-byte aligned"},
+                                         {uint32_t(kRegion + 0x10000), 0, 3, 1, "address 0x10010000"}}) {
+    SCOPED_TRACE(bad.why);
+    FakeBench b(AxiMemConfig{});
+    b.m.m_axi_araddr = bad.addr;
+    b.m.m_axi_arlen = bad.len;
+    b.m.m_axi_arsize = bad.size;
+    b.m.m_axi_arburst = bad.burst;
+    b.m.m_axi_arvalid = 1;
+    expect_failure([&] { b.step(); }, {"AR", bad.why});
+  }
+}
+
+TEST(AxiMemReadChecks, LatencyUnwrittenBytesAndErrors) {
+  AxiMemConfig cfg;
+  cfg.read_latency = 7;
+  FakeBench b(cfg);
+  b.mem.fill(kRegion, 8, 0x5a);  // the second beat stays unwritten
+  b.m.m_axi_araddr = kRegion;
+  b.m.m_axi_arlen = 1;
+  b.m.m_axi_arvalid = 1;
+  const uint64_t accepted = b.mem.cycle();
+  b.step();
+  b.m.m_axi_arvalid = 0;
+  uint64_t first = 0;
+  std::vector<uint64_t> beats;
+  for (int c = 1; c < 20 && beats.size() < 2; ++c) {
+    if (b.m.m_axi_rvalid) {
+      if (first == 0) first = b.mem.cycle();
+      beats.push_back(b.m.m_axi_rdata);
+      EXPECT_EQ(b.m.m_axi_rlast, beats.size() == 2 ? 1 : 0);
+    }
+    b.step();
+  }
+  EXPECT_EQ(first - accepted, 7u);
+  ASSERT_EQ(beats.size(), 2u);
+  EXPECT_EQ(beats[0], 0x5a5a5a5a5a5a5a5aull);
+  EXPECT_EQ(b.mem.stats().unwritten_reads, 8u);
+
+  b.mem.inject_error(kRegion + 0x100, 8, AxiResp::kSlvErr);
+  b.m.m_axi_araddr = kRegion + 0x100;
+  b.m.m_axi_arlen = 0;
+  b.m.m_axi_arvalid = 1;
+  b.step();
+  b.m.m_axi_arvalid = 0;
+  for (int c = 0; c < 20 && !b.m.m_axi_rvalid; ++c) b.step();
+  EXPECT_EQ(b.m.m_axi_rresp, 2);
+  EXPECT_EQ(b.m.m_axi_rdata, 0u);
+}
+
+}  // namespace
