@@ -1,0 +1,452 @@
+// eslam_orb_extractor: the ORB Extractor with its AXI Interface and Image
+// Resizing (paper Fig. 3 and 4): one start extracts the N best ORB features of
+// a grey image in memory and writes their records to a result buffer.
+//
+// Job:        checks the setup, then for each pyramid level l = 0..3:
+//             the AXI read master streams level l (level 0 from the image,
+//             levels 1..3 from the scratch buffer) into the feature pipeline
+//             and, for l < 3, into the Image Resizing module, whose level l+1
+//             the row packer and the AXI write master store in the scratch
+//             buffer while level l is processed. Every record goes to the
+//             heap; after level 3 the heap's best n records (rank order) are
+//             written to [result_base, result_base + result_size) as 48-byte
+//             records (6 little-endian 64-bit words each), never beyond it.
+//             Scratch layout: level l (l = 1..3) at scratch_base + off_l, rows
+//             of stride S_l = W_l rounded up to 8 bytes, off_1 = 0,
+//             off_{l+1} = off_l + S_l H_l; it needs off_3 + S_3 H_3 bytes.
+//             Errors (error_o bits, docs/spec.md and eslam_pkg REG_* map):
+//             0 BAD_SIZE (width not 64..1280 or height not 64..1024),
+//             1 BAD_ALIGN (image base or stride, scratch or result base or
+//             size not a multiple of 8, or stride < width), 2 BAD_N (not
+//             1..MAX_FEATURES), 3 BAD_THRESHOLD (fallback > main), 4 AXI read
+//             error, 5 AXI write error, 6 RESULT_TRUNCATED (the buffer holds
+//             fewer records than were kept), 8 SCRATCH_TOO_SMALL. A setup error
+//             ends the run at once with no bus traffic; an AXI error ends it
+//             after the masters have drained (the heap's records are dropped).
+// Latency:    about 771,000 + 12,000 (heap flush) + 6 x records cycles for
+//             640x480 (one pixel per clock per level, levels in sequence).
+// Throughput: one run at a time; start_i while busy is ignored (and reported
+//             by the register file).
+// Stalls:     any AXI stall holds the pixel stream; nothing is dropped.
+module eslam_orb_extractor (
+  input  logic        clk_i,
+  input  logic        rst_ni,
+
+  input  logic        start_i,
+  input  logic [31:0] image_base_i,
+  input  logic [31:0] image_stride_i,
+  input  logic [11:0] image_width_i,
+  input  logic [11:0] image_height_i,
+  input  logic [31:0] scratch_base_i,
+  input  logic [31:0] scratch_size_i,
+  input  logic [31:0] result_base_i,
+  input  logic [31:0] result_size_i,
+  input  logic [7:0]  thresh_hi_i,
+  input  logic [7:0]  thresh_lo_i,
+  input  logic [11:0] max_features_i,
+
+  output logic        busy_o,
+  output logic        done_o,           // one cycle at the end of a run
+  output logic [8:0]  error_o,          // flags of the last run (held until the next start)
+  output logic [31:0] feature_count_o,  // records written by the last run
+  output logic [31:0] cycles_o,         // clock cycles of the last run, start to done
+
+  // AXI4 master (64-bit data); the read and write channels are independent.
+  output logic        m_axi_arid,
+  output logic [31:0] m_axi_araddr,
+  output logic [7:0]  m_axi_arlen,
+  output logic [2:0]  m_axi_arsize,
+  output logic [1:0]  m_axi_arburst,
+  output logic        m_axi_arlock,
+  output logic [3:0]  m_axi_arcache,
+  output logic [2:0]  m_axi_arprot,
+  output logic        m_axi_arvalid,
+  input  logic        m_axi_arready,
+  input  logic        m_axi_rid,
+  input  logic [63:0] m_axi_rdata,
+  input  logic [1:0]  m_axi_rresp,
+  input  logic        m_axi_rlast,
+  input  logic        m_axi_rvalid,
+  output logic        m_axi_rready,
+  output logic        m_axi_awid,
+  output logic [31:0] m_axi_awaddr,
+  output logic [7:0]  m_axi_awlen,
+  output logic [2:0]  m_axi_awsize,
+  output logic [1:0]  m_axi_awburst,
+  output logic        m_axi_awlock,
+  output logic [3:0]  m_axi_awcache,
+  output logic [2:0]  m_axi_awprot,
+  output logic        m_axi_awvalid,
+  input  logic        m_axi_awready,
+  output logic [63:0] m_axi_wdata,
+  output logic [7:0]  m_axi_wstrb,
+  output logic        m_axi_wlast,
+  output logic        m_axi_wvalid,
+  input  logic        m_axi_wready,
+  input  logic        m_axi_bid,
+  input  logic [1:0]  m_axi_bresp,
+  input  logic        m_axi_bvalid,
+  output logic        m_axi_bready
+);
+
+  localparam int CoordW = 11;
+  localparam int NW     = $clog2(eslam_pkg::MAX_FEATURES + 1);
+
+  typedef enum logic [3:0] {
+    StIdle, StSize1, StSize2, StSize3, StCheck, StLevelStart, StLevelRun,
+    StFlush, StResults, StAbort, StDone
+  } state_e;
+
+  state_e state_d, state_q;
+
+  // ------------------------------------------------------- latched setup
+  logic [31:0] img_base_q, img_stride_q, scr_base_q, scr_size_q, res_base_q, res_size_q;
+  logic [11:0] w0_q, h0_q, n_q;
+  logic [7:0]  t_hi_q, t_lo_q;
+  logic [4*CoordW-1:0] w_q, h_q;  // level l at [CoordW*l +: CoordW]
+  logic [127:0] off_q;            // scratch offset of level l (l >= 1) at [32*l +: 32]
+  logic [1:0]   level_next;
+  logic [31:0] need_now;
+  logic [31:0] cycles_q;
+  logic [1:0]  level_q;
+  logic [8:0]  err_q;
+  logic [31:0] count_q;
+
+  function automatic logic [CoordW-1:0] stride8(input logic [CoordW-1:0] w);
+    stride8 = (w + CoordW'(7)) & ~CoordW'(7);
+  endfunction
+
+  // --------------------------------------------------------- datapath
+  logic rd_start, rd_busy, rd_done, rd_error, rd_valid, rd_ready;
+  logic [7:0] rd_data;
+  logic [31:0] rd_base, rd_stride;
+
+  logic wr_start, wr_busy, wr_done, wr_error, wr_overflow, wr_valid, wr_ready, wr_last;
+  logic [63:0] wr_data;
+  logic [31:0] wr_base, wr_size, wr_words;
+
+  logic fp_start, fp_in_valid, fp_in_ready, fp_out_valid, fp_out_ready, fp_done;
+  logic [383:0] fp_rec;
+
+  logic rs_start, rs_in_valid, rs_in_ready, rs_out_valid, rs_out_ready;
+  logic [7:0] rs_data;
+  logic [CoordW-1:0] rs_next_w, rs_next_h;
+
+  logic pk_start, pk_valid, pk_ready, pk_last;
+  logic [63:0] pk_data;
+
+  logic hp_start, hp_flush, hp_in_valid, hp_in_ready, hp_out_valid, hp_out_ready, hp_last, hp_done;
+  eslam_pkg::feature_rec_t hp_in_rec, hp_out_rec;
+  logic [NW-1:0] hp_count;
+
+  logic resize;   // this level also makes the next one
+  assign resize = level_q != 2'd3;
+  assign level_next = level_q + 2'd1;
+
+  eslam_axi_read_master #(.CoordW(CoordW)) u_axi_read (
+    .clk_i, .rst_ni, .start_i(rd_start), .base_i(rd_base), .stride_i(rd_stride),
+    .width_i(w_q[CoordW*level_q +: CoordW]), .height_i(h_q[CoordW*level_q +: CoordW]),
+    .busy_o(rd_busy), .done_o(rd_done), .error_o(rd_error),
+    .out_valid_o(rd_valid), .out_ready_i(rd_ready), .out_data_o(rd_data),
+    .m_axi_arid, .m_axi_araddr, .m_axi_arlen, .m_axi_arsize, .m_axi_arburst, .m_axi_arlock,
+    .m_axi_arcache, .m_axi_arprot, .m_axi_arvalid, .m_axi_arready,
+    .m_axi_rid, .m_axi_rdata, .m_axi_rresp, .m_axi_rlast, .m_axi_rvalid, .m_axi_rready
+  );
+
+  assign rd_base   = (level_q == 2'd0) ? img_base_q : scr_base_q + off_q[32*level_q +: 32];
+  assign rd_stride = (level_q == 2'd0) ? img_stride_q : 32'(stride8(w_q[CoordW*level_q +: CoordW]));
+
+  // The pixel stream feeds the feature pipeline and, below level 3, the resizer.
+  assign fp_in_valid = rd_valid && (!resize || rs_in_ready);
+  assign rs_in_valid = rd_valid && resize && fp_in_ready;
+  assign rd_ready    = fp_in_ready && (!resize || rs_in_ready);
+
+  eslam_feature_pipeline #(.CoordW(CoordW)) u_pipeline (
+    .clk_i, .rst_ni, .start_i(fp_start),
+    .width_i(w_q[CoordW*level_q +: CoordW]), .height_i(h_q[CoordW*level_q +: CoordW]), .level_i(level_q),
+    .thresh_hi_i(t_hi_q), .thresh_lo_i(t_lo_q),
+    .in_valid_i(fp_in_valid), .in_ready_o(fp_in_ready), .in_data_i(rd_data),
+    .out_valid_o(fp_out_valid), .out_ready_i(fp_out_ready), .out_rec_o(fp_rec),
+    .frame_done_o(fp_done)
+  );
+
+  eslam_image_resizer #(.CoordW(CoordW)) u_resizer (
+    .clk_i, .rst_ni, .start_i(rs_start), .width_i(w_q[CoordW*level_q +: CoordW]), .height_i(h_q[CoordW*level_q +: CoordW]),
+    .next_width_o(rs_next_w), .next_height_o(rs_next_h),
+    .in_valid_i(rs_in_valid), .in_ready_o(rs_in_ready), .in_data_i(rd_data),
+    .out_valid_o(rs_out_valid), .out_ready_i(rs_out_ready), .out_data_o(rs_data)
+  );
+
+  eslam_row_packer #(.CoordW(CoordW)) u_packer (
+    .clk_i, .rst_ni, .start_i(pk_start), .width_i(rs_next_w), .height_i(rs_next_h),
+    .in_valid_i(rs_out_valid), .in_ready_o(rs_out_ready), .in_data_i(rs_data),
+    .out_valid_o(pk_valid), .out_ready_i(pk_ready), .out_data_o(pk_data), .out_last_o(pk_last)
+  );
+
+  assign hp_in_rec    = fp_rec;
+  assign hp_in_valid  = fp_out_valid;
+  assign fp_out_ready = hp_in_ready;
+
+  eslam_heap u_heap (
+    .clk_i, .rst_ni, .start_i(hp_start), .n_i(NW'(n_q)), .flush_i(hp_flush),
+    .in_valid_i(hp_in_valid), .in_ready_o(hp_in_ready), .in_rec_i(hp_in_rec),
+    .out_valid_o(hp_out_valid), .out_ready_i(hp_out_ready), .out_rec_o(hp_out_rec),
+    .out_last_o(hp_last), .done_o(hp_done), .count_o(hp_count)
+  );
+
+  // Records leave the heap as 6 words each.
+  logic [2:0]   word_q;
+  logic [383:0] rec_bits;
+  logic         rec_word_valid, rec_word_last;
+  logic [63:0]  rec_word;
+  assign rec_bits       = hp_out_rec;
+  assign rec_word       = rec_bits[64*word_q +: 64];
+  assign rec_word_valid = hp_out_valid;
+  assign rec_word_last  = hp_last && (word_q == 3'd5);
+  assign hp_out_ready   = (state_q == StResults) && wr_ready && (word_q == 3'd5);
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      word_q <= 3'd0;
+    end else if (state_q != StResults) begin
+      word_q <= 3'd0;
+    end else if (rec_word_valid && wr_ready) begin
+      word_q <= (word_q == 3'd5) ? 3'd0 : word_q + 3'd1;
+    end
+  end
+
+  // The write master's stream: the packer while levels run, the records at
+  // the end, a dummy last word to close it after an error.
+  always_comb begin
+    wr_valid = 1'b0;
+    wr_data  = 64'd0;
+    wr_last  = 1'b0;
+    pk_ready = 1'b0;
+    unique case (state_q)
+      StLevelStart, StLevelRun: begin
+        wr_valid = pk_valid;
+        wr_data  = pk_data;
+        wr_last  = pk_last;
+        pk_ready = wr_ready;
+      end
+      StResults: begin
+        wr_valid = rec_word_valid;
+        wr_data  = rec_word;
+        wr_last  = rec_word_last;
+      end
+      StAbort: begin
+        wr_valid = wr_busy;
+        wr_last  = 1'b1;
+      end
+      default: begin
+      end
+    endcase
+  end
+
+  eslam_axi_write_master u_axi_write (
+    .clk_i, .rst_ni, .start_i(wr_start), .base_i(wr_base), .size_i(wr_size),
+    .busy_o(wr_busy), .done_o(wr_done), .error_o(wr_error), .overflow_o(wr_overflow),
+    .words_written_o(wr_words),
+    .in_valid_i(wr_valid), .in_ready_o(wr_ready), .in_data_i(wr_data), .in_last_i(wr_last),
+    .m_axi_awid, .m_axi_awaddr, .m_axi_awlen, .m_axi_awsize, .m_axi_awburst, .m_axi_awlock,
+    .m_axi_awcache, .m_axi_awprot, .m_axi_awvalid, .m_axi_awready,
+    .m_axi_wdata, .m_axi_wstrb, .m_axi_wlast, .m_axi_wvalid, .m_axi_wready,
+    .m_axi_bid, .m_axi_bresp, .m_axi_bvalid, .m_axi_bready
+  );
+
+  // Scratch target of the level being made, or the result buffer.
+  always_comb begin
+    if (state_q == StFlush || state_q == StResults) begin
+      wr_base = res_base_q;
+      wr_size = res_size_q;
+    end else begin
+      wr_base = scr_base_q + off_q[32*level_next +: 32];
+      wr_size = 32'(stride8(w_q[CoordW*level_next +: CoordW])) * 32'(h_q[CoordW*level_next +: CoordW]);
+    end
+  end
+
+  // --------------------------------------------------------- control
+  logic level_finished;
+  assign level_finished = rd_done && fp_done && (!resize || wr_done);
+
+  always_comb begin
+    state_d  = state_q;
+    rd_start = 1'b0;
+    wr_start = 1'b0;
+    fp_start = 1'b0;
+    rs_start = 1'b0;
+    pk_start = 1'b0;
+    hp_start = 1'b0;
+    hp_flush = 1'b0;
+    unique case (state_q)
+      StIdle:  if (start_i) state_d = StSize1;
+      StSize1: state_d = StSize2;
+      StSize2: state_d = StSize3;
+      StSize3: state_d = StCheck;
+      StCheck: begin
+        if (err_q != 9'd0 || need_now > scr_size_q) begin
+          state_d = StDone;
+        end else begin
+          hp_start = 1'b1;
+          state_d  = StLevelStart;
+        end
+      end
+      StLevelStart: begin
+        rd_start = 1'b1;
+        fp_start = 1'b1;
+        if (resize) begin
+          rs_start = 1'b1;
+          pk_start = 1'b1;
+          wr_start = 1'b1;
+        end
+        state_d = StLevelRun;
+      end
+      StLevelRun: begin
+        if (rd_error || wr_error) begin
+          state_d = StAbort;
+        end else if (level_finished) begin
+          if (resize) begin
+            state_d = StLevelStart;
+          end else begin
+            hp_flush = 1'b1;
+            state_d  = StFlush;
+          end
+        end
+      end
+      StFlush: begin
+        // The heap sorts; with nothing kept it is done without output.
+        if (hp_done) begin
+          state_d = StDone;
+        end else if (hp_out_valid) begin
+          wr_start = 1'b1;
+          state_d  = StResults;
+        end
+      end
+      StResults: if (wr_done) state_d = StDone;
+      StAbort:   if (!rd_busy && !wr_busy) state_d = StDone;
+      StDone:    state_d = StIdle;
+      default:   state_d = StIdle;
+    endcase
+  end
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      state_q <= StIdle;
+      level_q <= 2'd0;
+      err_q   <= 9'd0;
+      count_q <= 32'd0;
+      cycles_q <= 32'd0;
+    end else begin
+      state_q <= state_d;
+      if (state_q == StIdle && start_i) begin
+        cycles_q <= 32'd1;
+      end else if (state_q != StIdle && state_q != StDone) begin
+        cycles_q <= cycles_q + 32'd1;
+      end
+      unique case (state_q)
+        StIdle: begin
+          if (start_i) begin
+            level_q <= 2'd0;
+            err_q   <= 9'd0;
+            count_q <= 32'd0;
+            if (image_width_i < 12'd64 || image_width_i > 12'd1280 ||
+                image_height_i < 12'd64 || image_height_i > 12'd1024) begin
+              err_q[0] <= 1'b1;
+            end
+            if (image_base_i[2:0] != 3'd0 || image_stride_i[2:0] != 3'd0 ||
+                image_stride_i < 32'(image_width_i) ||
+                scratch_base_i[2:0] != 3'd0 || result_base_i[2:0] != 3'd0 ||
+                result_size_i[2:0] != 3'd0) begin
+              err_q[1] <= 1'b1;
+            end
+            if (max_features_i == 12'd0 || max_features_i > 12'(eslam_pkg::MAX_FEATURES)) begin
+              err_q[2] <= 1'b1;
+            end
+            if (thresh_lo_i > thresh_hi_i) begin
+              err_q[3] <= 1'b1;
+            end
+          end
+        end
+        StCheck: begin
+          if (need_now > scr_size_q) begin
+            err_q[8] <= 1'b1;
+          end
+        end
+        StLevelRun: begin
+          if (rd_error) err_q[4] <= 1'b1;
+          if (wr_error) err_q[5] <= 1'b1;
+          if (level_finished && resize && !rd_error && !wr_error) begin
+            level_q <= level_q + 2'd1;
+          end
+        end
+        StResults: begin
+          if (wr_error) err_q[5] <= 1'b1;
+          if (wr_done) begin
+            count_q <= wr_words / 32'd6;
+            if (wr_overflow) err_q[6] <= 1'b1;
+          end
+        end
+        StAbort: begin
+          if (rd_error) err_q[4] <= 1'b1;
+          if (wr_error) err_q[5] <= 1'b1;
+        end
+        default: begin
+        end
+      endcase
+    end
+  end
+
+  // The setup, and the level sizes and scratch offsets, one step a cycle.
+  always_ff @(posedge clk_i) begin
+    unique case (state_q)
+      StIdle: begin
+        if (start_i) begin
+          img_base_q   <= image_base_i;
+          img_stride_q <= image_stride_i;
+          scr_base_q   <= scratch_base_i;
+          scr_size_q   <= scratch_size_i;
+          res_base_q   <= result_base_i;
+          res_size_q   <= result_size_i;
+          w0_q         <= image_width_i;
+          h0_q         <= image_height_i;
+          n_q          <= max_features_i;
+          t_hi_q       <= thresh_hi_i;
+          t_lo_q       <= thresh_lo_i;
+          w_q[CoordW*0 +: CoordW]       <= CoordW'(image_width_i);
+          h_q[CoordW*0 +: CoordW]       <= CoordW'(image_height_i);
+        end
+      end
+      StSize1: begin
+        w_q[CoordW*1 +: CoordW] <= eslam_pkg::next_level_extent(w_q[CoordW*0 +: CoordW]);
+        h_q[CoordW*1 +: CoordW] <= eslam_pkg::next_level_extent(h_q[CoordW*0 +: CoordW]);
+        off_q[32*0 +: 32] <= 32'd0;
+        off_q[32*1 +: 32] <= 32'd0;
+      end
+      StSize2: begin
+        w_q[CoordW*2 +: CoordW] <= eslam_pkg::next_level_extent(w_q[CoordW*1 +: CoordW]);
+        h_q[CoordW*2 +: CoordW] <= eslam_pkg::next_level_extent(h_q[CoordW*1 +: CoordW]);
+        off_q[32*2 +: 32] <= 32'(stride8(w_q[CoordW*1 +: CoordW])) * 32'(h_q[CoordW*1 +: CoordW]);
+      end
+      StSize3: begin
+        w_q[CoordW*3 +: CoordW] <= eslam_pkg::next_level_extent(w_q[CoordW*2 +: CoordW]);
+        h_q[CoordW*3 +: CoordW] <= eslam_pkg::next_level_extent(h_q[CoordW*2 +: CoordW]);
+        off_q[32*3 +: 32] <= off_q[32*2 +: 32] + 32'(stride8(w_q[CoordW*2 +: CoordW])) * 32'(h_q[CoordW*2 +: CoordW]);
+      end
+      default: begin
+      end
+    endcase
+  end
+
+  // Scratch bytes the levels 1..3 need.
+  assign need_now = off_q[32*3 +: 32] + 32'(stride8(w_q[CoordW*3 +: CoordW])) * 32'(h_q[CoordW*3 +: CoordW]);
+
+  assign busy_o          = state_q != StIdle;
+  assign done_o          = state_q == StDone;
+  assign error_o         = err_q;
+  assign feature_count_o = count_q;
+  assign cycles_o        = cycles_q;
+
+  logic unused_setup;
+  assign unused_setup = ^{w0_q, h0_q, hp_count, n_q[11]};
+
+endmodule
