@@ -19,6 +19,7 @@ package eslam_pkg;
   localparam int IMAGE_MIN_HEIGHT = 64;  // smallest image height
   localparam int IMAGE_MAX_WIDTH = 1280;  // largest image width
   localparam int IMAGE_MAX_HEIGHT = 1024;  // largest image height
+  localparam int BUFFER_ALIGN_BYTES = 8;  // image/scratch/result bases and the stride are multiples of this
 
   // RS-BRIEF, seed 20190602: test i = 8k + j is seed pair j rotated by k * 11.25 degrees.
   // Test i sits in bits [20*i +: 20] as {dy, dx, sy, sx}, 5-bit two's complement each;
@@ -322,5 +323,128 @@ package eslam_pkg;
     prod = 30'(num) * 30'd43691;
     next_level_extent = 11'(prod >> 18);
   endfunction
+
+  // Register map of the AXI4-Lite slave (eslam_regfile; sw/common/tables.h kReg*):
+  // REG_X is the byte offset, REG_X_RESET the reset value, bits [REG_X_BITS-1:0] are
+  // implemented (the rest read 0); a field is [REG_X_F_LSB +: REG_X_F_BITS].
+  localparam int REG_ADDR_BITS = 12;
+  // ID (RO): device identifier, "ESLM" in ASCII
+  localparam logic [REG_ADDR_BITS-1:0] REG_ID = 12'h000;
+  localparam logic [31:0] REG_ID_RESET = 32'h45534c4d;
+  localparam int REG_ID_BITS = 32;
+  // VERSION (RO): register-map version: a driver needs the same MAJOR
+  localparam logic [REG_ADDR_BITS-1:0] REG_VERSION = 12'h004;
+  localparam logic [31:0] REG_VERSION_RESET = 32'h00010000;
+  localparam int REG_VERSION_BITS = 32;
+  localparam int REG_VERSION_MINOR_LSB = 0;  // compatible additions
+  localparam int REG_VERSION_MINOR_BITS = 16;
+  localparam int REG_VERSION_MAJOR_LSB = 16;  // incompatible changes
+  localparam int REG_VERSION_MAJOR_BITS = 16;
+  // CTRL (WO): control: write 1 to START a run (ignored while busy)
+  localparam logic [REG_ADDR_BITS-1:0] REG_CTRL = 12'h008;
+  localparam logic [31:0] REG_CTRL_RESET = 32'h00000000;
+  localparam int REG_CTRL_BITS = 1;
+  localparam int REG_CTRL_START_LSB = 0;  // pulse: start an extraction with the current configuration
+  localparam int REG_CTRL_START_BITS = 1;
+  // STATUS (RO): run status
+  localparam logic [REG_ADDR_BITS-1:0] REG_STATUS = 12'h00c;
+  localparam logic [31:0] REG_STATUS_RESET = 32'h00000000;
+  localparam int REG_STATUS_BITS = 3;
+  localparam int REG_STATUS_BUSY_LSB = 0;  // a run is in progress
+  localparam int REG_STATUS_BUSY_BITS = 1;
+  localparam int REG_STATUS_DONE_LSB = 1;  // the last run finished; cleared by START
+  localparam int REG_STATUS_DONE_BITS = 1;
+  localparam int REG_STATUS_ERROR_LSB = 2;  // some ERROR_FLAGS bit is set
+  localparam int REG_STATUS_ERROR_BITS = 1;
+  // IRQ_ENABLE (RW): interrupt enables: irq = |(IRQ_STATUS & IRQ_ENABLE)
+  localparam logic [REG_ADDR_BITS-1:0] REG_IRQ_ENABLE = 12'h010;
+  localparam logic [31:0] REG_IRQ_ENABLE_RESET = 32'h00000000;
+  localparam int REG_IRQ_ENABLE_BITS = 2;
+  localparam int REG_IRQ_ENABLE_DONE_LSB = 0;  // interrupt when a run finishes
+  localparam int REG_IRQ_ENABLE_DONE_BITS = 1;
+  localparam int REG_IRQ_ENABLE_ERROR_LSB = 1;  // interrupt on an error
+  localparam int REG_IRQ_ENABLE_ERROR_BITS = 1;
+  // IRQ_STATUS (W1C): interrupt events, write 1 to clear
+  localparam logic [REG_ADDR_BITS-1:0] REG_IRQ_STATUS = 12'h014;
+  localparam logic [31:0] REG_IRQ_STATUS_RESET = 32'h00000000;
+  localparam int REG_IRQ_STATUS_BITS = 2;
+  localparam int REG_IRQ_STATUS_DONE_LSB = 0;  // a run finished
+  localparam int REG_IRQ_STATUS_DONE_BITS = 1;
+  localparam int REG_IRQ_STATUS_ERROR_LSB = 1;  // an error flag was raised
+  localparam int REG_IRQ_STATUS_ERROR_BITS = 1;
+  // ERROR_FLAGS (RO): why the last run failed; cleared by START
+  localparam logic [REG_ADDR_BITS-1:0] REG_ERROR_FLAGS = 12'h018;
+  localparam logic [31:0] REG_ERROR_FLAGS_RESET = 32'h00000000;
+  localparam int REG_ERROR_FLAGS_BITS = 9;
+  localparam int REG_ERROR_FLAGS_BAD_SIZE_LSB = 0;  // IMAGE_WIDTH or IMAGE_HEIGHT outside the supported range
+  localparam int REG_ERROR_FLAGS_BAD_SIZE_BITS = 1;
+  localparam int REG_ERROR_FLAGS_BAD_ALIGN_LSB = 1;  // a base address or the stride is not a multiple of BUFFER_ALIGN_BYTES
+  localparam int REG_ERROR_FLAGS_BAD_ALIGN_BITS = 1;
+  localparam int REG_ERROR_FLAGS_BAD_N_LSB = 2;  // MAX_FEATURES outside 1..MAX_FEATURES
+  localparam int REG_ERROR_FLAGS_BAD_N_BITS = 1;
+  localparam int REG_ERROR_FLAGS_BAD_THRESHOLD_LSB = 3;  // fallback FAST threshold above the main one
+  localparam int REG_ERROR_FLAGS_BAD_THRESHOLD_BITS = 1;
+  localparam int REG_ERROR_FLAGS_AXI_READ_ERROR_LSB = 4;  // a memory read answered SLVERR or DECERR
+  localparam int REG_ERROR_FLAGS_AXI_READ_ERROR_BITS = 1;
+  localparam int REG_ERROR_FLAGS_AXI_WRITE_ERROR_LSB = 5;  // a memory write answered SLVERR or DECERR
+  localparam int REG_ERROR_FLAGS_AXI_WRITE_ERROR_BITS = 1;
+  localparam int REG_ERROR_FLAGS_RESULT_TRUNCATED_LSB = 6;  // RESULT_SIZE too small for the records; FEATURE_COUNT were written
+  localparam int REG_ERROR_FLAGS_RESULT_TRUNCATED_BITS = 1;
+  localparam int REG_ERROR_FLAGS_START_WHILE_BUSY_LSB = 7;  // START written during a run (ignored)
+  localparam int REG_ERROR_FLAGS_START_WHILE_BUSY_BITS = 1;
+  localparam int REG_ERROR_FLAGS_SCRATCH_TOO_SMALL_LSB = 8;  // SCRATCH_SIZE too small for the image
+  localparam int REG_ERROR_FLAGS_SCRATCH_TOO_SMALL_BITS = 1;
+  // IMAGE_BASE (RW): byte address of pixel (0, 0)
+  localparam logic [REG_ADDR_BITS-1:0] REG_IMAGE_BASE = 12'h020;
+  localparam logic [31:0] REG_IMAGE_BASE_RESET = 32'h00000000;
+  localparam int REG_IMAGE_BASE_BITS = 32;
+  // IMAGE_STRIDE (RW): bytes from one image row to the next
+  localparam logic [REG_ADDR_BITS-1:0] REG_IMAGE_STRIDE = 12'h024;
+  localparam logic [31:0] REG_IMAGE_STRIDE_RESET = 32'h00000000;
+  localparam int REG_IMAGE_STRIDE_BITS = 16;
+  // IMAGE_WIDTH (RW): image width in pixels (the core checks the range)
+  localparam logic [REG_ADDR_BITS-1:0] REG_IMAGE_WIDTH = 12'h028;
+  localparam logic [31:0] REG_IMAGE_WIDTH_RESET = 32'h00000000;
+  localparam int REG_IMAGE_WIDTH_BITS = 12;
+  // IMAGE_HEIGHT (RW): image height in pixels (the core checks the range)
+  localparam logic [REG_ADDR_BITS-1:0] REG_IMAGE_HEIGHT = 12'h02c;
+  localparam logic [31:0] REG_IMAGE_HEIGHT_RESET = 32'h00000000;
+  localparam int REG_IMAGE_HEIGHT_BITS = 12;
+  // SCRATCH_BASE (RW): byte address of the core's scratch buffer
+  localparam logic [REG_ADDR_BITS-1:0] REG_SCRATCH_BASE = 12'h030;
+  localparam logic [31:0] REG_SCRATCH_BASE_RESET = 32'h00000000;
+  localparam int REG_SCRATCH_BASE_BITS = 32;
+  // SCRATCH_SIZE (RW): bytes of scratch buffer
+  localparam logic [REG_ADDR_BITS-1:0] REG_SCRATCH_SIZE = 12'h034;
+  localparam logic [31:0] REG_SCRATCH_SIZE_RESET = 32'h00000000;
+  localparam int REG_SCRATCH_SIZE_BITS = 32;
+  // RESULT_BASE (RW): byte address of the feature records
+  localparam logic [REG_ADDR_BITS-1:0] REG_RESULT_BASE = 12'h038;
+  localparam logic [31:0] REG_RESULT_BASE_RESET = 32'h00000000;
+  localparam int REG_RESULT_BASE_BITS = 32;
+  // RESULT_SIZE (RW): bytes of result buffer
+  localparam logic [REG_ADDR_BITS-1:0] REG_RESULT_SIZE = 12'h03c;
+  localparam logic [31:0] REG_RESULT_SIZE_RESET = 32'h00000000;
+  localparam int REG_RESULT_SIZE_BITS = 32;
+  // FAST_THRESHOLD (RW): FAST-9 thresholds
+  localparam logic [REG_ADDR_BITS-1:0] REG_FAST_THRESHOLD = 12'h040;
+  localparam logic [31:0] REG_FAST_THRESHOLD_RESET = 32'h00000714;
+  localparam int REG_FAST_THRESHOLD_BITS = 16;
+  localparam int REG_FAST_THRESHOLD_MAIN_LSB = 0;  // main threshold t_hi (strong corners)
+  localparam int REG_FAST_THRESHOLD_MAIN_BITS = 8;
+  localparam int REG_FAST_THRESHOLD_FALLBACK_LSB = 8;  // fallback threshold t_lo <= t_hi (weak corners)
+  localparam int REG_FAST_THRESHOLD_FALLBACK_BITS = 8;
+  // MAX_FEATURES (RW): N: features to keep, 1..MAX_FEATURES
+  localparam logic [REG_ADDR_BITS-1:0] REG_MAX_FEATURES = 12'h044;
+  localparam logic [31:0] REG_MAX_FEATURES_RESET = 32'h00000400;
+  localparam int REG_MAX_FEATURES_BITS = 12;
+  // FEATURE_COUNT (RO): records the last run wrote
+  localparam logic [REG_ADDR_BITS-1:0] REG_FEATURE_COUNT = 12'h048;
+  localparam logic [31:0] REG_FEATURE_COUNT_RESET = 32'h00000000;
+  localparam int REG_FEATURE_COUNT_BITS = 12;
+  // CYCLES (RO): clock cycles of the last run, START to done
+  localparam logic [REG_ADDR_BITS-1:0] REG_CYCLES = 12'h04c;
+  localparam logic [31:0] REG_CYCLES_RESET = 32'h00000000;
+  localparam int REG_CYCLES_BITS = 32;
 
 endpackage

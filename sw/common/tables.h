@@ -23,6 +23,7 @@ inline constexpr int kImageMinWidth = 64;  // smallest image width
 inline constexpr int kImageMinHeight = 64;  // smallest image height
 inline constexpr int kImageMaxWidth = 1280;  // largest image width
 inline constexpr int kImageMaxHeight = 1024;  // largest image height
+inline constexpr int kBufferAlignBytes = 8;  // image/scratch/result bases and the stride are multiples of this
 
 // RS-BRIEF, seed 20190602. Test 8k + j = seed pair j rotated by k * 11.25 degrees:
 // {sx, sy, dx, dy}; bit = S(p + (sx, sy)) > S(p + (dx, dy)) on the smoothed image.
@@ -1145,5 +1146,214 @@ inline constexpr int kMatchRecordBestIndexOffset = 0;  // 4 bytes: index of the 
 inline constexpr int kMatchRecordBestDistanceOffset = 4;  // 2 bytes: its Hamming distance, 0xFFFF for an empty map
 inline constexpr int kMatchRecordSecondDistanceOffset = 6;  // 2 bytes: second-best distance, 0xFFFF with fewer than two map entries
 inline constexpr int kMatchRecordBytes = 8;
+
+// Register map of the AXI4-Lite slave (rtl/eslam_regfile.sv; driver: sw/driver/).
+// 32-bit registers at byte offsets; bits outside kReg<Name>Mask read 0.
+// RO: writes ignored. RW: byte strobes apply. W1C: a written 1 clears the bit.
+// WO: a written 1 pulses the core; reads 0. Unmapped or misaligned: SLVERR.
+// 0x080..0x0FF is reserved for the matcher.
+enum class RegAccess : uint8_t { kReadOnly, kReadWrite, kWriteOneToClear, kWritePulse };
+struct RegisterInfo {
+  const char* name;
+  uint32_t offset;
+  RegAccess access;
+  uint32_t reset;
+  uint32_t mask;  // implemented bits
+  const char* doc;
+};
+struct RegisterField {
+  const char* reg;
+  const char* name;
+  int lsb;
+  uint32_t mask;  // in place
+  const char* doc;
+};
+
+inline constexpr int kRegAddrBits = 12;
+
+// ID (RO): device identifier, "ESLM" in ASCII
+inline constexpr uint32_t kRegId = 0x000;
+inline constexpr uint32_t kRegIdReset = 0x45534c4du;
+inline constexpr uint32_t kRegIdMask = 0xffffffffu;
+
+// VERSION (RO): register-map version: a driver needs the same MAJOR
+inline constexpr uint32_t kRegVersion = 0x004;
+inline constexpr uint32_t kRegVersionReset = 0x00010000u;
+inline constexpr uint32_t kRegVersionMask = 0xffffffffu;
+inline constexpr int kRegVersionMinorLsb = 0;  // compatible additions
+inline constexpr uint32_t kRegVersionMinorMask = 0x0000ffffu;
+inline constexpr int kRegVersionMajorLsb = 16;  // incompatible changes
+inline constexpr uint32_t kRegVersionMajorMask = 0xffff0000u;
+
+// CTRL (WO): control: write 1 to START a run (ignored while busy)
+inline constexpr uint32_t kRegCtrl = 0x008;
+inline constexpr uint32_t kRegCtrlReset = 0x00000000u;
+inline constexpr uint32_t kRegCtrlMask = 0x00000001u;
+inline constexpr int kRegCtrlStartLsb = 0;  // pulse: start an extraction with the current configuration
+inline constexpr uint32_t kRegCtrlStartMask = 0x00000001u;
+
+// STATUS (RO): run status
+inline constexpr uint32_t kRegStatus = 0x00c;
+inline constexpr uint32_t kRegStatusReset = 0x00000000u;
+inline constexpr uint32_t kRegStatusMask = 0x00000007u;
+inline constexpr int kRegStatusBusyLsb = 0;  // a run is in progress
+inline constexpr uint32_t kRegStatusBusyMask = 0x00000001u;
+inline constexpr int kRegStatusDoneLsb = 1;  // the last run finished; cleared by START
+inline constexpr uint32_t kRegStatusDoneMask = 0x00000002u;
+inline constexpr int kRegStatusErrorLsb = 2;  // some ERROR_FLAGS bit is set
+inline constexpr uint32_t kRegStatusErrorMask = 0x00000004u;
+
+// IRQ_ENABLE (RW): interrupt enables: irq = |(IRQ_STATUS & IRQ_ENABLE)
+inline constexpr uint32_t kRegIrqEnable = 0x010;
+inline constexpr uint32_t kRegIrqEnableReset = 0x00000000u;
+inline constexpr uint32_t kRegIrqEnableMask = 0x00000003u;
+inline constexpr int kRegIrqEnableDoneLsb = 0;  // interrupt when a run finishes
+inline constexpr uint32_t kRegIrqEnableDoneMask = 0x00000001u;
+inline constexpr int kRegIrqEnableErrorLsb = 1;  // interrupt on an error
+inline constexpr uint32_t kRegIrqEnableErrorMask = 0x00000002u;
+
+// IRQ_STATUS (W1C): interrupt events, write 1 to clear
+inline constexpr uint32_t kRegIrqStatus = 0x014;
+inline constexpr uint32_t kRegIrqStatusReset = 0x00000000u;
+inline constexpr uint32_t kRegIrqStatusMask = 0x00000003u;
+inline constexpr int kRegIrqStatusDoneLsb = 0;  // a run finished
+inline constexpr uint32_t kRegIrqStatusDoneMask = 0x00000001u;
+inline constexpr int kRegIrqStatusErrorLsb = 1;  // an error flag was raised
+inline constexpr uint32_t kRegIrqStatusErrorMask = 0x00000002u;
+
+// ERROR_FLAGS (RO): why the last run failed; cleared by START
+inline constexpr uint32_t kRegErrorFlags = 0x018;
+inline constexpr uint32_t kRegErrorFlagsReset = 0x00000000u;
+inline constexpr uint32_t kRegErrorFlagsMask = 0x000001ffu;
+inline constexpr int kRegErrorFlagsBadSizeLsb = 0;  // IMAGE_WIDTH or IMAGE_HEIGHT outside the supported range
+inline constexpr uint32_t kRegErrorFlagsBadSizeMask = 0x00000001u;
+inline constexpr int kRegErrorFlagsBadAlignLsb = 1;  // a base address or the stride is not a multiple of BUFFER_ALIGN_BYTES
+inline constexpr uint32_t kRegErrorFlagsBadAlignMask = 0x00000002u;
+inline constexpr int kRegErrorFlagsBadNLsb = 2;  // MAX_FEATURES outside 1..MAX_FEATURES
+inline constexpr uint32_t kRegErrorFlagsBadNMask = 0x00000004u;
+inline constexpr int kRegErrorFlagsBadThresholdLsb = 3;  // fallback FAST threshold above the main one
+inline constexpr uint32_t kRegErrorFlagsBadThresholdMask = 0x00000008u;
+inline constexpr int kRegErrorFlagsAxiReadErrorLsb = 4;  // a memory read answered SLVERR or DECERR
+inline constexpr uint32_t kRegErrorFlagsAxiReadErrorMask = 0x00000010u;
+inline constexpr int kRegErrorFlagsAxiWriteErrorLsb = 5;  // a memory write answered SLVERR or DECERR
+inline constexpr uint32_t kRegErrorFlagsAxiWriteErrorMask = 0x00000020u;
+inline constexpr int kRegErrorFlagsResultTruncatedLsb = 6;  // RESULT_SIZE too small for the records; FEATURE_COUNT were written
+inline constexpr uint32_t kRegErrorFlagsResultTruncatedMask = 0x00000040u;
+inline constexpr int kRegErrorFlagsStartWhileBusyLsb = 7;  // START written during a run (ignored)
+inline constexpr uint32_t kRegErrorFlagsStartWhileBusyMask = 0x00000080u;
+inline constexpr int kRegErrorFlagsScratchTooSmallLsb = 8;  // SCRATCH_SIZE too small for the image
+inline constexpr uint32_t kRegErrorFlagsScratchTooSmallMask = 0x00000100u;
+
+// IMAGE_BASE (RW): byte address of pixel (0, 0)
+inline constexpr uint32_t kRegImageBase = 0x020;
+inline constexpr uint32_t kRegImageBaseReset = 0x00000000u;
+inline constexpr uint32_t kRegImageBaseMask = 0xffffffffu;
+
+// IMAGE_STRIDE (RW): bytes from one image row to the next
+inline constexpr uint32_t kRegImageStride = 0x024;
+inline constexpr uint32_t kRegImageStrideReset = 0x00000000u;
+inline constexpr uint32_t kRegImageStrideMask = 0x0000ffffu;
+
+// IMAGE_WIDTH (RW): image width in pixels (the core checks the range)
+inline constexpr uint32_t kRegImageWidth = 0x028;
+inline constexpr uint32_t kRegImageWidthReset = 0x00000000u;
+inline constexpr uint32_t kRegImageWidthMask = 0x00000fffu;
+
+// IMAGE_HEIGHT (RW): image height in pixels (the core checks the range)
+inline constexpr uint32_t kRegImageHeight = 0x02c;
+inline constexpr uint32_t kRegImageHeightReset = 0x00000000u;
+inline constexpr uint32_t kRegImageHeightMask = 0x00000fffu;
+
+// SCRATCH_BASE (RW): byte address of the core's scratch buffer
+inline constexpr uint32_t kRegScratchBase = 0x030;
+inline constexpr uint32_t kRegScratchBaseReset = 0x00000000u;
+inline constexpr uint32_t kRegScratchBaseMask = 0xffffffffu;
+
+// SCRATCH_SIZE (RW): bytes of scratch buffer
+inline constexpr uint32_t kRegScratchSize = 0x034;
+inline constexpr uint32_t kRegScratchSizeReset = 0x00000000u;
+inline constexpr uint32_t kRegScratchSizeMask = 0xffffffffu;
+
+// RESULT_BASE (RW): byte address of the feature records
+inline constexpr uint32_t kRegResultBase = 0x038;
+inline constexpr uint32_t kRegResultBaseReset = 0x00000000u;
+inline constexpr uint32_t kRegResultBaseMask = 0xffffffffu;
+
+// RESULT_SIZE (RW): bytes of result buffer
+inline constexpr uint32_t kRegResultSize = 0x03c;
+inline constexpr uint32_t kRegResultSizeReset = 0x00000000u;
+inline constexpr uint32_t kRegResultSizeMask = 0xffffffffu;
+
+// FAST_THRESHOLD (RW): FAST-9 thresholds
+inline constexpr uint32_t kRegFastThreshold = 0x040;
+inline constexpr uint32_t kRegFastThresholdReset = 0x00000714u;
+inline constexpr uint32_t kRegFastThresholdMask = 0x0000ffffu;
+inline constexpr int kRegFastThresholdMainLsb = 0;  // main threshold t_hi (strong corners)
+inline constexpr uint32_t kRegFastThresholdMainMask = 0x000000ffu;
+inline constexpr int kRegFastThresholdFallbackLsb = 8;  // fallback threshold t_lo <= t_hi (weak corners)
+inline constexpr uint32_t kRegFastThresholdFallbackMask = 0x0000ff00u;
+
+// MAX_FEATURES (RW): N: features to keep, 1..MAX_FEATURES
+inline constexpr uint32_t kRegMaxFeatures = 0x044;
+inline constexpr uint32_t kRegMaxFeaturesReset = 0x00000400u;
+inline constexpr uint32_t kRegMaxFeaturesMask = 0x00000fffu;
+
+// FEATURE_COUNT (RO): records the last run wrote
+inline constexpr uint32_t kRegFeatureCount = 0x048;
+inline constexpr uint32_t kRegFeatureCountReset = 0x00000000u;
+inline constexpr uint32_t kRegFeatureCountMask = 0x00000fffu;
+
+// CYCLES (RO): clock cycles of the last run, START to done
+inline constexpr uint32_t kRegCycles = 0x04c;
+inline constexpr uint32_t kRegCyclesReset = 0x00000000u;
+inline constexpr uint32_t kRegCyclesMask = 0xffffffffu;
+
+// Every register, in offset order.
+inline constexpr RegisterInfo kRegisters[] = {
+    {"ID", 0x000, RegAccess::kReadOnly, 0x45534c4du, 0xffffffffu, "device identifier, \"ESLM\" in ASCII"},
+    {"VERSION", 0x004, RegAccess::kReadOnly, 0x00010000u, 0xffffffffu, "register-map version: a driver needs the same MAJOR"},
+    {"CTRL", 0x008, RegAccess::kWritePulse, 0x00000000u, 0x00000001u, "control: write 1 to START a run (ignored while busy)"},
+    {"STATUS", 0x00c, RegAccess::kReadOnly, 0x00000000u, 0x00000007u, "run status"},
+    {"IRQ_ENABLE", 0x010, RegAccess::kReadWrite, 0x00000000u, 0x00000003u, "interrupt enables: irq = |(IRQ_STATUS & IRQ_ENABLE)"},
+    {"IRQ_STATUS", 0x014, RegAccess::kWriteOneToClear, 0x00000000u, 0x00000003u, "interrupt events, write 1 to clear"},
+    {"ERROR_FLAGS", 0x018, RegAccess::kReadOnly, 0x00000000u, 0x000001ffu, "why the last run failed; cleared by START"},
+    {"IMAGE_BASE", 0x020, RegAccess::kReadWrite, 0x00000000u, 0xffffffffu, "byte address of pixel (0, 0)"},
+    {"IMAGE_STRIDE", 0x024, RegAccess::kReadWrite, 0x00000000u, 0x0000ffffu, "bytes from one image row to the next"},
+    {"IMAGE_WIDTH", 0x028, RegAccess::kReadWrite, 0x00000000u, 0x00000fffu, "image width in pixels (the core checks the range)"},
+    {"IMAGE_HEIGHT", 0x02c, RegAccess::kReadWrite, 0x00000000u, 0x00000fffu, "image height in pixels (the core checks the range)"},
+    {"SCRATCH_BASE", 0x030, RegAccess::kReadWrite, 0x00000000u, 0xffffffffu, "byte address of the core's scratch buffer"},
+    {"SCRATCH_SIZE", 0x034, RegAccess::kReadWrite, 0x00000000u, 0xffffffffu, "bytes of scratch buffer"},
+    {"RESULT_BASE", 0x038, RegAccess::kReadWrite, 0x00000000u, 0xffffffffu, "byte address of the feature records"},
+    {"RESULT_SIZE", 0x03c, RegAccess::kReadWrite, 0x00000000u, 0xffffffffu, "bytes of result buffer"},
+    {"FAST_THRESHOLD", 0x040, RegAccess::kReadWrite, 0x00000714u, 0x0000ffffu, "FAST-9 thresholds"},
+    {"MAX_FEATURES", 0x044, RegAccess::kReadWrite, 0x00000400u, 0x00000fffu, "N: features to keep, 1..MAX_FEATURES"},
+    {"FEATURE_COUNT", 0x048, RegAccess::kReadOnly, 0x00000000u, 0x00000fffu, "records the last run wrote"},
+    {"CYCLES", 0x04c, RegAccess::kReadOnly, 0x00000000u, 0xffffffffu, "clock cycles of the last run, START to done"},
+};
+
+// Every named bit range, by register.
+inline constexpr RegisterField kRegisterFields[] = {
+    {"VERSION", "MINOR", 0, 0x0000ffffu, "compatible additions"},
+    {"VERSION", "MAJOR", 16, 0xffff0000u, "incompatible changes"},
+    {"CTRL", "START", 0, 0x00000001u, "pulse: start an extraction with the current configuration"},
+    {"STATUS", "BUSY", 0, 0x00000001u, "a run is in progress"},
+    {"STATUS", "DONE", 1, 0x00000002u, "the last run finished; cleared by START"},
+    {"STATUS", "ERROR", 2, 0x00000004u, "some ERROR_FLAGS bit is set"},
+    {"IRQ_ENABLE", "DONE", 0, 0x00000001u, "interrupt when a run finishes"},
+    {"IRQ_ENABLE", "ERROR", 1, 0x00000002u, "interrupt on an error"},
+    {"IRQ_STATUS", "DONE", 0, 0x00000001u, "a run finished"},
+    {"IRQ_STATUS", "ERROR", 1, 0x00000002u, "an error flag was raised"},
+    {"ERROR_FLAGS", "BAD_SIZE", 0, 0x00000001u, "IMAGE_WIDTH or IMAGE_HEIGHT outside the supported range"},
+    {"ERROR_FLAGS", "BAD_ALIGN", 1, 0x00000002u, "a base address or the stride is not a multiple of BUFFER_ALIGN_BYTES"},
+    {"ERROR_FLAGS", "BAD_N", 2, 0x00000004u, "MAX_FEATURES outside 1..MAX_FEATURES"},
+    {"ERROR_FLAGS", "BAD_THRESHOLD", 3, 0x00000008u, "fallback FAST threshold above the main one"},
+    {"ERROR_FLAGS", "AXI_READ_ERROR", 4, 0x00000010u, "a memory read answered SLVERR or DECERR"},
+    {"ERROR_FLAGS", "AXI_WRITE_ERROR", 5, 0x00000020u, "a memory write answered SLVERR or DECERR"},
+    {"ERROR_FLAGS", "RESULT_TRUNCATED", 6, 0x00000040u, "RESULT_SIZE too small for the records; FEATURE_COUNT were written"},
+    {"ERROR_FLAGS", "START_WHILE_BUSY", 7, 0x00000080u, "START written during a run (ignored)"},
+    {"ERROR_FLAGS", "SCRATCH_TOO_SMALL", 8, 0x00000100u, "SCRATCH_SIZE too small for the image"},
+    {"FAST_THRESHOLD", "MAIN", 0, 0x000000ffu, "main threshold t_hi (strong corners)"},
+    {"FAST_THRESHOLD", "FALLBACK", 8, 0x0000ff00u, "fallback threshold t_lo <= t_hi (weak corners)"},
+};
 
 }  // namespace eslam::tables

@@ -1,3 +1,4 @@
+#include <iomanip>
 #include <sstream>
 
 #include "gen/emit.h"
@@ -41,6 +42,91 @@ void emit_record(std::ostringstream& o, const std::string& prefix, const std::ve
   o << "inline constexpr int k" << prefix << "Bytes = " << offset / 8 << ";\n";
 }
 
+std::string hex32(uint32_t v, int digits = 8) {
+  std::ostringstream o;
+  o << "0x" << std::hex << std::setw(digits) << std::setfill('0') << v;
+  return o.str();
+}
+
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+uint32_t low_mask(int bits) { return bits >= 32 ? 0xFFFFFFFFu : (1u << bits) - 1u; }
+
+const char* access_name(Access a) {
+  switch (a) {
+    case Access::kReadOnly:
+      return "RO";
+    case Access::kReadWrite:
+      return "RW";
+    case Access::kWriteOneToClear:
+      return "W1C";
+    case Access::kWritePulse:
+      return "WO";
+  }
+  return "?";
+}
+
+const char* access_enum(Access a) {
+  switch (a) {
+    case Access::kReadOnly:
+      return "RegAccess::kReadOnly";
+    case Access::kReadWrite:
+      return "RegAccess::kReadWrite";
+    case Access::kWriteOneToClear:
+      return "RegAccess::kWriteOneToClear";
+    case Access::kWritePulse:
+      return "RegAccess::kWritePulse";
+  }
+  return "?";
+}
+
+void emit_registers(std::ostringstream& o, const Tables& t) {
+  o << "// Register map of the AXI4-Lite slave (rtl/eslam_regfile.sv; driver: sw/driver/).\n"
+       "// 32-bit registers at byte offsets; bits outside kReg<Name>Mask read 0.\n"
+       "// RO: writes ignored. RW: byte strobes apply. W1C: a written 1 clears the bit.\n"
+       "// WO: a written 1 pulses the core; reads 0. Unmapped or misaligned: SLVERR.\n"
+       "// 0x080..0x0FF is reserved for the matcher.\n"
+       "enum class RegAccess : uint8_t { kReadOnly, kReadWrite, kWriteOneToClear, kWritePulse };\n"
+       "struct RegisterInfo {\n  const char* name;\n  uint32_t offset;\n  RegAccess access;\n"
+       "  uint32_t reset;\n  uint32_t mask;  // implemented bits\n  const char* doc;\n};\n"
+       "struct RegisterField {\n  const char* reg;\n  const char* name;\n  int lsb;\n"
+       "  uint32_t mask;  // in place\n  const char* doc;\n};\n\n"
+       "inline constexpr int kRegAddrBits = "
+    << t.reg_addr_bits << ";\n";
+  for (const Register& r : t.registers) {
+    const std::string n = "kReg" + camel(r.name);
+    o << "\n// " << r.name << " (" << access_name(r.access) << "): " << r.doc << "\n"
+      << "inline constexpr uint32_t " << n << " = " << hex32(r.offset, 3) << ";\n"
+      << "inline constexpr uint32_t " << n << "Reset = " << hex32(r.reset) << "u;\n"
+      << "inline constexpr uint32_t " << n << "Mask = " << hex32(low_mask(r.bits)) << "u;\n";
+    for (const RegField& f : r.fields) {
+      const std::string fn = n + camel(f.name);
+      o << "inline constexpr int " << fn << "Lsb = " << f.lsb << ";  // " << f.doc << "\n"
+        << "inline constexpr uint32_t " << fn << "Mask = " << hex32(low_mask(f.bits) << f.lsb)
+        << "u;\n";
+    }
+  }
+  o << "\n// Every register, in offset order.\ninline constexpr RegisterInfo kRegisters[] = {\n";
+  for (const Register& r : t.registers)
+    o << "    {" << quoted(r.name) << ", " << hex32(r.offset, 3) << ", " << access_enum(r.access)
+      << ", " << hex32(r.reset) << "u, " << hex32(low_mask(r.bits)) << "u, " << quoted(r.doc)
+      << "},\n";
+  o << "};\n\n// Every named bit range, by register.\ninline constexpr RegisterField "
+       "kRegisterFields[] = {\n";
+  for (const Register& r : t.registers)
+    for (const RegField& f : r.fields)
+      o << "    {" << quoted(r.name) << ", " << quoted(f.name) << ", " << f.lsb << ", "
+        << hex32(low_mask(f.bits) << f.lsb) << "u, " << quoted(f.doc) << "},\n";
+  o << "};\n";
+}
+
 }  // namespace
 
 std::string emit_cpp(const Tables& t) {
@@ -82,6 +168,8 @@ std::string emit_cpp(const Tables& t) {
   emit_record(o, "FeatureRecord", t.feature_record);
   o << "\n// Match record (little-endian; byte offsets).\n";
   emit_record(o, "MatchRecord", t.match_record);
+  o << "\n";
+  emit_registers(o, t);
   o << "\n}  // namespace eslam::tables\n";
   return o.str();
 }

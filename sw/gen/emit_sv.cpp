@@ -19,6 +19,45 @@ void emit_struct(std::ostringstream& o, const std::string& name, const std::vect
   o << "  } " << name << "_t;\n";
 }
 
+const char* access_name(Access a) {
+  switch (a) {
+    case Access::kReadOnly:
+      return "RO";
+    case Access::kReadWrite:
+      return "RW";
+    case Access::kWriteOneToClear:
+      return "W1C";
+    case Access::kWritePulse:
+      return "WO";
+  }
+  return "?";
+}
+
+std::string hex(uint32_t v, int digits) {
+  std::ostringstream o;
+  o << std::hex << std::setw(digits) << std::setfill('0') << v;
+  return o.str();
+}
+
+void emit_registers(std::ostringstream& o, const Tables& t) {
+  o << "\n  // Register map of the AXI4-Lite slave (eslam_regfile; sw/common/tables.h kReg*):\n"
+       "  // REG_X is the byte offset, REG_X_RESET the reset value, bits [REG_X_BITS-1:0] are\n"
+       "  // implemented (the rest read 0); a field is [REG_X_F_LSB +: REG_X_F_BITS].\n"
+       "  localparam int REG_ADDR_BITS = "
+    << t.reg_addr_bits << ";\n";
+  for (const Register& r : t.registers) {
+    o << "  // " << r.name << " (" << access_name(r.access) << "): " << r.doc << "\n"
+      << "  localparam logic [REG_ADDR_BITS-1:0] REG_" << r.name << " = " << t.reg_addr_bits << "'h"
+      << hex(r.offset, 3) << ";\n"
+      << "  localparam logic [31:0] REG_" << r.name << "_RESET = 32'h" << hex(r.reset, 8) << ";\n"
+      << "  localparam int REG_" << r.name << "_BITS = " << r.bits << ";\n";
+    for (const RegField& f : r.fields)
+      o << "  localparam int REG_" << r.name << "_" << f.name << "_LSB = " << f.lsb << ";  // "
+        << f.doc << "\n  localparam int REG_" << r.name << "_" << f.name << "_BITS = " << f.bits
+        << ";\n";
+  }
+}
+
 }  // namespace
 
 std::string emit_sv(const Tables& t) {
@@ -70,6 +109,7 @@ std::string emit_sv(const Tables& t) {
        "    prod = 30'(num) * 30'd43691;\n"
        "    next_level_extent = 11'(prod >> 18);\n"
        "  endfunction\n";
+  emit_registers(o, t);
   o << "\nendpackage\n";
   return o.str();
 }

@@ -180,6 +180,7 @@ Tables generate_tables() {
       {"IMAGE_MIN_HEIGHT", 64, "smallest image height"},
       {"IMAGE_MAX_WIDTH", 1280, "largest image width"},
       {"IMAGE_MAX_HEIGHT", 1024, "largest image height"},
+      {"BUFFER_ALIGN_BYTES", 8, "image/scratch/result bases and the stride are multiples of this"},
   };
   SplitMix64 rs_rng(kRsBriefSeed);
   t.rsbrief_seed = kRsBriefSeed;
@@ -219,6 +220,7 @@ Tables generate_tables() {
   for (const auto* rec : {&t.feature_record, &t.match_record})
     for (const Field& f : *rec)
       if (f.bits % 8 != 0) throw std::logic_error("record field " + f.name + " is not whole bytes");
+  add_register_map(t);
   return t;
 }
 

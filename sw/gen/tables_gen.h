@@ -1,6 +1,7 @@
 // The one source of truth for every constant the RTL and the software share:
 // the RS-BRIEF and steered-BRIEF test patterns, the orientation thresholds,
-// the smoothing weights, the fixed-point constants and the record layouts.
+// the smoothing weights, the fixed-point constants, the record layouts and the
+// register map of the AXI4-Lite slave (rtl/eslam_regfile.sv, sw/driver/).
 // generate_tables() computes them (deterministically, from fixed seeds);
 // emit_cpp.h and emit_sv.h print them as sw/common/tables.h and rtl/eslam_pkg.sv.
 // Both outputs are checked in; tests/gen/test_tables_fresh.cpp regenerates and compares.
@@ -28,6 +29,33 @@ struct Field {
   std::string doc;  // one line for the generated comment
 };
 
+// Register access types (rtl/eslam_regfile.sv).
+enum class Access {
+  kReadOnly,         // RO: reads the core's status or a constant; writes are ignored (OKAY)
+  kReadWrite,        // RW: configuration; byte strobes apply, unimplemented bits read 0
+  kWriteOneToClear,  // W1C: set by events, a written 1 clears the bit
+  kWritePulse,       // WO: a written 1 pulses the core for one cycle; reads 0
+};
+
+// A named bit range of a register.
+struct RegField {
+  std::string name;  // "BUSY"
+  int lsb;
+  int bits;
+  std::string doc;
+};
+
+// One 32-bit register: bits [bits-1:0] are implemented, the rest read 0.
+struct Register {
+  std::string name;  // "IMAGE_BASE"
+  uint32_t offset;   // byte offset, a multiple of 4
+  Access access;
+  uint32_t reset;
+  int bits;
+  std::string doc;
+  std::vector<RegField> fields;  // may be empty (the register is one value)
+};
+
 struct Tables {
   // Scalar constants, in the order they are emitted: {name, value, doc}.
   struct Constant {
@@ -49,9 +77,16 @@ struct Tables {
 
   std::vector<Field> feature_record;
   std::vector<Field> match_record;
+
+  int reg_addr_bits = 0;            // AXI4-Lite address width of the register file
+  std::vector<Register> registers;  // in offset order
 };
 
 Tables generate_tables();
+
+// Fills t.reg_addr_bits and t.registers (regmap_gen.cpp). Reset values come
+// from t.constants; throws std::logic_error when the map is inconsistent.
+void add_register_map(Tables& t);
 
 // Deterministic 64-bit generator (SplitMix64) and its isotropic 2-D Gaussian
 // draw (Box-Muller); exposed for tests.

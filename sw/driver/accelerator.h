@@ -1,0 +1,79 @@
+// Accelerator: the register-level driver of the eSLAM feature extractor. It
+// programs the device only through a Bus and the generated register map
+// (sw/common/tables.h kReg*, the same source as rtl/eslam_pkg.sv), so it runs
+// unchanged against the verilated register file (SimBus) and the board.
+//
+// A run: check_device() once, then configure(), start(), wait_done(),
+// result(); run() does the four. Every failure is a std::runtime_error that
+// names the register or flag, the value and the fix.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "common/tables.h"
+#include "driver/bus.h"
+
+namespace eslam::driver {
+
+// One extraction (docs/spec.md, section 0). Addresses are bus addresses as the
+// accelerator's AXI masters see them.
+struct ExtractionConfig {
+  uint32_t image_base = 0;    // pixel (0, 0); a multiple of kBufferAlignBytes
+  uint32_t image_stride = 0;  // bytes from row to row; a multiple of kBufferAlignBytes
+  uint32_t image_width = 0;   // kImageMinWidth..kImageMaxWidth
+  uint32_t image_height = 0;  // kImageMinHeight..kImageMaxHeight
+  uint32_t scratch_base = 0;
+  uint32_t scratch_size = 0;
+  uint32_t result_base = 0;  // feature records, kFeatureRecordBytes each
+  uint32_t result_size = 0;  // bytes; at least max_features records
+  uint32_t fast_threshold = tables::kFastThresholdDefault;         // t_hi, 0..255
+  uint32_t fast_threshold_low = tables::kFastThresholdLowDefault;  // t_lo, 0..t_hi
+  uint32_t max_features = tables::kMaxFeatures;                    // N, 1..kMaxFeatures
+};
+
+struct RunResult {
+  uint32_t feature_count = 0;  // records written to the result buffer
+  uint32_t cycles = 0;         // accelerator clock cycles, START to done
+};
+
+class Accelerator {
+ public:
+  explicit Accelerator(Bus& bus) : bus_(bus) {}
+
+  // Reads ID and VERSION. Throws when nothing answers, the ID is not "ESLM",
+  // or the register map's MAJOR differs from (or its MINOR is older than) the
+  // one this driver was generated with.
+  void check_device();
+
+  // Writes every configuration register and reads it back. A value that does
+  // not fit its register (it would be silently truncated) throws before any
+  // write; range checks (size, alignment, N, thresholds) are the core's, which
+  // reports them in ERROR_FLAGS (see result()).
+  void configure(const ExtractionConfig& config);
+
+  // Clears IRQ_STATUS and writes START. Throws when a run is in progress.
+  void start();
+
+  // Returns when STATUS shows the run finished (DONE, or ERROR with BUSY low);
+  // throws when the budget runs out first.
+  void wait_done(const WaitBudget& budget);
+
+  // FEATURE_COUNT and CYCLES of the finished run; throws when ERROR_FLAGS is
+  // not zero, with one message per flag (explain_errors).
+  RunResult result();
+
+  // configure(), start(), wait_done(), result().
+  RunResult run(const ExtractionConfig& config, const WaitBudget& budget);
+
+  // One sentence per set ERROR_FLAGS bit: the flag, the values of the
+  // registers it concerns, and the fix. Empty when flags is 0.
+  std::string explain_errors(uint32_t flags);
+
+ private:
+  void write_checked(uint32_t offset, const char* name, uint32_t value);
+
+  Bus& bus_;
+};
+
+}  // namespace eslam::driver

@@ -1,0 +1,151 @@
+// The register map of the accelerator's AXI4-Lite slave (rtl/eslam_regfile.sv),
+// programmed by sw/driver/. Offsets, access types, reset values and implemented
+// widths live only here; both the RTL decode and the driver use the generated
+// names.
+#include <stdexcept>
+
+#include "gen/tables_gen.h"
+
+namespace eslam::gen {
+namespace {
+
+constexpr int kAddrBits = 12;              // 4 KiB window
+constexpr uint32_t kMatcherFirst = 0x080;  // 0x080..0x0FF: reserved for the matcher
+constexpr uint32_t kMatcherLast = 0x0FF;
+
+int64_t constant(const Tables& t, const std::string& name) {
+  for (const auto& c : t.constants)
+    if (c.name == name) return c.value;
+  throw std::logic_error("register map: no constant " + name);
+}
+
+void check(const std::vector<Register>& regs) {
+  for (size_t i = 0; i < regs.size(); ++i) {
+    const Register& r = regs[i];
+    if (r.offset % 4 != 0 || r.offset >= (1u << kAddrBits))
+      throw std::logic_error("register " + r.name +
+                             ": offset not word-aligned or out of the window");
+    if (r.offset >= kMatcherFirst && r.offset <= kMatcherLast)
+      throw std::logic_error("register " + r.name + ": offset in the matcher's reserved window");
+    if (i > 0 && r.offset <= regs[i - 1].offset)
+      throw std::logic_error("register " + r.name + ": offsets must increase");
+    if (r.bits < 1 || r.bits > 32) throw std::logic_error("register " + r.name + ": bad width");
+    const uint32_t mask = r.bits == 32 ? 0xFFFFFFFFu : (1u << r.bits) - 1u;
+    if ((r.reset & ~mask) != 0)
+      throw std::logic_error("register " + r.name + ": reset value wider than the register");
+    uint32_t used = 0;
+    for (const RegField& f : r.fields) {
+      if (f.bits < 1 || f.lsb < 0 || f.lsb + f.bits > r.bits)
+        throw std::logic_error("field " + r.name + "." + f.name + ": outside the register");
+      const uint32_t fm = (f.bits == 32 ? 0xFFFFFFFFu : (1u << f.bits) - 1u) << f.lsb;
+      if ((used & fm) != 0) throw std::logic_error("field " + r.name + "." + f.name + ": overlaps");
+      used |= fm;
+    }
+  }
+}
+
+}  // namespace
+
+void add_register_map(Tables& t) {
+  using A = Access;
+  const auto fast_hi = static_cast<uint32_t>(constant(t, "FAST_THRESHOLD_DEFAULT"));
+  const auto fast_lo = static_cast<uint32_t>(constant(t, "FAST_THRESHOLD_LOW_DEFAULT"));
+  const auto max_n = static_cast<uint32_t>(constant(t, "MAX_FEATURES"));
+  t.reg_addr_bits = kAddrBits;
+  t.registers = {
+      {"ID", 0x000, A::kReadOnly, 0x45534C4Du, 32, "device identifier, \"ESLM\" in ASCII", {}},
+      {"VERSION",
+       0x004,
+       A::kReadOnly,
+       0x00010000u,
+       32,
+       "register-map version: a driver needs the same MAJOR",
+       {{"MINOR", 0, 16, "compatible additions"}, {"MAJOR", 16, 16, "incompatible changes"}}},
+      {"CTRL",
+       0x008,
+       A::kWritePulse,
+       0,
+       1,
+       "control: write 1 to START a run (ignored while busy)",
+       {{"START", 0, 1, "pulse: start an extraction with the current configuration"}}},
+      {"STATUS",
+       0x00C,
+       A::kReadOnly,
+       0,
+       3,
+       "run status",
+       {{"BUSY", 0, 1, "a run is in progress"},
+        {"DONE", 1, 1, "the last run finished; cleared by START"},
+        {"ERROR", 2, 1, "some ERROR_FLAGS bit is set"}}},
+      {"IRQ_ENABLE",
+       0x010,
+       A::kReadWrite,
+       0,
+       2,
+       "interrupt enables: irq = |(IRQ_STATUS & IRQ_ENABLE)",
+       {{"DONE", 0, 1, "interrupt when a run finishes"}, {"ERROR", 1, 1, "interrupt on an error"}}},
+      {"IRQ_STATUS",
+       0x014,
+       A::kWriteOneToClear,
+       0,
+       2,
+       "interrupt events, write 1 to clear",
+       {{"DONE", 0, 1, "a run finished"}, {"ERROR", 1, 1, "an error flag was raised"}}},
+      {"ERROR_FLAGS",
+       0x018,
+       A::kReadOnly,
+       0,
+       9,
+       "why the last run failed; cleared by START",
+       {{"BAD_SIZE", 0, 1, "IMAGE_WIDTH or IMAGE_HEIGHT outside the supported range"},
+        {"BAD_ALIGN", 1, 1, "a base address or the stride is not a multiple of BUFFER_ALIGN_BYTES"},
+        {"BAD_N", 2, 1, "MAX_FEATURES outside 1..MAX_FEATURES"},
+        {"BAD_THRESHOLD", 3, 1, "fallback FAST threshold above the main one"},
+        {"AXI_READ_ERROR", 4, 1, "a memory read answered SLVERR or DECERR"},
+        {"AXI_WRITE_ERROR", 5, 1, "a memory write answered SLVERR or DECERR"},
+        {"RESULT_TRUNCATED", 6, 1,
+         "RESULT_SIZE too small for the records; FEATURE_COUNT were written"},
+        {"START_WHILE_BUSY", 7, 1, "START written during a run (ignored)"},
+        {"SCRATCH_TOO_SMALL", 8, 1, "SCRATCH_SIZE too small for the image"}}},
+      {"IMAGE_BASE", 0x020, A::kReadWrite, 0, 32, "byte address of pixel (0, 0)", {}},
+      {"IMAGE_STRIDE", 0x024, A::kReadWrite, 0, 16, "bytes from one image row to the next", {}},
+      {"IMAGE_WIDTH",
+       0x028,
+       A::kReadWrite,
+       0,
+       12,
+       "image width in pixels (the core checks the range)",
+       {}},
+      {"IMAGE_HEIGHT",
+       0x02C,
+       A::kReadWrite,
+       0,
+       12,
+       "image height in pixels (the core checks the range)",
+       {}},
+      {"SCRATCH_BASE",
+       0x030,
+       A::kReadWrite,
+       0,
+       32,
+       "byte address of the core's scratch buffer",
+       {}},
+      {"SCRATCH_SIZE", 0x034, A::kReadWrite, 0, 32, "bytes of scratch buffer", {}},
+      {"RESULT_BASE", 0x038, A::kReadWrite, 0, 32, "byte address of the feature records", {}},
+      {"RESULT_SIZE", 0x03C, A::kReadWrite, 0, 32, "bytes of result buffer", {}},
+      {"FAST_THRESHOLD",
+       0x040,
+       A::kReadWrite,
+       (fast_lo << 8) | fast_hi,
+       16,
+       "FAST-9 thresholds",
+       {{"MAIN", 0, 8, "main threshold t_hi (strong corners)"},
+        {"FALLBACK", 8, 8, "fallback threshold t_lo <= t_hi (weak corners)"}}},
+      {"MAX_FEATURES", 0x044, A::kReadWrite, max_n, 12, "N: features to keep, 1..MAX_FEATURES", {}},
+      {"FEATURE_COUNT", 0x048, A::kReadOnly, 0, 12, "records the last run wrote", {}},
+      {"CYCLES", 0x04C, A::kReadOnly, 0, 32, "clock cycles of the last run, START to done", {}},
+  };
+  check(t.registers);
+}
+
+}  // namespace eslam::gen
