@@ -14,7 +14,7 @@ RTL_PKG   := rtl/eslam_pkg.sv
 RTL_FILES := $(RTL_PKG) $(filter-out $(RTL_PKG),$(sort $(wildcard rtl/*.sv)))
 RTL_TOPS  := $(basename $(notdir $(filter-out $(RTL_PKG),$(RTL_FILES))))
 
-.PHONY: all build setup test lint gen bench clean help
+.PHONY: all build setup test lint gen bench sim-regress synth-estimate clean help
 
 all: build
 
@@ -25,6 +25,8 @@ help:
 	@echo "make lint     verilator --lint-only -Wall and yosys read on rtl/"
 	@echo "make gen      regenerate the tables shared by RTL and software"
 	@echo "make bench    golden-model extraction against cv::ORB (docs/performance.md)"
+	@echo "make sim-regress  every real frame through the verilated accelerator, two seeds"
+	@echo "make synth-estimate  yosys LUT/FF/DSP/BRAM estimate of the accelerator (SYNTH_TOP=...)"
 	@echo "make clean    remove $(BUILD)/"
 
 setup:
@@ -62,6 +64,18 @@ gen: $(BUILD)/CMakeCache.txt
 
 bench: build
 	$(BUILD)/eslam_bench --frames 25 --benchmark_min_time=0.5
+
+# Every real frame of every sequence under ../shared/data/tum (or $$ESLAM_DATA),
+# through the verilated accelerator and the golden model, under two stall seeds.
+ESLAM_DATA ?= ../shared/data/tum
+sim-regress: build
+	@set -e; for seed in 1 2; do for seq in $(ESLAM_DATA)/*/; do \
+	  echo "== $$seq, seed $$seed"; $(BUILD)/eslam sim --dataset $$seq --seed $$seed; \
+	done; done
+
+SYNTH_TOP ?= eslam_top
+synth-estimate:
+	fpga/yosys/estimate.sh $(SYNTH_TOP) $(RTL_FILES)
 
 clean:
 	rm -rf $(BUILD)

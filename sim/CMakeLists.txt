@@ -5,3 +5,17 @@
 # includes verilated.h, which the verilated targets bring.
 add_library(eslam_sim STATIC axi_mem.cpp)
 target_include_directories(eslam_sim PUBLIC ${CMAKE_SOURCE_DIR})
+# axi_lite_master.h (header-only) puts the driver's Bus on a verilated slave.
+target_link_libraries(eslam_sim PUBLIC eslam_driver)
+
+# The verilated accelerator (rtl/eslam_top.sv) behind the memory model and the
+# driver: what `eslam extract --backend rtl` and `eslam sim` run.
+find_package(verilator REQUIRED HINTS /usr/share/verilator)
+add_library(eslam_rtl STATIC rtl_accelerator.cpp)
+target_link_libraries(eslam_rtl PUBLIC eslam_sim eslam_driver eslam_io eslam_model)
+target_include_directories(eslam_rtl SYSTEM PRIVATE ${VERILATOR_ROOT}/include)
+target_compile_options(eslam_rtl PRIVATE -Wno-unused-parameter -Wno-format -Wno-pedantic)
+verilate(eslam_rtl
+  SOURCES ${CMAKE_SOURCE_DIR}/rtl/eslam_pkg.sv ${CMAKE_SOURCE_DIR}/rtl/eslam_top.sv
+  TOP_MODULE eslam_top PREFIX Veslam_top TRACE_FST
+  VERILATOR_ARGS --assert -O2 -y ${CMAKE_SOURCE_DIR}/rtl)

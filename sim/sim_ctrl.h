@@ -25,8 +25,12 @@ namespace eslam::sim {
 template <typename Model>
 class SimCtrl {
  public:
-  explicit SimCtrl(const std::string& name = "top") : context_(std::make_unique<VerilatedContext>()) {
+  // trace: allow waveform tracing (the model must be verilated with
+  // --trace-fst; see on_edge() for where a trace file dumps).
+  explicit SimCtrl(const std::string& name = "top", bool trace = false)
+      : context_(std::make_unique<VerilatedContext>()) {
     context_->randReset(0);
+    if (trace) context_->traceEverOn(true);
     model_ = std::make_unique<Model>(context_.get(), name.c_str());
     model_->clk_i = 0;
     model_->rst_ni = 1;
@@ -40,6 +44,8 @@ class SimCtrl {
   uint64_t cycle() const { return cycle_; }
 
   void on_sample(std::function<void()> hook) { sample_.push_back(std::move(hook)); }
+  // After each clock edge settled, with the time in half cycles (a trace dump).
+  void on_edge(std::function<void(uint64_t)> hook) { edge_.push_back(std::move(hook)); }
   void on_drive(std::function<void()> hook) { drive_.push_back(std::move(hook)); }
 
   // rst_ni low for `cycles` clock cycles, then high.
@@ -57,9 +63,11 @@ class SimCtrl {
     for (auto& h : sample_) h();
     model_->clk_i = 1;
     model_->eval();
+    for (auto& h : edge_) h(2 * cycle_ + 1);
     for (auto& h : drive_) h();
     model_->clk_i = 0;
     model_->eval();
+    for (auto& h : edge_) h(2 * cycle_ + 2);
     ++cycle_;
     if (timeout_ && cycle_ > timeout_)
       throw std::runtime_error("simulation timed out after " + std::to_string(timeout_) + " cycles");
@@ -83,6 +91,7 @@ class SimCtrl {
   std::unique_ptr<Model> model_;
   std::vector<std::function<void()>> sample_;
   std::vector<std::function<void()>> drive_;
+  std::vector<std::function<void(uint64_t)>> edge_;
   uint64_t cycle_ = 0;
   uint64_t timeout_ = 0;
 };

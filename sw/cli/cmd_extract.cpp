@@ -9,6 +9,7 @@
 #include "feature/extractor.h"
 #include "io/feature_io.h"
 #include "io/image_io.h"
+#include "sim/rtl_accelerator.h"
 
 namespace eslam::cli {
 namespace {
@@ -16,7 +17,7 @@ namespace {
 constexpr const char* kHelp =
     "usage: eslam extract --image FILE.png [--features N] [--threshold T]\n"
     "                     [--threshold-low T] [--descriptor rsbrief|orb]\n"
-    "                     [--backend golden] [--out FILE]\n"
+    "                     [--backend golden|rtl] [--trace F.fst] [--out FILE]\n"
     "\n"
     "Extracts ORB features from one image (grey, or colour converted to grey as\n"
     "OpenCV's BGR2GRAY does) with the bit-exact golden model of the accelerator:\n"
@@ -31,7 +32,9 @@ constexpr const char* kHelp =
     "                     corner and fill up frames with too few (blur); give the\n"
     "                     main threshold again to switch the fallback off\n"
     "  --descriptor D     rsbrief (the paper's, default) or orb (steered BRIEF)\n"
-    "  --backend B        golden (the C++ model; the default)\n"
+    "  --backend B        golden (the C++ model; the default) or rtl (the verilated\n"
+    "                     accelerator behind an AXI memory model, same output)\n"
+    "  --trace FILE.fst   with --backend rtl: a waveform of every cycle\n"
     "  --out FILE         write there instead of standard output\n"
     "\n"
     "Output: a '#' header line, then one feature per line,\n"
@@ -45,7 +48,7 @@ constexpr const char* kHelp =
 int run_extract(const std::vector<std::string>& words) {
   const Args args("extract", words,
                   {{"image", true}, {"features", true}, {"threshold", true}, {"threshold-low", true},
-                   {"descriptor", true},
+                   {"descriptor", true}, {"trace", true},
                    {"backend", true}, {"out", true}, {"help", false}});
   if (args.has("help")) {
     std::cout << kHelp;
@@ -60,12 +63,19 @@ int run_extract(const std::vector<std::string>& words) {
   config.descriptor = args.get_choice("descriptor", "rsbrief", {"rsbrief", "orb"}) == "orb"
                           ? DescriptorKind::kSteeredBrief
                           : DescriptorKind::kRsBrief;
-  args.get_choice("backend", "golden", {"golden"});
+  const std::string backend = args.get_choice("backend", "golden", {"golden", "rtl"});
   const std::string image_path = args.require("image");
 
   Output out(args.get("out"));  // opened first: a bad --out path fails before the work
   const GreyImage image = load_grey_image(image_path);
-  write_features(out.stream(), extract_features(image, config));
+  if (backend == "rtl") {
+    sim::RtlOptions options;
+    options.trace_path = args.get("trace").value_or("");
+    sim::RtlAccelerator accelerator(options);
+    write_features(out.stream(), accelerator.extract(image, config).features);
+  } else {
+    write_features(out.stream(), extract_features(image, config));
+  }
   out.close();
   return 0;
 }

@@ -9,5 +9,6 @@ namespace eslam::cli {
 
 int run_extract(const std::vector<std::string>& words);
 int run_match(const std::vector<std::string>& words);
+int run_sim(const std::vector<std::string>& words);
 
 }  // namespace eslam::cli

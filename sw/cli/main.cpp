@@ -17,7 +17,8 @@ constexpr const char* kUsage =
     "\n"
     "commands:\n"
     "  extract   ORB features of one image (level x y score orientation descriptor)\n"
-    "  match     nearest map descriptor for each query feature\n";
+    "  match     nearest map descriptor for each query feature\n"
+    "  sim       a TUM sequence through the verilated accelerator and the model\n";
 
 }  // namespace
 
@@ -40,9 +41,10 @@ int main(int argc, char** argv) {
     }
     if (cmd == "extract") return eslam::cli::run_extract(rest);
     if (cmd == "match") return eslam::cli::run_match(rest);
+    if (cmd == "sim") return eslam::cli::run_sim(rest);
     throw eslam::cli::UsageError("unknown command '" + cmd + "'");
   } catch (const eslam::cli::UsageError& e) {
-    const bool known = cmd == "extract" || cmd == "match";
+    const bool known = cmd == "extract" || cmd == "match" || cmd == "sim";
     std::cerr << "eslam: " << e.what() << "\n(run 'eslam " << (known ? cmd + " " : "")
               << "--help')\n";
     return 2;

@@ -108,6 +108,19 @@ TEST(OrbExtractorRtl, SyntheticImageUnderStalls) {
   expect_same(r.features, eslam::extract_features(img, cfg));
 }
 
+TEST(OrbExtractorRtl, SmallestAndOddSizes) {
+  // Image size is a run-time value: the smallest image (level 3 is 37x37, too
+  // small for features) and odd sizes whose rows are not whole words.
+  const eslam::ExtractorConfig cfg;
+  uint32_t seed = 7;
+  for (auto [w, h] : std::vector<std::pair<int, int>>{{64, 64}, {101, 77}, {203, 64}}) {
+    const eslam::GreyImage img = eslam::test::noise_image(w, h, seed, 30, 220);
+    const RunResult r = run(img, cfg, 10, 0.2, seed++);
+    EXPECT_EQ(r.errors, 0u) << w << "x" << h;
+    expect_same(r.features, eslam::extract_features(img, cfg));
+  }
+}
+
 TEST(OrbExtractorRtl, RealFrame640x480) {
   ESLAM_REQUIRE_FRAMES(frames, "rgbd_dataset_freiburg1_xyz");
   const eslam::GreyImage img = eslam::load_grey_image(frames[0]);

@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Vendor-free resource estimate: Yosys synth_xilinx for 7-series on one top
+# module, then LUT / FF / DSP48E1 / block RAM (36 Kb tiles) beside the paper's
+# Table 1 (eSLAM on XC7Z045: 56,954 LUT, 67,809 FF, 111 DSP, 78 BRAM).
+#   fpga/yosys/estimate.sh TOP FILE.sv...   (make synth-estimate passes rtl/)
+# Yosys maps to generic 7-series cells without the vendor's optimisations, so
+# the figures are an estimate, not a Vivado utilisation report.
+set -euo pipefail
+top=$1
+shift
+out=${ESLAM_SYNTH_DIR:-build/synth}
+mkdir -p "$out"
+log="$out/$top.log"
+command -v yosys >/dev/null || { echo "yosys not found: run 'make setup'" >&2; exit 1; }
+echo "synth_xilinx -family xc7 -top $top ($# files); log: $log"
+yosys -q -l "$log" -p "read_verilog -sv $*; synth_xilinx -family xc7 -top $top -flatten; tee -o $out/$top.stat stat" >/dev/null
+stat="$out/$top.stat"
+count() { awk -v pat="$1" '$1 ~ pat && $2 ~ /^[0-9]+$/ {s += $2} END {print s + 0}' "$stat"; }
+lut=$(count '^LUT[1-6]$')
+ff=$(count '^FD[RSCP]E$')
+dsp=$(count '^DSP48E1$')
+b36=$(count '^RAMB36E1$')
+b18=$(count '^RAMB18E1$')
+lutram=$(count '^RAM(32|64|128|256)[MX0-9]*$')
+bram=$(awk -v a="$b36" -v b="$b18" 'BEGIN {printf "%.1f", a + b / 2}')
+printf '\n| %-22s | %10s | %10s | %6s | %14s |\n' "$top" LUT FF DSP48E1 "BRAM (36 Kb)"
+printf '|%s|%s|%s|%s|%s|\n' "------------------------" "------------" "------------" "--------" "----------------"
+printf '| %-22s | %10s | %10s | %6s | %14s |\n' "yosys estimate" "$lut" "$ff" "$dsp" "$bram"
+printf '| %-22s | %10s | %10s | %6s | %14s |\n' "paper, Table 1" 56954 67809 111 78
+echo
+echo "($b36 RAMB36E1 + $b18 RAMB18E1; $lutram LUT-RAM cells are counted in neither column)"

@@ -1,0 +1,62 @@
+// RtlAccelerator: the verilated eslam_top behind its AXI memory model, driven
+// by the same register-level driver (sw/driver/accelerator.h) that programs
+// the board, over SimBus (sim/axi_lite_master.h). What `eslam extract
+// --backend rtl` and `eslam sim` run.
+//
+// Memory map of the simulated bus: the image at kImageBase, the scratch buffer
+// for pyramid levels 1..3 at kScratchBase, the result records at kResultBase.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/image.h"
+#include "feature/extractor.h"
+#include "feature/feature.h"
+
+namespace eslam::sim {
+
+struct RtlOptions {
+  unsigned read_latency = 40;  // AXI read latency in cycles (DDR behind the HP port: ~30..60)
+  double stall = 0.0;          // probability per cycle that a channel stalls
+  uint32_t seed = 1;           // of the stalls
+  std::string trace_path;      // non-empty: write an FST waveform of every cycle there
+};
+
+struct RtlRun {
+  std::vector<Feature> features;  // the result buffer, unpacked
+  uint32_t cycles = 0;            // CYCLES register: START to done
+};
+
+class RtlAccelerator {
+ public:
+  static constexpr uint32_t kImageBase = 0x10000000;
+  static constexpr uint32_t kScratchBase = 0x20000000;
+  static constexpr uint32_t kResultBase = 0x30000000;
+
+  explicit RtlAccelerator(const RtlOptions& options);
+  ~RtlAccelerator();
+  RtlAccelerator(const RtlAccelerator&) = delete;
+  RtlAccelerator& operator=(const RtlAccelerator&) = delete;
+
+  // One extraction of `image` (RS-BRIEF; the accelerator has no steered
+  // BRIEF). Throws std::runtime_error with the driver's message on any device
+  // error, or when the descriptor kind is not RS-BRIEF.
+  RtlRun extract(const GreyImage& image, const ExtractorConfig& config);
+
+  // Clock cycles simulated so far (for the simulation-speed report).
+  uint64_t cycles_simulated() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Bytes of scratch the accelerator needs for a width x height image: levels
+// 1..3, each row padded to a multiple of 8 bytes (docs/spec.md; the same
+// layout rtl/eslam_orb_extractor.sv uses).
+uint32_t scratch_bytes(int width, int height);
+
+}  // namespace eslam::sim

@@ -1,0 +1,48 @@
+// End to end: real TUM frames through the verilated accelerator (eslam_top,
+// programmed by the register-level driver over AXI4-Lite, its AXI4 master on a
+// memory model with latency and random stalls) against the golden model,
+// record by record. The first three frames of each sequence (two where there
+// are two), under three stall seeds. `make sim-regress` runs every frame.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "feature/extractor.h"
+#include "io/image_io.h"
+#include "sim/rtl_accelerator.h"
+#include "support/tum_data.h"
+
+namespace {
+
+void check_sequence(const std::string& sequence) {
+  ESLAM_REQUIRE_FRAMES(frames, sequence);
+  const eslam::ExtractorConfig cfg;
+  for (uint32_t seed : {1u, 2u, 3u}) {
+    eslam::sim::RtlOptions options;
+    options.seed = seed;
+    options.stall = 0.2;
+    options.read_latency = 20 + 20 * seed;
+    eslam::sim::RtlAccelerator accelerator(options);
+    for (size_t i = 0; i < std::min<size_t>(3, frames.size()); ++i) {
+      const eslam::GreyImage image = eslam::load_grey_image(frames[i]);
+      const auto want = eslam::extract_features(image, cfg);
+      const eslam::sim::RtlRun got = accelerator.extract(image, cfg);
+      ASSERT_EQ(got.features.size(), want.size()) << frames[i] << ", seed " << seed;
+      for (size_t k = 0; k < want.size(); ++k)
+        ASSERT_TRUE(got.features[k] == want[k])
+            << frames[i] << ", seed " << seed << ": record " << k << " differs (level "
+            << got.features[k].level << " (" << got.features[k].x << ", " << got.features[k].y
+            << ") against level " << want[k].level << " (" << want[k].x << ", " << want[k].y << "))";
+      EXPECT_LT(got.cycles, 900'000u) << frames[i];
+    }
+  }
+}
+
+TEST(RtlVsGolden, Freiburg1Rpy) { check_sequence("rgbd_dataset_freiburg1_rpy"); }
+TEST(RtlVsGolden, Freiburg1Desk) { check_sequence("rgbd_dataset_freiburg1_desk"); }
+TEST(RtlVsGolden, Freiburg1Xyz) { check_sequence("rgbd_dataset_freiburg1_xyz"); }
+TEST(RtlVsGolden, Freiburg3LongOfficeHousehold) {
+  check_sequence("rgbd_dataset_freiburg3_long_office_household");
+}
+
+}  // namespace
