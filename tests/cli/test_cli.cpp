@@ -496,4 +496,32 @@ TEST_F(Cli, ExtractRealFrame) {
   }
 }
 
+// The verilated accelerator gives the same output file as the golden model,
+// and `eslam sim` ends with its summary line; with a waveform when asked.
+TEST_F(Cli, RtlBackendMatchesGoldenAndSimSummarises) {
+  const Result golden = run({"extract", "--image", scene_});
+  const Result rtl = run({"extract", "--image", scene_, "--backend", "rtl"});
+  ASSERT_EQ(rtl.status, 0) << rtl.err;
+  EXPECT_EQ(rtl.out, golden.out);
+  EXPECT_GT(lines_of(rtl.out).size(), 1u);
+
+  const std::string fst = path("scene.fst");
+  const Result traced = run({"extract", "--image", scene_, "--backend", "rtl", "--trace", fst});
+  ASSERT_EQ(traced.status, 0) << traced.err;
+  EXPECT_EQ(traced.out, golden.out);
+  EXPECT_GT(fs::file_size(fst), 1000u);
+
+  EXPECT_EQ(run({"extract", "--image", scene_, "--backend", "rtl", "--descriptor", "orb"}).status, 1);
+
+  ESLAM_REQUIRE_FRAMES(frames, "rgbd_dataset_freiburg1_xyz");
+  const std::string dir = fs::path(frames[0]).parent_path().parent_path().string();
+  const Result sim = run({"sim", "--dataset", dir, "--frames", "1", "--seed", "5"});
+  ASSERT_EQ(sim.status, 0) << sim.out << sim.err;
+  const std::vector<std::string> out = lines_of(sim.out);
+  ASSERT_FALSE(out.empty());
+  EXPECT_EQ(out.back().rfind("frames: 1, mismatching: 0, cycles/frame median: ", 0), 0u) << out.back();
+  EXPECT_EQ(run({"sim", "--dataset", path("no-such-sequence")}).status, 1);
+  EXPECT_EQ(run({"sim", "--dataset", dir, "--stall", "2"}).status, 2);
+}
+
 }  // namespace
