@@ -1,0 +1,86 @@
+// verilator-params: -GWidth=16 -GDepth=16
+// eslam_sync_fifo: order, capacity (Depth in memory + 1 in the output
+// register), full/empty back-pressure, clear, under random push/pop patterns
+// against a std::deque reference.
+#include <gtest/gtest.h>
+
+#include <deque>
+#include <random>
+
+#include "Veslam_sync_fifo.h"
+#include "sim/sim_ctrl.h"
+
+namespace {
+
+void run(uint32_t seed, double p_push, double p_pop, int words) {
+  eslam::sim::SimCtrl<Veslam_sync_fifo> sim;
+  auto& top = sim.top();
+  std::mt19937 rng(seed);
+  std::bernoulli_distribution push_coin(p_push), pop_coin(p_pop);
+  std::deque<uint16_t> model;
+  int pushed = 0, popped = 0, max_held = 0;
+  top.clear_i = 0;
+  sim.reset();
+  while (popped < words) {
+    top.push_valid_i = pushed < words && push_coin(rng);
+    top.push_data_i = static_cast<uint16_t>(pushed * 7 + 3);
+    top.pop_ready_i = pop_coin(rng);
+    top.eval();
+    if (top.pop_valid_o && top.pop_ready_i) {
+      ASSERT_FALSE(model.empty()) << "pop from an empty FIFO, seed " << seed;
+      ASSERT_EQ(top.pop_data_o, model.front()) << "word " << popped << ", seed " << seed;
+      model.pop_front();
+      ++popped;
+    }
+    if (top.push_valid_i && top.push_ready_o) {
+      model.push_back(static_cast<uint16_t>(pushed * 7 + 3));
+      ++pushed;
+    }
+    max_held = std::max(max_held, static_cast<int>(model.size()));
+    // The FIFO refuses a push only when it holds Depth words in its memory.
+    if (top.push_valid_i && !top.push_ready_o) {
+      ASSERT_GE(model.size(), 16u) << "seed " << seed;
+    }
+    sim.tick();
+    ASSERT_LT(sim.cycle(), 100u * words + 100) << "hang, seed " << seed;
+  }
+  EXPECT_TRUE(model.empty());
+  if (p_pop < p_push) {
+    EXPECT_GE(max_held, 16) << "never filled, seed " << seed;
+  }
+}
+
+TEST(SyncFifoRtl, RandomTraffic) {
+  run(1, 1.0, 1.0, 500);
+  run(2, 0.9, 0.2, 500);  // fills up
+  run(3, 0.2, 0.9, 500);  // runs empty
+  run(4, 0.5, 0.5, 2000);
+}
+
+TEST(SyncFifoRtl, ClearEmptiesIt) {
+  eslam::sim::SimCtrl<Veslam_sync_fifo> sim;
+  auto& top = sim.top();
+  top.clear_i = 0;
+  top.pop_ready_i = 0;
+  sim.reset();
+  for (int i = 0; i < 5; ++i) {
+    top.push_valid_i = 1;
+    top.push_data_i = static_cast<uint16_t>(i);
+    sim.tick();
+  }
+  top.push_valid_i = 0;
+  sim.tick();
+  sim.tick();
+  EXPECT_TRUE(top.pop_valid_o);
+  top.clear_i = 1;
+  sim.tick();
+  top.clear_i = 0;
+  top.pop_ready_i = 1;
+  for (int i = 0; i < 4; ++i) {
+    sim.tick();
+    EXPECT_FALSE(top.pop_valid_o);
+  }
+  EXPECT_EQ(top.count_o, 0);
+}
+
+}  // namespace
