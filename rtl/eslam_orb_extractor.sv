@@ -101,7 +101,7 @@ module eslam_orb_extractor (
 
   // ------------------------------------------------------- latched setup
   logic [31:0] img_base_q, img_stride_q, scr_base_q, scr_size_q, res_base_q, res_size_q;
-  logic [11:0] w0_q, h0_q, n_q;
+  logic [11:0] n_q;
   logic [7:0]  t_hi_q, t_lo_q;
   logic [4*CoordW-1:0] w_q, h_q;  // level l at [CoordW*l +: CoordW]
   logic [127:0] off_q;            // scratch offset of level l (l >= 1) at [32*l +: 32]
@@ -407,8 +407,6 @@ module eslam_orb_extractor (
           scr_size_q   <= scratch_size_i;
           res_base_q   <= result_base_i;
           res_size_q   <= result_size_i;
-          w0_q         <= image_width_i;
-          h0_q         <= image_height_i;
           n_q          <= max_features_i;
           t_hi_q       <= thresh_hi_i;
           t_lo_q       <= thresh_lo_i;
@@ -447,6 +445,6 @@ module eslam_orb_extractor (
   assign cycles_o        = cycles_q;
 
   logic unused_setup;
-  assign unused_setup = ^{w0_q, h0_q, hp_count, n_q[11]};
+  assign unused_setup = ^{hp_count, n_q[11]};
 
 endmodule

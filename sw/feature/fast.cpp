@@ -32,16 +32,9 @@ inline bool arc_at(const uint8_t* c, const int* ofs, int t) {
 }  // namespace
 
 bool is_fast9_corner(const GreyImage& img, int x, int y, int threshold) {
-  const int p = img.at(x, y);
-  const int hi = p + threshold;
-  const int lo = p - threshold;
-  uint32_t bright = 0, dark = 0;
-  for (int i = 0; i < 16; ++i) {
-    const int c = img.at(x + kFastCircle[i][0], y + kFastCircle[i][1]);
-    bright |= static_cast<uint32_t>(c > hi) << i;
-    dark |= static_cast<uint32_t>(c < lo) << i;
-  }
-  return has_arc9(bright) || has_arc9(dark);
+  int ofs[16];
+  for (int k = 0; k < 16; ++k) ofs[k] = kFastCircle[k][1] * img.width + kFastCircle[k][0];
+  return arc_at(img.row(y) + x, ofs, threshold);
 }
 
 std::vector<Pixel> detect_fast9(const GreyImage& img, int threshold, int margin) {

@@ -19,6 +19,7 @@
 #include "Veslam_axi_read_master.h"
 #include "sim/axi_mem.h"
 #include "sim/sim_ctrl.h"
+#include "support/images.h"
 
 namespace {
 
@@ -31,18 +32,7 @@ using Top = Veslam_axi_read_master;
 constexpr uint64_t kRegion = 0x10000000;
 constexpr uint64_t kRegionSize = 1 << 20;
 
-std::vector<uint8_t> random_bytes(size_t n, uint64_t seed) {
-  std::vector<uint8_t> v(n);
-  uint64_t s = seed * 0x9e3779b97f4a7c15ull + 1;
-  for (size_t i = 0; i < n; ++i) {
-    s += 0x9e3779b97f4a7c15ull;
-    uint64_t z = s;
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    v[i] = static_cast<uint8_t>(z ^ (z >> 31));
-  }
-  return v;
-}
+using eslam::test::random_bytes;
 
 struct Region {
   uint64_t base;

@@ -1,17 +1,29 @@
 #include "support/images.h"
 
 namespace eslam::test {
+namespace {
+
+uint64_t splitmix64(uint64_t& state) {
+  uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+}  // namespace
+
+std::vector<uint8_t> random_bytes(size_t n, uint64_t seed) {
+  std::vector<uint8_t> v(n);
+  uint64_t s = seed * 0x9E3779B97F4A7C15ull + 1;
+  for (auto& b : v) b = static_cast<uint8_t>(splitmix64(s));
+  return v;
+}
 
 GreyImage noise_image(int w, int h, uint64_t seed, int lo, int hi) {
   GreyImage img(w, h);
   uint64_t s = seed;
-  for (auto& p : img.pixels) {
-    uint64_t z = (s += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    z ^= z >> 31;
-    p = static_cast<uint8_t>(lo + static_cast<int>(z % static_cast<uint64_t>(hi - lo + 1)));
-  }
+  for (auto& p : img.pixels)
+    p = static_cast<uint8_t>(lo + static_cast<int>(splitmix64(s) % static_cast<uint64_t>(hi - lo + 1)));
   return img;
 }
 

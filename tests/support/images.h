@@ -1,11 +1,16 @@
 // Small synthetic images with known content for stage tests.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <vector>
 
 #include "common/image.h"
 
 namespace eslam::test {
+
+// n bytes from SplitMix64 seeded with `seed` (the same sequence every run).
+std::vector<uint8_t> random_bytes(size_t n, uint64_t seed);
 
 // Uniform noise from a fixed seed (splitmix64), values in [lo, hi].
 GreyImage noise_image(int w, int h, uint64_t seed, int lo = 0, int hi = 255);
