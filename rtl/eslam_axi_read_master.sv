@@ -1,6 +1,7 @@
 // eslam_axi_read_master: the AXI Interface, read side (paper Fig. 3): reads a
-// 2-D image region from memory and delivers it as a byte stream in raster
-// order, the pixel source of the ORB Extractor.
+// 2-D region from memory and delivers it as a stream of OutBytes-byte words in
+// raster order: bytes for the ORB Extractor's pixels, 8-byte words for the
+// BRIEF Matcher's descriptors.
 //
 // Job:        on start_i (while idle) the region is latched: height_i rows of
 //             width_i bytes, row y at base_i + y * stride_i. Each row is read
@@ -9,14 +10,17 @@
 //             Rows start on a beat (base_i and stride_i are multiples of 8),
 //             and the bytes past width_i in the last beat of a row are
 //             dropped, so out_* carries exactly width_i * height_i bytes, byte
-//             i of a beat (little-endian) before byte i + 1.
+//             i of a beat (little-endian) before byte i + 1, OutBytes bytes a
+//             transfer (byte 0 of a transfer in out_data_o[7:0]); width_i must
+//             be a multiple of OutBytes.
 //             Up to MaxBursts bursts are outstanding. An AR is issued only
 //             when the data FIFO (FifoDepth beats) has room for all its beats
 //             (credits), so m_axi_rready is always high and R never stalls.
 // Status:     busy_o from start_i to the end of the job. done_o and error_o
 //             are levels: set at the end of the job, cleared by the next
 //             start_i. A misaligned base_i or stride_i (not a multiple of 8),
-//             a zero width_i or height_i ends the job at once with error_o
+//             a zero width_i or height_i, a width_i that is not a multiple of
+//             OutBytes ends the job at once with error_o
 //             and no bus traffic. An RRESP other than OKAY (SLVERR, DECERR)
 //             sets error_o and stops issuing ARs; that beat and every later
 //             one are dropped, the outstanding bursts drain (RREADY stays
@@ -24,9 +28,10 @@
 //             the job ends (done_o) with a short stream.
 // Latency:    start_i to ARVALID 2 cycles; an R beat to its first byte on
 //             out_* 2 cycles.
-// Throughput: one byte per cycle (a beat every 8 cycles) sustained: with the
-//             default 4 bursts x 16 beats of credit, read latencies up to
-//             about 300 cycles are hidden.
+// Throughput: one transfer per cycle (a beat every 8 / OutBytes cycles)
+//             sustained: with the default 4 bursts x 16 beats of credit, read
+//             latencies up to about 300 cycles are hidden at OutBytes 1, up to
+//             64 / MaxBursts x burst beats at OutBytes 8.
 // Stalls:     out_valid_o / out_data_o come from a register and hold while
 //             !out_ready_i. AR payload holds until m_axi_arready.
 // Ports:      the AXI signals use the flat Xilinx names (m_axi_*), without the
@@ -34,7 +39,8 @@
 module eslam_axi_read_master #(
   parameter int MaxBursts = 4,    // outstanding read bursts
   parameter int FifoDepth = 64,   // data FIFO in beats: a power of two, >= 16
-  parameter int CoordW    = 11    // bits of width and height
+  parameter int CoordW    = 11,   // bits of width and height
+  parameter int OutBytes  = 1     // bytes per output transfer: 1, 2, 4 or 8
 ) (
   input  logic              clk_i,
   input  logic              rst_ni,
@@ -50,7 +56,7 @@ module eslam_axi_read_master #(
 
   output logic              out_valid_o,
   input  logic              out_ready_i,
-  output logic [7:0]        out_data_o,
+  output logic [8*OutBytes-1:0] out_data_o,
 
   output logic              m_axi_arid,
   output logic [31:0]       m_axi_araddr,
@@ -74,7 +80,8 @@ module eslam_axi_read_master #(
   localparam int CntW  = PtrW + 1;                 // 0..FifoDepth
   localparam int OutW  = $clog2(MaxBursts + 1);    // 0..MaxBursts
   localparam int BeatW = CoordW - 2;               // beats of a row: 1..2^(CoordW-3)
-  localparam int CmpW  = (CntW > 10) ? CntW : 10;  // width of the length comparisons
+  localparam int CmpW0 = (CntW > 10) ? CntW : 10;
+  localparam int CmpW  = (BeatW > CmpW0) ? BeatW : CmpW0;  // width of the length comparisons
 
   if (FifoDepth < 16 || (FifoDepth & (FifoDepth - 1)) != 0) begin : gen_fifo_check
     $error("eslam_axi_read_master: FifoDepth must be a power of two, at least 16");
@@ -84,6 +91,9 @@ module eslam_axi_read_master #(
   end
   if (CoordW < 4) begin : gen_coord_check
     $error("eslam_axi_read_master: CoordW must be at least 4");
+  end
+  if (OutBytes != 1 && OutBytes != 2 && OutBytes != 4 && OutBytes != 8) begin : gen_out_check
+    $error("eslam_axi_read_master: OutBytes must be 1, 2, 4 or 8");
   end
 
   // ceil(w / 8): beats of a row of w bytes (rows start on a beat).
@@ -120,7 +130,7 @@ module eslam_axi_read_master #(
   logic [CoordW-1:0] width_q;
   logic [31:0]       ar_addr_q;
   logic [3:0]        ar_len_q;                     // beats - 1
-  logic [7:0]        out_data_q;
+  logic [8*OutBytes-1:0] out_data_q;
   logic [63:0]       fifo_q [FifoDepth];
 
   logic              bad_job;
@@ -134,7 +144,8 @@ module eslam_axi_read_master #(
   logic [63:0]       head;
 
   assign bad_job = (base_i[2:0] != 3'd0) || (stride_i[2:0] != 3'd0) ||
-                   (width_i == '0) || (height_i == '0);
+                   (width_i == '0) || (height_i == '0) ||
+                   ((width_i & CoordW'(OutBytes - 1)) != '0);
 
   // Next burst: at most 16 beats, the rest of the row, up to the 4 KiB boundary.
   assign to_4k = 10'd512 - 10'(addr_q[11:3]);
@@ -154,13 +165,13 @@ module eslam_axi_read_master #(
   assign r_ok   = m_axi_rresp == 2'b00;
   assign push   = r_fire && r_ok && !error_q;
 
-  // Output: byte col_q[2:0] of the FIFO head; the head is popped after its
-  // last byte or the last byte of the row.
+  // Output: bytes col_q[2:0] .. + OutBytes - 1 of the FIFO head; the head is
+  // popped after its last transfer or the last transfer of the row.
   assign fifo_empty = wr_ptr_q == rd_ptr_q;
   assign head       = fifo_q[rd_ptr_q[PtrW-1:0]];
   assign out_load   = (!out_valid_q || out_ready_i) && !fifo_empty;
-  assign row_end    = col_q == width_q - CoordW'(1);
-  assign pop        = out_load && (row_end || (col_q[2:0] == 3'd7));
+  assign row_end    = col_q == width_q - CoordW'(OutBytes);
+  assign pop        = out_load && (row_end || (col_q[2:0] == 3'(8 - OutBytes)));
 
   always_comb begin
     state_d      = state_q;
@@ -240,7 +251,7 @@ module eslam_axi_read_master #(
     if (state_q == StIdle && start_i) begin
       col_d = '0;
     end else if (out_load) begin
-      col_d = row_end ? '0 : col_q + CoordW'(1);
+      col_d = row_end ? '0 : col_q + CoordW'(OutBytes);
     end
   end
 
@@ -289,7 +300,7 @@ module eslam_axi_read_master #(
       fifo_q[wr_ptr_q[PtrW-1:0]] <= m_axi_rdata;
     end
     if (out_load) begin
-      out_data_q <= head[{col_q[2:0], 3'd0} +: 8];
+      out_data_q <= head[{col_q[2:0], 3'd0} +: 8 * OutBytes];
     end
   end
 

@@ -1,377 +1,540 @@
-// eslam_brief_matcher: the BRIEF Matcher core (paper Fig. 6): Descriptor
-// Cache, Distance Computing, Comparator and Result Cache, without AXI.
+// eslam_brief_matcher: the BRIEF Matcher (paper Fig. 6, section 3.2) with its
+// caches and AXI Interface: for each query descriptor, the nearest of the map's
+// descriptors in memory, written back as 8-byte match records.
 //
-// Job:        load_i (one cycle, only while idle_o) latches the map size
-//             M = min(map_count_i, CacheSize) and replaces the map (older
-//             entries past M are masked, never compared); the M
-//             descriptors then arrive on map_* in index order
-//             (map_ready_o is high until map_count_i were taken; a count of 0
-//             ends the load at once). After reset the map is empty.
-//             While not loading, each query descriptor on q_* gives one match
-//             record on out_* (eslam_pkg::match_rec_t), in query order, as
-//             docs/spec.md, section 9 / eslam::match_one: best_index = the
-//             lowest index with the smallest popcount(q ^ m_j), best_distance,
-//             second_distance = the smallest distance over j != best_index;
-//             an empty map gives 0xFFFFFFFF / 0xFFFF / 0xFFFF, one entry
-//             gives second_distance 0xFFFF.
-//             Tiling (maps larger than the cache, run by the caller in
-//             tiles): q_base_i is added to every index of this tile (the
-//             tile's first global index), and with q_merge_i the result is
-//             merged with q_prev_i, the record of the earlier tiles (whose
-//             indices must all lie below q_base_i): running tile k with the
-//             record of tiles 0..k-1 gives exactly the record of one big map.
-//             With q_merge_i low q_prev_i is ignored; q_base_i = 0 for a
-//             plain match.
-//             Structure: the cache is Lanes block RAMs of CacheSize / Lanes
-//             x 256 bits (descriptor j in RAM j % Lanes, word j / Lanes), so
-//             one word gives Lanes descriptors per cycle. Per query the words
-//             0..ceil(M / Lanes) - 1 are read (one word if M = 0); lanes past
-//             M are masked to "no distance" (511 internally). Distance
-//             Computing: XOR, then popcount as a 2-stage adder tree (32-bit
-//             chunk counts, then their sum). Comparator: a log2(Lanes)-deep
-//             tree merges the lanes of a word into (best, second, index),
-//             then the word is merged into the running result of the query.
-//             Merge of a with b (every index of a below those of b): if
-//             b.best < a.best then (b.best, b.index, min(a.best, b.second))
-//             else (a.best, a.index, min(a.second, b.best)).
-// Latency:    a query accepted in cycle t issues its words in cycles
-//             t+1 .. t+W (W = max(1, ceil(M / Lanes))); the record is on
-//             out_* in cycle t+W+5 (read, 2 popcount, lane merge, word merge).
-// Throughput: one word per cycle: W cycles per query, back to back (the next
-//             query is taken while the last word of the current one issues).
-//             Measured (tests/rtl/test_brief_matcher.cpp), 1024 queries x
-//             1024 map descriptors, no stalls: Lanes 8: 131,078 cycles from
-//             the first query to the last record (128.0 a query); Lanes 16:
-//             65,542 cycles (64.0 a query).
-// Stalls:     the whole pipeline holds while out_valid_o && !out_ready_i
-//             (the block RAM reads have an enable); q_ready_o = not loading,
-//             no load_i, not stalled, and no query issuing or its last word
-//             issuing (so q_ready_o depends on out_ready_i and load_i through
-//             logic; valid never waits for ready).
-//             The output register holds while out_valid_o && !out_ready_i.
-// Resources:  descriptor memory CacheSize x 256 bits (262,144 for 1024) as
-//             Lanes RAMs of 256 bits x CacheSize / Lanes (the width, 2048
-//             bits read a cycle at Lanes 8, sets the block RAM count, not the
-//             depth); Lanes x (256 XOR + popcount adder tree) LUTs; flops:
-//             2 x 256 query copies, Lanes x (48 + 9) popcount registers,
-//             97 bits of tile inputs per pipeline stage, result and output.
-//             Yosys synth_xilinx estimate (fpga/yosys/estimate.sh), defaults:
-//             4,983 LUT, 1,247 FF, 0 DSP, 32 BRAM36 (8 lanes x 4).
+// Job:        start_i (while idle) latches the setup. The query descriptors
+//             come from the ORB Extractor (follow_i = 1: every descriptor
+//             shown on ext_desc_* until ext_done_i, in rank order; the caller
+//             starts the extractor in the same cycle) or from memory
+//             (follow_i = 0: query_count_i descriptors, k at query_base_i +
+//             k * query_stride_i); they are stored in the query cache
+//             (MaxQueries x 256 bits). The map (map_count_i descriptors, j at
+//             map_base_i + j * map_stride_i) is read in tiles of CacheSize
+//             into the Descriptor Cache of eslam_match_core; tile 0 is read
+//             while the extractor still runs. For each tile every query is
+//             matched and its record merged with the record of the earlier
+//             tiles, kept in the Result Cache (MaxQueries x 64 bits); the
+//             records of the last tile go to the AXI write master: record k
+//             (eslam_pkg::match_rec_t, docs/spec.md sections 9 and 10) at
+//             result_base_i + 8 k, never at or beyond result_base_i +
+//             result_size_i. The records equal eslam::match_descriptors for
+//             any map size (tiling is exact). A stride of 32 reads a packed
+//             list with long bursts; 48 with base = records + 16 reads the
+//             descriptors out of feature records.
+//             Errors (error_o, eslam_pkg REG_MATCH_ERROR_FLAGS_*): 0 BAD_ALIGN
+//             (a base, stride or result size not a multiple of 8, or a stride
+//             below 32, for a non-empty list), 1 BAD_QUERY_COUNT (memory
+//             queries above MaxQueries), 2 AXI read error, 3 AXI write error,
+//             4 RESULT_TRUNCATED, 5 EXTRACTION_FAILED (ext_error_i at
+//             ext_done_i). A setup error ends the run at once with no bus
+//             traffic; a read error ends it after the read master drained, with
+//             no records written; a write error after the last record. With no
+//             queries the run ends without bus writes (0 records).
+// Latency:    Q queries against M <= CacheSize map descriptors, from memory:
+//             about 4 Q + 4 M beats of reading, then Q x ceil(M / Lanes)
+//             cycles of matching, then the last records' write: 1024 x 1024 at
+//             8 lanes is about 141,000 cycles (docs/performance.md). Following
+//             the extractor, the map is read during extraction, so matching
+//             adds Q x ceil(M / Lanes) + about 30 cycles after the extractor's
+//             done. Each further tile adds its read (4 x tile beats).
+// Throughput: one run at a time; start_i while busy is ignored (the register
+//             file flags it).
+// Stalls:     AXI stalls on reads slow the loading, on writes the last tile's
+//             matching (the core holds while the write FIFO is full).
 module eslam_brief_matcher #(
-  parameter int CacheSize = 1024,  // map descriptors the cache holds
-  parameter int Lanes     = 8      // map descriptors compared per cycle
+  parameter int CacheSize  = eslam_pkg::MATCH_CACHE_SIZE,  // map descriptors per tile
+  parameter int Lanes      = eslam_pkg::MATCH_LANES,       // map descriptors compared per cycle
+  parameter int MaxQueries = eslam_pkg::MAX_FEATURES       // query (and result) cache entries
 ) (
-  input  logic                         clk_i,
-  input  logic                         rst_ni,
+  input  logic        clk_i,
+  input  logic        rst_ni,
 
-  // Phase 1: load the map.
-  input  logic                         load_i,       // one cycle, while idle_o
-  input  logic [$clog2(CacheSize+1)-1:0] map_count_i, // map size (clamped to CacheSize)
-  input  logic                         map_valid_i,
-  output logic                         map_ready_o,
-  input  logic [255:0]                 map_desc_i,
+  input  logic        start_i,
+  input  logic        follow_i,        // 1: queries from the extractor, 0: from memory
+  input  logic [31:0] map_base_i,
+  input  logic [15:0] map_stride_i,
+  input  logic [23:0] map_count_i,
+  input  logic [31:0] query_base_i,
+  input  logic [15:0] query_stride_i,
+  input  logic [11:0] query_count_i,
+  input  logic [31:0] result_base_i,
+  input  logic [31:0] result_size_i,
 
-  // Phase 2: queries.
-  input  logic                         q_valid_i,
-  output logic                         q_ready_o,
-  input  logic [255:0]                 q_desc_i,
-  input  logic [31:0]                  q_base_i,     // global index of map entry 0
-  input  logic                         q_merge_i,    // merge with q_prev_i
-  input  eslam_pkg::match_rec_t        q_prev_i,     // record of the earlier tiles
+  // The extractor's kept descriptors (follow_i) and the end of its run.
+  input  logic        ext_desc_valid_i,
+  input  logic [255:0] ext_desc_i,
+  input  logic        ext_done_i,      // one cycle
+  input  logic        ext_error_i,     // with ext_done_i: the extraction failed
 
-  output logic                         out_valid_o,
-  input  logic                         out_ready_i,
-  output eslam_pkg::match_rec_t        out_rec_o,
+  output logic        busy_o,
+  output logic        done_o,          // one cycle at the end of a run
+  output logic [6:0]  error_o,         // flags of the last run (held until the next start)
+  output logic [31:0] match_count_o,   // records written by the last run
+  output logic [31:0] cycles_o,        // clock cycles of the last run, start to done
 
-  output logic                         idle_o        // not loading, nothing in flight
+  // AXI4 master (64-bit data).
+  output logic        m_axi_arid,
+  output logic [31:0] m_axi_araddr,
+  output logic [7:0]  m_axi_arlen,
+  output logic [2:0]  m_axi_arsize,
+  output logic [1:0]  m_axi_arburst,
+  output logic        m_axi_arlock,
+  output logic [3:0]  m_axi_arcache,
+  output logic [2:0]  m_axi_arprot,
+  output logic        m_axi_arvalid,
+  input  logic        m_axi_arready,
+  input  logic        m_axi_rid,
+  input  logic [63:0] m_axi_rdata,
+  input  logic [1:0]  m_axi_rresp,
+  input  logic        m_axi_rlast,
+  input  logic        m_axi_rvalid,
+  output logic        m_axi_rready,
+  output logic        m_axi_awid,
+  output logic [31:0] m_axi_awaddr,
+  output logic [7:0]  m_axi_awlen,
+  output logic [2:0]  m_axi_awsize,
+  output logic [1:0]  m_axi_awburst,
+  output logic        m_axi_awlock,
+  output logic [3:0]  m_axi_awcache,
+  output logic [2:0]  m_axi_awprot,
+  output logic        m_axi_awvalid,
+  input  logic        m_axi_awready,
+  output logic [63:0] m_axi_wdata,
+  output logic [7:0]  m_axi_wstrb,
+  output logic        m_axi_wlast,
+  output logic        m_axi_wvalid,
+  input  logic        m_axi_wready,
+  input  logic        m_axi_bid,
+  input  logic [1:0]  m_axi_bresp,
+  input  logic        m_axi_bvalid,
+  output logic        m_axi_bready
 );
 
-  localparam int CW    = $clog2(CacheSize + 1);  // bits of a count
-  localparam int Words = CacheSize / Lanes;
-  localparam int LW    = $clog2(Lanes);
-  localparam int AW    = $clog2(Words);
-  localparam int IW    = AW + LW;                 // bits of a local index
-  localparam int DW    = 9;                       // distance 0..256, NONE = 511
-  localparam logic [DW-1:0] NONE = 9'h1FF;
-  localparam int ResW  = 2 * DW + 32;             // {best, second, index}
-  localparam int TileW = 32 + 1 + 64;             // {base, merge, prev}
+  localparam int QW = $clog2(MaxQueries + 1);   // bits of a query count
+  localparam int QA = $clog2(MaxQueries);       // bits of a query index
+  localparam int TW = $clog2(CacheSize + 1);    // bits of a tile's size
+  localparam int RdW = 16;                      // the read master's width / height bits
+  localparam int DescBytes = eslam_pkg::DESCRIPTOR_BYTES;
 
-  if (Lanes < 2 || Lanes > 64 || (1 << LW) != Lanes) begin : gen_lanes_check
-    $error("eslam_brief_matcher: Lanes must be a power of two in 2..64");
+  if (DescBytes != 32) begin : gen_desc_check
+    $error("eslam_brief_matcher: descriptors must be 32 bytes");
   end
-  if (CacheSize % Lanes != 0 || Words < 2) begin : gen_size_check
-    $error("eslam_brief_matcher: CacheSize must be a multiple of Lanes, at least 2 x Lanes");
+  if (32 * CacheSize >= (1 << RdW) || MaxQueries > CacheSize || MaxQueries < 2) begin : gen_size_check
+    $error("eslam_brief_matcher: CacheSize up to 2047, MaxQueries in 2..CacheSize");
   end
 
-  // Merge of a (lower indices) with b, as {best, second, index}.
-  function automatic logic [ResW-1:0] merge(input logic [ResW-1:0] a, input logic [ResW-1:0] b);
-    logic [DW-1:0] ab, as, bb, bs;
-    ab = a[ResW-1 -: DW];
-    as = a[32 +: DW];
-    bb = b[ResW-1 -: DW];
-    bs = b[32 +: DW];
-    if (bb < ab) begin
-      merge = {bb, (ab < bs) ? ab : bs, b[31:0]};
-    end else begin
-      merge = {ab, (as < bb) ? as : bb, a[31:0]};
-    end
-  endfunction
-
-  // --------------------------------------------------------------------
-  // Control: load and query issue.
-  typedef enum logic {
-    StMatch,  // map loaded (or empty): queries are taken
-    StLoad    // map descriptors are taken
+  typedef enum logic [3:0] {
+    StIdle,      // waiting for start_i
+    StCheck,     // setup checks
+    StQueries,   // query descriptors from memory into the query cache
+    StMapStart,  // start a tile: map descriptors into the core
+    StMapLoad,
+    StMapDrain,  // after a read error: fill the core's load with dummies
+    StWaitExt,   // following: wait for the extractor's last descriptor
+    StMatch,     // every query against the tile
+    StFinish,    // the last records' writes
+    StAbort,     // wait for the masters to go idle
+    StDone
   } state_e;
 
-  state_e          state_d, state_q;
-  logic [CW-1:0]   count_d, count_q;       // map size
-  logic [CW-1:0]   wr_cnt_d, wr_cnt_q;     // descriptors loaded
-  logic [AW-1:0]   last_word_d, last_word_q;
-  logic            busy_d, busy_q;         // a query is issuing words
-  logic [AW-1:0]   word_d, word_q;         // next word to issue
-  logic [255:0]    q_q;                    // the issuing query
-  logic [TileW-1:0] tile_q;                // ... its tile inputs
-  logic            adv;                    // the pipeline moves
-  logic            issue, issue_last, q_take, map_take;
+  state_e state_d, state_q;
 
-  // Pipeline stage valids and flags: R (read data), P1, P2 (popcount),
-  // C (lanes merged). Flags: {first, last} word of a query.
-  logic            r_valid_q, p1_valid_q, p2_valid_q, c_valid_q;
-  logic [1:0]      r_fl_q, p1_fl_q, p2_fl_q, c_fl_q;
-  logic [AW-1:0]   r_word_q, p1_word_q, p2_word_q;
-  logic [Lanes-1:0] r_mask_q, p1_mask_q;
-  logic [TileW-1:0] r_tile_q, p1_tile_q, p2_tile_q, c_tile_q;
-  logic [255:0]    r_query_q;
-  logic            out_valid_q;
+  // ------------------------------------------------------------ setup
+  logic        follow_q;
+  logic [31:0] query_base_q, res_base_q, res_size_q;
+  logic [15:0] map_stride_q, query_stride_q;
+  logic [23:0] map_left_q;       // map descriptors not yet in a tile, this one included
+  logic [31:0] tile_addr_q;      // address of this tile's first descriptor
+  logic [31:0] tile_index_q;     // global index of this tile's first descriptor
+  logic [QW-1:0] q_count_q;      // queries of this run
+  logic [6:0]  err_q;
+  logic [31:0] count_q, cycles_q;
+  logic        ext_done_q, ext_err_q;
+  logic [QW-1:0] tap_count_q;
 
-  assign adv         = !out_valid_q || out_ready_i;
-  assign issue       = busy_q && adv;
-  assign issue_last  = issue && (word_q == last_word_q);
-  assign q_ready_o   = (state_q == StMatch) && !load_i && adv && (!busy_q || issue_last);
-  assign q_take      = q_valid_i && q_ready_o;
-  assign map_ready_o = (state_q == StLoad) && (wr_cnt_q != count_q);
-  assign map_take    = map_valid_i && map_ready_o;
-  assign idle_o      = (state_q == StMatch) && !busy_q && !r_valid_q && !p1_valid_q &&
-                       !p2_valid_q && !c_valid_q && !out_valid_q;
+  logic [TW-1:0] tile_n;
+  logic          last_tile;
+  assign tile_n    = (map_left_q > 24'(CacheSize)) ? TW'(CacheSize) : TW'(map_left_q);
+  assign last_tile = map_left_q <= 24'(CacheSize);
+
+  // ------------------------------------------------------------ read master
+  logic rd_start, rd_busy, rd_done, rd_error, rd_valid, rd_ready;
+  logic [63:0] rd_data;
+  logic [31:0] rd_base, rd_stride;
+  logic [RdW-1:0] rd_width, rd_height;
+  logic [15:0] blk_stride;
+  logic [QW-1:0] blk_count;  // descriptors of the block (<= CacheSize)
+
+  // A block of n descriptors: one long row for a packed list, else a row each.
+  always_comb begin
+    if (state_q == StQueries || state_q == StCheck) begin
+      rd_base    = query_base_q;
+      blk_stride = query_stride_q;
+      blk_count  = q_count_q;
+    end else begin
+      rd_base    = tile_addr_q;
+      blk_stride = map_stride_q;
+      blk_count  = QW'(tile_n);
+    end
+    if (blk_stride == 16'(DescBytes)) begin
+      rd_width  = RdW'(blk_count) << 5;
+      rd_height = RdW'(1);
+    end else begin
+      rd_width  = RdW'(DescBytes);
+      rd_height = RdW'(blk_count);
+    end
+    rd_stride = 32'(blk_stride);
+  end
+
+  eslam_axi_read_master #(.MaxBursts(8), .FifoDepth(64), .CoordW(RdW), .OutBytes(8)) u_axi_read (
+    .clk_i, .rst_ni, .start_i(rd_start), .base_i(rd_base), .stride_i(rd_stride),
+    .width_i(rd_width), .height_i(rd_height),
+    .busy_o(rd_busy), .done_o(rd_done), .error_o(rd_error),
+    .out_valid_o(rd_valid), .out_ready_i(rd_ready), .out_data_o(rd_data),
+    .m_axi_arid, .m_axi_araddr, .m_axi_arlen, .m_axi_arsize, .m_axi_arburst, .m_axi_arlock,
+    .m_axi_arcache, .m_axi_arprot, .m_axi_arvalid, .m_axi_arready,
+    .m_axi_rid, .m_axi_rdata, .m_axi_rresp, .m_axi_rlast, .m_axi_rvalid, .m_axi_rready
+  );
+
+  // ------------------------------------------------------------ query cache
+  // Four banks of 64 bits: a descriptor from memory arrives a word a cycle,
+  // one from the extractor all at once.
+  logic [63:0]   qc0_q [MaxQueries];
+  logic [63:0]   qc1_q [MaxQueries];
+  logic [63:0]   qc2_q [MaxQueries];
+  logic [63:0]   qc3_q [MaxQueries];
+  logic [3:0]    qc_we;
+  logic [QA-1:0] qc_waddr;
+  logic [255:0]  qc_wdata;
+  logic [QW+1:0] qword_q;        // words of query descriptors received from memory
+  logic          rd_take;
+
+  assign rd_take = rd_valid && rd_ready;
 
   always_comb begin
-    state_d     = state_q;
-    count_d     = count_q;
-    wr_cnt_d    = wr_cnt_q;
-    last_word_d = last_word_q;
-    busy_d      = busy_q;
-    word_d      = word_q;
+    qc_we    = 4'b0000;
+    qc_waddr = '0;
+    qc_wdata = ext_desc_i;
+    if (follow_q) begin
+      qc_waddr = QA'(tap_count_q);
+      if (ext_desc_valid_i && !ext_done_q && busy_o && tap_count_q != QW'(MaxQueries)) begin
+        qc_we = 4'b1111;
+      end
+    end else begin
+      qc_waddr = QA'(qword_q >> 2);
+      qc_wdata = {4{rd_data}};
+      if (state_q == StQueries && rd_take) begin
+        qc_we = 4'b0001 << qword_q[1:0];
+      end
+    end
+  end
+
+  always_ff @(posedge clk_i) begin
+    if (qc_we[0]) qc0_q[qc_waddr] <= qc_wdata[63:0];
+    if (qc_we[1]) qc1_q[qc_waddr] <= qc_wdata[127:64];
+    if (qc_we[2]) qc2_q[qc_waddr] <= qc_wdata[191:128];
+    if (qc_we[3]) qc3_q[qc_waddr] <= qc_wdata[255:192];
+  end
+
+  // ------------------------------------------------------------ map assembly
+  logic [255:0] asm_q;
+  logic [1:0]   asm_cnt_q;
+  logic         asm_full_q;
+  logic         core_load, map_valid, map_ready, map_take;
+  logic [255:0] map_desc;
+
+  assign map_valid = (state_q == StMapDrain) || asm_full_q;
+  assign map_desc  = asm_q;
+  assign map_take  = map_valid && map_ready;
+  always_comb begin
     unique case (state_q)
-      StMatch: begin
-        if (load_i) begin
-          state_d  = StLoad;
-          count_d  = (map_count_i > CW'(CacheSize)) ? CW'(CacheSize) : map_count_i;
-          wr_cnt_d = '0;
+      StQueries: rd_ready = 1'b1;
+      StMapLoad: rd_ready = !asm_full_q || map_take;
+      default:   rd_ready = 1'b0;
+    endcase
+  end
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      asm_cnt_q  <= 2'd0;
+      asm_full_q <= 1'b0;
+    end else if (state_q == StMapStart) begin
+      asm_cnt_q  <= 2'd0;
+      asm_full_q <= 1'b0;
+    end else begin
+      if (map_take) asm_full_q <= 1'b0;
+      if (state_q == StMapLoad && rd_take) begin
+        asm_cnt_q <= asm_cnt_q + 2'd1;
+        if (asm_cnt_q == 2'd3) asm_full_q <= 1'b1;
+      end
+    end
+  end
+
+  always_ff @(posedge clk_i) begin
+    if (state_q == StMapLoad && rd_take) begin
+      asm_q[64*asm_cnt_q +: 64] <= rd_data;
+    end
+  end
+
+  // ------------------------------------------------------------ core
+  logic          q_valid, q_ready, q_take, out_valid, out_ready, out_take, core_idle;
+  logic [255:0]  q_desc;
+  eslam_pkg::match_rec_t q_prev, out_rec;
+
+  eslam_match_core #(.CacheSize(CacheSize), .Lanes(Lanes)) u_core (
+    .clk_i, .rst_ni,
+    .load_i(core_load), .map_count_i(tile_n),
+    .map_valid_i(map_valid), .map_ready_o(map_ready), .map_desc_i(map_desc),
+    .q_valid_i(q_valid), .q_ready_o(q_ready), .q_desc_i(q_desc),
+    .q_base_i(tile_index_q), .q_merge_i(tile_index_q != 32'd0), .q_prev_i(q_prev),
+    .out_valid_o(out_valid), .out_ready_i(out_ready), .out_rec_o(out_rec),
+    .idle_o(core_idle)
+  );
+
+  // Query fetch: the query cache and the Result Cache are read together; the
+  // registered read ports hold the query until the core takes it.
+  logic          fetch, qv_q;
+  logic [QW-1:0] fetch_idx_q, out_idx_q;
+  logic [63:0]   qd0_q, qd1_q, qd2_q, qd3_q, prev_q;
+  logic [63:0]   rc_q [MaxQueries];
+
+  assign q_take = q_valid && q_ready;
+  assign fetch  = (state_q == StMatch) && (fetch_idx_q != q_count_q) && (!qv_q || q_take);
+  assign q_valid = qv_q;
+  assign q_desc  = {qd3_q, qd2_q, qd1_q, qd0_q};
+  assign q_prev  = prev_q;
+
+  always_ff @(posedge clk_i) begin
+    if (fetch) begin
+      qd0_q  <= qc0_q[QA'(fetch_idx_q)];
+      qd1_q  <= qc1_q[QA'(fetch_idx_q)];
+      qd2_q  <= qc2_q[QA'(fetch_idx_q)];
+      qd3_q  <= qc3_q[QA'(fetch_idx_q)];
+      prev_q <= rc_q[QA'(fetch_idx_q)];
+    end
+    if (out_take && !last_tile) begin
+      rc_q[QA'(out_idx_q)] <= out_rec;
+    end
+  end
+
+  // ------------------------------------------------------------ write master
+  logic wr_start, wr_busy, wr_done, wr_error, wr_overflow, wr_valid, wr_ready, wr_last;
+  logic [31:0] wr_words;
+
+  assign wr_valid  = (state_q == StMatch) && last_tile && out_valid;
+  assign wr_last   = out_idx_q == q_count_q - QW'(1);
+  assign out_ready = (state_q == StMatch) && (!last_tile || wr_ready);
+  assign out_take  = out_valid && out_ready;
+
+  eslam_axi_write_master u_axi_write (
+    .clk_i, .rst_ni, .start_i(wr_start), .base_i(res_base_q), .size_i(res_size_q),
+    .busy_o(wr_busy), .done_o(wr_done), .error_o(wr_error), .overflow_o(wr_overflow),
+    .words_written_o(wr_words),
+    .in_valid_i(wr_valid), .in_ready_o(wr_ready), .in_data_i(out_rec), .in_last_i(wr_last),
+    .m_axi_awid, .m_axi_awaddr, .m_axi_awlen, .m_axi_awsize, .m_axi_awburst, .m_axi_awlock,
+    .m_axi_awcache, .m_axi_awprot, .m_axi_awvalid, .m_axi_awready,
+    .m_axi_wdata, .m_axi_wstrb, .m_axi_wlast, .m_axi_wvalid, .m_axi_wready,
+    .m_axi_bid, .m_axi_bresp, .m_axi_bvalid, .m_axi_bready
+  );
+
+  // ------------------------------------------------------------ control
+  logic setup_bad_align, setup_bad_count;
+  logic [QW-1:0] run_queries;   // the queries known when matching starts
+
+  assign run_queries = follow_q ? tap_count_q : q_count_q;
+
+  always_comb begin
+    setup_bad_align = (result_base_i[2:0] != 3'd0) || (result_size_i[2:0] != 3'd0);
+    if (map_count_i != 24'd0 &&
+        (map_base_i[2:0] != 3'd0 || map_stride_i[2:0] != 3'd0 || map_stride_i < 16'(DescBytes))) begin
+      setup_bad_align = 1'b1;
+    end
+    if (!follow_i && query_count_i != 12'd0 &&
+        (query_base_i[2:0] != 3'd0 || query_stride_i[2:0] != 3'd0 ||
+         query_stride_i < 16'(DescBytes))) begin
+      setup_bad_align = 1'b1;
+    end
+    setup_bad_count = !follow_i && (query_count_i > 12'(MaxQueries));
+  end
+
+  always_comb begin
+    state_d   = state_q;
+    rd_start  = 1'b0;
+    wr_start  = 1'b0;
+    core_load = 1'b0;
+    unique case (state_q)
+      StIdle:  if (start_i) state_d = StCheck;
+      StCheck: begin
+        if (err_q != 7'd0) begin
+          state_d = StDone;
+        end else if (follow_q) begin
+          state_d = StMapStart;
+        end else if (q_count_q == '0) begin
+          state_d = StDone;
+        end else begin
+          rd_start = 1'b1;
+          state_d  = StQueries;
         end
       end
-      StLoad: begin
-        if (map_take) wr_cnt_d = wr_cnt_q + CW'(1);
-        if (wr_cnt_q == count_q) state_d = StMatch;
+      StQueries: begin
+        if (rd_done) state_d = rd_error ? StAbort : StMapStart;
       end
-      default: state_d = StMatch;
+      StMapStart: begin
+        if (core_idle) begin
+          core_load = 1'b1;
+          if (tile_n == '0) begin
+            state_d = StMapLoad;
+          end else begin
+            rd_start = 1'b1;
+            state_d  = StMapLoad;
+          end
+        end
+      end
+      StMapLoad: begin
+        // An empty tile never started the reader: its done level is old.
+        if (tile_n == '0 || rd_done) begin
+          if (tile_n != '0 && rd_error) begin
+            state_d = StMapDrain;
+          end else if (core_idle) begin
+            state_d = StWaitExt;
+          end
+        end
+      end
+      StMapDrain: if (core_idle) state_d = StAbort;
+      StWaitExt: begin
+        if (!follow_q || ext_done_q) begin
+          if (follow_q && ext_err_q) begin
+            state_d = StDone;
+          end else if (run_queries == '0) begin
+            state_d = StDone;
+          end else begin
+            if (last_tile) wr_start = 1'b1;
+            state_d = StMatch;
+          end
+        end
+      end
+      StMatch: begin
+        if (out_take && out_idx_q == q_count_q - QW'(1)) begin
+          state_d = last_tile ? StFinish : StMapStart;
+        end
+      end
+      StFinish: if (wr_done) state_d = StDone;
+      StAbort:  if (!rd_busy && !wr_busy) state_d = StDone;
+      StDone:   state_d = StIdle;
+      default:  state_d = StIdle;
     endcase
-    last_word_d = (count_d == '0) ? '0 : AW'((count_d - CW'(1)) >> LW);
-    if (issue) begin
-      word_d = word_q + AW'(1);
-      if (issue_last) begin
-        busy_d = 1'b0;
-        word_d = '0;
-      end
-    end
-    if (q_take) begin
-      busy_d = 1'b1;
-      word_d = '0;
-    end
   end
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      state_q     <= StMatch;
-      count_q     <= '0;
-      wr_cnt_q    <= '0;
-      last_word_q <= '0;
-      busy_q      <= 1'b0;
-      word_q      <= '0;
+      state_q     <= StIdle;
+      follow_q    <= 1'b0;
+      err_q       <= 7'd0;
+      count_q     <= 32'd0;
+      cycles_q    <= 32'd0;
+      ext_done_q  <= 1'b0;
+      ext_err_q   <= 1'b0;
+      tap_count_q <= '0;
+      qword_q     <= '0;
+      qv_q        <= 1'b0;
+      fetch_idx_q <= '0;
+      out_idx_q   <= '0;
+      q_count_q   <= '0;
+      map_left_q  <= '0;
+      tile_index_q <= '0;
     end else begin
-      state_q     <= state_d;
-      count_q     <= count_d;
-      wr_cnt_q    <= wr_cnt_d;
-      last_word_q <= last_word_d;
-      busy_q      <= busy_d;
-      word_q      <= word_d;
-    end
-  end
-
-  always_ff @(posedge clk_i) begin
-    if (q_take) begin
-      q_q    <= q_desc_i;
-      tile_q <= {q_base_i, q_merge_i, q_prev_i};
-    end
-  end
-
-  // Lanes of the issuing word inside the map.
-  logic [Lanes-1:0] mask_d;
-  always_comb begin
-    for (int l = 0; l < Lanes; l++) begin
-      mask_d[l] = (CW'({word_q, LW'(l)}) < count_q);
-    end
-  end
-
-  // --------------------------------------------------------------------
-  // Descriptor Cache: Lanes block RAMs, one write and one registered read.
-  logic [AW-1:0]         wr_word;
-  logic [LW-1:0]         wr_lane;
-  logic [Lanes*256-1:0]  rd_data;           // lane l at [256*l +: 256]
-  assign wr_word = wr_cnt_q[LW +: AW];
-  assign wr_lane = wr_cnt_q[LW-1:0];
-
-  for (genvar l = 0; l < Lanes; l++) begin : gen_cache
-    logic [255:0] mem [Words];
-    logic [255:0] rd_q;
-    always_ff @(posedge clk_i) begin
-      if (map_take && wr_lane == LW'(l)) mem[wr_word] <= map_desc_i;
-      if (issue) rd_q <= mem[word_q];
-    end
-    assign rd_data[256*l +: 256] = rd_q;
-  end
-
-  // --------------------------------------------------------------------
-  // Distance Computing: XOR and popcount, 2 register stages.
-  function automatic logic [5:0] popcount32(input logic [31:0] x);
-    popcount32 = '0;
-    for (int b = 0; b < 32; b++) popcount32 = popcount32 + 6'(x[b]);
-  endfunction
-
-  logic [Lanes*48-1:0]   p1_cnt_d, p1_cnt_q;   // lane l, chunk c at [48*l + 6*c +: 6]
-  logic [Lanes*DW-1:0]   p2_dist_d, p2_dist_q; // lane l at [DW*l +: DW], NONE if masked
-
-  always_comb begin
-    for (int l = 0; l < Lanes; l++) begin
-      for (int c = 0; c < 8; c++) begin
-        p1_cnt_d[48*l + 6*c +: 6] = popcount32(rd_data[256*l + 32*c +: 32] ^ r_query_q[32*c +: 32]);
+      state_q <= state_d;
+      if (state_q == StIdle && start_i) begin
+        cycles_q <= 32'd1;
+      end else if (state_q != StIdle && state_q != StDone) begin
+        cycles_q <= cycles_q + 32'd1;
       end
-    end
-  end
 
-  always_comb begin
-    for (int l = 0; l < Lanes; l++) begin
-      p2_dist_d[DW*l +: DW] = '0;
-      for (int c = 0; c < 8; c++) begin
-        p2_dist_d[DW*l +: DW] = p2_dist_d[DW*l +: DW] + DW'(p1_cnt_q[48*l + 6*c +: 6]);
+      // The extractor's descriptors and end, while following.
+      if (qc_we == 4'b1111) tap_count_q <= tap_count_q + QW'(1);
+      if (busy_o && follow_q && ext_done_i && !ext_done_q) begin
+        ext_done_q <= 1'b1;
+        ext_err_q  <= ext_error_i;
       end
-      if (!p1_mask_q[l]) p2_dist_d[DW*l +: DW] = NONE;
-    end
-  end
+      if (state_q == StQueries && rd_take) qword_q <= qword_q + (QW+2)'(1);
 
-  always_ff @(posedge clk_i) begin
-    if (adv) begin
-      r_query_q <= q_q;
-      r_fl_q    <= {word_q == '0, word_q == last_word_q};
-      r_word_q  <= word_q;
-      r_mask_q  <= mask_d;
-      r_tile_q  <= tile_q;
-      p1_cnt_q  <= p1_cnt_d;
-      p1_fl_q   <= r_fl_q;
-      p1_word_q <= r_word_q;
-      p1_mask_q <= r_mask_q;
-      p1_tile_q <= r_tile_q;
-      p2_dist_q <= p2_dist_d;
-      p2_fl_q   <= p1_fl_q;
-      p2_word_q <= p1_word_q;
-      p2_tile_q <= p1_tile_q;
-    end
-  end
-
-  // --------------------------------------------------------------------
-  // Comparator: merge the lanes of a word (tree), then the word into the
-  // running result of the query.
-  logic [Lanes*ResW-1:0] node;              // node n at [ResW*n +: ResW]
-  logic [ResW-1:0]       c_res_q;
-
-  always_comb begin
-    for (int l = 0; l < Lanes; l++) begin
-      node[ResW*l +: ResW] = {p2_dist_q[DW*l +: DW], NONE, 32'({p2_word_q, LW'(l)})};
-    end
-    for (int step = 1; step < Lanes; step = step * 2) begin
-      for (int n = 0; n + step < Lanes; n = n + 2 * step) begin
-        node[ResW*n +: ResW] = merge(node[ResW*n +: ResW], node[ResW*(n + step) +: ResW]);
+      // Query issue and record count.
+      if (fetch) begin
+        qv_q        <= 1'b1;
+        fetch_idx_q <= fetch_idx_q + QW'(1);
+      end else if (q_take) begin
+        qv_q <= 1'b0;
       end
+      if (out_take) out_idx_q <= out_idx_q + QW'(1);
+
+      unique case (state_q)
+        StIdle: begin
+          if (start_i) begin
+            follow_q     <= follow_i;
+            err_q        <= {5'd0, setup_bad_count, setup_bad_align};
+            count_q      <= 32'd0;
+            ext_done_q   <= 1'b0;
+            ext_err_q    <= 1'b0;
+            tap_count_q  <= '0;
+            qword_q      <= '0;
+            q_count_q    <= follow_i ? '0 : QW'(query_count_i);
+            map_left_q   <= map_count_i;
+            tile_index_q <= 32'd0;
+          end
+        end
+        StQueries: if (rd_done && rd_error) err_q[2] <= 1'b1;
+        StMapLoad: if (tile_n != '0 && rd_done && rd_error) err_q[2] <= 1'b1;
+        StWaitExt: begin
+          if (!follow_q || ext_done_q) begin
+            if (follow_q && ext_err_q) err_q[5] <= 1'b1;
+            q_count_q   <= run_queries;
+            fetch_idx_q <= '0;
+            out_idx_q   <= '0;
+            qv_q        <= 1'b0;
+          end
+        end
+        StMatch: begin
+          if (out_take && out_idx_q == q_count_q - QW'(1) && !last_tile) begin
+            map_left_q   <= map_left_q - 24'(CacheSize);
+            tile_index_q <= tile_index_q + 32'(CacheSize);
+          end
+        end
+        StFinish: begin
+          if (wr_done) begin
+            count_q <= wr_words;
+            if (wr_error)    err_q[3] <= 1'b1;
+            if (wr_overflow) err_q[4] <= 1'b1;
+          end
+        end
+        default: begin
+        end
+      endcase
     end
   end
 
+  // Setup and tile addresses (no reset needed: written at start).
   always_ff @(posedge clk_i) begin
-    if (adv) begin
-      c_res_q  <= node[ResW-1:0];
-      c_fl_q   <= p2_fl_q;
-      c_tile_q <= p2_tile_q;
+    if (state_q == StIdle && start_i) begin
+      map_stride_q   <= map_stride_i;
+      query_base_q   <= query_base_i;
+      query_stride_q <= query_stride_i;
+      res_base_q     <= result_base_i;
+      res_size_q     <= result_size_i;
+      tile_addr_q    <= map_base_i;
+    end else if (state_q == StMatch && out_take && out_idx_q == q_count_q - QW'(1) && !last_tile) begin
+      tile_addr_q <= tile_addr_q + 32'(map_stride_q) * 32'(CacheSize);
     end
   end
 
-  // Result Cache: the running result and the output register.
-  logic [ResW-1:0] acc_q, acc_d, start_res, word_res;
-  logic [DW-1:0]   prev_best, prev_second, acc_best, acc_second;
-  eslam_pkg::match_rec_t c_prev, out_q;
-  logic [31:0]     c_base;
-  logic            c_merge;
-
-  assign c_base  = c_tile_q[TileW-1 -: 32];
-  assign c_merge = c_tile_q[64];
-  assign c_prev  = c_tile_q[63:0];
-  assign prev_best   = (c_prev.best_distance > 16'd256) ? NONE : c_prev.best_distance[DW-1:0];
-  assign prev_second = (c_prev.second_distance > 16'd256) ? NONE : c_prev.second_distance[DW-1:0];
-  assign start_res   = c_merge ? {prev_best, prev_second, c_prev.best_index}
-                               : {NONE, NONE, 32'hFFFF_FFFF};
-  assign word_res    = {c_res_q[ResW-1:32], c_base + 32'(c_res_q[IW-1:0])};
-  assign acc_d       = merge(c_fl_q[1] ? start_res : acc_q, word_res);
-  assign acc_best    = acc_d[ResW-1 -: DW];
-  assign acc_second  = acc_d[32 +: DW];
-
-  always_ff @(posedge clk_i) begin
-    if (adv && c_valid_q) begin
-      acc_q <= acc_d;
-      if (c_fl_q[0]) begin
-        out_q.best_index      <= acc_d[31:0];
-        out_q.best_distance   <= (acc_best == NONE) ? 16'hFFFF : 16'(acc_best);
-        out_q.second_distance <= (acc_second == NONE) ? 16'hFFFF : 16'(acc_second);
-      end
-    end
-  end
-
-  always_ff @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) begin
-      r_valid_q   <= 1'b0;
-      p1_valid_q  <= 1'b0;
-      p2_valid_q  <= 1'b0;
-      c_valid_q   <= 1'b0;
-      out_valid_q <= 1'b0;
-    end else if (adv) begin
-      r_valid_q   <= busy_q;
-      p1_valid_q  <= r_valid_q;
-      p2_valid_q  <= p1_valid_q;
-      c_valid_q   <= p2_valid_q;
-      out_valid_q <= c_valid_q && c_fl_q[0];
-    end
-  end
-
-  assign out_valid_o = out_valid_q;
-  assign out_rec_o   = out_q;
-
-  logic unused_idx;
-  assign unused_idx = ^c_res_q[31:IW];
+  assign busy_o        = state_q != StIdle;
+  assign done_o        = state_q == StDone;
+  assign error_o       = err_q;
+  assign match_count_o = count_q;
+  assign cycles_o      = cycles_q;
 
 `ifndef SYNTHESIS
-  a_out_stable: assert property (@(posedge clk_i) disable iff (!rst_ni)
-      out_valid_o && !out_ready_i |=> out_valid_o && $stable(out_rec_o));
-  a_load_idle: assert property (@(posedge clk_i) disable iff (!rst_ni)
-      load_i |-> idle_o);
-  a_no_q_while_loading: assert property (@(posedge clk_i) disable iff (!rst_ni)
-      state_q == StLoad |-> !q_ready_o);
+  a_out_in_order: assert property (@(posedge clk_i) disable iff (!rst_ni)
+      out_take |-> out_idx_q < q_count_q);
 `endif
 
 endmodule

@@ -11,6 +11,10 @@
 //             heap; after level 3 the heap's best n records (rank order) are
 //             written to [result_base, result_base + result_size) as 48-byte
 //             records (6 little-endian 64-bit words each), never beyond it.
+//             Each record taken from the heap also shows its descriptor on
+//             desc_* for one cycle (the paper's "descriptors delivered to the
+//             BRIEF Matcher"), in rank order, whether or not the buffer had
+//             room for it.
 //             Scratch layout: level l (l = 1..3) at scratch_base + off_l, rows
 //             of stride S_l = W_l rounded up to 8 bytes, off_1 = 0,
 //             off_{l+1} = off_l + S_l H_l; it needs off_3 + S_3 H_3 bytes.
@@ -50,6 +54,10 @@ module eslam_orb_extractor (
   output logic [8:0]  error_o,          // flags of the last run (held until the next start)
   output logic [31:0] feature_count_o,  // records written by the last run
   output logic [31:0] cycles_o,         // clock cycles of the last run, start to done
+
+  // The kept features' descriptors, to the BRIEF Matcher (no back-pressure).
+  output logic        desc_valid_o,
+  output logic [255:0] desc_o,
 
   // AXI4 master (64-bit data); the read and write channels are independent.
   output logic        m_axi_arid,
@@ -204,6 +212,8 @@ module eslam_orb_extractor (
   assign rec_word_valid = hp_out_valid;
   assign rec_word_last  = hp_last && (word_q == 3'd5);
   assign hp_out_ready   = (state_q == StResults) && wr_ready && (word_q == 3'd5);
+  assign desc_valid_o   = hp_out_valid && hp_out_ready;
+  assign desc_o         = rec_bits[128 +: 256];
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin

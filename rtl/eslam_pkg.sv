@@ -20,6 +20,9 @@ package eslam_pkg;
   localparam int IMAGE_MAX_WIDTH = 1280;  // largest image width
   localparam int IMAGE_MAX_HEIGHT = 1024;  // largest image height
   localparam int BUFFER_ALIGN_BYTES = 8;  // image/scratch/result bases and the stride are multiples of this
+  localparam int DESCRIPTOR_BYTES = 32;  // bytes of a descriptor in memory
+  localparam int MATCH_CACHE_SIZE = 1024;  // map descriptors the matcher's Descriptor Cache holds (one tile)
+  localparam int MATCH_LANES = 8;  // map descriptors the matcher compares per cycle
 
   // RS-BRIEF, seed 20190602: test i = 8k + j is seed pair j rotated by k * 11.25 degrees.
   // Test i sits in bits [20*i +: 20] as {dy, dx, sy, sx}, 5-bit two's complement each;
@@ -334,13 +337,13 @@ package eslam_pkg;
   localparam int REG_ID_BITS = 32;
   // VERSION (RO): register-map version: a driver needs the same MAJOR
   localparam logic [REG_ADDR_BITS-1:0] REG_VERSION = 12'h004;
-  localparam logic [31:0] REG_VERSION_RESET = 32'h00010000;
+  localparam logic [31:0] REG_VERSION_RESET = 32'h00010001;
   localparam int REG_VERSION_BITS = 32;
   localparam int REG_VERSION_MINOR_LSB = 0;  // compatible additions
   localparam int REG_VERSION_MINOR_BITS = 16;
   localparam int REG_VERSION_MAJOR_LSB = 16;  // incompatible changes
   localparam int REG_VERSION_MAJOR_BITS = 16;
-  // CTRL (WO): control: write 1 to START a run (ignored while busy)
+  // CTRL (WO): control: write 1 to START an extraction (ignored while the extractor is busy)
   localparam logic [REG_ADDR_BITS-1:0] REG_CTRL = 12'h008;
   localparam logic [31:0] REG_CTRL_RESET = 32'h00000000;
   localparam int REG_CTRL_BITS = 1;
@@ -359,19 +362,27 @@ package eslam_pkg;
   // IRQ_ENABLE (RW): interrupt enables: irq = |(IRQ_STATUS & IRQ_ENABLE)
   localparam logic [REG_ADDR_BITS-1:0] REG_IRQ_ENABLE = 12'h010;
   localparam logic [31:0] REG_IRQ_ENABLE_RESET = 32'h00000000;
-  localparam int REG_IRQ_ENABLE_BITS = 2;
-  localparam int REG_IRQ_ENABLE_DONE_LSB = 0;  // interrupt when a run finishes
+  localparam int REG_IRQ_ENABLE_BITS = 4;
+  localparam int REG_IRQ_ENABLE_DONE_LSB = 0;  // interrupt when an extraction finishes
   localparam int REG_IRQ_ENABLE_DONE_BITS = 1;
-  localparam int REG_IRQ_ENABLE_ERROR_LSB = 1;  // interrupt on an error
+  localparam int REG_IRQ_ENABLE_ERROR_LSB = 1;  // interrupt on an extraction error
   localparam int REG_IRQ_ENABLE_ERROR_BITS = 1;
+  localparam int REG_IRQ_ENABLE_MATCH_DONE_LSB = 2;  // interrupt when a matching run finishes
+  localparam int REG_IRQ_ENABLE_MATCH_DONE_BITS = 1;
+  localparam int REG_IRQ_ENABLE_MATCH_ERROR_LSB = 3;  // interrupt on a matching error
+  localparam int REG_IRQ_ENABLE_MATCH_ERROR_BITS = 1;
   // IRQ_STATUS (W1C): interrupt events, write 1 to clear
   localparam logic [REG_ADDR_BITS-1:0] REG_IRQ_STATUS = 12'h014;
   localparam logic [31:0] REG_IRQ_STATUS_RESET = 32'h00000000;
-  localparam int REG_IRQ_STATUS_BITS = 2;
-  localparam int REG_IRQ_STATUS_DONE_LSB = 0;  // a run finished
+  localparam int REG_IRQ_STATUS_BITS = 4;
+  localparam int REG_IRQ_STATUS_DONE_LSB = 0;  // an extraction finished
   localparam int REG_IRQ_STATUS_DONE_BITS = 1;
-  localparam int REG_IRQ_STATUS_ERROR_LSB = 1;  // an error flag was raised
+  localparam int REG_IRQ_STATUS_ERROR_LSB = 1;  // an ERROR_FLAGS bit was raised
   localparam int REG_IRQ_STATUS_ERROR_BITS = 1;
+  localparam int REG_IRQ_STATUS_MATCH_DONE_LSB = 2;  // a matching run finished
+  localparam int REG_IRQ_STATUS_MATCH_DONE_BITS = 1;
+  localparam int REG_IRQ_STATUS_MATCH_ERROR_LSB = 3;  // a MATCH_ERROR_FLAGS bit was raised
+  localparam int REG_IRQ_STATUS_MATCH_ERROR_BITS = 1;
   // ERROR_FLAGS (RO): why the last run failed; cleared by START
   localparam logic [REG_ADDR_BITS-1:0] REG_ERROR_FLAGS = 12'h018;
   localparam logic [31:0] REG_ERROR_FLAGS_RESET = 32'h00000000;
@@ -446,5 +457,85 @@ package eslam_pkg;
   localparam logic [REG_ADDR_BITS-1:0] REG_CYCLES = 12'h04c;
   localparam logic [31:0] REG_CYCLES_RESET = 32'h00000000;
   localparam int REG_CYCLES_BITS = 32;
+  // MATCH_CTRL (WO): matcher control: write 1 to START a matching run (ignored while busy)
+  localparam logic [REG_ADDR_BITS-1:0] REG_MATCH_CTRL = 12'h080;
+  localparam logic [31:0] REG_MATCH_CTRL_RESET = 32'h00000000;
+  localparam int REG_MATCH_CTRL_BITS = 1;
+  localparam int REG_MATCH_CTRL_START_LSB = 0;  // pulse: with QUERY_SOURCE.MEMORY 0 also starts an extraction and matches its features (start to done without the CPU); with 1 matches the query list
+  localparam int REG_MATCH_CTRL_START_BITS = 1;
+  // MATCH_STATUS (RO): matching run status
+  localparam logic [REG_ADDR_BITS-1:0] REG_MATCH_STATUS = 12'h084;
+  localparam logic [31:0] REG_MATCH_STATUS_RESET = 32'h00000000;
+  localparam int REG_MATCH_STATUS_BITS = 3;
+  localparam int REG_MATCH_STATUS_BUSY_LSB = 0;  // a matching run is in progress
+  localparam int REG_MATCH_STATUS_BUSY_BITS = 1;
+  localparam int REG_MATCH_STATUS_DONE_LSB = 1;  // the last matching run finished; cleared by MATCH_CTRL.START
+  localparam int REG_MATCH_STATUS_DONE_BITS = 1;
+  localparam int REG_MATCH_STATUS_ERROR_LSB = 2;  // some MATCH_ERROR_FLAGS bit is set
+  localparam int REG_MATCH_STATUS_ERROR_BITS = 1;
+  // MATCH_ERROR_FLAGS (RO): why the last matching run failed; cleared by MATCH_CTRL.START
+  localparam logic [REG_ADDR_BITS-1:0] REG_MATCH_ERROR_FLAGS = 12'h088;
+  localparam logic [31:0] REG_MATCH_ERROR_FLAGS_RESET = 32'h00000000;
+  localparam int REG_MATCH_ERROR_FLAGS_BITS = 7;
+  localparam int REG_MATCH_ERROR_FLAGS_BAD_ALIGN_LSB = 0;  // a base, stride or RESULT_SIZE is not a multiple of BUFFER_ALIGN_BYTES, or a stride is below DESCRIPTOR_BYTES
+  localparam int REG_MATCH_ERROR_FLAGS_BAD_ALIGN_BITS = 1;
+  localparam int REG_MATCH_ERROR_FLAGS_BAD_QUERY_COUNT_LSB = 1;  // QUERY_COUNT above MAX_FEATURES
+  localparam int REG_MATCH_ERROR_FLAGS_BAD_QUERY_COUNT_BITS = 1;
+  localparam int REG_MATCH_ERROR_FLAGS_AXI_READ_ERROR_LSB = 2;  // a descriptor read answered SLVERR or DECERR
+  localparam int REG_MATCH_ERROR_FLAGS_AXI_READ_ERROR_BITS = 1;
+  localparam int REG_MATCH_ERROR_FLAGS_AXI_WRITE_ERROR_LSB = 3;  // a match record write answered SLVERR or DECERR
+  localparam int REG_MATCH_ERROR_FLAGS_AXI_WRITE_ERROR_BITS = 1;
+  localparam int REG_MATCH_ERROR_FLAGS_RESULT_TRUNCATED_LSB = 4;  // MATCH_RESULT_SIZE too small for the records; MATCH_COUNT were written
+  localparam int REG_MATCH_ERROR_FLAGS_RESULT_TRUNCATED_BITS = 1;
+  localparam int REG_MATCH_ERROR_FLAGS_EXTRACTION_FAILED_LSB = 5;  // the extraction this run matches ended with an error (see ERROR_FLAGS)
+  localparam int REG_MATCH_ERROR_FLAGS_EXTRACTION_FAILED_BITS = 1;
+  localparam int REG_MATCH_ERROR_FLAGS_START_WHILE_BUSY_LSB = 6;  // MATCH_CTRL.START written while the matcher (or, for QUERY_SOURCE 0, the extractor) was busy (ignored)
+  localparam int REG_MATCH_ERROR_FLAGS_START_WHILE_BUSY_BITS = 1;
+  // QUERY_SOURCE (RW): where the query descriptors come from
+  localparam logic [REG_ADDR_BITS-1:0] REG_QUERY_SOURCE = 12'h08c;
+  localparam logic [31:0] REG_QUERY_SOURCE_RESET = 32'h00000000;
+  localparam int REG_QUERY_SOURCE_BITS = 1;
+  localparam int REG_QUERY_SOURCE_MEMORY_LSB = 0;  // 0: the extractor's output (MATCH_CTRL.START runs extraction, then matching); 1: QUERY_COUNT descriptors at QUERY_BASE
+  localparam int REG_QUERY_SOURCE_MEMORY_BITS = 1;
+  // MAP_BASE (RW): byte address of map descriptor 0
+  localparam logic [REG_ADDR_BITS-1:0] REG_MAP_BASE = 12'h090;
+  localparam logic [31:0] REG_MAP_BASE_RESET = 32'h00000000;
+  localparam int REG_MAP_BASE_BITS = 32;
+  // MAP_STRIDE (RW): bytes from one map descriptor to the next (32: a packed list, 48 with MAP_BASE = records + 16: feature records)
+  localparam logic [REG_ADDR_BITS-1:0] REG_MAP_STRIDE = 12'h094;
+  localparam logic [31:0] REG_MAP_STRIDE_RESET = 32'h00000000;
+  localparam int REG_MAP_STRIDE_BITS = 16;
+  // MAP_COUNT (RW): map descriptors (0 gives no-match records)
+  localparam logic [REG_ADDR_BITS-1:0] REG_MAP_COUNT = 12'h098;
+  localparam logic [31:0] REG_MAP_COUNT_RESET = 32'h00000000;
+  localparam int REG_MAP_COUNT_BITS = 24;
+  // QUERY_BASE (RW): byte address of query descriptor 0
+  localparam logic [REG_ADDR_BITS-1:0] REG_QUERY_BASE = 12'h0a0;
+  localparam logic [31:0] REG_QUERY_BASE_RESET = 32'h00000000;
+  localparam int REG_QUERY_BASE_BITS = 32;
+  // QUERY_STRIDE (RW): bytes from one query descriptor to the next
+  localparam logic [REG_ADDR_BITS-1:0] REG_QUERY_STRIDE = 12'h0a4;
+  localparam logic [31:0] REG_QUERY_STRIDE_RESET = 32'h00000000;
+  localparam int REG_QUERY_STRIDE_BITS = 16;
+  // QUERY_COUNT (RW): query descriptors in memory, 0..MAX_FEATURES
+  localparam logic [REG_ADDR_BITS-1:0] REG_QUERY_COUNT = 12'h0a8;
+  localparam logic [31:0] REG_QUERY_COUNT_RESET = 32'h00000000;
+  localparam int REG_QUERY_COUNT_BITS = 12;
+  // MATCH_RESULT_BASE (RW): byte address of the match records
+  localparam logic [REG_ADDR_BITS-1:0] REG_MATCH_RESULT_BASE = 12'h0b0;
+  localparam logic [31:0] REG_MATCH_RESULT_BASE_RESET = 32'h00000000;
+  localparam int REG_MATCH_RESULT_BASE_BITS = 32;
+  // MATCH_RESULT_SIZE (RW): bytes of match result buffer
+  localparam logic [REG_ADDR_BITS-1:0] REG_MATCH_RESULT_SIZE = 12'h0b4;
+  localparam logic [31:0] REG_MATCH_RESULT_SIZE_RESET = 32'h00000000;
+  localparam int REG_MATCH_RESULT_SIZE_BITS = 32;
+  // MATCH_COUNT (RO): match records the last run wrote
+  localparam logic [REG_ADDR_BITS-1:0] REG_MATCH_COUNT = 12'h0b8;
+  localparam logic [31:0] REG_MATCH_COUNT_RESET = 32'h00000000;
+  localparam int REG_MATCH_COUNT_BITS = 12;
+  // MATCH_CYCLES (RO): clock cycles of the last matching run, MATCH_CTRL.START to done
+  localparam logic [REG_ADDR_BITS-1:0] REG_MATCH_CYCLES = 12'h0bc;
+  localparam logic [31:0] REG_MATCH_CYCLES_RESET = 32'h00000000;
+  localparam int REG_MATCH_CYCLES_BITS = 32;
 
 endpackage

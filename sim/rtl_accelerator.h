@@ -4,7 +4,9 @@
 // --backend rtl` and `eslam sim` run.
 //
 // Memory map of the simulated bus: the image at kImageBase, the scratch buffer
-// for pyramid levels 1..3 at kScratchBase, the result records at kResultBase.
+// for pyramid levels 1..3 at kScratchBase, the feature records at kResultBase,
+// the map descriptors at kMapBase (a packed list), the query descriptors at
+// kQueryBase, the match records at kMatchResultBase.
 #pragma once
 
 #include <cstdint>
@@ -15,6 +17,7 @@
 #include "common/image.h"
 #include "feature/extractor.h"
 #include "feature/feature.h"
+#include "match/brief_matcher.h"
 
 namespace eslam::sim {
 
@@ -30,11 +33,27 @@ struct RtlRun {
   uint32_t cycles = 0;            // CYCLES register: START to done
 };
 
+struct RtlMatchRun {
+  std::vector<MatchResult> matches;  // one per query, in query order
+  uint32_t cycles = 0;               // MATCH_CYCLES, summed over the device runs
+};
+
+// One frame start to done: the extraction, then matching of its features
+// (the extractor's heap feeds the matcher, no CPU in between).
+struct RtlFrameRun {
+  RtlRun extraction;
+  RtlMatchRun matching;  // matching.cycles: MATCH_CTRL.START to done, extraction included
+};
+
 class RtlAccelerator {
  public:
   static constexpr uint32_t kImageBase = 0x10000000;
   static constexpr uint32_t kScratchBase = 0x20000000;
   static constexpr uint32_t kResultBase = 0x30000000;
+  static constexpr uint32_t kMapBase = 0x40000000;
+  static constexpr uint32_t kQueryBase = 0x50000000;
+  static constexpr uint32_t kMatchResultBase = 0x60000000;
+  static constexpr uint32_t kMaxMapDescriptors = 1u << 18;  // simulated map memory: 8 MiB
 
   explicit RtlAccelerator(const RtlOptions& options);
   ~RtlAccelerator();
@@ -45,6 +64,17 @@ class RtlAccelerator {
   // BRIEF). Throws std::runtime_error with the driver's message on any device
   // error, or when the descriptor kind is not RS-BRIEF.
   RtlRun extract(const GreyImage& image, const ExtractorConfig& config);
+
+  // The nearest map descriptor of every query (the BRIEF Matcher alone, queries
+  // from memory); more than kMaxFeatures queries run as several device runs.
+  // Throws with the driver's message on any device error, or when the map has
+  // more than kMaxMapDescriptors entries.
+  RtlMatchRun match(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& map);
+
+  // extract(), then matching of the extracted features against `map`, in one
+  // device run (MATCH_CTRL.START with QUERY_SOURCE 0).
+  RtlFrameRun extract_and_match(const GreyImage& image, const ExtractorConfig& config,
+                                const std::vector<Descriptor>& map);
 
   // Clock cycles simulated so far (for the simulation-speed report).
   uint64_t cycles_simulated() const;

@@ -1,5 +1,6 @@
 // eslam sim: every frame of a TUM sequence through the verilated accelerator
-// and the golden model, record by record.
+// and the golden model, record by record: the features, and the matches of
+// each frame's features against the previous frame's.
 #include <algorithm>
 #include <chrono>
 #include <iomanip>
@@ -13,6 +14,7 @@
 #include "io/feature_io.h"
 #include "io/image_io.h"
 #include "io/tum_list.h"
+#include "match/brief_matcher.h"
 #include "sim/rtl_accelerator.h"
 
 namespace eslam::cli {
@@ -25,10 +27,16 @@ constexpr const char* kHelp =
     "Runs each frame of the TUM sequence in DIR (its rgb.txt) through the verilated\n"
     "accelerator (rtl/eslam_top.sv behind an AXI memory model, programmed by the\n"
     "register-level driver) and through the golden model, and compares every\n"
-    "feature record. Prints one line per frame with its cycles, the first\n"
-    "differing record of a failing frame, and last\n"
-    "  frames: N, mismatching: M, cycles/frame median: C\n"
-    "Exits 1 when any frame differs.\n"
+    "feature record. Each frame runs start to done: extraction, then the BRIEF\n"
+    "Matcher matches its features against the previous frame's (the map; empty\n"
+    "for the first frame), and every match record is compared too. Prints one\n"
+    "line per frame with its cycles, the first differing record of a failing\n"
+    "frame, and last\n"
+    "  frames: N, mismatching: M, match-mismatching: K, cycles/frame median: C,\n"
+    "  match cycles median: X\n"
+    "(M frames with differing feature records, K with differing match records;\n"
+    "X: cycles from the extractor's done to the matcher's). Exits 1 when any\n"
+    "frame differs.\n"
     "\n"
     "  --dataset DIR      TUM sequence folder (rgb.txt, rgb/)\n"
     "  --frames N         the first N frames (default: all)\n"
@@ -90,14 +98,32 @@ int run_sim(const std::vector<std::string>& words) {
   frames.resize(static_cast<size_t>(n));
 
   sim::RtlAccelerator accelerator(options);
-  std::vector<uint32_t> cycles;
-  int mismatching = 0;
+  std::vector<uint32_t> cycles, match_cycles;
+  int mismatching = 0, match_mismatching = 0;
+  std::vector<Descriptor> want_map, got_map;  // the previous frame's descriptors
   const auto t0 = std::chrono::steady_clock::now();
   for (int i = 0; i < n; ++i) {
     const GreyImage image = load_grey_image(frames[i].path);
     const std::vector<Feature> want = extract_features(image, config);
-    const sim::RtlRun got = accelerator.extract(image, config);
+    const sim::RtlFrameRun frame = accelerator.extract_and_match(image, config, got_map);
+    const sim::RtlRun& got = frame.extraction;
     cycles.push_back(got.cycles);
+    match_cycles.push_back(frame.matching.cycles - got.cycles);
+    std::vector<Descriptor> want_desc, got_desc;
+    for (const Feature& f : want) want_desc.push_back(f.descriptor);
+    for (const Feature& f : got.features) got_desc.push_back(f.descriptor);
+    const std::vector<MatchResult> want_matches = match_descriptors(want_desc, want_map);
+    const std::vector<MatchResult>& got_matches = frame.matching.matches;
+    size_t first_match_diff = std::min(want_matches.size(), got_matches.size());
+    for (size_t k = 0; k < first_match_diff; ++k)
+      if (!(want_matches[k] == got_matches[k])) {
+        first_match_diff = k;
+        break;
+      }
+    const bool match_ok =
+        want_matches.size() == got_matches.size() && first_match_diff == want_matches.size();
+    want_map = want_desc;
+    got_map = got_desc;
     size_t first_diff = std::min(want.size(), got.features.size());
     for (size_t k = 0; k < std::min(want.size(), got.features.size()); ++k)
       if (!(want[k] == got.features[k])) {
@@ -109,7 +135,10 @@ int run_sim(const std::vector<std::string>& words) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::cout << "[" << i + 1 << "/" << n << "] " << frames[i].timestamp_text << ": "
               << got.features.size() << " records, " << got.cycles << " cycles, "
-              << (ok ? "match" : "MISMATCH") << "  (" << std::fixed << std::setprecision(0)
+              << (ok ? "match" : "MISMATCH") << "; " << got_matches.size() << " x "
+              << want_map.size() << " matches (previous frame), " << match_cycles.back()
+              << " cycles, " << (match_ok ? "match" : "MISMATCH") << "  (" << std::fixed
+              << std::setprecision(0)
               << accelerator.cycles_simulated() / std::max(secs, 1e-9) << " cycles/s, ETA "
               << std::setprecision(0) << secs / (i + 1) * (n - i - 1) << " s)\n";
     std::cout.unsetf(std::ios::fixed);
@@ -124,13 +153,31 @@ int run_sim(const std::vector<std::string>& words) {
                   << want.size() << "\n";
       }
     }
+    if (!match_ok) {
+      ++match_mismatching;
+      if (first_match_diff < std::min(want_matches.size(), got_matches.size())) {
+        const MatchResult& a = got_matches[first_match_diff];
+        const MatchResult& b = want_matches[first_match_diff];
+        std::cout << "  first differing match record " << first_match_diff << ": rtl ("
+                  << a.best_index << ", " << a.best_distance << ", " << a.second_distance
+                  << "), model (" << b.best_index << ", " << b.best_distance << ", "
+                  << b.second_distance << ")\n";
+      } else {
+        std::cout << "  match record counts differ: rtl " << got_matches.size() << ", model "
+                  << want_matches.size() << "\n";
+      }
+    }
     std::cout.flush();
   }
   std::vector<uint32_t> sorted = cycles;
   std::sort(sorted.begin(), sorted.end());
+  std::vector<uint32_t> sorted_match = match_cycles;
+  std::sort(sorted_match.begin(), sorted_match.end());
   std::cout << "frames: " << n << ", mismatching: " << mismatching
-            << ", cycles/frame median: " << sorted[sorted.size() / 2] << "\n";
-  return mismatching == 0 ? 0 : 1;
+            << ", match-mismatching: " << match_mismatching
+            << ", cycles/frame median: " << sorted[sorted.size() / 2]
+            << ", match cycles median: " << sorted_match[sorted_match.size() / 2] << "\n";
+  return mismatching == 0 && match_mismatching == 0 ? 0 : 1;
 }
 
 }  // namespace eslam::cli

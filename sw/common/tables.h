@@ -24,6 +24,9 @@ inline constexpr int kImageMinHeight = 64;  // smallest image height
 inline constexpr int kImageMaxWidth = 1280;  // largest image width
 inline constexpr int kImageMaxHeight = 1024;  // largest image height
 inline constexpr int kBufferAlignBytes = 8;  // image/scratch/result bases and the stride are multiples of this
+inline constexpr int kDescriptorBytes = 32;  // bytes of a descriptor in memory
+inline constexpr int kMatchCacheSize = 1024;  // map descriptors the matcher's Descriptor Cache holds (one tile)
+inline constexpr int kMatchLanes = 8;  // map descriptors the matcher compares per cycle
 
 // RS-BRIEF, seed 20190602. Test 8k + j = seed pair j rotated by k * 11.25 degrees:
 // {sx, sy, dx, dy}; bit = S(p + (sx, sy)) > S(p + (dx, dy)) on the smoothed image.
@@ -1178,14 +1181,14 @@ inline constexpr uint32_t kRegIdMask = 0xffffffffu;
 
 // VERSION (RO): register-map version: a driver needs the same MAJOR
 inline constexpr uint32_t kRegVersion = 0x004;
-inline constexpr uint32_t kRegVersionReset = 0x00010000u;
+inline constexpr uint32_t kRegVersionReset = 0x00010001u;
 inline constexpr uint32_t kRegVersionMask = 0xffffffffu;
 inline constexpr int kRegVersionMinorLsb = 0;  // compatible additions
 inline constexpr uint32_t kRegVersionMinorMask = 0x0000ffffu;
 inline constexpr int kRegVersionMajorLsb = 16;  // incompatible changes
 inline constexpr uint32_t kRegVersionMajorMask = 0xffff0000u;
 
-// CTRL (WO): control: write 1 to START a run (ignored while busy)
+// CTRL (WO): control: write 1 to START an extraction (ignored while the extractor is busy)
 inline constexpr uint32_t kRegCtrl = 0x008;
 inline constexpr uint32_t kRegCtrlReset = 0x00000000u;
 inline constexpr uint32_t kRegCtrlMask = 0x00000001u;
@@ -1206,20 +1209,28 @@ inline constexpr uint32_t kRegStatusErrorMask = 0x00000004u;
 // IRQ_ENABLE (RW): interrupt enables: irq = |(IRQ_STATUS & IRQ_ENABLE)
 inline constexpr uint32_t kRegIrqEnable = 0x010;
 inline constexpr uint32_t kRegIrqEnableReset = 0x00000000u;
-inline constexpr uint32_t kRegIrqEnableMask = 0x00000003u;
-inline constexpr int kRegIrqEnableDoneLsb = 0;  // interrupt when a run finishes
+inline constexpr uint32_t kRegIrqEnableMask = 0x0000000fu;
+inline constexpr int kRegIrqEnableDoneLsb = 0;  // interrupt when an extraction finishes
 inline constexpr uint32_t kRegIrqEnableDoneMask = 0x00000001u;
-inline constexpr int kRegIrqEnableErrorLsb = 1;  // interrupt on an error
+inline constexpr int kRegIrqEnableErrorLsb = 1;  // interrupt on an extraction error
 inline constexpr uint32_t kRegIrqEnableErrorMask = 0x00000002u;
+inline constexpr int kRegIrqEnableMatchDoneLsb = 2;  // interrupt when a matching run finishes
+inline constexpr uint32_t kRegIrqEnableMatchDoneMask = 0x00000004u;
+inline constexpr int kRegIrqEnableMatchErrorLsb = 3;  // interrupt on a matching error
+inline constexpr uint32_t kRegIrqEnableMatchErrorMask = 0x00000008u;
 
 // IRQ_STATUS (W1C): interrupt events, write 1 to clear
 inline constexpr uint32_t kRegIrqStatus = 0x014;
 inline constexpr uint32_t kRegIrqStatusReset = 0x00000000u;
-inline constexpr uint32_t kRegIrqStatusMask = 0x00000003u;
-inline constexpr int kRegIrqStatusDoneLsb = 0;  // a run finished
+inline constexpr uint32_t kRegIrqStatusMask = 0x0000000fu;
+inline constexpr int kRegIrqStatusDoneLsb = 0;  // an extraction finished
 inline constexpr uint32_t kRegIrqStatusDoneMask = 0x00000001u;
-inline constexpr int kRegIrqStatusErrorLsb = 1;  // an error flag was raised
+inline constexpr int kRegIrqStatusErrorLsb = 1;  // an ERROR_FLAGS bit was raised
 inline constexpr uint32_t kRegIrqStatusErrorMask = 0x00000002u;
+inline constexpr int kRegIrqStatusMatchDoneLsb = 2;  // a matching run finished
+inline constexpr uint32_t kRegIrqStatusMatchDoneMask = 0x00000004u;
+inline constexpr int kRegIrqStatusMatchErrorLsb = 3;  // a MATCH_ERROR_FLAGS bit was raised
+inline constexpr uint32_t kRegIrqStatusMatchErrorMask = 0x00000008u;
 
 // ERROR_FLAGS (RO): why the last run failed; cleared by START
 inline constexpr uint32_t kRegErrorFlags = 0x018;
@@ -1308,14 +1319,108 @@ inline constexpr uint32_t kRegCycles = 0x04c;
 inline constexpr uint32_t kRegCyclesReset = 0x00000000u;
 inline constexpr uint32_t kRegCyclesMask = 0xffffffffu;
 
+// MATCH_CTRL (WO): matcher control: write 1 to START a matching run (ignored while busy)
+inline constexpr uint32_t kRegMatchCtrl = 0x080;
+inline constexpr uint32_t kRegMatchCtrlReset = 0x00000000u;
+inline constexpr uint32_t kRegMatchCtrlMask = 0x00000001u;
+inline constexpr int kRegMatchCtrlStartLsb = 0;  // pulse: with QUERY_SOURCE.MEMORY 0 also starts an extraction and matches its features (start to done without the CPU); with 1 matches the query list
+inline constexpr uint32_t kRegMatchCtrlStartMask = 0x00000001u;
+
+// MATCH_STATUS (RO): matching run status
+inline constexpr uint32_t kRegMatchStatus = 0x084;
+inline constexpr uint32_t kRegMatchStatusReset = 0x00000000u;
+inline constexpr uint32_t kRegMatchStatusMask = 0x00000007u;
+inline constexpr int kRegMatchStatusBusyLsb = 0;  // a matching run is in progress
+inline constexpr uint32_t kRegMatchStatusBusyMask = 0x00000001u;
+inline constexpr int kRegMatchStatusDoneLsb = 1;  // the last matching run finished; cleared by MATCH_CTRL.START
+inline constexpr uint32_t kRegMatchStatusDoneMask = 0x00000002u;
+inline constexpr int kRegMatchStatusErrorLsb = 2;  // some MATCH_ERROR_FLAGS bit is set
+inline constexpr uint32_t kRegMatchStatusErrorMask = 0x00000004u;
+
+// MATCH_ERROR_FLAGS (RO): why the last matching run failed; cleared by MATCH_CTRL.START
+inline constexpr uint32_t kRegMatchErrorFlags = 0x088;
+inline constexpr uint32_t kRegMatchErrorFlagsReset = 0x00000000u;
+inline constexpr uint32_t kRegMatchErrorFlagsMask = 0x0000007fu;
+inline constexpr int kRegMatchErrorFlagsBadAlignLsb = 0;  // a base, stride or RESULT_SIZE is not a multiple of BUFFER_ALIGN_BYTES, or a stride is below DESCRIPTOR_BYTES
+inline constexpr uint32_t kRegMatchErrorFlagsBadAlignMask = 0x00000001u;
+inline constexpr int kRegMatchErrorFlagsBadQueryCountLsb = 1;  // QUERY_COUNT above MAX_FEATURES
+inline constexpr uint32_t kRegMatchErrorFlagsBadQueryCountMask = 0x00000002u;
+inline constexpr int kRegMatchErrorFlagsAxiReadErrorLsb = 2;  // a descriptor read answered SLVERR or DECERR
+inline constexpr uint32_t kRegMatchErrorFlagsAxiReadErrorMask = 0x00000004u;
+inline constexpr int kRegMatchErrorFlagsAxiWriteErrorLsb = 3;  // a match record write answered SLVERR or DECERR
+inline constexpr uint32_t kRegMatchErrorFlagsAxiWriteErrorMask = 0x00000008u;
+inline constexpr int kRegMatchErrorFlagsResultTruncatedLsb = 4;  // MATCH_RESULT_SIZE too small for the records; MATCH_COUNT were written
+inline constexpr uint32_t kRegMatchErrorFlagsResultTruncatedMask = 0x00000010u;
+inline constexpr int kRegMatchErrorFlagsExtractionFailedLsb = 5;  // the extraction this run matches ended with an error (see ERROR_FLAGS)
+inline constexpr uint32_t kRegMatchErrorFlagsExtractionFailedMask = 0x00000020u;
+inline constexpr int kRegMatchErrorFlagsStartWhileBusyLsb = 6;  // MATCH_CTRL.START written while the matcher (or, for QUERY_SOURCE 0, the extractor) was busy (ignored)
+inline constexpr uint32_t kRegMatchErrorFlagsStartWhileBusyMask = 0x00000040u;
+
+// QUERY_SOURCE (RW): where the query descriptors come from
+inline constexpr uint32_t kRegQuerySource = 0x08c;
+inline constexpr uint32_t kRegQuerySourceReset = 0x00000000u;
+inline constexpr uint32_t kRegQuerySourceMask = 0x00000001u;
+inline constexpr int kRegQuerySourceMemoryLsb = 0;  // 0: the extractor's output (MATCH_CTRL.START runs extraction, then matching); 1: QUERY_COUNT descriptors at QUERY_BASE
+inline constexpr uint32_t kRegQuerySourceMemoryMask = 0x00000001u;
+
+// MAP_BASE (RW): byte address of map descriptor 0
+inline constexpr uint32_t kRegMapBase = 0x090;
+inline constexpr uint32_t kRegMapBaseReset = 0x00000000u;
+inline constexpr uint32_t kRegMapBaseMask = 0xffffffffu;
+
+// MAP_STRIDE (RW): bytes from one map descriptor to the next (32: a packed list, 48 with MAP_BASE = records + 16: feature records)
+inline constexpr uint32_t kRegMapStride = 0x094;
+inline constexpr uint32_t kRegMapStrideReset = 0x00000000u;
+inline constexpr uint32_t kRegMapStrideMask = 0x0000ffffu;
+
+// MAP_COUNT (RW): map descriptors (0 gives no-match records)
+inline constexpr uint32_t kRegMapCount = 0x098;
+inline constexpr uint32_t kRegMapCountReset = 0x00000000u;
+inline constexpr uint32_t kRegMapCountMask = 0x00ffffffu;
+
+// QUERY_BASE (RW): byte address of query descriptor 0
+inline constexpr uint32_t kRegQueryBase = 0x0a0;
+inline constexpr uint32_t kRegQueryBaseReset = 0x00000000u;
+inline constexpr uint32_t kRegQueryBaseMask = 0xffffffffu;
+
+// QUERY_STRIDE (RW): bytes from one query descriptor to the next
+inline constexpr uint32_t kRegQueryStride = 0x0a4;
+inline constexpr uint32_t kRegQueryStrideReset = 0x00000000u;
+inline constexpr uint32_t kRegQueryStrideMask = 0x0000ffffu;
+
+// QUERY_COUNT (RW): query descriptors in memory, 0..MAX_FEATURES
+inline constexpr uint32_t kRegQueryCount = 0x0a8;
+inline constexpr uint32_t kRegQueryCountReset = 0x00000000u;
+inline constexpr uint32_t kRegQueryCountMask = 0x00000fffu;
+
+// MATCH_RESULT_BASE (RW): byte address of the match records
+inline constexpr uint32_t kRegMatchResultBase = 0x0b0;
+inline constexpr uint32_t kRegMatchResultBaseReset = 0x00000000u;
+inline constexpr uint32_t kRegMatchResultBaseMask = 0xffffffffu;
+
+// MATCH_RESULT_SIZE (RW): bytes of match result buffer
+inline constexpr uint32_t kRegMatchResultSize = 0x0b4;
+inline constexpr uint32_t kRegMatchResultSizeReset = 0x00000000u;
+inline constexpr uint32_t kRegMatchResultSizeMask = 0xffffffffu;
+
+// MATCH_COUNT (RO): match records the last run wrote
+inline constexpr uint32_t kRegMatchCount = 0x0b8;
+inline constexpr uint32_t kRegMatchCountReset = 0x00000000u;
+inline constexpr uint32_t kRegMatchCountMask = 0x00000fffu;
+
+// MATCH_CYCLES (RO): clock cycles of the last matching run, MATCH_CTRL.START to done
+inline constexpr uint32_t kRegMatchCycles = 0x0bc;
+inline constexpr uint32_t kRegMatchCyclesReset = 0x00000000u;
+inline constexpr uint32_t kRegMatchCyclesMask = 0xffffffffu;
+
 // Every register, in offset order.
 inline constexpr RegisterInfo kRegisters[] = {
     {"ID", 0x000, RegAccess::kReadOnly, 0x45534c4du, 0xffffffffu, "device identifier, \"ESLM\" in ASCII"},
-    {"VERSION", 0x004, RegAccess::kReadOnly, 0x00010000u, 0xffffffffu, "register-map version: a driver needs the same MAJOR"},
-    {"CTRL", 0x008, RegAccess::kWritePulse, 0x00000000u, 0x00000001u, "control: write 1 to START a run (ignored while busy)"},
+    {"VERSION", 0x004, RegAccess::kReadOnly, 0x00010001u, 0xffffffffu, "register-map version: a driver needs the same MAJOR"},
+    {"CTRL", 0x008, RegAccess::kWritePulse, 0x00000000u, 0x00000001u, "control: write 1 to START an extraction (ignored while the extractor is busy)"},
     {"STATUS", 0x00c, RegAccess::kReadOnly, 0x00000000u, 0x00000007u, "run status"},
-    {"IRQ_ENABLE", 0x010, RegAccess::kReadWrite, 0x00000000u, 0x00000003u, "interrupt enables: irq = |(IRQ_STATUS & IRQ_ENABLE)"},
-    {"IRQ_STATUS", 0x014, RegAccess::kWriteOneToClear, 0x00000000u, 0x00000003u, "interrupt events, write 1 to clear"},
+    {"IRQ_ENABLE", 0x010, RegAccess::kReadWrite, 0x00000000u, 0x0000000fu, "interrupt enables: irq = |(IRQ_STATUS & IRQ_ENABLE)"},
+    {"IRQ_STATUS", 0x014, RegAccess::kWriteOneToClear, 0x00000000u, 0x0000000fu, "interrupt events, write 1 to clear"},
     {"ERROR_FLAGS", 0x018, RegAccess::kReadOnly, 0x00000000u, 0x000001ffu, "why the last run failed; cleared by START"},
     {"IMAGE_BASE", 0x020, RegAccess::kReadWrite, 0x00000000u, 0xffffffffu, "byte address of pixel (0, 0)"},
     {"IMAGE_STRIDE", 0x024, RegAccess::kReadWrite, 0x00000000u, 0x0000ffffu, "bytes from one image row to the next"},
@@ -1329,6 +1434,20 @@ inline constexpr RegisterInfo kRegisters[] = {
     {"MAX_FEATURES", 0x044, RegAccess::kReadWrite, 0x00000400u, 0x00000fffu, "N: features to keep, 1..MAX_FEATURES"},
     {"FEATURE_COUNT", 0x048, RegAccess::kReadOnly, 0x00000000u, 0x00000fffu, "records the last run wrote"},
     {"CYCLES", 0x04c, RegAccess::kReadOnly, 0x00000000u, 0xffffffffu, "clock cycles of the last run, START to done"},
+    {"MATCH_CTRL", 0x080, RegAccess::kWritePulse, 0x00000000u, 0x00000001u, "matcher control: write 1 to START a matching run (ignored while busy)"},
+    {"MATCH_STATUS", 0x084, RegAccess::kReadOnly, 0x00000000u, 0x00000007u, "matching run status"},
+    {"MATCH_ERROR_FLAGS", 0x088, RegAccess::kReadOnly, 0x00000000u, 0x0000007fu, "why the last matching run failed; cleared by MATCH_CTRL.START"},
+    {"QUERY_SOURCE", 0x08c, RegAccess::kReadWrite, 0x00000000u, 0x00000001u, "where the query descriptors come from"},
+    {"MAP_BASE", 0x090, RegAccess::kReadWrite, 0x00000000u, 0xffffffffu, "byte address of map descriptor 0"},
+    {"MAP_STRIDE", 0x094, RegAccess::kReadWrite, 0x00000000u, 0x0000ffffu, "bytes from one map descriptor to the next (32: a packed list, 48 with MAP_BASE = records + 16: feature records)"},
+    {"MAP_COUNT", 0x098, RegAccess::kReadWrite, 0x00000000u, 0x00ffffffu, "map descriptors (0 gives no-match records)"},
+    {"QUERY_BASE", 0x0a0, RegAccess::kReadWrite, 0x00000000u, 0xffffffffu, "byte address of query descriptor 0"},
+    {"QUERY_STRIDE", 0x0a4, RegAccess::kReadWrite, 0x00000000u, 0x0000ffffu, "bytes from one query descriptor to the next"},
+    {"QUERY_COUNT", 0x0a8, RegAccess::kReadWrite, 0x00000000u, 0x00000fffu, "query descriptors in memory, 0..MAX_FEATURES"},
+    {"MATCH_RESULT_BASE", 0x0b0, RegAccess::kReadWrite, 0x00000000u, 0xffffffffu, "byte address of the match records"},
+    {"MATCH_RESULT_SIZE", 0x0b4, RegAccess::kReadWrite, 0x00000000u, 0xffffffffu, "bytes of match result buffer"},
+    {"MATCH_COUNT", 0x0b8, RegAccess::kReadOnly, 0x00000000u, 0x00000fffu, "match records the last run wrote"},
+    {"MATCH_CYCLES", 0x0bc, RegAccess::kReadOnly, 0x00000000u, 0xffffffffu, "clock cycles of the last matching run, MATCH_CTRL.START to done"},
 };
 
 // Every named bit range, by register.
@@ -1339,10 +1458,14 @@ inline constexpr RegisterField kRegisterFields[] = {
     {"STATUS", "BUSY", 0, 0x00000001u, "a run is in progress"},
     {"STATUS", "DONE", 1, 0x00000002u, "the last run finished; cleared by START"},
     {"STATUS", "ERROR", 2, 0x00000004u, "some ERROR_FLAGS bit is set"},
-    {"IRQ_ENABLE", "DONE", 0, 0x00000001u, "interrupt when a run finishes"},
-    {"IRQ_ENABLE", "ERROR", 1, 0x00000002u, "interrupt on an error"},
-    {"IRQ_STATUS", "DONE", 0, 0x00000001u, "a run finished"},
-    {"IRQ_STATUS", "ERROR", 1, 0x00000002u, "an error flag was raised"},
+    {"IRQ_ENABLE", "DONE", 0, 0x00000001u, "interrupt when an extraction finishes"},
+    {"IRQ_ENABLE", "ERROR", 1, 0x00000002u, "interrupt on an extraction error"},
+    {"IRQ_ENABLE", "MATCH_DONE", 2, 0x00000004u, "interrupt when a matching run finishes"},
+    {"IRQ_ENABLE", "MATCH_ERROR", 3, 0x00000008u, "interrupt on a matching error"},
+    {"IRQ_STATUS", "DONE", 0, 0x00000001u, "an extraction finished"},
+    {"IRQ_STATUS", "ERROR", 1, 0x00000002u, "an ERROR_FLAGS bit was raised"},
+    {"IRQ_STATUS", "MATCH_DONE", 2, 0x00000004u, "a matching run finished"},
+    {"IRQ_STATUS", "MATCH_ERROR", 3, 0x00000008u, "a MATCH_ERROR_FLAGS bit was raised"},
     {"ERROR_FLAGS", "BAD_SIZE", 0, 0x00000001u, "IMAGE_WIDTH or IMAGE_HEIGHT outside the supported range"},
     {"ERROR_FLAGS", "BAD_ALIGN", 1, 0x00000002u, "a base address or the stride is not a multiple of BUFFER_ALIGN_BYTES"},
     {"ERROR_FLAGS", "BAD_N", 2, 0x00000004u, "MAX_FEATURES outside 1..MAX_FEATURES"},
@@ -1354,6 +1477,18 @@ inline constexpr RegisterField kRegisterFields[] = {
     {"ERROR_FLAGS", "SCRATCH_TOO_SMALL", 8, 0x00000100u, "SCRATCH_SIZE too small for the image"},
     {"FAST_THRESHOLD", "MAIN", 0, 0x000000ffu, "main threshold t_hi (strong corners)"},
     {"FAST_THRESHOLD", "FALLBACK", 8, 0x0000ff00u, "fallback threshold t_lo <= t_hi (weak corners)"},
+    {"MATCH_CTRL", "START", 0, 0x00000001u, "pulse: with QUERY_SOURCE.MEMORY 0 also starts an extraction and matches its features (start to done without the CPU); with 1 matches the query list"},
+    {"MATCH_STATUS", "BUSY", 0, 0x00000001u, "a matching run is in progress"},
+    {"MATCH_STATUS", "DONE", 1, 0x00000002u, "the last matching run finished; cleared by MATCH_CTRL.START"},
+    {"MATCH_STATUS", "ERROR", 2, 0x00000004u, "some MATCH_ERROR_FLAGS bit is set"},
+    {"MATCH_ERROR_FLAGS", "BAD_ALIGN", 0, 0x00000001u, "a base, stride or RESULT_SIZE is not a multiple of BUFFER_ALIGN_BYTES, or a stride is below DESCRIPTOR_BYTES"},
+    {"MATCH_ERROR_FLAGS", "BAD_QUERY_COUNT", 1, 0x00000002u, "QUERY_COUNT above MAX_FEATURES"},
+    {"MATCH_ERROR_FLAGS", "AXI_READ_ERROR", 2, 0x00000004u, "a descriptor read answered SLVERR or DECERR"},
+    {"MATCH_ERROR_FLAGS", "AXI_WRITE_ERROR", 3, 0x00000008u, "a match record write answered SLVERR or DECERR"},
+    {"MATCH_ERROR_FLAGS", "RESULT_TRUNCATED", 4, 0x00000010u, "MATCH_RESULT_SIZE too small for the records; MATCH_COUNT were written"},
+    {"MATCH_ERROR_FLAGS", "EXTRACTION_FAILED", 5, 0x00000020u, "the extraction this run matches ended with an error (see ERROR_FLAGS)"},
+    {"MATCH_ERROR_FLAGS", "START_WHILE_BUSY", 6, 0x00000040u, "MATCH_CTRL.START written while the matcher (or, for QUERY_SOURCE 0, the extractor) was busy (ignored)"},
+    {"QUERY_SOURCE", "MEMORY", 0, 0x00000001u, "0: the extractor's output (MATCH_CTRL.START runs extraction, then matching); 1: QUERY_COUNT descriptors at QUERY_BASE"},
 };
 
 }  // namespace eslam::tables

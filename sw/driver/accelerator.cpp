@@ -13,6 +13,8 @@ namespace {
 // The flags explain_errors() knows; a new flag in the generator must get its
 // message here.
 static_assert(t::kRegErrorFlagsMask == 0x1FFu, "ERROR_FLAGS changed: update explain_errors()");
+static_assert(t::kRegMatchErrorFlagsMask == 0x7Fu,
+              "MATCH_ERROR_FLAGS changed: update explain_match_errors()");
 
 std::string hex(uint32_t v) {
   char buf[16];
@@ -24,10 +26,10 @@ uint32_t field(uint32_t reg, uint32_t mask, int lsb) { return (reg & mask) >> ls
 
 // The value fits a register (field) of `mask` bits at `lsb`.
 void check_fits(const char* what, const char* reg, uint32_t value, uint32_t mask, int lsb,
-                const std::string& range) {
+                const std::string& range, const char* config = "ExtractionConfig") {
   const uint32_t max = mask >> lsb;
   if (value > max)
-    throw std::runtime_error("ExtractionConfig." + std::string(what) + " = " +
+    throw std::runtime_error(std::string(config) + "." + what + " = " +
                              std::to_string(value) + " does not fit " + reg + " (at most " +
                              std::to_string(max) + "); use " + range);
 }
@@ -226,6 +228,154 @@ std::string Accelerator::explain_errors(uint32_t flags) {
   const uint32_t unknown = flags & ~t::kRegErrorFlagsMask;
   if (unknown != 0)
     out.push_back("unknown ERROR_FLAGS bits " + hex(unknown) +
+                  "; the device is newer than this driver: rebuild it from the same tree");
+  std::string all;
+  for (size_t i = 0; i < out.size(); ++i) all += (i ? "; " : "") + out[i];
+  return all;
+}
+
+void Accelerator::configure_match(const MatchConfig& c) {
+  const char* cfg = "MatchConfig";
+  check_fits("map_stride", "MAP_STRIDE", c.map_stride, t::kRegMapStrideMask, 0,
+             "a stride below 64 KiB", cfg);
+  check_fits("map_count", "MAP_COUNT", c.map_count, t::kRegMapCountMask, 0,
+             "a map of fewer descriptors, matched in parts", cfg);
+  check_fits("query_stride", "QUERY_STRIDE", c.query_stride, t::kRegQueryStrideMask, 0,
+             "a stride below 64 KiB", cfg);
+  if (c.source == QuerySource::kMemory && c.query_count > t::kMaxFeatures)
+    throw std::runtime_error("MatchConfig.query_count = " + std::to_string(c.query_count) +
+                             " is above the device's query cache of " +
+                             std::to_string(t::kMaxFeatures) +
+                             " descriptors; match the queries in parts");
+  const uint32_t source = c.source == QuerySource::kMemory ? t::kRegQuerySourceMemoryMask : 0u;
+  write_checked(t::kRegQuerySource, "QUERY_SOURCE", source);
+  write_checked(t::kRegMapBase, "MAP_BASE", c.map_base);
+  write_checked(t::kRegMapStride, "MAP_STRIDE", c.map_stride);
+  write_checked(t::kRegMapCount, "MAP_COUNT", c.map_count);
+  write_checked(t::kRegQueryBase, "QUERY_BASE", c.query_base);
+  write_checked(t::kRegQueryStride, "QUERY_STRIDE", c.query_stride);
+  write_checked(t::kRegQueryCount, "QUERY_COUNT",
+                c.source == QuerySource::kMemory ? c.query_count : 0u);
+  write_checked(t::kRegMatchResultBase, "MATCH_RESULT_BASE", c.result_base);
+  write_checked(t::kRegMatchResultSize, "MATCH_RESULT_SIZE", c.result_size);
+}
+
+void Accelerator::start_match() {
+  const uint32_t mstatus = bus_.read32(t::kRegMatchStatus);
+  if (mstatus & t::kRegMatchStatusBusyMask)
+    throw std::runtime_error("the eSLAM matcher is busy (MATCH_STATUS " + hex(mstatus) +
+                             "): wait for the running match (wait_match_done) first");
+  const bool follow = !(bus_.read32(t::kRegQuerySource) & t::kRegQuerySourceMemoryMask);
+  uint32_t clear = t::kRegIrqStatusMatchDoneMask | t::kRegIrqStatusMatchErrorMask;
+  if (follow) {
+    const uint32_t status = bus_.read32(t::kRegStatus);
+    if (status & t::kRegStatusBusyMask)
+      throw std::runtime_error(
+          "eSLAM's extractor is busy (STATUS " + hex(status) +
+          "): a match of the extractor's output starts an extraction; wait_done() first");
+    clear |= t::kRegIrqStatusDoneMask | t::kRegIrqStatusErrorMask;
+  }
+  bus_.write32(t::kRegIrqStatus, clear);
+  bus_.write32(t::kRegMatchCtrl, t::kRegMatchCtrlStartMask);
+}
+
+void Accelerator::wait_match_done(const WaitBudget& budget) {
+  uint32_t status = 0;
+  const bool finished = bus_.wait_until(
+      [&] {
+        status = bus_.read32(t::kRegMatchStatus);
+        const bool busy = status & t::kRegMatchStatusBusyMask;
+        return (status & t::kRegMatchStatusDoneMask) ||
+               (!busy && (status & t::kRegMatchStatusErrorMask));
+      },
+      budget);
+  if (!finished)
+    throw std::runtime_error(
+        "the eSLAM matcher did not finish within " + std::to_string(budget.cycles) + " cycles / " +
+        std::to_string(budget.time.count()) + " ms (MATCH_STATUS " + hex(status) + ", " +
+        ((status & t::kRegMatchStatusBusyMask) ? "BUSY" : "not BUSY, START lost?") +
+        "); raise the budget for large maps or check the core's clock and reset");
+}
+
+MatchRunResult Accelerator::match_result() {
+  const uint32_t flags = bus_.read32(t::kRegMatchErrorFlags);
+  if (flags != 0) throw std::runtime_error("eSLAM matching failed: " + explain_match_errors(flags));
+  MatchRunResult r;
+  r.match_count = bus_.read32(t::kRegMatchCount);
+  r.cycles = bus_.read32(t::kRegMatchCycles);
+  return r;
+}
+
+MatchRunResult Accelerator::run_match(const MatchConfig& config, const WaitBudget& budget) {
+  configure_match(config);
+  start_match();
+  wait_match_done(budget);
+  return match_result();
+}
+
+std::string Accelerator::explain_match_errors(uint32_t flags) {
+  if (flags == 0) return "";
+  const uint32_t map_base = bus_.read32(t::kRegMapBase);
+  const uint32_t map_stride = bus_.read32(t::kRegMapStride);
+  const uint32_t query_base = bus_.read32(t::kRegQueryBase);
+  const uint32_t query_stride = bus_.read32(t::kRegQueryStride);
+  const uint32_t query_count = bus_.read32(t::kRegQueryCount);
+  const uint32_t map_count = bus_.read32(t::kRegMapCount);
+  const uint32_t result_base = bus_.read32(t::kRegMatchResultBase);
+  const uint32_t result_size = bus_.read32(t::kRegMatchResultSize);
+  const uint32_t count = bus_.read32(t::kRegMatchCount);
+  const std::string align = std::to_string(t::kBufferAlignBytes);
+
+  std::vector<std::string> out;
+  for (const t::RegisterField& f : t::kRegisterFields) {
+    if (std::string(f.reg) != "MATCH_ERROR_FLAGS" || !(flags & f.mask)) continue;
+    std::string m = std::string("MATCH_ERROR_FLAGS.") + f.name + ": ";
+    switch (f.mask) {
+      case t::kRegMatchErrorFlagsBadAlignMask:
+        m += "MAP_BASE " + hex(map_base) + ", MAP_STRIDE " + std::to_string(map_stride) +
+             ", QUERY_BASE " + hex(query_base) + ", QUERY_STRIDE " + std::to_string(query_stride) +
+             ", MATCH_RESULT_BASE " + hex(result_base) + " and MATCH_RESULT_SIZE " +
+             std::to_string(result_size) + " must be multiples of " + align +
+             ", the strides at least " + std::to_string(t::kDescriptorBytes) +
+             "; store descriptors " + align + "-byte aligned";
+        break;
+      case t::kRegMatchErrorFlagsBadQueryCountMask:
+        m += "QUERY_COUNT " + std::to_string(query_count) + " is above " +
+             std::to_string(t::kMaxFeatures) + "; match the queries in parts";
+        break;
+      case t::kRegMatchErrorFlagsAxiReadErrorMask:
+        m += "a descriptor read answered SLVERR/DECERR; the map (" + hex(map_base) + ", " +
+             std::to_string(map_count) + " x " + std::to_string(map_stride) +
+             " bytes) and the queries (" + hex(query_base) +
+             ") must lie in memory the accelerator's AXI port reaches";
+        break;
+      case t::kRegMatchErrorFlagsAxiWriteErrorMask:
+        m += "a match record write answered SLVERR/DECERR; the result buffer (" + hex(result_base) +
+             ", " + std::to_string(result_size) + " bytes) must be writable memory the "
+             "accelerator's AXI port reaches";
+        break;
+      case t::kRegMatchErrorFlagsResultTruncatedMask:
+        m += "MATCH_RESULT_SIZE " + std::to_string(result_size) + " bytes held only " +
+             std::to_string(count) + " records of " + std::to_string(t::kMatchRecordBytes) +
+             " bytes; give " + std::to_string(t::kMatchRecordBytes) + " bytes per query";
+        break;
+      case t::kRegMatchErrorFlagsExtractionFailedMask:
+        m += "the extraction whose features were to be matched failed (" +
+             explain_errors(bus_.read32(t::kRegErrorFlags)) + ")";
+        break;
+      case t::kRegMatchErrorFlagsStartWhileBusyMask:
+        m += "MATCH_CTRL.START was written while the matcher (or the extractor feeding it) was "
+             "busy and ignored; wait for MATCH_STATUS.DONE before starting the next run";
+        break;
+      default:
+        m += std::string(f.doc) + " (no advice in this driver: update explain_match_errors)";
+        break;
+    }
+    out.push_back(m);
+  }
+  const uint32_t unknown = flags & ~t::kRegMatchErrorFlagsMask;
+  if (unknown != 0)
+    out.push_back("unknown MATCH_ERROR_FLAGS bits " + hex(unknown) +
                   "; the device is newer than this driver: rebuild it from the same tree");
   std::string all;
   for (size_t i = 0; i < out.size(); ++i) all += (i ? "; " : "") + out[i];

@@ -1,10 +1,16 @@
-// Accelerator: the register-level driver of the eSLAM feature extractor. It
+// Accelerator: the register-level driver of the eSLAM accelerator (ORB
+// Extractor and BRIEF Matcher). It
 // programs the device only through a Bus and the generated register map
 // (sw/common/tables.h kReg*, the same source as rtl/eslam_pkg.sv), so it runs
 // unchanged against the verilated register file (SimBus) and the board.
 //
-// A run: check_device() once, then configure(), start(), wait_done(),
-// result(); run() does the four. Every failure is a std::runtime_error that
+// An extraction: check_device() once, then configure(), start(), wait_done(),
+// result(); run() does the four. A matching run: configure_match(),
+// start_match(), wait_match_done(), match_result(); run_match() does the four.
+// With QuerySource::kExtractor, start_match() runs the configured extraction
+// and then matches its features (the paper's FE -> FM without the CPU): wait
+// for both (wait_match_done covers the extraction too, as matching starts only
+// after it) and read both results. Every failure is a std::runtime_error that
 // names the register or flag, the value and the fix.
 #pragma once
 
@@ -30,6 +36,33 @@ struct ExtractionConfig {
   uint32_t fast_threshold = tables::kFastThresholdDefault;         // t_hi, 0..255
   uint32_t fast_threshold_low = tables::kFastThresholdLowDefault;  // t_lo, 0..t_hi
   uint32_t max_features = tables::kMaxFeatures;                    // N, 1..kMaxFeatures
+};
+
+// Where a matching run's query descriptors come from.
+enum class QuerySource {
+  kExtractor,  // the features of an extraction started with the matching run
+  kMemory,     // query_count descriptors at query_base
+};
+
+// One matching run (docs/spec.md, section 9). A descriptor list in memory is
+// `count` descriptors of kDescriptorBytes, descriptor k at base + k * stride:
+// stride 32 for a packed list, or base = feature records + 16 and stride 48
+// to read the descriptors of the extractor's result buffer.
+struct MatchConfig {
+  QuerySource source = QuerySource::kMemory;
+  uint32_t map_base = 0;
+  uint32_t map_stride = tables::kDescriptorBytes;
+  uint32_t map_count = 0;  // any size: the device works in tiles of kMatchCacheSize
+  uint32_t query_base = 0;
+  uint32_t query_stride = tables::kDescriptorBytes;
+  uint32_t query_count = 0;  // kMemory: 0..kMaxFeatures
+  uint32_t result_base = 0;  // match records, kMatchRecordBytes each, in query order
+  uint32_t result_size = 0;  // bytes
+};
+
+struct MatchRunResult {
+  uint32_t match_count = 0;  // records written
+  uint32_t cycles = 0;       // MATCH_CTRL.START to done (extraction included when following it)
 };
 
 struct RunResult {
@@ -69,6 +102,27 @@ class Accelerator {
   // One sentence per set ERROR_FLAGS bit: the flag, the values of the
   // registers it concerns, and the fix. Empty when flags is 0.
   std::string explain_errors(uint32_t flags);
+
+  // Writes the matcher's registers and reads them back; a value that does not
+  // fit throws before any write (QUERY_COUNT above kMaxFeatures included).
+  void configure_match(const MatchConfig& config);
+
+  // Clears the matcher's IRQ_STATUS bits (and, following the extractor, the
+  // extractor's) and writes MATCH_CTRL.START. Throws when the matcher, or for
+  // QuerySource::kExtractor the extractor, is busy.
+  void start_match();
+
+  // Returns when MATCH_STATUS shows the run finished; throws on timeout.
+  void wait_match_done(const WaitBudget& budget);
+
+  // MATCH_COUNT and MATCH_CYCLES; throws when MATCH_ERROR_FLAGS is not zero
+  // (explain_match_errors; with EXTRACTION_FAILED also explain_errors).
+  MatchRunResult match_result();
+
+  // configure_match(), start_match(), wait_match_done(), match_result().
+  MatchRunResult run_match(const MatchConfig& config, const WaitBudget& budget);
+
+  std::string explain_match_errors(uint32_t flags);
 
  private:
   void write_checked(uint32_t offset, const char* name, uint32_t value);

@@ -9,9 +9,7 @@
 namespace eslam::gen {
 namespace {
 
-constexpr int kAddrBits = 12;              // 4 KiB window
-constexpr uint32_t kMatcherFirst = 0x080;  // 0x080..0x0FF: reserved for the matcher
-constexpr uint32_t kMatcherLast = 0x0FF;
+constexpr int kAddrBits = 12;  // 4 KiB window
 
 int64_t constant(const Tables& t, const std::string& name) {
   for (const auto& c : t.constants)
@@ -25,8 +23,6 @@ void check(const std::vector<Register>& regs) {
     if (r.offset % 4 != 0 || r.offset >= (1u << kAddrBits))
       throw std::logic_error("register " + r.name +
                              ": offset not word-aligned or out of the window");
-    if (r.offset >= kMatcherFirst && r.offset <= kMatcherLast)
-      throw std::logic_error("register " + r.name + ": offset in the matcher's reserved window");
     if (i > 0 && r.offset <= regs[i - 1].offset)
       throw std::logic_error("register " + r.name + ": offsets must increase");
     if (r.bits < 1 || r.bits > 32) throw std::logic_error("register " + r.name + ": bad width");
@@ -57,7 +53,7 @@ void add_register_map(Tables& t) {
       {"VERSION",
        0x004,
        A::kReadOnly,
-       0x00010000u,
+       0x00010001u,
        32,
        "register-map version: a driver needs the same MAJOR",
        {{"MINOR", 0, 16, "compatible additions"}, {"MAJOR", 16, 16, "incompatible changes"}}},
@@ -66,7 +62,7 @@ void add_register_map(Tables& t) {
        A::kWritePulse,
        0,
        1,
-       "control: write 1 to START a run (ignored while busy)",
+       "control: write 1 to START an extraction (ignored while the extractor is busy)",
        {{"START", 0, 1, "pulse: start an extraction with the current configuration"}}},
       {"STATUS",
        0x00C,
@@ -81,16 +77,22 @@ void add_register_map(Tables& t) {
        0x010,
        A::kReadWrite,
        0,
-       2,
+       4,
        "interrupt enables: irq = |(IRQ_STATUS & IRQ_ENABLE)",
-       {{"DONE", 0, 1, "interrupt when a run finishes"}, {"ERROR", 1, 1, "interrupt on an error"}}},
+       {{"DONE", 0, 1, "interrupt when an extraction finishes"},
+        {"ERROR", 1, 1, "interrupt on an extraction error"},
+        {"MATCH_DONE", 2, 1, "interrupt when a matching run finishes"},
+        {"MATCH_ERROR", 3, 1, "interrupt on a matching error"}}},
       {"IRQ_STATUS",
        0x014,
        A::kWriteOneToClear,
        0,
-       2,
+       4,
        "interrupt events, write 1 to clear",
-       {{"DONE", 0, 1, "a run finished"}, {"ERROR", 1, 1, "an error flag was raised"}}},
+       {{"DONE", 0, 1, "an extraction finished"},
+        {"ERROR", 1, 1, "an ERROR_FLAGS bit was raised"},
+        {"MATCH_DONE", 2, 1, "a matching run finished"},
+        {"MATCH_ERROR", 3, 1, "a MATCH_ERROR_FLAGS bit was raised"}}},
       {"ERROR_FLAGS",
        0x018,
        A::kReadOnly,
@@ -144,6 +146,88 @@ void add_register_map(Tables& t) {
       {"MAX_FEATURES", 0x044, A::kReadWrite, max_n, 12, "N: features to keep, 1..MAX_FEATURES", {}},
       {"FEATURE_COUNT", 0x048, A::kReadOnly, 0, 12, "records the last run wrote", {}},
       {"CYCLES", 0x04C, A::kReadOnly, 0, 32, "clock cycles of the last run, START to done", {}},
+      // The BRIEF Matcher (rtl/eslam_brief_matcher.sv).
+      {"MATCH_CTRL",
+       0x080,
+       A::kWritePulse,
+       0,
+       1,
+       "matcher control: write 1 to START a matching run (ignored while busy)",
+       {{"START", 0, 1,
+         "pulse: with QUERY_SOURCE.MEMORY 0 also starts an extraction and matches its "
+         "features (start to done without the CPU); with 1 matches the query list"}}},
+      {"MATCH_STATUS",
+       0x084,
+       A::kReadOnly,
+       0,
+       3,
+       "matching run status",
+       {{"BUSY", 0, 1, "a matching run is in progress"},
+        {"DONE", 1, 1, "the last matching run finished; cleared by MATCH_CTRL.START"},
+        {"ERROR", 2, 1, "some MATCH_ERROR_FLAGS bit is set"}}},
+      {"MATCH_ERROR_FLAGS",
+       0x088,
+       A::kReadOnly,
+       0,
+       7,
+       "why the last matching run failed; cleared by MATCH_CTRL.START",
+       {{"BAD_ALIGN", 0, 1,
+         "a base, stride or RESULT_SIZE is not a multiple of BUFFER_ALIGN_BYTES, or a stride "
+         "is below DESCRIPTOR_BYTES"},
+        {"BAD_QUERY_COUNT", 1, 1, "QUERY_COUNT above MAX_FEATURES"},
+        {"AXI_READ_ERROR", 2, 1, "a descriptor read answered SLVERR or DECERR"},
+        {"AXI_WRITE_ERROR", 3, 1, "a match record write answered SLVERR or DECERR"},
+        {"RESULT_TRUNCATED", 4, 1,
+         "MATCH_RESULT_SIZE too small for the records; MATCH_COUNT were written"},
+        {"EXTRACTION_FAILED", 5, 1,
+         "the extraction this run matches ended with an error (see ERROR_FLAGS)"},
+        {"START_WHILE_BUSY", 6, 1,
+         "MATCH_CTRL.START written while the matcher (or, for QUERY_SOURCE 0, the "
+         "extractor) was busy (ignored)"}}},
+      {"QUERY_SOURCE",
+       0x08C,
+       A::kReadWrite,
+       0,
+       1,
+       "where the query descriptors come from",
+       {{"MEMORY", 0, 1,
+         "0: the extractor's output (MATCH_CTRL.START runs extraction, then matching); "
+         "1: QUERY_COUNT descriptors at QUERY_BASE"}}},
+      {"MAP_BASE", 0x090, A::kReadWrite, 0, 32, "byte address of map descriptor 0", {}},
+      {"MAP_STRIDE",
+       0x094,
+       A::kReadWrite,
+       0,
+       16,
+       "bytes from one map descriptor to the next (32: a packed list, 48 with MAP_BASE = "
+       "records + 16: feature records)",
+       {}},
+      {"MAP_COUNT", 0x098, A::kReadWrite, 0, 24, "map descriptors (0 gives no-match records)", {}},
+      {"QUERY_BASE", 0x0A0, A::kReadWrite, 0, 32, "byte address of query descriptor 0", {}},
+      {"QUERY_STRIDE",
+       0x0A4,
+       A::kReadWrite,
+       0,
+       16,
+       "bytes from one query descriptor to the next",
+       {}},
+      {"QUERY_COUNT",
+       0x0A8,
+       A::kReadWrite,
+       0,
+       12,
+       "query descriptors in memory, 0..MAX_FEATURES",
+       {}},
+      {"MATCH_RESULT_BASE", 0x0B0, A::kReadWrite, 0, 32, "byte address of the match records", {}},
+      {"MATCH_RESULT_SIZE", 0x0B4, A::kReadWrite, 0, 32, "bytes of match result buffer", {}},
+      {"MATCH_COUNT", 0x0B8, A::kReadOnly, 0, 12, "match records the last run wrote", {}},
+      {"MATCH_CYCLES",
+       0x0BC,
+       A::kReadOnly,
+       0,
+       32,
+       "clock cycles of the last matching run, MATCH_CTRL.START to done",
+       {}},
   };
   check(t.registers);
 }

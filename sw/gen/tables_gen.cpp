@@ -181,6 +181,9 @@ Tables generate_tables() {
       {"IMAGE_MAX_WIDTH", 1280, "largest image width"},
       {"IMAGE_MAX_HEIGHT", 1024, "largest image height"},
       {"BUFFER_ALIGN_BYTES", 8, "image/scratch/result bases and the stride are multiples of this"},
+      {"DESCRIPTOR_BYTES", kDescriptorBits / 8, "bytes of a descriptor in memory"},
+      {"MATCH_CACHE_SIZE", 1024, "map descriptors the matcher's Descriptor Cache holds (one tile)"},
+      {"MATCH_LANES", 8, "map descriptors the matcher compares per cycle"},
   };
   SplitMix64 rs_rng(kRsBriefSeed);
   t.rsbrief_seed = kRsBriefSeed;

@@ -505,6 +505,19 @@ TEST_F(Cli, RtlBackendMatchesGoldenAndSimSummarises) {
   EXPECT_EQ(rtl.out, golden.out);
   EXPECT_GT(lines_of(rtl.out).size(), 1u);
 
+  // The matcher: the scene's features against themselves and an empty map.
+  const std::string feats = path("scene_feats.txt");
+  ASSERT_EQ(run({"extract", "--image", scene_, "--out", feats}).status, 0);
+  const std::string empty = path("empty_feats.txt");
+  std::ofstream(empty) << "# level x y score orientation descriptor\n";
+  for (const std::string& map : {feats, empty}) {
+    const Result gm = run({"match", "--query", feats, "--map", map});
+    const Result rm = run({"match", "--query", feats, "--map", map, "--backend", "rtl"});
+    ASSERT_EQ(rm.status, 0) << rm.err;
+    EXPECT_EQ(rm.out, gm.out) << map;
+    EXPECT_NE(rm.err.find("cycles"), std::string::npos) << rm.err;
+  }
+
   const std::string fst = path("scene.fst");
   const Result traced = run({"extract", "--image", scene_, "--backend", "rtl", "--trace", fst});
   ASSERT_EQ(traced.status, 0) << traced.err;
@@ -519,7 +532,7 @@ TEST_F(Cli, RtlBackendMatchesGoldenAndSimSummarises) {
   ASSERT_EQ(sim.status, 0) << sim.out << sim.err;
   const std::vector<std::string> out = lines_of(sim.out);
   ASSERT_FALSE(out.empty());
-  EXPECT_EQ(out.back().rfind("frames: 1, mismatching: 0, cycles/frame median: ", 0), 0u) << out.back();
+  EXPECT_EQ(out.back().rfind("frames: 1, mismatching: 0, match-mismatching: 0, cycles/frame median: ", 0), 0u) << out.back();
   EXPECT_EQ(run({"sim", "--dataset", path("no-such-sequence")}).status, 1);
   EXPECT_EQ(run({"sim", "--dataset", dir, "--stall", "2"}).status, 2);
 }

@@ -165,8 +165,14 @@ TEST(Accelerator, RejectsAWrongId) {
 TEST(Accelerator, RejectsAnotherMajorOrAnOlderMinor) {
   FakeDevice dev;
   Accelerator acc(dev);
+  const uint32_t minor = t::kRegVersionReset & t::kRegVersionMinorMask;
   dev.set(t::kRegVersion, t::kRegVersionReset + (1u << t::kRegVersionMajorLsb));
-  EXPECT_NE(message_of([&] { acc.check_device(); }).find("version 2.0"), std::string::npos);
+  const std::string m = message_of([&] { acc.check_device(); });
+  EXPECT_NE(m.find("version 2." + std::to_string(minor)), std::string::npos) << m;
+  ASSERT_GT(minor, 0u);  // 1.0 had no matcher: a driver that programs one refuses it
+  dev.set(t::kRegVersion, t::kRegVersionReset - 1);
+  EXPECT_NE(message_of([&] { acc.check_device(); }).find("version 1." + std::to_string(minor - 1)),
+            std::string::npos);
   dev.set(t::kRegVersion, t::kRegVersionReset + 1);  // a newer minor is compatible
   EXPECT_NO_THROW(acc.check_device());
 }

@@ -1,372 +1,382 @@
-// eslam_brief_matcher against eslam::match_descriptors / match_one
-// (docs/spec.md, 9): edge cases (empty map, one entry, ties, distances 0 and
-// 256), map sizes that are not multiples of the lane count, random and
-// near-duplicate descriptors, random valid gaps and output stalls under
-// several seeds, several query batches on one map, reloads, tiled maps larger
-// than the cache, and the cycle count of 1024 x 1024.
+// eslam_brief_matcher (the BRIEF Matcher with its caches and AXI masters)
+// against eslam::match_descriptors, on the AxiMem model: every match record in
+// memory equals the golden model's, for empty and one-entry maps, ties,
+// distances 0 and 256, map sizes that are not a multiple of the lanes, maps
+// larger than the cache (tiles), packed lists and descriptors inside feature
+// records, queries from memory and from the extractor's stream, under random
+// stalls; setup errors without bus traffic, AXI read and write errors that end
+// the run cleanly, truncated result buffers; the cycles of 1024 x 1024.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <functional>
 #include <cstdio>
-#include <deque>
+#include <memory>
 #include <random>
+#include <sstream>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "Veslam_brief_matcher.h"
+#include "common/tables.h"
+#include "io/records.h"
 #include "match/brief_matcher.h"
+#include "sim/axi_mem.h"
 #include "sim/sim_ctrl.h"
-
-// The verilated parameters (test_brief_matcher__*.cpp override them).
-#ifndef ESLAM_MATCHER_LANES
-#define ESLAM_MATCHER_LANES 8
-#endif
-#ifndef ESLAM_MATCHER_CACHE_SIZE
-#define ESLAM_MATCHER_CACHE_SIZE 1024
-#endif
+#include "support/images.h"
 
 namespace {
 
 using eslam::Descriptor;
 using eslam::MatchResult;
+using eslam::sim::AxiMem;
+using eslam::sim::AxiMemConfig;
+using eslam::sim::AxiResp;
+using eslam::sim::AxiStalls;
+using Top = Veslam_brief_matcher;
 
-constexpr size_t kCacheSize = ESLAM_MATCHER_CACHE_SIZE;
+// The verilated parameters (test_brief_matcher__*.cpp override them).
+#ifndef ESLAM_TEST_CACHE
+#define ESLAM_TEST_CACHE 1024
+#define ESLAM_TEST_LANES 8
+#define ESLAM_TEST_QUERIES 1024
+#endif
+constexpr int kCache = ESLAM_TEST_CACHE;
+constexpr int kLanes = ESLAM_TEST_LANES;
+constexpr int kMaxQueries = ESLAM_TEST_QUERIES;
 
-Descriptor random_descriptor(std::mt19937& rng) {
-  Descriptor d;
-  for (auto& b : d) b = static_cast<uint8_t>(rng());
+constexpr uint64_t kMapBase = 0x10000000;
+constexpr uint64_t kMapBytes = 1 << 20;
+constexpr uint64_t kQueryBase = 0x20000000;
+constexpr uint64_t kQueryBytes = 1 << 16;
+constexpr uint64_t kResultBase = 0x30000000;
+constexpr uint64_t kResultBytes = 1 << 14;
+
+std::vector<Descriptor> random_descriptors(size_t n, uint64_t seed) {
+  const std::vector<uint8_t> b = eslam::test::random_bytes(32 * n, seed);
+  std::vector<Descriptor> d(n);
+  for (size_t i = 0; i < n; ++i) std::copy(b.begin() + 32 * i, b.begin() + 32 * (i + 1), d[i].begin());
   return d;
 }
 
-Descriptor flip_bits(Descriptor d, int n, std::mt19937& rng) {
-  for (int i = 0; i < n; ++i) {
+// A descriptor near `base`: `flips` random bits inverted (close matches, so
+// the best and second distances are not all near 128).
+Descriptor near(const Descriptor& base, int flips, std::mt19937& rng) {
+  Descriptor d = base;
+  for (int i = 0; i < flips; ++i) {
     const int bit = static_cast<int>(rng() % 256);
-    d[bit / 8] ^= static_cast<uint8_t>(1u << (bit % 8));
+    d[bit / 8] = static_cast<uint8_t>(d[bit / 8] ^ (1u << (bit % 8)));
   }
   return d;
 }
 
-std::vector<Descriptor> random_set(size_t n, std::mt19937& rng) {
-  std::vector<Descriptor> v;
-  for (size_t i = 0; i < n; ++i) v.push_back(random_descriptor(rng));
-  return v;
-}
-
-// Few bases with 0..3 bit flips each: ties and close seconds are common.
-std::vector<Descriptor> near_duplicates(size_t n, const std::vector<Descriptor>& bases,
-                                        std::mt19937& rng) {
-  std::vector<Descriptor> v;
-  for (size_t i = 0; i < n; ++i)
-    v.push_back(flip_bits(bases[rng() % bases.size()], static_cast<int>(rng() % 4), rng));
-  return v;
-}
-
-void set_desc(VlWide<8>& port, const Descriptor& d) {
-  // Bit i of the descriptor is bit i % 8 of byte i / 8 (little-endian bytes).
-  for (int w = 0; w < 8; ++w)
-    port[w] = uint32_t{d[4 * w]} | uint32_t{d[4 * w + 1]} << 8 | uint32_t{d[4 * w + 2]} << 16 |
-              uint32_t{d[4 * w + 3]} << 24;
-}
-
-uint64_t pack(const MatchResult& r) {
-  return uint64_t{r.best_index} | uint64_t{r.best_distance} << 32 |
-         uint64_t{r.second_distance} << 48;
-}
-
-MatchResult unpack(uint64_t v) {
-  MatchResult r;
-  r.best_index = static_cast<uint32_t>(v);
-  r.best_distance = static_cast<uint16_t>(v >> 32);
-  r.second_distance = static_cast<uint16_t>(v >> 48);
-  return r;
-}
-
-std::string str(const MatchResult& r) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "(%u, %u, %u)", r.best_index, r.best_distance, r.second_distance);
-  return buf;
-}
-
-// One query with its tile inputs.
-struct Query {
-  Descriptor desc;
-  uint32_t base = 0;
-  bool merge = false;
-  MatchResult prev;
+struct Job {
+  std::vector<Descriptor> queries;
+  std::vector<Descriptor> map;
+  uint32_t map_stride = 32;     // 32 or 48 (inside feature records, at +16)
+  uint32_t query_stride = 32;
+  bool follow = false;          // queries from the extractor's stream
+  bool ext_error = false;       // the extraction fails (follow)
+  uint32_t result_size = kResultBytes;
+  void (*tweak)(Top&) = nullptr;  // a last change of the inputs before start_i
 };
 
-class Harness {
+class Bench {
  public:
-  explicit Harness(uint32_t seed) : rng_(seed), seed_(seed) {
-    auto& t = sim_.top();
-    sim_.on_sample([this, &t] {
-      if (t.map_valid_i && t.map_ready_o) ++map_taken_;
-      if (t.q_valid_i && t.q_ready_o) {
-        if (first_q_cycle_ == 0) first_q_cycle_ = sim_.cycle();
-        ++q_taken_;
+  Bench(const AxiMemConfig& cfg, uint32_t seed) : mem_(cfg), rng_(seed * 7919u + 3u) {
+    mem_.add_region(kMapBase, kMapBytes);
+    mem_.add_region(kQueryBase, kQueryBytes);
+    mem_.add_region(kResultBase, kResultBytes);
+    mem_.connect(eslam::sim::axi_read_port(sim_.top()));
+    mem_.connect(eslam::sim::axi_write_port(sim_.top()));
+    mem_.attach(sim_);
+    // The extractor's side: one descriptor in a random cycle, then done.
+    sim_.on_sample([this] {
+      if (sim_.top().ext_desc_valid_i) ++tapped_;
+    });
+    sim_.on_drive([this] {
+      Top& t = sim_.top();
+      t.ext_desc_valid_i = 0;
+      t.ext_done_i = 0;
+      t.ext_error_i = 0;
+      if (!feeding_) return;
+      if (tap_wait_ > 0) {
+        --tap_wait_;
+        return;
       }
-      if (t.out_valid_o && t.out_ready_i) {
-        got_.push_back(unpack(t.out_rec_o));
-        last_out_cycle_ = sim_.cycle();
+      if (tapped_ < job_.queries.size()) {
+        t.ext_desc_valid_i = 1;
+        const Descriptor& d = job_.queries[tapped_];
+        for (int w = 0; w < 8; ++w)
+          t.ext_desc_i[w] = uint32_t(d[4 * w]) | uint32_t(d[4 * w + 1]) << 8 |
+                            uint32_t(d[4 * w + 2]) << 16 | uint32_t(d[4 * w + 3]) << 24;
+        tap_wait_ = rng_() % 9;
+      } else {
+        t.ext_done_i = 1;
+        t.ext_error_i = job_.ext_error;
+        feeding_ = false;
       }
     });
     sim_.reset();
   }
 
-  void set_stalls(double p_valid, double p_ready) {
-    p_valid_ = p_valid;
-    p_ready_ = p_ready;
-  }
+  Top& top() { return sim_.top(); }
+  AxiMem& mem() { return mem_; }
 
-  // Waits for idle_o, pulses load_i, streams the map (random gaps); the core
-  // takes min(size, CacheSize) of them.
-  void load(const std::vector<Descriptor>& map) {
-    auto& t = sim_.top();
-    wait_idle();
-    t.load_i = 1;
-    t.map_count_i = static_cast<uint32_t>(map.size());
+  // Writes the lists, starts the job and runs to its end; returns the cycles
+  // from start_i to done (busy_o low).
+  uint64_t run(const Job& j, uint64_t max_cycles) {
+    job_ = j;
+    mem_.fill(kResultBase, kResultBytes, 0xA5);
+    const uint32_t map_off = j.map_stride == 48 ? 16 : 0;
+    for (size_t k = 0; k < j.map.size(); ++k)
+      mem_.write(kMapBase + map_off + k * j.map_stride, j.map[k].data(), 32);
+    const uint32_t q_off = j.query_stride == 48 ? 16 : 0;
+    if (!j.follow)
+      for (size_t k = 0; k < j.queries.size(); ++k)
+        mem_.write(kQueryBase + q_off + k * j.query_stride, j.queries[k].data(), 32);
+    Top& t = sim_.top();
+    t.follow_i = j.follow;
+    t.map_base_i = static_cast<uint32_t>(kMapBase + map_off);
+    t.map_stride_i = j.map_stride;
+    t.map_count_i = static_cast<uint32_t>(j.map.size());
+    t.query_base_i = static_cast<uint32_t>(kQueryBase + q_off);
+    t.query_stride_i = j.query_stride;
+    t.query_count_i = j.follow ? 0u : static_cast<uint32_t>(j.queries.size());
+    t.result_base_i = static_cast<uint32_t>(kResultBase);
+    t.result_size_i = j.result_size;
+    if (j.tweak) j.tweak(t);
+    t.start_i = 1;
     sim_.tick();
-    t.load_i = 0;
-    std::bernoulli_distribution valid(p_valid_);
-    map_taken_ = 0;
-    const uint64_t limit = sim_.cycle() + 100 * map.size() + 1000;
-    bool have = false;
-    while (map_taken_ < std::min(map.size(), kCacheSize)) {
-      if (!have && valid(rng_)) have = true;
-      t.map_valid_i = have;
-      if (have) set_desc(t.map_desc_i, map[map_taken_]);
-      const size_t before = map_taken_;
-      sim_.tick();
-      if (map_taken_ != before) have = false;
-      ASSERT_LT(sim_.cycle(), limit) << "load hang, seed " << seed_;
+    t.start_i = 0;
+    tapped_ = 0;
+    tap_wait_ = rng_() % 200;  // the extractor's records come later
+    feeding_ = j.follow;
+    const uint64_t start = sim_.cycle();
+    sim_.run_until([&t] { return !t.busy_o; }, max_cycles);
+    return sim_.cycle() - start + 1;
+  }
+
+  std::vector<MatchResult> records(size_t n) {
+    const std::vector<uint8_t> bytes = mem_.read(kResultBase, 8 * n);
+    std::vector<MatchResult> out;
+    for (size_t i = 0; i < n; ++i) {
+      eslam::MatchRecord r{};
+      std::copy(bytes.begin() + 8 * i, bytes.begin() + 8 * (i + 1), r.begin());
+      out.push_back(eslam::unpack_match(r));
     }
-    t.map_valid_i = 0;
-    // The load ends one cycle after the last descriptor (or at once for 0).
-    sim_.tick();
-    EXPECT_EQ(t.map_ready_o, 0);
+    return out;
   }
 
-  // Runs a batch of queries, returns the records.
-  std::vector<MatchResult> run(const std::vector<Query>& qs) {
-    auto& t = sim_.top();
-    std::bernoulli_distribution valid(p_valid_), ready(p_ready_);
-    got_.clear();
-    q_taken_ = 0;
-    first_q_cycle_ = 0;
-    const uint64_t limit = sim_.cycle() + 200 * (qs.size() + 1) * (kCacheSize / 8 + 10);
-    bool have = false;
-    while (got_.size() < qs.size()) {
-      if (!have && q_taken_ < qs.size() && valid(rng_)) have = true;
-      t.q_valid_i = have;
-      if (have) {
-        const Query& q = qs[q_taken_];
-        set_desc(t.q_desc_i, q.desc);
-        t.q_base_i = q.base;
-        t.q_merge_i = q.merge;
-        t.q_prev_i = pack(q.prev);
-      }
-      t.out_ready_i = ready(rng_);
-      const size_t before = q_taken_;
-      sim_.tick();
-      if (q_taken_ != before) have = false;
-      if (sim_.cycle() >= limit) {
-        ADD_FAILURE() << "query hang, seed " << seed_;
-        break;
-      }
-    }
-    t.q_valid_i = 0;
-    t.out_ready_i = 0;
-    return got_;
+  // True when no byte of the result buffer past `n` records changed.
+  bool untouched_after(size_t n) {
+    const std::vector<uint8_t> bytes = mem_.read(kResultBase, kResultBytes);
+    return std::all_of(bytes.begin() + 8 * n, bytes.end(), [](uint8_t b) { return b == 0xA5; });
   }
-
-  void wait_idle() {
-    auto& t = sim_.top();
-    t.out_ready_i = 1;
-    sim_.run_until([&] { return t.idle_o != 0; }, 10000);
-    t.out_ready_i = 0;
-  }
-
-  uint64_t batch_cycles() const { return last_out_cycle_ - first_q_cycle_ + 1; }
-  uint32_t seed() const { return seed_; }
 
  private:
-  eslam::sim::SimCtrl<Veslam_brief_matcher> sim_;
+  eslam::sim::SimCtrl<Top> sim_;
+  AxiMem mem_;
   std::mt19937 rng_;
-  uint32_t seed_;
-  double p_valid_ = 1.0, p_ready_ = 1.0;
-  size_t map_taken_ = 0, q_taken_ = 0;
-  uint64_t first_q_cycle_ = 0, last_out_cycle_ = 0;
-  std::vector<MatchResult> got_;
+  Job job_;
+  size_t tapped_ = 0;
+  unsigned tap_wait_ = 0;
+  bool feeding_ = false;
 };
 
-std::vector<Query> plain(const std::vector<Descriptor>& descs) {
-  std::vector<Query> qs;
-  for (const auto& d : descs) qs.push_back({d, 0, false, {}});
-  return qs;
+uint64_t bound(const Job& j) {
+  const uint64_t tiles = j.map.size() / kCache + 1;
+  return 20000 + tiles * (j.queries.size() + 8) * (kCache / kLanes + 40) + 40 * j.map.size() +
+         40 * j.queries.size();
 }
 
-// Matches queries against map on h, checks against the golden model.
-void check(Harness& h, const std::vector<Descriptor>& queries, const std::vector<Descriptor>& map,
-           const char* what) {
-  const auto want = eslam::match_descriptors(queries, map);
-  const auto got = h.run(plain(queries));
-  ASSERT_EQ(got.size(), want.size()) << what << ", seed " << h.seed();
-  int bad = 0;
+// Runs the job and checks every record against the golden model.
+void expect_matches(Bench& b, const Job& j, const std::string& what) {
+  SCOPED_TRACE(what);
+  b.run(j, bound(j));
+  const std::vector<MatchResult> want = eslam::match_descriptors(j.queries, j.map);
+  EXPECT_TRUE(b.top().done_o || !b.top().busy_o);
+  EXPECT_EQ(b.top().error_o, 0u);
+  ASSERT_EQ(b.top().match_count_o, j.queries.size());
+  const std::vector<MatchResult> got = b.records(j.queries.size());
   for (size_t i = 0; i < want.size(); ++i) {
-    if (!(got[i] == want[i]) && ++bad <= 5)
-      ADD_FAILURE() << what << ": map " << map.size() << ", query " << i << ": rtl " << str(got[i])
-                    << ", model " << str(want[i]) << ", seed " << h.seed();
+    ASSERT_EQ(got[i], want[i]) << "query " << i << ": got (" << got[i].best_index << ", "
+                               << got[i].best_distance << ", " << got[i].second_distance
+                               << "), want (" << want[i].best_index << ", " << want[i].best_distance
+                               << ", " << want[i].second_distance << ")";
   }
-  EXPECT_EQ(bad, 0) << what << ", seed " << h.seed();
+  EXPECT_TRUE(b.untouched_after(j.queries.size())) << "a write past the records";
+  EXPECT_TRUE(b.mem().idle());
 }
 
-TEST(BriefMatcherRtl, EdgeCases) {
-  Harness h(1);
-  std::mt19937 rng(1);
-  const auto qs = random_set(5, rng);
-  // After reset the map is empty.
-  check(h, qs, {}, "empty after reset");
-  EXPECT_EQ(h.run(plain(qs))[0],
-            (MatchResult{eslam::kNoIndex, eslam::kNoDistance, eslam::kNoDistance}));
-  h.load({});
-  check(h, qs, {}, "empty load");
-  // One entry: second 0xFFFF; distance 0 (the entry itself) and 256 (its complement).
-  const Descriptor m0 = random_descriptor(rng);
-  Descriptor inv = m0;
-  for (auto& b : inv) b = static_cast<uint8_t>(~b);
-  h.load({m0});
-  const auto r = h.run(plain({m0, inv}));
-  EXPECT_EQ(r[0], (MatchResult{0, 0, eslam::kNoDistance}));
-  EXPECT_EQ(r[1], (MatchResult{0, 256, eslam::kNoDistance}));
-  check(h, {m0, inv, qs[0]}, {m0}, "one entry");
-  // All equal: ties everywhere, lowest index, second = best.
-  for (size_t n : {size_t{2}, size_t{9}, size_t{17}, kCacheSize}) {
-    const std::vector<Descriptor> same(n, m0);
-    h.load(same);
-    const auto s = h.run(plain({m0, inv}));
-    EXPECT_EQ(s[0], (MatchResult{0, 0, 0})) << n;
-    EXPECT_EQ(s[1], (MatchResult{0, 256, 256})) << n;
-    check(h, {m0, inv, qs[1], flip_bits(m0, 1, rng)}, same, "all equal");
-  }
-  // Distance 256 against a complement at the end of a partial word.
-  std::vector<Descriptor> map = random_set(13, rng);
-  map[12] = inv;
-  h.load(map);
-  check(h, {m0, inv, qs[2]}, map, "complement last");
+// Maps of the given sizes with near copies of some queries.
+Job make_job(size_t queries, size_t map, uint64_t seed) {
+  std::mt19937 rng(static_cast<uint32_t>(seed));
+  Job j;
+  j.map = random_descriptors(map, seed * 2 + 1);
+  j.queries = random_descriptors(queries, seed * 2 + 2);
+  for (size_t i = 0; i < queries && map > 0; i += 2)
+    j.queries[i] = near(j.map[rng() % map], static_cast<int>(rng() % 40), rng);
+  return j;
 }
 
-TEST(BriefMatcherRtl, SizesRandomAndNearDuplicatesUnderStalls) {
-  const std::vector<size_t> sizes = {1, 2, 7, 8, 9, 15, 16, 17, 63, 64, 65, 1000, 1023, 1024};
-  const std::vector<std::pair<double, double>> stalls = {{1.0, 1.0}, {0.6, 0.7}, {0.9, 0.3}};
-  for (uint32_t seed : {11u, 12u, 13u}) {
-    std::printf("seed %u\n", seed);
-    Harness h(seed);
-    std::mt19937 rng(seed);
-    int k = 0;
-    for (size_t n : sizes) {
-      if (n > kCacheSize) continue;
-      const auto [pv, pr] = stalls[k++ % stalls.size()];
-      h.set_stalls(pv, pr);
-      const auto map = random_set(n, rng);
-      h.load(map);
-      auto queries = random_set(20, rng);
-      for (int i = 0; i < 5; ++i) queries.push_back(flip_bits(map[rng() % n], i, rng));
-      check(h, queries, map, "random");
+AxiMemConfig memory(unsigned latency, double stall, uint32_t seed) {
+  AxiMemConfig c;
+  c.read_latency = latency;
+  c.write_latency = latency / 2 + 1;
+  c.stalls = AxiStalls::all(stall);
+  c.seed = seed;
+  return c;
+}
 
-      const auto bases = random_set(1 + rng() % 4, rng);
-      const auto dmap = near_duplicates(n, bases, rng);
-      h.load(dmap);
-      check(h, near_duplicates(40, bases, rng), dmap, "near duplicates");
+TEST(BriefMatcherRtl, EdgeCasesEqualTheModel) {
+  Bench b(memory(20, 0.0, 1), 1);
+  {
+    Job j = make_job(5, 0, 1);  // empty map: no-match records
+    expect_matches(b, j, "empty map");
+    EXPECT_EQ(b.records(1)[0].best_index, eslam::kNoIndex);
+  }
+  expect_matches(b, make_job(7, 1, 2), "one-entry map");
+  {
+    Job j = make_job(6, 12, 3);  // ties: every map entry equal
+    std::fill(j.map.begin(), j.map.end(), j.map[0]);
+    expect_matches(b, j, "all-equal map");
+    EXPECT_EQ(b.records(1)[0].best_distance, b.records(1)[0].second_distance);
+  }
+  {
+    Job j = make_job(2, 9, 4);  // distance 0 and 256
+    j.queries[0] = j.map[5];
+    for (int i = 0; i < 32; ++i) j.queries[1][i] = static_cast<uint8_t>(~j.map[0][i]);
+    std::fill(j.map.begin() + 1, j.map.end(), j.map[0]);
+    j.map[5] = j.queries[0];
+    expect_matches(b, j, "distances 0 and 256");
+  }
+  for (size_t m : {size_t(kLanes - 1), size_t(kLanes + 1), size_t(3 * kLanes + 5), size_t(kCache - 1),
+                   size_t(kCache)})
+    expect_matches(b, make_job(9, m, m), "map of " + std::to_string(m));
+  expect_matches(b, make_job(1, 33, 5), "one query");
+  expect_matches(b, make_job(0, 33, 6), "no queries");
+}
+
+TEST(BriefMatcherRtl, MapsLargerThanTheCacheAreTiled) {
+  Bench b(memory(30, 0.1, 2), 2);
+  for (size_t m : {size_t(kCache + 1), size_t(2 * kCache + kLanes + 3), size_t(3 * kCache)}) {
+    Job j = make_job(13, m, 100 + m);
+    // The best match in a late tile, and ties across tiles.
+    j.queries[1] = j.map[m - 1];
+    j.map[3] = j.map[m - 2];
+    j.queries[3] = j.map[3];
+    expect_matches(b, j, "tiled map of " + std::to_string(m));
+  }
+}
+
+TEST(BriefMatcherRtl, StridesSourcesAndStalls) {
+  for (uint32_t seed : {1u, 2u, 3u}) {
+    for (double stall : {0.0, 0.3}) {
+      Bench b(memory(seed * 25, stall, seed), seed);
+      const std::string tag = "seed " + std::to_string(seed) + ", stall " + std::to_string(stall);
+      Job j = make_job(40, kCache / 2 + 3, seed);
+      expect_matches(b, j, tag + ", packed lists");
+      j.map_stride = 48;
+      j.query_stride = 48;
+      expect_matches(b, j, tag + ", descriptors in feature records");
+      Job f = make_job(std::min(kMaxQueries, 70), kCache + 9, seed + 10);
+      f.follow = true;
+      expect_matches(b, f, tag + ", queries from the extractor, 2 tiles");
     }
   }
 }
 
-TEST(BriefMatcherRtl, BatchesAndReload) {
-  for (uint32_t seed : {21u, 22u}) {
-    std::printf("seed %u\n", seed);
-    Harness h(seed);
-    h.set_stalls(0.7, 0.6);
-    std::mt19937 rng(seed);
-    const auto bases = random_set(3, rng);
-    const auto map1 = near_duplicates(std::min<size_t>(300, kCacheSize), bases, rng);
-    h.load(map1);
-    for (int b = 0; b < 4; ++b) check(h, near_duplicates(50, bases, rng), map1, "batch on map 1");
-    const auto map2 = random_set(std::min<size_t>(77, kCacheSize - 3), rng);
-    h.load(map2);
-    for (int b = 0; b < 3; ++b) {
-      auto qs = random_set(30, rng);
-      qs.push_back(map2.back());
-      check(h, qs, map2, "batch on map 2");
-    }
-    h.load(map1);  // a larger map again: no stale entries of map 2 count
-    check(h, near_duplicates(50, bases, rng), map1, "map 1 reloaded");
+TEST(BriefMatcherRtl, SetupErrorsEndWithoutBusTraffic) {
+  Bench b(memory(10, 0.0, 4), 4);
+  Job bad = make_job(4, 20, 7);
+  struct Case {
+    const char* what;
+    int flag;
+    void (*set)(Top&);
+  };
+  const Case cases[] = {
+      {"map base", 0, [](Top& t) { t.map_base_i |= 4; }},
+      {"map stride", 0, [](Top& t) { t.map_stride_i = 24; }},
+      {"query stride", 0, [](Top& t) { t.query_stride_i = 36; }},
+      {"result size", 0, [](Top& t) { t.result_size_i = 100; }},
+      {"query count", 1, [](Top& t) { t.query_count_i = kMaxQueries + 1; }},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.what);
+    const uint64_t ar = b.mem().stats().ar, aw = b.mem().stats().aw;
+    bad.tweak = c.set;
+    const uint64_t cycles = b.run(bad, 100);
+    EXPECT_LE(cycles, 5u);
+    EXPECT_EQ(b.top().error_o, 1u << c.flag);
+    EXPECT_EQ(b.mem().stats().ar, ar);
+    EXPECT_EQ(b.mem().stats().aw, aw);
+  }
+  // A good run after the errors.
+  expect_matches(b, make_job(4, 20, 8), "after setup errors");
+}
+
+TEST(BriefMatcherRtl, AxiErrorsEndTheRunCleanly) {
+  for (AxiResp resp : {AxiResp::kSlvErr, AxiResp::kDecErr}) {
+    Bench b(memory(15, 0.2, 5), 5);
+    Job j = make_job(10, kCache + 40, 11);
+    // A failing read in the second tile of the map.
+    b.mem().inject_error(kMapBase + 32 * (kCache + 20), 8, resp);
+    b.run(j, bound(j));
+    EXPECT_EQ(b.top().error_o, 1u << 2) << "AXI_READ_ERROR";
+    EXPECT_TRUE(b.untouched_after(0)) << "records written after a read error";
+    b.mem().clear_errors();
+    // A failing query read.
+    b.mem().inject_error(kQueryBase + 32 * 3, 8, resp);
+    b.run(j, bound(j));
+    EXPECT_EQ(b.top().error_o, 1u << 2);
+    b.mem().clear_errors();
+    // A failing record write: the run still ends.
+    b.mem().inject_error(kResultBase + 8, 8, resp);
+    b.run(j, bound(j));
+    EXPECT_EQ(b.top().error_o & (1u << 3), 1u << 3) << "AXI_WRITE_ERROR";
+    b.mem().clear_errors();
+    expect_matches(b, j, "after AXI errors");
   }
 }
 
-// A map of several cache tiles: tile k runs with base = its first index and
-// the records of tiles 0..k-1 merged in; the last records must equal one big map.
-void check_tiled(uint32_t seed, size_t map_size, size_t tile, bool dupes) {
-  std::printf("seed %u, map %zu, tile %zu\n", seed, map_size, tile);
-  Harness h(seed);
-  h.set_stalls(0.8, 0.7);
-  std::mt19937 rng(seed);
-  const auto bases = random_set(3, rng);
-  const auto map = dupes ? near_duplicates(map_size, bases, rng) : random_set(map_size, rng);
-  const auto queries = dupes ? near_duplicates(60, bases, rng) : random_set(60, rng);
-  std::vector<Query> qs = plain(queries);
-  for (size_t first = 0; first < map_size; first += tile) {
-    const size_t n = std::min(tile, map_size - first);
-    h.load(std::vector<Descriptor>(map.begin() + first, map.begin() + first + n));
-    for (auto& q : qs) {
-      q.base = static_cast<uint32_t>(first);
-      q.merge = first != 0;
-    }
-    const auto got = h.run(qs);
-    ASSERT_EQ(got.size(), qs.size());
-    for (size_t i = 0; i < qs.size(); ++i) qs[i].prev = got[i];
-  }
-  int bad = 0;
-  for (size_t i = 0; i < qs.size(); ++i) {
-    const MatchResult want = eslam::match_one(queries[i], map);
-    if (!(qs[i].prev == want) && ++bad <= 5)
-      ADD_FAILURE() << "tiled, query " << i << ": rtl " << str(qs[i].prev) << ", model "
-                    << str(want) << ", seed " << seed;
-  }
-  EXPECT_EQ(bad, 0);
+TEST(BriefMatcherRtl, TruncatedResultsAndFailedExtraction) {
+  Bench b(memory(10, 0.1, 6), 6);
+  Job j = make_job(30, 50, 12);
+  j.result_size = 8 * 11;
+  b.run(j, bound(j));
+  EXPECT_EQ(b.top().error_o, 1u << 4) << "RESULT_TRUNCATED";
+  EXPECT_EQ(b.top().match_count_o, 11u);
+  EXPECT_TRUE(b.untouched_after(11));
+  const std::vector<MatchResult> want = eslam::match_descriptors(j.queries, j.map);
+  const std::vector<MatchResult> got = b.records(11);
+  for (size_t i = 0; i < 11; ++i) EXPECT_EQ(got[i], want[i]) << i;
+
+  Job f = make_job(20, 50, 13);
+  f.follow = true;
+  f.ext_error = true;
+  b.run(f, bound(f));
+  EXPECT_EQ(b.top().error_o, 1u << 5) << "EXTRACTION_FAILED";
+  EXPECT_EQ(b.top().match_count_o, 0u);
+  EXPECT_TRUE(b.untouched_after(0));
 }
 
-TEST(BriefMatcherRtl, TiledMapEqualsOneBigMap) {
-  check_tiled(31, 2500, kCacheSize, false);
-  check_tiled(32, 2500, kCacheSize, true);
-  check_tiled(33, 1000, std::min<size_t>(300, kCacheSize), true);  // ties across tile borders
-  check_tiled(34, 700, 1, true);                                   // one-entry tiles
-}
-
-TEST(BriefMatcherRtl, MapCountClampedToCacheSize) {
-  Harness h(51);
-  h.set_stalls(0.8, 0.8);
-  std::mt19937 rng(51);
-  const auto map = random_set(kCacheSize + 5, rng);
-  h.load(map);  // map_count_i = CacheSize + 5: only CacheSize are taken
-  const std::vector<Descriptor> kept(map.begin(), map.begin() + kCacheSize);
-  auto qs = random_set(10, rng);
-  qs.push_back(map[kCacheSize]);  // an entry past the cache must not match
-  qs.push_back(map[kCacheSize - 1]);
-  check(h, qs, kept, "clamped");
-}
-
-TEST(BriefMatcherRtl, Cycles1024x1024) {
-  if (kCacheSize < 1024) GTEST_SKIP() << "CacheSize " << kCacheSize;
-  Harness h(41);
-  std::mt19937 rng(41);
-  const auto map = random_set(1024, rng);
-  h.load(map);
-  const auto queries = random_set(1024, rng);
-  check(h, queries, map, "1024 x 1024");
-  const uint64_t cycles = h.batch_cycles();
-  std::printf("Lanes %d: 1024 queries x 1024 map descriptors: %llu cycles (%.2f a query)\n",
-              ESLAM_MATCHER_LANES, static_cast<unsigned long long>(cycles), cycles / 1024.0);
-  // One word of Lanes descriptors per cycle, plus the pipeline fill.
-  EXPECT_LE(cycles, 1024u * (1024 / ESLAM_MATCHER_LANES) + 16);
+// The figure: 1024 queries x 1024 map descriptors from memory, AXI
+// included, read latency 40 and 10 % stalls as the extractor's figure.
+TEST(BriefMatcherRtl, CyclesFor1024x1024) {
+  if (kCache != 1024 || kMaxQueries != 1024) GTEST_SKIP() << "the default parameters only";
+  Bench b(memory(40, 0.1, 1), 1);
+  Job j = make_job(1024, 1024, 77);
+  const uint64_t cycles = b.run(j, 400000);
+  ASSERT_EQ(b.top().error_o, 0u);
+  ASSERT_EQ(b.top().match_count_o, 1024u);
+  EXPECT_LE(cycles - b.top().cycles_o, 1u) << "CYCLES counts start_i to done";
+  std::printf("eslam_brief_matcher: 1024 x 1024, %d lanes, latency 40, 10%% stalls: %llu cycles\n",
+              kLanes, static_cast<unsigned long long>(cycles));
+  EXPECT_LE(cycles, 150000u) << "the issue's bar";
+  const std::vector<MatchResult> want = eslam::match_descriptors(j.queries, j.map);
+  EXPECT_EQ(b.records(1024), want);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
-// eslam_brief_matcher with a small cache of 9 words x 4 lanes (depth not a power
-// of two): the same tests as test_brief_matcher.cpp, many tiles.
-// verilator-params: -GCacheSize=36 -GLanes=4
-#define ESLAM_MATCHER_LANES 4
-#define ESLAM_MATCHER_CACHE_SIZE 36
+// eslam_brief_matcher with a 64-entry cache of 4 lanes and 64 queries: the
+// same tests as test_brief_matcher.cpp with many tiles.
+// verilator-params: -GCacheSize=64 -GLanes=4 -GMaxQueries=64
+#define ESLAM_TEST_CACHE 64
+#define ESLAM_TEST_LANES 4
+#define ESLAM_TEST_QUERIES 64
 #include "tests/rtl/test_brief_matcher.cpp"

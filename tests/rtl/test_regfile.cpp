@@ -34,9 +34,18 @@ class Bench {
     m.error_flags_i = 0;
     m.feature_count_i = 0;
     m.cycles_i = 0;
+    m.match_busy_i = 0;
+    m.match_done_pulse_i = 0;
+    m.match_error_flags_i = 0;
+    m.match_count_i = 0;
+    m.match_cycles_i = 0;
     sim.set_timeout(10'000'000);
     sim.on_sample([this] {
       auto& top = sim.top();
+      if (top.match_start_o) {
+        ++match_pulses;
+        if (top.match_follow_o) ++follow_pulses;
+      }
       if (top.start_o) {
         ++start_pulses;
         if (start_prev) ++start_long;  // high on two cycles in a row
@@ -98,6 +107,30 @@ class Bench {
       case t::kRegMaxFeatures:
         v = m.max_features_o;
         return true;
+      case t::kRegMapBase:
+        v = m.map_base_o;
+        return true;
+      case t::kRegMapStride:
+        v = m.map_stride_o;
+        return true;
+      case t::kRegMapCount:
+        v = m.map_count_o;
+        return true;
+      case t::kRegQueryBase:
+        v = m.query_base_o;
+        return true;
+      case t::kRegQueryStride:
+        v = m.query_stride_o;
+        return true;
+      case t::kRegQueryCount:
+        v = m.query_count_o;
+        return true;
+      case t::kRegMatchResultBase:
+        v = m.match_result_base_o;
+        return true;
+      case t::kRegMatchResultSize:
+        v = m.match_result_size_o;
+        return true;
       default:
         return false;
     }
@@ -114,6 +147,8 @@ class Bench {
   eslam::sim::SimBus<Model> bus;
   int start_pulses = 0;
   int start_long = 0;
+  int match_pulses = 0;
+  int follow_pulses = 0;  // match starts with QUERY_SOURCE 0
 
  private:
   static eslam::sim::AxiLiteMasterConfig master_config(unsigned ready_delay) {
@@ -269,7 +304,7 @@ TEST(RegfileRtl, StartIsOneCyclePulseAndClearsDoneAndErrors) {
   EXPECT_EQ(b.rd(t::kRegErrorFlags), 0u);
   EXPECT_EQ(b.rd(t::kRegCtrl), 0u);
   // Events stay until software clears them.
-  EXPECT_EQ(b.rd(t::kRegIrqStatus), t::kRegIrqStatusMask);
+  EXPECT_EQ(b.rd(t::kRegIrqStatus), t::kRegIrqStatusDoneMask | t::kRegIrqStatusErrorMask);
 }
 
 TEST(RegfileRtl, StartWhileBusyIsIgnoredAndFlagged) {
@@ -282,12 +317,71 @@ TEST(RegfileRtl, StartWhileBusyIsIgnoredAndFlagged) {
   EXPECT_EQ(b.rd(t::kRegErrorFlags), t::kRegErrorFlagsStartWhileBusyMask);
   EXPECT_EQ(b.rd(t::kRegStatus),
             t::kRegStatusBusyMask | t::kRegStatusDoneMask | t::kRegStatusErrorMask);
-  EXPECT_EQ(b.rd(t::kRegIrqStatus), t::kRegIrqStatusMask);
+  EXPECT_EQ(b.rd(t::kRegIrqStatus), t::kRegIrqStatusDoneMask | t::kRegIrqStatusErrorMask);
   b.top().busy_i = 0;
   b.wr(t::kRegCtrl, t::kRegCtrlStartMask);
   b.sim.tick();
   EXPECT_EQ(b.start_pulses, 1);
   EXPECT_EQ(b.rd(t::kRegErrorFlags), 0u);
+}
+
+// MATCH_CTRL.START: a matching-only run (QUERY_SOURCE 1) pulses the matcher
+// alone; with QUERY_SOURCE 0 the extractor starts in the same cycle. Busy
+// engines make it ignored and flagged in MATCH_ERROR_FLAGS only.
+TEST(RegfileRtl, MatchStartFollowsTheQuerySource) {
+  Bench b;
+  b.wr(t::kRegQuerySource, t::kRegQuerySourceMemoryMask);
+  b.wr(t::kRegMatchCtrl, t::kRegMatchCtrlStartMask);
+  for (int i = 0; i < 5; ++i) b.sim.tick();
+  EXPECT_EQ(b.match_pulses, 1);
+  EXPECT_EQ(b.follow_pulses, 0);
+  EXPECT_EQ(b.start_pulses, 0);
+  b.top().busy_i = 1;  // an extraction runs: a memory-fed match may still start
+  b.wr(t::kRegMatchCtrl, t::kRegMatchCtrlStartMask);
+  b.sim.tick();
+  EXPECT_EQ(b.match_pulses, 2);
+  EXPECT_EQ(b.rd(t::kRegMatchErrorFlags), 0u);
+  // Following the extractor while it is busy: ignored, flagged.
+  b.wr(t::kRegQuerySource, 0);
+  b.wr(t::kRegMatchCtrl, t::kRegMatchCtrlStartMask);
+  b.sim.tick();
+  EXPECT_EQ(b.match_pulses, 2);
+  EXPECT_EQ(b.rd(t::kRegMatchErrorFlags), t::kRegMatchErrorFlagsStartWhileBusyMask);
+  EXPECT_EQ(b.rd(t::kRegErrorFlags), 0u);
+  EXPECT_EQ(b.rd(t::kRegIrqStatus), t::kRegIrqStatusMatchErrorMask);
+  b.top().busy_i = 0;
+  b.pulse_done();
+  b.wr(t::kRegMatchCtrl, t::kRegMatchCtrlStartMask);
+  b.sim.tick();
+  EXPECT_EQ(b.match_pulses, 3);
+  EXPECT_EQ(b.follow_pulses, 1);
+  EXPECT_EQ(b.start_pulses, 1);  // the extraction with it
+  EXPECT_EQ(b.rd(t::kRegMatchErrorFlags), 0u);
+  EXPECT_EQ(b.rd(t::kRegStatus) & t::kRegStatusDoneMask, 0u);  // cleared as by START
+  // The matcher busy: ignored and flagged.
+  b.top().match_busy_i = 1;
+  b.wr(t::kRegMatchCtrl, t::kRegMatchCtrlStartMask);
+  b.sim.tick();
+  EXPECT_EQ(b.match_pulses, 3);
+  EXPECT_EQ(b.rd(t::kRegMatchStatus),
+            t::kRegMatchStatusBusyMask | t::kRegMatchStatusErrorMask);
+  b.top().match_busy_i = 0;
+  // Done and errors of the matcher, its interrupt bits.
+  b.wr(t::kRegIrqStatus, t::kRegIrqStatusMask);
+  b.wr(t::kRegIrqEnable, t::kRegIrqEnableMatchDoneMask);
+  b.top().match_done_pulse_i = 1;
+  b.top().match_error_flags_i = t::kRegMatchErrorFlagsAxiReadErrorMask;
+  b.top().match_count_i = 17;
+  b.sim.tick();
+  b.top().match_done_pulse_i = 0;
+  b.top().match_error_flags_i = 0;
+  EXPECT_EQ(b.top().irq_o, 1);
+  EXPECT_EQ(b.rd(t::kRegMatchStatus), t::kRegMatchStatusDoneMask | t::kRegMatchStatusErrorMask);
+  EXPECT_EQ(b.rd(t::kRegMatchErrorFlags),
+            t::kRegMatchErrorFlagsAxiReadErrorMask | t::kRegMatchErrorFlagsStartWhileBusyMask);
+  EXPECT_EQ(b.rd(t::kRegMatchCount), 17u);
+  EXPECT_EQ(b.rd(t::kRegIrqStatus), t::kRegIrqStatusMatchDoneMask | t::kRegIrqStatusMatchErrorMask);
+  EXPECT_EQ(b.rd(t::kRegStatus) & t::kRegStatusErrorMask, 0u);  // the extractor's untouched
 }
 
 TEST(RegfileRtl, ErrorFlagsAccumulateUntilStart) {
@@ -313,9 +407,9 @@ TEST(RegfileRtl, WriteOneToClear) {
   Bench b;
   b.pulse_done();
   b.pulse_errors(t::kRegErrorFlagsBadSizeMask);
-  EXPECT_EQ(b.rd(t::kRegIrqStatus), t::kRegIrqStatusMask);
+  EXPECT_EQ(b.rd(t::kRegIrqStatus), t::kRegIrqStatusDoneMask | t::kRegIrqStatusErrorMask);
   b.wr(t::kRegIrqStatus, 0);
-  EXPECT_EQ(b.rd(t::kRegIrqStatus), t::kRegIrqStatusMask);
+  EXPECT_EQ(b.rd(t::kRegIrqStatus), t::kRegIrqStatusDoneMask | t::kRegIrqStatusErrorMask);
   b.wr(t::kRegIrqStatus, t::kRegIrqStatusDoneMask);
   EXPECT_EQ(b.rd(t::kRegIrqStatus), t::kRegIrqStatusErrorMask);
   b.wr(t::kRegIrqStatus, 0xFFFFFFFFu);
@@ -379,7 +473,7 @@ TEST(RegfileRtl, UnmappedAndMisalignedAnswerSlverrAndChangeNothing) {
   for (const auto* r : registers_of(t::RegAccess::kReadWrite)) b.wr(r->offset, rng());
   b.pulse_done();
   const auto before = b.snapshot();
-  std::vector<uint32_t> bad = {0x01C, 0x050, 0x054, 0x07C, 0x080,
+  std::vector<uint32_t> bad = {0x01C, 0x050, 0x054, 0x07C, 0x09C, 0x0AC,
                                0x0C0, 0x0FC, 0x100, 0x800, 0xFFC};
   for (const auto& r : t::kRegisters)
     for (uint32_t lo = 1; lo < 4; ++lo) bad.push_back(r.offset + lo);

@@ -1,0 +1,379 @@
+// eslam_match_core: the compute core of the BRIEF Matcher (paper Fig. 6): the
+// map's Descriptor Cache, Distance Computing and the Comparator, without AXI
+// (eslam_brief_matcher adds the query cache, the Result Cache and the AXI
+// Interface around it).
+//
+// Job:        load_i (one cycle, only while idle_o) latches the map size
+//             M = min(map_count_i, CacheSize) and replaces the map (older
+//             entries past M are masked, never compared); the M
+//             descriptors then arrive on map_* in index order
+//             (map_ready_o is high until map_count_i were taken; a count of 0
+//             ends the load at once). After reset the map is empty.
+//             While not loading, each query descriptor on q_* gives one match
+//             record on out_* (eslam_pkg::match_rec_t), in query order, as
+//             docs/spec.md, section 9 / eslam::match_one: best_index = the
+//             lowest index with the smallest popcount(q ^ m_j), best_distance,
+//             second_distance = the smallest distance over j != best_index;
+//             an empty map gives 0xFFFFFFFF / 0xFFFF / 0xFFFF, one entry
+//             gives second_distance 0xFFFF.
+//             Tiling (maps larger than the cache, run by the caller in
+//             tiles): q_base_i is added to every index of this tile (the
+//             tile's first global index), and with q_merge_i the result is
+//             merged with q_prev_i, the record of the earlier tiles (whose
+//             indices must all lie below q_base_i): running tile k with the
+//             record of tiles 0..k-1 gives exactly the record of one big map.
+//             With q_merge_i low q_prev_i is ignored; q_base_i = 0 for a
+//             plain match.
+//             Structure: the cache is Lanes block RAMs of CacheSize / Lanes
+//             x 256 bits (descriptor j in RAM j % Lanes, word j / Lanes), so
+//             one word gives Lanes descriptors per cycle. Per query the words
+//             0..ceil(M / Lanes) - 1 are read (one word if M = 0); lanes past
+//             M are masked to "no distance" (511 internally). Distance
+//             Computing: XOR, then popcount as a 2-stage adder tree (32-bit
+//             chunk counts, then their sum). Comparator: a log2(Lanes)-deep
+//             tree merges the lanes of a word into (best, second, index),
+//             then the word is merged into the running result of the query.
+//             Merge of a with b (every index of a below those of b): if
+//             b.best < a.best then (b.best, b.index, min(a.best, b.second))
+//             else (a.best, a.index, min(a.second, b.best)).
+// Latency:    a query accepted in cycle t issues its words in cycles
+//             t+1 .. t+W (W = max(1, ceil(M / Lanes))); the record is on
+//             out_* in cycle t+W+5 (read, 2 popcount, lane merge, word merge).
+// Throughput: one word per cycle: W cycles per query, back to back (the next
+//             query is taken while the last word of the current one issues).
+//             Measured (tests/rtl/test_match_core.cpp), 1024 queries x
+//             1024 map descriptors, no stalls: Lanes 8: 131,078 cycles from
+//             the first query to the last record (128.0 a query); Lanes 16:
+//             65,542 cycles (64.0 a query).
+// Stalls:     the whole pipeline holds while out_valid_o && !out_ready_i
+//             (the block RAM reads have an enable); q_ready_o = not loading,
+//             no load_i, not stalled, and no query issuing or its last word
+//             issuing (so q_ready_o depends on out_ready_i and load_i through
+//             logic; valid never waits for ready).
+//             The output register holds while out_valid_o && !out_ready_i.
+// Resources:  descriptor memory CacheSize x 256 bits (262,144 for 1024) as
+//             Lanes RAMs of 256 bits x CacheSize / Lanes (the width, 2048
+//             bits read a cycle at Lanes 8, sets the block RAM count, not the
+//             depth); Lanes x (256 XOR + popcount adder tree) LUTs; flops:
+//             2 x 256 query copies, Lanes x (48 + 9) popcount registers,
+//             97 bits of tile inputs per pipeline stage, result and output.
+//             Yosys synth_xilinx estimate (fpga/yosys/estimate.sh), defaults:
+//             4,983 LUT, 1,247 FF, 0 DSP, 32 BRAM36 (8 lanes x 4).
+module eslam_match_core #(
+  parameter int CacheSize = 1024,  // map descriptors the cache holds
+  parameter int Lanes     = 8      // map descriptors compared per cycle
+) (
+  input  logic                         clk_i,
+  input  logic                         rst_ni,
+
+  // Phase 1: load the map.
+  input  logic                         load_i,       // one cycle, while idle_o
+  input  logic [$clog2(CacheSize+1)-1:0] map_count_i, // map size (clamped to CacheSize)
+  input  logic                         map_valid_i,
+  output logic                         map_ready_o,
+  input  logic [255:0]                 map_desc_i,
+
+  // Phase 2: queries.
+  input  logic                         q_valid_i,
+  output logic                         q_ready_o,
+  input  logic [255:0]                 q_desc_i,
+  input  logic [31:0]                  q_base_i,     // global index of map entry 0
+  input  logic                         q_merge_i,    // merge with q_prev_i
+  input  eslam_pkg::match_rec_t        q_prev_i,     // record of the earlier tiles
+
+  output logic                         out_valid_o,
+  input  logic                         out_ready_i,
+  output eslam_pkg::match_rec_t        out_rec_o,
+
+  output logic                         idle_o        // not loading, nothing in flight
+);
+
+  localparam int CW    = $clog2(CacheSize + 1);  // bits of a count
+  localparam int Words = CacheSize / Lanes;
+  localparam int LW    = $clog2(Lanes);
+  localparam int AW    = $clog2(Words);
+  localparam int IW    = AW + LW;                 // bits of a local index
+  localparam int DW    = 9;                       // distance 0..256, NONE = 511
+  localparam logic [DW-1:0] NONE = 9'h1FF;
+  localparam int ResW  = 2 * DW + 32;             // {best, second, index}
+  localparam int TileW = 32 + 1 + 64;             // {base, merge, prev}
+
+  if (Lanes < 2 || Lanes > 64 || (1 << LW) != Lanes) begin : gen_lanes_check
+    $error("eslam_match_core: Lanes must be a power of two in 2..64");
+  end
+  if (CacheSize % Lanes != 0 || Words < 2) begin : gen_size_check
+    $error("eslam_match_core: CacheSize must be a multiple of Lanes, at least 2 x Lanes");
+  end
+
+  // Merge of a (lower indices) with b, as {best, second, index}.
+  function automatic logic [ResW-1:0] merge(input logic [ResW-1:0] a, input logic [ResW-1:0] b);
+    logic [DW-1:0] ab, as, bb, bs;
+    ab = a[ResW-1 -: DW];
+    as = a[32 +: DW];
+    bb = b[ResW-1 -: DW];
+    bs = b[32 +: DW];
+    if (bb < ab) begin
+      merge = {bb, (ab < bs) ? ab : bs, b[31:0]};
+    end else begin
+      merge = {ab, (as < bb) ? as : bb, a[31:0]};
+    end
+  endfunction
+
+  // --------------------------------------------------------------------
+  // Control: load and query issue.
+  typedef enum logic {
+    StMatch,  // map loaded (or empty): queries are taken
+    StLoad    // map descriptors are taken
+  } state_e;
+
+  state_e          state_d, state_q;
+  logic [CW-1:0]   count_d, count_q;       // map size
+  logic [CW-1:0]   wr_cnt_d, wr_cnt_q;     // descriptors loaded
+  logic [AW-1:0]   last_word_d, last_word_q;
+  logic            busy_d, busy_q;         // a query is issuing words
+  logic [AW-1:0]   word_d, word_q;         // next word to issue
+  logic [255:0]    q_q;                    // the issuing query
+  logic [TileW-1:0] tile_q;                // ... its tile inputs
+  logic            adv;                    // the pipeline moves
+  logic            issue, issue_last, q_take, map_take;
+
+  // Pipeline stage valids and flags: R (read data), P1, P2 (popcount),
+  // C (lanes merged). Flags: {first, last} word of a query.
+  logic            r_valid_q, p1_valid_q, p2_valid_q, c_valid_q;
+  logic [1:0]      r_fl_q, p1_fl_q, p2_fl_q, c_fl_q;
+  logic [AW-1:0]   r_word_q, p1_word_q, p2_word_q;
+  logic [Lanes-1:0] r_mask_q, p1_mask_q;
+  logic [TileW-1:0] r_tile_q, p1_tile_q, p2_tile_q, c_tile_q;
+  logic [255:0]    r_query_q;
+  logic            out_valid_q;
+
+  assign adv         = !out_valid_q || out_ready_i;
+  assign issue       = busy_q && adv;
+  assign issue_last  = issue && (word_q == last_word_q);
+  assign q_ready_o   = (state_q == StMatch) && !load_i && adv && (!busy_q || issue_last);
+  assign q_take      = q_valid_i && q_ready_o;
+  assign map_ready_o = (state_q == StLoad) && (wr_cnt_q != count_q);
+  assign map_take    = map_valid_i && map_ready_o;
+  assign idle_o      = (state_q == StMatch) && !busy_q && !r_valid_q && !p1_valid_q &&
+                       !p2_valid_q && !c_valid_q && !out_valid_q;
+
+  always_comb begin
+    state_d     = state_q;
+    count_d     = count_q;
+    wr_cnt_d    = wr_cnt_q;
+    last_word_d = last_word_q;
+    busy_d      = busy_q;
+    word_d      = word_q;
+    unique case (state_q)
+      StMatch: begin
+        if (load_i) begin
+          state_d  = StLoad;
+          count_d  = (map_count_i > CW'(CacheSize)) ? CW'(CacheSize) : map_count_i;
+          wr_cnt_d = '0;
+        end
+      end
+      StLoad: begin
+        if (map_take) wr_cnt_d = wr_cnt_q + CW'(1);
+        if (wr_cnt_q == count_q) state_d = StMatch;
+      end
+      default: state_d = StMatch;
+    endcase
+    last_word_d = (count_d == '0) ? '0 : AW'((count_d - CW'(1)) >> LW);
+    if (issue) begin
+      word_d = word_q + AW'(1);
+      if (issue_last) begin
+        busy_d = 1'b0;
+        word_d = '0;
+      end
+    end
+    if (q_take) begin
+      busy_d = 1'b1;
+      word_d = '0;
+    end
+  end
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      state_q     <= StMatch;
+      count_q     <= '0;
+      wr_cnt_q    <= '0;
+      last_word_q <= '0;
+      busy_q      <= 1'b0;
+      word_q      <= '0;
+    end else begin
+      state_q     <= state_d;
+      count_q     <= count_d;
+      wr_cnt_q    <= wr_cnt_d;
+      last_word_q <= last_word_d;
+      busy_q      <= busy_d;
+      word_q      <= word_d;
+    end
+  end
+
+  always_ff @(posedge clk_i) begin
+    if (q_take) begin
+      q_q    <= q_desc_i;
+      tile_q <= {q_base_i, q_merge_i, q_prev_i};
+    end
+  end
+
+  // Lanes of the issuing word inside the map.
+  logic [Lanes-1:0] mask_d;
+  always_comb begin
+    for (int l = 0; l < Lanes; l++) begin
+      mask_d[l] = (CW'({word_q, LW'(l)}) < count_q);
+    end
+  end
+
+  // --------------------------------------------------------------------
+  // Descriptor Cache: Lanes block RAMs, one write and one registered read.
+  logic [AW-1:0]         wr_word;
+  logic [LW-1:0]         wr_lane;
+  logic [Lanes*256-1:0]  rd_data;           // lane l at [256*l +: 256]
+  assign wr_word = wr_cnt_q[LW +: AW];
+  assign wr_lane = wr_cnt_q[LW-1:0];
+
+  for (genvar l = 0; l < Lanes; l++) begin : gen_cache
+    logic [255:0] mem [Words];
+    logic [255:0] rd_q;
+    always_ff @(posedge clk_i) begin
+      if (map_take && wr_lane == LW'(l)) mem[wr_word] <= map_desc_i;
+      if (issue) rd_q <= mem[word_q];
+    end
+    assign rd_data[256*l +: 256] = rd_q;
+  end
+
+  // --------------------------------------------------------------------
+  // Distance Computing: XOR and popcount, 2 register stages.
+  function automatic logic [5:0] popcount32(input logic [31:0] x);
+    popcount32 = '0;
+    for (int b = 0; b < 32; b++) popcount32 = popcount32 + 6'(x[b]);
+  endfunction
+
+  logic [Lanes*48-1:0]   p1_cnt_d, p1_cnt_q;   // lane l, chunk c at [48*l + 6*c +: 6]
+  logic [Lanes*DW-1:0]   p2_dist_d, p2_dist_q; // lane l at [DW*l +: DW], NONE if masked
+
+  always_comb begin
+    for (int l = 0; l < Lanes; l++) begin
+      for (int c = 0; c < 8; c++) begin
+        p1_cnt_d[48*l + 6*c +: 6] = popcount32(rd_data[256*l + 32*c +: 32] ^ r_query_q[32*c +: 32]);
+      end
+    end
+  end
+
+  always_comb begin
+    for (int l = 0; l < Lanes; l++) begin
+      p2_dist_d[DW*l +: DW] = '0;
+      for (int c = 0; c < 8; c++) begin
+        p2_dist_d[DW*l +: DW] = p2_dist_d[DW*l +: DW] + DW'(p1_cnt_q[48*l + 6*c +: 6]);
+      end
+      if (!p1_mask_q[l]) p2_dist_d[DW*l +: DW] = NONE;
+    end
+  end
+
+  always_ff @(posedge clk_i) begin
+    if (adv) begin
+      r_query_q <= q_q;
+      r_fl_q    <= {word_q == '0, word_q == last_word_q};
+      r_word_q  <= word_q;
+      r_mask_q  <= mask_d;
+      r_tile_q  <= tile_q;
+      p1_cnt_q  <= p1_cnt_d;
+      p1_fl_q   <= r_fl_q;
+      p1_word_q <= r_word_q;
+      p1_mask_q <= r_mask_q;
+      p1_tile_q <= r_tile_q;
+      p2_dist_q <= p2_dist_d;
+      p2_fl_q   <= p1_fl_q;
+      p2_word_q <= p1_word_q;
+      p2_tile_q <= p1_tile_q;
+    end
+  end
+
+  // --------------------------------------------------------------------
+  // Comparator: merge the lanes of a word (tree), then the word into the
+  // running result of the query.
+  logic [Lanes*ResW-1:0] node;              // node n at [ResW*n +: ResW]
+  logic [ResW-1:0]       c_res_q;
+
+  always_comb begin
+    for (int l = 0; l < Lanes; l++) begin
+      node[ResW*l +: ResW] = {p2_dist_q[DW*l +: DW], NONE, 32'({p2_word_q, LW'(l)})};
+    end
+    for (int step = 1; step < Lanes; step = step * 2) begin
+      for (int n = 0; n + step < Lanes; n = n + 2 * step) begin
+        node[ResW*n +: ResW] = merge(node[ResW*n +: ResW], node[ResW*(n + step) +: ResW]);
+      end
+    end
+  end
+
+  always_ff @(posedge clk_i) begin
+    if (adv) begin
+      c_res_q  <= node[ResW-1:0];
+      c_fl_q   <= p2_fl_q;
+      c_tile_q <= p2_tile_q;
+    end
+  end
+
+  // Result Cache: the running result and the output register.
+  logic [ResW-1:0] acc_q, acc_d, start_res, word_res;
+  logic [DW-1:0]   prev_best, prev_second, acc_best, acc_second;
+  eslam_pkg::match_rec_t c_prev, out_q;
+  logic [31:0]     c_base;
+  logic            c_merge;
+
+  assign c_base  = c_tile_q[TileW-1 -: 32];
+  assign c_merge = c_tile_q[64];
+  assign c_prev  = c_tile_q[63:0];
+  assign prev_best   = (c_prev.best_distance > 16'd256) ? NONE : c_prev.best_distance[DW-1:0];
+  assign prev_second = (c_prev.second_distance > 16'd256) ? NONE : c_prev.second_distance[DW-1:0];
+  assign start_res   = c_merge ? {prev_best, prev_second, c_prev.best_index}
+                               : {NONE, NONE, 32'hFFFF_FFFF};
+  assign word_res    = {c_res_q[ResW-1:32], c_base + 32'(c_res_q[IW-1:0])};
+  assign acc_d       = merge(c_fl_q[1] ? start_res : acc_q, word_res);
+  assign acc_best    = acc_d[ResW-1 -: DW];
+  assign acc_second  = acc_d[32 +: DW];
+
+  always_ff @(posedge clk_i) begin
+    if (adv && c_valid_q) begin
+      acc_q <= acc_d;
+      if (c_fl_q[0]) begin
+        out_q.best_index      <= acc_d[31:0];
+        out_q.best_distance   <= (acc_best == NONE) ? 16'hFFFF : 16'(acc_best);
+        out_q.second_distance <= (acc_second == NONE) ? 16'hFFFF : 16'(acc_second);
+      end
+    end
+  end
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      r_valid_q   <= 1'b0;
+      p1_valid_q  <= 1'b0;
+      p2_valid_q  <= 1'b0;
+      c_valid_q   <= 1'b0;
+      out_valid_q <= 1'b0;
+    end else if (adv) begin
+      r_valid_q   <= busy_q;
+      p1_valid_q  <= r_valid_q;
+      p2_valid_q  <= p1_valid_q;
+      c_valid_q   <= p2_valid_q;
+      out_valid_q <= c_valid_q && c_fl_q[0];
+    end
+  end
+
+  assign out_valid_o = out_valid_q;
+  assign out_rec_o   = out_q;
+
+  logic unused_idx;
+  assign unused_idx = ^c_res_q[31:IW];
+
+`ifndef SYNTHESIS
+  a_out_stable: assert property (@(posedge clk_i) disable iff (!rst_ni)
+      out_valid_o && !out_ready_i |=> out_valid_o && $stable(out_rec_o));
+  a_load_idle: assert property (@(posedge clk_i) disable iff (!rst_ni)
+      load_i |-> idle_o);
+  a_no_q_while_loading: assert property (@(posedge clk_i) disable iff (!rst_ni)
+      state_q == StLoad |-> !q_ready_o);
+`endif
+
+endmodule
