@@ -13,8 +13,12 @@ APT_PACKAGES := build-essential cmake pkg-config git python3 \
 RTL_PKG   := rtl/eslam_pkg.sv
 RTL_FILES := $(RTL_PKG) $(filter-out $(RTL_PKG),$(sort $(wildcard rtl/*.sv)))
 RTL_TOPS  := $(basename $(notdir $(filter-out $(RTL_PKG),$(RTL_FILES))))
+# The one design source list (compile order, package first) that yosys, the
+# Vivado flow and the verilated top read; '#' comments.
+RTL_LIST  := rtl/sources.f
+RTL_LISTED = $(shell sed -e 's/\#.*//' $(RTL_LIST))
 
-.PHONY: all build setup test lint gen bench sim-regress synth-estimate clean help
+.PHONY: all build setup test lint gen bench sim-regress synth-estimate bitstream clean help
 
 all: build
 
@@ -27,6 +31,7 @@ help:
 	@echo "make bench    golden-model extraction against cv::ORB (docs/performance.md)"
 	@echo "make sim-regress  every real frame through the verilated accelerator, two seeds"
 	@echo "make synth-estimate  yosys LUT/FF/DSP/BRAM estimate of the accelerator (SYNTH_TOP=...)"
+	@echo "make bitstream  Vivado: ZC706 bitstream, .xsa/.hwh and reports in $(BUILD)/fpga (docs/fpga.md)"
 	@echo "make clean    remove $(BUILD)/"
 
 setup:
@@ -52,10 +57,12 @@ test: build
 lint:
 	@command -v verilator >/dev/null || { echo "verilator not found: run 'make setup' first"; exit 1; }
 	@command -v yosys >/dev/null || { echo "yosys not found: run 'make setup' first"; exit 1; }
+	@missing="$(filter-out $(RTL_LISTED),$(RTL_FILES))"; [ -z "$$missing" ] || \
+	  { echo "lint: not in $(RTL_LIST): $$missing (add them there)"; exit 1; }
 	@set -e; for top in $(RTL_TOPS); do \
 	  verilator --lint-only -Wall -Irtl rtl/lint/*.vlt $(RTL_FILES) --top-module $$top; \
 	done
-	@yosys -q -p 'read_verilog -sv $(RTL_FILES); hierarchy -check' 
+	@yosys -q -p 'read_verilog -sv $(RTL_LISTED); hierarchy -check'
 	@echo "lint: clean ($(words $(RTL_FILES)) files, tops: $(RTL_TOPS))"
 
 gen: $(BUILD)/CMakeCache.txt
@@ -75,7 +82,19 @@ sim-regress: build
 
 SYNTH_TOP ?= eslam_top
 synth-estimate:
-	fpga/yosys/estimate.sh $(SYNTH_TOP) $(RTL_FILES)
+	fpga/yosys/estimate.sh $(SYNTH_TOP) $(RTL_LIST)
+
+# Vivado non-project flow (fpga/vivado/build.tcl): IP package, block design,
+# bitstream, .xsa/.hwh and reports under $(BUILD)/fpga. FPGA_PART/FPGA_BOARD
+# pick another device (docs/fpga.md).
+FPGA_PART  ?= xc7z045ffg900-2
+FPGA_BOARD ?=
+bitstream:
+	@command -v vivado >/dev/null || { echo "vivado not found on PATH: install Vivado 2022.2 or later and source its settings64.sh (docs/fpga.md)"; exit 1; }
+	mkdir -p $(BUILD)/fpga
+	cd $(BUILD)/fpga && vivado -mode batch -nojournal -log vivado.log \
+	  -source $(CURDIR)/fpga/vivado/build.tcl -tclargs -part $(FPGA_PART) \
+	  $(if $(FPGA_BOARD),-board $(FPGA_BOARD)) -out $(abspath $(BUILD))/fpga
 
 clean:
 	rm -rf $(BUILD)

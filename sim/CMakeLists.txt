@@ -15,7 +15,19 @@ add_library(eslam_rtl STATIC rtl_accelerator.cpp)
 target_link_libraries(eslam_rtl PUBLIC eslam_sim eslam_driver eslam_io eslam_model)
 target_include_directories(eslam_rtl SYSTEM PRIVATE ${VERILATOR_ROOT}/include)
 target_compile_options(eslam_rtl PRIVATE -Wno-unused-parameter -Wno-format -Wno-pedantic)
+# The design files come from rtl/sources.f, the one list (package first) that
+# lint, yosys and Vivado read too; editing it re-runs CMake.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/rtl/sources.f)
+file(STRINGS ${CMAKE_SOURCE_DIR}/rtl/sources.f ESLAM_RTL_LIST)
+set(ESLAM_RTL_SOURCES "")
+foreach(line ${ESLAM_RTL_LIST})
+  string(REGEX REPLACE "#.*$" "" line "${line}")
+  string(STRIP "${line}" line)
+  if(line)
+    list(APPEND ESLAM_RTL_SOURCES ${CMAKE_SOURCE_DIR}/${line})
+  endif()
+endforeach()
 verilate(eslam_rtl
-  SOURCES ${CMAKE_SOURCE_DIR}/rtl/eslam_pkg.sv ${CMAKE_SOURCE_DIR}/rtl/eslam_top.sv
+  SOURCES ${ESLAM_RTL_SOURCES}
   TOP_MODULE eslam_top PREFIX Veslam_top TRACE_FST
   VERILATOR_ARGS --assert -O2 -y ${CMAKE_SOURCE_DIR}/rtl)

@@ -2,18 +2,28 @@
 # Vendor-free resource estimate: Yosys synth_xilinx for 7-series on one top
 # module, then LUT / FF / DSP48E1 / block RAM (36 Kb tiles) beside the paper's
 # Table 1 (eSLAM on XC7Z045: 56,954 LUT, 67,809 FF, 111 DSP, 78 BRAM).
-#   fpga/yosys/estimate.sh TOP FILE.sv...   (make synth-estimate passes rtl/)
+#   fpga/yosys/estimate.sh TOP [LIST]   (make synth-estimate; LIST defaults to
+#                                        rtl/sources.f, the one source list)
+# LIST holds one path a line relative to the repository root, '#' comments.
 # Yosys maps to generic 7-series cells without the vendor's optimisations, so
 # the figures are an estimate, not a Vivado utilisation report.
 set -euo pipefail
-top=$1
-shift
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+top=${1:?usage: fpga/yosys/estimate.sh TOP [LIST] (LIST defaults to rtl/sources.f)}
+list=${2:-$root/rtl/sources.f}
+[ -f "$list" ] || { echo "source list $list not found" >&2; exit 1; }
+files=()
+while read -r f; do
+  [ -f "$root/$f" ] || { echo "$list names $f, which does not exist under $root" >&2; exit 1; }
+  files+=("$root/$f")
+done < <(sed -e 's/#.*//' -e 's/^[[:space:]]*//' -e 's/[[:space:]]*$//' -e '/^$/d' "$list")
+[ ${#files[@]} -gt 0 ] || { echo "source list $list names no file" >&2; exit 1; }
 out=${ESLAM_SYNTH_DIR:-build/synth}
 mkdir -p "$out"
 log="$out/$top.log"
 command -v yosys >/dev/null || { echo "yosys not found: run 'make setup'" >&2; exit 1; }
-echo "synth_xilinx -family xc7 -top $top ($# files); log: $log"
-yosys -q -l "$log" -p "read_verilog -sv $*; synth_xilinx -family xc7 -top $top -flatten; tee -o $out/$top.stat stat" >/dev/null
+echo "synth_xilinx -family xc7 -top $top (${#files[@]} files from $list); log: $log"
+yosys -q -l "$log" -p "read_verilog -sv ${files[*]}; synth_xilinx -family xc7 -top $top -flatten; tee -o $out/$top.stat stat" >/dev/null
 stat="$out/$top.stat"
 count() { awk -v pat="$1" '$1 ~ pat && $2 ~ /^[0-9]+$/ {s += $2} END {print s + 0}' "$stat"; }
 lut=$(count '^LUT[1-6]$')

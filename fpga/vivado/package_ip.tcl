@@ -1,0 +1,148 @@
+# package_ip.tcl: eslam_top as a Vivado IP (IP-XACT component.xml) with
+#   s_axi   AXI4-Lite slave, the register window of 2**REG_ADDR_BITS bytes
+#   m_axi   AXI4 master, 64-bit data, 32-bit address, 1-bit ID; bursts of at
+#           most 16 beats, so an AXI3 port (Zynq S_AXI_HP) needs no splitting
+#   irq_o   level-high interrupt
+#   clk_i   the clock of both buses, rst_ni its active-low reset
+# The sources are copied into the IP (-import_files), so the IP repository is
+# self-contained. Needs common.tcl.
+
+proc eslam::find_bus_interface {core mode} {
+  set found {}
+  foreach bi [ipx::get_bus_interfaces -of_objects $core] {
+    if {[string match "*aximm*" [get_property abstraction_type_vlnv $bi]] &&
+        [get_property interface_mode $bi] eq $mode} {
+      lappend found $bi
+    }
+  }
+  return $found
+}
+
+# Drops the interfaces the packager inferred on a port (clock and reset
+# inference guesses by name) so each signal gets exactly one, declared here.
+proc eslam::drop_interfaces_on {core ports} {
+  foreach bi [ipx::get_bus_interfaces -of_objects $core] {
+    foreach pm [ipx::get_port_maps -of_objects $bi] {
+      if {[lsearch -exact $ports [get_property physical_name $pm]] >= 0} {
+        ipx::remove_bus_interface [get_property name $bi] $core
+        break
+      }
+    }
+  }
+}
+
+proc eslam::add_signal_interface {core name kind mode logical port params} {
+  set bi [ipx::add_bus_interface $name $core]
+  set_property abstraction_type_vlnv "xilinx.com:signal:${kind}_rtl:1.0" $bi
+  set_property bus_type_vlnv "xilinx.com:signal:${kind}:1.0" $bi
+  set_property interface_mode $mode $bi
+  set pm [ipx::add_port_map $logical $bi]
+  set_property physical_name $port $pm
+  foreach {key value} $params {
+    set p [ipx::add_bus_parameter $key $bi]
+    set_property value $value $p
+  }
+  return $bi
+}
+
+proc eslam::set_bus_parameter {bi key value} {
+  set p [ipx::get_bus_parameters $key -of_objects $bi]
+  if {$p eq ""} { set p [ipx::add_bus_parameter $key $bi] }
+  set_property value $value $p
+}
+
+# Packages the IP into ip_dir; work_dir holds the throw-away packaging project.
+proc eslam::package_ip {part ip_dir work_dir} {
+  variable top_module
+  variable ip_vendor
+  variable ip_library
+  variable ip_version
+  set sources [eslam::read_sources]
+  set addr_bits [eslam::reg_addr_bits]
+  set window [expr {1 << $addr_bits}]
+
+  file delete -force $ip_dir $work_dir
+  file mkdir $ip_dir
+  # ipx::package_project packages a project, so a small one on disk.
+  create_project -force eslam_ip_pkg $work_dir -part $part
+  add_files -norecurse $sources
+  foreach f $sources { set_property file_type SystemVerilog [get_files $f] }
+  set_property top $top_module [current_fileset]
+  update_compile_order -fileset sources_1
+
+  ipx::package_project -root_dir $ip_dir -vendor $ip_vendor -library $ip_library \
+    -taxonomy /UserIP -import_files -set_current true
+  set core [ipx::current_core]
+  set_property name $top_module $core
+  set_property version $ip_version $core
+  set_property display_name "eSLAM ORB accelerator" $core
+  set_property description "eSLAM (DAC 2019) ORB Extractor and BRIEF Matcher: AXI4-Lite registers, AXI4 master, interrupt" $core
+  set_property core_revision 1 $core
+  # Zynq-7000 is what the flow is written and checked for.
+  set_property supported_families {zynq Production} $core
+
+  # The register address width comes from the package; check the packager
+  # resolved eslam_pkg::REG_ADDR_BITS and pin it if it did not.
+  foreach port {s_axi_awaddr s_axi_araddr} {
+    set p [ipx::get_ports $port -of_objects $core]
+    if {$p eq ""} { eslam::fail "port $port missing from the packaged $top_module" }
+    if {[get_property size_left $p] != $addr_bits - 1} {
+      puts "INFO: \[eslam\] $port: setting width to REG_ADDR_BITS = $addr_bits"
+      set_property size_left_dependency {} $p
+      set_property size_left [expr {$addr_bits - 1}] $p
+      set_property size_right 0 $p
+    }
+  }
+
+  # AXI: the packager infers s_axi_* and m_axi_* from the names; infer again
+  # if it did not, then insist on one slave and one master.
+  if {[llength [eslam::find_bus_interface $core slave]] != 1 ||
+      [llength [eslam::find_bus_interface $core master]] != 1} {
+    ipx::infer_bus_interfaces xilinx.com:interface:aximm_rtl:1.0 $core
+  }
+  set s_bi [eslam::find_bus_interface $core slave]
+  set m_bi [eslam::find_bus_interface $core master]
+  if {[llength $s_bi] != 1 || [llength $m_bi] != 1} {
+    eslam::fail "expected one AXI slave (s_axi_*) and one AXI master (m_axi_*) on $top_module, found [llength $s_bi] and [llength $m_bi]"
+  }
+  set s_name [get_property name $s_bi]
+  set m_name [get_property name $m_bi]
+  eslam::set_bus_parameter $m_bi MAX_BURST_LENGTH 16
+  eslam::set_bus_parameter $m_bi SUPPORTS_NARROW_BURST 0
+
+  # Clock, reset and interrupt, declared rather than guessed.
+  eslam::drop_interfaces_on $core {clk_i rst_ni irq_o}
+  eslam::add_signal_interface $core rst_ni reset slave RST rst_ni {POLARITY ACTIVE_LOW}
+  eslam::add_signal_interface $core clk_i clock slave CLK clk_i \
+    [list ASSOCIATED_BUSIF "${s_name}:${m_name}" ASSOCIATED_RESET rst_ni]
+  eslam::add_signal_interface $core irq_o interrupt master INTERRUPT irq_o {SENSITIVITY LEVEL_HIGH}
+
+  # The slave's memory map: one register block of the whole window.
+  set mm [ipx::get_memory_maps $s_name -of_objects $core]
+  if {$mm eq ""} {
+    set mm [ipx::add_memory_map $s_name $core]
+    set_property slave_memory_map_ref $s_name $s_bi
+  }
+  set blocks [ipx::get_address_blocks -of_objects $mm]
+  if {[llength $blocks] == 0} { set blocks [ipx::add_address_block reg0 $mm] }
+  set block [lindex $blocks 0]
+  set_property range $window $block
+  set_property width 32 $block
+  set_property usage register $block
+
+  # The master's address space: the whole 32-bit bus.
+  set as [ipx::get_address_spaces $m_name -of_objects $core]
+  if {$as eq ""} {
+    set as [ipx::add_address_space $m_name $core]
+    set_property master_address_space_ref $m_name $m_bi
+  }
+  set_property range 4294967296 $as
+  set_property width 64 $as
+
+  ipx::create_xgui_files $core
+  ipx::update_checksums $core
+  ipx::check_integrity $core
+  ipx::save_core $core
+  puts "INFO: \[eslam\] packaged ${ip_vendor}:${ip_library}:${top_module}:${ip_version} in $ip_dir (registers ${s_name}, $window bytes; master ${m_name})"
+  close_project
+}

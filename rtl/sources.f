@@ -1,0 +1,43 @@
+# rtl/sources.f: every design file of the eSLAM accelerator, in compile order,
+# one path per line relative to the repository root; '#' starts a comment.
+# The one list read by `make lint` (yosys), `make synth-estimate`
+# (fpga/yosys/estimate.sh), the Vivado flow (fpga/vivado/common.tcl) and the
+# verilated top (sim/CMakeLists.txt). tests/fpga/test_file_list.cpp checks
+# that every rtl/*.sv is listed exactly once and the package comes first.
+# A new RTL file must be added here.
+
+# The generated package (sw/gen): constants, register map, AXI structs.
+rtl/eslam_pkg.sv
+
+# Shared building blocks.
+rtl/eslam_sync_fifo.sv
+rtl/eslam_pipe_delay.sv
+
+# AXI4 masters, and the arbiter that shares the HP port between them.
+rtl/eslam_axi_read_master.sv
+rtl/eslam_axi_write_master.sv
+rtl/eslam_axi_arbiter.sv
+
+# ORB Extractor: image resizer, feature pipeline stages (paper Fig. 4), heap.
+rtl/eslam_image_resizer.sv
+rtl/eslam_row_packer.sv
+rtl/eslam_window_buffer.sv
+rtl/eslam_image_smoother.sv
+rtl/eslam_fast_detector.sv
+rtl/eslam_harris_score.sv
+rtl/eslam_nms.sv
+rtl/eslam_orientation_moments.sv
+rtl/eslam_orientation_bin.sv
+rtl/eslam_brief_computing.sv
+rtl/eslam_brief_rotator.sv
+rtl/eslam_feature_pipeline.sv
+rtl/eslam_heap.sv
+rtl/eslam_orb_extractor.sv
+
+# BRIEF Matcher (paper Fig. 6): the compute core, then the block with its caches and AXI.
+rtl/eslam_match_core.sv
+rtl/eslam_brief_matcher.sv
+
+# Register file (AXI4-Lite, GP port) and the top.
+rtl/eslam_regfile.sv
+rtl/eslam_top.sv

@@ -1,0 +1,115 @@
+// rtl/sources.f is the one list of design files: every rtl/*.sv exactly
+// once, the package first, and every consumer (Vivado, yosys, make lint, the
+// verilated top) reads it instead of a list of its own.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kRoot = ESLAM_SOURCE_DIR;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  EXPECT_TRUE(in) << "cannot read " << p;
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The paths of rtl/sources.f: '#' comments and blank lines dropped.
+std::vector<std::string> listed() {
+  std::vector<std::string> files;
+  std::istringstream in(slurp(kRoot / "rtl/sources.f"));
+  for (std::string line; std::getline(in, line);) {
+    line = line.substr(0, line.find('#'));
+    const auto b = line.find_first_not_of(" \t\r");
+    if (b == std::string::npos) continue;
+    const auto e = line.find_last_not_of(" \t\r");
+    files.push_back(line.substr(b, e - b + 1));
+  }
+  return files;
+}
+
+TEST(FileList, EveryRtlFileListedExactlyOnce) {
+  std::map<std::string, int> count;
+  for (const auto& f : listed()) ++count[f];
+  for (const auto& e : fs::directory_iterator(kRoot / "rtl")) {
+    if (e.path().extension() != ".sv") continue;
+    const std::string rel = "rtl/" + e.path().filename().string();
+    EXPECT_EQ(count[rel], 1) << rel << " must appear exactly once in rtl/sources.f"
+                             << (count[rel] == 0 ? " (a new RTL file: add it there)" : "");
+  }
+}
+
+TEST(FileList, EveryListedFileExists) {
+  const auto files = listed();
+  ASSERT_FALSE(files.empty()) << "rtl/sources.f lists no file";
+  for (const auto& f : files) {
+    EXPECT_TRUE(fs::is_regular_file(kRoot / f)) << "rtl/sources.f lists " << f << ", not a file";
+    EXPECT_EQ(fs::path(f).extension(), ".sv") << f;
+  }
+}
+
+TEST(FileList, PackageFirst) {
+  const auto files = listed();
+  ASSERT_FALSE(files.empty());
+  EXPECT_EQ(files.front(), "rtl/eslam_pkg.sv");
+}
+
+// A consumer reads the list when it names rtl/sources.f and no design file
+// but the package (which the Vivado flow parses for REG_ADDR_BITS).
+void expect_reads_list(const fs::path& file) {
+  const std::string text = slurp(file);
+  EXPECT_NE(text.find("sources.f"), std::string::npos) << file << " does not read rtl/sources.f";
+  const std::regex sv(R"(eslam_[a-z0-9_]+\.sv)");
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), sv); it != std::sregex_iterator();
+       ++it) {
+    EXPECT_EQ(it->str(), "eslam_pkg.sv")
+        << file << " names " << it->str() << ": take it from rtl/sources.f instead";
+  }
+}
+
+TEST(FileList, VivadoFlowReadsTheList) {
+  expect_reads_list(kRoot / "fpga/vivado/common.tcl");
+  for (const auto& e : fs::directory_iterator(kRoot / "fpga/vivado")) {
+    if (e.path().extension() != ".tcl") continue;
+    const std::string text = slurp(e.path());
+    const std::regex sv(R"(eslam_[a-z0-9_]+\.sv)");
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), sv); it != std::sregex_iterator();
+         ++it)
+      EXPECT_EQ(it->str(), "eslam_pkg.sv") << e.path() << " names " << it->str();
+  }
+  // build.tcl gets its files through common.tcl's reader.
+  EXPECT_NE(slurp(kRoot / "fpga/vivado/package_ip.tcl").find("eslam::read_sources"),
+            std::string::npos);
+}
+
+TEST(FileList, YosysEstimateReadsTheList) { expect_reads_list(kRoot / "fpga/yosys/estimate.sh"); }
+
+TEST(FileList, MakeLintAndVerilatedTopReadTheList) {
+  EXPECT_NE(slurp(kRoot / "Makefile").find("rtl/sources.f"), std::string::npos);
+  EXPECT_NE(slurp(kRoot / "sim/CMakeLists.txt").find("rtl/sources.f"), std::string::npos);
+}
+
+TEST(FileList, VivadoTopIsTheRtlTop) {
+  std::smatch m;
+  const std::string tcl = slurp(kRoot / "fpga/vivado/common.tcl");
+  ASSERT_TRUE(std::regex_search(tcl, m, std::regex(R"(variable\s+top_module\s+([A-Za-z_]\w*))")))
+      << "fpga/vivado/common.tcl sets no top_module";
+  const std::string tcl_top = m[1];
+  const std::string sv = slurp(kRoot / "rtl/eslam_top.sv");
+  ASSERT_TRUE(std::regex_search(sv, m, std::regex(R"((^|\n)\s*module\s+([A-Za-z_]\w*))")))
+      << "no module in rtl/eslam_top.sv";
+  EXPECT_EQ(tcl_top, m[2].str());
+}
+
+}  // namespace
