@@ -165,9 +165,14 @@ module eslam_orb_extractor (
   assign rd_stride = (level_q == 2'd0) ? img_stride_q : 32'(stride8(w_q[CoordW*level_q +: CoordW]));
 
   // The pixel stream feeds the feature pipeline and, below level 3, the resizer.
-  assign fp_in_valid = rd_valid && (!resize || rs_in_ready);
-  assign rs_in_valid = rd_valid && resize && fp_in_ready;
-  assign rd_ready    = fp_in_ready && (!resize || rs_in_ready);
+  // After an AXI error (StAbort) the pixels still in the read master are
+  // dropped, so it drains and goes idle whatever the stalled datapath holds
+  // (the next start clears the datapath).
+  logic drop_pixels;
+  assign drop_pixels = state_q == StAbort;
+  assign fp_in_valid = rd_valid && !drop_pixels && (!resize || rs_in_ready);
+  assign rs_in_valid = rd_valid && !drop_pixels && resize && fp_in_ready;
+  assign rd_ready    = drop_pixels || (fp_in_ready && (!resize || rs_in_ready));
 
   eslam_feature_pipeline #(.CoordW(CoordW)) u_pipeline (
     .clk_i, .rst_ni, .start_i(fp_start),
@@ -378,7 +383,8 @@ module eslam_orb_extractor (
           end
         end
         StCheck: begin
-          if (need_now > scr_size_q) begin
+          // Only a supported size has a meaningful scratch need.
+          if (need_now > scr_size_q && !err_q[0]) begin
             err_q[8] <= 1'b1;
           end
         end

@@ -121,6 +121,20 @@ void AxiMem::connect(const AxiWritePort& port) {
 
 bool AxiMem::idle() const { return reads_.empty() && writes_.empty() && wbeats_.empty() && bresps_.empty(); }
 
+void AxiMem::reset() {
+  reads_.clear();
+  writes_.clear();
+  wbeats_.clear();
+  bresps_.clear();
+  rvalid_ = false;
+  bvalid_ = false;
+  ar_hold_ = Hold{};
+  aw_hold_ = Hold{};
+  w_hold_ = Hold{};
+  if (has_rd_) *rd_.rvalid = 0;
+  if (has_wr_) *wr_.bvalid = 0;
+}
+
 void AxiMem::fail(const char* channel, const std::string& what) const {
   throw std::runtime_error("AxiMem: cycle " + std::to_string(cycle_) + ", " + channel + ": " + what);
 }

@@ -154,6 +154,10 @@ class AxiMem {
   const AxiMemConfig& config() const { return config_; }
   uint64_t cycle() const { return cycle_; }
   bool idle() const;  // nothing accepted and unanswered
+  // A bus reset (the system's, with the master's): every accepted and
+  // unanswered burst is dropped and VALIDs go low; memory contents stay (the
+  // beats of a write burst already applied remain).
+  void reset();
 
  private:
   struct Region {

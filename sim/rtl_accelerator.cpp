@@ -9,7 +9,7 @@
 #include "Veslam_top.h"
 #include "common/tables.h"
 #include "driver/accelerator.h"
-#include "feature/pyramid.h"
+#include "driver/buffers.h"
 #include "io/records.h"
 #include "sim/axi_lite_master.h"
 #include "sim/axi_mem.h"
@@ -23,7 +23,7 @@ constexpr uint32_t kResultBytes = tables::kMaxFeatures * tables::kFeatureRecordB
 constexpr uint32_t kQueryBytes = tables::kMaxFeatures * tables::kDescriptorBytes;
 constexpr uint32_t kMatchResultBytes = tables::kMaxFeatures * tables::kMatchRecordBytes;
 
-uint32_t stride8(int w) { return (static_cast<uint32_t>(w) + 7u) / 8u * 8u; }
+uint32_t stride8(int w) { return driver::padded_stride(w); }
 
 AxiMemConfig memory_config(const RtlOptions& o) {
   AxiMemConfig c;
@@ -36,15 +36,7 @@ AxiMemConfig memory_config(const RtlOptions& o) {
 
 }  // namespace
 
-uint32_t scratch_bytes(int width, int height) {
-  uint32_t total = 0;
-  for (int l = 1; l < tables::kPyramidLevels; ++l) {
-    width = next_level_extent(width);
-    height = next_level_extent(height);
-    total += stride8(width) * static_cast<uint32_t>(height);
-  }
-  return total;
-}
+uint32_t scratch_bytes(int width, int height) { return driver::scratch_bytes(width, height); }
 
 struct RtlAccelerator::Impl {
   explicit Impl(const RtlOptions& o)
@@ -144,6 +136,19 @@ RtlAccelerator::RtlAccelerator(const RtlOptions& options) : impl_(std::make_uniq
 RtlAccelerator::~RtlAccelerator() = default;
 
 uint64_t RtlAccelerator::cycles_simulated() const { return impl_->sim.cycle(); }
+
+AxiMem& RtlAccelerator::memory() { return impl_->mem; }
+driver::Accelerator& RtlAccelerator::device() { return impl_->driver; }
+driver::Bus& RtlAccelerator::bus() { return impl_->bus; }
+
+void RtlAccelerator::system_reset() {
+  impl_->mem.reset();
+  impl_->sim.reset();
+}
+
+void RtlAccelerator::run_cycles(uint64_t n) {
+  for (uint64_t i = 0; i < n; ++i) impl_->sim.tick();
+}
 
 namespace {
 

@@ -18,6 +18,12 @@
 #include "feature/extractor.h"
 #include "feature/feature.h"
 #include "match/brief_matcher.h"
+#include "sim/axi_mem.h"
+
+namespace eslam::driver {
+class Accelerator;
+class Bus;
+}
 
 namespace eslam::sim {
 
@@ -75,6 +81,16 @@ class RtlAccelerator {
   // device run (MATCH_CTRL.START with QUERY_SOURCE 0).
   RtlFrameRun extract_and_match(const GreyImage& image, const ExtractorConfig& config,
                                 const std::vector<Descriptor>& map);
+
+  // Fault injection and register-level tests: the simulated memory (regions at
+  // the bases above; inject_error), the driver on the simulated bus, a system
+  // reset (rst_ni and the bus, as a PL reset on the board), and clock cycles
+  // without the driver.
+  AxiMem& memory();
+  driver::Accelerator& device();
+  driver::Bus& bus();
+  void system_reset();
+  void run_cycles(uint64_t n);
 
   // Clock cycles simulated so far (for the simulation-speed report).
   uint64_t cycles_simulated() const;

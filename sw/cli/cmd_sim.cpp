@@ -122,6 +122,7 @@ int run_sim(const std::vector<std::string>& words) {
       }
     const bool match_ok =
         want_matches.size() == got_matches.size() && first_match_diff == want_matches.size();
+    const size_t map_size = got_map.size();
     want_map = want_desc;
     got_map = got_desc;
     size_t first_diff = std::min(want.size(), got.features.size());
@@ -136,7 +137,7 @@ int run_sim(const std::vector<std::string>& words) {
     std::cout << "[" << i + 1 << "/" << n << "] " << frames[i].timestamp_text << ": "
               << got.features.size() << " records, " << got.cycles << " cycles, "
               << (ok ? "match" : "MISMATCH") << "; " << got_matches.size() << " x "
-              << want_map.size() << " matches (previous frame), " << match_cycles.back()
+              << map_size << " matches (previous frame), " << match_cycles.back()
               << " cycles, " << (match_ok ? "match" : "MISMATCH") << "  (" << std::fixed
               << std::setprecision(0)
               << accelerator.cycles_simulated() / std::max(secs, 1e-9) << " cycles/s, ETA "
