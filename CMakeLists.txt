@@ -14,6 +14,24 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 add_compile_options(-Wall -Wextra -Wpedantic)
 
+# `make test-asan`: AddressSanitizer + UndefinedBehaviorSanitizer on all of our
+# C++, the verilated models included (docs/reliability.md).
+option(ESLAM_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(ESLAM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+# `make fuzz`: libFuzzer targets for the file parsers (fuzz/), clang only.
+option(ESLAM_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang++)" OFF)
+if(ESLAM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "ESLAM_FUZZ needs clang: configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs features2d)
 
 enable_testing()
@@ -27,3 +45,22 @@ add_subdirectory(sw)
 add_subdirectory(sim)
 add_subdirectory(tests)
 add_subdirectory(bench)
+if(ESLAM_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+# The C++ that verilate() generates (and Verilator's runtime) is left out of
+# the sanitizers: instrumented, its 17 MB take hours to compile at -j1 on two
+# cores. Our harness, driver and tests around it stay instrumented.
+if(ESLAM_SANITIZE)
+  foreach(dir sim tests/rtl)
+    get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
+    foreach(target ${targets})
+      get_target_property(sources ${target} SOURCES)
+      list(FILTER sources INCLUDE REGEX "/V[^/]*\\.dir/|/verilator/include/")
+      if(sources)
+        set_source_files_properties(${sources} DIRECTORY ${dir} PROPERTIES COMPILE_OPTIONS
+                                    "-fno-sanitize=all;-g0")
+      endif()
+    endforeach()
+  endforeach()
+endif()

@@ -5,10 +5,11 @@ JOBS      ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_FLAGS ?=
 
 # Debian 12 packages for everything the build, the tests and the tools use.
-APT_PACKAGES := build-essential cmake pkg-config git python3 \
+APT_PACKAGES := build-essential cmake pkg-config git python3 python3-matplotlib \
   verilator yosys \
   libopencv-dev libeigen3-dev libceres-dev \
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev libbenchmark-dev \
+  clang libclang-rt-14-dev llvm
 
 RTL_PKG   := rtl/eslam_pkg.sv
 RTL_FILES := $(RTL_PKG) $(filter-out $(RTL_PKG),$(sort $(wildcard rtl/*.sv)))
@@ -18,7 +19,7 @@ RTL_TOPS  := $(basename $(notdir $(filter-out $(RTL_PKG),$(RTL_FILES))))
 RTL_LIST  := rtl/sources.f
 RTL_LISTED = $(shell sed -e 's/\#.*//' $(RTL_LIST))
 
-.PHONY: all build setup test lint gen bench sim-regress synth-estimate bitstream clean help
+.PHONY: all build setup test test-asan fuzz lint gen bench sim-regress synth-estimate bitstream clean help
 
 all: build
 
@@ -26,6 +27,8 @@ help:
 	@echo "make setup    install every dependency from Debian packages (apt-get)"
 	@echo "make          build the CLI at $(BUILD)/eslam (and tests, tools)"
 	@echo "make test     build, then run every test through ctest"
+	@echo "make test-asan  the same tests built with ASan + UBSan in $(ASAN_BUILD)/ (ASAN_RTL_FRAMES=n: fewer RTL frames)"
+	@echo "make fuzz     libFuzzer on every file parser, FUZZ_SECONDS (default $(FUZZ_SECONDS)) each, in $(FUZZ_BUILD)/"
 	@echo "make lint     verilator --lint-only -Wall and yosys read on rtl/"
 	@echo "make gen      regenerate the tables shared by RTL and software"
 	@echo "make bench    golden-model extraction against cv::ORB (docs/performance.md)"
@@ -53,6 +56,52 @@ build: $(BUILD)/CMakeCache.txt
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+# AddressSanitizer + UndefinedBehaviorSanitizer build of everything (the
+# verilated models too), every test through ctest (docs/reliability.md).
+# ASAN_RTL_FRAMES sets the frames per sequence and seed of the RTL-vs-golden
+# test (empty: its own 3); under CI=true it is CI_ASAN_RTL_FRAMES.
+ASAN_BUILD ?= build-asan
+CI_ASAN_RTL_FRAMES := 2
+ASAN_RTL_FRAMES ?= $(if $(filter true,$(CI)),$(CI_ASAN_RTL_FRAMES))
+test-asan:
+	@command -v cmake >/dev/null || { echo "cmake not found: run 'make setup' first"; exit 1; }
+	cmake -S . -B $(ASAN_BUILD) -DESLAM_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" $(CMAKE_FLAGS)
+	cmake --build $(ASAN_BUILD) -j $(JOBS)
+	cd $(ASAN_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 \
+	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  $(if $(ASAN_RTL_FRAMES),ESLAM_RTL_FRAMES=$(ASAN_RTL_FRAMES)) ctest --output-on-failure -j $(JOBS)
+
+# libFuzzer on every file parser (fuzz/entries.h), FUZZ_SECONDS each, seeds
+# from fuzz/corpus/NAME and tests/fuzz_regressions/NAME, the dictionary
+# fuzz/dict/NAME.dict where there is one; the growing corpus and
+# any crash input (crash-*, to be kept in tests/fuzz_regressions/NAME/) land in
+# $(FUZZ_BUILD)/. Needs clang++ and libclang-rt-14-dev (make setup).
+FUZZ_BUILD   ?= build-fuzz
+FUZZ_SECONDS ?= 120
+FUZZ_TARGETS ?= tum_list trajectory tum_sequence camera_settings feature_text records
+# The file parsers read their input from scratch files: on tmpfs where there is one (4x faster).
+FUZZ_TMPDIR  ?= $(if $(wildcard /dev/shm),/dev/shm,$(or $(TMPDIR),/tmp))
+fuzz:
+	@command -v clang++ >/dev/null || { echo "clang++ not found: run 'make setup' first"; exit 1; }
+	cmake -S . -B $(FUZZ_BUILD) -DESLAM_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++ \
+	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" $(CMAKE_FLAGS)
+	cmake --build $(FUZZ_BUILD) --target eslam_fuzzers -j $(JOBS)
+	@failed=""; summary=""; for t in $(FUZZ_TARGETS); do \
+	  mkdir -p $(FUZZ_BUILD)/corpus/$$t $(FUZZ_BUILD)/crashes/$$t; \
+	  seeds="fuzz/corpus/$$t"; [ -d tests/fuzz_regressions/$$t ] && seeds="$$seeds tests/fuzz_regressions/$$t"; \
+	  dict=""; [ -f fuzz/dict/$$t.dict ] && dict="-dict=fuzz/dict/$$t.dict"; \
+	  echo "== fuzz_$$t, $(FUZZ_SECONDS) s"; start=$$(date +%s); \
+	  TMPDIR=$(FUZZ_TMPDIR) UBSAN_OPTIONS=print_stacktrace=1 $(FUZZ_BUILD)/fuzz/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) \
+	    $$dict -timeout=10 -print_final_stats=1 -artifact_prefix=$(FUZZ_BUILD)/crashes/$$t/ \
+	    $(FUZZ_BUILD)/corpus/$$t $$seeds > $(FUZZ_BUILD)/fuzz_$$t.log 2>&1 || failed="$$failed $$t"; \
+	  runs=$$(sed -n 's/^stat::number_of_executed_units: *//p' $(FUZZ_BUILD)/fuzz_$$t.log); \
+	  crashes=$$(find $(FUZZ_BUILD)/crashes/$$t -type f -newermt "@$$start" | wc -l); \
+	  line="fuzz_$$t: $${runs:-?} executions in $$(( $$(date +%s) - start )) s, $$crashes new crash inputs in $(FUZZ_BUILD)/crashes/$$t"; \
+	  echo "$$line"; summary="$$summary$$line\n"; \
+	 done; printf "== summary\n$$summary"; \
+	 [ -z "$$failed" ] || { echo "fuzz: crashes in$$failed (logs: $(FUZZ_BUILD)/fuzz_*.log)"; exit 1; }
 
 lint:
 	@command -v verilator >/dev/null || { echo "verilator not found: run 'make setup' first"; exit 1; }

@@ -31,3 +31,7 @@ verilate(eslam_rtl
   SOURCES ${ESLAM_RTL_SOURCES}
   TOP_MODULE eslam_top PREFIX Veslam_top TRACE_FST
   VERILATOR_ARGS --assert -O2 -y ${CMAKE_SOURCE_DIR}/rtl)
+
+# The verilated accelerator as the SLAM's front end (`eslam run --backend rtl`).
+add_library(eslam_rtl_front_end STATIC rtl_front_end.cpp)
+target_link_libraries(eslam_rtl_front_end PUBLIC eslam_rtl eslam_slam)

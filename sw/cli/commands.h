@@ -10,5 +10,8 @@ namespace eslam::cli {
 int run_extract(const std::vector<std::string>& words);
 int run_match(const std::vector<std::string>& words);
 int run_sim(const std::vector<std::string>& words);
+int run_eval(const std::vector<std::string>& words);
+int run_run(const std::vector<std::string>& words);
+int run_synth(const std::vector<std::string>& words);
 
 }  // namespace eslam::cli

@@ -18,7 +18,10 @@ constexpr const char* kUsage =
     "commands:\n"
     "  extract   ORB features of one image (level x y score orientation descriptor)\n"
     "  match     nearest map descriptor for each query feature\n"
-    "  sim       a TUM sequence through the verilated accelerator and the model\n";
+    "  sim       a TUM sequence through the verilated accelerator and the model\n"
+    "  eval      ATE and RPE of an estimated trajectory against TUM ground truth\n"
+    "  run       the SLAM on a TUM RGB-D sequence: trajectory and time per stage\n"
+    "  synth     write a synthetic RGB-D sequence (exact depth and poses) in TUM layout\n";
 
 }  // namespace
 
@@ -42,9 +45,13 @@ int main(int argc, char** argv) {
     if (cmd == "extract") return eslam::cli::run_extract(rest);
     if (cmd == "match") return eslam::cli::run_match(rest);
     if (cmd == "sim") return eslam::cli::run_sim(rest);
+    if (cmd == "eval") return eslam::cli::run_eval(rest);
+    if (cmd == "run") return eslam::cli::run_run(rest);
+    if (cmd == "synth") return eslam::cli::run_synth(rest);
     throw eslam::cli::UsageError("unknown command '" + cmd + "'");
   } catch (const eslam::cli::UsageError& e) {
-    const bool known = cmd == "extract" || cmd == "match" || cmd == "sim";
+    const bool known = cmd == "extract" || cmd == "match" || cmd == "sim" || cmd == "eval" ||
+                       cmd == "run" || cmd == "synth";
     std::cerr << "eslam: " << e.what() << "\n(run 'eslam " << (known ? cmd + " " : "")
               << "--help')\n";
     return 2;

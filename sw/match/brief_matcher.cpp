@@ -4,13 +4,27 @@
 
 namespace eslam {
 
+namespace {
+
+// Bits set in x, by the SWAR adder tree (the RTL's popcount is an adder tree
+// too). Portable and branch-free: without -mpopcnt (the x86-64 baseline)
+// __builtin_popcountll is a libgcc call, several times slower.
+inline int popcount64(uint64_t x) {
+  x = x - ((x >> 1) & 0x5555555555555555ull);
+  x = (x & 0x3333333333333333ull) + ((x >> 2) & 0x3333333333333333ull);
+  x = (x + (x >> 4)) & 0x0F0F0F0F0F0F0F0Full;
+  return static_cast<int>((x * 0x0101010101010101ull) >> 56);
+}
+
+}  // namespace
+
 int hamming_distance(const Descriptor& a, const Descriptor& b) {
   int d = 0;
   for (int w = 0; w < 4; ++w) {
     uint64_t x, y;
     std::memcpy(&x, a.data() + 8 * w, 8);
     std::memcpy(&y, b.data() + 8 * w, 8);
-    d += __builtin_popcountll(x ^ y);
+    d += popcount64(x ^ y);
   }
   return d;
 }

@@ -4,11 +4,13 @@
 // record by record. Each frame runs start to done (extraction, then the BRIEF
 // Matcher on its features against the previous frame's as the map), and every
 // match record is compared too. The first three frames of each sequence (two
-// where there are two), under three stall seeds. `make sim-regress` runs every
-// frame.
+// where there are two), under three stall seeds; $ESLAM_RTL_FRAMES sets another
+// count (`make test-asan` in CI runs fewer). `make sim-regress` runs every frame.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
+#include <string>
 
 #include "feature/extractor.h"
 #include "io/image_io.h"
@@ -17,6 +19,12 @@
 #include "support/tum_data.h"
 
 namespace {
+
+// Frames per sequence and seed: $ESLAM_RTL_FRAMES, 3 when unset.
+size_t frames_per_sequence() {
+  const char* env = std::getenv("ESLAM_RTL_FRAMES");
+  return env && *env ? static_cast<size_t>(std::stoul(env)) : 3;
+}
 
 void check_sequence(const std::string& sequence) {
   ESLAM_REQUIRE_FRAMES(frames, sequence);
@@ -28,7 +36,7 @@ void check_sequence(const std::string& sequence) {
     options.read_latency = 20 + 20 * seed;
     eslam::sim::RtlAccelerator accelerator(options);
     std::vector<eslam::Descriptor> map;  // the previous frame's
-    for (size_t i = 0; i < std::min<size_t>(3, frames.size()); ++i) {
+    for (size_t i = 0; i < std::min(frames_per_sequence(), frames.size()); ++i) {
       const eslam::GreyImage image = eslam::load_grey_image(frames[i]);
       const auto want = eslam::extract_features(image, cfg);
       const eslam::sim::RtlFrameRun frame = accelerator.extract_and_match(image, cfg, map);

@@ -1,0 +1,65 @@
+// FpgaFrontEnd: the accelerator on the board as the SLAM's front end (the
+// `fpga` back end of `eslam run`). The same register-level driver as the
+// simulation (driver/accelerator.h), over UioBus (registers and interrupt
+// through UIO) with every buffer in one u-dma-buf region (DmaBuffer):
+//
+//   [image 1280 x 1024][scratch][feature records][query descriptors]
+//   [match records][map descriptors: the rest]
+//
+// FE is one extraction, FM one matching-only run (queries in parts of
+// kMaxFeatures). Throws std::runtime_error when the device or the buffer is
+// absent (the message says what to load, docs/fpga.md), when the map does not
+// fit the buffer, or with the driver's message on a device error.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "driver/accelerator.h"
+#include "driver/dma_buffer.h"
+#include "driver/uio_bus.h"
+#include "feature/extractor.h"
+#include "slam/front_end.h"
+
+namespace eslam::board {
+
+struct BoardOptions {
+  driver::UioBusOptions bus;
+  std::string dma_device = "udmabuf0";  // /dev/<name>, fpga/devicetree/eslam-overlay.dtsi
+  driver::DmaBufferOptions dma;
+  std::chrono::milliseconds timeout{1000};  // per device run
+};
+
+class FpgaFrontEnd : public slam::FrontEnd {
+ public:
+  FpgaFrontEnd(const ExtractorConfig& config, const BoardOptions& options);
+
+  std::vector<Feature> extract(const GreyImage& image) override;
+  std::vector<MatchResult> match(const std::vector<Descriptor>& queries,
+                                 const std::vector<Descriptor>& map) override;
+  std::string name() const override { return "fpga"; }
+  uint64_t last_cycles() const override;
+  slam::CycleTotals cycle_totals() const override;
+
+  // Map descriptors the buffer holds.
+  size_t map_capacity() const { return map_capacity_; }
+
+ private:
+  ExtractorConfig config_;
+  BoardOptions options_;
+  std::unique_ptr<driver::UioBus> bus_;
+  std::unique_ptr<driver::DmaBuffer> dma_;
+  std::unique_ptr<driver::Accelerator> device_;
+  uint32_t image_off_ = 0, scratch_off_ = 0, result_off_ = 0, query_off_ = 0, match_off_ = 0,
+           map_off_ = 0;
+  size_t map_capacity_ = 0;
+  mutable std::mutex mutex_;  // one device: the pipeline's threads take turns
+  uint64_t last_cycles_ = 0;
+  slam::CycleTotals totals_;
+};
+
+}  // namespace eslam::board

@@ -1,0 +1,1 @@
+target_sources(eslam_camera PRIVATE camera.cpp)

@@ -1,0 +1,191 @@
+// eslam run: the whole SLAM on a TUM RGB-D sequence (paper Fig. 2 and 9):
+// FE and FM through a front end, PE, PO and, on key frames, MU on the host.
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "camera/camera.h"
+#include "cli/args.h"
+#include "cli/commands.h"
+#include "cli/output.h"
+#include "dataset/tum_sequence.h"
+#include "eval/trajectory.h"
+#include "slam/front_end.h"
+#include "slam/runner.h"
+#include "slam/stopwatch.h"
+#include "slam/tum_frame_source.h"
+#include "board/fpga_front_end.h"
+#include "sim/rtl_front_end.h"
+
+namespace eslam::cli {
+namespace {
+
+constexpr const char* kHelp =
+    "usage: eslam run --dataset DIR [--backend golden|rtl|fpga|opencv] [--descriptor rsbrief|orb]\n"
+    "                 [--frames N] [--out FILE] [--settings FILE.yaml] [--no-pipeline]\n"
+    "\n"
+    "Tracks the camera through the TUM RGB-D sequence in DIR (rgb.txt, depth.txt):\n"
+    "feature extraction (FE) and matching (FM) by the front end, pose estimation\n"
+    "(PE: PnP + RANSAC), pose optimisation (PO: Levenberg-Marquardt, Ceres) and,\n"
+    "on key frames, map updating (MU). FE and FM of the next frame run beside PE\n"
+    "and PO of this one (a second thread) unless --no-pipeline; the trajectory is\n"
+    "the same either way.\n"
+    "\n"
+    "  --dataset DIR       TUM sequence folder\n"
+    "  --backend B         golden (the bit-exact model; default), rtl (the verilated\n"
+    "                      accelerator through the driver: the golden trajectory, plus\n"
+    "                      its cycles; about 6 s a frame), fpga (the accelerator on a\n"
+    "                      Zynq board through UIO and u-dma-buf, docs/fpga.md) or\n"
+    "                      opencv (cv::ORB and brute-force matching)\n"
+    "  --descriptor D      rsbrief (the paper's, default) or orb (steered BRIEF);\n"
+    "                      golden back end only\n"
+    "  --frames N          the first N frames (default: all)\n"
+    "  --out FILE          the trajectory there instead of standard output\n"
+    "  --settings F.yaml   ORB-SLAM-style camera settings (default: DIR/settings.yaml\n"
+    "                      when there is one, as `eslam synth` writes, else the TUM\n"
+    "                      preset the folder name tells, e.g. freiburg1)\n"
+    "  --no-pipeline       run the stages one after the other\n"
+    "\n"
+    "Output: the trajectory in TUM format, one line per frame (T_w_c:\n"
+    "'timestamp tx ty tz qx qy qz qw'); progress, warnings and a table of mean\n"
+    "milliseconds per stage for normal and key frames on standard error; with\n"
+    "the rtl and fpga back ends also the accelerator's cycles per frame.\n";
+
+void print_trajectory(std::ostream& os, const std::vector<StampedPose>& poses) {
+  os << "# timestamp tx ty tz qx qy qz qw (T_w_c), eslam run\n";
+  os << std::fixed << std::setprecision(7);
+  for (const StampedPose& p : poses) {
+    os << p.timestamp_text << ' ' << p.t.x() << ' ' << p.t.y() << ' ' << p.t.z() << ' ' << p.q.x()
+       << ' ' << p.q.y() << ' ' << p.q.z() << ' ' << p.q.w() << '\n';
+  }
+}
+
+void print_summary(std::ostream& os, const slam::RunResult& run, const std::string& front_end,
+                   bool pipeline) {
+  const slam::StageSummary normal = slam::summarize(run.frames, false);
+  const slam::StageSummary key = slam::summarize(run.frames, true);
+  int tracked = 0, relocalised = 0, lost = 0;
+  for (const slam::FrameResult& f : run.frames) {
+    tracked += f.state == slam::TrackState::kTracked ? 1 : 0;
+    relocalised += f.state == slam::TrackState::kRelocalised ? 1 : 0;
+    lost += f.state == slam::TrackState::kLost ? 1 : 0;
+  }
+  os << std::fixed << std::setprecision(2);
+  os << "\nfront end " << front_end << ", pipeline " << (pipeline ? "on" : "off") << ": "
+     << run.frames.size() << " frames (" << tracked << " tracked, " << relocalised
+     << " relocalised, " << lost << " lost), map " << run.frames.back().map_points << " points\n";
+  os << "stage           N-frame ms   K-frame ms\n";
+  const auto row = [&](const std::string& name, double n, double k) {
+    os << std::left << std::setw(14) << name << std::right << std::setw(12) << n << std::setw(13)
+       << k << '\n';
+  };
+  for (int s = 0; s < slam::kStages; ++s) row(slam::stage_name(s), normal.ms[s], key.ms[s]);
+  row("PE+PO+MU", normal.ms[slam::kPe] + normal.ms[slam::kPo] + normal.ms[slam::kMu],
+      key.ms[slam::kPe] + key.ms[slam::kPo] + key.ms[slam::kMu]);
+  os << std::left << std::setw(14) << "frames" << std::right << std::setw(12) << normal.frames
+     << std::setw(13) << key.frames << '\n';
+  const double fps = run.wall_s > 0 ? run.frames.size() / run.wall_s : 0;
+  os << "frame rate: " << fps << " fps (" << run.frames.size() << " frames in " << run.wall_s
+     << " s, loading included)\n";
+}
+
+}  // namespace
+
+int run_run(const std::vector<std::string>& words) {
+  const Args args("run", words,
+                  {{"dataset", true},
+                   {"backend", true},
+                   {"descriptor", true},
+                   {"frames", true},
+                   {"out", true},
+                   {"settings", true},
+                   {"no-pipeline", false},
+                   {"help", false}});
+  if (args.has("help")) {
+    std::cout << kHelp;
+    return 0;
+  }
+  const std::string dir = args.require("dataset");
+  const std::string backend =
+      args.get_choice("backend", "golden", {"golden", "rtl", "fpga", "opencv"});
+  const std::string descriptor = args.get_choice("descriptor", "rsbrief", {"rsbrief", "orb"});
+  if (backend == "opencv" && args.has("descriptor"))
+    throw UsageError("--descriptor is for the golden back end; opencv uses cv::ORB's own");
+  if ((backend == "rtl" || backend == "fpga") && descriptor != "rsbrief")
+    throw UsageError("the accelerator computes RS-BRIEF only: drop --descriptor orb");
+  const int limit = args.get_int("frames", 0, 1, 1 << 30);
+  const bool pipeline = !args.has("no-pipeline");
+
+  const TumSequence sequence(dir);
+  const std::string own_settings = dir + "/settings.yaml";
+  const Camera camera = args.has("settings")         ? load_camera_settings(*args.get("settings"))
+                        : std::ifstream(own_settings) ? load_camera_settings(own_settings)
+                                                      : camera_for_sequence(sequence);
+  ExtractorConfig extractor;
+  extractor.descriptor =
+      descriptor == "orb" ? DescriptorKind::kSteeredBrief : DescriptorKind::kRsBrief;
+  std::unique_ptr<slam::FrontEnd> front_end;
+  if (backend == "rtl") {
+    front_end = std::make_unique<sim::RtlFrontEnd>(extractor, sim::RtlOptions{});
+  } else if (backend == "fpga") {
+    front_end = std::make_unique<board::FpgaFrontEnd>(extractor, board::BoardOptions{});
+  } else {
+    front_end = slam::make_front_end(backend, extractor);
+  }
+  slam::TumFrameSource source(sequence, camera, static_cast<size_t>(limit));
+  if (source.size() == 0) throw std::runtime_error(dir + " has no RGB frame with depth");
+  Output out(args.get("out"));  // opened first: a bad path fails before the run
+
+  slam::RunOptions options;
+  options.pipeline = pipeline;
+  slam::Stopwatch clock;
+  options.on_frame = [&](const slam::FrameResult& f, size_t done, size_t total) {
+    if (!f.warning.empty()) std::cerr << "\nwarning: " << f.warning << "\n";
+    if (done % 10 != 0 && done != total) return;
+    const double s = clock.ms() / 1000.0;
+    const double fps = s > 0 ? done / s : 0;
+    const double eta = fps > 0 ? (total - done) / fps : 0;
+    std::cerr << "\rframe " << done << "/" << total << "  " << std::fixed << std::setprecision(1)
+              << fps << " fps  ETA " << eta << " s   " << std::flush;
+  };
+  const slam::RunResult run =
+      slam::run_slam(source, *front_end, camera, slam::TrackerConfig{}, options);
+  std::cerr << "\n";
+
+  std::vector<StampedPose> poses;
+  poses.reserve(run.frames.size());
+  for (const slam::FrameResult& f : run.frames) {
+    StampedPose p;
+    p.timestamp = f.timestamp;
+    p.timestamp_text = f.timestamp_text;
+    p.t = f.T_w_c.translation();
+    p.q = Eigen::Quaterniond(f.T_w_c.rotation()).normalized();
+    poses.push_back(p);
+  }
+  if (args.get("out")) {
+    write_trajectory(*args.get("out"), poses);
+  } else {
+    print_trajectory(out.stream(), poses);
+    out.close();
+  }
+  print_summary(std::cerr, run, front_end->name(), pipeline);
+  const slam::CycleTotals cycles = front_end->cycle_totals();
+  if (cycles.fe_calls > 0) {
+    const double fe = static_cast<double>(cycles.fe_cycles) / cycles.fe_calls;
+    const double fm = cycles.fm_calls ? static_cast<double>(cycles.fm_cycles) / cycles.fm_calls : 0;
+    const double frames = static_cast<double>(run.frames.size());
+    const double per_frame = (cycles.fe_cycles + cycles.fm_cycles) / frames;
+    std::cerr << std::fixed << std::setprecision(0) << "accelerator: FE " << fe
+              << " cycles a call (" << std::setprecision(2) << fe / 1e5 << " ms at 100 MHz), FM "
+              << std::setprecision(0) << fm << " cycles a call (" << std::setprecision(2)
+              << fm / 1e5 << " ms), " << std::setprecision(0) << per_frame << " cycles a frame ("
+              << std::setprecision(2) << per_frame / 1e5 << " ms at 100 MHz: "
+              << std::setprecision(1) << (per_frame > 0 ? 1e8 / per_frame : 0)
+              << " frames/s for FE+FM)\n";
+  }
+  return 0;
+}
+
+}  // namespace eslam::cli

@@ -1,0 +1,1 @@
+target_sources(eslam_dataset PRIVATE tum_sequence.cpp)

@@ -1,0 +1,1 @@
+target_sources(eslam_eval PRIVATE associate.cpp trajectory.cpp error_stats.cpp ate.cpp rpe.cpp)

@@ -1,0 +1,159 @@
+#include "slam/local_map_matcher.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/tables.h"
+
+namespace eslam::slam {
+namespace {
+
+constexpr int kLevels = tables::kPyramidLevels;
+
+bool accepted(const MatchResult& r, const MatcherConfig& config) {
+  if (r.best_index == kNoIndex || r.best_distance > config.max_distance) return false;
+  if (r.second_distance == kNoDistance) return true;
+  return r.best_distance < config.ratio * r.second_distance;
+}
+
+// Keeps, per point, the match with the smallest distance (ties: lower feature).
+std::vector<FeatureMatch> one_to_one(std::vector<FeatureMatch> matches) {
+  std::sort(matches.begin(), matches.end(), [](const FeatureMatch& a, const FeatureMatch& b) {
+    if (a.point != b.point) return a.point < b.point;
+    if (a.distance != b.distance) return a.distance < b.distance;
+    return a.feature < b.feature;
+  });
+  std::vector<FeatureMatch> out;
+  for (const FeatureMatch& m : matches)
+    if (out.empty() || out.back().point != m.point) out.push_back(m);
+  std::sort(out.begin(), out.end(),
+            [](const FeatureMatch& a, const FeatureMatch& b) { return a.feature < b.feature; });
+  return out;
+}
+
+std::vector<Descriptor> frame_descriptors(const Frame& frame, const std::vector<int>& which) {
+  std::vector<Descriptor> out;
+  out.reserve(which.size());
+  for (int i : which) out.push_back(frame.features[static_cast<size_t>(i)].descriptor);
+  return out;
+}
+
+// Every feature against every point, in one matcher call.
+template <typename MatchFn>
+std::vector<FeatureMatch> match_all(const Frame& frame, const std::vector<MapPoint>& points,
+                                    const MatcherConfig& config, MatchFn match) {
+  std::vector<Descriptor> queries, descs;
+  queries.reserve(frame.size());
+  for (const Feature& f : frame.features) queries.push_back(f.descriptor);
+  descs.reserve(points.size());
+  for (const MapPoint& p : points) descs.push_back(p.descriptor);
+  const std::vector<MatchResult> results = match(queries, descs);
+  std::vector<FeatureMatch> raw;
+  for (size_t i = 0; i < results.size(); ++i)
+    if (accepted(results[i], config))
+      raw.push_back(
+          {static_cast<int>(i), static_cast<int>(results[i].best_index), results[i].best_distance});
+  return one_to_one(raw);
+}
+
+}  // namespace
+
+MatchSet match_local_map(const Frame& frame, const Map& map, const std::optional<Pose>& T_c_w_pred,
+                         const Camera& camera, const MatcherConfig& config, FrontEnd& front_end) {
+  MatchSet out;
+  out.map_version = map.version();
+  const std::vector<MapPoint>& points = map.points();
+  if (points.empty() || frame.size() == 0) return out;
+  if (!T_c_w_pred) {
+    out.matches = match_all(frame, points, config,
+                            [&](const auto& q, const auto& m) { return front_end.match(q, m); });
+    return out;
+  }
+
+  const Pose& T_c_w = *T_c_w_pred;
+  const int tile = config.tile_px;
+  const int tiles_x = (frame.width + tile - 1) / tile;
+  const int tiles_y = (frame.height + tile - 1) / tile;
+  const double max_window = config.window_px * std::pow(1.2, kLevels - 1);
+
+  // Projections of the points in front of the camera and inside the image.
+  std::vector<Eigen::Vector2d> proj(points.size());
+  std::vector<std::vector<int>> tile_points(static_cast<size_t>(tiles_x * tiles_y));
+  for (size_t j = 0; j < points.size(); ++j) {
+    const Eigen::Vector3d p_c = T_c_w * points[j].p_w;
+    if (p_c.z() <= 0.05) continue;
+    const double u = camera.fx * p_c.x() / p_c.z() + camera.cx;
+    const double v = camera.fy * p_c.y() / p_c.z() + camera.cy;
+    if (u < 0 || v < 0 || u >= frame.width || v >= frame.height) continue;
+    proj[j] = {u, v};
+    out.visible_points.push_back(static_cast<int>(j));
+    const int x0 = std::max(0, static_cast<int>((u - max_window) / tile));
+    const int x1 = std::min(tiles_x - 1, static_cast<int>((u + max_window) / tile));
+    const int y0 = std::max(0, static_cast<int>((v - max_window) / tile));
+    const int y1 = std::min(tiles_y - 1, static_cast<int>((v + max_window) / tile));
+    for (int ty = y0; ty <= y1; ++ty)
+      for (int tx = x0; tx <= x1; ++tx)
+        tile_points[static_cast<size_t>(ty * tiles_x + tx)].push_back(static_cast<int>(j));
+  }
+
+  std::vector<std::vector<int>> tile_features(tile_points.size());
+  for (size_t i = 0; i < frame.size(); ++i) {
+    const Eigen::Vector2d& uv = frame.uv[i];
+    const int tx = std::clamp(static_cast<int>(uv.x() / tile), 0, tiles_x - 1);
+    const int ty = std::clamp(static_cast<int>(uv.y() / tile), 0, tiles_y - 1);
+    tile_features[static_cast<size_t>(ty * tiles_x + tx)].push_back(static_cast<int>(i));
+  }
+
+  // One matcher call per tile and pyramid level: the level's features against
+  // the points projecting within that level's window of the tile.
+  std::vector<FeatureMatch> raw;
+  std::vector<Descriptor> descs;
+  std::vector<int> cands, feats;
+  for (size_t t = 0; t < tile_points.size(); ++t) {
+    if (tile_features[t].empty() || tile_points[t].empty()) continue;
+    const double x0 = static_cast<double>(t % tiles_x) * tile, x1 = x0 + tile;
+    const double y0 = static_cast<double>(t / tiles_x) * tile, y1 = y0 + tile;
+    for (int level = 0; level < kLevels; ++level) {
+      feats.clear();
+      for (int i : tile_features[t])
+        if (frame.features[static_cast<size_t>(i)].level == level) feats.push_back(i);
+      if (feats.empty()) continue;
+      const double window = config.window_px * std::pow(1.2, level);
+      cands.clear();
+      descs.clear();
+      for (int j : tile_points[t]) {
+        const Eigen::Vector2d& uv = proj[static_cast<size_t>(j)];
+        const double dx = std::max({x0 - uv.x(), 0.0, uv.x() - x1});
+        const double dy = std::max({y0 - uv.y(), 0.0, uv.y() - y1});
+        if (dx > window || dy > window) continue;
+        cands.push_back(j);
+        descs.push_back(points[static_cast<size_t>(j)].descriptor);
+      }
+      if (cands.empty()) continue;
+      const std::vector<MatchResult> results =
+          front_end.match(frame_descriptors(frame, feats), descs);
+      for (size_t q = 0; q < results.size(); ++q) {
+        if (!accepted(results[q], config)) continue;
+        const int i = feats[q];
+        const int j = cands[results[q].best_index];
+        if ((proj[static_cast<size_t>(j)] - frame.uv[static_cast<size_t>(i)]).norm() > window)
+          continue;
+        raw.push_back({i, j, results[q].best_distance});
+      }
+    }
+  }
+  out.matches = one_to_one(raw);
+  return out;
+}
+
+MatchSet match_whole_map(const Frame& frame, const Map& map, const MatcherConfig& config) {
+  MatchSet out;
+  out.map_version = map.version();
+  const std::vector<MapPoint>& points = map.points();
+  if (points.empty() || frame.size() == 0) return out;
+  out.matches = match_all(frame, points, config,
+                          [](const auto& q, const auto& m) { return match_descriptors(q, m); });
+  return out;
+}
+
+}  // namespace eslam::slam

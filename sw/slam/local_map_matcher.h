@@ -1,0 +1,57 @@
+// FM: matches a frame's features to map points with the front end's matcher.
+//
+// With a predicted pose the map points are projected into the predicted view
+// and the image is cut into square tiles; the features of one tile and one
+// pyramid level are matched (one FrontEnd::match call) against the points
+// projecting within that level's window (window_px * 1.2^level) of the tile,
+// so every query only competes with points near it and the
+// best/second-best ratio is a local one. A match is accepted when
+//   best_distance <= max_distance,
+//   best_distance < ratio * second_distance (a lone candidate passes),
+//   the point's projection lies within window_px * 1.2^level of the feature,
+// and, when two features claim one point, only the closer (then the lower
+// feature index) keeps it. Without a prediction every feature is matched
+// against the whole map in one call (relocalisation).
+//
+// A pure function of (frame, map, prediction): it writes nothing, so it may
+// run beside pose estimation of the previous frame.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "camera/camera.h"
+#include "slam/frame.h"
+#include "slam/front_end.h"
+#include "slam/map.h"
+
+namespace eslam::slam {
+
+struct MatcherConfig {
+  int max_distance = 64;  // of 256 bits
+  double ratio = 0.8;     // best < ratio * second
+  double window_px = 40;  // search radius around the prediction, level-0 pixels
+  int tile_px = 80;       // tile side
+};
+
+struct FeatureMatch {
+  int feature = 0;  // index into Frame::features
+  int point = 0;    // index into Map::points()
+  int distance = 0;
+};
+
+struct MatchSet {
+  uint64_t map_version = 0;
+  std::vector<FeatureMatch> matches;  // by feature index
+  std::vector<int> visible_points;    // points that projected into the view
+};
+
+MatchSet match_local_map(const Frame& frame, const Map& map, const std::optional<Pose>& T_c_w_pred,
+                         const Camera& camera, const MatcherConfig& config, FrontEnd& front_end);
+
+// Every feature against the whole map with the software matcher
+// (match_descriptors, the hardware's semantics): relocalisation runs on the
+// tracker thread, where the front end's matcher may be busy with the next frame.
+MatchSet match_whole_map(const Frame& frame, const Map& map, const MatcherConfig& config);
+
+}  // namespace eslam::slam

@@ -1,0 +1,29 @@
+// Constant-velocity motion model: the prior for the next poses. With the last
+// two poses T_c_w(m-1), T_c_w(m) the velocity is V = T_c_w(m) T_c_w(m-1)^-1,
+// and frame m + n is predicted at V^n T_c_w(m).
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "slam/pose.h"
+
+namespace eslam::slam {
+
+class MotionModel {
+ public:
+  // Appends the pose of the next frame (T_c_w).
+  void push(const Pose& T_c_w);
+  size_t known() const { return poses_.size(); }
+  // Prediction of frame `frame` from the poses of frames < known_frames only
+  // (known_frames <= known()); nullopt when no pose is known. One known pose
+  // predicts standing still.
+  std::optional<Pose> predict(size_t frame, size_t known_frames) const;
+  // Velocity V between frames known_frames - 2 and known_frames - 1.
+  Pose velocity(size_t known_frames) const;
+
+ private:
+  std::vector<Pose> poses_;  // T_c_w per frame
+};
+
+}  // namespace eslam::slam

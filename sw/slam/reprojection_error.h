@@ -1,0 +1,83 @@
+// Ceres residuals of pose optimisation. ReprojectionError is the paper's eq. 1:
+// the reprojection error of one matched map point, whitened by the feature's
+// level sigma,
+//   r = (c - h(g, p)) / sigma,   h(g, p) = pi(K (q_c_w * g + t_c_w)),
+// with pi(x, y, z) = (x / z, y / z). Parameters: q_c_w as 4 doubles in Eigen's
+// order (x, y, z, w; use ceres::EigenQuaternionManifold), then t_c_w (3).
+// DepthError adds, for a feature with a depth reading, the RGB-D camera's
+// measurement along the ray (same parameters).
+#pragma once
+
+#include <ceres/ceres.h>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace eslam::slam {
+
+struct Intrinsics {
+  double fx = 0, fy = 0, cx = 0, cy = 0;
+};
+
+class ReprojectionError {
+ public:
+  ReprojectionError(const Eigen::Vector2d& c, const Eigen::Vector3d& g_w, double sigma,
+                    const Intrinsics& K)
+      : c_(c), g_w_(g_w), inv_sigma_(1.0 / sigma), K_(K) {}
+
+  template <typename T>
+  bool operator()(const T* const q_c_w, const T* const t_c_w, T* residual) const {
+    const Eigen::Map<const Eigen::Quaternion<T>> q(q_c_w);
+    const Eigen::Map<const Eigen::Matrix<T, 3, 1>> t(t_c_w);
+    const Eigen::Matrix<T, 3, 1> p_c = q * g_w_.cast<T>() + t;
+    const T u = T(K_.fx) * p_c.x() / p_c.z() + T(K_.cx);
+    const T v = T(K_.fy) * p_c.y() / p_c.z() + T(K_.cy);
+    residual[0] = (T(c_.x()) - u) * T(inv_sigma_);
+    residual[1] = (T(c_.y()) - v) * T(inv_sigma_);
+    return true;
+  }
+
+  static ceres::CostFunction* Create(const Eigen::Vector2d& c, const Eigen::Vector3d& g_w,
+                                     double sigma, const Intrinsics& K) {
+    return new ceres::AutoDiffCostFunction<ReprojectionError, 2, 4, 3>(
+        new ReprojectionError(c, g_w, sigma, K));
+  }
+
+ private:
+  Eigen::Vector2d c_;
+  Eigen::Vector3d g_w_;
+  double inv_sigma_;
+  Intrinsics K_;
+};
+
+// The depth reading of a feature as a virtual disparity, as for a stereo pair
+// of baseline b (an RGB-D camera's depth error grows with z^2, like a stereo
+// camera's; the disparity error stays about constant):
+//   r = fx b (1 / z - 1 / z(g, p)) / sigma,   z(g, p) = (q_c_w * g + t_c_w).z
+class DepthError {
+ public:
+  DepthError(double z, const Eigen::Vector3d& g_w, double sigma, double fx_b)
+      : inv_z_(1.0 / z), g_w_(g_w), scale_(fx_b / sigma) {}
+
+  template <typename T>
+  bool operator()(const T* const q_c_w, const T* const t_c_w, T* residual) const {
+    const Eigen::Map<const Eigen::Quaternion<T>> q(q_c_w);
+    const Eigen::Map<const Eigen::Matrix<T, 3, 1>> t(t_c_w);
+    const Eigen::Matrix<T, 3, 1> p_c = q * g_w_.cast<T>() + t;
+    residual[0] = (T(inv_z_) - T(1.0) / p_c.z()) * T(scale_);
+    return true;
+  }
+
+  static ceres::CostFunction* Create(double z, const Eigen::Vector3d& g_w, double sigma,
+                                     double fx_b) {
+    return new ceres::AutoDiffCostFunction<DepthError, 1, 4, 3>(
+        new DepthError(z, g_w, sigma, fx_b));
+  }
+
+ private:
+  double inv_z_;
+  Eigen::Vector3d g_w_;
+  double scale_;
+};
+
+}  // namespace eslam::slam

@@ -1,0 +1,191 @@
+#include "slam/runner.h"
+
+#include <future>
+#include <optional>
+
+#include "slam/stopwatch.h"
+
+namespace eslam::slam {
+namespace {
+
+// One frame read from its files (PNG decoding is a good part of a frame's
+// time, so the pipeline does it on the other thread than FE).
+struct Loaded {
+  SlamInput in;
+  double load_ms = 0;
+};
+
+Loaded load_frame(FrameSource& source, size_t index) {
+  Loaded l;
+  Stopwatch load;
+  l.in = source.load(index);
+  l.load_ms = load.ms();
+  return l;
+}
+
+// FE of one frame (its loading timed apart).
+struct Prepared {
+  Frame frame;
+  double load_ms = 0;
+  double fe_ms = 0;
+};
+
+Prepared prepare(Loaded loaded, size_t index, FrontEnd& front_end, const Camera& camera,
+                 const TrackerConfig& config) {
+  Prepared p;
+  SlamInput& in = loaded.in;
+  p.load_ms = loaded.load_ms;
+  Stopwatch fe;
+  std::vector<Feature> features = front_end.extract(in.grey);
+  p.frame =
+      make_frame(static_cast<int>(index), in.timestamp, in.timestamp_text, std::move(features),
+                 front_end, camera, in.depth_m, config.min_depth_m, config.max_depth_m);
+  p.fe_ms = fe.ms();
+  return p;
+}
+
+struct Matched {
+  MatchSet matches;
+  double fm_ms = 0;
+};
+
+Matched feature_matching(const Frame& frame, const Map& map, const std::optional<Pose>& prior,
+                         const Camera& camera, const TrackerConfig& config, FrontEnd& front_end) {
+  Stopwatch fm;
+  Matched m;
+  m.matches = match_local_map(frame, map, prior, camera, config.matcher, front_end);
+  m.fm_ms = fm.ms();
+  return m;
+}
+
+// PE, PO and the key-frame decision of the frame FM has matched.
+struct Tracked {
+  FrameResult result;
+  Estimate estimate;
+};
+
+Tracked track_frame(Tracker& tracker, const Prepared& p, const Matched& m) {
+  Tracked t;
+  t.estimate = tracker.estimate(p.frame, m.matches);
+  const Estimate& e = t.estimate;
+  FrameResult& r = t.result;
+  r.keyframe = tracker.commit(p.frame, e);
+  r.index = p.frame.index;
+  r.timestamp = p.frame.timestamp;
+  r.timestamp_text = p.frame.timestamp_text;
+  r.T_w_c = e.T_c_w.inverse();
+  r.state = e.state;
+  r.features = static_cast<int>(p.frame.size());
+  r.matches = static_cast<int>(e.matches.matches.size());
+  r.inliers = e.inliers;
+  r.ms[kFe] = p.fe_ms;
+  r.ms[kFm] = m.fm_ms;
+  r.ms[kPe] = e.pe_ms;
+  r.ms[kPo] = e.po_ms;
+  r.load_ms = p.load_ms;
+  r.warning = e.warning;
+  return t;
+}
+
+// MU on key frames; then the map size for the record.
+void map_update(Tracker& tracker, const Prepared& p, Tracked& t) {
+  if (t.result.keyframe) t.result.ms[kMu] = tracker.update_map(p.frame, t.estimate);
+  t.result.map_points = static_cast<int>(tracker.map().points().size());
+}
+
+}  // namespace
+
+const char* stage_name(int stage) {
+  static const char* const kNames[kStages] = {"FE", "FM", "PE", "PO", "MU"};
+  return stage >= 0 && stage < kStages ? kNames[stage] : "?";
+}
+
+RunResult run_slam(FrameSource& source, FrontEnd& front_end, const Camera& camera,
+                   const TrackerConfig& config, const RunOptions& options) {
+  Tracker tracker(camera, config);
+  RunResult out;
+  const size_t n = source.size();
+  out.frames.reserve(n);
+  Stopwatch wall;
+  const auto report = [&](FrameResult r) {
+    out.frames.push_back(std::move(r));
+    if (options.on_frame) options.on_frame(out.frames.back(), out.frames.size(), n);
+  };
+
+  if (!options.pipeline) {
+    for (size_t k = 0; k < n; ++k) {
+      const Prepared p = prepare(load_frame(source, k), k, front_end, camera, config);
+      const Matched m =
+          feature_matching(p.frame, tracker.map(), tracker.fm_prediction(static_cast<int>(k)),
+                           camera, config, front_end);
+      Tracked t = track_frame(tracker, p, m);
+      map_update(tracker, p, t);
+      report(std::move(t.result));
+    }
+    out.wall_s = wall.ms() / 1000.0;
+    return out;
+  }
+
+  if (n == 0) return out;
+  Prepared current = prepare(load_frame(source, 0), 0, front_end, camera, config);
+  Loaded next_input;  // frame k + 1, loaded on this thread while the worker ran
+  if (n > 1) next_input = load_frame(source, 1);
+  Matched current_fm = feature_matching(current.frame, tracker.map(), tracker.fm_prediction(0),
+                                        camera, config, front_end);
+  for (size_t k = 0; k < n; ++k) {
+    // FE + FM of frame k + 1 beside PE + PO of frame k (and the loading of
+    // frame k + 2). The worker reads the map's point list, which only MU
+    // changes, and MU waits for the worker.
+    std::future<std::pair<Prepared, Matched>> next;
+    if (k + 1 < n) {
+      const std::optional<Pose> prior = tracker.speculative_fm_prediction(static_cast<int>(k + 1));
+      const Map& map = tracker.map();
+      next = std::async(std::launch::async,
+                        [&, prior, k, input = std::move(next_input)]() mutable {
+                          Prepared p = prepare(std::move(input), k + 1, front_end, camera, config);
+                          Matched m = feature_matching(p.frame, map, prior, camera, config,
+                                                       front_end);
+                          return std::make_pair(std::move(p), std::move(m));
+                        });
+    }
+    Tracked t;
+    std::optional<std::pair<Prepared, Matched>> got;
+    try {
+      t = track_frame(tracker, current, current_fm);
+      if (k + 2 < n) next_input = load_frame(source, k + 2);
+    } catch (...) {
+      if (next.valid()) next.wait();  // never leave the worker on a dying tracker
+      throw;
+    }
+    if (next.valid()) got = next.get();
+    // MU only after the worker's FM is done with the old point list.
+    map_update(tracker, current, t);
+    const bool key = t.result.keyframe;
+    report(std::move(t.result));
+    if (!got) break;
+    current = std::move(got->first);
+    if (key) {
+      current_fm = feature_matching(current.frame, tracker.map(),
+                                    tracker.fm_prediction(static_cast<int>(k + 1)), camera, config,
+                                    front_end);
+    } else {
+      current_fm = std::move(got->second);
+    }
+  }
+  out.wall_s = wall.ms() / 1000.0;
+  return out;
+}
+
+StageSummary summarize(const std::vector<FrameResult>& frames, bool keyframes) {
+  StageSummary s;
+  for (const FrameResult& f : frames) {
+    if (f.keyframe != keyframes) continue;
+    ++s.frames;
+    for (int i = 0; i < kStages; ++i) s.ms[i] += f.ms[i];
+  }
+  if (s.frames > 0)
+    for (double& v : s.ms) v /= s.frames;
+  return s;
+}
+
+}  // namespace eslam::slam

@@ -1,0 +1,82 @@
+// The runner: feeds frames through FE -> FM -> PE -> PO (-> MU on key frames)
+// and times every stage. With `pipeline` it follows the paper's Fig. 9: while
+// this thread does PE and PO of frame k (then loads frame k + 2), a second
+// thread runs FE and FM of frame k + 1 against the map as it is (the prior of
+// Tracker::speculative_fm_prediction). If frame k turns out a key frame, FM of
+// k + 1 is run again after MU on this thread (FE is kept), which is what
+// "FM waits for MU" means, and is exactly what the sequential order computes;
+// so both orders give identical trajectories (tracker.h has the argument).
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "camera/camera.h"
+#include "common/image.h"
+#include "slam/front_end.h"
+#include "slam/tracker.h"
+#include "slam/tracker_config.h"
+
+namespace eslam::slam {
+
+struct SlamInput {
+  double timestamp = 0;
+  std::string timestamp_text;
+  GreyImage grey;
+  cv::Mat depth_m;  // CV_32F metres, 0 = none; empty: no depth
+};
+
+// Where frames come from (a TUM sequence, synthetic frames in tests). load()
+// runs on the calling thread, one call at a time (with the pipeline, while
+// the second thread does FE and FM of the frame before).
+class FrameSource {
+ public:
+  virtual ~FrameSource() = default;
+  virtual size_t size() const = 0;
+  virtual SlamInput load(size_t index) = 0;
+};
+
+enum Stage { kFe = 0, kFm, kPe, kPo, kMu, kStages };
+const char* stage_name(int stage);
+
+struct FrameResult {
+  int index = 0;
+  double timestamp = 0;
+  std::string timestamp_text;
+  Pose T_w_c = Pose::Identity();
+  TrackState state = TrackState::kLost;
+  bool keyframe = false;
+  int features = 0;
+  int matches = 0;
+  int inliers = 0;
+  int map_points = 0;  // after this frame
+  double ms[kStages] = {0, 0, 0, 0, 0};
+  double load_ms = 0;
+  std::string warning;
+};
+
+struct RunOptions {
+  bool pipeline = true;
+  // Called on the calling thread after every frame (progress, warnings).
+  std::function<void(const FrameResult&, size_t done, size_t total)> on_frame;
+};
+
+struct RunResult {
+  std::vector<FrameResult> frames;
+  double wall_s = 0;
+};
+
+RunResult run_slam(FrameSource& source, FrontEnd& front_end, const Camera& camera,
+                   const TrackerConfig& config, const RunOptions& options);
+
+// Mean milliseconds per stage and the frame count, for normal or key frames.
+struct StageSummary {
+  int frames = 0;
+  double ms[kStages] = {0, 0, 0, 0, 0};
+};
+StageSummary summarize(const std::vector<FrameResult>& frames, bool keyframes);
+
+}  // namespace eslam::slam

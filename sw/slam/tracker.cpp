@@ -1,0 +1,194 @@
+#include "slam/tracker.h"
+
+#include <stdexcept>
+
+#include "slam/map_updater.h"
+#include "slam/pose_estimator.h"
+#include "slam/pose_optimizer.h"
+#include "slam/stopwatch.h"
+
+namespace eslam::slam {
+
+const char* to_string(TrackState s) {
+  switch (s) {
+    case TrackState::kInitialised:
+      return "initialised";
+    case TrackState::kTracked:
+      return "tracked";
+    case TrackState::kRelocalised:
+      return "relocalised";
+    case TrackState::kLost:
+      return "lost";
+  }
+  return "?";
+}
+
+Tracker::Tracker(const Camera& camera, const TrackerConfig& config)
+    : camera_(camera), config_(config) {}
+
+std::optional<Pose> Tracker::fm_prediction(int index) const {
+  if (index != frames())
+    throw std::runtime_error("fm_prediction: asked for frame " + std::to_string(index) +
+                             " but the next frame is " + std::to_string(frames()));
+  if (index == 0) return std::nullopt;
+  const size_t known = last_was_keyframe_ ? index : index - 1;
+  if (known == 0) return std::nullopt;
+  return motion_.predict(static_cast<size_t>(index), known);
+}
+
+std::optional<Pose> Tracker::speculative_fm_prediction(int index) const {
+  if (index != frames() + 1)
+    throw std::runtime_error("speculative_fm_prediction: frame " + std::to_string(index) +
+                             " is not the one after the next");
+  if (frames() == 0) return std::nullopt;
+  return motion_.predict(static_cast<size_t>(index), static_cast<size_t>(frames()));
+}
+
+bool Tracker::optimize_on(const Frame& frame, const MatchSet& matches, const Pose& T_c_w,
+                          const OptimizerConfig& optimizer, Estimate& out) const {
+  const std::vector<MapPoint>& points = map_.points();
+  std::vector<Eigen::Vector2d> uv;
+  std::vector<double> sigma, depth;
+  std::vector<Eigen::Vector3d> p_w;
+  for (const FeatureMatch& m : matches.matches) {
+    uv.push_back(frame.uv[static_cast<size_t>(m.feature)]);
+    sigma.push_back(frame.sigma_px[static_cast<size_t>(m.feature)]);
+    depth.push_back(frame.depth_m[static_cast<size_t>(m.feature)]);
+    p_w.push_back(points[static_cast<size_t>(m.point)].p_w);
+  }
+  const OptimizerResult opt = optimize_pose(T_c_w, uv, sigma, depth, p_w, camera_, optimizer);
+  if (opt.inliers < config_.min_tracked) return false;
+  out.T_c_w = opt.T_c_w;
+  out.matches = matches;
+  out.inlier = opt.inlier;
+  out.inliers = opt.inliers;
+  return true;
+}
+
+bool Tracker::track_with(const Frame& frame, const MatchSet& matches, Estimate& out) const {
+  const std::vector<MapPoint>& points = map_.points();
+  std::vector<Eigen::Vector2d> uv;
+  std::vector<Eigen::Vector3d> p_w;
+  for (const FeatureMatch& m : matches.matches) {
+    uv.push_back(frame.uv[static_cast<size_t>(m.feature)]);
+    p_w.push_back(points[static_cast<size_t>(m.point)].p_w);
+  }
+  Stopwatch pe;
+  const std::optional<PnpResult> pnp = estimate_pose_pnp(uv, p_w, camera_, config_.pnp);
+  out.pe_ms += pe.ms();
+  if (!pnp) return false;
+  Stopwatch po;
+  const bool refine = config_.refine_matcher.window_px > 0;
+  const bool ok = optimize_on(frame, matches, pnp->T_c_w,
+                              refine ? config_.coarse_optimizer : config_.optimizer, out);
+  if (ok && refine) {
+    const MatchSet again =
+        match_local_map(frame, map_, out.T_c_w, camera_, config_.refine_matcher, software_matcher_);
+    Estimate refined;
+    if (optimize_on(frame, again, out.T_c_w, config_.optimizer, refined) &&
+        refined.inliers >= out.inliers) {
+      out.T_c_w = refined.T_c_w;
+      out.matches = std::move(refined.matches);
+      out.inlier = std::move(refined.inlier);
+      out.inliers = refined.inliers;
+    }
+  }
+  out.po_ms += po.ms();
+  return ok;
+}
+
+Estimate Tracker::estimate(const Frame& frame, const MatchSet& fm) const {
+  if (frame.index != frames())
+    throw std::runtime_error("estimate: frame " + std::to_string(frame.index) +
+                             " given but the next frame is " + std::to_string(frames()));
+  Estimate out;
+  const std::optional<Pose> prior =
+      frames() == 0 ? std::nullopt : motion_.predict(frame.index, frames());
+  if (map_.points().empty() || restart_map_) {
+    out.state = TrackState::kInitialised;
+    out.T_c_w = prior.value_or(Pose::Identity());
+    return out;
+  }
+  if (fm.map_version != map_.version())
+    throw std::runtime_error("estimate: FM ran on map version " + std::to_string(fm.map_version) +
+                             ", the map is at " + std::to_string(map_.version()));
+  if (track_with(frame, fm, out)) {
+    out.state = TrackState::kTracked;
+    return out;
+  }
+  const MatchSet all = match_whole_map(frame, map_, config_.matcher);
+  if (track_with(frame, all, out)) {
+    out.state = TrackState::kRelocalised;
+    return out;
+  }
+  out.state = TrackState::kLost;
+  out.T_c_w = prior.value_or(Pose::Identity());
+  out.matches = MatchSet{};
+  out.inlier.clear();
+  out.inliers = 0;
+  out.warning = "frame " + std::to_string(frame.index) + " (" + frame.timestamp_text + "): " +
+                (frame.size() == 0 ? "no usable features"
+                                   : std::to_string(fm.matches.size()) + " matches of " +
+                                         std::to_string(frame.size()) + " features") +
+                ", tracking and relocalisation failed; motion-model pose used";
+  return out;
+}
+
+bool Tracker::commit(const Frame& frame, const Estimate& e) {
+  if (frame.index != frames())
+    throw std::runtime_error("commit: frame " + std::to_string(frame.index) +
+                             " given but the next frame is " + std::to_string(frames()));
+  motion_.push(e.T_c_w);
+  std::vector<MapPoint>& points = map_.points();
+  if (e.state == TrackState::kTracked || e.state == TrackState::kRelocalised) {
+    for (int j : e.matches.visible_points) ++points[static_cast<size_t>(j)].visible_count;
+    for (size_t m = 0; m < e.matches.matches.size(); ++m) {
+      if (!e.inlier[m]) continue;
+      MapPoint& p = points[static_cast<size_t>(e.matches.matches[m].point)];
+      ++p.matched_count;
+      p.last_matched_frame = frame.index;
+    }
+  }
+  const Pose T_w_c = e.T_c_w.inverse();
+  bool key = false;
+  if (e.state == TrackState::kInitialised) {
+    key = true;
+    lost_in_a_row_ = 0;
+  } else if (e.state == TrackState::kLost) {
+    ++lost_in_a_row_;
+    if (lost_in_a_row_ >= config_.reinit_after_lost) {
+      restart_map_ = true;  // the next frame starts a new map at its prior
+      lost_in_a_row_ = 0;
+    }
+  } else {
+    lost_in_a_row_ = 0;
+    KeyFrameInputs in;
+    in.T_w_c = T_w_c;
+    in.T_w_kf = T_w_kf_;
+    in.tracked = e.inliers;
+    in.frames_since_keyframe = frame.index - last_keyframe_;
+    key = is_keyframe(in, config_.keyframe);
+  }
+  last_was_keyframe_ = key;
+  if (key) {
+    last_keyframe_ = frame.index;
+    T_w_kf_ = T_w_c;
+  }
+  return key;
+}
+
+double Tracker::update_map(const Frame& frame, const Estimate& e) {
+  Stopwatch mu;
+  if (e.state == TrackState::kInitialised) {
+    map_.clear();
+    restart_map_ = false;
+  }
+  std::vector<int> point_of(frame.size(), -1);
+  for (size_t m = 0; m < e.matches.matches.size(); ++m)
+    if (e.inlier[m])
+      point_of[static_cast<size_t>(e.matches.matches[m].feature)] = e.matches.matches[m].point;
+  eslam::slam::update_map(map_, frame, e.T_c_w.inverse(), point_of, camera_, config_.map);
+  return mu.ms();
+}
+
+}  // namespace eslam::slam

@@ -1,0 +1,98 @@
+// The tracker: the state that lives from frame to frame (map, motion model,
+// last key frame) and one method per stage after FM. It owns no thread and no
+// I/O; the runner (runner.h) schedules the stages, with or without the
+// paper's pipeline, and gets the same result either way because
+//   * FM of frame k + 1 is a pure function of (its features, the map, a
+//     prediction), and the prediction comes from fm_prediction(k + 1):
+//     the motion model over the poses of frames < k when frame k is a normal
+//     frame (so FM(k + 1) can start before PE/PO of frame k end), and over the
+//     poses of frames <= k when frame k is a key frame (FM waits for MU, as in
+//     the paper's Fig. 9);
+//   * the map's structure changes in update_map() only, and between frames;
+//   * estimate() reads; commit() is the only writer of counters and poses.
+//
+// estimate() is PE then PO, and PO is refined once: the map points are
+// projected with the optimised pose and searched again in a small window
+// (config.refine_matcher) with a software matcher (the accelerator's is busy
+// with the next frame by then), and the pose is optimised again on those
+// matches, kept when they give at least as many inliers. This search is timed
+// as part of PO.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "camera/camera.h"
+#include "slam/frame.h"
+#include "slam/golden_front_end.h"
+#include "slam/local_map_matcher.h"
+#include "slam/map.h"
+#include "slam/motion_model.h"
+#include "slam/tracker_config.h"
+
+namespace eslam::slam {
+
+enum class TrackState {
+  kInitialised,  // started (or restarted) the map at this frame
+  kTracked,      // PE + PO on the FM matches
+  kRelocalised,  // PE + PO on a match against the whole map
+  kLost,         // motion-model pose
+};
+
+const char* to_string(TrackState s);
+
+struct Estimate {
+  TrackState state = TrackState::kLost;
+  Pose T_c_w = Pose::Identity();
+  MatchSet matches;          // the matches PE/PO used (FM's or relocalisation's)
+  std::vector<bool> inlier;  // per entry of matches.matches
+  int inliers = 0;
+  double pe_ms = 0;
+  double po_ms = 0;
+  std::string warning;  // set for lost frames
+};
+
+class Tracker {
+ public:
+  Tracker(const Camera& camera, const TrackerConfig& config);
+
+  const Map& map() const { return map_; }
+  const Camera& camera() const { return camera_; }
+  const TrackerConfig& config() const { return config_; }
+  // Frames committed so far.
+  int frames() const { return static_cast<int>(motion_.known()); }
+
+  // The pose prior FM of frame `index` (= frames()) must use; see above.
+  std::optional<Pose> fm_prediction(int index) const;
+  // The prior FM of frame frames() + 1 may use before the current frame is
+  // committed: valid unless the current frame becomes a key frame.
+  std::optional<Pose> speculative_fm_prediction(int index) const;
+
+  // PE + PO (and relocalisation) of frame frames(). Reads only.
+  Estimate estimate(const Frame& frame, const MatchSet& fm) const;
+  // Records the frame's pose and counters; returns whether it is a key frame.
+  bool commit(const Frame& frame, const Estimate& estimate);
+  // MU for a frame commit() called a key frame. Returns the elapsed ms.
+  double update_map(const Frame& frame, const Estimate& estimate);
+
+ private:
+  bool track_with(const Frame& frame, const MatchSet& matches, Estimate& out) const;
+  // PO on `matches` from T_c_w; false when fewer than min_tracked inliers.
+  bool optimize_on(const Frame& frame, const MatchSet& matches, const Pose& T_c_w,
+                   const OptimizerConfig& optimizer, Estimate& out) const;
+
+  Camera camera_;
+  TrackerConfig config_;
+  // The host's matcher for the second search (match_descriptors); stateless.
+  mutable GoldenFrontEnd software_matcher_{ExtractorConfig{}};
+  Map map_;
+  MotionModel motion_;
+  bool last_was_keyframe_ = false;
+  int last_keyframe_ = -1;
+  Pose T_w_kf_ = Pose::Identity();
+  int lost_in_a_row_ = 0;
+  bool restart_map_ = false;
+};
+
+}  // namespace eslam::slam

@@ -1,0 +1,46 @@
+// The SLAM with the verilated accelerator as its front end (`eslam run
+// --backend rtl`) gives exactly the golden back end's trajectory on the first
+// 30 real fr1/rpy frames, pipelined, and reports the accelerator's cycles.
+#include <gtest/gtest.h>
+
+#include "sim/rtl_front_end.h"
+#include "slam/front_end.h"
+#include "slam/runner.h"
+#include "slam/tum_frame_source.h"
+#include "tests/slam/slam_data.h"
+
+namespace eslam::slam {
+namespace {
+
+TEST(RtlSlam, TrajectoryEqualsTheGoldenBackEndOn30RealFrames) {
+  ESLAM_REQUIRE_SEQUENCE(seq, test::kRpy);
+  const Camera cam = camera_for_sequence(*seq);
+  const ExtractorConfig extractor;
+  TumFrameSource golden_source(*seq, cam, 30);
+  const std::unique_ptr<FrontEnd> golden = make_front_end("golden", extractor);
+  const RunResult want = run_slam(golden_source, *golden, cam, TrackerConfig{}, RunOptions{});
+
+  sim::RtlOptions options;
+  options.stall = 0.1;
+  sim::RtlFrontEnd rtl(extractor, options);
+  TumFrameSource rtl_source(*seq, cam, 30);
+  const RunResult got = run_slam(rtl_source, rtl, cam, TrackerConfig{}, RunOptions{});
+
+  ASSERT_EQ(got.frames.size(), 30u);
+  ASSERT_EQ(want.frames.size(), 30u);
+  for (size_t i = 0; i < 30; ++i) {
+    EXPECT_EQ(got.frames[i].state, want.frames[i].state) << "frame " << i;
+    EXPECT_EQ(got.frames[i].keyframe, want.frames[i].keyframe) << "frame " << i;
+    EXPECT_EQ(got.frames[i].inliers, want.frames[i].inliers) << "frame " << i;
+    EXPECT_TRUE(got.frames[i].T_w_c.matrix() == want.frames[i].T_w_c.matrix())
+        << "frame " << i << ": poses differ";
+  }
+  const CycleTotals cycles = rtl.cycle_totals();
+  EXPECT_EQ(cycles.fe_calls, 30u);
+  EXPECT_GT(cycles.fm_calls, 0u);
+  EXPECT_GT(cycles.fe_cycles / cycles.fe_calls, 700'000u);
+  EXPECT_LT(cycles.fe_cycles / cycles.fe_calls, 900'000u);
+}
+
+}  // namespace
+}  // namespace eslam::slam

@@ -1,0 +1,98 @@
+// FM: acceptance rules (distance, ratio, search window, one-to-one).
+#include <gtest/gtest.h>
+
+#include "slam/golden_front_end.h"
+#include "slam/local_map_matcher.h"
+#include "synthetic.h"
+
+namespace eslam::slam {
+namespace {
+
+Descriptor descriptor_with_bits(int first, int count) {
+  Descriptor d{};
+  for (int b = first; b < first + count; ++b) d[b / 8] |= static_cast<uint8_t>(1u << (b % 8));
+  return d;
+}
+
+// A frame with one feature per pixel in `uv`, descriptors given.
+Frame frame_at(const std::vector<Eigen::Vector2d>& uv, const std::vector<Descriptor>& d) {
+  Frame f;
+  f.width = 640;
+  f.height = 480;
+  for (size_t i = 0; i < uv.size(); ++i) {
+    Feature feat;
+    feat.descriptor = d[i];
+    f.features.push_back(feat);
+    f.uv.push_back(uv[i]);
+    f.depth_m.push_back(0);
+    f.sigma_px.push_back(1.0);
+  }
+  return f;
+}
+
+// A map point that projects to pixel (u, v) at depth z for the identity pose.
+MapPoint point_at(const Camera& cam, double u, double v, double z, const Descriptor& d) {
+  MapPoint p;
+  p.p_w = {(u - cam.cx) / cam.fx * z, (v - cam.cy) / cam.fy * z, z};
+  p.descriptor = d;
+  return p;
+}
+
+class LocalMapMatcher : public ::testing::Test {
+ protected:
+  Camera cam_ = test::pinhole_camera();
+  GoldenFrontEnd fe_{ExtractorConfig{}};
+  MatcherConfig config_;
+};
+
+TEST_F(LocalMapMatcher, MatchesInsideTheWindowOnly) {
+  const Descriptor a = descriptor_with_bits(0, 100), b = descriptor_with_bits(100, 100);
+  Map map;
+  map.add_point(point_at(cam_, 100, 100, 2, a));                          // near feature 0
+  map.add_point(point_at(cam_, 400 + config_.window_px + 5, 300, 2, b));  // too far from 1
+  const Frame f = frame_at({{103, 98}, {400, 300}}, {a, b});
+  const MatchSet m = match_local_map(f, map, Pose::Identity(), cam_, config_, fe_);
+  ASSERT_EQ(m.matches.size(), 1u);
+  EXPECT_EQ(m.matches[0].feature, 0);
+  EXPECT_EQ(m.matches[0].point, 0);
+  EXPECT_EQ(m.matches[0].distance, 0);
+  EXPECT_EQ(m.visible_points.size(), 2u);
+  EXPECT_EQ(m.map_version, map.version());
+}
+
+TEST_F(LocalMapMatcher, RejectsFarDescriptorsAndAmbiguousOnes) {
+  const Descriptor a = descriptor_with_bits(0, 100);
+  Map map;
+  // A candidate at distance max_distance + 1: rejected.
+  map.add_point(
+      point_at(cam_, 100, 100, 2, descriptor_with_bits(0, 100 - config_.max_distance - 1)));
+  // Two candidates at distances 10 and 11: the ratio test rejects.
+  map.add_point(point_at(cam_, 500, 300, 2, descriptor_with_bits(0, 90)));
+  map.add_point(point_at(cam_, 505, 300, 3, descriptor_with_bits(0, 89)));
+  const Frame f = frame_at({{100, 100}, {502, 300}}, {a, a});
+  const MatchSet m = match_local_map(f, map, Pose::Identity(), cam_, config_, fe_);
+  EXPECT_TRUE(m.matches.empty());
+}
+
+TEST_F(LocalMapMatcher, OnePointKeepsItsClosestFeature) {
+  const Descriptor a = descriptor_with_bits(0, 100);
+  Map map;
+  map.add_point(point_at(cam_, 300, 200, 2, a));
+  const Frame f = frame_at({{300, 205}, {302, 200}}, {descriptor_with_bits(0, 98), a});
+  const MatchSet m = match_local_map(f, map, Pose::Identity(), cam_, config_, fe_);
+  ASSERT_EQ(m.matches.size(), 1u);
+  EXPECT_EQ(m.matches[0].feature, 1);
+}
+
+TEST_F(LocalMapMatcher, WithoutPredictionTheWholeMapIsSearched) {
+  const Descriptor a = descriptor_with_bits(0, 100);
+  Map map;
+  map.add_point(point_at(cam_, 600, 400, 2, a));
+  const Frame f = frame_at({{10, 10}}, {a});
+  EXPECT_EQ(match_local_map(f, map, std::nullopt, cam_, config_, fe_).matches.size(), 1u);
+  EXPECT_EQ(match_whole_map(f, map, config_).matches.size(), 1u);
+  EXPECT_TRUE(match_local_map(f, map, Pose::Identity(), cam_, config_, fe_).matches.empty());
+}
+
+}  // namespace
+}  // namespace eslam::slam

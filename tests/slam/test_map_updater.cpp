@@ -1,0 +1,111 @@
+// MU: new points from depth at key frames, culling of points not matched for
+// a long time or rarely matched when visible.
+#include <gtest/gtest.h>
+
+#include "slam/map_updater.h"
+#include "synthetic.h"
+
+namespace eslam::slam {
+namespace {
+
+Frame frame_with(int index, const std::vector<Eigen::Vector2d>& uv, const std::vector<double>& z) {
+  Frame f;
+  f.index = index;
+  f.width = 640;
+  f.height = 480;
+  for (size_t i = 0; i < uv.size(); ++i) {
+    Feature feat;
+    feat.descriptor[0] = static_cast<uint8_t>(i);
+    f.features.push_back(feat);
+    f.uv.push_back(uv[i]);
+    f.depth_m.push_back(z[i]);
+    f.sigma_px.push_back(1.0);
+  }
+  return f;
+}
+
+TEST(MapUpdater, CullingRules) {
+  const MapUpdateConfig config;
+  MapPoint p;
+  p.last_matched_frame = 100;
+  EXPECT_FALSE(should_cull(p, 100 + config.cull_after_frames, config));
+  EXPECT_TRUE(should_cull(p, 101 + config.cull_after_frames, config));
+
+  p.visible_count = config.min_visible;
+  p.matched_count = static_cast<int>(config.min_match_ratio * config.min_visible) + 1;
+  EXPECT_FALSE(should_cull(p, 100, config));
+  p.matched_count = 0;
+  EXPECT_TRUE(should_cull(p, 100, config));
+  p.visible_count = config.min_visible - 1;  // too early to judge
+  EXPECT_FALSE(should_cull(p, 100, config));
+}
+
+TEST(MapUpdater, NewPointsFromDepthOnlyForUnmatchedFeatures) {
+  const Camera cam = test::pinhole_camera();
+  Map map;
+  MapPoint old;
+  old.p_w = {0, 0, 5};
+  map.add_point(old);
+  // Feature 0: on the axis at 2 m; 1: matched to the old point; 2: no depth.
+  const Frame f =
+      frame_with(5, {{cam.cx, cam.cy}, {cam.cx + cam.fx, cam.cy}, {10, 10}}, {2.0, 1.0, 0.0});
+  const Pose T_w_c = test::make_pose(M_PI / 2, {0, 1, 0}, {1, 0, 0});
+  MapUpdateConfig config;
+  config.fuse_observations = false;
+  const MapUpdateStats stats = update_map(map, f, T_w_c, {-1, 0, -1}, cam, config);
+  EXPECT_EQ(stats.added, 1);
+  EXPECT_EQ(stats.culled, 0);
+  ASSERT_EQ(map.points().size(), 2u);
+  EXPECT_TRUE(map.points()[0].p_w.isApprox(Eigen::Vector3d(0, 0, 5)));
+  const MapPoint& p = map.points()[1];
+  EXPECT_TRUE(p.p_w.isApprox(T_w_c * Eigen::Vector3d(0, 0, 2), 1e-12));
+  EXPECT_TRUE(p.p_w.isApprox(Eigen::Vector3d(3, 0, 0), 1e-12));
+  EXPECT_EQ(p.descriptor[0], 0);
+  EXPECT_EQ(p.created_frame, 5);
+  EXPECT_EQ(p.last_matched_frame, 5);
+  ASSERT_EQ(map.keyframes().size(), 1u);
+  EXPECT_EQ(map.keyframes()[0].frame_index, 5);
+}
+
+TEST(MapUpdater, MatchedPointsMoveToTheMeanOfTheirDepthObservations) {
+  const Camera cam = test::pinhole_camera();
+  Map map;
+  MapPoint old;
+  old.p_w = {0, 0, 2.1};  // one earlier observation
+  map.add_point(old);
+  const Frame f = frame_with(3, {{cam.cx, cam.cy}}, {1.9});
+  const MapUpdateStats stats = update_map(map, f, Pose::Identity(), {0}, cam, {});
+  EXPECT_EQ(stats.fused, 1);
+  EXPECT_EQ(stats.added, 0);
+  ASSERT_EQ(map.points().size(), 1u);
+  EXPECT_TRUE(map.points()[0].p_w.isApprox(Eigen::Vector3d(0, 0, 2.0), 1e-12));
+  EXPECT_EQ(map.points()[0].depth_observations, 2);
+}
+
+TEST(MapUpdater, StalePointsAreCulledAtTheNextKeyFrame) {
+  const Camera cam = test::pinhole_camera();
+  const MapUpdateConfig config;
+  Map map;
+  update_map(map, frame_with(0, {{100, 100}, {200, 200}}, {1.0, 1.5}), Pose::Identity(), {-1, -1},
+             cam, config);
+  ASSERT_EQ(map.points().size(), 2u);
+  map.points()[1].last_matched_frame = 30;  // seen again later
+  const uint64_t version = map.version();
+  const int late = config.cull_after_frames + 1;
+  const MapUpdateStats stats =
+      update_map(map, frame_with(late, {}, {}), Pose::Identity(), {}, cam, config);
+  EXPECT_EQ(stats.culled, 1);
+  ASSERT_EQ(map.points().size(), 1u);
+  EXPECT_EQ(map.points()[0].id, 1u);
+  EXPECT_NE(map.version(), version);
+}
+
+TEST(MapUpdater, WrongIndexCountThrows) {
+  Map map;
+  EXPECT_THROW(update_map(map, frame_with(0, {{1, 1}}, {1.0}), Pose::Identity(), {},
+                          test::pinhole_camera(), {}),
+               std::runtime_error);
+}
+
+}  // namespace
+}  // namespace eslam::slam

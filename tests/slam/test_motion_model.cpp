@@ -1,0 +1,48 @@
+// The constant-velocity motion model.
+#include <gtest/gtest.h>
+
+#include "slam/motion_model.h"
+#include "synthetic.h"
+
+namespace eslam::slam {
+namespace {
+
+TEST(MotionModel, NothingKnownNoPrediction) {
+  MotionModel m;
+  EXPECT_FALSE(m.predict(0, 0).has_value());
+}
+
+TEST(MotionModel, OnePoseStandsStill) {
+  MotionModel m;
+  const Pose T = test::make_pose(0.3, {1, 1, 0}, {1, 2, 3});
+  m.push(T);
+  EXPECT_TRUE(m.predict(1, 1)->isApprox(T));
+  EXPECT_TRUE(m.predict(3, 1)->isApprox(T));
+}
+
+TEST(MotionModel, ConstantVelocityIsExtrapolatedExactly) {
+  const Pose V = test::make_pose(0.05, {0.2, 1, 0.1}, {0.01, -0.02, 0.03});
+  const Pose T0 = test::make_pose(0.3, {1, 1, 0}, {1, 2, 3});
+  MotionModel m;
+  Pose T = T0;
+  for (int k = 0; k < 4; ++k) {
+    m.push(T);
+    T = V * T;
+  }
+  // Frame 4 from all four poses, frame 5 from the first four (two steps), and
+  // frame 4 from the first three only.
+  EXPECT_TRUE(m.predict(4, 4)->isApprox(V * V * V * V * T0, 1e-9));
+  EXPECT_TRUE(m.predict(5, 4)->isApprox(V * V * V * V * V * T0, 1e-9));
+  EXPECT_TRUE(m.predict(4, 3)->isApprox(V * V * V * V * T0, 1e-9));
+  EXPECT_TRUE(m.velocity(4).isApprox(V, 1e-9));
+}
+
+TEST(MotionModel, AskingBeyondTheKnownPosesThrows) {
+  MotionModel m;
+  m.push(Pose::Identity());
+  EXPECT_THROW(m.predict(1, 2), std::runtime_error);
+  EXPECT_THROW(m.predict(0, 1), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace eslam::slam

@@ -1,0 +1,110 @@
+// scripts/get-tum.sh without the network: --dry-run names the official URL and
+// the destination for every accepted spelling and rejects malformed names; a
+// local archive served through file:// goes through the whole download, check
+// and unpack path (TUM_BASE_URL replaces the server).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kScript = std::string(ESLAM_SOURCE_DIR) + "/scripts/get-tum.sh";
+
+struct ScriptRun {
+  int status = -1;
+  std::string out;  // standard output and error
+};
+
+ScriptRun run(const std::string& command) {
+  ScriptRun r;
+  FILE* p = ::popen((command + " 2>&1").c_str(), "r");
+  if (p == nullptr) return r;
+  std::array<char, 4096> buf{};
+  size_t n = 0;
+  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int status = ::pclose(p);
+  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+TEST(GetTum, DryRunNamesTheOfficialUrlAndDestination) {
+  const std::string url =
+      "url: https://cvg.cit.tum.de/rgbd/dataset/freiburg1/rgbd_dataset_freiburg1_xyz.tgz\n";
+  for (const char* spelling : {"fr1/xyz", "fr1_xyz", "freiburg1_xyz", "rgbd_dataset_freiburg1_xyz",
+                               "rgbd_dataset_freiburg1_xyz.tgz", "fr1/xyz/"}) {
+    const ScriptRun r =
+        run("env -u ESLAM_DATA -u TUM_BASE_URL bash " + kScript + " --dry-run " + spelling);
+    EXPECT_EQ(r.status, 0) << spelling << ": " << r.out;
+    EXPECT_NE(r.out.find(url), std::string::npos) << spelling << ": " << r.out;
+    EXPECT_NE(r.out.find("destination: ./data/tum/rgbd_dataset_freiburg1_xyz\n"), std::string::npos)
+        << spelling << ": " << r.out;
+  }
+  const ScriptRun fr3 = run("bash " + kScript + " --dry-run fr3/long_office_household /srv/tum");
+  EXPECT_EQ(fr3.status, 0) << fr3.out;
+  EXPECT_NE(fr3.out.find("/freiburg3/rgbd_dataset_freiburg3_long_office_household.tgz\n"),
+            std::string::npos)
+      << fr3.out;
+  EXPECT_NE(fr3.out.find("destination: /srv/tum/rgbd_dataset_freiburg3_long_office_household\n"),
+            std::string::npos)
+      << fr3.out;
+  const ScriptRun env = run("ESLAM_DATA=/data/x bash " + kScript + " --dry-run fr2/rpy");
+  EXPECT_NE(env.out.find("/freiburg2/rgbd_dataset_freiburg2_rpy.tgz\n"), std::string::npos)
+      << env.out;
+  EXPECT_NE(env.out.find("destination: /data/x/rgbd_dataset_freiburg2_rpy\n"), std::string::npos)
+      << env.out;
+}
+
+TEST(GetTum, RejectsMalformedNamesAndOptions) {
+  for (const char* bad : {"fr4/xyz", "xyz", "fr1/../etc", "rgbd_dataset_freiburg1_", "fr1/XYZ"}) {
+    const ScriptRun r = run("bash " + kScript + " --dry-run '" + std::string(bad) + "'");
+    EXPECT_EQ(r.status, 1) << bad << ": " << r.out;
+    EXPECT_NE(r.out.find("unknown sequence"), std::string::npos) << bad << ": " << r.out;
+  }
+  EXPECT_EQ(run("bash " + kScript).status, 2);
+  EXPECT_EQ(run("bash " + kScript + " --frobnicate fr1/xyz").status, 2);
+  EXPECT_EQ(run("bash " + kScript + " --help").status, 0);
+}
+
+TEST(GetTum, DownloadsChecksAndUnpacksALocalArchive) {
+  if (run("command -v curl || command -v wget").status != 0) GTEST_SKIP() << "no curl or wget";
+  const fs::path root =
+      fs::temp_directory_path() / ("eslam_test_get_tum_" + std::to_string(::getpid()));
+  fs::remove_all(root);
+  const fs::path seq = root / "server/freiburg1/rgbd_dataset_freiburg1_tiny";
+  fs::create_directories(seq);
+  for (const char* f : {"rgb.txt", "depth.txt", "groundtruth.txt"})
+    std::ofstream(seq / f) << "# 1\n# 2\n# 3\n1.0 rgb/1.0.png\n";
+  ASSERT_EQ(run("tar -czf " + (root / "server/freiburg1/rgbd_dataset_freiburg1_tiny.tgz").string() +
+                " -C " + (root / "server/freiburg1").string() + " rgbd_dataset_freiburg1_tiny")
+                .status,
+            0);
+  std::ofstream(root / "server/freiburg1/rgbd_dataset_freiburg1_html.tgz") << "<html>404</html>\n";
+  const std::string base = "TUM_BASE_URL=file://" + (root / "server").string() + " bash " + kScript;
+
+  const ScriptRun ok = run(base + " fr1/tiny " + (root / "dest").string());
+  EXPECT_EQ(ok.status, 0) << ok.out;
+  EXPECT_TRUE(fs::is_regular_file(root / "dest/rgbd_dataset_freiburg1_tiny/groundtruth.txt"));
+  EXPECT_NE(ok.out.find("next: build/eslam run --dataset"), std::string::npos) << ok.out;
+  const ScriptRun again = run(base + " fr1/tiny " + (root / "dest").string());
+  EXPECT_EQ(again.status, 1);
+  EXPECT_NE(again.out.find("already holds a sequence"), std::string::npos) << again.out;
+  const ScriptRun html = run(base + " fr1/html " + (root / "dest").string());
+  EXPECT_EQ(html.status, 1);
+  EXPECT_NE(html.out.find("did not give a gzip archive"), std::string::npos) << html.out;
+  const ScriptRun missing = run(base + " fr1/missing " + (root / "dest").string());
+  EXPECT_EQ(missing.status, 1);
+  EXPECT_NE(missing.out.find("failed"), std::string::npos) << missing.out;
+  EXPECT_FALSE(fs::exists(root / "dest/.rgbd_dataset_freiburg1_missing.tgz.part"));
+  fs::remove_all(root);
+}
+
+}  // namespace
