@@ -19,7 +19,7 @@ RTL_TOPS  := $(basename $(notdir $(filter-out $(RTL_PKG),$(RTL_FILES))))
 RTL_LIST  := rtl/sources.f
 RTL_LISTED = $(shell sed -e 's/\#.*//' $(RTL_LIST))
 
-.PHONY: all build setup test test-asan fuzz lint gen bench sim-regress synth-estimate bitstream clean help
+.PHONY: all build setup test demo test-asan fuzz lint gen bench sim-regress synth-estimate bitstream clean help
 
 all: build
 
@@ -29,6 +29,7 @@ help:
 	@echo "make test     build, then run every test through ctest"
 	@echo "make test-asan  the same tests built with ASan + UBSan in $(ASAN_BUILD)/ (ASAN_RTL_FRAMES=n: fewer RTL frames)"
 	@echo "make fuzz     libFuzzer on every file parser, FUZZ_SECONDS (default $(FUZZ_SECONDS)) each, in $(FUZZ_BUILD)/"
+	@echo "make demo     SLAM with the verilated accelerator: real fr1/rpy frames, else a synthetic sequence; ATE, plots"
 	@echo "make lint     verilator --lint-only -Wall and yosys read on rtl/"
 	@echo "make gen      regenerate the tables shared by RTL and software"
 	@echo "make bench    golden-model extraction against cv::ORB (docs/performance.md)"
@@ -121,9 +122,32 @@ gen: $(BUILD)/CMakeCache.txt
 bench: build
 	$(BUILD)/eslam_bench --frames 25 --benchmark_min_time=0.5
 
+# The first contact: SLAM with the verilated accelerator (`eslam run --backend
+# rtl`) on the real fr1/rpy frames when they are there ($$ESLAM_DATA, else
+# ../shared/data/tum), otherwise on a synthetic sequence generated first; then
+# the ATE, the per-stage table, the accelerator's cycles and plots in
+# $(DEMO_DIR). About 6 s a frame (the simulated accelerator).
+ESLAM_DATA  ?= ../shared/data/tum
+DEMO_FRAMES ?= 60
+DEMO_DIR    ?= $(BUILD)/demo
+demo: build
+	@set -e; mkdir -p $(DEMO_DIR); \
+	seq="$(ESLAM_DATA)/rgbd_dataset_freiburg1_rpy"; \
+	if [ -f "$$seq/rgb.txt" ]; then \
+	  echo "demo: real TUM frames: $$seq (the first $(DEMO_FRAMES); DEMO_FRAMES=250 for all)"; \
+	else \
+	  seq="$(DEMO_DIR)/synthetic"; \
+	  echo "demo: no TUM data under $(ESLAM_DATA): generating a synthetic sequence in $$seq"; \
+	  $(BUILD)/eslam synth --out "$$seq" --frames $(DEMO_FRAMES) --force; \
+	fi; \
+	$(BUILD)/eslam run --dataset "$$seq" --backend rtl --frames $(DEMO_FRAMES) --out $(DEMO_DIR)/trajectory.txt; \
+	$(BUILD)/eslam eval --gt "$$seq/groundtruth.txt" --est $(DEMO_DIR)/trajectory.txt; \
+	/usr/bin/python3 scripts/plot_trajectory.py --gt "$$seq/groundtruth.txt" --est $(DEMO_DIR)/trajectory.txt \
+	  --out $(DEMO_DIR) --title "eslam run --backend rtl: $$(basename $$seq)"; \
+	echo "demo: trajectory and plots in $(DEMO_DIR)/"
+
 # Every real frame of every sequence under ../shared/data/tum (or $$ESLAM_DATA),
 # through the verilated accelerator and the golden model, under two stall seeds.
-ESLAM_DATA ?= ../shared/data/tum
 sim-regress: build
 	@set -e; for seed in 1 2; do for seq in $(ESLAM_DATA)/*/; do \
 	  echo "== $$seq, seed $$seed"; $(BUILD)/eslam sim --dataset $$seq --seed $$seed; \

@@ -141,10 +141,13 @@ int run_run(const std::vector<std::string>& words) {
   slam::RunOptions options;
   options.pipeline = pipeline;
   slam::Stopwatch clock;
+  double shown_s = 0;  // when progress was last shown
   options.on_frame = [&](const slam::FrameResult& f, size_t done, size_t total) {
     if (!f.warning.empty()) std::cerr << "\nwarning: " << f.warning << "\n";
-    if (done % 10 != 0 && done != total) return;
     const double s = clock.ms() / 1000.0;
+    // Every 10th frame, and at least once a second for slow back ends (rtl).
+    if (done % 10 != 0 && done != total && s - shown_s < 1.0) return;
+    shown_s = s;
     const double fps = s > 0 ? done / s : 0;
     const double eta = fps > 0 ? (total - done) / fps : 0;
     std::cerr << "\rframe " << done << "/" << total << "  " << std::fixed << std::setprecision(1)
