@@ -27,7 +27,7 @@ foreach(f ${ESLAM_TEST_FILES})
       add_dependencies(${name} eslam)
     endif()
   elseif(f MATCHES "/synth/")
-    eslam_test(${f} eslam_synth eslam_dataset eslam_camera eslam_eval)
+    eslam_test(${f} eslam_synth eslam_slam eslam_dataset eslam_camera eslam_eval)
   elseif(f MATCHES "/slam/")
     eslam_test(${f} eslam_slam eslam_dataset eslam_eval)
   elseif(f MATCHES "/fuzz/")  # the fuzz entries (fuzz/entries.h) on saved inputs

@@ -1,7 +1,12 @@
 #include "slam/runner.h"
 
+#include <cstdio>
 #include <future>
 #include <optional>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
 
 #include "slam/stopwatch.h"
 
@@ -28,6 +33,7 @@ struct Prepared {
   Frame frame;
   double load_ms = 0;
   double fe_ms = 0;
+  std::string input_warning;  // something wrong with the frame's files
 };
 
 Prepared prepare(Loaded loaded, size_t index, FrontEnd& front_end, const Camera& camera,
@@ -35,6 +41,8 @@ Prepared prepare(Loaded loaded, size_t index, FrontEnd& front_end, const Camera&
   Prepared p;
   SlamInput& in = loaded.in;
   p.load_ms = loaded.load_ms;
+  if (in.depth_m.empty() || cv::countNonZero(in.depth_m) == 0)
+    p.input_warning = "no depth reading in the whole depth image: the frame adds no map points";
   Stopwatch fe;
   std::vector<Feature> features = front_end.extract(in.grey);
   p.frame =
@@ -64,7 +72,10 @@ struct Tracked {
   Estimate estimate;
 };
 
-Tracked track_frame(Tracker& tracker, const Prepared& p, const Matched& m) {
+// `last_stamp`: the time stamp of the frame before (none for the first),
+// `last_dt` the interval before it (0: not known yet).
+Tracked track_frame(Tracker& tracker, const Prepared& p, const Matched& m,
+                    std::optional<double>& last_stamp, double& last_dt) {
   Tracked t;
   t.estimate = tracker.estimate(p.frame, m.matches);
   const Estimate& e = t.estimate;
@@ -83,7 +94,32 @@ Tracked track_frame(Tracker& tracker, const Prepared& p, const Matched& m) {
   r.ms[kPe] = e.pe_ms;
   r.ms[kPo] = e.po_ms;
   r.load_ms = p.load_ms;
-  r.warning = e.warning;
+  std::vector<std::string> warnings;
+  if (last_stamp && p.frame.timestamp <= *last_stamp) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf,
+                  "time stamp %.6f is not after the previous frame's %.6f (duplicated or out of "
+                  "order); tracked as the next frame",
+                  p.frame.timestamp, *last_stamp);
+    warnings.push_back(buf);
+  }
+  // A gap: frames missing from the sequence (tracked from the motion model's
+  // prior as any other frame, with a wider change to find).
+  if (last_stamp && last_dt > 0 && p.frame.timestamp - *last_stamp > 2.5 * last_dt) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf,
+                  "a gap of %.3f s after the previous frame, %.1f times the interval before it "
+                  "(frames missing?)",
+                  p.frame.timestamp - *last_stamp, (p.frame.timestamp - *last_stamp) / last_dt);
+    warnings.push_back(buf);
+  }
+  if (last_stamp && p.frame.timestamp > *last_stamp) last_dt = p.frame.timestamp - *last_stamp;
+  last_stamp = p.frame.timestamp;
+  if (!p.input_warning.empty()) warnings.push_back(p.input_warning);
+  for (std::string& w : warnings)
+    w = "frame " + std::to_string(p.frame.index) + " (" + p.frame.timestamp_text + "): " + w;
+  if (!e.warning.empty()) warnings.push_back(e.warning);
+  for (size_t i = 0; i < warnings.size(); ++i) r.warning += (i ? "; " : "") + warnings[i];
   return t;
 }
 
@@ -107,6 +143,8 @@ RunResult run_slam(FrameSource& source, FrontEnd& front_end, const Camera& camer
   const size_t n = source.size();
   out.frames.reserve(n);
   Stopwatch wall;
+  std::optional<double> last_stamp;
+  double last_dt = 0;
   const auto report = [&](FrameResult r) {
     out.frames.push_back(std::move(r));
     if (options.on_frame) options.on_frame(out.frames.back(), out.frames.size(), n);
@@ -118,7 +156,7 @@ RunResult run_slam(FrameSource& source, FrontEnd& front_end, const Camera& camer
       const Matched m =
           feature_matching(p.frame, tracker.map(), tracker.fm_prediction(static_cast<int>(k)),
                            camera, config, front_end);
-      Tracked t = track_frame(tracker, p, m);
+      Tracked t = track_frame(tracker, p, m, last_stamp, last_dt);
       map_update(tracker, p, t);
       report(std::move(t.result));
     }
@@ -151,7 +189,7 @@ RunResult run_slam(FrameSource& source, FrontEnd& front_end, const Camera& camer
     Tracked t;
     std::optional<std::pair<Prepared, Matched>> got;
     try {
-      t = track_frame(tracker, current, current_fm);
+      t = track_frame(tracker, current, current_fm, last_stamp, last_dt);
       if (k + 2 < n) next_input = load_frame(source, k + 2);
     } catch (...) {
       if (next.valid()) next.wait();  // never leave the worker on a dying tracker
