@@ -23,7 +23,6 @@ constexpr uint32_t kResultBytes = tables::kMaxFeatures * tables::kFeatureRecordB
 constexpr uint32_t kQueryBytes = tables::kMaxFeatures * tables::kDescriptorBytes;
 constexpr uint32_t kMatchResultBytes = tables::kMaxFeatures * tables::kMatchRecordBytes;
 
-uint32_t stride8(int w) { return driver::padded_stride(w); }
 
 AxiMemConfig memory_config(const RtlOptions& o) {
   AxiMemConfig c;
@@ -36,7 +35,6 @@ AxiMemConfig memory_config(const RtlOptions& o) {
 
 }  // namespace
 
-uint32_t scratch_bytes(int width, int height) { return driver::scratch_bytes(width, height); }
 
 struct RtlAccelerator::Impl {
   explicit Impl(const RtlOptions& o)
@@ -49,7 +47,7 @@ struct RtlAccelerator::Impl {
       sim.on_edge([this](uint64_t t) { trace->dump(t); });
     }
     mem.add_region(kImageBase, kImageBytes);
-    mem.add_region(kScratchBase, scratch_bytes(tables::kImageMaxWidth, tables::kImageMaxHeight));
+    mem.add_region(kScratchBase, driver::scratch_bytes(tables::kImageMaxWidth, tables::kImageMaxHeight));
     mem.add_region(kResultBase, kResultBytes);
     mem.add_region(kMapBase, uint64_t{kMaxMapDescriptors} * tables::kDescriptorBytes);
     mem.add_region(kQueryBase, kQueryBytes);
@@ -76,6 +74,17 @@ struct RtlAccelerator::Impl {
       out.push_back(unpack_feature(rec));
     }
     return out;
+  }
+
+  // Checks the request and writes the image at kImageBase, rows padded.
+  void write_image(const GreyImage& image, const ExtractorConfig& config) {
+    if (config.descriptor != DescriptorKind::kRsBrief)
+      throw std::runtime_error("the accelerator computes RS-BRIEF only; use --descriptor rsbrief");
+    check_image_size(image.width, image.height);
+    const uint32_t stride = driver::padded_stride(image.width);
+    for (int y = 0; y < image.height; ++y)
+      mem.write(kImageBase + static_cast<uint32_t>(y) * stride, image.row(y),
+                static_cast<size_t>(image.width));
   }
 
   // Writes the map as a packed list at kMapBase.
@@ -155,11 +164,11 @@ namespace {
 driver::ExtractionConfig extraction_config(const GreyImage& image, const ExtractorConfig& config) {
   driver::ExtractionConfig c;
   c.image_base = RtlAccelerator::kImageBase;
-  c.image_stride = stride8(image.width);
+  c.image_stride = driver::padded_stride(image.width);
   c.image_width = static_cast<uint32_t>(image.width);
   c.image_height = static_cast<uint32_t>(image.height);
   c.scratch_base = RtlAccelerator::kScratchBase;
-  c.scratch_size = scratch_bytes(image.width, image.height);
+  c.scratch_size = driver::scratch_bytes(image.width, image.height);
   c.result_base = RtlAccelerator::kResultBase;
   c.result_size = static_cast<uint32_t>(config.max_features) * tables::kFeatureRecordBytes;
   c.fast_threshold = static_cast<uint32_t>(config.fast_threshold);
@@ -196,13 +205,7 @@ RtlMatchRun RtlAccelerator::match(const std::vector<Descriptor>& queries,
 
 RtlFrameRun RtlAccelerator::extract_and_match(const GreyImage& image, const ExtractorConfig& config,
                                               const std::vector<Descriptor>& map) {
-  if (config.descriptor != DescriptorKind::kRsBrief)
-    throw std::runtime_error("the accelerator computes RS-BRIEF only; use --descriptor rsbrief");
-  check_image_size(image.width, image.height);
-  const uint32_t stride = stride8(image.width);
-  for (int y = 0; y < image.height; ++y)
-    impl_->mem.write(kImageBase + static_cast<uint32_t>(y) * stride, image.row(y),
-                     static_cast<size_t>(image.width));
+  impl_->write_image(image, config);
   impl_->write_map(map);
   driver::Accelerator& d = impl_->driver;
   d.configure(extraction_config(image, config));
@@ -224,13 +227,7 @@ RtlFrameRun RtlAccelerator::extract_and_match(const GreyImage& image, const Extr
 }
 
 RtlRun RtlAccelerator::extract(const GreyImage& image, const ExtractorConfig& config) {
-  if (config.descriptor != DescriptorKind::kRsBrief)
-    throw std::runtime_error("the accelerator computes RS-BRIEF only; use --descriptor rsbrief");
-  check_image_size(image.width, image.height);
-  const uint32_t stride = stride8(image.width);
-  for (int y = 0; y < image.height; ++y)
-    impl_->mem.write(kImageBase + static_cast<uint32_t>(y) * stride, image.row(y),
-                     static_cast<size_t>(image.width));
+  impl_->write_image(image, config);
 
   driver::WaitBudget budget;
   budget.cycles = 20'000'000;  // 25x a 1280x1024 frame

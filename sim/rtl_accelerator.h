@@ -100,9 +100,4 @@ class RtlAccelerator {
   std::unique_ptr<Impl> impl_;
 };
 
-// Bytes of scratch the accelerator needs for a width x height image: levels
-// 1..3, each row padded to a multiple of 8 bytes (docs/spec.md; the same
-// layout rtl/eslam_orb_extractor.sv uses).
-uint32_t scratch_bytes(int width, int height);
-
 }  // namespace eslam::sim

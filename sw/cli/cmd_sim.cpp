@@ -53,6 +53,16 @@ std::string describe(const Feature& f) {
   return s.str();
 }
 
+// Index of the first element that differs within the common length (that
+// length when the shorter list is a prefix of the longer).
+template <typename T>
+size_t first_difference(const std::vector<T>& a, const std::vector<T>& b) {
+  const size_t n = std::min(a.size(), b.size());
+  for (size_t k = 0; k < n; ++k)
+    if (!(a[k] == b[k])) return k;
+  return n;
+}
+
 }  // namespace
 
 int run_sim(const std::vector<std::string>& words) {
@@ -114,23 +124,13 @@ int run_sim(const std::vector<std::string>& words) {
     for (const Feature& f : got.features) got_desc.push_back(f.descriptor);
     const std::vector<MatchResult> want_matches = match_descriptors(want_desc, want_map);
     const std::vector<MatchResult>& got_matches = frame.matching.matches;
-    size_t first_match_diff = std::min(want_matches.size(), got_matches.size());
-    for (size_t k = 0; k < first_match_diff; ++k)
-      if (!(want_matches[k] == got_matches[k])) {
-        first_match_diff = k;
-        break;
-      }
+    const size_t first_match_diff = first_difference(want_matches, got_matches);
     const bool match_ok =
         want_matches.size() == got_matches.size() && first_match_diff == want_matches.size();
     const size_t map_size = got_map.size();
     want_map = want_desc;
     got_map = got_desc;
-    size_t first_diff = std::min(want.size(), got.features.size());
-    for (size_t k = 0; k < std::min(want.size(), got.features.size()); ++k)
-      if (!(want[k] == got.features[k])) {
-        first_diff = k;
-        break;
-      }
+    const size_t first_diff = first_difference(want, got.features);
     const bool ok = want.size() == got.features.size() && first_diff == want.size();
     const double secs =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
