@@ -1,5 +1,5 @@
 # One ctest per test file; the tree mirrors sw/.
-add_library(eslam_test_support STATIC support/tum_data.cpp support/images.cpp)
+add_library(eslam_test_support STATIC support/tum_data.cpp support/images.cpp support/shell.cpp)
 target_include_directories(eslam_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/sw)
 target_link_libraries(eslam_test_support PUBLIC eslam_io eslam_model GTest::gtest)
 

@@ -25,11 +25,13 @@ namespace {
 constexpr const char* kHelp =
     "usage: eslam run --dataset DIR [--backend golden|rtl|fpga|opencv] [--descriptor rsbrief|orb]\n"
     "                 [--frames N] [--out FILE] [--settings FILE.yaml] [--no-pipeline]\n"
+    "                 [--ba-window K]\n"
     "\n"
     "Tracks the camera through the TUM RGB-D sequence in DIR (rgb.txt, depth.txt):\n"
     "feature extraction (FE) and matching (FM) by the front end, pose estimation\n"
     "(PE: PnP + RANSAC), pose optimisation (PO: Levenberg-Marquardt, Ceres) and,\n"
-    "on key frames, map updating (MU). FE and FM of the next frame run beside PE\n"
+    "on key frames, map updating (MU, with a local bundle adjustment of the last\n"
+    "key frames and their points). FE and FM of the next frame run beside PE\n"
     "and PO of this one (a second thread) unless --no-pipeline; the trajectory is\n"
     "the same either way.\n"
     "\n"
@@ -47,8 +49,11 @@ constexpr const char* kHelp =
     "                      when there is one, as `eslam synth` writes, else the TUM\n"
     "                      preset the folder name tells, e.g. freiburg1)\n"
     "  --no-pipeline       run the stages one after the other\n"
+    "  --ba-window K       key frames whose poses local BA refines (default 5;\n"
+    "                      0: no local BA)\n"
     "\n"
-    "Output: the trajectory in TUM format, one line per frame (T_w_c:\n"
+    "Output: the trajectory in TUM format, one line per frame (T_w_c, each frame\n"
+    "held to its reference key frame as local BA left it, as ORB-SLAM writes it:\n"
     "'timestamp tx ty tz qx qy qz qw'); progress, warnings and a table of mean\n"
     "milliseconds per stage for normal and key frames on standard error; with\n"
     "the rtl and fpga back ends also the accelerator's cycles per frame.\n";
@@ -102,6 +107,7 @@ int run_run(const std::vector<std::string>& words) {
                    {"out", true},
                    {"settings", true},
                    {"no-pipeline", false},
+                   {"ba-window", true},
                    {"help", false}});
   if (args.has("help")) {
     std::cout << kHelp;
@@ -117,6 +123,8 @@ int run_run(const std::vector<std::string>& words) {
     throw UsageError("the accelerator computes RS-BRIEF only: drop --descriptor orb");
   const int limit = args.get_int("frames", 0, 1, 1 << 30);
   const bool pipeline = !args.has("no-pipeline");
+  slam::TrackerConfig tracker;
+  tracker.bundle.window = args.get_int("ba-window", tracker.bundle.window, 0, 1000);
 
   const TumSequence sequence(dir);
   const std::string own_settings = dir + "/settings.yaml";
@@ -154,7 +162,7 @@ int run_run(const std::vector<std::string>& words) {
               << fps << " fps  ETA " << eta << " s   " << std::flush;
   };
   const slam::RunResult run =
-      slam::run_slam(source, *front_end, camera, slam::TrackerConfig{}, options);
+      slam::run_slam(source, *front_end, camera, tracker, options);
   std::cerr << "\n";
 
   std::vector<StampedPose> poses;

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "feature/feature.h"
@@ -27,10 +28,20 @@ struct MapPoint {
   int depth_observations = 1;  // key-frame depth readings p_w is the mean of
 };
 
+// One key frame's measurement of a map point: what local bundle adjustment
+// (local_bundle_adjuster.h) fits the point and the key frame's pose to.
+struct Observation {
+  uint64_t point_id = 0;  // MapPoint::id (ids outlive culling; indices do not)
+  Eigen::Vector2d uv = Eigen::Vector2d::Zero();  // undistorted level-0 pixel
+  double sigma_px = 1;
+  double depth_m = 0;  // 0 = no reading
+};
+
 struct KeyFrame {
   int frame_index = 0;
   Pose T_w_c = Pose::Identity();
   int points_created = 0;
+  std::vector<Observation> observations;
 };
 
 class Map {
@@ -43,7 +54,8 @@ class Map {
   uint64_t version() const { return version_; }
 
   void add_point(MapPoint p);
-  void add_keyframe(const KeyFrame& kf) { keyframes_.push_back(kf); }
+  void add_keyframe(KeyFrame kf) { keyframes_.push_back(std::move(kf)); }
+  std::vector<KeyFrame>& keyframes() { return keyframes_; }
   // Removes every point for which drop(point) is true, keeping the order of
   // the rest. Returns the number removed.
   template <typename Pred>

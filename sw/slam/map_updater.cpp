@@ -1,6 +1,7 @@
 #include "slam/map_updater.h"
 
 #include <stdexcept>
+#include <utility>
 
 namespace eslam::slam {
 
@@ -17,10 +18,17 @@ MapUpdateStats update_map(Map& map, const Frame& frame, const Pose& T_w_c,
     throw std::runtime_error("update_map: point indices for " + std::to_string(point_of.size()) +
                              " features but the frame has " + std::to_string(frame.size()));
   MapUpdateStats stats;
+  KeyFrame kf;
+  kf.frame_index = frame.index;
+  kf.T_w_c = T_w_c;
+  const auto observe = [&](uint64_t id, size_t i) {
+    kf.observations.push_back({id, frame.uv[i], frame.sigma_px[i], frame.depth_m[i]});
+  };
   std::vector<MapPoint>& points = map.points();
   for (size_t i = 0; i < frame.size(); ++i) {
     if (point_of[i] < 0) continue;
     MapPoint& p = points.at(static_cast<size_t>(point_of[i]));
+    observe(p.id, i);
     if (config.refresh_descriptors) p.descriptor = frame.features[i].descriptor;
     if (config.fuse_observations && frame.depth_m[i] > 0) {
       const double n = p.depth_observations;
@@ -40,13 +48,11 @@ MapUpdateStats update_map(Map& map, const Frame& frame, const Pose& T_w_c,
     p.created_frame = frame.index;
     p.last_matched_frame = frame.index;
     map.add_point(p);
+    observe(map.points().back().id, i);
     ++stats.added;
   }
-  KeyFrame kf;
-  kf.frame_index = frame.index;
-  kf.T_w_c = T_w_c;
   kf.points_created = stats.added;
-  map.add_keyframe(kf);
+  map.add_keyframe(std::move(kf));
   return stats;
 }
 

@@ -3,7 +3,9 @@
 // frame's features that have depth and no map point yet; and, for the
 // features matched to a point that have depth, the point moved to the mean of
 // its depth observations (fuse_observations). With refresh_descriptors a
-// matched point takes the key frame's descriptor (its latest look).
+// matched point takes the key frame's descriptor (its latest look). The key
+// frame joins the map with one Observation per matched or new point, for
+// local bundle adjustment (local_bundle_adjuster.h).
 #pragma once
 
 #include <vector>

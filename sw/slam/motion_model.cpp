@@ -6,6 +6,13 @@ namespace eslam::slam {
 
 void MotionModel::push(const Pose& T_c_w) { poses_.push_back(T_c_w); }
 
+void MotionModel::correct_last(const Pose& T_c_w) {
+  if (poses_.empty()) throw std::runtime_error("motion model: no pose to correct");
+  const Pose W = T_c_w.inverse() * poses_.back();  // T_w_c(new) T_c_w(old)
+  if (poses_.size() >= 2) poses_[poses_.size() - 2] = poses_[poses_.size() - 2] * W.inverse();
+  poses_.back() = T_c_w;
+}
+
 Pose MotionModel::velocity(size_t known_frames) const {
   if (known_frames > poses_.size())
     throw std::runtime_error("motion model: asked about " + std::to_string(known_frames) +

@@ -15,6 +15,10 @@ class MotionModel {
   // Appends the pose of the next frame (T_c_w).
   void push(const Pose& T_c_w);
   size_t known() const { return poses_.size(); }
+  // Replaces the last pose by T_c_w and moves the one before it by the same
+  // change of the camera in the world, so the velocity stays (for a key frame
+  // that local BA moved).
+  void correct_last(const Pose& T_c_w);
   // Prediction of frame `frame` from the poses of frames < known_frames only
   // (known_frames <= known()); nullopt when no pose is known. One known pose
   // predicts standing still.

@@ -65,12 +65,7 @@ OptimizerResult optimize_pose(const Pose& T_c_w_initial, const std::vector<Eigen
     }
     if (used < 3) break;
     problem.SetManifold(q.coeffs().data(), new ceres::EigenQuaternionManifold);
-    ceres::Solver::Options options;
-    options.linear_solver_type = ceres::DENSE_QR;
-    options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-    options.max_num_iterations = config.iterations;
-    options.num_threads = 1;
-    options.logging_type = ceres::SILENT;
+    const ceres::Solver::Options options = lm_options(config.iterations, ceres::DENSE_QR);
     ceres::Solver::Summary summary;
     ceres::Solve(options, &problem, &summary);
     q.normalize();

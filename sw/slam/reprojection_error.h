@@ -5,7 +5,9 @@
 // with pi(x, y, z) = (x / z, y / z). Parameters: q_c_w as 4 doubles in Eigen's
 // order (x, y, z, w; use ceres::EigenQuaternionManifold), then t_c_w (3).
 // DepthError adds, for a feature with a depth reading, the RGB-D camera's
-// measurement along the ray (same parameters).
+// measurement along the ray (same parameters). PointReprojectionError and
+// PointDepthError are the same residuals with the point g_w a third parameter
+// block (3 doubles), for bundle adjustment.
 #pragma once
 
 #include <ceres/ceres.h>
@@ -79,5 +81,78 @@ class DepthError {
   Eigen::Vector3d g_w_;
   double scale_;
 };
+
+// The residuals of ReprojectionError / DepthError at a camera point p_c.
+template <typename T>
+void reprojection_residual(const Eigen::Matrix<T, 3, 1>& p_c, const Eigen::Vector2d& c,
+                           double inv_sigma, const Intrinsics& K, T* residual) {
+  residual[0] = (T(c.x()) - (T(K.fx) * p_c.x() / p_c.z() + T(K.cx))) * T(inv_sigma);
+  residual[1] = (T(c.y()) - (T(K.fy) * p_c.y() / p_c.z() + T(K.cy))) * T(inv_sigma);
+}
+
+template <typename T>
+Eigen::Matrix<T, 3, 1> to_camera(const T* const q_c_w, const T* const t_c_w,
+                                 const T* const g_w) {
+  const Eigen::Map<const Eigen::Quaternion<T>> q(q_c_w);
+  const Eigen::Map<const Eigen::Matrix<T, 3, 1>> t(t_c_w);
+  const Eigen::Map<const Eigen::Matrix<T, 3, 1>> g(g_w);
+  return q * g + t;
+}
+
+class PointReprojectionError {
+ public:
+  PointReprojectionError(const Eigen::Vector2d& c, double sigma, const Intrinsics& K)
+      : c_(c), inv_sigma_(1.0 / sigma), K_(K) {}
+
+  template <typename T>
+  bool operator()(const T* const q_c_w, const T* const t_c_w, const T* const g_w,
+                  T* residual) const {
+    reprojection_residual(to_camera(q_c_w, t_c_w, g_w), c_, inv_sigma_, K_, residual);
+    return true;
+  }
+
+  static ceres::CostFunction* Create(const Eigen::Vector2d& c, double sigma, const Intrinsics& K) {
+    return new ceres::AutoDiffCostFunction<PointReprojectionError, 2, 4, 3, 3>(
+        new PointReprojectionError(c, sigma, K));
+  }
+
+ private:
+  Eigen::Vector2d c_;
+  double inv_sigma_;
+  Intrinsics K_;
+};
+
+class PointDepthError {
+ public:
+  PointDepthError(double z, double sigma, double fx_b) : inv_z_(1.0 / z), scale_(fx_b / sigma) {}
+
+  template <typename T>
+  bool operator()(const T* const q_c_w, const T* const t_c_w, const T* const g_w,
+                  T* residual) const {
+    residual[0] = (T(inv_z_) - T(1.0) / to_camera(q_c_w, t_c_w, g_w).z()) * T(scale_);
+    return true;
+  }
+
+  static ceres::CostFunction* Create(double z, double sigma, double fx_b) {
+    return new ceres::AutoDiffCostFunction<PointDepthError, 1, 4, 3, 3>(
+        new PointDepthError(z, sigma, fx_b));
+  }
+
+ private:
+  double inv_z_;
+  double scale_;
+};
+
+// The solver settings PO and local BA share: Levenberg-Marquardt, one thread,
+// silent, at most `iterations`, with the given linear solver.
+inline ceres::Solver::Options lm_options(int iterations, ceres::LinearSolverType solver) {
+  ceres::Solver::Options options;
+  options.linear_solver_type = solver;
+  options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  options.max_num_iterations = iterations;
+  options.num_threads = 1;
+  options.logging_type = ceres::SILENT;
+  return options;
+}
 
 }  // namespace eslam::slam

@@ -129,6 +129,11 @@ void map_update(Tracker& tracker, const Prepared& p, Tracked& t) {
   t.result.map_points = static_cast<int>(tracker.map().points().size());
 }
 
+// Every frame's pose from its reference key frame as local BA left it.
+void finish(const Tracker& tracker, RunResult& out) {
+  for (FrameResult& f : out.frames) f.T_w_c = tracker.refined_pose(f.index);
+}
+
 }  // namespace
 
 const char* stage_name(int stage) {
@@ -160,6 +165,7 @@ RunResult run_slam(FrameSource& source, FrontEnd& front_end, const Camera& camer
       map_update(tracker, p, t);
       report(std::move(t.result));
     }
+    finish(tracker, out);
     out.wall_s = wall.ms() / 1000.0;
     return out;
   }
@@ -210,6 +216,7 @@ RunResult run_slam(FrameSource& source, FrontEnd& front_end, const Camera& camer
       current_fm = std::move(got->second);
     }
   }
+  finish(tracker, out);
   out.wall_s = wall.ms() / 1000.0;
   return out;
 }

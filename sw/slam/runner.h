@@ -46,6 +46,8 @@ struct FrameResult {
   int index = 0;
   double timestamp = 0;
   std::string timestamp_text;
+  // In RunOptions::on_frame, the pose as tracked; in RunResult, the pose
+  // with the later corrections of local BA (Tracker::refined_pose).
   Pose T_w_c = Pose::Identity();
   TrackState state = TrackState::kLost;
   bool keyframe = false;

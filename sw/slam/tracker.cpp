@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "slam/local_bundle_adjuster.h"
 #include "slam/map_updater.h"
 #include "slam/pose_estimator.h"
 #include "slam/pose_optimizer.h"
@@ -173,7 +174,10 @@ bool Tracker::commit(const Frame& frame, const Estimate& e) {
   if (key) {
     last_keyframe_ = frame.index;
     T_w_kf_ = T_w_c;
+    keyframe_poses_.push_back(T_w_c);
   }
+  reference_keyframe_.push_back(static_cast<int>(keyframe_poses_.size()) - 1);
+  T_kf_c_.push_back(keyframe_poses_.empty() ? T_w_c : keyframe_poses_.back().inverse() * T_w_c);
   return key;
 }
 
@@ -182,13 +186,33 @@ double Tracker::update_map(const Frame& frame, const Estimate& e) {
   if (e.state == TrackState::kInitialised) {
     map_.clear();
     restart_map_ = false;
+    map_keyframes_offset_ = keyframe_poses_.size() - 1;  // this frame's is the map's first
   }
   std::vector<int> point_of(frame.size(), -1);
   for (size_t m = 0; m < e.matches.matches.size(); ++m)
     if (e.inlier[m])
       point_of[static_cast<size_t>(e.matches.matches[m].feature)] = e.matches.matches[m].point;
   eslam::slam::update_map(map_, frame, e.T_c_w.inverse(), point_of, camera_, config_.map);
+  const LocalBundleStats ba = adjust_local_map(map_, camera_, config_.bundle);
+  if (ba.keyframes == 0) return mu.ms();
+  const std::vector<KeyFrame>& kfs = map_.keyframes();
+  if (map_keyframes_offset_ + kfs.size() != keyframe_poses_.size())
+    throw std::runtime_error("update_map: the map has " + std::to_string(kfs.size()) +
+                             " key frames, the tracker expected " +
+                             std::to_string(keyframe_poses_.size() - map_keyframes_offset_));
+  for (size_t j = 0; j < kfs.size(); ++j) keyframe_poses_[map_keyframes_offset_ + j] = kfs[j].T_w_c;
+  T_w_kf_ = kfs.back().T_w_c;
+  motion_.correct_last(T_w_kf_.inverse());
   return mu.ms();
+}
+
+Pose Tracker::refined_pose(int index) const {
+  if (index < 0 || index >= frames())
+    throw std::runtime_error("refined_pose: frame " + std::to_string(index) + " of " +
+                             std::to_string(frames()) + " committed");
+  const int kf = reference_keyframe_[static_cast<size_t>(index)];
+  const Pose& T_kf_c = T_kf_c_[static_cast<size_t>(index)];
+  return kf < 0 ? T_kf_c : keyframe_poses_[static_cast<size_t>(kf)] * T_kf_c;
 }
 
 }  // namespace eslam::slam

@@ -8,7 +8,9 @@
 //     frame (so FM(k + 1) can start before PE/PO of frame k end), and over the
 //     poses of frames <= k when frame k is a key frame (FM waits for MU, as in
 //     the paper's Fig. 9);
-//   * the map's structure changes in update_map() only, and between frames;
+//   * the map changes in update_map() only (MU: new points, culling, then
+//     local bundle adjustment of the last key frames and their points), and
+//     between frames;
 //   * estimate() reads; commit() is the only writer of counters and poses.
 //
 // estimate() is PE then PO, and PO is refined once: the map points are
@@ -73,8 +75,15 @@ class Tracker {
   Estimate estimate(const Frame& frame, const MatchSet& fm) const;
   // Records the frame's pose and counters; returns whether it is a key frame.
   bool commit(const Frame& frame, const Estimate& estimate);
-  // MU for a frame commit() called a key frame. Returns the elapsed ms.
+  // MU for a frame commit() called a key frame (map updating, then local
+  // bundle adjustment). Returns the elapsed ms.
   double update_map(const Frame& frame, const Estimate& estimate);
+
+  // The pose of committed frame `index` as the map now has it: every frame is
+  // held relative to its reference key frame (the last key frame at or before
+  // it), so the corrections local BA made to key frames after the frame was
+  // tracked carry over to it (as ORB-SLAM writes its trajectories). T_w_c.
+  Pose refined_pose(int index) const;
 
  private:
   bool track_with(const Frame& frame, const MatchSet& matches, Estimate& out) const;
@@ -93,6 +102,15 @@ class Tracker {
   Pose T_w_kf_ = Pose::Identity();
   int lost_in_a_row_ = 0;
   bool restart_map_ = false;
+  // Every key frame so far (the map's and those of maps restarted since), in
+  // order: T_w_c, updated by local BA; the map's key frame j is number
+  // map_keyframes_offset_ + j.
+  std::vector<Pose> keyframe_poses_;
+  size_t map_keyframes_offset_ = 0;
+  // Per committed frame: its reference key frame (index into keyframe_poses_,
+  // -1 before the first) and its pose relative to it, T_kf_c.
+  std::vector<int> reference_keyframe_;
+  std::vector<Pose> T_kf_c_;
 };
 
 }  // namespace eslam::slam

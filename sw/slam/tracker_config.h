@@ -3,6 +3,7 @@
 #pragma once
 
 #include "slam/keyframe_policy.h"
+#include "slam/local_bundle_adjuster.h"
 #include "slam/local_map_matcher.h"
 #include "slam/map_updater.h"
 #include "slam/pose_estimator.h"
@@ -21,6 +22,7 @@ struct TrackerConfig {
   OptimizerConfig coarse_optimizer{2, 6};
   KeyFrameConfig keyframe;
   MapUpdateConfig map;
+  LocalBundleConfig bundle;  // local BA at the end of MU
   double min_depth_m = 0.1;  // depth readings outside [min, max] are ignored
   double max_depth_m = 4.0;
   int min_tracked = 20;       // PO inliers for a frame to count as tracked

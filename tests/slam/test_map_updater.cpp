@@ -65,6 +65,15 @@ TEST(MapUpdater, NewPointsFromDepthOnlyForUnmatchedFeatures) {
   EXPECT_EQ(p.last_matched_frame, 5);
   ASSERT_EQ(map.keyframes().size(), 1u);
   EXPECT_EQ(map.keyframes()[0].frame_index, 5);
+  // The key frame observes the matched point and the new one, not feature 2.
+  const std::vector<Observation>& obs = map.keyframes()[0].observations;
+  ASSERT_EQ(obs.size(), 2u);
+  EXPECT_EQ(obs[0].point_id, map.points()[0].id);
+  EXPECT_EQ(obs[0].uv, f.uv[1]);
+  EXPECT_EQ(obs[0].depth_m, 1.0);
+  EXPECT_EQ(obs[1].point_id, map.points()[1].id);
+  EXPECT_EQ(obs[1].uv, f.uv[0]);
+  EXPECT_EQ(obs[1].depth_m, 2.0);
 }
 
 TEST(MapUpdater, MatchedPointsMoveToTheMeanOfTheirDepthObservations) {

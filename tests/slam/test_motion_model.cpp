@@ -37,6 +37,22 @@ TEST(MotionModel, ConstantVelocityIsExtrapolatedExactly) {
   EXPECT_TRUE(m.velocity(4).isApprox(V, 1e-9));
 }
 
+TEST(MotionModel, CorrectingTheLastPoseKeepsTheVelocity) {
+  const Pose V = test::make_pose(0.05, {0.2, 1, 0.1}, {0.01, -0.02, 0.03});
+  const Pose T0 = test::make_pose(0.3, {1, 1, 0}, {1, 2, 3});
+  MotionModel m;
+  m.push(T0);
+  m.push(V * T0);
+  // Local BA moved the last camera by W in the world: T_c_w' = T_c_w W^-1.
+  const Pose W = test::make_pose(0.02, {0, 0, 1}, {0.05, 0, 0});
+  const Pose corrected = V * T0 * W.inverse();
+  m.correct_last(corrected);
+  EXPECT_TRUE(m.velocity(2).isApprox(V, 1e-9));
+  EXPECT_TRUE(m.predict(2, 2)->isApprox(V * corrected, 1e-9));
+  MotionModel empty;
+  EXPECT_THROW(empty.correct_last(T0), std::runtime_error);
+}
+
 TEST(MotionModel, AskingBeyondTheKnownPosesThrows) {
   MotionModel m;
   m.push(Pose::Identity());

@@ -10,13 +10,17 @@
 namespace eslam::slam {
 namespace {
 
-RunResult run(const TumSequence& seq, size_t frames, bool pipeline, const std::string& backend) {
+RunResult run(const TumSequence& seq, size_t frames, bool pipeline, const std::string& backend,
+              const TrackerConfig& config = TrackerConfig{},
+              std::vector<FrameResult>* as_tracked = nullptr) {
   const Camera cam = camera_for_sequence(seq);
   TumFrameSource source(seq, cam, frames);
   const std::unique_ptr<FrontEnd> fe = make_front_end(backend, ExtractorConfig{});
   RunOptions options;
   options.pipeline = pipeline;
-  return run_slam(source, *fe, cam, TrackerConfig{}, options);
+  if (as_tracked)
+    options.on_frame = [&](const FrameResult& f, size_t, size_t) { as_tracked->push_back(f); };
+  return run_slam(source, *fe, cam, config, options);
 }
 
 void expect_identical(const RunResult& a, const RunResult& b) {
@@ -50,6 +54,43 @@ TEST(Runner, PipelineAndSequentialGiveTheSameTrajectory) {
 TEST(Runner, OpenCvBackEndPipelineAndSequentialAgreeToo) {
   ESLAM_REQUIRE_SEQUENCE(seq, test::kRpy);
   expect_identical(run(*seq, 25, true, "opencv"), run(*seq, 25, false, "opencv"));
+}
+
+// Local BA moves key frames after the frames that follow them were tracked;
+// the trajectory carries each key frame's correction over to its frames.
+TEST(Runner, FramesFollowTheCorrectionsOfTheirKeyFrame) {
+  ESLAM_REQUIRE_SEQUENCE(seq, test::kRpy);
+  std::vector<FrameResult> tracked;
+  const RunResult result = run(*seq, 40, false, "golden", TrackerConfig{}, &tracked);
+  ASSERT_EQ(tracked.size(), result.frames.size());
+  Pose correction = Pose::Identity();  // of the frames since the last key frame
+  bool have_correction = false;
+  int corrected = 0, checked = 0;
+  for (size_t i = 0; i < tracked.size(); ++i) {
+    if (tracked[i].keyframe) {
+      have_correction = false;
+      continue;
+    }
+    const Pose c = result.frames[i].T_w_c * tracked[i].T_w_c.inverse();
+    if (!have_correction) {
+      correction = c;
+      have_correction = true;
+      corrected += c.isApprox(Pose::Identity(), 1e-9) ? 0 : 1;
+      continue;
+    }
+    EXPECT_TRUE(c.isApprox(correction, 1e-9)) << "frame " << i;
+    ++checked;
+  }
+  EXPECT_GT(corrected, 2);
+  EXPECT_GT(checked, 10);
+
+  // Without local BA the trajectory is the tracked poses.
+  TrackerConfig no_ba;
+  no_ba.bundle.window = 0;
+  tracked.clear();
+  const RunResult plain = run(*seq, 20, false, "golden", no_ba, &tracked);
+  for (size_t i = 0; i < tracked.size(); ++i)
+    EXPECT_TRUE(plain.frames[i].T_w_c.isApprox(tracked[i].T_w_c, 1e-12)) << "frame " << i;
 }
 
 // Synthetic source: a blank frame has no features, and the run goes on.

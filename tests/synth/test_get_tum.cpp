@@ -3,15 +3,15 @@
 // local archive served through file:// goes through the whole download, check
 // and unpack path (TUM_BASE_URL replaces the server).
 #include <gtest/gtest.h>
-#include <sys/wait.h>
+
 #include <unistd.h>
 
-#include <array>
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
+
+#include "support/shell.h"
 
 namespace {
 
@@ -19,22 +19,9 @@ namespace fs = std::filesystem;
 
 const std::string kScript = std::string(ESLAM_SOURCE_DIR) + "/scripts/get-tum.sh";
 
-struct ScriptRun {
-  int status = -1;
-  std::string out;  // standard output and error
-};
+using eslam::test::ScriptRun;
 
-ScriptRun run(const std::string& command) {
-  ScriptRun r;
-  FILE* p = ::popen((command + " 2>&1").c_str(), "r");
-  if (p == nullptr) return r;
-  std::array<char, 4096> buf{};
-  size_t n = 0;
-  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int status = ::pclose(p);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+ScriptRun run(const std::string& command) { return eslam::test::run_shell(command); }
 
 TEST(GetTum, DryRunNamesTheOfficialUrlAndDestination) {
   const std::string url =

@@ -4,10 +4,8 @@
 // fails with a message for a malformed file. Needs /usr/bin/python3 with
 // matplotlib (python3-matplotlib): skipped without it, failed under CI.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -21,6 +19,7 @@
 #include "synth/scene.h"
 #include "synth/trajectory.h"
 #include "synth/writer.h"
+#include "support/shell.h"
 
 namespace eslam {
 namespace {
@@ -29,22 +28,9 @@ namespace fs = std::filesystem;
 
 const std::string kScript = std::string(ESLAM_SOURCE_DIR) + "/scripts/plot_trajectory.py";
 
-struct ScriptRun {
-  int status = -1;
-  std::string out;
-};
+using eslam::test::ScriptRun;
 
-ScriptRun run(const std::string& command) {
-  ScriptRun r;
-  FILE* p = ::popen((command + " 2>&1").c_str(), "r");
-  if (p == nullptr) return r;
-  std::array<char, 4096> buf{};
-  size_t n = 0;
-  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int status = ::pclose(p);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+ScriptRun run(const std::string& command) { return eslam::test::run_shell(command); }
 
 class PlotTrajectory : public ::testing::Test {
  protected:

@@ -1,0 +1,44 @@
+// Local bundle adjustment, the last step of MU (ORB-SLAM's local BA, with the
+// RGB-D depth term of PO): right after a key frame joins the map, the poses of
+// the `window` most recent key frames and the map points they observe are
+// refined together by Levenberg-Marquardt on the reprojection error of every
+// key-frame observation (map.h: Observation) plus, where the key frame had a
+// depth reading, the virtual-disparity term of DepthError, under a Huber
+// loss. Older key frames that observe those points take part with their poses
+// held; when the window reaches back to the map's first key frame, that one is
+// held (it fixes the gauge). Points observed by fewer than min_observations
+// key frames of the problem stay as they are. After the solve, observations
+// whose whitened squared error is above the chi2 threshold (as PO's) are
+// removed from their key frames, so the next adjustment does not see them.
+//
+// Cost: one Ceres solve with a Schur complement on the window's poses (a
+// DENSE_SCHUR system of 6 x window unknowns), `iterations` at most.
+#pragma once
+
+#include "camera/camera.h"
+#include "slam/map.h"
+
+namespace eslam::slam {
+
+struct LocalBundleConfig {
+  int window = 5;  // key frames whose poses move; 0 turns local BA off
+  int rounds = 2;  // solves; each after the first leaves the last one's outliers out
+  int iterations = 10;  // LM iterations per round
+  int min_observations = 2;
+  double huber_delta = 2.4477;  // sqrt(5.991), in sigmas
+  double chi2_threshold = 5.991;
+  double chi2_threshold_depth = 7.815;
+  double depth_baseline_m = 0.08;  // as OptimizerConfig; 0: reprojection only
+};
+
+struct LocalBundleStats {
+  int keyframes = 0;        // poses refined
+  int fixed_keyframes = 0;  // poses held
+  int points = 0;
+  int observations = 0;  // reprojection residuals
+  int outliers = 0;      // observations removed afterwards
+};
+
+LocalBundleStats adjust_local_map(Map& map, const Camera& camera, const LocalBundleConfig& config);
+
+}  // namespace eslam::slam

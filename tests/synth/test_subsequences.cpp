@@ -1,0 +1,93 @@
+// scripts/subsequences.sh on a small made-up sequence: the six variants have
+// the frames their names say, link the images and ground truth instead of
+// copying them, keep the sequence's name (so the camera is still known), and
+// bad folders stop with a message.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "support/shell.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kScript = std::string(ESLAM_SOURCE_DIR) + "/scripts/subsequences.sh";
+
+using eslam::test::ScriptRun;
+
+ScriptRun run(const std::string& command) { return eslam::test::run_shell(command); }
+
+std::vector<std::string> frames_of(const fs::path& rgb_txt) {
+  std::vector<std::string> out;
+  std::ifstream in(rgb_txt);
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty() && line[0] != '#') out.push_back(line.substr(0, line.find(' ')));
+  return out;
+}
+
+class Subsequences : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = fs::temp_directory_path() / ("eslam_test_subsequences_" + std::to_string(::getpid()));
+    fs::remove_all(root_);
+    seq_ = root_ / "rgbd_dataset_freiburg1_tiny";
+    fs::create_directories(seq_ / "rgb");
+    fs::create_directories(seq_ / "depth");
+    std::ofstream rgb(seq_ / "rgb.txt");
+    rgb << "# color images\n# file: 'tiny.bag'\n# timestamp filename\n";
+    for (int i = 0; i < 200; ++i) rgb << 100 + i << ".0 rgb/" << 100 + i << ".0.png\n";
+    std::ofstream(seq_ / "depth.txt") << "# depth\n100.0 depth/100.0.png\n";
+    std::ofstream(seq_ / "groundtruth.txt") << "# gt\n100.0 0 0 0 0 0 0 1\n";
+  }
+  void TearDown() override { fs::remove_all(root_); }
+
+  fs::path root_, seq_;
+};
+
+TEST_F(Subsequences, VariantsHaveTheirFramesAndLinkTheRest) {
+  const ScriptRun r = run("bash " + kScript + " " + seq_.string() + " " + (root_ / "out").string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  const std::map<std::string, std::pair<size_t, std::string>> expected = {
+      {"even", {100, "100.0"}},  {"odd", {100, "101.0"}},    {"from25", {175, "125.0"}},
+      {"from50", {150, "150.0"}}, {"from100", {100, "200.0"}}, {"to150", {150, "100.0"}}};
+  for (const auto& [v, want] : expected) {
+    SCOPED_TRACE(v);
+    const fs::path d = root_ / "out" / ("rgbd_dataset_freiburg1_tiny_" + v);
+    const std::vector<std::string> frames = frames_of(d / "rgb.txt");
+    ASSERT_EQ(frames.size(), want.first);
+    EXPECT_EQ(frames.front(), want.second);
+    for (const char* link : {"rgb", "depth", "depth.txt", "groundtruth.txt"})
+      EXPECT_TRUE(fs::is_symlink(d / link)) << link;
+    EXPECT_EQ(fs::canonical(d / "groundtruth.txt"), fs::canonical(seq_ / "groundtruth.txt"));
+    std::ifstream in(d / "rgb.txt");
+    std::string first;
+    std::getline(in, first);
+    EXPECT_EQ(first, "# color images");  // the header is kept
+  }
+  const std::vector<std::string> odd =
+      frames_of(root_ / "out" / "rgbd_dataset_freiburg1_tiny_odd" / "rgb.txt");
+  EXPECT_EQ(odd[1], "103.0");
+}
+
+TEST_F(Subsequences, BadFoldersStopWithAMessage) {
+  ScriptRun r = run("bash " + kScript + " " + (root_ / "none").string() + " " +
+                    (root_ / "out").string());
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.out.find("no such folder"), std::string::npos) << r.out;
+  fs::remove(seq_ / "groundtruth.txt");
+  r = run("bash " + kScript + " " + seq_.string() + " " + (root_ / "out").string());
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.out.find("has no groundtruth.txt"), std::string::npos) << r.out;
+  r = run("bash " + kScript + " " + seq_.string());
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.out.find("usage"), std::string::npos) << r.out;
+}
+
+}  // namespace
