@@ -27,7 +27,7 @@ help:
 	@echo "make setup    install every dependency from Debian packages (apt-get)"
 	@echo "make          build the CLI at $(BUILD)/eslam (and tests, tools)"
 	@echo "make test     build, then run every test through ctest"
-	@echo "make test-asan  the same tests built with ASan + UBSan in $(ASAN_BUILD)/ (ASAN_RTL_FRAMES=n: fewer RTL frames)"
+	@echo "make test-asan  the same tests built with ASan + UBSan in $(ASAN_BUILD)/ (ASAN_RTL_FRAMES, ASAN_RTL_SLAM_FRAMES: fewer RTL frames)"
 	@echo "make fuzz     libFuzzer on every file parser, FUZZ_SECONDS (default $(FUZZ_SECONDS)) each, in $(FUZZ_BUILD)/"
 	@echo "make demo     SLAM with the verilated accelerator: real fr1/rpy frames, else a synthetic sequence; ATE, plots"
 	@echo "make lint     verilator --lint-only -Wall and yosys read on rtl/"
@@ -61,10 +61,14 @@ test: build
 # AddressSanitizer + UndefinedBehaviorSanitizer build of everything (the
 # verilated models too), every test through ctest (docs/reliability.md).
 # ASAN_RTL_FRAMES sets the frames per sequence and seed of the RTL-vs-golden
-# test (empty: its own 3); under CI=true it is CI_ASAN_RTL_FRAMES.
+# test (empty: its own 3), ASAN_RTL_SLAM_FRAMES the frames of the rtl-SLAM
+# test (empty: its own 30); under CI=true they are CI_ASAN_RTL_FRAMES and
+# CI_ASAN_RTL_SLAM_FRAMES, to keep CI within its time.
 ASAN_BUILD ?= build-asan
 CI_ASAN_RTL_FRAMES := 2
+CI_ASAN_RTL_SLAM_FRAMES := 8
 ASAN_RTL_FRAMES ?= $(if $(filter true,$(CI)),$(CI_ASAN_RTL_FRAMES))
+ASAN_RTL_SLAM_FRAMES ?= $(if $(filter true,$(CI)),$(CI_ASAN_RTL_SLAM_FRAMES))
 test-asan:
 	@command -v cmake >/dev/null || { echo "cmake not found: run 'make setup' first"; exit 1; }
 	cmake -S . -B $(ASAN_BUILD) -DESLAM_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
@@ -72,7 +76,9 @@ test-asan:
 	cmake --build $(ASAN_BUILD) -j $(JOBS)
 	cd $(ASAN_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 \
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-	  $(if $(ASAN_RTL_FRAMES),ESLAM_RTL_FRAMES=$(ASAN_RTL_FRAMES)) ctest --output-on-failure -j $(JOBS)
+	  $(if $(ASAN_RTL_FRAMES),ESLAM_RTL_FRAMES=$(ASAN_RTL_FRAMES)) \
+	  $(if $(ASAN_RTL_SLAM_FRAMES),ESLAM_RTL_SLAM_FRAMES=$(ASAN_RTL_SLAM_FRAMES)) \
+	  ctest --output-on-failure -j $(JOBS)
 
 # libFuzzer on every file parser (fuzz/entries.h), FUZZ_SECONDS each, seeds
 # from fuzz/corpus/NAME and tests/fuzz_regressions/NAME, the dictionary

@@ -3,6 +3,19 @@
 find_package(verilator REQUIRED HINTS /usr/share/verilator)
 
 file(GLOB ESLAM_RTL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+
+# Verilator's runtime, compiled once for all the unit tests (verilate() would
+# compile it into each, about 7 s of CPU apiece): none of them traces or
+# covers, so one build with those features off fits every model.
+find_package(Threads REQUIRED)
+add_library(eslam_verilated_runtime STATIC
+  ${VERILATOR_ROOT}/include/verilated.cpp ${VERILATOR_ROOT}/include/verilated_threads.cpp)
+target_include_directories(eslam_verilated_runtime SYSTEM PUBLIC
+  ${VERILATOR_ROOT}/include ${VERILATOR_ROOT}/include/vltstd)
+target_compile_definitions(eslam_verilated_runtime PUBLIC
+  VM_COVERAGE=0 VM_SC=0 VM_TRACE=0 VM_TRACE_VCD=0 VM_TRACE_FST=0)
+target_compile_options(eslam_verilated_runtime PRIVATE -w)
+target_link_libraries(eslam_verilated_runtime PUBLIC Threads::Threads)
 # Verilator gets the package and the tested module; the modules it
 # instantiates are found by name in rtl/ (-y), so no other file is parsed.
 # test_MODULE.cpp tests eslam_MODULE with its default parameters;
@@ -26,6 +39,10 @@ foreach(f ${ESLAM_RTL_TESTS})
     SOURCES ${CMAKE_SOURCE_DIR}/rtl/eslam_pkg.sv ${CMAKE_SOURCE_DIR}/rtl/${module}.sv
     TOP_MODULE ${module} PREFIX V${module}
     VERILATOR_ARGS --assert -O2 -y ${CMAKE_SOURCE_DIR}/rtl ${params})  # lint (-Wall) is `make lint`'s job
+  get_target_property(sources ${name} SOURCES)
+  list(FILTER sources EXCLUDE REGEX "^${VERILATOR_ROOT}/include/")
+  set_property(TARGET ${name} PROPERTY SOURCES ${sources})
+  target_link_libraries(${name} PRIVATE eslam_verilated_runtime)
   # Verilator's own runtime is not -Wall -Wextra clean; keep our warnings for our code.
   target_include_directories(${name} SYSTEM PRIVATE ${VERILATOR_ROOT}/include)
   target_compile_options(${name} PRIVATE -Wno-unused-parameter -Wno-format -Wno-pedantic)

@@ -1,7 +1,12 @@
 // The SLAM with the verilated accelerator as its front end (`eslam run
 // --backend rtl`) gives exactly the golden back end's trajectory on the first
 // 30 real fr1/rpy frames, pipelined, and reports the accelerator's cycles.
+// $ESLAM_RTL_SLAM_FRAMES sets another count (the sanitizer pass in CI uses
+// fewer; docs/reliability.md).
 #include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <string>
 
 #include "sim/rtl_front_end.h"
 #include "slam/front_end.h"
@@ -12,23 +17,30 @@
 namespace eslam::slam {
 namespace {
 
-TEST(RtlSlam, TrajectoryEqualsTheGoldenBackEndOn30RealFrames) {
+size_t frame_count() {
+  const char* env = std::getenv("ESLAM_RTL_SLAM_FRAMES");
+  const long n = env ? std::strtol(env, nullptr, 10) : 30;
+  return n >= 2 ? static_cast<size_t>(n) : 30;
+}
+
+TEST(RtlSlam, TrajectoryEqualsTheGoldenBackEndOnRealFrames) {
   ESLAM_REQUIRE_SEQUENCE(seq, test::kRpy);
+  const size_t n = frame_count();
   const Camera cam = camera_for_sequence(*seq);
   const ExtractorConfig extractor;
-  TumFrameSource golden_source(*seq, cam, 30);
+  TumFrameSource golden_source(*seq, cam, n);
   const std::unique_ptr<FrontEnd> golden = make_front_end("golden", extractor);
   const RunResult want = run_slam(golden_source, *golden, cam, TrackerConfig{}, RunOptions{});
 
   sim::RtlOptions options;
   options.stall = 0.1;
   sim::RtlFrontEnd rtl(extractor, options);
-  TumFrameSource rtl_source(*seq, cam, 30);
+  TumFrameSource rtl_source(*seq, cam, n);
   const RunResult got = run_slam(rtl_source, rtl, cam, TrackerConfig{}, RunOptions{});
 
-  ASSERT_EQ(got.frames.size(), 30u);
-  ASSERT_EQ(want.frames.size(), 30u);
-  for (size_t i = 0; i < 30; ++i) {
+  ASSERT_EQ(got.frames.size(), n);
+  ASSERT_EQ(want.frames.size(), n);
+  for (size_t i = 0; i < n; ++i) {
     EXPECT_EQ(got.frames[i].state, want.frames[i].state) << "frame " << i;
     EXPECT_EQ(got.frames[i].keyframe, want.frames[i].keyframe) << "frame " << i;
     EXPECT_EQ(got.frames[i].inliers, want.frames[i].inliers) << "frame " << i;
@@ -36,7 +48,7 @@ TEST(RtlSlam, TrajectoryEqualsTheGoldenBackEndOn30RealFrames) {
         << "frame " << i << ": poses differ";
   }
   const CycleTotals cycles = rtl.cycle_totals();
-  EXPECT_EQ(cycles.fe_calls, 30u);
+  EXPECT_EQ(cycles.fe_calls, n);
   EXPECT_GT(cycles.fm_calls, 0u);
   EXPECT_GT(cycles.fe_cycles / cycles.fe_calls, 700'000u);
   EXPECT_LT(cycles.fe_cycles / cycles.fe_calls, 900'000u);
