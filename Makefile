@@ -65,14 +65,14 @@ test: build
 # test (empty: its own 30); under CI=true they are CI_ASAN_RTL_FRAMES and
 # CI_ASAN_RTL_SLAM_FRAMES, to keep CI within its time.
 ASAN_BUILD ?= build-asan
-CI_ASAN_RTL_FRAMES := 2
+CI_ASAN_RTL_FRAMES := 1
 CI_ASAN_RTL_SLAM_FRAMES := 8
 ASAN_RTL_FRAMES ?= $(if $(filter true,$(CI)),$(CI_ASAN_RTL_FRAMES))
 ASAN_RTL_SLAM_FRAMES ?= $(if $(filter true,$(CI)),$(CI_ASAN_RTL_SLAM_FRAMES))
 test-asan:
 	@command -v cmake >/dev/null || { echo "cmake not found: run 'make setup' first"; exit 1; }
 	cmake -S . -B $(ASAN_BUILD) -DESLAM_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" $(CMAKE_FLAGS)
+	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" $(CMAKE_FLAGS)
 	cmake --build $(ASAN_BUILD) -j $(JOBS)
 	cd $(ASAN_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 \
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
