@@ -5,14 +5,17 @@
 // key-frame observation (map.h: Observation) plus, where the key frame had a
 // depth reading, the virtual-disparity term of DepthError, under a Huber
 // loss. Older key frames that observe those points take part with their poses
-// held; when the window reaches back to the map's first key frame, that one is
-// held (it fixes the gauge). Points observed by fewer than min_observations
-// key frames of the problem stay as they are. After the solve, observations
-// whose whitened squared error is above the chi2 threshold (as PO's) are
-// removed from their key frames, so the next adjustment does not see them.
+// held; when none does (the map is no longer than the window), the oldest key
+// frame of the window is held (it fixes the gauge). Points observed by fewer
+// than min_observations key frames of the problem stay as they are. After each
+// solve, observations whose whitened squared error is above the chi2 threshold
+// (as PO's) are left out of the next (as ORB-SLAM's two-pass local BA), and in
+// the end removed from their key frames, so later adjustments do not see them.
 //
-// Cost: one Ceres solve with a Schur complement on the window's poses (a
-// DENSE_SCHUR system of 6 x window unknowns), `iterations` at most.
+// Cost: up to `rounds` Ceres solves (a round is skipped when the last one
+// found no new outlier) of `iterations` at most, each with a Schur complement
+// on the window's poses (DENSE_SCHUR, 6 x window unknowns). On fr1/rpy about
+// 10 ms a key frame (docs/performance.md).
 #pragma once
 
 #include "camera/camera.h"
