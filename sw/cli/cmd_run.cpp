@@ -165,16 +165,7 @@ int run_run(const std::vector<std::string>& words) {
       slam::run_slam(source, *front_end, camera, tracker, options);
   std::cerr << "\n";
 
-  std::vector<StampedPose> poses;
-  poses.reserve(run.frames.size());
-  for (const slam::FrameResult& f : run.frames) {
-    StampedPose p;
-    p.timestamp = f.timestamp;
-    p.timestamp_text = f.timestamp_text;
-    p.t = f.T_w_c.translation();
-    p.q = Eigen::Quaterniond(f.T_w_c.rotation()).normalized();
-    poses.push_back(p);
-  }
+  const std::vector<StampedPose> poses = slam::trajectory_of(run);
   if (args.get("out")) {
     write_trajectory(*args.get("out"), poses);
   } else {

@@ -32,14 +32,7 @@ int hamming_distance(const Descriptor& a, const Descriptor& b) {
 MatchResult match_one(const Descriptor& query, const std::vector<Descriptor>& map) {
   MatchResult r;
   for (size_t j = 0; j < map.size(); ++j) {
-    const uint16_t d = static_cast<uint16_t>(hamming_distance(query, map[j]));
-    if (d < r.best_distance) {
-      r.second_distance = r.best_distance;
-      r.best_distance = d;
-      r.best_index = static_cast<uint32_t>(j);
-    } else if (d < r.second_distance) {
-      r.second_distance = d;
-    }
+    offer(r, static_cast<uint16_t>(hamming_distance(query, map[j])), static_cast<uint32_t>(j));
   }
   return r;
 }

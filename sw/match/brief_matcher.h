@@ -29,6 +29,18 @@ struct MatchResult {
   }
 };
 
+// Offers map entry `index` at distance d to r: the matcher's comparator (a
+// strictly smaller distance wins, so the lower index wins ties).
+inline void offer(MatchResult& r, uint16_t d, uint32_t index) {
+  if (d < r.best_distance) {
+    r.second_distance = r.best_distance;
+    r.best_distance = d;
+    r.best_index = index;
+  } else if (d < r.second_distance) {
+    r.second_distance = d;
+  }
+}
+
 int hamming_distance(const Descriptor& a, const Descriptor& b);
 
 MatchResult match_one(const Descriptor& query, const std::vector<Descriptor>& map);

@@ -62,16 +62,8 @@ std::vector<MatchResult> OpenCvFrontEnd::match(const std::vector<Descriptor>& qu
   for (int i = 0; i < dist.rows; ++i) {
     const int* row = dist.ptr<int>(i);
     MatchResult& r = out[static_cast<size_t>(i)];
-    for (int j = 0; j < dist.cols; ++j) {
-      const auto d = static_cast<uint16_t>(row[j]);
-      if (d < r.best_distance) {
-        r.second_distance = r.best_distance;
-        r.best_distance = d;
-        r.best_index = static_cast<uint32_t>(j);
-      } else if (d < r.second_distance) {
-        r.second_distance = d;
-      }
-    }
+    for (int j = 0; j < dist.cols; ++j)
+      offer(r, static_cast<uint16_t>(row[j]), static_cast<uint32_t>(j));
   }
   return out;
 }

@@ -221,6 +221,20 @@ RunResult run_slam(FrameSource& source, FrontEnd& front_end, const Camera& camer
   return out;
 }
 
+std::vector<StampedPose> trajectory_of(const RunResult& run) {
+  std::vector<StampedPose> out;
+  out.reserve(run.frames.size());
+  for (const FrameResult& f : run.frames) {
+    StampedPose p;
+    p.timestamp = f.timestamp;
+    p.timestamp_text = f.timestamp_text;
+    p.t = f.T_w_c.translation();
+    p.q = Eigen::Quaterniond(f.T_w_c.rotation()).normalized();
+    out.push_back(p);
+  }
+  return out;
+}
+
 StageSummary summarize(const std::vector<FrameResult>& frames, bool keyframes) {
   StageSummary s;
   for (const FrameResult& f : frames) {

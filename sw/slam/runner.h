@@ -16,6 +16,7 @@
 
 #include "camera/camera.h"
 #include "common/image.h"
+#include "eval/trajectory.h"
 #include "slam/front_end.h"
 #include "slam/tracker.h"
 #include "slam/tracker_config.h"
@@ -73,6 +74,9 @@ struct RunResult {
 
 RunResult run_slam(FrameSource& source, FrontEnd& front_end, const Camera& camera,
                    const TrackerConfig& config, const RunOptions& options);
+
+// The run's trajectory as TUM poses (T_w_c, one per frame, in order).
+std::vector<StampedPose> trajectory_of(const RunResult& run);
 
 // Mean milliseconds per stage and the frame count, for normal or key frames.
 struct StageSummary {

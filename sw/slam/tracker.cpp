@@ -165,7 +165,7 @@ bool Tracker::commit(const Frame& frame, const Estimate& e) {
     lost_in_a_row_ = 0;
     KeyFrameInputs in;
     in.T_w_c = T_w_c;
-    in.T_w_kf = T_w_kf_;
+    in.T_w_kf = keyframe_poses_.empty() ? Pose::Identity() : keyframe_poses_.back();
     in.tracked = e.inliers;
     in.frames_since_keyframe = frame.index - last_keyframe_;
     key = is_keyframe(in, config_.keyframe);
@@ -173,7 +173,6 @@ bool Tracker::commit(const Frame& frame, const Estimate& e) {
   last_was_keyframe_ = key;
   if (key) {
     last_keyframe_ = frame.index;
-    T_w_kf_ = T_w_c;
     keyframe_poses_.push_back(T_w_c);
   }
   reference_keyframe_.push_back(static_cast<int>(keyframe_poses_.size()) - 1);
@@ -201,8 +200,7 @@ double Tracker::update_map(const Frame& frame, const Estimate& e) {
                              " key frames, the tracker expected " +
                              std::to_string(keyframe_poses_.size() - map_keyframes_offset_));
   for (size_t j = 0; j < kfs.size(); ++j) keyframe_poses_[map_keyframes_offset_ + j] = kfs[j].T_w_c;
-  T_w_kf_ = kfs.back().T_w_c;
-  motion_.correct_last(T_w_kf_.inverse());
+  motion_.correct_last(kfs.back().T_w_c.inverse());
   return mu.ms();
 }
 

@@ -99,7 +99,6 @@ class Tracker {
   MotionModel motion_;
   bool last_was_keyframe_ = false;
   int last_keyframe_ = -1;
-  Pose T_w_kf_ = Pose::Identity();
   int lost_in_a_row_ = 0;
   bool restart_map_ = false;
   // Every key frame so far (the map's and those of maps restarted since), in

@@ -15,21 +15,14 @@
 
 #include "camera/camera.h"
 #include "dataset/tum_sequence.h"
+#include "support/errors.h"
 
 namespace eslam {
 namespace {
 
 namespace fs = std::filesystem;
 
-template <typename F>
-std::string error_of(F f) {
-  try {
-    f();
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::error_of;
 
 std::string config(const std::string& name) {
   return std::string(ESLAM_SOURCE_DIR) + "/config/" + name;

@@ -17,22 +17,14 @@
 #include "dataset/tum_sequence.h"
 #include "eval/associate.h"
 #include "support/tum_data.h"
+#include "support/errors.h"
 
 namespace eslam {
 namespace {
 
 namespace fs = std::filesystem;
 
-// The message of the std::runtime_error `f` throws ("" when it does not).
-template <typename F>
-std::string error_of(F f) {
-  try {
-    f();
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::error_of;
 
 TEST(Associate, NearestWithinWindowEachStampOnce) {
   // first 1.000: two candidates, 1.005 (5 ms) and 0.990 (10 ms) -> 1.005.

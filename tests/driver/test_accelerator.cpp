@@ -14,6 +14,7 @@
 #include "common/tables.h"
 #include "driver/accelerator.h"
 #include "driver/bus.h"
+#include "support/errors.h"
 
 namespace {
 
@@ -138,14 +139,7 @@ ExtractionConfig vga_config() {
   return c;
 }
 
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "";
-}
+using eslam::test::error_of;
 
 TEST(Accelerator, AcceptsTheDevice) {
   FakeDevice dev;
@@ -157,7 +151,7 @@ TEST(Accelerator, RejectsAWrongId) {
   FakeDevice dev;
   dev.set(t::kRegId, 0xDEADBEEFu);
   Accelerator acc(dev);
-  const std::string m = message_of([&] { acc.check_device(); });
+  const std::string m = error_of([&] { acc.check_device(); });
   EXPECT_NE(m.find("0xDEADBEEF"), std::string::npos) << m;
   EXPECT_NE(m.find("ESLM"), std::string::npos) << m;
 }
@@ -167,11 +161,11 @@ TEST(Accelerator, RejectsAnotherMajorOrAnOlderMinor) {
   Accelerator acc(dev);
   const uint32_t minor = t::kRegVersionReset & t::kRegVersionMinorMask;
   dev.set(t::kRegVersion, t::kRegVersionReset + (1u << t::kRegVersionMajorLsb));
-  const std::string m = message_of([&] { acc.check_device(); });
+  const std::string m = error_of([&] { acc.check_device(); });
   EXPECT_NE(m.find("version 2." + std::to_string(minor)), std::string::npos) << m;
   ASSERT_GT(minor, 0u);  // 1.0 had no matcher: a driver that programs one refuses it
   dev.set(t::kRegVersion, t::kRegVersionReset - 1);
-  EXPECT_NE(message_of([&] { acc.check_device(); }).find("version 1." + std::to_string(minor - 1)),
+  EXPECT_NE(error_of([&] { acc.check_device(); }).find("version 1." + std::to_string(minor - 1)),
             std::string::npos);
   dev.set(t::kRegVersion, t::kRegVersionReset + 1);  // a newer minor is compatible
   EXPECT_NO_THROW(acc.check_device());
@@ -181,7 +175,7 @@ TEST(Accelerator, ReportsAnAbsentDevice) {
   FakeDevice dev;
   dev.absent = true;
   Accelerator acc(dev);
-  const std::string m = message_of([&] { acc.check_device(); });
+  const std::string m = error_of([&] { acc.check_device(); });
   EXPECT_NE(m.find("no eSLAM accelerator answers"), std::string::npos) << m;
   EXPECT_NE(m.find("offset 0"), std::string::npos) << m;  // the bus's message is kept
   EXPECT_NE(m.find("base address"), std::string::npos) << m;
@@ -232,7 +226,7 @@ TEST(Accelerator, RefusesValuesTheRegistersWouldTruncate) {
     Accelerator acc(dev);
     ExtractionConfig c = vga_config();
     k.set(c);
-    const std::string m = message_of([&] { acc.configure(c); });
+    const std::string m = error_of([&] { acc.configure(c); });
     EXPECT_NE(m.find(std::string("ExtractionConfig.") + k.what), std::string::npos) << m;
     EXPECT_TRUE(dev.writes.empty()) << k.what << ": wrote before checking";
   }
@@ -264,7 +258,7 @@ TEST(Accelerator, StartWhileBusyThrowsWithoutTouchingTheDevice) {
   acc.configure(vga_config());
   acc.start();
   const size_t writes = dev.writes.size();
-  const std::string m = message_of([&] { acc.start(); });
+  const std::string m = error_of([&] { acc.start(); });
   EXPECT_NE(m.find("busy"), std::string::npos) << m;
   EXPECT_EQ(dev.writes.size(), writes);
   EXPECT_EQ(dev.reg(t::kRegErrorFlags), 0u);
@@ -279,7 +273,7 @@ TEST(Accelerator, WaitDoneTimesOutNamingTheBudget) {
   acc.start();
   WaitBudget b;
   b.cycles = 77;
-  const std::string m = message_of([&] { acc.wait_done(b); });
+  const std::string m = error_of([&] { acc.wait_done(b); });
   EXPECT_NE(m.find("77 cycles"), std::string::npos) << m;
   EXPECT_NE(m.find("BUSY"), std::string::npos) << m;
 }
@@ -295,7 +289,7 @@ TEST(Accelerator, WaitDoneEndsOnAnAbortWithoutDone) {
   WaitBudget b;
   b.cycles = 100;
   EXPECT_NO_THROW(acc.wait_done(b));
-  EXPECT_NE(message_of([&] { acc.result(); }).find("BAD_SIZE"), std::string::npos);
+  EXPECT_NE(error_of([&] { acc.result(); }).find("BAD_SIZE"), std::string::npos);
 }
 
 TEST(Accelerator, EveryErrorFlagHasItsOwnMessage) {
@@ -310,7 +304,7 @@ TEST(Accelerator, EveryErrorFlagHasItsOwnMessage) {
     run.errors = f->mask;
     dev.next_run(run);
     Accelerator acc(dev);
-    const std::string m = message_of([&] { acc.run(vga_config(), WaitBudget{}); });
+    const std::string m = error_of([&] { acc.run(vga_config(), WaitBudget{}); });
     EXPECT_NE(m.find(std::string("ERROR_FLAGS.") + f->name + ": "), std::string::npos) << m;
     for (const auto* g : flags) {
       if (g == f) continue;
@@ -336,7 +330,7 @@ TEST(Accelerator, ErrorMessagesNameTheValues) {
   c.fast_threshold = 5;
   c.fast_threshold_low = 30;
   c.result_size = 480;
-  const std::string m = message_of([&] { acc.run(c, WaitBudget{}); });
+  const std::string m = error_of([&] { acc.run(c, WaitBudget{}); });
   EXPECT_NE(m.find("image 2000x480"), std::string::npos) << m;
   EXPECT_NE(m.find("IMAGE_BASE 0x10000004"), std::string::npos) << m;
   EXPECT_NE(m.find("multiples of 8"), std::string::npos) << m;
@@ -363,7 +357,7 @@ TEST(Accelerator, ConfigureDetectsARegisterThatDoesNotHoldItsValue) {
     }
   } dev;
   Accelerator acc(dev);
-  const std::string m = message_of([&] { acc.configure(vga_config()); });
+  const std::string m = error_of([&] { acc.configure(vga_config()); });
   EXPECT_NE(m.find("IMAGE_STRIDE reads back 0x00000080 after writing 0x00000280"),
             std::string::npos)
       << m;

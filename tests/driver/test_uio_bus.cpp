@@ -17,6 +17,7 @@
 #include "driver/accelerator.h"
 #include "driver/dma_buffer.h"
 #include "driver/uio_bus.h"
+#include "support/errors.h"
 
 namespace {
 
@@ -99,19 +100,12 @@ class FakeRoot : public ::testing::Test {
   fs::path root_;
 };
 
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "(no exception)";
-}
+using eslam::test::error_of;
 
 // --- UIO: finding the device ---------------------------------------------------
 
 TEST_F(FakeRoot, NoUioDeviceSaysWhatToCheck) {
-  const std::string msg = message_of([&] { UioBus bus(uio_options()); });
+  const std::string msg = error_of([&] { UioBus bus(uio_options()); });
   EXPECT_NE(msg.find("no UIO device named 'eslam' under " + uio_options().sysfs_root +
                      ": is the bitstream loaded and the device-tree overlay applied? see "
                      "docs/fpga.md"),
@@ -122,26 +116,26 @@ TEST_F(FakeRoot, NoUioDeviceSaysWhatToCheck) {
 TEST_F(FakeRoot, AbsentSysfsRootIsTheSameError) {
   UioBusOptions o = uio_options();
   o.sysfs_root = (root_ / "nowhere").string();
-  EXPECT_NE(message_of([&] { UioBus bus(o); }).find("no UIO device named 'eslam'"),
+  EXPECT_NE(error_of([&] { UioBus bus(o); }).find("no UIO device named 'eslam'"),
             std::string::npos);
 }
 
 TEST_F(FakeRoot, OtherUioDevicesAreListed) {
   fake_uio(0, "axi-gpio");
-  const std::string msg = message_of([&] { UioBus bus(uio_options()); });
+  const std::string msg = error_of([&] { UioBus bus(uio_options()); });
   EXPECT_NE(msg.find("found: uio0 'axi-gpio'"), std::string::npos) << msg;
 }
 
 TEST_F(FakeRoot, MissingDeviceNodeNamesIt) {
   fake_uio(2, "eslam");
   fs::remove(root_ / "dev/uio2");
-  const std::string msg = message_of([&] { UioBus bus(uio_options()); });
+  const std::string msg = error_of([&] { UioBus bus(uio_options()); });
   EXPECT_NE(msg.find("cannot open " + (root_ / "dev/uio2").string()), std::string::npos) << msg;
 }
 
 TEST_F(FakeRoot, TooSmallMapIsRefused) {
   fake_uio(0, "eslam", kWindow / 2);
-  const std::string msg = message_of([&] { UioBus bus(uio_options()); });
+  const std::string msg = error_of([&] { UioBus bus(uio_options()); });
   EXPECT_NE(msg.find("smaller than the " + std::to_string(kWindow)), std::string::npos) << msg;
 }
 
@@ -172,9 +166,9 @@ TEST_F(FakeRoot, WritesLandInTheMappedFile) {
 TEST_F(FakeRoot, UnmappedAndMisalignedOffsetsThrowBeforeAccess) {
   fake_uio(0, "eslam");
   UioBus bus(uio_options());
-  EXPECT_NE(message_of([&] { bus.read32(t::kRegId + 2); }).find("offset 0x00000002"),
+  EXPECT_NE(error_of([&] { bus.read32(t::kRegId + 2); }).find("offset 0x00000002"),
             std::string::npos);
-  EXPECT_NE(message_of([&] { bus.write32(0xFFC, 0); }).find("not a register"), std::string::npos);
+  EXPECT_NE(error_of([&] { bus.write32(0xFFC, 0); }).find("not a register"), std::string::npos);
   EXPECT_THROW(bus.read32(static_cast<uint32_t>(kWindow)), std::runtime_error);
 }
 
@@ -254,29 +248,29 @@ TEST_F(FakeRoot, DevMemRefusesAnUnalignedBaseAndAMissingFile) {
   o.mapping = UioBusOptions::Mapping::kDevMem;
   o.mem_path = (root_ / "dev/mem").string();
   o.phys_base = 0x43C00010;
-  EXPECT_NE(message_of([&] { UioBus bus(o); }).find("not page aligned"), std::string::npos);
+  EXPECT_NE(error_of([&] { UioBus bus(o); }).find("not page aligned"), std::string::npos);
   o.phys_base = 0;
-  EXPECT_NE(message_of([&] { UioBus bus(o); }).find("cannot open " + o.mem_path),
+  EXPECT_NE(error_of([&] { UioBus bus(o); }).find("cannot open " + o.mem_path),
             std::string::npos);
 }
 
 // --- u-dma-buf ----------------------------------------------------------------------
 
 TEST_F(FakeRoot, AbsentUdmabufSaysHowToLoadIt) {
-  const std::string msg = message_of([&] { DmaBuffer b("udmabuf0", 4096, dma_options()); });
+  const std::string msg = error_of([&] { DmaBuffer b("udmabuf0", 4096, dma_options()); });
   EXPECT_NE(msg.find("no u-dma-buf device 'udmabuf0'"), std::string::npos) << msg;
   EXPECT_NE(msg.find("modprobe u-dma-buf"), std::string::npos) << msg;
 }
 
 TEST_F(FakeRoot, TooSmallUdmabufSaysHowMuch) {
   fake_udmabuf("udmabuf0", "0x38000000", 4096);
-  const std::string msg = message_of([&] { DmaBuffer b("udmabuf0", 8192, dma_options()); });
+  const std::string msg = error_of([&] { DmaBuffer b("udmabuf0", 8192, dma_options()); });
   EXPECT_NE(msg.find("holds 4096 bytes, 8192 are needed"), std::string::npos) << msg;
 }
 
 TEST_F(FakeRoot, UdmabufBeyondThe32BitBusIsRefused) {
   fake_udmabuf("udmabuf0", "0xFFFFF000", 8192);
-  EXPECT_NE(message_of([&] { DmaBuffer b("udmabuf0", 0, dma_options()); }).find("32-bit"),
+  EXPECT_NE(error_of([&] { DmaBuffer b("udmabuf0", 0, dma_options()); }).find("32-bit"),
             std::string::npos);
 }
 

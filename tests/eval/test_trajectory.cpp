@@ -10,21 +10,14 @@
 #include <vector>
 
 #include "eval/trajectory.h"
+#include "support/errors.h"
 
 namespace eslam {
 namespace {
 
 namespace fs = std::filesystem;
 
-template <typename F>
-std::string error_of(F f) {
-  try {
-    f();
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::error_of;
 
 class TrajectoryFiles : public ::testing::Test {
  protected:

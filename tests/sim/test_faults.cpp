@@ -25,6 +25,7 @@
 #include "sim/axi_mem.h"
 #include "sim/rtl_accelerator.h"
 #include "support/images.h"
+#include "support/errors.h"
 
 namespace {
 
@@ -72,14 +73,7 @@ void expect_frame_correct(RtlAccelerator& acc, const GreyImage& img, const Extra
   EXPECT_EQ(got.matching.matches, eslam::match_descriptors(descriptors(want), map));
 }
 
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "";
-}
+using eslam::test::error_of;
 
 TEST(Faults, ReadLatenciesFrom1To200AndLongStalls) {
   const GreyImage img = test_image(192, 144, 1);
@@ -125,7 +119,7 @@ TEST(Faults, BusErrorsEndTheRunAndTheNextFrameIsCorrect) {
     for (const Case& c : cases) {
       SCOPED_TRACE(c.what);
       acc.memory().inject_error(c.base, c.size, resp);
-      const std::string m = message_of([&] { acc.extract_and_match(img, cfg, map); });
+      const std::string m = error_of([&] { acc.extract_and_match(img, cfg, map); });
       EXPECT_NE(m.find(c.flag), std::string::npos) << m;
       acc.memory().clear_errors();
       EXPECT_TRUE(acc.memory().idle());
@@ -134,7 +128,7 @@ TEST(Faults, BusErrorsEndTheRunAndTheNextFrameIsCorrect) {
     // Matching alone: a failing query read.
     acc.memory().inject_error(RtlAccelerator::kQueryBase + 32, 8, resp);
     const std::vector<Descriptor> q = map;
-    const std::string m = message_of([&] { acc.match(q, map); });
+    const std::string m = error_of([&] { acc.match(q, map); });
     EXPECT_NE(m.find("MATCH_ERROR_FLAGS.AXI_READ_ERROR"), std::string::npos) << m;
     acc.memory().clear_errors();
     EXPECT_EQ(acc.match(q, map).matches, eslam::match_descriptors(q, map));
@@ -197,11 +191,11 @@ TEST(Faults, StartWhileBusyIsIgnoredAndFlagged) {
 
   d.start();
   acc.run_cycles(1000);
-  EXPECT_NE(message_of([&] { d.start(); }).find("busy"), std::string::npos);
+  EXPECT_NE(error_of([&] { d.start(); }).find("busy"), std::string::npos);
   bus.write32(t::kRegCtrl, t::kRegCtrlStartMask);
   EXPECT_TRUE(bus.read32(t::kRegErrorFlags) & t::kRegErrorFlagsStartWhileBusyMask);
   d.wait_done(budget);
-  const std::string m = message_of([&] { d.result(); });
+  const std::string m = error_of([&] { d.result(); });
   EXPECT_NE(m.find("START_WHILE_BUSY"), std::string::npos) << m;
   ASSERT_EQ(bus.read32(t::kRegFeatureCount), want.size());
   EXPECT_EQ(acc.extract(img, cfg).features, want);  // START cleared the flag
@@ -211,10 +205,10 @@ TEST(Faults, StartWhileBusyIsIgnoredAndFlagged) {
   acc.match(q, q);  // configured: queries and map in memory
   d.start_match();
   acc.run_cycles(2000);
-  EXPECT_NE(message_of([&] { d.start_match(); }).find("busy"), std::string::npos);
+  EXPECT_NE(error_of([&] { d.start_match(); }).find("busy"), std::string::npos);
   bus.write32(t::kRegMatchCtrl, t::kRegMatchCtrlStartMask);
   d.wait_match_done(budget);
-  const std::string mm = message_of([&] { d.match_result(); });
+  const std::string mm = error_of([&] { d.match_result(); });
   EXPECT_NE(mm.find("MATCH_ERROR_FLAGS.START_WHILE_BUSY"), std::string::npos) << mm;
   EXPECT_EQ(acc.match(q, q).matches, eslam::match_descriptors(q, q));
 }
@@ -285,7 +279,7 @@ uint32_t run_raw(RtlAccelerator& acc, const RawConfig& c, const std::string& wha
   budget.cycles = 8'000'000;
   d.wait_done(budget);  // throws on a hang
   const uint32_t flags = bus.read32(t::kRegErrorFlags);
-  const std::string m = message_of([&] { d.result(); });
+  const std::string m = error_of([&] { d.result(); });
   EXPECT_EQ(flags != 0, !m.empty()) << m;
   for (const auto& f : t::kRegisterFields) {
     if (std::string(f.reg) == "ERROR_FLAGS" && (flags & f.mask)) {

@@ -12,19 +12,6 @@
 namespace eslam::slam {
 namespace {
 
-std::vector<StampedPose> to_stamped(const RunResult& r) {
-  std::vector<StampedPose> out;
-  for (const FrameResult& f : r.frames) {
-    StampedPose p;
-    p.timestamp = f.timestamp;
-    p.timestamp_text = f.timestamp_text;
-    p.t = f.T_w_c.translation();
-    p.q = Eigen::Quaterniond(f.T_w_c.rotation()).normalized();
-    out.push_back(p);
-  }
-  return out;
-}
-
 struct Case {
   const char* backend;
   DescriptorKind descriptor;
@@ -52,7 +39,7 @@ TEST_P(EndToEnd, First60FramesOfFr1Rpy) {
     EXPECT_NE(f.state, TrackState::kLost) << "frame " << f.index;
     EXPECT_TRUE(f.T_w_c.matrix().allFinite());
   }
-  const std::vector<StampedPose> est = to_stamped(run);
+  const std::vector<StampedPose> est = trajectory_of(run);
   const AteResult ate = compute_ate(seq->groundtruth(), est);
   EXPECT_EQ(ate.count, 60u);
   EXPECT_LT(ate.rmse, GetParam().max_ate_m);

@@ -59,19 +59,6 @@ class AlteredSource : public FrameSource {
   Alter alter_;
 };
 
-std::vector<StampedPose> stamped(const RunResult& r) {
-  std::vector<StampedPose> out;
-  for (const FrameResult& f : r.frames) {
-    StampedPose p;
-    p.timestamp = f.timestamp;
-    p.timestamp_text = f.timestamp_text;
-    p.t = f.T_w_c.translation();
-    p.q = Eigen::Quaterniond(f.T_w_c.rotation()).normalized();
-    out.push_back(p);
-  }
-  return out;
-}
-
 struct Outcome {
   RunResult run;
   int warnings = 0;
@@ -107,7 +94,7 @@ TEST(SlamOnSynthetic, AteBelowOneCentimetre) {
   const Outcome o = run_altered(all_frames(), nullptr);
   expect_a_pose_for_every_frame(o, 40);
   const TumSequence seq(sequence_dir());
-  const AteResult ate = compute_ate(seq.groundtruth(), stamped(o.run));
+  const AteResult ate = compute_ate(seq.groundtruth(), slam::trajectory_of(o.run));
   EXPECT_EQ(ate.count, 40u);
   EXPECT_LT(ate.rmse, 0.01) << "ATE RMSE " << ate.rmse << " m";
   EXPECT_EQ(o.warnings, 0);
@@ -154,7 +141,7 @@ TEST(SlamOnSynthetic, FramesMissingFromTheMiddle) {
   expect_a_pose_for_every_frame(o, order.size());
   EXPECT_GE(o.warnings, 1) << "no warning about the gap";
   const TumSequence seq(sequence_dir());
-  const AteResult ate = compute_ate(seq.groundtruth(), stamped(o.run));
+  const AteResult ate = compute_ate(seq.groundtruth(), slam::trajectory_of(o.run));
   EXPECT_LT(ate.rmse, 0.05) << "lost after the gap";
 }
 
