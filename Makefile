@@ -5,7 +5,7 @@ JOBS      ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_FLAGS ?=
 
 # Debian 12 packages for everything the build, the tests and the tools use.
-APT_PACKAGES := build-essential cmake pkg-config git python3 python3-matplotlib \
+APT_PACKAGES := build-essential cmake pkg-config git curl python3 python3-matplotlib \
   verilator yosys \
   libopencv-dev libeigen3-dev libceres-dev \
   libgtest-dev libgmock-dev libbenchmark-dev \
@@ -62,13 +62,15 @@ test: build
 # verilated models too), every test through ctest (docs/reliability.md).
 # ASAN_RTL_FRAMES sets the frames per sequence and seed of the RTL-vs-golden
 # test (empty: its own 3), ASAN_RTL_SLAM_FRAMES the frames of the rtl-SLAM
-# test (empty: its own 30); under CI=true they are CI_ASAN_RTL_FRAMES and
+# test (empty: its own 30); under CI they are CI_ASAN_RTL_FRAMES and
 # CI_ASAN_RTL_SLAM_FRAMES, to keep CI within its time.
 ASAN_BUILD ?= build-asan
-CI_ASAN_RTL_FRAMES := 1
+CI_ASAN_RTL_FRAMES := 2
 CI_ASAN_RTL_SLAM_FRAMES := 8
-ASAN_RTL_FRAMES ?= $(if $(filter true,$(CI)),$(CI_ASAN_RTL_FRAMES))
-ASAN_RTL_SLAM_FRAMES ?= $(if $(filter true,$(CI)),$(CI_ASAN_RTL_SLAM_FRAMES))
+# Under CI as sw/io/data_root.cpp reads it: CI set to anything but false/0/no/off.
+UNDER_CI := $(if $(filter-out false False FALSE 0 no No NO off Off OFF,$(CI)),true)
+ASAN_RTL_FRAMES ?= $(if $(UNDER_CI),$(CI_ASAN_RTL_FRAMES))
+ASAN_RTL_SLAM_FRAMES ?= $(if $(UNDER_CI),$(CI_ASAN_RTL_SLAM_FRAMES))
 test-asan:
 	@command -v cmake >/dev/null || { echo "cmake not found: run 'make setup' first"; exit 1; }
 	cmake -S . -B $(ASAN_BUILD) -DESLAM_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \

@@ -3,6 +3,12 @@ add_library(eslam_test_support STATIC support/tum_data.cpp support/images.cpp su
 target_include_directories(eslam_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/sw)
 target_link_libraries(eslam_test_support PUBLIC eslam_io eslam_model GTest::gtest)
 
+# Every ctest: a time limit, and a test that skipped (GTEST_SKIP, e.g. for
+# missing TUM data outside CI) reported by ctest as skipped, not as passed.
+function(eslam_test_properties name)
+  set_tests_properties(${name} PROPERTIES TIMEOUT 600 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+endfunction()
+
 function(eslam_test file)
   get_filename_component(name ${file} NAME_WE)
   add_executable(${name} ${file})
@@ -10,7 +16,7 @@ function(eslam_test file)
   target_compile_definitions(${name} PRIVATE
     ESLAM_SOURCE_DIR="${CMAKE_SOURCE_DIR}" ESLAM_BINARY_DIR="${CMAKE_BINARY_DIR}")
   add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES TIMEOUT 600)
+  eslam_test_properties(${name})
 endfunction()
 
 file(GLOB_RECURSE ESLAM_TEST_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.cpp)

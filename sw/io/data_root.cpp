@@ -1,5 +1,6 @@
 #include "io/data_root.h"
 
+#include <cctype>
 #include <cstdlib>
 
 namespace eslam {
@@ -15,8 +16,10 @@ std::string sequence_dir(const std::string& sequence) { return data_root() + "/"
 bool running_under_ci() {
   const char* ci = std::getenv("CI");
   if (ci == nullptr) return false;
-  const std::string v = ci;
-  return v == "true" || v == "1" || v == "TRUE" || v == "True";
+  std::string v = ci;
+  for (char& c : v) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  // CI services set CI=true, some CI=1 or CI=yes; only an explicit "off" is off.
+  return !(v.empty() || v == "false" || v == "0" || v == "no" || v == "off");
 }
 
 }  // namespace eslam

@@ -9,7 +9,8 @@ namespace eslam {
 std::string data_root();
 // data_root() + "/" + sequence, e.g. "rgbd_dataset_freiburg1_rpy".
 std::string sequence_dir(const std::string& sequence);
-// True when $CI is "true" or "1": missing data is then an error, not a skip.
+// True when $CI is set to anything but "", "false", "0", "no" or "off" (any
+// case): missing data is then an error, not a skip.
 bool running_under_ci();
 
 }  // namespace eslam

@@ -49,8 +49,32 @@ TEST(FuzzRegressions, SeedCorporaRunClean) {
 }
 
 TEST(FuzzRegressions, SavedCrashInputsRunClean) {
-  for (const auto& t : eslam::fuzz::targets())
-    replay(t, kSource / "tests/fuzz_regressions" / t.name, 0);
+  // The inputs kept after the fuzzers found crashes (docs/reliability.md):
+  // two settings-loader bugs. Fewer files means the folder moved or was
+  // emptied, and the replay below would pass having run nothing.
+  constexpr size_t kSavedCrashInputs = 2;
+  size_t total = 0;
+  for (const auto& t : eslam::fuzz::targets()) {
+    const fs::path dir = kSource / "tests/fuzz_regressions" / t.name;
+    total += files_under(dir).size();
+    replay(t, dir, 0);
+  }
+  EXPECT_GE(total, kSavedCrashInputs) << kSource / "tests/fuzz_regressions";
+}
+
+// A seed or crash folder whose name is no target's would never be replayed.
+TEST(FuzzRegressions, EveryInputFolderNamesATarget) {
+  std::vector<std::string> names;
+  for (const auto& t : eslam::fuzz::targets()) names.push_back(t.name);
+  for (const char* root : {"fuzz/corpus", "tests/fuzz_regressions"}) {
+    ASSERT_TRUE(fs::is_directory(kSource / root)) << kSource / root;
+    for (const auto& e : fs::directory_iterator(kSource / root)) {
+      if (!e.is_directory()) continue;
+      const std::string name = e.path().filename().string();
+      EXPECT_NE(std::find(names.begin(), names.end(), name), names.end())
+          << e.path() << " is no fuzz target's folder (fuzz/entries.h)";
+    }
+  }
 }
 
 TEST(FuzzRegressions, EmptyAndBinaryInputsRunClean) {

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <string>
 
+#include "io/data_root.h"
 #include "support/shell.h"
 
 namespace {
@@ -62,7 +63,12 @@ TEST(GetTum, RejectsMalformedNamesAndOptions) {
 }
 
 TEST(GetTum, DownloadsChecksAndUnpacksALocalArchive) {
-  if (run("command -v curl || command -v wget").status != 0) GTEST_SKIP() << "no curl or wget";
+  // make setup installs curl; without it (or wget) the download path cannot
+  // run: a skip on a developer's machine, a failure under CI.
+  if (run("command -v curl || command -v wget").status != 0) {
+    if (eslam::running_under_ci()) FAIL() << "CI: neither curl nor wget found (make setup installs curl)";
+    GTEST_SKIP() << "no curl or wget";
+  }
   const fs::path root =
       fs::temp_directory_path() / ("eslam_test_get_tum_" + std::to_string(::getpid()));
   fs::remove_all(root);
