@@ -19,7 +19,7 @@ RTL_TOPS  := $(basename $(notdir $(filter-out $(RTL_PKG),$(RTL_FILES))))
 RTL_LIST  := rtl/sources.f
 RTL_LISTED = $(shell sed -e 's/\#.*//' $(RTL_LIST))
 
-.PHONY: all build setup test demo test-asan fuzz lint gen bench sim-regress synth-estimate bitstream clean help
+.PHONY: all configure build setup test demo test-asan fuzz lint gen bench sim-regress synth-estimate bitstream clean help
 
 all: build
 
@@ -48,11 +48,18 @@ setup:
 	$$SUDO apt-get update && \
 	DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y --no-install-recommends $$missing
 
-$(BUILD)/CMakeCache.txt:
+# Configure when the build folder has no build files (a fresh clone, or a
+# configure that failed, e.g. before `make setup`, and left only a
+# CMakeCache.txt behind); an existing build reconfigures itself.
+configure:
 	@command -v cmake >/dev/null || { echo "cmake not found: run 'make setup' first"; exit 1; }
-	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) $(CMAKE_FLAGS)
+	@if [ ! -f $(BUILD)/Makefile ] && [ ! -f $(BUILD)/build.ninja ]; then \
+	  echo "cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) $(CMAKE_FLAGS)"; \
+	  cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) $(CMAKE_FLAGS) || \
+	    { echo "configure failed: run 'make setup' (Debian packages), then make again"; exit 1; }; \
+	fi
 
-build: $(BUILD)/CMakeCache.txt
+build: configure
 	cmake --build $(BUILD) -j $(JOBS)
 
 test: build
@@ -123,7 +130,7 @@ lint:
 	@yosys -q -p 'read_verilog -sv $(RTL_LISTED); hierarchy -check'
 	@echo "lint: clean ($(words $(RTL_FILES)) files, tops: $(RTL_TOPS))"
 
-gen: $(BUILD)/CMakeCache.txt
+gen: configure
 	cmake --build $(BUILD) --target eslam-gen
 	$(BUILD)/eslam-gen .
 

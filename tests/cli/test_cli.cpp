@@ -187,8 +187,12 @@ TEST_F(Cli, TopLevelHelp) {
     const Result r = run({h});
     EXPECT_EQ(r.status, 0) << h;
     EXPECT_EQ(r.out.rfind("usage: eslam COMMAND", 0), 0u) << r.out;
-    EXPECT_NE(r.out.find("extract"), std::string::npos);
-    EXPECT_NE(r.out.find("match"), std::string::npos);
+    // Every command main() dispatches, every back end, and nothing promised
+    // for "later".
+    for (const char* word : {"  extract ", "  match ", "  sim ", "  eval ", "  run ", "  synth ",
+                             "golden", "rtl", "fpga", "opencv"})
+      EXPECT_NE(r.out.find(word), std::string::npos) << word << " missing: " << r.out;
+    EXPECT_EQ(r.out.find("later"), std::string::npos) << r.out;
     EXPECT_EQ(r.err, "");
   }
 }
