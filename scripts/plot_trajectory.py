@@ -11,7 +11,7 @@ are aligned to the ground truth by the rigid motion without scale that
 minimises the squared distances (Horn / Umeyama), and the ATE RMSE is printed.
 
 Writes DIR/trajectory_top.png (the plane with the most motion), DIR/trajectory_xyz.png
-(x, y, z against time, as the paper's Figure 7) and DIR/translation_error.png
+(x, y, z against time; our layout: the paper's Fig. 9 shows a piece of a fr1/desk trajectory) and DIR/translation_error.png
 (the position error of every pair after the alignment). Needs python3-matplotlib
 (Debian; `make setup` installs it). Exits non-zero with a message for a missing
 or malformed file.
