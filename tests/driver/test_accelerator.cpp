@@ -1,10 +1,13 @@
 // The register-level driver against a fake device: an in-memory Bus that keeps
 // the generated register map's semantics (reset values, masks, RO / RW / W1C /
-// WO, SLVERR for unmapped or misaligned offsets) and a scripted core behind
-// START. The same driver runs on the verilated register file in
-// tests/rtl/test_regfile.cpp.
+// WO, SLVERR for unmapped or misaligned offsets) and scripted cores behind
+// CTRL.START (the extractor) and MATCH_CTRL.START (the matcher, which with
+// QUERY_SOURCE 0 also starts an extraction and matches only after it, as
+// rtl/eslam_regfile.sv describes). The same driver runs on the verilated
+// register file in tests/rtl/test_regfile.cpp.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -21,6 +24,8 @@ namespace {
 namespace t = eslam::tables;
 using eslam::driver::Accelerator;
 using eslam::driver::ExtractionConfig;
+using eslam::driver::MatchConfig;
+using eslam::driver::QuerySource;
 using eslam::driver::WaitBudget;
 
 // What the fake core does after START.
@@ -29,6 +34,17 @@ struct FakeRun {
   uint32_t feature_count = 0;
   uint32_t cycles = 0;
   uint32_t errors = 0;     // ERROR_FLAGS bits raised at the end
+  bool pulse_done = true;  // false: aborts with BUSY low and no DONE
+  bool hang = false;       // never finishes
+};
+
+// What the fake matcher does after MATCH_CTRL.START (following the extractor:
+// once the extraction has finished).
+struct FakeMatch {
+  uint32_t polls = 3;  // wait_until steps of matching
+  uint32_t match_count = 0;
+  uint32_t cycles = 0;
+  uint32_t errors = 0;     // MATCH_ERROR_FLAGS bits raised at the end
   bool pulse_done = true;  // false: aborts with BUSY low and no DONE
   bool hang = false;       // never finishes
 };
@@ -45,6 +61,10 @@ class FakeDevice : public eslam::driver::Bus {
     if (offset == t::kRegStatus)
       return (busy_ ? t::kRegStatusBusyMask : 0u) | (done_ ? t::kRegStatusDoneMask : 0u) |
              (regs_[t::kRegErrorFlags] ? t::kRegStatusErrorMask : 0u);
+    if (offset == t::kRegMatchStatus)
+      return (m_busy_ ? t::kRegMatchStatusBusyMask : 0u) |
+             (m_done_ ? t::kRegMatchStatusDoneMask : 0u) |
+             (regs_[t::kRegMatchErrorFlags] ? t::kRegMatchStatusErrorMask : 0u);
     return regs_[offset];
   }
 
@@ -61,7 +81,8 @@ class FakeDevice : public eslam::driver::Bus {
         regs_[offset] &= ~value;
         break;
       case t::RegAccess::kWritePulse:
-        if (value & t::kRegCtrlStartMask) start();
+        if (offset == t::kRegCtrl && (value & t::kRegCtrlStartMask)) start();
+        if (offset == t::kRegMatchCtrl && (value & t::kRegMatchCtrlStartMask)) start_match();
         break;
     }
   }
@@ -78,8 +99,10 @@ class FakeDevice : public eslam::driver::Bus {
   void set(uint32_t offset, uint32_t value) { regs_[offset] = value; }  // behind the bus
   uint32_t reg(uint32_t offset) { return regs_.at(offset); }
   void next_run(const FakeRun& run) { run_ = run; }
+  void next_match(const FakeMatch& match) { match_ = match; }
   bool absent = false;  // every access fails like an unmapped bus
-  int starts = 0;
+  int starts = 0;        // extractions started (by CTRL or a following MATCH_CTRL)
+  int match_starts = 0;  // matching runs started
   std::vector<std::pair<uint32_t, uint32_t>> writes;
 
  private:
@@ -104,7 +127,47 @@ class FakeDevice : public eslam::driver::Bus {
     elapsed_ = 0;
   }
 
+  // MATCH_CTRL.START: ignored (START_WHILE_BUSY) while the matcher, or with
+  // QUERY_SOURCE 0 the extractor, is busy; with QUERY_SOURCE 0 it starts an
+  // extraction too.
+  void start_match() {
+    const bool follow = !(regs_[t::kRegQuerySource] & t::kRegQuerySourceMemoryMask);
+    if (m_busy_ || (follow && busy_)) {
+      regs_[t::kRegMatchErrorFlags] |= t::kRegMatchErrorFlagsStartWhileBusyMask;
+      regs_[t::kRegIrqStatus] |= t::kRegIrqStatusMatchErrorMask;
+      return;
+    }
+    ++match_starts;
+    m_busy_ = true;
+    m_done_ = false;
+    m_follow_ = follow;
+    regs_[t::kRegMatchErrorFlags] = 0;
+    m_elapsed_ = 0;
+    if (follow) start();
+  }
+
   void step() {
+    step_extractor();
+    step_matcher();
+  }
+
+  void step_matcher() {
+    if (!m_busy_ || match_.hang || (m_follow_ && busy_)) return;  // following: after the extraction
+    if (++m_elapsed_ < match_.polls) return;
+    m_busy_ = false;
+    regs_[t::kRegMatchCount] = match_.match_count;
+    regs_[t::kRegMatchCycles] = match_.cycles;
+    uint32_t errors = match_.errors;
+    if (m_follow_ && regs_[t::kRegErrorFlags]) errors |= t::kRegMatchErrorFlagsExtractionFailedMask;
+    regs_[t::kRegMatchErrorFlags] |= errors;
+    if (errors) regs_[t::kRegIrqStatus] |= t::kRegIrqStatusMatchErrorMask;
+    if (match_.pulse_done) {
+      m_done_ = true;
+      regs_[t::kRegIrqStatus] |= t::kRegIrqStatusMatchDoneMask;
+    }
+  }
+
+  void step_extractor() {
     if (!busy_ || run_.hang || ++elapsed_ < run_.polls) return;
     busy_ = false;
     regs_[t::kRegFeatureCount] = run_.feature_count;
@@ -121,6 +184,9 @@ class FakeDevice : public eslam::driver::Bus {
   FakeRun run_;
   bool busy_ = false, done_ = false;
   uint32_t elapsed_ = 0;
+  FakeMatch match_;
+  bool m_busy_ = false, m_done_ = false, m_follow_ = false;
+  uint32_t m_elapsed_ = 0;
 };
 
 ExtractionConfig vga_config() {
@@ -361,6 +427,478 @@ TEST(Accelerator, ConfigureDetectsARegisterThatDoesNotHoldItsValue) {
   EXPECT_NE(m.find("IMAGE_STRIDE reads back 0x00000080 after writing 0x00000280"),
             std::string::npos)
       << m;
+}
+
+// ---------------------------------------------------------------- the matcher's driver API
+
+MatchConfig memory_match() {
+  MatchConfig c;
+  c.source = QuerySource::kMemory;
+  c.map_base = 0x2000'0000;
+  c.map_stride = t::kDescriptorBytes;
+  c.map_count = 700;
+  c.query_base = 0x2100'0010;
+  c.query_stride = t::kFeatureRecordBytes;
+  c.query_count = 500;
+  c.result_base = 0x2200'0000;
+  c.result_size = 500 * t::kMatchRecordBytes;
+  return c;
+}
+
+MatchConfig following_match() {
+  MatchConfig c = memory_match();
+  c.source = QuerySource::kExtractor;
+  return c;
+}
+
+std::vector<const t::RegisterField*> match_error_flags() {
+  std::vector<const t::RegisterField*> flags;
+  for (const auto& f : t::kRegisterFields)
+    if (std::string(f.reg) == "MATCH_ERROR_FLAGS") flags.push_back(&f);
+  return flags;
+}
+
+size_t count_of(const std::string& s, const std::string& what) {
+  size_t n = 0;
+  for (size_t p = s.find(what); p != std::string::npos; p = s.find(what, p + 1)) ++n;
+  return n;
+}
+
+TEST(MatchDriver, ConfigureMatchWritesEveryRegister) {
+  FakeDevice dev;
+  Accelerator acc(dev);
+  const MatchConfig c = memory_match();
+  acc.configure_match(c);
+  EXPECT_EQ(dev.reg(t::kRegQuerySource), t::kRegQuerySourceMemoryMask);
+  EXPECT_EQ(dev.reg(t::kRegMapBase), c.map_base);
+  EXPECT_EQ(dev.reg(t::kRegMapStride), c.map_stride);
+  EXPECT_EQ(dev.reg(t::kRegMapCount), c.map_count);
+  EXPECT_EQ(dev.reg(t::kRegQueryBase), c.query_base);
+  EXPECT_EQ(dev.reg(t::kRegQueryStride), c.query_stride);
+  EXPECT_EQ(dev.reg(t::kRegQueryCount), c.query_count);
+  EXPECT_EQ(dev.reg(t::kRegMatchResultBase), c.result_base);
+  EXPECT_EQ(dev.reg(t::kRegMatchResultSize), c.result_size);
+  EXPECT_EQ(dev.starts, 0);
+  EXPECT_EQ(dev.match_starts, 0);
+  for (const auto& w : dev.writes)
+    EXPECT_NE(w.first, t::kRegMatchCtrl) << "configure_match must not start";
+
+  // Following the extractor: QUERY_SOURCE 0, and QUERY_COUNT (which the
+  // extractor's feature count replaces) 0 whatever the config says.
+  MatchConfig f = following_match();
+  f.query_count = 5000;
+  acc.configure_match(f);
+  EXPECT_EQ(dev.reg(t::kRegQuerySource), 0u);
+  EXPECT_EQ(dev.reg(t::kRegQueryCount), 0u);
+  EXPECT_EQ(dev.reg(t::kRegMapCount), f.map_count);
+  EXPECT_EQ(dev.match_starts, 0);
+}
+
+TEST(MatchDriver, ConfigureMatchRefusesEachValueOutOfRangeBeforeAnyWrite) {
+  struct Case {
+    const char* field;     // MatchConfig member
+    const char* register_; // what the message must name besides it
+    const char* value;
+    void (*set)(MatchConfig&);
+  };
+  const Case cases[] = {
+      {"map_stride", "MAP_STRIDE", "65536", [](MatchConfig& c) { c.map_stride = 1u << 16; }},
+      {"map_count", "MAP_COUNT", "16777216", [](MatchConfig& c) { c.map_count = 1u << 24; }},
+      {"query_stride", "QUERY_STRIDE", "65536", [](MatchConfig& c) { c.query_stride = 1u << 16; }},
+      {"query_count", "query cache of 1024", "1025", [](MatchConfig& c) { c.query_count = 1025; }},
+      {"query_count", "query cache of 1024", "4096", [](MatchConfig& c) { c.query_count = 4096; }},
+      {"query_count", "query cache of 1024", "4294967295",
+       [](MatchConfig& c) { c.query_count = 0xFFFF'FFFFu; }},
+  };
+  for (const QuerySource source : {QuerySource::kMemory, QuerySource::kExtractor}) {
+    for (const Case& k : cases) {
+      // QUERY_COUNT is not used (nor written) when following the extractor.
+      if (source == QuerySource::kExtractor && std::string(k.field) == "query_count") continue;
+      SCOPED_TRACE(std::string(k.field) + " = " + k.value);
+      FakeDevice dev;
+      Accelerator acc(dev);
+      MatchConfig c = memory_match();
+      c.source = source;
+      k.set(c);
+      const std::string m = error_of([&] { acc.configure_match(c); });
+      EXPECT_NE(m.find(std::string("MatchConfig.") + k.field + " = " + k.value), std::string::npos)
+          << m;
+      EXPECT_NE(m.find(k.register_), std::string::npos) << m;
+      EXPECT_TRUE(dev.writes.empty()) << "wrote before checking";
+      EXPECT_EQ(dev.match_starts, 0);
+    }
+  }
+}
+
+TEST(MatchDriver, ConfigureMatchAcceptsTheLimits) {
+  FakeDevice dev;
+  Accelerator acc(dev);
+  MatchConfig c = memory_match();
+  c.map_stride = 0xFFFF;
+  c.map_count = 0xFF'FFFF;
+  c.query_stride = 0xFFFF;
+  c.query_count = t::kMaxFeatures;
+  EXPECT_NO_THROW(acc.configure_match(c));
+  EXPECT_EQ(dev.reg(t::kRegMapCount), 0xFF'FFFFu);
+  EXPECT_EQ(dev.reg(t::kRegQueryCount), static_cast<uint32_t>(t::kMaxFeatures));
+  c.query_count = 0;
+  c.map_count = 0;  // an empty map gives no-match records: the device's business
+  EXPECT_NO_THROW(acc.configure_match(c));
+  EXPECT_EQ(dev.reg(t::kRegQueryCount), 0u);
+}
+
+TEST(MatchDriver, ConfigureMatchDetectsARegisterThatDoesNotHoldItsValue) {
+  // A device whose MAP_COUNT is 16 bits wide instead of 24.
+  class NarrowDevice : public FakeDevice {
+   public:
+    void write32(uint32_t offset, uint32_t value) override {
+      FakeDevice::write32(offset, offset == t::kRegMapCount ? value & 0xFFFF : value);
+    }
+  } dev;
+  Accelerator acc(dev);
+  MatchConfig c = memory_match();
+  c.map_count = 0x12345;
+  const std::string m = error_of([&] { acc.configure_match(c); });
+  EXPECT_NE(m.find("MAP_COUNT reads back 0x00002345 after writing 0x00012345"), std::string::npos)
+      << m;
+}
+
+// What the message of each MATCH_ERROR_FLAGS bit must say (besides its
+// name) for memory_match() and, for EXTRACTION_FAILED, an extraction of a
+// 2000x480 image that failed with BAD_SIZE. A new flag needs an entry here.
+std::map<std::string, std::vector<std::string>> expected_match_messages() {
+  return {
+      {"BAD_ALIGN",
+       {"MAP_BASE 0x20000000, MAP_STRIDE 32, QUERY_BASE 0x21000010, QUERY_STRIDE 48, "
+        "MATCH_RESULT_BASE 0x22000000 and MATCH_RESULT_SIZE 4000 must be multiples of 8",
+        "the strides at least 32"}},
+      {"BAD_QUERY_COUNT", {"QUERY_COUNT 1500 is above 1024", "match the queries in parts"}},
+      {"AXI_READ_ERROR",
+       {"a descriptor read answered SLVERR/DECERR",
+        "the map (0x20000000, 700 x 32 bytes) and the queries (0x21000010)"}},
+      {"AXI_WRITE_ERROR",
+       {"a match record write answered SLVERR/DECERR", "the result buffer (0x22000000, 4000 bytes)"}},
+      {"RESULT_TRUNCATED",
+       {"MATCH_RESULT_SIZE 4000 bytes held only 123 records of 8 bytes", "give 8 bytes per query"}},
+      {"EXTRACTION_FAILED",
+       {"the extraction whose features were to be matched failed (ERROR_FLAGS.BAD_SIZE: image "
+        "2000x480 is outside 64..1280 x 64..1024"}},
+      {"START_WHILE_BUSY",
+       {"MATCH_CTRL.START was written while the matcher (or the extractor feeding it) was busy",
+        "wait for MATCH_STATUS.DONE"}},
+  };
+}
+
+// One matching run through the driver on a fake whose matcher raises
+// `flags` (EXTRACTION_FAILED: the run follows an extraction that fails with
+// BAD_SIZE, and the fake matcher raises it itself); the message of
+// match_result(). QUERY_COUNT reads 1500 for BAD_QUERY_COUNT (a value the
+// driver refuses to write: set behind the bus).
+std::string match_failure(uint32_t flags) {
+  FakeDevice dev;
+  Accelerator acc(dev);
+  ExtractionConfig e = vga_config();
+  e.image_width = 2000;
+  acc.configure(e);
+  const bool follow = flags & t::kRegMatchErrorFlagsExtractionFailedMask;
+  if (follow) {
+    FakeRun run;
+    run.errors = t::kRegErrorFlagsBadSizeMask;
+    dev.next_run(run);
+  }
+  FakeMatch match;
+  match.match_count = 123;
+  match.errors = flags & ~t::kRegMatchErrorFlagsExtractionFailedMask;
+  dev.next_match(match);
+  acc.configure_match(follow ? following_match() : memory_match());
+  if (flags & t::kRegMatchErrorFlagsBadQueryCountMask) dev.set(t::kRegQueryCount, 1500);
+  acc.start_match();
+  acc.wait_match_done(WaitBudget{});
+  EXPECT_EQ(dev.reg(t::kRegMatchErrorFlags), flags);
+  return error_of([&] { acc.match_result(); });
+}
+
+TEST(MatchDriver, EveryMatchErrorFlagHasItsOwnMessage) {
+  const auto flags = match_error_flags();
+  ASSERT_EQ(flags.size(), 7u);
+  const auto expected = expected_match_messages();
+  ASSERT_EQ(expected.size(), flags.size());
+  std::vector<std::string> seen;
+  for (const auto* f : flags) {
+    SCOPED_TRACE(f->name);
+    ASSERT_EQ(expected.count(f->name), 1u) << "no expected message for " << f->name;
+    const std::string m = match_failure(f->mask);
+    EXPECT_EQ(m.rfind(std::string("eSLAM matching failed: MATCH_ERROR_FLAGS.") + f->name + ": ", 0),
+              0u)
+        << m;
+    for (const std::string& part : expected.at(f->name)) EXPECT_NE(m.find(part), std::string::npos) << m;
+    for (const auto* g : flags) {
+      if (g == f) continue;
+      EXPECT_EQ(m.find(std::string("MATCH_ERROR_FLAGS.") + g->name + ":"), std::string::npos) << m;
+      for (const std::string& part : expected.at(g->name))
+        EXPECT_EQ(m.find(part), std::string::npos) << "the message of " << g->name << " in " << m;
+    }
+    EXPECT_EQ(m.find("no advice"), std::string::npos) << m;
+    EXPECT_EQ(m.find("unknown"), std::string::npos) << m;
+    for (const auto& s : seen) EXPECT_NE(s, m);
+    seen.push_back(m);
+  }
+}
+
+TEST(MatchDriver, AllMatchErrorFlagsTogetherGiveEveryMessageInBitOrder) {
+  const auto flags = match_error_flags();
+  const auto expected = expected_match_messages();
+  const std::string m = match_failure(t::kRegMatchErrorFlagsMask);
+  size_t last = 0;
+  for (const auto* f : flags) {
+    const std::string head = std::string("MATCH_ERROR_FLAGS.") + f->name + ": ";
+    EXPECT_EQ(count_of(m, head), 1u) << head << " in " << m;
+    const size_t at = m.find(head);
+    EXPECT_GE(at, last) << f->name << " out of bit order in " << m;
+    last = at;
+    for (const std::string& part : expected.at(f->name)) EXPECT_NE(m.find(part), std::string::npos) << m;
+  }
+  EXPECT_EQ(count_of(m, "; MATCH_ERROR_FLAGS."), flags.size() - 1) << m;
+}
+
+TEST(MatchDriver, AnyCombinationIsTheSingleMessagesJoined) {
+  // explain_match_errors on one device state: every subset of the flags is
+  // the messages of its bits, in bit order, joined by "; ".
+  FakeDevice dev;
+  Accelerator acc(dev);
+  ExtractionConfig e = vga_config();
+  e.image_width = 2000;
+  acc.configure(e);
+  acc.configure_match(memory_match());
+  dev.set(t::kRegErrorFlags, t::kRegErrorFlagsBadSizeMask);
+  dev.set(t::kRegMatchCount, 123);
+  EXPECT_EQ(acc.explain_match_errors(0), "");
+  const auto flags = match_error_flags();
+  std::map<uint32_t, std::string> single;
+  for (const auto* f : flags) single[f->mask] = acc.explain_match_errors(f->mask);
+  for (uint32_t set = 1; set <= t::kRegMatchErrorFlagsMask; ++set) {
+    std::string want;
+    for (const auto* f : flags)
+      if (set & f->mask) want += (want.empty() ? "" : "; ") + single[f->mask];
+    ASSERT_EQ(acc.explain_match_errors(set), want) << "flags " << set;
+  }
+  // Bits the driver does not know are reported as such, after the known ones.
+  EXPECT_EQ(acc.explain_match_errors(0x80u),
+            "unknown MATCH_ERROR_FLAGS bits 0x00000080; the device is newer than this driver: "
+            "rebuild it from the same tree");
+  const std::string both = acc.explain_match_errors(0x100u | t::kRegMatchErrorFlagsBadAlignMask);
+  EXPECT_EQ(both.rfind(single[t::kRegMatchErrorFlagsBadAlignMask] +
+                           "; unknown MATCH_ERROR_FLAGS bits 0x00000100",
+                       0),
+            0u)
+      << both;
+}
+
+TEST(MatchDriver, RunMatchProgramsThenStartsAndReturnsTheCounts) {
+  FakeDevice dev;
+  FakeMatch match;
+  match.polls = 4;
+  match.match_count = 500;
+  match.cycles = 140294;
+  dev.next_match(match);
+  dev.set(t::kRegIrqStatus, t::kRegIrqStatusMask);  // stale events of both engines
+  Accelerator acc(dev);
+  const auto r = acc.run_match(memory_match(), WaitBudget{});
+  EXPECT_EQ(r.match_count, 500u);
+  EXPECT_EQ(r.cycles, 140294u);
+  EXPECT_EQ(dev.match_starts, 1);
+  EXPECT_EQ(dev.starts, 0) << "a match from memory started an extraction";
+  ASSERT_GE(dev.writes.size(), 2u);
+  EXPECT_EQ(dev.writes.back(), std::make_pair(t::kRegMatchCtrl, t::kRegMatchCtrlStartMask));
+  // Only the matcher's events are cleared: the extractor's belong to it.
+  EXPECT_EQ(dev.writes[dev.writes.size() - 2],
+            std::make_pair(t::kRegIrqStatus,
+                           t::kRegIrqStatusMatchDoneMask | t::kRegIrqStatusMatchErrorMask));
+  EXPECT_EQ(dev.reg(t::kRegIrqStatus),
+            t::kRegIrqStatusDoneMask | t::kRegIrqStatusErrorMask | t::kRegIrqStatusMatchDoneMask);
+  // Every configuration register was written before the start.
+  for (uint32_t reg : {t::kRegQuerySource, t::kRegMapBase, t::kRegMapStride, t::kRegMapCount,
+                       t::kRegQueryBase, t::kRegQueryStride, t::kRegQueryCount,
+                       t::kRegMatchResultBase, t::kRegMatchResultSize}) {
+    const auto w = std::find_if(dev.writes.begin(), dev.writes.end(),
+                                [&](const auto& x) { return x.first == reg; });
+    EXPECT_LT(w - dev.writes.begin(), static_cast<long>(dev.writes.size()) - 2) << reg;
+  }
+}
+
+TEST(MatchDriver, RunMatchFollowingTheExtractorRunsBoth) {
+  FakeDevice dev;
+  dev.next_run({10, 321, 789171, 0, true, false});
+  FakeMatch match;
+  match.polls = 5;
+  match.match_count = 321;
+  match.cycles = 920000;
+  dev.next_match(match);
+  dev.set(t::kRegIrqStatus, t::kRegIrqStatusMask);
+  Accelerator acc(dev);
+  acc.configure(vga_config());
+  acc.configure_match(following_match());
+  acc.start_match();
+  EXPECT_EQ(dev.starts, 1);  // one MATCH_CTRL write started the extraction too
+  EXPECT_EQ(dev.match_starts, 1);
+  EXPECT_EQ(dev.writes.back(), std::make_pair(t::kRegMatchCtrl, t::kRegMatchCtrlStartMask));
+  EXPECT_EQ(dev.writes[dev.writes.size() - 2],
+            std::make_pair(t::kRegIrqStatus, t::kRegIrqStatusMask));  // both engines' events
+  // 10 steps of extraction, then 5 of matching: a budget of 12 is too short,
+  // wait_match_done covers the extraction.
+  WaitBudget shortb;
+  shortb.cycles = 12;
+  EXPECT_NE(error_of([&] { acc.wait_match_done(shortb); }).find("did not finish within 12 cycles"),
+            std::string::npos);
+  acc.wait_match_done(WaitBudget{});
+  EXPECT_EQ(dev.read32(t::kRegStatus) & t::kRegStatusDoneMask, t::kRegStatusDoneMask);
+  EXPECT_EQ(acc.result().feature_count, 321u);
+  const auto r = acc.match_result();
+  EXPECT_EQ(r.match_count, 321u);
+  EXPECT_EQ(r.cycles, 920000u);
+  EXPECT_EQ(dev.reg(t::kRegIrqStatus), t::kRegIrqStatusDoneMask | t::kRegIrqStatusMatchDoneMask);
+}
+
+TEST(MatchDriver, StartMatchWhileTheMatcherIsBusyThrowsWithoutTouchingTheDevice) {
+  for (const MatchConfig& c : {memory_match(), following_match()}) {
+    FakeDevice dev;
+    FakeMatch hang;
+    hang.hang = true;
+    dev.next_match(hang);
+    Accelerator acc(dev);
+    acc.configure_match(c);
+    acc.start_match();
+    // Following: let the extraction end, so only the matcher is busy.
+    if (c.source == QuerySource::kExtractor) acc.wait_done(WaitBudget{});
+    const size_t writes = dev.writes.size();
+    const std::string m = error_of([&] { acc.start_match(); });
+    EXPECT_NE(m.find("the eSLAM matcher is busy (MATCH_STATUS 0x00000001)"), std::string::npos) << m;
+    EXPECT_NE(m.find("wait_match_done"), std::string::npos) << m;
+    EXPECT_EQ(dev.writes.size(), writes) << "wrote while refusing";
+    EXPECT_EQ(dev.reg(t::kRegMatchErrorFlags), 0u) << "the device saw a START while busy";
+    EXPECT_EQ(dev.match_starts, 1);
+  }
+}
+
+TEST(MatchDriver, StartMatchFollowingAnExtractorThatIsBusyThrowsWithoutTouchingTheDevice) {
+  FakeDevice dev;
+  FakeRun hang;
+  hang.hang = true;
+  dev.next_run(hang);
+  Accelerator acc(dev);
+  acc.configure(vga_config());
+  acc.start();  // an extraction of its own, still running
+  acc.configure_match(following_match());
+  const size_t writes = dev.writes.size();
+  const std::string m = error_of([&] { acc.start_match(); });
+  EXPECT_NE(m.find("eSLAM's extractor is busy (STATUS 0x00000001)"), std::string::npos) << m;
+  EXPECT_NE(m.find("wait_done()"), std::string::npos) << m;
+  EXPECT_EQ(dev.writes.size(), writes) << "wrote while refusing";
+  EXPECT_EQ(dev.reg(t::kRegMatchErrorFlags), 0u);
+  EXPECT_EQ(dev.reg(t::kRegErrorFlags), 0u);
+  EXPECT_EQ(dev.match_starts, 0);
+  EXPECT_EQ(dev.starts, 1);
+}
+
+TEST(MatchDriver, StartMatchFollowsAnExtractionOnceItHasFinished) {
+  FakeDevice dev;
+  dev.next_run({3, 50, 1000, 0, true, false});
+  Accelerator acc(dev);
+  acc.configure(vga_config());
+  acc.start();
+  acc.configure_match(following_match());
+  EXPECT_NE(error_of([&] { acc.start_match(); }), "");
+  acc.wait_done(WaitBudget{});
+  EXPECT_NO_THROW(acc.start_match());
+  EXPECT_EQ(dev.starts, 2);
+  EXPECT_EQ(dev.match_starts, 1);
+  EXPECT_NO_THROW(acc.wait_match_done(WaitBudget{}));
+  EXPECT_NO_THROW(acc.match_result());
+}
+
+TEST(MatchDriver, StartMatchFromMemoryRunsBesideABusyExtractor) {
+  // The two engines share nothing but the register file (eslam_regfile.sv): a
+  // matching-only run may start while an extraction runs, and does not
+  // disturb it.
+  FakeDevice dev;
+  FakeRun hang;
+  hang.hang = true;
+  dev.next_run(hang);
+  FakeMatch match;
+  match.match_count = 500;
+  dev.next_match(match);
+  Accelerator acc(dev);
+  acc.configure(vga_config());
+  acc.start();
+  const auto r = acc.run_match(memory_match(), WaitBudget{});
+  EXPECT_EQ(r.match_count, 500u);
+  EXPECT_EQ(dev.match_starts, 1);
+  EXPECT_EQ(dev.starts, 1);
+  EXPECT_EQ(dev.read32(t::kRegStatus) & t::kRegStatusBusyMask, t::kRegStatusBusyMask);
+  EXPECT_EQ(dev.reg(t::kRegErrorFlags), 0u);
+}
+
+TEST(MatchDriver, WaitMatchDoneTimesOutNamingTheBudget) {
+  FakeDevice dev;
+  FakeMatch hang;
+  hang.hang = true;
+  dev.next_match(hang);
+  Accelerator acc(dev);
+  acc.configure_match(memory_match());
+  acc.start_match();
+  WaitBudget b;
+  b.cycles = 77;
+  const std::string m = error_of([&] { acc.wait_match_done(b); });
+  EXPECT_NE(m.find("matcher did not finish within 77 cycles"), std::string::npos) << m;
+  EXPECT_NE(m.find("MATCH_STATUS 0x00000001, BUSY)"), std::string::npos) << m;
+  EXPECT_NE(m.find("large maps"), std::string::npos) << m;
+
+  // Never started: not BUSY, no DONE.
+  FakeDevice idle;
+  Accelerator acc2(idle);
+  const std::string n = error_of([&] { acc2.wait_match_done(b); });
+  EXPECT_NE(n.find("MATCH_STATUS 0x00000000, not BUSY, START lost?"), std::string::npos) << n;
+}
+
+TEST(MatchDriver, WaitMatchDoneEndsOnAnAbortWithoutDone) {
+  FakeDevice dev;
+  FakeMatch abort;
+  abort.errors = t::kRegMatchErrorFlagsBadAlignMask;
+  abort.pulse_done = false;
+  dev.next_match(abort);
+  Accelerator acc(dev);
+  acc.configure_match(memory_match());
+  acc.start_match();
+  WaitBudget b;
+  b.cycles = 100;
+  EXPECT_NO_THROW(acc.wait_match_done(b));
+  EXPECT_EQ(dev.read32(t::kRegMatchStatus), t::kRegMatchStatusErrorMask);
+  const std::string m = error_of([&] { acc.match_result(); });
+  EXPECT_EQ(m.rfind("eSLAM matching failed: MATCH_ERROR_FLAGS.BAD_ALIGN: ", 0), 0u) << m;
+}
+
+TEST(MatchDriver, MatchResultThrowsOnAnyFlagEvenWithRecordsWritten) {
+  FakeDevice dev;
+  FakeMatch match;
+  match.match_count = 123;
+  match.errors = t::kRegMatchErrorFlagsResultTruncatedMask;
+  dev.next_match(match);
+  Accelerator acc(dev);
+  acc.configure_match(memory_match());
+  acc.start_match();
+  acc.wait_match_done(WaitBudget{});
+  EXPECT_EQ(dev.read32(t::kRegMatchStatus),
+            t::kRegMatchStatusDoneMask | t::kRegMatchStatusErrorMask);
+  EXPECT_NE(error_of([&] { acc.match_result(); }).find("held only 123 records"), std::string::npos);
+  // A clean run afterwards reads its counts.
+  match.errors = 0;
+  match.cycles = 99;
+  dev.next_match(match);
+  acc.start_match();
+  acc.wait_match_done(WaitBudget{});
+  const auto r = acc.match_result();
+  EXPECT_EQ(r.match_count, 123u);
+  EXPECT_EQ(r.cycles, 99u);
 }
 
 }  // namespace

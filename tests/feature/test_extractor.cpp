@@ -1,8 +1,11 @@
 // The ORB Extractor golden model end to end (feature/extractor.h): every real
 // TUM frame, synthetic corner cases, configuration limits, and an independent
-// reference pipeline built from the per-pixel stage functions and the header
-// rules (FAST at the two thresholds, Harris, 3x3 NMS with the raster
-// tie-break, the total order of top_n.h, orientation and RS-BRIEF).
+// reference extractor (naive_orb.h) written from docs/spec.md without calling
+// anything in sw/feature: naive resize, FAST-9 at the two thresholds, Harris,
+// 3x3 NMS with the raster tie-break, the total order of the selection, the
+// 7x7 smoothing, the orientation disc and bin, RS-BRIEF and its rotator,
+// steered BRIEF. The model's output must equal it feature by feature, every
+// field.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,6 +13,7 @@
 #include <cstdint>
 #include <map>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <tuple>
@@ -18,14 +22,9 @@
 
 #include "common/image.h"
 #include "common/tables.h"
-#include "feature/descriptor.h"
 #include "feature/extractor.h"
-#include "feature/fast.h"
-#include "feature/harris.h"
-#include "feature/orientation.h"
-#include "feature/pyramid.h"
-#include "feature/smooth.h"
-#include "feature/top_n.h"
+#include "feature/naive_orb.h"
+#include "feature/orientation.h"  // only to hold the model's bins against the naive ones
 #include "io/image_io.h"
 #include "support/images.h"
 #include "support/tum_data.h"
@@ -35,7 +34,7 @@ namespace {
 
 using test::noise_image;
 
-constexpr int kBorder = tables::kFeatureBorder;  // 18
+constexpr int kBorder = tables::kFeatureBorder;  // 19
 
 // Frames are loaded once per sequence and shared by every test.
 const std::vector<GreyImage>& load_frames(const std::string& sequence,
@@ -51,11 +50,13 @@ const std::vector<GreyImage>& load_frames(const std::string& sequence,
   return it->second;
 }
 
-Candidate as_candidate(const Feature& f) { return Candidate{f.level, f.x, f.y, f.score, f.strong}; }
+naive::Survivor as_survivor(const Feature& f) {
+  return naive::Survivor{f.level, f.x, f.y, f.score, f.strong};
+}
 
-// Extent of pyramid level `level` for a level-0 extent n (pyramid.h).
+// Extent of pyramid level `level` for a level-0 extent n (spec section 1).
 int level_extent(int n, int level) {
-  for (int l = 0; l < level; ++l) n = next_level_extent(n);
+  for (int l = 0; l < level; ++l) n = naive::level_extent(n);
   return n;
 }
 
@@ -67,6 +68,12 @@ ExtractorConfig config(int high, int low, int max_features = tables::kMaxFeature
   c.max_features = max_features;
   c.descriptor = kind;
   return c;
+}
+
+std::string describe(const ExtractorConfig& c) {
+  return "thresholds " + std::to_string(c.fast_threshold) + "/" +
+         std::to_string(c.fast_threshold_low) + " N " + std::to_string(c.max_features) +
+         (c.descriptor == DescriptorKind::kRsBrief ? " RS-BRIEF" : " steered BRIEF");
 }
 
 // Properties every output must have: inside the border of its level, in
@@ -91,86 +98,57 @@ void check_output(const std::vector<Feature>& fs, const GreyImage& img, const Ex
     ASSERT_TRUE(seen.insert({f.level, f.x, f.y}).second)
         << what << " duplicate at level " << f.level << " " << f.x << "," << f.y;
     if (i > 0) {
-      ASSERT_TRUE(ranks_before(as_candidate(fs[i - 1]), as_candidate(f)))
+      ASSERT_TRUE(naive::ranks_before(as_survivor(fs[i - 1]), as_survivor(f)))
           << what << " features " << i - 1 << " and " << i << " out of order";
     }
   }
 }
 
-// Independent reference: per-pixel FAST (is_fast9_corner), Harris, NMS by the
-// rule of nms.h, the order of top_n.h with std::sort, then orientation and
-// descriptor from the smoothed level.
+// The independent reference (naive_orb.h) for an ExtractorConfig.
 std::vector<Feature> reference_extract(const GreyImage& img, const ExtractorConfig& cfg) {
-  const std::vector<GreyImage> pyr = build_pyramid(img, tables::kPyramidLevels);
-  std::vector<Candidate> cands;
-  for (int l = 0; l < tables::kPyramidLevels; ++l) {
-    const GreyImage& p = pyr[l];
-    // Corners that can matter lie within one pixel of the feature area.
-    const int m = kBorder - 1;
-    std::vector<int64_t> key(static_cast<size_t>(p.width) * p.height, INT64_MIN);
-    for (int y = m; y < p.height - m; ++y)
-      for (int x = m; x < p.width - m; ++x) {
-        if (!is_fast9_corner(p, x, y, cfg.fast_threshold_low)) continue;
-        const bool strong = is_fast9_corner(p, x, y, cfg.fast_threshold);
-        key[static_cast<size_t>(y) * p.width + x] =
-            (strong ? (int64_t{1} << 40) : 0) + harris_score(p, x, y);
-      }
-    for (int y = kBorder; y < p.height - kBorder; ++y)
-      for (int x = kBorder; x < p.width - kBorder; ++x) {
-        const int64_t k = key[static_cast<size_t>(y) * p.width + x];
-        if (k == INT64_MIN) continue;
-        bool keep = true;
-        for (int dy = -1; dy <= 1; ++dy)
-          for (int dx = -1; dx <= 1; ++dx) {
-            if (dx == 0 && dy == 0) continue;
-            const int64_t q = key[static_cast<size_t>(y + dy) * p.width + x + dx];
-            if (q == INT64_MIN) continue;
-            const bool before = dy < 0 || (dy == 0 && dx < 0);
-            if (before ? !(k > q) : !(k >= q)) keep = false;
-          }
-        if (!keep) continue;
-        const bool strong = k >= (int64_t{1} << 39);
-        cands.push_back({l, x, y, harris_score(p, x, y), strong});
-      }
-  }
-  std::sort(cands.begin(), cands.end(), [](const Candidate& a, const Candidate& b) {
-    if (a.strong != b.strong) return a.strong;
-    if (a.score != b.score) return a.score > b.score;
-    return std::make_tuple(a.level, a.y, a.x) < std::make_tuple(b.level, b.y, b.x);
-  });
-  if (cands.size() > static_cast<size_t>(cfg.max_features)) cands.resize(cfg.max_features);
-  std::vector<Feature> out;
-  std::vector<GreyImage> smoothed(tables::kPyramidLevels);
-  for (const Candidate& c : cands) {
-    if (smoothed[c.level].pixels.empty()) smoothed[c.level] = smooth_image(pyr[c.level]);
-    const GreyImage& s = smoothed[c.level];
-    Feature f;
-    f.level = c.level;
-    f.x = c.x;
-    f.y = c.y;
-    f.score = c.score;
-    f.strong = c.strong;
-    const Moments mo = centroid_moments(s, c.x, c.y);
-    if (cfg.descriptor == DescriptorKind::kRsBrief) {
-      f.orientation = rsbrief_orientation_bin(mo);
-      f.descriptor = rsbrief_rotated_pattern(s, c.x, c.y, f.orientation);
-    } else {
-      f.orientation = steered_orientation_bin(mo);
-      f.descriptor = steered_brief(s, c.x, c.y, f.orientation);
-    }
-    out.push_back(f);
-  }
-  return out;
+  naive::Config c;
+  c.t_hi = cfg.fast_threshold;
+  c.t_lo = cfg.fast_threshold_low;
+  c.n = cfg.max_features;
+  c.kind = cfg.descriptor;
+  return naive::extract(img, c);
 }
 
-void expect_equal_features(const std::vector<Feature>& a, const std::vector<Feature>& b,
+std::string hex(const Descriptor& d) {
+  static const char* digits = "0123456789abcdef";
+  std::string s;
+  for (uint8_t b : d) s += std::string{digits[b >> 4], digits[b & 15]};
+  return s;
+}
+
+std::string show(const Feature& f) {
+  std::ostringstream o;
+  o << "level " << f.level << " (" << f.x << ", " << f.y << ") score " << f.score
+    << (f.strong ? " strong" : " weak") << " bin " << f.orientation << " descriptor "
+    << hex(f.descriptor);
+  return o.str();
+}
+
+// Feature by feature, every field; the first difference names the field.
+void expect_equal_features(const std::vector<Feature>& got, const std::vector<Feature>& want,
                            const std::string& what) {
-  ASSERT_EQ(a.size(), b.size()) << what;
-  for (size_t i = 0; i < a.size(); ++i)
-    ASSERT_TRUE(a[i] == b[i]) << what << " feature " << i << ": level " << a[i].level << " "
-                              << a[i].x << "," << a[i].y << " score " << a[i].score << " vs level "
-                              << b[i].level << " " << b[i].x << "," << b[i].y << " score "
-                              << b[i].score;
+  const size_t n = std::min(got.size(), want.size());
+  for (size_t i = 0; i < n; ++i) {
+    const Feature& a = got[i];
+    const Feature& b = want[i];
+    std::string field;
+    if (a.level != b.level) field = "level";
+    else if (a.x != b.x) field = "x";
+    else if (a.y != b.y) field = "y";
+    else if (a.score != b.score) field = "score";
+    else if (a.strong != b.strong) field = "strong";
+    else if (a.orientation != b.orientation) field = "orientation";
+    else if (a.descriptor != b.descriptor) field = "descriptor";
+    ASSERT_TRUE(field.empty() && a == b)
+        << what << ": feature " << i << " differs in " << field << "\n  got       " << show(a)
+        << "\n  reference " << show(b);
+  }
+  ASSERT_EQ(got.size(), want.size()) << what << ": feature counts differ";
 }
 
 // ---------------------------------------------------------------- real frames
@@ -222,18 +200,40 @@ TEST_P(RealFrames, EveryFrameDefaultConfigAndStrongFeatures) {
   }
 }
 
+// A few frames of each sequence (the first, and every 60th of fr1/rpy)
+// against the naive reference. The configurations cover: the default (the
+// fallback threshold used where strong corners run short), steered BRIEF, a
+// small N (the selection cuts the order), a high main threshold (strong and
+// weak features mixed on most frames), and a main threshold no pixel passes
+// (every feature weak: the model's fallback pass always runs).
 TEST_P(RealFrames, MatchesIndependentReference) {
   ESLAM_REQUIRE_FRAMES(paths, GetParam());
   const std::vector<GreyImage>& frames = load_frames(GetParam(), paths);
-  for (size_t i = 0; i < frames.size(); i += 40) {
-    for (const ExtractorConfig& cfg :
-         {ExtractorConfig{}, config(20, 20, 1024, DescriptorKind::kSteeredBrief), config(35, 12, 300)}) {
-      expect_equal_features(extract_features(frames[i], cfg), reference_extract(frames[i], cfg),
-                            paths[i] + " thresholds " + std::to_string(cfg.fast_threshold) + "/" +
-                                std::to_string(cfg.fast_threshold_low));
+  const ExtractorConfig configs[] = {ExtractorConfig{},
+                                     config(20, 20, 1024, DescriptorKind::kSteeredBrief),
+                                     config(35, 12, 300), config(70, 15, 1024),
+                                     config(255, 25, 600)};
+  size_t compared = 0, weak = 0, strong = 0;
+  std::set<int> levels, bins;
+  for (size_t i = 0; i < frames.size(); i += 60) {
+    for (const ExtractorConfig& cfg : configs) {
+      const std::vector<Feature> got = extract_features(frames[i], cfg);
+      expect_equal_features(got, reference_extract(frames[i], cfg), paths[i] + " " + describe(cfg));
       if (HasFatalFailure()) return;
+      for (const Feature& f : got) {
+        (f.strong ? strong : weak) += 1;
+        levels.insert(f.level);
+        if (cfg.descriptor == DescriptorKind::kRsBrief) bins.insert(f.orientation);
+      }
+      compared += got.size();
     }
   }
+  // What the comparison covered.
+  EXPECT_GT(weak, 0u) << "no weak (fallback) feature compared";
+  EXPECT_GT(strong, 0u);
+  EXPECT_EQ(levels.size(), static_cast<size_t>(tables::kPyramidLevels));
+  EXPECT_EQ(bins.size(), 32u) << "not every RS-BRIEF bin compared";
+  RecordProperty("features_compared", static_cast<int>(compared));
 }
 
 TEST_P(RealFrames, DeterministicAndMaxFeaturesIsAPrefix) {
@@ -318,7 +318,7 @@ TEST(Extractor, SmallestAndLargestNoiseImages) {
     const std::vector<Feature> fs = extract_features(img, ExtractorConfig{});
     EXPECT_FALSE(fs.empty()) << what;
     check_output(fs, img, ExtractorConfig{}, what);
-    // 64 -> 54 -> 45 -> 38: the feature area of level 3 is x, y in [18, 20).
+    // 64 -> 53 -> 44 -> 37: level 2's feature area is x, y in [19, 25), level 3 has none.
     if (w == 64 && h == 64) {
       expect_equal_features(fs, reference_extract(img, ExtractorConfig{}), what);
     }
@@ -332,13 +332,65 @@ TEST(Extractor, SmallestAndLargestNoiseImages) {
 }
 
 TEST(Extractor, NoiseMatchesReference) {
-  for (const auto& [w, h] : {std::pair{200, 150}, std::pair{97, 131}}) {
+  // 97 and 99 x 135 reach extents n with 5 n = 6 k + 3 (97 -> 81 -> 67.5 -> 68,
+  // 99 -> 82.5 -> 83, 135 -> 112.5 -> 113): the resize's half-up rounding
+  // decides where the last feature column or row lies.
+  for (const auto& [w, h] : {std::pair{200, 150}, std::pair{97, 131}, std::pair{99, 135}}) {
     const GreyImage img = noise_image(w, h, 77 + w);
     for (const ExtractorConfig& cfg :
          {ExtractorConfig{}, config(60, 30, 50), config(0, 0, 1024, DescriptorKind::kSteeredBrief)})
       expect_equal_features(extract_features(img, cfg), reference_extract(img, cfg),
                             std::to_string(w) + "x" + std::to_string(h));
   }
+}
+
+// The reference's own resizer gives the extents of spec section 1's table.
+TEST(NaiveReference, PyramidExtentsAreTheSpecTable) {
+  const int table[3][4][2] = {{{640, 480}, {533, 400}, {444, 333}, {370, 278}},
+                              {{64, 64}, {53, 53}, {44, 44}, {37, 37}},
+                              {{1280, 1024}, {1067, 853}, {889, 711}, {741, 593}}};
+  for (const auto& row : table) {
+    const std::vector<GreyImage> pyr = naive::pyramid(GreyImage(row[0][0], row[0][1], 9));
+    ASSERT_EQ(pyr.size(), 4u);
+    for (int l = 0; l < 4; ++l) {
+      EXPECT_EQ(pyr[l].width, row[l][0]) << row[0][0] << " level " << l;
+      EXPECT_EQ(pyr[l].height, row[l][1]) << row[0][1] << " level " << l;
+    }
+  }
+}
+
+// Real frames almost never put a feature's moments exactly on a bin
+// boundary, so the two bin rules are also compared stage against stage on
+// every boundary: the RS-BRIEF thresholds (a, b) = k (4096, tan_i) and their
+// neighbours in every quadrant, the axes, and the steered boundary rays.
+TEST(NaiveReference, OrientationBinsAgreeWithTheModelOnEveryBoundary) {
+  std::vector<std::pair<int64_t, int64_t>> first_quadrant = {{1, 0}, {1000, 0}, {1, 1}, {1, 1000}};
+  for (int64_t k : {1, 2, 3, 37, 500})
+    for (int i = 0; i < 8; ++i)
+      for (int64_t da = -1; da <= 1; ++da)
+        for (int64_t db = -1; db <= 1; ++db)
+          first_quadrant.push_back({4096 * k + da, tables::kOrientTanQ12[i] * k + db});
+  int n = 0;
+  for (auto [u, v] : first_quadrant) {
+    for (int turn = 0; turn < 4; ++turn) {
+      const Moments m{u, v};
+      ASSERT_EQ(rsbrief_orientation_bin(m), naive::rsbrief_bin(naive::Moments{u, v}))
+          << "m10 " << u << " m01 " << v;
+      ++n;
+      std::tie(u, v) = std::make_pair(-v, u);  // a quarter turn
+    }
+  }
+  EXPECT_EQ(naive::rsbrief_bin(naive::Moments{0, 0}), rsbrief_orientation_bin(Moments{0, 0}));
+  for (int i = 0; i < tables::kOrbBins; ++i)
+    for (int64_t k : {1, 3, 100})
+      for (int64_t dx = -1; dx <= 1; ++dx)
+        for (int64_t dy = -1; dy <= 1; ++dy) {
+          const int64_t u = tables::kOrbBoundaryQ14[i][0] * k + dx;
+          const int64_t v = tables::kOrbBoundaryQ14[i][1] * k + dy;
+          ASSERT_EQ(steered_orientation_bin(Moments{u, v}), naive::steered_bin(naive::Moments{u, v}))
+              << "m10 " << u << " m01 " << v;
+        }
+  EXPECT_GT(n, 800);
 }
 
 TEST(Extractor, RejectsImageSizesOutsideRange) {

@@ -15,6 +15,7 @@
 #include "common/image.h"
 #include "common/tables.h"
 #include "feature/fast.h"
+#include "feature/naive_orb.h"
 #include "feature/pyramid.h"
 #include "io/image_io.h"
 #include "support/images.h"
@@ -24,29 +25,13 @@ namespace {
 
 using eslam::GreyImage;
 
-// The circle as OpenCV's FAST lists it (offsets16 in fast.cpp): index 0 is
-// straight below, then counter-clockwise in image coordinates. Written out here
-// independently of eslam::kFastCircle so the two can be compared.
-constexpr int kCircle[16][2] = {{0, 3},  {1, 3},  {2, 2},  {3, 1},  {3, 0},   {3, -1},
-                                {2, -2}, {1, -3}, {0, -3}, {-1, -3}, {-2, -2}, {-3, -1},
-                                {-3, 0}, {-3, 1}, {-2, 2}, {-1, 3}};
-
-// Naive FAST-9: some start s has circle pixels s .. s+8 (mod 16) all brighter
-// than p + t, or all darker than p - t.
+// The circle as OpenCV's FAST lists it, written out in naive_orb.h
+// independently of eslam::kFastCircle so the two can be compared, and the
+// naive FAST-9 rule (some 9 contiguous circle pixels all brighter than p + t,
+// or all darker than p - t).
+using eslam::naive::kCircle;
 bool ref_corner(const GreyImage& img, int x, int y, int t) {
-  const int p = img.at(x, y);
-  int c[16];
-  for (int i = 0; i < 16; ++i) c[i] = img.at(x + kCircle[i][0], y + kCircle[i][1]);
-  for (int s = 0; s < 16; ++s) {
-    bool all_bright = true, all_dark = true;
-    for (int k = 0; k < 9; ++k) {
-      const int v = c[(s + k) % 16];
-      all_bright = all_bright && v > p + t;
-      all_dark = all_dark && v < p - t;
-    }
-    if (all_bright || all_dark) return true;
-  }
-  return false;
+  return eslam::naive::fast9_corner(img, x, y, t);
 }
 
 std::vector<std::pair<int, int>> ref_detect(const GreyImage& img, int t, int margin) {

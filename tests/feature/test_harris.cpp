@@ -11,6 +11,7 @@
 #include "common/image.h"
 #include "common/tables.h"
 #include "feature/harris.h"
+#include "feature/naive_orb.h"
 #include "feature/nms.h"
 #include "support/images.h"
 
@@ -18,48 +19,11 @@ namespace {
 
 using eslam::GreyImage;
 
-// Sobel kernels indexed [row dy + 1][column dx + 1].
-constexpr int kSobelX[3][3] = {{-1, 0, 1}, {-2, 0, 2}, {-1, 0, 1}};
-constexpr int kSobelY[3][3] = {{-1, -2, -1}, {0, 0, 0}, {1, 2, 1}};  // transpose of kSobelX
-
-// floor(s / d) for d > 0, spelled out rather than with >>.
-int64_t floor_div(int64_t s, int64_t d) {
-  int64_t q = s / d;  // truncates toward zero
-  if (s % d != 0 && s < 0) --q;
-  return q;
-}
-
-struct Harris {
-  int64_t sxx = 0, syy = 0, sxy = 0;  // window sums
-  int64_t a = 0, b = 0, c = 0;        // sums / 2^11, floored
-  int64_t k_term = 0;                 // 41 (a + b)^2, before the shift
-  int64_t score = 0;
-};
-
-// a = floor(sxx / 2048) etc.; score = a b - c^2 - floor(41 (a + b)^2 / 1024).
-Harris ref_harris(const GreyImage& img, int x, int y) {
-  Harris h;
-  for (int v = y - 3; v <= y + 3; ++v)
-    for (int u = x - 3; u <= x + 3; ++u) {
-      int64_t ix = 0, iy = 0;
-      for (int j = 0; j < 3; ++j)
-        for (int i = 0; i < 3; ++i) {
-          const int64_t pix = img.at(u + i - 1, v + j - 1);
-          ix += kSobelX[j][i] * pix;
-          iy += kSobelY[j][i] * pix;
-        }
-      h.sxx += ix * ix;
-      h.syy += iy * iy;
-      h.sxy += ix * iy;
-    }
-  const int64_t d = int64_t{1} << 11;
-  h.a = floor_div(h.sxx, d);
-  h.b = floor_div(h.syy, d);
-  h.c = floor_div(h.sxy, d);
-  h.k_term = 41 * (h.a + h.b) * (h.a + h.b);
-  h.score = h.a * h.b - h.c * h.c - floor_div(h.k_term, 1024);
-  return h;
-}
+// The naive reference (naive_orb.h): the Sobel sums over the 7x7 window,
+// a = floor(sxx / 2048) etc., score = a b - c^2 - floor(41 (a + b)^2 / 1024),
+// with every intermediate.
+using eslam::naive::Harris;
+Harris ref_harris(const GreyImage& img, int x, int y) { return eslam::naive::harris(img, x, y); }
 
 // The bounds harris.h promises for every intermediate.
 void expect_bounds(const Harris& h) {
