@@ -1,6 +1,23 @@
 // The SLAM on the first 60 real fr1/rpy frames: every frame has a pose, none
-// is lost, and the trajectory error against the ground truth is bounded.
+// is lost, and the trajectory error against the ground truth is bounded
+// relative to a trajectory that never moves.
+//
+// fr1/rpy turns a lot and moves little: a trajectory pinned at one point
+// already scores an ATE of 4.4 cm on these 60 frames, so a fixed bound near
+// that (the 0.045 m this test once had) cannot tell a tracker that lost the
+// translation from one that works. The bounds are therefore fractions of that
+// standing-still baseline, computed here for the same frames and the same
+// evaluation (compute_ate, compute_rpe over 1 s): the ATE, the translational
+// RPE and the rotational RPE of each front end must be well below those of a
+// camera that stays at the first ground-truth pose. A tracker that keeps the
+// rotation but drops the translation scores exactly the baseline ATE (the
+// ATE uses positions only); one that freezes the pose scores the baseline
+// everywhere.
 #include <gtest/gtest.h>
+
+#include <iostream>
+#include <string>
+#include <vector>
 
 #include "eval/ate.h"
 #include "eval/rpe.h"
@@ -12,14 +29,34 @@
 namespace eslam::slam {
 namespace {
 
+constexpr size_t kFrames = 60;
+
+// Each bound is a fraction of the standing-still figure; the measured
+// fractions are next to the cases below.
 struct Case {
   const char* backend;
   DescriptorKind descriptor;
-  double max_ate_m;
+  double max_ate;    // ATE RMSE / the standing-still ATE RMSE
+  double max_rpe_t;  // RPE(1 s) translation RMSE / standing still's
+  double max_rpe_r;  // RPE(1 s) rotation RMSE / standing still's
 };
 
-void PrintTo(const Case& c, std::ostream* os) {
-  *os << c.backend << (c.descriptor == DescriptorKind::kRsBrief ? "/rsbrief" : "/orb");
+std::string name_of(const Case& c) {
+  return std::string(c.backend) + (c.descriptor == DescriptorKind::kRsBrief ? "_rsbrief" : "_orb");
+}
+
+void PrintTo(const Case& c, std::ostream* os) { *os << name_of(c); }
+
+// The trajectory of a camera that never moves: the stamps of `est`, every
+// pose the first ground-truth pose.
+std::vector<StampedPose> standing_still(const std::vector<StampedPose>& groundtruth,
+                                        const std::vector<StampedPose>& est) {
+  std::vector<StampedPose> still = est;
+  for (StampedPose& p : still) {
+    p.t = groundtruth.front().t;
+    p.q = groundtruth.front().q;
+  }
+  return still;
 }
 
 class EndToEnd : public ::testing::TestWithParam<Case> {};
@@ -28,39 +65,66 @@ TEST_P(EndToEnd, First60FramesOfFr1Rpy) {
   ESLAM_REQUIRE_SEQUENCE(seq, test::kRpy);
   ASSERT_TRUE(seq->has_groundtruth());
   const Camera cam = camera_for_sequence(*seq);
-  TumFrameSource source(*seq, cam, 60);
+  TumFrameSource source(*seq, cam, kFrames);
   ExtractorConfig extractor;
   extractor.descriptor = GetParam().descriptor;
   const std::unique_ptr<FrontEnd> fe = make_front_end(GetParam().backend, extractor);
   const RunResult run = run_slam(source, *fe, cam, TrackerConfig{}, RunOptions{});
 
-  ASSERT_EQ(run.frames.size(), 60u);
+  ASSERT_EQ(run.frames.size(), kFrames);
   for (const FrameResult& f : run.frames) {
     EXPECT_NE(f.state, TrackState::kLost) << "frame " << f.index;
     EXPECT_TRUE(f.T_w_c.matrix().allFinite());
   }
   const std::vector<StampedPose> est = trajectory_of(run);
+  const std::vector<StampedPose> still = standing_still(seq->groundtruth(), est);
+
   const AteResult ate = compute_ate(seq->groundtruth(), est);
-  EXPECT_EQ(ate.count, 60u);
-  EXPECT_LT(ate.rmse, GetParam().max_ate_m);
-  // Standing still over 1 s scores tens of degrees on this sequence.
+  const AteResult still_ate = compute_ate(seq->groundtruth(), still);
+  EXPECT_EQ(ate.count, kFrames);
+  ASSERT_EQ(still_ate.count, kFrames);
   const RpeResult rpe = compute_rpe(seq->groundtruth(), est);
+  const RpeResult still_rpe = compute_rpe(seq->groundtruth(), still);
   EXPECT_GT(rpe.pairs, 0u);
-  EXPECT_LT(rpe.rotation_deg.rmse, 5.0);
-  std::cout << GetParam().backend << ": ATE RMSE " << ate.rmse << " m, RPE(1 s) rotation RMSE "
-            << rpe.rotation_deg.rmse << " deg, translation RMSE " << rpe.translation_m.rmse
-            << " m\n";
+  ASSERT_EQ(still_rpe.pairs, rpe.pairs);
+  // The baseline itself, so that a change of data or evaluation that makes
+  // standing still score (close to) nothing cannot make the fractions vacuous.
+  ASSERT_GT(still_ate.rmse, 0.03);
+  ASSERT_GT(still_rpe.translation_m.rmse, 0.03);
+  ASSERT_GT(still_rpe.rotation_deg.rmse, 20.0);
+
+  const double ate_f = ate.rmse / still_ate.rmse;
+  const double rpe_t_f = rpe.translation_m.rmse / still_rpe.translation_m.rmse;
+  const double rpe_r_f = rpe.rotation_deg.rmse / still_rpe.rotation_deg.rmse;
+  std::cout << name_of(GetParam()) << ": ATE RMSE " << ate.rmse << " m (standing still "
+            << still_ate.rmse << " m, fraction " << ate_f << "); RPE(1 s, " << rpe.pairs
+            << " pairs) translation RMSE " << rpe.translation_m.rmse << " m (standing still "
+            << still_rpe.translation_m.rmse << " m, fraction " << rpe_t_f
+            << "), rotation RMSE " << rpe.rotation_deg.rmse << " deg (standing still "
+            << still_rpe.rotation_deg.rmse << " deg, fraction " << rpe_r_f << ")\n";
+  EXPECT_LE(ate_f, GetParam().max_ate) << "ATE " << ate.rmse << " m vs standing still "
+                                       << still_ate.rmse << " m";
+  EXPECT_LE(rpe_t_f, GetParam().max_rpe_t)
+      << "RPE translation " << rpe.translation_m.rmse << " m vs standing still "
+      << still_rpe.translation_m.rmse << " m";
+  EXPECT_LE(rpe_r_f, GetParam().max_rpe_r)
+      << "RPE rotation " << rpe.rotation_deg.rmse << " deg vs standing still "
+      << still_rpe.rotation_deg.rmse << " deg";
 }
 
-INSTANTIATE_TEST_SUITE_P(BackEnds, EndToEnd,
-                         ::testing::Values(Case{"golden", DescriptorKind::kRsBrief, 0.035},
-                                           Case{"golden", DescriptorKind::kSteeredBrief, 0.04},
-                                           Case{"opencv", DescriptorKind::kRsBrief, 0.045}),
-                         [](const ::testing::TestParamInfo<Case>& info) {
-                           return std::string(info.param.backend) +
-                                  (info.param.descriptor == DescriptorKind::kRsBrief ? "_rsbrief"
-                                                                                     : "_orb");
-                         });
+// Measured with this code (60 frames, 29 RPE pairs); standing still
+// scores ATE 0.0436 m, RPE translation 0.0830 m, RPE rotation 58.09 deg:
+//   golden/rsbrief  ATE 0.0252 m = 0.578, RPE t 0.0453 m = 0.545, RPE r 2.35 deg = 0.0405
+//   golden/orb      ATE 0.0293 m = 0.672, RPE t 0.0495 m = 0.597, RPE r 2.23 deg = 0.0383
+//   opencv/rsbrief  ATE 0.0287 m = 0.658, RPE t 0.0533 m = 0.642, RPE r 2.21 deg = 0.0381
+// The bounds leave about 10 % on the ATE and the translational RPE, and 25 %
+// on the rotational RPE (0.05 of standing still = 2.9 deg).
+INSTANTIATE_TEST_SUITE_P(
+    BackEnds, EndToEnd,
+    ::testing::Values(Case{"golden", DescriptorKind::kRsBrief, 0.64, 0.60, 0.05},
+                      Case{"golden", DescriptorKind::kSteeredBrief, 0.74, 0.66, 0.05},
+                      Case{"opencv", DescriptorKind::kRsBrief, 0.73, 0.71, 0.05}),
+    [](const ::testing::TestParamInfo<Case>& info) { return name_of(info.param); });
 
 }  // namespace
 }  // namespace eslam::slam
