@@ -113,8 +113,10 @@ Tracked track_frame(Tracker& tracker, const Prepared& p, const Matched& m,
                   p.frame.timestamp - *last_stamp, (p.frame.timestamp - *last_stamp) / last_dt);
     warnings.push_back(buf);
   }
+  // The newest stamp so far: after an out-of-order frame, the next in-order
+  // one is measured from the frames before it, not from the stray stamp.
   if (last_stamp && p.frame.timestamp > *last_stamp) last_dt = p.frame.timestamp - *last_stamp;
-  last_stamp = p.frame.timestamp;
+  if (!last_stamp || p.frame.timestamp > *last_stamp) last_stamp = p.frame.timestamp;
   if (!p.input_warning.empty()) warnings.push_back(p.input_warning);
   for (std::string& w : warnings)
     w = "frame " + std::to_string(p.frame.index) + " (" + p.frame.timestamp_text + "): " + w;

@@ -284,13 +284,8 @@ TEST(SlamOnSynthetic, DuplicatedAndNonMonotonicTimestamps) {
                 " (duplicated or out of order); tracked as the next frame");
   for (const FrameResult& f : o.run.frames) {
     if (f.index == 11 || f.index == 25) continue;
-    // Frame 26 is measured against frame 25's stamp, 0.2 s before its own, and
-    // today gets a (spurious) gap warning; whatever it says, it is not about
-    // its own stamp being out of order.
-    if (f.index == 26) {
-      EXPECT_EQ(f.warning.find("not after"), std::string::npos) << f.warning;
-      continue;
-    }
+    // Frame 26 is one interval after frame 24, the newest stamp before it: no
+    // gap warning (measured from frame 25's stray stamp it would be 6 intervals).
     EXPECT_EQ(f.warning, "") << f.index;
   }
   for (const FrameResult& f : o.run.frames) {
