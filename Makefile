@@ -9,7 +9,8 @@ APT_PACKAGES := build-essential cmake pkg-config git curl python3 python3-matplo
   verilator yosys \
   libopencv-dev libeigen3-dev libceres-dev \
   libgtest-dev libgmock-dev libbenchmark-dev \
-  clang libclang-rt-14-dev llvm
+  clang libclang-rt-14-dev llvm \
+  device-tree-compiler tcl
 
 RTL_PKG   := rtl/eslam_pkg.sv
 RTL_FILES := $(RTL_PKG) $(filter-out $(RTL_PKG),$(sort $(wildcard rtl/*.sv)))

@@ -1,13 +1,16 @@
 # build.tcl: the eSLAM bitstream for a Zynq-7000 board, Vivado non-project
-# mode (written for Vivado 2022.2 or later). `make bitstream` runs
-#   vivado -mode batch -source fpga/vivado/build.tcl -tclargs [options]
+# mode (written for Vivado 2022.2 or later). `make bitstream` runs, in
+# build/fpga (Vivado writes its log, journal and .Xil/ in the cwd),
+#   vivado -mode batch -source <repository>/fpga/vivado/build.tcl -tclargs [options]
+# (docs/fpga.md section 2 has the same call by hand).
 # Options (each also from the environment; a -tclarg wins):
 #   -part P      ESLAM_FPGA_PART   default xc7z045ffg900-2 (ZC706)
 #   -board B     ESLAM_FPGA_BOARD  a board part (vendor:board:part0:rev), a
 #                                  short name looked up in the installed board
 #                                  files (zc706, pynq-z2, zedboard), or none;
 #                                  default zc706 for the default part, else none
-#   -out DIR     ESLAM_FPGA_OUT    default build/fpga (relative to the cwd)
+#   -out DIR     ESLAM_FPGA_OUT    default build/fpga of the repository (a
+#                                  relative DIR is relative to the cwd)
 #   -reg_base A  ESLAM_REG_BASE    default 0x43C00000 (docs/fpga.md, the overlay)
 #   -jobs N      ESLAM_FPGA_JOBS   default 1 (threads for place and route)
 # Outputs in DIR: eslam.bit, eslam.bin (for the Linux FPGA manager), eslam.hwh
@@ -43,7 +46,7 @@ for {set i 0} {$i < [llength $argv]} {incr i 2} {
 set default_part xc7z045ffg900-2
 set part     [eslam::option part ESLAM_FPGA_PART $default_part]
 set board    [eslam::option board ESLAM_FPGA_BOARD [expr {$part eq $default_part ? "zc706" : "none"}]]
-set out      [file normalize [eslam::option out ESLAM_FPGA_OUT build/fpga]]
+set out      [file normalize [eslam::option out ESLAM_FPGA_OUT [file join $eslam::root build fpga]]]
 set reg_base [eslam::option reg_base ESLAM_REG_BASE 0x43C00000]
 set jobs     [eslam::option jobs ESLAM_FPGA_JOBS 1]
 
@@ -125,8 +128,10 @@ if {$wns < 0 || $whs < 0} {
 set bit [file join $out eslam.bit]
 write_bitstream -force $bit
 # The Linux FPGA manager (fpgautil, /lib/firmware) loads a byte-swapped .bin.
+# -size (MiB) fits the part's full bitstream (eslam::cfgmem_size_mb,
+# common.tcl): 16 for the ZC706's XC7Z045.
 write_cfgmem -force -format BIN -interface SMAPx32 -disablebitswap \
-  -loadbit "up 0x0 $bit" [file join $out eslam.bin]
+  -size [eslam::cfgmem_size_mb $part] -loadbit "up 0x0 $bit" [file join $out eslam.bin]
 # PYNQ and the device-tree generator read the hardware handoff.
 set hwh [glob -nocomplain [file join $out bd $bd_name hw_handoff ${bd_name}.hwh]]
 if {$hwh eq ""} { set hwh [glob -nocomplain [file join $out bd * hw_handoff *.hwh]] }

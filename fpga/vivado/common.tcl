@@ -64,6 +64,33 @@ proc eslam::reg_addr_bits {} {
   return $bits
 }
 
+# write_cfgmem's -size for a part: the flash, in MiB and a power of two
+# (UG835, write_cfgmem: "-size  Size of memory that is being targeted in M
+# Bytes (must be power of 2)", a required option), that holds the part's full
+# uncompressed bitstream, whatever the compression does to this one. The
+# full bitstream lengths, in bits, are those of the Zynq-7000 devices in
+# U-Boot's include/zynqpl.h (Xilinx's FPGA loader, "Device Image Sizes",
+# XILINX_XC7Z045_SIZE 106571232/8): the XC7Z045 of the ZC706 is 106,571,232
+# bits = 13,321,404 bytes, so 16 MiB; the XC7Z020 (PYNQ-Z2, ZedBoard)
+# 32,364,512 bits = 4,045,564 bytes, so 4 MiB. A flash's "M Bytes" are
+# binary (UG908: a 1 Gbit flash is -size 128).
+namespace eval eslam {
+  variable bitstream_bits [dict create \
+    7z007s 16669920 7z010 16669920 7z012s 28085344 7z014s 32364512 7z015 28085344 \
+    7z020 32364512 7z030 47839328 7z035 106571232 7z045 106571232 7z100 139330784]
+}
+proc eslam::cfgmem_size_mb {part} {
+  variable bitstream_bits
+  if {![regexp -nocase {^x[acq]?(7z[0-9]+s?)} $part -> device] ||
+      ![dict exists $bitstream_bits [string tolower $device]]} {
+    eslam::fail "no bitstream length for part $part (a Zynq-7000 xc7z...); add its full bitstream length in bits to eslam::bitstream_bits in common.tcl"
+  }
+  set bytes [expr {([dict get $bitstream_bits [string tolower $device]] + 7) / 8}]
+  set mb 1
+  while {$mb * 1048576 < $bytes} { set mb [expr {$mb * 2}] }
+  return $mb
+}
+
 # The newest version of a Xilinx catalogue IP, e.g. xilinx.com:ip:proc_sys_reset:5.0.
 proc eslam::xilinx_ip {name} {
   set defs [lsort -dictionary [get_ipdefs -all "xilinx.com:ip:${name}:*"]]

@@ -1,5 +1,6 @@
 # package_ip.tcl: eslam_top as a Vivado IP (IP-XACT component.xml) with
-#   s_axi   AXI4-Lite slave, the register window of 2**REG_ADDR_BITS bytes
+#   s_axi   AXI4-Lite slave, the register window of 2**REG_ADDR_BITS bytes,
+#           32-bit data
 #   m_axi   AXI4 master, 64-bit data, 32-bit address, 1-bit ID; bursts of at
 #           most 16 beats, so an AXI3 port (Zynq S_AXI_HP) needs no splitting
 #   irq_o   level-high interrupt
@@ -107,6 +108,43 @@ proc eslam::package_ip {part ip_dir work_dir} {
   }
   set s_name [get_property name $s_bi]
   set m_name [get_property name $m_bi]
+  # The bus parameters, declared rather than left to inference (UG1118, bus
+  # interface parameters; the names and values of the aximm bus definition,
+  # as IP integrator's AXI Interconnect and SmartConnect read them). The
+  # widths are those of the top module's ports (tests/fpga/test_vivado_tcl.cpp
+  # compares them).
+  # s_axi: AXI4-Lite, 32-bit data, REG_ADDR_BITS address, no ID, no PROT.
+  eslam::set_bus_parameter $s_bi PROTOCOL AXI4LITE
+  eslam::set_bus_parameter $s_bi DATA_WIDTH 32
+  eslam::set_bus_parameter $s_bi ADDR_WIDTH $addr_bits
+  eslam::set_bus_parameter $s_bi ID_WIDTH 0
+  eslam::set_bus_parameter $s_bi READ_WRITE_MODE READ_WRITE
+  eslam::set_bus_parameter $s_bi HAS_PROT 0
+  eslam::set_bus_parameter $s_bi HAS_WSTRB 1
+  eslam::set_bus_parameter $s_bi HAS_BRESP 1
+  eslam::set_bus_parameter $s_bi HAS_RRESP 1
+  # m_axi: AXI4, 64-bit data, 32-bit address, 1-bit ID; LOCK, CACHE and PROT
+  # driven, no QOS, REGION or USER; INCR bursts of at most 16 beats, never
+  # narrow, so the AXI4-to-AXI3 conversion in front of S_AXI_HP0 splits none.
+  eslam::set_bus_parameter $m_bi PROTOCOL AXI4
+  eslam::set_bus_parameter $m_bi DATA_WIDTH 64
+  eslam::set_bus_parameter $m_bi ADDR_WIDTH 32
+  eslam::set_bus_parameter $m_bi ID_WIDTH 1
+  eslam::set_bus_parameter $m_bi READ_WRITE_MODE READ_WRITE
+  eslam::set_bus_parameter $m_bi HAS_BURST 1
+  eslam::set_bus_parameter $m_bi HAS_LOCK 1
+  eslam::set_bus_parameter $m_bi HAS_CACHE 1
+  eslam::set_bus_parameter $m_bi HAS_PROT 1
+  eslam::set_bus_parameter $m_bi HAS_QOS 0
+  eslam::set_bus_parameter $m_bi HAS_REGION 0
+  eslam::set_bus_parameter $m_bi HAS_WSTRB 1
+  eslam::set_bus_parameter $m_bi HAS_BRESP 1
+  eslam::set_bus_parameter $m_bi HAS_RRESP 1
+  eslam::set_bus_parameter $m_bi AWUSER_WIDTH 0
+  eslam::set_bus_parameter $m_bi ARUSER_WIDTH 0
+  eslam::set_bus_parameter $m_bi WUSER_WIDTH 0
+  eslam::set_bus_parameter $m_bi RUSER_WIDTH 0
+  eslam::set_bus_parameter $m_bi BUSER_WIDTH 0
   eslam::set_bus_parameter $m_bi MAX_BURST_LENGTH 16
   eslam::set_bus_parameter $m_bi SUPPORTS_NARROW_BURST 0
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 #include <stdexcept>
+#include <utility>
 
 #include "common/tables.h"
 #include "driver/buffers.h"
@@ -13,16 +14,7 @@ namespace t = eslam::tables;
 
 namespace {
 
-constexpr uint32_t kImageBytes = t::kImageMaxWidth * t::kImageMaxHeight;
-constexpr uint32_t kResultBytes = t::kMaxFeatures * t::kFeatureRecordBytes;
-constexpr uint32_t kQueryBytes = t::kMaxFeatures * t::kDescriptorBytes;
 constexpr uint32_t kMatchBytes = t::kMaxFeatures * t::kMatchRecordBytes;
-constexpr size_t kMinMapDescriptors = t::kMatchCacheSize;
-
-uint32_t align_up(uint32_t v) {
-  const auto a = static_cast<uint32_t>(t::kBufferAlignBytes);
-  return (v + a - 1) / a * a;
-}
 
 }  // namespace
 
@@ -30,17 +22,11 @@ FpgaFrontEnd::FpgaFrontEnd(const ExtractorConfig& config, const BoardOptions& op
     : config_(config), options_(options) {
   if (config.descriptor != DescriptorKind::kRsBrief)
     throw std::runtime_error("the accelerator computes RS-BRIEF only; use --descriptor rsbrief");
-  image_off_ = 0;
-  scratch_off_ = align_up(image_off_ + kImageBytes);
-  result_off_ =
-      align_up(scratch_off_ + driver::scratch_bytes(t::kImageMaxWidth, t::kImageMaxHeight));
-  query_off_ = align_up(result_off_ + kResultBytes);
-  match_off_ = align_up(query_off_ + kQueryBytes);
-  map_off_ = align_up(match_off_ + kMatchBytes);
   bus_ = std::make_unique<driver::UioBus>(options.bus);
-  dma_ = std::make_unique<driver::DmaBuffer>(
-      options.dma_device, map_off_ + kMinMapDescriptors * t::kDescriptorBytes, options.dma);
-  map_capacity_ = (dma_->size() - map_off_) / t::kDescriptorBytes;
+  // The whole u-dma-buf: the map takes everything behind the fixed parts.
+  BoardDma dma = open_board_dma(options.dma_device, options.dma);
+  dma_ = std::move(dma.buffer);
+  layout_ = dma.layout;
   device_ = std::make_unique<driver::Accelerator>(*bus_);
   device_->check_device();
 }
@@ -60,19 +46,19 @@ std::vector<Feature> FpgaFrontEnd::extract(const GreyImage& image) {
   check_image_size(image.width, image.height);
   const uint32_t stride = driver::padded_stride(image.width);
   for (int y = 0; y < image.height; ++y)
-    std::memcpy(dma_->data() + image_off_ + static_cast<size_t>(y) * stride, image.row(y),
+    std::memcpy(dma_->data() + layout_.image + static_cast<size_t>(y) * stride, image.row(y),
                 static_cast<size_t>(image.width));
-  dma_->sync_for_device(image_off_, static_cast<size_t>(stride) * image.height);
+  dma_->sync_for_device(layout_.image, static_cast<size_t>(stride) * image.height);
 
   driver::ExtractionConfig c;
   const uint32_t base = dma_->bus_addr();
-  c.image_base = base + image_off_;
+  c.image_base = base + layout_.image;
   c.image_stride = stride;
   c.image_width = static_cast<uint32_t>(image.width);
   c.image_height = static_cast<uint32_t>(image.height);
-  c.scratch_base = base + scratch_off_;
+  c.scratch_base = base + layout_.scratch;
   c.scratch_size = driver::scratch_bytes(image.width, image.height);
-  c.result_base = base + result_off_;
+  c.result_base = base + layout_.result;
   c.result_size = static_cast<uint32_t>(config_.max_features) * t::kFeatureRecordBytes;
   c.fast_threshold = static_cast<uint32_t>(config_.fast_threshold);
   c.fast_threshold_low = static_cast<uint32_t>(config_.fast_threshold_low);
@@ -85,12 +71,12 @@ std::vector<Feature> FpgaFrontEnd::extract(const GreyImage& image) {
   ++totals_.fe_calls;
 
   const size_t bytes = static_cast<size_t>(r.feature_count) * t::kFeatureRecordBytes;
-  dma_->sync_for_cpu(result_off_, bytes);
+  dma_->sync_for_cpu(layout_.result, bytes);
   std::vector<Feature> out;
   out.reserve(r.feature_count);
   for (uint32_t i = 0; i < r.feature_count; ++i) {
     FeatureRecord rec{};
-    std::memcpy(rec.data(), dma_->data() + result_off_ + size_t{i} * t::kFeatureRecordBytes,
+    std::memcpy(rec.data(), dma_->data() + layout_.result + size_t{i} * t::kFeatureRecordBytes,
                 rec.size());
     out.push_back(unpack_feature(rec));
   }
@@ -100,15 +86,10 @@ std::vector<Feature> FpgaFrontEnd::extract(const GreyImage& image) {
 std::vector<MatchResult> FpgaFrontEnd::match(const std::vector<Descriptor>& queries,
                                              const std::vector<Descriptor>& map) {
   const std::lock_guard<std::mutex> lock(mutex_);
-  if (map.size() > map_capacity_)
-    throw std::runtime_error("a map of " + std::to_string(map.size()) +
-                             " descriptors does not fit the DMA buffer /dev/" +
-                             options_.dma_device + " (room for " +
-                             std::to_string(map_capacity_) +
-                             "); give u-dma-buf a larger size in the device tree");
+  layout_.check_map(map.size(), options_.dma_device);
   for (size_t j = 0; j < map.size(); ++j)
-    std::memcpy(dma_->data() + map_off_ + j * t::kDescriptorBytes, map[j].data(), map[j].size());
-  dma_->sync_for_device(map_off_, map.size() * t::kDescriptorBytes);
+    std::memcpy(dma_->data() + layout_.map + j * t::kDescriptorBytes, map[j].data(), map[j].size());
+  dma_->sync_for_device(layout_.map, map.size() * t::kDescriptorBytes);
 
   const uint32_t base = dma_->bus_addr();
   std::vector<MatchResult> out;
@@ -118,16 +99,16 @@ std::vector<MatchResult> FpgaFrontEnd::match(const std::vector<Descriptor>& quer
   do {
     const size_t n = std::min<size_t>(queries.size() - first, t::kMaxFeatures);
     for (size_t k = 0; k < n; ++k)
-      std::memcpy(dma_->data() + query_off_ + k * t::kDescriptorBytes, queries[first + k].data(),
+      std::memcpy(dma_->data() + layout_.query + k * t::kDescriptorBytes, queries[first + k].data(),
                   t::kDescriptorBytes);
-    dma_->sync_for_device(query_off_, n * t::kDescriptorBytes);
+    dma_->sync_for_device(layout_.query, n * t::kDescriptorBytes);
     driver::MatchConfig c;
     c.source = driver::QuerySource::kMemory;
-    c.map_base = base + map_off_;
+    c.map_base = base + layout_.map;
     c.map_count = static_cast<uint32_t>(map.size());
-    c.query_base = base + query_off_;
+    c.query_base = base + layout_.query;
     c.query_count = static_cast<uint32_t>(n);
-    c.result_base = base + match_off_;
+    c.result_base = base + layout_.match;
     c.result_size = kMatchBytes;
     driver::WaitBudget budget;
     budget.time = options_.timeout;
@@ -137,10 +118,10 @@ std::vector<MatchResult> FpgaFrontEnd::match(const std::vector<Descriptor>& quer
                                " records for " + std::to_string(n) + " queries");
     last_cycles_ += r.cycles;
     totals_.fm_cycles += r.cycles;
-    dma_->sync_for_cpu(match_off_, n * t::kMatchRecordBytes);
+    dma_->sync_for_cpu(layout_.match, n * t::kMatchRecordBytes);
     for (size_t k = 0; k < n; ++k) {
       MatchRecord rec{};
-      std::memcpy(rec.data(), dma_->data() + match_off_ + k * t::kMatchRecordBytes, rec.size());
+      std::memcpy(rec.data(), dma_->data() + layout_.match + k * t::kMatchRecordBytes, rec.size());
       out.push_back(unpack_match(rec));
     }
     first += n;

@@ -1,15 +1,18 @@
 // FpgaFrontEnd: the accelerator on the board as the SLAM's front end (the
 // `fpga` back end of `eslam run`). The same register-level driver as the
 // simulation (driver/accelerator.h), over UioBus (registers and interrupt
-// through UIO) with every buffer in one u-dma-buf region (DmaBuffer):
+// through UIO) with every buffer in one u-dma-buf region (DmaBuffer, mapped
+// whole), laid out by dma_layout.h:
 //
 //   [image 1280 x 1024][scratch][feature records][query descriptors]
-//   [match records][map descriptors: the rest]
+//   [match records][map descriptors: the rest of the buffer]
 //
-// FE is one extraction, FM one matching-only run (queries in parts of
-// kMaxFeatures). Throws std::runtime_error when the device or the buffer is
-// absent (the message says what to load, docs/fpga.md), when the map does not
-// fit the buffer, or with the driver's message on a device error.
+// so map_capacity() grows with the u-dma-buf's size. FE is one extraction, FM
+// one matching-only run (queries in parts of kMaxFeatures). Throws
+// std::runtime_error when the device or the buffer is absent (the message says
+// what to load, docs/fpga.md), when the buffer is smaller than
+// DmaLayout::min_bytes() or a map does not fit it (naming the bytes needed),
+// or with the driver's message on a device error.
 #pragma once
 
 #include <chrono>
@@ -19,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "board/dma_layout.h"
 #include "driver/accelerator.h"
 #include "driver/dma_buffer.h"
 #include "driver/uio_bus.h"
@@ -45,8 +49,8 @@ class FpgaFrontEnd : public slam::FrontEnd {
   uint64_t last_cycles() const override;
   slam::CycleTotals cycle_totals() const override;
 
-  // Map descriptors the buffer holds.
-  size_t map_capacity() const { return map_capacity_; }
+  // Map descriptors the buffer holds: all of it behind the fixed parts.
+  size_t map_capacity() const { return layout_.map_capacity; }
 
  private:
   ExtractorConfig config_;
@@ -54,9 +58,7 @@ class FpgaFrontEnd : public slam::FrontEnd {
   std::unique_ptr<driver::UioBus> bus_;
   std::unique_ptr<driver::DmaBuffer> dma_;
   std::unique_ptr<driver::Accelerator> device_;
-  uint32_t image_off_ = 0, scratch_off_ = 0, result_off_ = 0, query_off_ = 0, match_off_ = 0,
-           map_off_ = 0;
-  size_t map_capacity_ = 0;
+  DmaLayout layout_;
   mutable std::mutex mutex_;  // one device: the pipeline's threads take turns
   uint64_t last_cycles_ = 0;
   slam::CycleTotals totals_;

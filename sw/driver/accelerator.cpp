@@ -24,6 +24,17 @@ std::string hex(uint32_t v) {
 
 uint32_t field(uint32_t reg, uint32_t mask, int lsb) { return (reg & mask) >> lsb; }
 
+// The interrupt sources of each wait (IRQ_ENABLE): only the events that end
+// it. irq_o = |(IRQ_STATUS & IRQ_ENABLE) is a level, and an event stays in
+// IRQ_STATUS until the next start of its engine clears it, so an enabled
+// source of the other engine (the extraction's DONE during a matching-only
+// run) would hold the interrupt high through the whole wait: on the board
+// every re-enable of the UIO interrupt would fire at once, a busy loop.
+constexpr uint32_t kExtractionIrqs = t::kRegIrqEnableDoneMask | t::kRegIrqEnableErrorMask;
+// Following the extractor too: an extraction that fails ends the matching
+// run with MATCH_ERROR_FLAGS.EXTRACTION_FAILED, a MATCH_ERROR event.
+constexpr uint32_t kMatchIrqs = t::kRegIrqEnableMatchDoneMask | t::kRegIrqEnableMatchErrorMask;
+
 // The value fits a register (field) of `mask` bits at `lsb`.
 void check_fits(const char* what, const char* reg, uint32_t value, uint32_t mask, int lsb,
                 const std::string& range, const char* config = "ExtractionConfig") {
@@ -108,11 +119,19 @@ void Accelerator::start() {
     throw std::runtime_error(
         "eSLAM is busy (STATUS " + hex(status) +
         "): wait for the running extraction (wait_done) before starting another");
+  bus_.write32(t::kRegIrqEnable, kExtractionIrqs);
   bus_.write32(t::kRegIrqStatus, t::kRegIrqStatusMask);  // W1C: drop events of earlier runs
   bus_.write32(t::kRegCtrl, t::kRegCtrlStartMask);
 }
 
+void Accelerator::enable_interrupts(uint32_t sources) {
+  // start() and start_match() set them already; another start in between
+  // (a matching-only run beside an extraction) may have changed them.
+  if (bus_.read32(t::kRegIrqEnable) != sources) bus_.write32(t::kRegIrqEnable, sources);
+}
+
 void Accelerator::wait_done(const WaitBudget& budget) {
+  enable_interrupts(kExtractionIrqs);
   uint32_t status = 0;
   const bool finished = bus_.wait_until(
       [&] {
@@ -275,11 +294,13 @@ void Accelerator::start_match() {
           "): a match of the extractor's output starts an extraction; wait_done() first");
     clear |= t::kRegIrqStatusDoneMask | t::kRegIrqStatusErrorMask;
   }
+  bus_.write32(t::kRegIrqEnable, kMatchIrqs);
   bus_.write32(t::kRegIrqStatus, clear);
   bus_.write32(t::kRegMatchCtrl, t::kRegMatchCtrlStartMask);
 }
 
 void Accelerator::wait_match_done(const WaitBudget& budget) {
+  enable_interrupts(kMatchIrqs);
   uint32_t status = 0;
   const bool finished = bus_.wait_until(
       [&] {

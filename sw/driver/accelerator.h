@@ -12,6 +12,16 @@
 // for both (wait_match_done covers the extraction too, as matching starts only
 // after it) and read both results. Every failure is a std::runtime_error that
 // names the register or flag, the value and the fix.
+//
+// Interrupts: the driver owns IRQ_ENABLE. Each wait enables only the sources
+// that end it, extraction DONE | ERROR for wait_done(), MATCH_DONE |
+// MATCH_ERROR for wait_match_done() (following the extractor as well: a
+// failed extraction ends the matching run with a MATCH_ERROR); start() and
+// start_match() set the same sources before START, and a wait rewrites them
+// only when another start changed them. irq_o is a level of
+// IRQ_STATUS & IRQ_ENABLE, and an engine's event stays set until its next
+// start, so enabling the other engine's sources would keep the interrupt high
+// through the wait (on the board a storm of UIO interrupts, uio_bus.h).
 #pragma once
 
 #include <cstdint>
@@ -85,11 +95,13 @@ class Accelerator {
   // reports them in ERROR_FLAGS (see result()).
   void configure(const ExtractionConfig& config);
 
-  // Clears IRQ_STATUS and writes START. Throws when a run is in progress.
+  // Enables the extraction's interrupts (DONE, ERROR), clears IRQ_STATUS and
+  // writes START. Throws when a run is in progress.
   void start();
 
   // Returns when STATUS shows the run finished (DONE, or ERROR with BUSY low);
-  // throws when the budget runs out first.
+  // throws when the budget runs out first. IRQ_ENABLE = DONE | ERROR while
+  // waiting.
   void wait_done(const WaitBudget& budget);
 
   // FEATURE_COUNT and CYCLES of the finished run; throws when ERROR_FLAGS is
@@ -107,12 +119,14 @@ class Accelerator {
   // fit throws before any write (QUERY_COUNT above kMaxFeatures included).
   void configure_match(const MatchConfig& config);
 
-  // Clears the matcher's IRQ_STATUS bits (and, following the extractor, the
-  // extractor's) and writes MATCH_CTRL.START. Throws when the matcher, or for
+  // Enables the matcher's interrupts (MATCH_DONE, MATCH_ERROR), clears the
+  // matcher's IRQ_STATUS bits (and, following the extractor, the extractor's)
+  // and writes MATCH_CTRL.START. Throws when the matcher, or for
   // QuerySource::kExtractor the extractor, is busy.
   void start_match();
 
   // Returns when MATCH_STATUS shows the run finished; throws on timeout.
+  // IRQ_ENABLE = MATCH_DONE | MATCH_ERROR while waiting, whatever the source.
   void wait_match_done(const WaitBudget& budget);
 
   // MATCH_COUNT and MATCH_CYCLES; throws when MATCH_ERROR_FLAGS is not zero
@@ -126,6 +140,8 @@ class Accelerator {
 
  private:
   void write_checked(uint32_t offset, const char* name, uint32_t value);
+  // IRQ_ENABLE = sources, written only when it holds something else.
+  void enable_interrupts(uint32_t sources);
 
   Bus& bus_;
 };

@@ -1,7 +1,7 @@
 // Bus: 32-bit register access to the accelerator's AXI4-Lite slave, at byte
 // offsets from its base. Implementations: SimBus (sim/axi_lite_master.h, a
-// verilated model through an AXI4-Lite master), a fake in tests/driver, and
-// later the board's mapped registers.
+// verilated model through an AXI4-Lite master), fakes in tests/driver, and
+// UioBus (uio_bus.h, the board's mapped registers and UIO interrupt).
 #pragma once
 
 #include <chrono>
@@ -27,8 +27,10 @@ class Bus {
   virtual void write32(uint32_t offset, uint32_t value) = 0;
 
   // Calls done() until it returns true, letting time pass between calls (a
-  // simulated bus runs the clock, a real one sleeps or polls). Returns false
-  // when the budget ran out first; exceptions from done() propagate.
+  // simulated bus runs the clock, a real one sleeps or polls, or sleeps on
+  // the interrupt). Returns false when the budget ran out first; exceptions
+  // from done() propagate. It accesses no register itself: which interrupt
+  // sources may wake it is the caller's (Accelerator sets IRQ_ENABLE).
   virtual bool wait_until(const std::function<bool()>& done, const WaitBudget& budget) = 0;
 };
 

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -68,8 +69,15 @@ DmaBuffer::DmaBuffer(const std::string& name, size_t min_size, const DmaBufferOp
                              std::to_string(min_size) +
                              ", or the size of its device-tree node) and check the CMA pool "
                              "(cma= on the kernel command line)");
-  size_ = min_size == 0 ? static_cast<size_t>(device_size) : min_size;
-  if (size_ == 0) throw std::runtime_error("u-dma-buf device '" + name + "' is empty (size 0)");
+  // The whole device, not just min_size: what lies behind the caller's
+  // minimum is room it can use (FpgaFrontEnd's map descriptors).
+  if (device_size == 0)
+    throw std::runtime_error("u-dma-buf device '" + name + "' is empty (size 0)");
+  if (device_size > SIZE_MAX)
+    throw std::runtime_error("u-dma-buf device '" + name + "' holds " +
+                             std::to_string(device_size) +
+                             " bytes, more than this process can map");
+  size_ = static_cast<size_t>(device_size);
   if (phys_addr_ + size_ > (uint64_t{1} << 32))
     throw std::runtime_error("u-dma-buf device '" + name + "' lies at " + hex(phys_addr_) + ".." +
                              hex(phys_addr_ + size_ - 1) +

@@ -25,8 +25,11 @@ struct DmaBufferOptions {
 
 class DmaBuffer {
  public:
-  // Opens /dev/<name> and maps min_size bytes of it (0: all). Throws
-  // std::runtime_error when the device is absent, smaller than min_size, or
+  // Opens /dev/<name> and maps all of it: size() is the device's size from
+  // sysfs, however large, so a larger buffer gives its user more room.
+  // min_size is only what the caller cannot do without (0: anything). Throws
+  // std::runtime_error when the device is absent, empty, smaller than
+  // min_size (the message names both sizes and how to reload it larger), or
   // its physical range does not fit the accelerator's 32-bit bus.
   DmaBuffer(const std::string& name, size_t min_size, const DmaBufferOptions& options = {});
   ~DmaBuffer();
@@ -35,7 +38,7 @@ class DmaBuffer {
 
   uint8_t* data() { return static_cast<uint8_t*>(map_); }
   const uint8_t* data() const { return static_cast<const uint8_t*>(map_); }
-  size_t size() const { return size_; }  // mapped bytes
+  size_t size() const { return size_; }  // mapped bytes: the whole device
   // The address the accelerator uses for data()[0]; the whole buffer lies
   // below 4 GiB.
   uint32_t bus_addr() const { return static_cast<uint32_t>(phys_addr_); }

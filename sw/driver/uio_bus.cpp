@@ -180,8 +180,8 @@ void UioBus::wait_for_interrupt(std::chrono::milliseconds timeout) {
 bool UioBus::wait_until(const std::function<bool()>& done, const WaitBudget& budget) {
   using clock = std::chrono::steady_clock;
   const auto deadline = clock::now() + budget.time;
-  if (has_irq_ && options_.enable_interrupts)
-    write32(t::kRegIrqEnable, read32(t::kRegIrqEnable) | t::kRegIrqEnableMask);
+  // IRQ_ENABLE is the driver's (Accelerator enables the sources of each wait
+  // before calling this); the bus only sleeps on whatever is enabled.
   const auto interval = std::max(options_.poll_interval, std::chrono::microseconds(1));
   for (;;) {
     if (done()) return true;

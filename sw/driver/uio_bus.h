@@ -5,7 +5,9 @@
 // by its name in /sys/class/uio/uio*/name, map 0) or through /dev/mem at a
 // physical address. wait_until sleeps on the UIO interrupt (IRQ_F2P[0]):
 // re-enable by writing 1 to /dev/uioN, poll() with a timeout, read the event
-// count, check done() again. Without UIO it polls every poll_interval.
+// count, check done() again. Without UIO it polls every poll_interval. It
+// never writes IRQ_ENABLE: which sources may interrupt a wait is the
+// driver's choice (driver/accelerator.h enables only those that end it).
 //
 // Offsets that are not registers of the generated map (sw/common/tables.h) or
 // not 32-bit aligned throw before any access: on Zynq an AXI SLVERR is a
@@ -36,9 +38,6 @@ struct UioBusOptions {
   uint64_t phys_base = 0x43C00000;
   std::string mem_path = "/dev/mem";
 
-  // UIO: set every IRQ_ENABLE source before waiting, so a finished run raises
-  // the interrupt (the Accelerator leaves IRQ_ENABLE alone).
-  bool enable_interrupts = true;
   // Longest sleep between two done() calls: the poll() timeout with UIO (a
   // missed or disabled interrupt costs at most this), the polling period
   // with /dev/mem.

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <functional>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -899,6 +900,130 @@ TEST(MatchDriver, MatchResultThrowsOnAnyFlagEvenWithRecordsWritten) {
   const auto r = acc.match_result();
   EXPECT_EQ(r.match_count, 123u);
   EXPECT_EQ(r.cycles, 99u);
+}
+
+// --- interrupts: the driver owns IRQ_ENABLE ----------------------------------------
+// irq_o = |(IRQ_STATUS & IRQ_ENABLE) is a level, and an engine's event stays in
+// IRQ_STATUS until its next start. On the board (UioBus) every wait re-enables
+// the UIO interrupt and sleeps on it: an enabled source that is already set,
+// or that the other engine sets, and that does not end the wait, makes each
+// re-enable fire at once, a busy loop. IrqWatch wraps the fake device and
+// records, at every step of every wait, what IRQ_ENABLE holds and whether the
+// interrupt is up while the wait goes on.
+
+class IrqWatch : public eslam::driver::Bus {
+ public:
+  explicit IrqWatch(FakeDevice& dev) : dev_(dev) {}
+  uint32_t read32(uint32_t offset) override { return dev_.read32(offset); }
+  void write32(uint32_t offset, uint32_t value) override { dev_.write32(offset, value); }
+  bool wait_until(const std::function<bool()>& done, const WaitBudget& budget) override {
+    enables.push_back(dev_.reg(t::kRegIrqEnable));
+    return dev_.wait_until(
+        [&] {
+          const bool up = (dev_.reg(t::kRegIrqStatus) & dev_.reg(t::kRegIrqEnable)) != 0;
+          const bool finished = done();
+          if (up && !finished) ++storms;  // the interrupt is up, the wait goes on
+          if (finished && !up) ++unannounced;
+          return finished;
+        },
+        budget);
+  }
+
+  std::vector<uint32_t> enables;  // IRQ_ENABLE at the start of each wait
+  int storms = 0;                 // steps with the interrupt up before the end
+  int unannounced = 0;            // waits that ended with no interrupt up
+
+ private:
+  FakeDevice& dev_;
+};
+
+constexpr uint32_t kExtractionIrqs = t::kRegIrqEnableDoneMask | t::kRegIrqEnableErrorMask;
+constexpr uint32_t kMatchIrqs = t::kRegIrqEnableMatchDoneMask | t::kRegIrqEnableMatchErrorMask;
+
+TEST(Interrupts, AnExtractionWaitEnablesDoneAndError) {
+  FakeDevice dev;
+  dev.next_run({5, 10, 1000, 0, true, false});
+  IrqWatch bus(dev);
+  Accelerator acc(bus);
+  acc.run(vga_config(), WaitBudget{});
+  EXPECT_EQ(bus.enables, std::vector<uint32_t>{kExtractionIrqs});
+  EXPECT_EQ(bus.storms, 0);
+  EXPECT_EQ(bus.unannounced, 0) << "the finished run raised no interrupt";
+  // An aborted run (ERROR, no DONE) interrupts too.
+  dev.next_run({5, 0, 0, t::kRegErrorFlagsAxiReadErrorMask, false, false});
+  acc.configure(vga_config());
+  acc.start();
+  acc.wait_done(WaitBudget{});
+  EXPECT_EQ(bus.storms, 0);
+  EXPECT_EQ(bus.unannounced, 0);
+}
+
+TEST(Interrupts, AMemoryMatchAfterAnExtractionEnablesOnlyTheMatcher) {
+  // The case of the board front end: extract, then match from memory. The
+  // extraction's DONE stays set through the match.
+  FakeDevice dev;
+  dev.next_run({5, 10, 1000, 0, true, false});
+  FakeMatch match;
+  match.polls = 6;
+  match.match_count = 10;
+  dev.next_match(match);
+  IrqWatch bus(dev);
+  Accelerator acc(bus);
+  acc.run(vga_config(), WaitBudget{});
+  acc.run_match(memory_match(), WaitBudget{});
+  ASSERT_EQ(bus.enables.size(), 2u);
+  EXPECT_EQ(bus.enables[1], kMatchIrqs);
+  EXPECT_EQ(dev.reg(t::kRegIrqStatus) & t::kRegIrqStatusDoneMask, t::kRegIrqStatusDoneMask)
+      << "the scenario needs the extraction's event still set";
+  EXPECT_EQ(bus.storms, 0) << "the extraction's DONE held the interrupt up during the match";
+  EXPECT_EQ(bus.unannounced, 0);
+}
+
+TEST(Interrupts, AMatchFollowingTheExtractorEnablesOnlyTheMatcher) {
+  // The extraction finishes (and sets DONE) in the middle of this wait.
+  FakeDevice dev;
+  dev.next_run({4, 10, 1000, 0, true, false});
+  FakeMatch match;
+  match.polls = 6;
+  match.match_count = 10;
+  dev.next_match(match);
+  IrqWatch bus(dev);
+  Accelerator acc(bus);
+  acc.configure(vga_config());
+  acc.run_match(following_match(), WaitBudget{});
+  EXPECT_EQ(bus.enables, std::vector<uint32_t>{kMatchIrqs});
+  EXPECT_EQ(dev.reg(t::kRegIrqStatus) & t::kRegIrqStatusDoneMask, t::kRegIrqStatusDoneMask);
+  EXPECT_EQ(bus.storms, 0) << "the extraction's DONE interrupted the wait for the match";
+  EXPECT_EQ(bus.unannounced, 0);
+  // A failed extraction ends the matching run with a MATCH_ERROR interrupt.
+  dev.next_run({4, 0, 0, t::kRegErrorFlagsAxiReadErrorMask, false, false});
+  dev.next_match(match);
+  acc.start_match();
+  acc.wait_match_done(WaitBudget{});
+  EXPECT_EQ(bus.storms, 0);
+  EXPECT_EQ(bus.unannounced, 0);
+}
+
+TEST(Interrupts, AWaitRestoresItsSourcesAfterAnotherStart) {
+  // An extraction, and beside it a matching-only run started and waited for:
+  // the extraction's wait comes last and must not sleep on the matcher's
+  // (finished, still set) event.
+  FakeDevice dev;
+  dev.next_run({20, 10, 1000, 0, true, false});
+  FakeMatch match;
+  match.polls = 3;
+  dev.next_match(match);
+  IrqWatch bus(dev);
+  Accelerator acc(bus);
+  acc.configure(vga_config());
+  acc.start();
+  acc.run_match(memory_match(), WaitBudget{});
+  acc.wait_done(WaitBudget{});
+  EXPECT_EQ(bus.enables, (std::vector<uint32_t>{kMatchIrqs, kExtractionIrqs}));
+  EXPECT_EQ(dev.reg(t::kRegIrqStatus) & t::kRegIrqStatusMatchDoneMask,
+            t::kRegIrqStatusMatchDoneMask);
+  EXPECT_EQ(bus.storms, 0) << "the matcher's DONE held the interrupt up during the extraction";
+  EXPECT_EQ(bus.unannounced, 0);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "common/tables.h"
+#include "board/dma_layout.h"
 #include "driver/accelerator.h"
 #include "driver/dma_buffer.h"
 #include "driver/uio_bus.h"
@@ -184,9 +186,10 @@ TEST_F(FakeRoot, AcceleratorChecksTheDeviceThroughUio) {
 // offset (a real /dev/uioN ignores it), so the waits below check done() calls
 // and time, not register contents after the wait.
 
-TEST_F(FakeRoot, WaitEnablesTheInterruptAndReturnsWhenDone) {
+TEST_F(FakeRoot, WaitReturnsWhenDoneAndLeavesIrqEnableToTheDriver) {
   fake_uio(0, "eslam");
   UioBus bus(uio_options());
+  bus.write32(t::kRegIrqEnable, t::kRegIrqEnableMatchDoneMask);
   int calls = 0;
   uint32_t irq_enable = 0;
   const bool ok = bus.wait_until(
@@ -197,7 +200,46 @@ TEST_F(FakeRoot, WaitEnablesTheInterruptAndReturnsWhenDone) {
       WaitBudget{});
   EXPECT_TRUE(ok);
   EXPECT_EQ(calls, 3);
-  EXPECT_EQ(irq_enable, t::kRegIrqEnableMask);
+  // The bus sleeps on what the driver enabled: it adds no source of its own.
+  EXPECT_EQ(irq_enable, t::kRegIrqEnableMatchDoneMask);
+  EXPECT_EQ(bus.read32(t::kRegIrqEnable), t::kRegIrqEnableMatchDoneMask);
+}
+
+// The driver over UIO: each wait leaves IRQ_ENABLE holding only the sources
+// of what it waited for. The mapped file stands in for the registers, with
+// STATUS and MATCH_STATUS already showing DONE, so every wait ends at once.
+TEST_F(FakeRoot, EachWaitOverUioEnablesOnlyItsOwnInterrupts) {
+  fake_uio(0, "eslam");
+  UioBus bus(uio_options());
+  bus.write32(t::kRegStatus, t::kRegStatusDoneMask);
+  bus.write32(t::kRegMatchStatus, t::kRegMatchStatusDoneMask);
+  eslam::driver::Accelerator acc(bus);
+  const fs::path dev = root_ / "dev/uio0";
+  const uint32_t extraction = t::kRegIrqEnableDoneMask | t::kRegIrqEnableErrorMask;
+  const uint32_t matching = t::kRegIrqEnableMatchDoneMask | t::kRegIrqEnableMatchErrorMask;
+
+  eslam::driver::ExtractionConfig c;
+  c.image_width = 640;
+  c.image_height = 480;
+  c.image_stride = 640;
+  acc.run(c, WaitBudget{});
+  EXPECT_EQ(word_at(dev, t::kRegIrqEnable), extraction);
+
+  // A matching-only run after the extraction, whose DONE stays in IRQ_STATUS:
+  // enabling DONE here would hold the level interrupt high all through it.
+  eslam::driver::MatchConfig m;
+  m.source = eslam::driver::QuerySource::kMemory;
+  m.query_count = 10;
+  m.map_count = 100;
+  acc.run_match(m, WaitBudget{});
+  EXPECT_EQ(word_at(dev, t::kRegIrqEnable), matching);
+
+  // Following the extractor: the extraction's DONE comes during the wait.
+  m.source = eslam::driver::QuerySource::kExtractor;
+  acc.configure_match(m);
+  acc.start_match();
+  acc.wait_match_done(WaitBudget{});
+  EXPECT_EQ(word_at(dev, t::kRegIrqEnable), matching);
 }
 
 TEST_F(FakeRoot, WaitGivesUpAfterTheTimeBudget) {
@@ -279,8 +321,9 @@ TEST_F(FakeRoot, UdmabufMapsAndSyncs) {
   {
     DmaBuffer b("udmabuf1", 1 << 14, dma_options());
     EXPECT_EQ(b.bus_addr(), 0x38100000u);
-    EXPECT_EQ(b.size(), size_t{1} << 14);
+    ASSERT_EQ(b.size(), size_t{1} << 16) << "maps the whole device, not just the minimum";
     b.data()[100] = 0xA5;
+    b.data()[(1 << 16) - 1] = 0x5A;  // the last byte is mapped too
     b.sync_for_device(64, 128);
     const fs::path dir = root_ / "sys/class/u-dma-buf/udmabuf1";
     EXPECT_EQ(read_text(dir / "sync_offset"), "64");
@@ -291,7 +334,9 @@ TEST_F(FakeRoot, UdmabufMapsAndSyncs) {
     EXPECT_EQ(read_text(dir / "sync_for_cpu"), "1");
     EXPECT_THROW(b.sync_for_cpu(b.size() - 4, 8), std::runtime_error);
   }
-  EXPECT_EQ(static_cast<unsigned char>(read_text(root_ / "dev/udmabuf1")[100]), 0xA5);
+  const std::string bytes = read_text(root_ / "dev/udmabuf1");
+  EXPECT_EQ(static_cast<unsigned char>(bytes[100]), 0xA5);
+  EXPECT_EQ(static_cast<unsigned char>(bytes[(1 << 16) - 1]), 0x5A);
 }
 
 TEST_F(FakeRoot, UncachedUdmabufNeedsNoSync) {
@@ -303,6 +348,67 @@ TEST_F(FakeRoot, UncachedUdmabufNeedsNoSync) {
   EXPECT_EQ(b.size(), 4096u);
   b.sync_for_device(0, 4096);
   EXPECT_FALSE(fs::exists(root_ / "sys/class/u-dma-buf/udmabuf0/sync_for_device"));
+}
+
+// --- the board front end's buffer (board/dma_layout.h) --------------------------
+// FpgaFrontEnd maps the whole u-dma-buf and gives the map everything behind
+// the fixed parts, so the map grows with the buffer.
+
+using eslam::board::DmaLayout;
+using eslam::board::open_board_dma;
+
+TEST_F(FakeRoot, BoardMapCapacityGrowsWithTheUdmabufSize) {
+  const size_t fixed = DmaLayout::fixed_parts().map;
+  ASSERT_GT(fixed, 0u);
+  EXPECT_EQ(fixed % t::kBufferAlignBytes, 0u);
+  size_t last = 0;
+  for (const size_t size : {DmaLayout::min_bytes(), size_t{4} << 20, size_t{16} << 20,
+                            size_t{64} << 20}) {
+    fake_udmabuf("udmabuf0", "0x30000000", size);
+    const auto dma = open_board_dma("udmabuf0", dma_options());
+    EXPECT_EQ(dma.buffer->size(), size);
+    EXPECT_EQ(dma.layout.bytes, size);
+    EXPECT_EQ(dma.layout.map_capacity, (size - fixed) / t::kDescriptorBytes) << size;
+    EXPECT_GT(dma.layout.map_capacity, last) << size;
+    last = dma.layout.map_capacity;
+    // A map filling the capacity fits; one more descriptor names the bytes it needs.
+    EXPECT_NO_THROW(dma.layout.check_map(dma.layout.map_capacity, "udmabuf0"));
+    const std::string m =
+        error_of([&] { dma.layout.check_map(dma.layout.map_capacity + 1, "udmabuf0"); });
+    EXPECT_NE(m.find("holds " + std::to_string(size) + " bytes"), std::string::npos) << m;
+    EXPECT_NE(m.find("give it at least " +
+                     std::to_string(DmaLayout::bytes_for_map(dma.layout.map_capacity + 1)) +
+                     " bytes"),
+              std::string::npos)
+        << m;
+  }
+  // 16 MiB, the overlay's size: far more than one tile of the matcher.
+  EXPECT_GT((size_t{16} << 20) - fixed, size_t{100} * t::kMatchCacheSize * t::kDescriptorBytes);
+}
+
+TEST_F(FakeRoot, BoardRefusesAUdmabufTooSmallNamingTheSizeNeeded) {
+  const size_t need = DmaLayout::min_bytes();
+  EXPECT_EQ(need, DmaLayout::fixed_parts().map + size_t{t::kMatchCacheSize} * t::kDescriptorBytes);
+  fake_udmabuf("udmabuf0", "0x30000000", need - 1);
+  const std::string m = error_of([&] { open_board_dma("udmabuf0", dma_options()); });
+  EXPECT_NE(m.find("/dev/udmabuf0 holds " + std::to_string(need - 1) + " bytes"), std::string::npos)
+      << m;
+  EXPECT_NE(m.find("give it at least " + std::to_string(need) + " bytes"), std::string::npos) << m;
+  EXPECT_NE(m.find("modprobe u-dma-buf udmabuf0=" + std::to_string(need)), std::string::npos) << m;
+}
+
+TEST(BoardBuffer, TheOverlaysUdmabufHoldsTheLayout) {
+  // fpga/devicetree/eslam-overlay.dtsi's u-dma-buf node: its size (one cell)
+  // must hold the fixed parts and a tile of map descriptors.
+  std::ifstream in(fs::path(ESLAM_SOURCE_DIR) / "fpga/devicetree/eslam-overlay.dtsi");
+  const std::string dts((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto node = dts.find("\"ikwzm,u-dma-buf\"");
+  ASSERT_NE(node, std::string::npos) << "no u-dma-buf node in the overlay";
+  const auto size = dts.find("size = <", node);
+  ASSERT_NE(size, std::string::npos);
+  const uint64_t bytes = std::strtoull(dts.c_str() + size + 8, nullptr, 0);
+  EXPECT_GE(bytes, DmaLayout::min_bytes())
+      << "the overlay's udmabuf0 is too small for FpgaFrontEnd";
 }
 
 }  // namespace
