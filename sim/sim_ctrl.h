@@ -9,13 +9,21 @@
 // Code that calls tick() may also set inputs between ticks (a drive).
 //
 // The model must have ports clk_i and rst_ni.
+//
+// Initial state: every variable starts at zero, unless $ESLAM_RAND_RESET holds
+// a seed (1 to 999999999): then Verilator gives every variable without a
+// reset a random initial value from that seed (randReset(2)), so a flop that
+// matters and is never reset shows up as a test failure. ctest runs the RTL
+// tests under a few seeds (tests/rtl/CMakeLists.txt).
 #pragma once
 
 #include <verilated.h>
 
 #include <cstdint>
+#include <cstdlib>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -29,7 +37,12 @@ class SimCtrl {
   // --trace-fst; see on_edge() for where a trace file dumps).
   explicit SimCtrl(const std::string& name = "top", bool trace = false)
       : context_(std::make_unique<VerilatedContext>()) {
-    context_->randReset(0);
+    if (const auto seed = rand_reset_seed()) {
+      context_->randReset(2);
+      context_->randSeed(static_cast<int>(*seed));
+    } else {
+      context_->randReset(0);
+    }
     if (trace) context_->traceEverOn(true);
     model_ = std::make_unique<Model>(context_.get(), name.c_str());
     model_->clk_i = 0;
@@ -85,6 +98,19 @@ class SimCtrl {
   }
 
   void set_timeout(uint64_t cycles) { timeout_ = cycles; }
+
+  // The seed in $ESLAM_RAND_RESET, or none when it is unset or empty.
+  static std::optional<unsigned> rand_reset_seed() {
+    const char* v = std::getenv("ESLAM_RAND_RESET");
+    if (v == nullptr || *v == '\0') return std::nullopt;
+    const std::string text = v;
+    // 0 would make Verilator pick a seed of its own: a failure could not be rerun.
+    if (text.find_first_not_of("0123456789") != std::string::npos || text.size() > 9 ||
+        std::stoul(text) == 0)
+      throw std::runtime_error("ESLAM_RAND_RESET must be a seed from 1 to 999999999, not '" + text +
+                               "'");
+    return static_cast<unsigned>(std::stoul(text));
+  }
 
  private:
   std::unique_ptr<VerilatedContext> context_;

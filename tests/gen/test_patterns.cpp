@@ -1,13 +1,15 @@
 // Properties of the generated tables (gen/tables_gen.h, common/tables.h):
 // the RS-BRIEF pattern (4-fold symmetric, rotations of 8 seed pairs), the
 // steered-BRIEF tables, the orientation thresholds, determinism of the
-// generator and its rounding.
+// generator and its rounding, and the generator's constants and register map
+// against the numbers of docs/spec.md written out by hand.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -170,8 +172,9 @@ TEST(RsBriefPattern, OneRealSeedExplainsAll32Rotations) {
 }
 
 TEST(RsBriefPattern, InsideRadius15) {
-  // 15 + 3 (smoothing radius) = 18 = kFeatureBorder.
-  static_assert(tables::kFeatureBorder >= 15 + 3);
+  // Radius 15 + 4 (the 9x9 window) = 19 = kFeatureBorder (docs/spec.md, 8):
+  // every test point, smoothed (radius 3), stays inside the image.
+  static_assert(tables::kFeatureBorder == 19);
   for (int i = 0; i < 256; ++i) {
     const auto& t = tables::kRsBriefTests[i];
     EXPECT_LE(t[0] * t[0] + t[1] * t[1], 225) << "test " << i;
@@ -270,6 +273,188 @@ TEST(OrientTables, OrbBoundaries) {
 }
 
 // ---------------------------------------------------------------- the generator
+
+// The numbers of docs/spec.md and of the register map in the header of
+// rtl/eslam_regfile.sv, written out by hand: the generator must produce them
+// (a test that read its expectations from the generator could not fail).
+struct SpecConstant {
+  const char* name;
+  int64_t value;
+};
+constexpr SpecConstant kSpecConstants[] = {
+    {"PYRAMID_LEVELS", 4},
+    {"FAST_THRESHOLD_DEFAULT", 20},
+    {"FAST_THRESHOLD_LOW_DEFAULT", 7},
+    {"MAX_FEATURES", 1024},
+    {"FEATURE_BORDER", 19},
+    {"HARRIS_SHIFT", 11},
+    {"HARRIS_K_Q10", 41},
+    {"SMOOTH_SHIFT", 16},
+    {"ORIENT_RADIUS", 15},
+    {"RSBRIEF_BINS", 32},
+    {"ORB_BINS", 30},
+    {"DESCRIPTOR_BITS", 256},
+    {"IMAGE_MIN_WIDTH", 64},
+    {"IMAGE_MIN_HEIGHT", 64},
+    {"IMAGE_MAX_WIDTH", 1280},
+    {"IMAGE_MAX_HEIGHT", 1024},
+    {"BUFFER_ALIGN_BYTES", 8},
+    {"DESCRIPTOR_BYTES", 32},
+    {"MATCH_CACHE_SIZE", 1024},
+    {"MATCH_LANES", 8},
+};
+
+struct SpecRegister {
+  const char* name;
+  uint32_t offset;
+  gen::Access access;
+  uint32_t reset;
+  int bits;
+};
+constexpr gen::Access kRO = gen::Access::kReadOnly, kRW = gen::Access::kReadWrite,
+                      kW1C = gen::Access::kWriteOneToClear, kWO = gen::Access::kWritePulse;
+constexpr SpecRegister kSpecRegisters[] = {
+    {"ID", 0x000, kRO, 0x45534C4Du, 32},
+    {"VERSION", 0x004, kRO, 0x00010001u, 32},
+    {"CTRL", 0x008, kWO, 0, 1},
+    {"STATUS", 0x00C, kRO, 0, 3},
+    {"IRQ_ENABLE", 0x010, kRW, 0, 4},
+    {"IRQ_STATUS", 0x014, kW1C, 0, 4},
+    {"ERROR_FLAGS", 0x018, kRO, 0, 9},
+    {"IMAGE_BASE", 0x020, kRW, 0, 32},
+    {"IMAGE_STRIDE", 0x024, kRW, 0, 16},
+    {"IMAGE_WIDTH", 0x028, kRW, 0, 12},
+    {"IMAGE_HEIGHT", 0x02C, kRW, 0, 12},
+    {"SCRATCH_BASE", 0x030, kRW, 0, 32},
+    {"SCRATCH_SIZE", 0x034, kRW, 0, 32},
+    {"RESULT_BASE", 0x038, kRW, 0, 32},
+    {"RESULT_SIZE", 0x03C, kRW, 0, 32},
+    {"FAST_THRESHOLD", 0x040, kRW, 0x0714, 16},
+    {"MAX_FEATURES", 0x044, kRW, 1024, 12},
+    {"FEATURE_COUNT", 0x048, kRO, 0, 12},
+    {"CYCLES", 0x04C, kRO, 0, 32},
+    {"MATCH_CTRL", 0x080, kWO, 0, 1},
+    {"MATCH_STATUS", 0x084, kRO, 0, 3},
+    {"MATCH_ERROR_FLAGS", 0x088, kRO, 0, 7},
+    {"QUERY_SOURCE", 0x08C, kRW, 0, 1},
+    {"MAP_BASE", 0x090, kRW, 0, 32},
+    {"MAP_STRIDE", 0x094, kRW, 0, 16},
+    {"MAP_COUNT", 0x098, kRW, 0, 24},
+    {"QUERY_BASE", 0x0A0, kRW, 0, 32},
+    {"QUERY_STRIDE", 0x0A4, kRW, 0, 16},
+    {"QUERY_COUNT", 0x0A8, kRW, 0, 12},
+    {"MATCH_RESULT_BASE", 0x0B0, kRW, 0, 32},
+    {"MATCH_RESULT_SIZE", 0x0B4, kRW, 0, 32},
+    {"MATCH_COUNT", 0x0B8, kRO, 0, 12},
+    {"MATCH_CYCLES", 0x0BC, kRO, 0, 32},
+};
+
+struct SpecField {
+  const char* reg;
+  const char* name;
+  int lsb, bits;
+};
+constexpr SpecField kSpecFields[] = {
+    {"VERSION", "MINOR", 0, 16},
+    {"VERSION", "MAJOR", 16, 16},
+    {"CTRL", "START", 0, 1},
+    {"STATUS", "BUSY", 0, 1},
+    {"STATUS", "DONE", 1, 1},
+    {"STATUS", "ERROR", 2, 1},
+    {"IRQ_ENABLE", "DONE", 0, 1},
+    {"IRQ_ENABLE", "ERROR", 1, 1},
+    {"IRQ_ENABLE", "MATCH_DONE", 2, 1},
+    {"IRQ_ENABLE", "MATCH_ERROR", 3, 1},
+    {"IRQ_STATUS", "DONE", 0, 1},
+    {"IRQ_STATUS", "ERROR", 1, 1},
+    {"IRQ_STATUS", "MATCH_DONE", 2, 1},
+    {"IRQ_STATUS", "MATCH_ERROR", 3, 1},
+    {"ERROR_FLAGS", "BAD_SIZE", 0, 1},
+    {"ERROR_FLAGS", "BAD_ALIGN", 1, 1},
+    {"ERROR_FLAGS", "BAD_N", 2, 1},
+    {"ERROR_FLAGS", "BAD_THRESHOLD", 3, 1},
+    {"ERROR_FLAGS", "AXI_READ_ERROR", 4, 1},
+    {"ERROR_FLAGS", "AXI_WRITE_ERROR", 5, 1},
+    {"ERROR_FLAGS", "RESULT_TRUNCATED", 6, 1},
+    {"ERROR_FLAGS", "START_WHILE_BUSY", 7, 1},
+    {"ERROR_FLAGS", "SCRATCH_TOO_SMALL", 8, 1},
+    {"FAST_THRESHOLD", "MAIN", 0, 8},
+    {"FAST_THRESHOLD", "FALLBACK", 8, 8},
+    {"MATCH_CTRL", "START", 0, 1},
+    {"MATCH_STATUS", "BUSY", 0, 1},
+    {"MATCH_STATUS", "DONE", 1, 1},
+    {"MATCH_STATUS", "ERROR", 2, 1},
+    {"MATCH_ERROR_FLAGS", "BAD_ALIGN", 0, 1},
+    {"MATCH_ERROR_FLAGS", "BAD_QUERY_COUNT", 1, 1},
+    {"MATCH_ERROR_FLAGS", "AXI_READ_ERROR", 2, 1},
+    {"MATCH_ERROR_FLAGS", "AXI_WRITE_ERROR", 3, 1},
+    {"MATCH_ERROR_FLAGS", "RESULT_TRUNCATED", 4, 1},
+    {"MATCH_ERROR_FLAGS", "EXTRACTION_FAILED", 5, 1},
+    {"MATCH_ERROR_FLAGS", "START_WHILE_BUSY", 6, 1},
+    {"QUERY_SOURCE", "MEMORY", 0, 1},
+};
+
+TEST(Generator, ConstantsAreTheSpecsNumbers) {
+  const gen::Tables a = gen::generate_tables();
+  ASSERT_EQ(a.constants.size(), std::size(kSpecConstants));
+  for (size_t i = 0; i < a.constants.size(); ++i) {
+    EXPECT_EQ(a.constants[i].name, kSpecConstants[i].name) << "constant " << i;
+    EXPECT_EQ(a.constants[i].value, kSpecConstants[i].value) << kSpecConstants[i].name;
+  }
+  // The checked-in header holds them too (the model compiles against it).
+  EXPECT_EQ(tables::kPyramidLevels, 4);
+  EXPECT_EQ(tables::kFastThresholdDefault, 20);
+  EXPECT_EQ(tables::kFastThresholdLowDefault, 7);
+  EXPECT_EQ(tables::kMaxFeatures, 1024);
+  EXPECT_EQ(tables::kFeatureBorder, 19);
+  EXPECT_EQ(tables::kImageMinWidth, 64);
+  EXPECT_EQ(tables::kImageMaxWidth, 1280);
+  EXPECT_EQ(tables::kImageMinHeight, 64);
+  EXPECT_EQ(tables::kImageMaxHeight, 1024);
+  EXPECT_EQ(tables::kDescriptorBytes, 32);
+  EXPECT_EQ(tables::kFeatureRecordBytes, 48);
+  EXPECT_EQ(tables::kMatchRecordBytes, 8);
+}
+
+TEST(Generator, RegisterMapIsTheSpecsMap) {
+  const gen::Tables a = gen::generate_tables();
+  EXPECT_EQ(a.reg_addr_bits, 12);
+  ASSERT_EQ(a.registers.size(), std::size(kSpecRegisters));
+  struct GenField {
+    std::string reg, name;
+    int lsb, bits;
+  };
+  std::vector<GenField> fields;
+  for (size_t i = 0; i < a.registers.size(); ++i) {
+    const gen::Register& g = a.registers[i];
+    const SpecRegister& w = kSpecRegisters[i];
+    EXPECT_EQ(g.name, w.name) << "register " << i;
+    EXPECT_EQ(g.offset, w.offset) << w.name;
+    EXPECT_EQ(static_cast<int>(g.access), static_cast<int>(w.access)) << w.name;
+    EXPECT_EQ(g.reset, w.reset) << w.name;
+    EXPECT_EQ(g.bits, w.bits) << w.name;
+    for (const auto& f : g.fields) fields.push_back({g.name, f.name, f.lsb, f.bits});
+  }
+  ASSERT_EQ(fields.size(), std::size(kSpecFields));
+  for (size_t i = 0; i < fields.size(); ++i) {
+    const SpecField& w = kSpecFields[i];
+    EXPECT_EQ(fields[i].reg, w.reg) << "field " << i;
+    EXPECT_EQ(fields[i].name, w.name) << "field " << i;
+    EXPECT_EQ(fields[i].lsb, w.lsb) << w.reg << "." << w.name;
+    EXPECT_EQ(fields[i].bits, w.bits) << w.reg << "." << w.name;
+  }
+  // The checked-in header: the same offsets, values and masks (a few by name).
+  EXPECT_EQ(tables::kRegVersion, 0x004u);
+  EXPECT_EQ(tables::kRegVersionReset, 0x00010001u);
+  EXPECT_EQ(tables::kRegIdReset, 0x45534C4Du);
+  EXPECT_EQ(tables::kRegFastThresholdReset, 0x0714u);
+  EXPECT_EQ(tables::kRegMaxFeaturesReset, 1024u);
+  EXPECT_EQ(tables::kRegMaxFeaturesMask, 0xFFFu);
+  EXPECT_EQ(tables::kRegImageStrideMask, 0xFFFFu);
+  EXPECT_EQ(tables::kRegErrorFlagsMask, 0x1FFu);
+  EXPECT_EQ(tables::kRegMatchErrorFlagsMask, 0x7Fu);
+  EXPECT_EQ(tables::kRegFastThresholdFallbackMask, 0xFF00u);
+}
 
 TEST(Generator, DeterministicAndEqualToCheckedInTables) {
   const gen::Tables a = gen::generate_tables();

@@ -21,6 +21,9 @@ target_link_libraries(eslam_verilated_runtime PUBLIC Threads::Threads)
 # test_MODULE.cpp tests eslam_MODULE with its default parameters;
 # test_MODULE__VARIANT.cpp tests it with the overrides on the file's line
 # "// verilator-params: -GName=value ...".
+# Seeds of the random-initial-state runs of every RTL unit test.
+set(ESLAM_RAND_RESET_SEEDS 1 2 CACHE STRING "ESLAM_RAND_RESET seeds the RTL unit tests also run under")
+
 foreach(f ${ESLAM_RTL_TESTS})
   get_filename_component(file ${f} NAME_WE)
   string(REGEX REPLACE "^test_" "rtl_" name ${file})   # rtl_nms beside the model's test_nms
@@ -47,5 +50,12 @@ foreach(f ${ESLAM_RTL_TESTS})
   target_include_directories(${name} SYSTEM PRIVATE ${VERILATOR_ROOT}/include)
   target_compile_options(${name} PRIVATE -Wno-unused-parameter -Wno-format -Wno-pedantic)
   add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES TIMEOUT 600)
+  eslam_test_properties(${name})
+  # The same test from random initial state (sim/sim_ctrl.h): a flop that
+  # matters and has no reset fails one of these.
+  foreach(seed ${ESLAM_RAND_RESET_SEEDS})
+    add_test(NAME ${name}__rand${seed} COMMAND ${name})
+    eslam_test_properties(${name}__rand${seed})
+    set_property(TEST ${name}__rand${seed} APPEND PROPERTY ENVIRONMENT ESLAM_RAND_RESET=${seed})
+  endforeach()
 endforeach()

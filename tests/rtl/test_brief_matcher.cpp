@@ -364,8 +364,11 @@ TEST(BriefMatcherRtl, TruncatedResultsAndFailedExtraction) {
 
 // The figure: 1024 queries x 1024 map descriptors from memory, AXI
 // included, read latency 40 and 10 % stalls as the extractor's figure.
+// Only with the default parameters; compiled out (not skipped) otherwise, since
+// ctest reports a run with any GTEST_SKIP as skipped and so would hide a
+// failure of the variant's other tests.
+#if ESLAM_TEST_CACHE == 1024 && ESLAM_TEST_QUERIES == 1024
 TEST(BriefMatcherRtl, CyclesFor1024x1024) {
-  if (kCache != 1024 || kMaxQueries != 1024) GTEST_SKIP() << "the default parameters only";
   Bench b(memory(40, 0.1, 1), 1);
   Job j = make_job(1024, 1024, 77);
   const uint64_t cycles = b.run(j, 400000);
@@ -378,5 +381,6 @@ TEST(BriefMatcherRtl, CyclesFor1024x1024) {
   const std::vector<MatchResult> want = eslam::match_descriptors(j.queries, j.map);
   EXPECT_EQ(b.records(1024), want);
 }
+#endif
 
 }  // namespace

@@ -72,6 +72,10 @@ int run(uint32_t seed, double p_valid, double p_ready, int n) {
     }
   });
 
+  // Idle handshakes through reset: every input starts random under
+  // ESLAM_RAND_RESET (sim/sim_ctrl.h), and no transfer happens in reset.
+  top.in_valid_i = 0;
+  top.out_ready_i = 0;
   sim.reset();
   while (checked < n) {
     // Drive the inputs for the next edge (after the previous one settled).

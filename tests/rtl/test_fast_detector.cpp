@@ -62,6 +62,10 @@ void run(const std::vector<Window>& windows, uint32_t seed, double p_valid, doub
       ++next;
     }
   });
+  // Idle handshakes through reset: every input starts random under
+  // ESLAM_RAND_RESET (sim/sim_ctrl.h), and no transfer happens in reset.
+  top.in_valid_i = 0;
+  top.out_ready_i = 0;
   sim.reset();
   while (checked < windows.size()) {
     if (!have && next < windows.size() && valid_coin(rng)) have = true;

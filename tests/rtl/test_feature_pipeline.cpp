@@ -1,10 +1,12 @@
 // eslam_feature_pipeline (one pyramid level, pixels in, feature records out)
 // against level_features (sw/feature/extractor.h): every record, in order,
-// bit for bit, on synthetic and real level images, under random input gaps and
+// bit for bit, on synthetic and real level images (down to the level 3 of
+// small legal images, which must give records), under random input gaps and
 // output stalls.
 #include <gtest/gtest.h>
 
 #include <random>
+#include <tuple>
 #include <vector>
 
 #include "Veslam_feature_pipeline.h"
@@ -26,10 +28,15 @@ std::string show(const Feature& f) {
          std::to_string(f.strong) + " bin " + std::to_string(f.orientation);
 }
 
-// Runs one frame; returns the cycles from start to frame_done.
-uint64_t run_frame(eslam::sim::SimCtrl<Veslam_feature_pipeline>& sim, const eslam::GreyImage& img,
-                   int level, const eslam::ExtractorConfig& cfg, uint32_t seed, double p_valid,
-                   double p_ready) {
+struct FrameResult {
+  uint64_t cycles;  // start to frame_done
+  size_t records;   // records compared with the model
+};
+
+// Runs one frame.
+FrameResult run_frame(eslam::sim::SimCtrl<Veslam_feature_pipeline>& sim,
+                      const eslam::GreyImage& img, int level, const eslam::ExtractorConfig& cfg,
+                      uint32_t seed, double p_valid, double p_ready) {
   auto& top = sim.top();
   const std::vector<Feature> want = eslam::level_features(img, level, cfg);
   std::mt19937 rng(seed);
@@ -80,10 +87,12 @@ uint64_t run_frame(eslam::sim::SimCtrl<Veslam_feature_pipeline>& sim, const esla
       break;
     }
   }
+  // No pixel beyond the frame: frame_done_o may come with the last handshake.
+  top.in_valid_i = 0;
   EXPECT_EQ(got, want.size()) << img.width << "x" << img.height << ", seed " << seed;
   std::cout << img.width << "x" << img.height << " level " << level << ": " << got << " records\n";
   EXPECT_EQ(mismatches, 0);
-  return sim.cycle() - t0;
+  return {sim.cycle() - t0, got};
 }
 
 // Noise with bright squares: many corners, ties at saturated edges.
@@ -104,8 +113,44 @@ TEST(FeaturePipelineRtl, SyntheticLevels) {
   const eslam::ExtractorConfig cfg;
   run_frame(sim, blocks(96, 72, 1), 0, cfg, 1, 1.0, 1.0);
   run_frame(sim, blocks(80, 64, 2), 2, cfg, 2, 0.7, 0.6);
-  run_frame(sim, eslam::GreyImage(64, 64, 128), 1, cfg, 3, 1.0, 1.0);  // flat: no records
-  run_frame(sim, blocks(37, 37, 4), 3, cfg, 4, 1.0, 1.0);              // smallest level
+  const eslam::GreyImage flat(64, 64, 128);
+  EXPECT_EQ(run_frame(sim, flat, 1, cfg, 3, 1.0, 1.0).records, 0u);
+}
+
+TEST(FeaturePipelineRtl, SmallLevels) {
+  // Level 3 of small legal images: 96x96 gives 56x56 (an 18x18 feature area),
+  // 96x72 gives 56x42 (18x4). Both must give records, all equal to the model's.
+  eslam::sim::SimCtrl<Veslam_feature_pipeline> sim;
+  sim.reset();
+  const eslam::ExtractorConfig cfg;
+  for (const auto& [w, h, seed] : {std::tuple{96, 96, 5u}, std::tuple{96, 72, 6u}}) {
+    const auto pyramid = eslam::build_pyramid(blocks(w, h, seed), 4);
+    const FrameResult r = run_frame(sim, pyramid[3], 3, cfg, seed, 0.8, 0.7);
+    EXPECT_GT(r.records, 0u) << "level 3 of " << w << "x" << h << " compared no record";
+  }
+  // The smallest legal image, 64x64, has a 37x37 level 3 whose feature area
+  // (19 <= x < 37 - 19) is empty: no record may come out. Last on this
+  // instance: see DISABLED_StartRightAfterAFrameOfHeight37.
+  const auto smallest = eslam::build_pyramid(blocks(64, 64, 4), 4);
+  ASSERT_EQ(smallest[3].width, 37);
+  ASSERT_EQ(smallest[3].height, 37);
+  EXPECT_EQ(run_frame(sim, smallest[3], 3, cfg, 4, 1.0, 1.0).records, 0u);
+}
+
+// Known RTL bug (found with SmallLevels, not fixed here): for a frame of
+// height 37 or 38 (sub-image height <= 30: no descriptor window, so
+// windows_left_q starts at 0) frame_done_o rises with the last pixel, while
+// the frame's last keys are still in the Image Cache and the 6-stage detect
+// pipeline. A start_i within about 7 cycles of it lets them into the next
+// frame (its records come out shifted, or it hangs); from 8 idle cycles on
+// the next frame is right. Run with --gtest_also_run_disabled_tests.
+TEST(FeaturePipelineRtl, DISABLED_StartRightAfterAFrameOfHeight37) {
+  eslam::sim::SimCtrl<Veslam_feature_pipeline> sim;
+  sim.reset();
+  const eslam::ExtractorConfig cfg;
+  run_frame(sim, blocks(64, 37, 4), 0, cfg, 4, 1.0, 1.0);
+  const auto pyramid = eslam::build_pyramid(blocks(96, 96, 5), 4);
+  EXPECT_GT(run_frame(sim, pyramid[3], 3, cfg, 5, 1.0, 1.0).records, 0u);
 }
 
 TEST(FeaturePipelineRtl, RealFrameAllLevels) {
@@ -115,7 +160,8 @@ TEST(FeaturePipelineRtl, RealFrameAllLevels) {
   sim.reset();
   const eslam::ExtractorConfig cfg;
   for (int l = 0; l < 4; ++l) {
-    const uint64_t cycles = run_frame(sim, pyramid[l], l, cfg, 10 + l, 1.0, l == 1 ? 0.7 : 1.0);
+    const uint64_t cycles =
+        run_frame(sim, pyramid[l], l, cfg, 10 + l, 1.0, l == 1 ? 0.7 : 1.0).cycles;
     std::cout << "level " << l << " " << pyramid[l].width << "x" << pyramid[l].height << ": "
               << cycles << " cycles\n";
   }

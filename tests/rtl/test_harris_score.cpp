@@ -58,6 +58,10 @@ void run(const eslam::GreyImage& img, uint32_t seed, double p_valid, double p_re
       ++next;
     }
   });
+  // Idle handshakes through reset: every input starts random under
+  // ESLAM_RAND_RESET (sim/sim_ctrl.h), and no transfer happens in reset.
+  top.in_valid_i = 0;
+  top.out_ready_i = 0;
   sim.reset();
   while (checked < centres.size()) {
     if (!have && next < centres.size() && valid_coin(rng)) have = true;

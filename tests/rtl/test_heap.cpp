@@ -2,7 +2,8 @@
 // record streams with N = 1, 7, 100, 1024, fewer and many more records than N,
 // heavy ties, ascending and descending arrival orders, random input gaps and
 // output stalls under several seeds, and frames in a row. The output order
-// and every byte of every record must match the model.
+// and every byte of every record must match the model; at full rate the cycles
+// a record and of the flush may be at most 1.2x the measured figures.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -373,16 +374,40 @@ TEST(HeapRtl, CostAtFullSize) {
   std::printf(
       "cost, N 1024, 6000 records at full rate:\n"
       "  random order:     %.2f cycles per record (longest in_ready_o low %d)\n"
-      "  ascending order:  %.2f cycles per record (every record replaces the root)\n"
+      "  ascending order:  %.2f cycles per record (every record replaces the root; longest "
+      "in_ready_o low %d)\n"
       "  descending order: %.2f cycles per record\n"
       "  first 1024 (heap filling only): %.2f cycles per record\n"
       "  flush of 1024: %llu cycles to the first record, %llu to done_o\n",
-      double(r.fill_cycles) / 6000, r.max_ready_low, double(a.fill_cycles) / 6000,
+      double(r.fill_cycles) / 6000, r.max_ready_low, double(a.fill_cycles) / 6000, a.max_ready_low,
       double(d.fill_cycles) / 6000, double(f.fill_cycles) / kMaxN,
       static_cast<unsigned long long>(r.sort_cycles),
       static_cast<unsigned long long>(r.flush_cycles));
-  EXPECT_LT(r.fill_cycles, 6000u * 16);
-  EXPECT_LT(r.flush_cycles, 16000u);
+  // Every figure may be at most 1.2x what this test measured on the RTL as
+  // documented in the header of rtl/eslam_heap.sv (the "measured" column), so
+  // that a heap one cycle a record slower, or much slower to sort, fails.
+  struct Bound {
+    const char* what;
+    uint64_t got, measured;
+  };
+  const Bound bounds[] = {
+      {"random order: fill", r.fill_cycles, 24558},      // 4.09 cycles a record
+      {"ascending order: fill", a.fill_cycles, 56793},   // 9.47 a record
+      {"descending order: fill", d.fill_cycles, 15229},  // 2.54 a record
+      {"first 1024: fill", f.fill_cycles, 3198},         // 3.12 a record
+      {"random order: flush to the first record", r.sort_cycles, 10654},
+      {"random order: flush to done_o", r.flush_cycles, 11678},
+      {"ascending order: flush to done_o", a.flush_cycles, 11546},
+      {"descending order: flush to done_o", d.flush_cycles, 11279},
+      {"first 1024: flush to done_o", f.flush_cycles, 11627},
+  };
+  for (const auto& b : bounds)
+    EXPECT_LE(b.got, b.measured * 6 / 5) << b.what << ": measured " << b.measured << " cycles";
+  // A waiting record sees in_ready_o low for at most 1 + log2(1024) = 11
+  // cycles: the header's 2 + m busy cycles of a sift over all m = 10 levels,
+  // less the handshake cycle. Measured 11 in random and in ascending order.
+  EXPECT_LE(r.max_ready_low, 11);
+  EXPECT_LE(a.max_ready_low, 11);
 }
 
 }  // namespace

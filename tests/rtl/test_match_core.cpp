@@ -109,6 +109,12 @@ class Harness {
         last_out_cycle_ = sim_.cycle();
       }
     });
+    // Idle control through reset: every input starts random under
+    // ESLAM_RAND_RESET (sim/sim_ctrl.h).
+    t.load_i = 0;
+    t.map_valid_i = 0;
+    t.q_valid_i = 0;
+    t.out_ready_i = 0;
     sim_.reset();
   }
 
@@ -354,8 +360,11 @@ TEST(BriefMatcherRtl, MapCountClampedToCacheSize) {
   check(h, qs, kept, "clamped");
 }
 
+// Only with a cache of 1024 or more; compiled out (not skipped) otherwise,
+// since ctest reports a run with any GTEST_SKIP as skipped and so would hide a
+// failure of the variant's other tests.
+#if ESLAM_MATCHER_CACHE_SIZE >= 1024
 TEST(BriefMatcherRtl, Cycles1024x1024) {
-  if (kCacheSize < 1024) GTEST_SKIP() << "CacheSize " << kCacheSize;
   Harness h(41);
   std::mt19937 rng(41);
   const auto map = random_set(1024, rng);
@@ -368,5 +377,6 @@ TEST(BriefMatcherRtl, Cycles1024x1024) {
   // One word of Lanes descriptors per cycle, plus the pipeline fill.
   EXPECT_LE(cycles, 1024u * (1024 / ESLAM_MATCHER_LANES) + 16);
 }
+#endif
 
 }  // namespace

@@ -46,6 +46,10 @@ void run(const std::vector<Moments>& in, uint32_t seed, double p_valid, double p
       ++next;
     }
   });
+  // Idle handshakes through reset: every input starts random under
+  // ESLAM_RAND_RESET (sim/sim_ctrl.h), and no transfer happens in reset.
+  top.in_valid_i = 0;
+  top.out_ready_i = 0;
   sim.reset();
   while (checked < in.size()) {
     if (!have && next < in.size() && valid_coin(rng)) have = true;

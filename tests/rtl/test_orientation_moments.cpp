@@ -63,6 +63,10 @@ void run(const eslam::GreyImage& s, uint32_t seed, double p_valid, double p_read
       }
     }
   });
+  // Idle handshakes through reset: every input starts random under
+  // ESLAM_RAND_RESET (sim/sim_ctrl.h), and no transfer happens in reset.
+  top.in_valid_i = 0;
+  top.out_ready_i = 0;
   sim.reset();
   while (checked < total) {
     if (!have && yrow < s.height && valid_coin(rng)) {

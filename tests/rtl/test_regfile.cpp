@@ -1,12 +1,16 @@
 // eslam_regfile through the AXI4-Lite master (sim/axi_lite_master.h) against
-// the generated register map (sw/common/tables.h): reset values, RW read-back
+// the register map of its header and docs/spec.md, written out by hand below
+// (spec::; the generated sw/common/tables.h is only compared with it, in
+// GeneratedMapIsTheHandWrittenOne): reset values, RW read-back
 // with masks and strobes, RO and W1C semantics, the START pulse, the status
 // inputs, ERROR_FLAGS, irq_o, SLVERR, AW / W in both orders under late
 // B / R ready. Then the driver (sw/driver) runs its whole sequence over SimBus
 // with the core faked in the test.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <functional>
+#include <iterator>
 #include <map>
 #include <random>
 #include <string>
@@ -20,10 +24,196 @@
 
 namespace {
 
-namespace t = eslam::tables;
+namespace t = eslam::tables;  // the generated map: only compared with spec:: below
 using eslam::sim::AxiLiteResp;
 using eslam::sim::WriteOrder;
 using Model = Veslam_regfile;
+
+// The register map as the header of rtl/eslam_regfile.sv and docs/spec.md
+// (section 0) state it, written out by hand. Every expected offset, reset
+// value, width mask and field bit of this file comes from here, never from
+// the generated tables (sw/gen -> sw/common/tables.h, rtl/eslam_pkg.sv): a
+// generator that moves a register, widens one, or changes a default fails
+// these tests instead of changing what they expect.
+namespace spec {
+
+enum class Access { kRO, kRW, kW1C, kWO };
+
+struct Reg {
+  const char* name;
+  uint32_t offset;
+  Access access;
+  uint32_t reset;
+  uint32_t mask;  // implemented bits
+};
+
+struct Bit {
+  const char* name;
+  uint32_t mask;
+};
+
+constexpr int kRegAddrBits = 12;                 // a 4 KiB window
+constexpr int kFeatureRecordBytes = 48;          // docs/spec.md section 10
+constexpr int kFastThresholdDefault = 20;        // t_hi after reset
+constexpr int kFastThresholdLowDefault = 7;      // t_lo after reset
+constexpr int kMaxFeatures = 1024;               // N after reset, and its largest value
+constexpr uint32_t kIdValue = 0x45534C4Du;       // "ESLM"
+constexpr uint32_t kVersionValue = 0x00010001u;  // MAJOR 1, MINOR 1
+
+constexpr uint32_t kRegId = 0x000;
+constexpr uint32_t kRegVersion = 0x004;
+constexpr uint32_t kRegCtrl = 0x008;
+constexpr uint32_t kRegStatus = 0x00C;
+constexpr uint32_t kRegIrqEnable = 0x010;
+constexpr uint32_t kRegIrqStatus = 0x014;
+constexpr uint32_t kRegErrorFlags = 0x018;
+constexpr uint32_t kRegImageBase = 0x020;
+constexpr uint32_t kRegImageStride = 0x024;
+constexpr uint32_t kRegImageWidth = 0x028;
+constexpr uint32_t kRegImageHeight = 0x02C;
+constexpr uint32_t kRegScratchBase = 0x030;
+constexpr uint32_t kRegScratchSize = 0x034;
+constexpr uint32_t kRegResultBase = 0x038;
+constexpr uint32_t kRegResultSize = 0x03C;
+constexpr uint32_t kRegFastThreshold = 0x040;
+constexpr uint32_t kRegMaxFeatures = 0x044;
+constexpr uint32_t kRegFeatureCount = 0x048;
+constexpr uint32_t kRegCycles = 0x04C;
+constexpr uint32_t kRegMatchCtrl = 0x080;
+constexpr uint32_t kRegMatchStatus = 0x084;
+constexpr uint32_t kRegMatchErrorFlags = 0x088;
+constexpr uint32_t kRegQuerySource = 0x08C;
+constexpr uint32_t kRegMapBase = 0x090;
+constexpr uint32_t kRegMapStride = 0x094;
+constexpr uint32_t kRegMapCount = 0x098;
+constexpr uint32_t kRegQueryBase = 0x0A0;
+constexpr uint32_t kRegQueryStride = 0x0A4;
+constexpr uint32_t kRegQueryCount = 0x0A8;
+constexpr uint32_t kRegMatchResultBase = 0x0B0;
+constexpr uint32_t kRegMatchResultSize = 0x0B4;
+constexpr uint32_t kRegMatchCount = 0x0B8;
+constexpr uint32_t kRegMatchCycles = 0x0BC;
+
+// Fields (bit masks in place).
+constexpr uint32_t kRegCtrlStartMask = 0x1;
+constexpr uint32_t kRegStatusBusyMask = 0x1;
+constexpr uint32_t kRegStatusDoneMask = 0x2;
+constexpr uint32_t kRegStatusErrorMask = 0x4;
+constexpr uint32_t kRegIrqEnableDoneMask = 0x1;
+constexpr uint32_t kRegIrqEnableMatchDoneMask = 0x4;
+constexpr uint32_t kRegIrqStatusDoneMask = 0x1;
+constexpr uint32_t kRegIrqStatusErrorMask = 0x2;
+constexpr uint32_t kRegIrqStatusMatchDoneMask = 0x4;
+constexpr uint32_t kRegIrqStatusMatchErrorMask = 0x8;
+constexpr uint32_t kRegIrqStatusMask = 0xF;
+constexpr uint32_t kRegErrorFlagsBadSizeMask = 0x001;
+constexpr uint32_t kRegErrorFlagsBadAlignMask = 0x002;
+constexpr uint32_t kRegErrorFlagsBadNMask = 0x004;
+constexpr uint32_t kRegErrorFlagsAxiReadErrorMask = 0x010;
+constexpr uint32_t kRegErrorFlagsStartWhileBusyMask = 0x080;
+constexpr uint32_t kRegErrorFlagsMask = 0x1FF;
+constexpr uint32_t kRegFastThresholdMainLsb = 0;      // [7:0]
+constexpr uint32_t kRegFastThresholdFallbackLsb = 8;  // [15:8]
+constexpr uint32_t kRegFeatureCountMask = 0xFFF;
+constexpr uint32_t kRegMatchCtrlStartMask = 0x1;
+constexpr uint32_t kRegMatchStatusBusyMask = 0x1;
+constexpr uint32_t kRegMatchStatusDoneMask = 0x2;
+constexpr uint32_t kRegMatchStatusErrorMask = 0x4;
+constexpr uint32_t kRegMatchErrorFlagsAxiReadErrorMask = 0x04;
+constexpr uint32_t kRegMatchErrorFlagsStartWhileBusyMask = 0x40;
+constexpr uint32_t kRegQuerySourceMemoryMask = 0x1;
+
+using A = Access;
+constexpr Reg kMap[] = {
+    {"ID", kRegId, A::kRO, kIdValue, 0xFFFFFFFFu},
+    {"VERSION", kRegVersion, A::kRO, kVersionValue, 0xFFFFFFFFu},
+    {"CTRL", kRegCtrl, A::kWO, 0, 0x1},
+    {"STATUS", kRegStatus, A::kRO, 0, 0x7},
+    {"IRQ_ENABLE", kRegIrqEnable, A::kRW, 0, 0xF},
+    {"IRQ_STATUS", kRegIrqStatus, A::kW1C, 0, 0xF},
+    {"ERROR_FLAGS", kRegErrorFlags, A::kRO, 0, 0x1FF},
+    {"IMAGE_BASE", kRegImageBase, A::kRW, 0, 0xFFFFFFFFu},
+    {"IMAGE_STRIDE", kRegImageStride, A::kRW, 0, 0xFFFF},
+    {"IMAGE_WIDTH", kRegImageWidth, A::kRW, 0, 0xFFF},
+    {"IMAGE_HEIGHT", kRegImageHeight, A::kRW, 0, 0xFFF},
+    {"SCRATCH_BASE", kRegScratchBase, A::kRW, 0, 0xFFFFFFFFu},
+    {"SCRATCH_SIZE", kRegScratchSize, A::kRW, 0, 0xFFFFFFFFu},
+    {"RESULT_BASE", kRegResultBase, A::kRW, 0, 0xFFFFFFFFu},
+    {"RESULT_SIZE", kRegResultSize, A::kRW, 0, 0xFFFFFFFFu},
+    {"FAST_THRESHOLD", kRegFastThreshold, A::kRW, 0x0714, 0xFFFF},  // 7 << 8 | 20
+    {"MAX_FEATURES", kRegMaxFeatures, A::kRW, 0x400, 0xFFF},        // 1024
+    {"FEATURE_COUNT", kRegFeatureCount, A::kRO, 0, 0xFFF},
+    {"CYCLES", kRegCycles, A::kRO, 0, 0xFFFFFFFFu},
+    {"MATCH_CTRL", kRegMatchCtrl, A::kWO, 0, 0x1},
+    {"MATCH_STATUS", kRegMatchStatus, A::kRO, 0, 0x7},
+    {"MATCH_ERROR_FLAGS", kRegMatchErrorFlags, A::kRO, 0, 0x7F},
+    {"QUERY_SOURCE", kRegQuerySource, A::kRW, 0, 0x1},
+    {"MAP_BASE", kRegMapBase, A::kRW, 0, 0xFFFFFFFFu},
+    {"MAP_STRIDE", kRegMapStride, A::kRW, 0, 0xFFFF},
+    {"MAP_COUNT", kRegMapCount, A::kRW, 0, 0xFFFFFF},
+    {"QUERY_BASE", kRegQueryBase, A::kRW, 0, 0xFFFFFFFFu},
+    {"QUERY_STRIDE", kRegQueryStride, A::kRW, 0, 0xFFFF},
+    {"QUERY_COUNT", kRegQueryCount, A::kRW, 0, 0xFFF},
+    {"MATCH_RESULT_BASE", kRegMatchResultBase, A::kRW, 0, 0xFFFFFFFFu},
+    {"MATCH_RESULT_SIZE", kRegMatchResultSize, A::kRW, 0, 0xFFFFFFFFu},
+    {"MATCH_COUNT", kRegMatchCount, A::kRO, 0, 0xFFF},
+    {"MATCH_CYCLES", kRegMatchCycles, A::kRO, 0, 0xFFFFFFFFu},
+};
+
+// Every named field: {register, field, mask in place}.
+struct Field {
+  const char* reg;
+  const char* name;
+  uint32_t mask;
+};
+constexpr Field kFields[] = {
+    {"VERSION", "MINOR", 0x0000FFFFu},
+    {"VERSION", "MAJOR", 0xFFFF0000u},
+    {"CTRL", "START", 0x1},
+    {"STATUS", "BUSY", 0x1},
+    {"STATUS", "DONE", 0x2},
+    {"STATUS", "ERROR", 0x4},
+    {"IRQ_ENABLE", "DONE", 0x1},
+    {"IRQ_ENABLE", "ERROR", 0x2},
+    {"IRQ_ENABLE", "MATCH_DONE", 0x4},
+    {"IRQ_ENABLE", "MATCH_ERROR", 0x8},
+    {"IRQ_STATUS", "DONE", 0x1},
+    {"IRQ_STATUS", "ERROR", 0x2},
+    {"IRQ_STATUS", "MATCH_DONE", 0x4},
+    {"IRQ_STATUS", "MATCH_ERROR", 0x8},
+    {"ERROR_FLAGS", "BAD_SIZE", 0x001},
+    {"ERROR_FLAGS", "BAD_ALIGN", 0x002},
+    {"ERROR_FLAGS", "BAD_N", 0x004},
+    {"ERROR_FLAGS", "BAD_THRESHOLD", 0x008},
+    {"ERROR_FLAGS", "AXI_READ_ERROR", 0x010},
+    {"ERROR_FLAGS", "AXI_WRITE_ERROR", 0x020},
+    {"ERROR_FLAGS", "RESULT_TRUNCATED", 0x040},
+    {"ERROR_FLAGS", "START_WHILE_BUSY", 0x080},
+    {"ERROR_FLAGS", "SCRATCH_TOO_SMALL", 0x100},
+    {"FAST_THRESHOLD", "MAIN", 0x00FF},
+    {"FAST_THRESHOLD", "FALLBACK", 0xFF00},
+    {"MATCH_CTRL", "START", 0x1},
+    {"MATCH_STATUS", "BUSY", 0x1},
+    {"MATCH_STATUS", "DONE", 0x2},
+    {"MATCH_STATUS", "ERROR", 0x4},
+    {"MATCH_ERROR_FLAGS", "BAD_ALIGN", 0x01},
+    {"MATCH_ERROR_FLAGS", "BAD_QUERY_COUNT", 0x02},
+    {"MATCH_ERROR_FLAGS", "AXI_READ_ERROR", 0x04},
+    {"MATCH_ERROR_FLAGS", "AXI_WRITE_ERROR", 0x08},
+    {"MATCH_ERROR_FLAGS", "RESULT_TRUNCATED", 0x10},
+    {"MATCH_ERROR_FLAGS", "EXTRACTION_FAILED", 0x20},
+    {"MATCH_ERROR_FLAGS", "START_WHILE_BUSY", 0x40},
+    {"QUERY_SOURCE", "MEMORY", 0x1},
+};
+
+// The bits of ERROR_FLAGS that error_flags_i may raise.
+constexpr Bit kErrorFlagBits[] = {
+    {"BAD_SIZE", 0x001},         {"BAD_ALIGN", 0x002},        {"BAD_N", 0x004},
+    {"BAD_THRESHOLD", 0x008},    {"AXI_READ_ERROR", 0x010},   {"AXI_WRITE_ERROR", 0x020},
+    {"RESULT_TRUNCATED", 0x040}, {"START_WHILE_BUSY", 0x080}, {"SCRATCH_TOO_SMALL", 0x100},
+};
+
+}  // namespace spec
 
 class Bench {
  public:
@@ -76,59 +266,59 @@ class Bench {
   bool port_of(uint32_t off, uint32_t& v) {
     auto& m = top();
     switch (off) {
-      case t::kRegImageBase:
+      case spec::kRegImageBase:
         v = m.image_base_o;
         return true;
-      case t::kRegImageStride:
+      case spec::kRegImageStride:
         v = m.image_stride_o;
         return true;
-      case t::kRegImageWidth:
+      case spec::kRegImageWidth:
         v = m.image_width_o;
         return true;
-      case t::kRegImageHeight:
+      case spec::kRegImageHeight:
         v = m.image_height_o;
         return true;
-      case t::kRegScratchBase:
+      case spec::kRegScratchBase:
         v = m.scratch_base_o;
         return true;
-      case t::kRegScratchSize:
+      case spec::kRegScratchSize:
         v = m.scratch_size_o;
         return true;
-      case t::kRegResultBase:
+      case spec::kRegResultBase:
         v = m.result_base_o;
         return true;
-      case t::kRegResultSize:
+      case spec::kRegResultSize:
         v = m.result_size_o;
         return true;
-      case t::kRegFastThreshold:
-        v = (uint32_t{m.fast_threshold_o} << t::kRegFastThresholdMainLsb) |
-            (uint32_t{m.fast_threshold_low_o} << t::kRegFastThresholdFallbackLsb);
+      case spec::kRegFastThreshold:
+        v = (uint32_t{m.fast_threshold_o} << spec::kRegFastThresholdMainLsb) |
+            (uint32_t{m.fast_threshold_low_o} << spec::kRegFastThresholdFallbackLsb);
         return true;
-      case t::kRegMaxFeatures:
+      case spec::kRegMaxFeatures:
         v = m.max_features_o;
         return true;
-      case t::kRegMapBase:
+      case spec::kRegMapBase:
         v = m.map_base_o;
         return true;
-      case t::kRegMapStride:
+      case spec::kRegMapStride:
         v = m.map_stride_o;
         return true;
-      case t::kRegMapCount:
+      case spec::kRegMapCount:
         v = m.map_count_o;
         return true;
-      case t::kRegQueryBase:
+      case spec::kRegQueryBase:
         v = m.query_base_o;
         return true;
-      case t::kRegQueryStride:
+      case spec::kRegQueryStride:
         v = m.query_stride_o;
         return true;
-      case t::kRegQueryCount:
+      case spec::kRegQueryCount:
         v = m.query_count_o;
         return true;
-      case t::kRegMatchResultBase:
+      case spec::kRegMatchResultBase:
         v = m.match_result_base_o;
         return true;
-      case t::kRegMatchResultSize:
+      case spec::kRegMatchResultSize:
         v = m.match_result_size_o;
         return true;
       default:
@@ -139,7 +329,7 @@ class Bench {
   // Every register's value (all are readable).
   std::map<uint32_t, uint32_t> snapshot() {
     std::map<uint32_t, uint32_t> s;
-    for (const auto& r : t::kRegisters) s[r.offset] = rd(r.offset);
+    for (const auto& r : spec::kMap) s[r.offset] = rd(r.offset);
     return s;
   }
 
@@ -154,15 +344,15 @@ class Bench {
   static eslam::sim::AxiLiteMasterConfig master_config(unsigned ready_delay) {
     eslam::sim::AxiLiteMasterConfig c;
     c.ready_delay = ready_delay;
-    c.addr_bits = t::kRegAddrBits;
+    c.addr_bits = spec::kRegAddrBits;
     return c;
   }
   bool start_prev = false;
 };
 
-std::vector<const t::RegisterInfo*> registers_of(t::RegAccess a) {
-  std::vector<const t::RegisterInfo*> out;
-  for (const auto& r : t::kRegisters)
+std::vector<const spec::Reg*> registers_of(spec::Access a) {
+  std::vector<const spec::Reg*> out;
+  for (const auto& r : spec::kMap)
     if (r.access == a) out.push_back(&r);
   return out;
 }
@@ -174,15 +364,51 @@ uint32_t strobe_mask(unsigned strb) {
   return m;
 }
 
+TEST(RegfileRtl, GeneratedMapIsTheHandWrittenOne) {
+  // The generated table the driver programs with (sw/common/tables.h) holds
+  // exactly the registers and fields of spec::, in offset order.
+  ASSERT_EQ(std::size(t::kRegisters), std::size(spec::kMap));
+  for (size_t i = 0; i < std::size(spec::kMap); ++i) {
+    const auto& g = t::kRegisters[i];
+    const auto& w = spec::kMap[i];
+    EXPECT_STREQ(g.name, w.name) << "register " << i;
+    EXPECT_EQ(g.offset, w.offset) << w.name;
+    EXPECT_EQ(static_cast<int>(g.access), static_cast<int>(w.access)) << w.name;
+    EXPECT_EQ(g.reset, w.reset) << w.name;
+    EXPECT_EQ(g.mask, w.mask) << w.name;
+  }
+  static_assert(static_cast<int>(t::RegAccess::kReadOnly) == static_cast<int>(spec::Access::kRO));
+  static_assert(static_cast<int>(t::RegAccess::kReadWrite) == static_cast<int>(spec::Access::kRW));
+  static_assert(static_cast<int>(t::RegAccess::kWriteOneToClear) ==
+                static_cast<int>(spec::Access::kW1C));
+  static_assert(static_cast<int>(t::RegAccess::kWritePulse) == static_cast<int>(spec::Access::kWO));
+  ASSERT_EQ(std::size(t::kRegisterFields), std::size(spec::kFields));
+  for (size_t i = 0; i < std::size(spec::kFields); ++i) {
+    const auto& g = t::kRegisterFields[i];
+    const auto& w = spec::kFields[i];
+    EXPECT_STREQ(g.reg, w.reg) << "field " << i;
+    EXPECT_STREQ(g.name, w.name) << "field " << i;
+    EXPECT_EQ(g.mask, w.mask) << w.reg << "." << w.name;
+  }
+  EXPECT_EQ(t::kRegAddrBits, spec::kRegAddrBits);
+  EXPECT_EQ(t::kRegVersionReset, spec::kVersionValue);
+  EXPECT_EQ(t::kFastThresholdDefault, spec::kFastThresholdDefault);
+  EXPECT_EQ(t::kFastThresholdLowDefault, spec::kFastThresholdLowDefault);
+  EXPECT_EQ(t::kMaxFeatures, spec::kMaxFeatures);
+  EXPECT_EQ(t::kFeatureRecordBytes, spec::kFeatureRecordBytes);
+}
+
 TEST(RegfileRtl, ResetValues) {
   Bench b;
-  for (const auto& r : t::kRegisters) EXPECT_EQ(b.rd(r.offset), r.reset & r.mask) << r.name;
-  EXPECT_EQ(b.rd(t::kRegId), 0x45534C4Du);
-  EXPECT_EQ(b.rd(t::kRegFastThreshold),
-            (uint32_t{t::kFastThresholdLowDefault} << 8) | uint32_t{t::kFastThresholdDefault});
-  EXPECT_EQ(b.top().fast_threshold_o, t::kFastThresholdDefault);
-  EXPECT_EQ(b.top().fast_threshold_low_o, t::kFastThresholdLowDefault);
-  EXPECT_EQ(b.top().max_features_o, t::kMaxFeatures);
+  for (const auto& r : spec::kMap) EXPECT_EQ(b.rd(r.offset), r.reset & r.mask) << r.name;
+  EXPECT_EQ(b.rd(spec::kRegId), 0x45534C4Du);
+  EXPECT_EQ(b.rd(spec::kRegVersion), 0x00010001u);
+  EXPECT_EQ(b.rd(spec::kRegMaxFeatures), 1024u);
+  EXPECT_EQ(b.rd(spec::kRegFastThreshold), (uint32_t{spec::kFastThresholdLowDefault} << 8) |
+                                               uint32_t{spec::kFastThresholdDefault});
+  EXPECT_EQ(b.top().fast_threshold_o, spec::kFastThresholdDefault);
+  EXPECT_EQ(b.top().fast_threshold_low_o, spec::kFastThresholdLowDefault);
+  EXPECT_EQ(b.top().max_features_o, spec::kMaxFeatures);
   EXPECT_EQ(b.top().irq_o, 0);
   EXPECT_EQ(b.top().start_o, 0);
 }
@@ -195,7 +421,7 @@ TEST(RegfileRtl, ReadWriteRegistersHoldRandomValuesUnderLateReady) {
       std::mt19937 rng(seed);
       for (int round = 0; round < 8; ++round) {
         std::map<uint32_t, uint32_t> want;
-        for (const auto* r : registers_of(t::RegAccess::kReadWrite)) {
+        for (const auto* r : registers_of(spec::Access::kRW)) {
           const uint32_t v = rng();
           b.wr(r->offset, v);
           want[r->offset] = v & r->mask;
@@ -215,23 +441,23 @@ TEST(RegfileRtl, ReadWriteRegistersHoldRandomValuesUnderLateReady) {
 
 TEST(RegfileRtl, AllOnesAndZerosShowTheMasks) {
   Bench b;
-  for (const auto* r : registers_of(t::RegAccess::kReadWrite)) {
+  for (const auto* r : registers_of(spec::Access::kRW)) {
     b.wr(r->offset, 0xFFFFFFFFu);
     EXPECT_EQ(b.rd(r->offset), r->mask) << r->name;
     b.wr(r->offset, 0);
     EXPECT_EQ(b.rd(r->offset), 0u) << r->name;
   }
   // IMAGE_WIDTH keeps 12 bits, so an out-of-range 2047 or 4095 reaches the core's check.
-  b.wr(t::kRegImageWidth, 2047);
+  b.wr(spec::kRegImageWidth, 2047);
   EXPECT_EQ(b.top().image_width_o, 2047);
-  b.wr(t::kRegImageWidth, 4095);
+  b.wr(spec::kRegImageWidth, 4095);
   EXPECT_EQ(b.top().image_width_o, 4095);
 }
 
 TEST(RegfileRtl, ByteStrobesReplaceOnlyTheirBytes) {
   Bench b;
   std::mt19937 rng(7);
-  for (const auto* r : registers_of(t::RegAccess::kReadWrite)) {
+  for (const auto* r : registers_of(spec::Access::kRW)) {
     for (unsigned strb = 0; strb < 16; ++strb) {
       const uint32_t old = rng() & r->mask;
       const uint32_t v = rng();
@@ -242,12 +468,12 @@ TEST(RegfileRtl, ByteStrobesReplaceOnlyTheirBytes) {
     }
   }
   // START and W1C act only through a strobed byte 0.
-  b.axi().write(t::kRegCtrl, t::kRegCtrlStartMask, 0xE);
+  b.axi().write(spec::kRegCtrl, spec::kRegCtrlStartMask, 0xE);
   b.sim.tick();
   EXPECT_EQ(b.start_pulses, 0);
   b.pulse_done();
-  b.axi().write(t::kRegIrqStatus, t::kRegIrqStatusMask, 0xE);
-  EXPECT_EQ(b.rd(t::kRegIrqStatus), t::kRegIrqStatusDoneMask);
+  b.axi().write(spec::kRegIrqStatus, spec::kRegIrqStatusMask, 0xE);
+  EXPECT_EQ(b.rd(spec::kRegIrqStatus), spec::kRegIrqStatusDoneMask);
 }
 
 TEST(RegfileRtl, ReadOnlyRegistersIgnoreWrites) {
@@ -255,18 +481,18 @@ TEST(RegfileRtl, ReadOnlyRegistersIgnoreWrites) {
   b.top().busy_i = 1;
   b.top().feature_count_i = 0x2A5;
   b.top().cycles_i = 0x89ABCDEFu;
-  b.pulse_errors(t::kRegErrorFlagsBadNMask);
+  b.pulse_errors(spec::kRegErrorFlagsBadNMask);
   b.pulse_done();
   const auto before = b.snapshot();
-  for (const auto* r : registers_of(t::RegAccess::kReadOnly)) {
+  for (const auto* r : registers_of(spec::Access::kRO)) {
     EXPECT_EQ(b.axi().write(r->offset, 0xFFFFFFFFu), AxiLiteResp::kOkay) << r->name;
     EXPECT_EQ(b.axi().write(r->offset, 0), AxiLiteResp::kOkay) << r->name;
   }
   EXPECT_EQ(b.snapshot(), before);
-  EXPECT_EQ(before.at(t::kRegFeatureCount), 0x2A5u);
-  EXPECT_EQ(before.at(t::kRegCycles), 0x89ABCDEFu);
-  EXPECT_EQ(before.at(t::kRegStatus),
-            t::kRegStatusBusyMask | t::kRegStatusDoneMask | t::kRegStatusErrorMask);
+  EXPECT_EQ(before.at(spec::kRegFeatureCount), 0x2A5u);
+  EXPECT_EQ(before.at(spec::kRegCycles), 0x89ABCDEFu);
+  EXPECT_EQ(before.at(spec::kRegStatus),
+            spec::kRegStatusBusyMask | spec::kRegStatusDoneMask | spec::kRegStatusErrorMask);
 }
 
 TEST(RegfileRtl, StatusFollowsTheCore) {
@@ -274,55 +500,56 @@ TEST(RegfileRtl, StatusFollowsTheCore) {
   std::mt19937 rng(11);
   for (int i = 0; i < 20; ++i) {
     const bool busy = rng() & 1;
-    const uint32_t count = rng() & t::kRegFeatureCountMask;
+    const uint32_t count = rng() & spec::kRegFeatureCountMask;
     const uint32_t cycles = rng();
     b.top().busy_i = busy;
     b.top().feature_count_i = static_cast<uint16_t>(count);
     b.top().cycles_i = cycles;
-    EXPECT_EQ(b.rd(t::kRegStatus) & t::kRegStatusBusyMask, busy ? t::kRegStatusBusyMask : 0u);
-    EXPECT_EQ(b.rd(t::kRegFeatureCount), count);
-    EXPECT_EQ(b.rd(t::kRegCycles), cycles);
+    EXPECT_EQ(b.rd(spec::kRegStatus) & spec::kRegStatusBusyMask,
+              busy ? spec::kRegStatusBusyMask : 0u);
+    EXPECT_EQ(b.rd(spec::kRegFeatureCount), count);
+    EXPECT_EQ(b.rd(spec::kRegCycles), cycles);
   }
 }
 
 TEST(RegfileRtl, StartIsOneCyclePulseAndClearsDoneAndErrors) {
   Bench b;
   b.pulse_done();
-  b.pulse_errors(t::kRegErrorFlagsAxiReadErrorMask);
-  EXPECT_EQ(b.rd(t::kRegStatus), t::kRegStatusDoneMask | t::kRegStatusErrorMask);
-  EXPECT_EQ(b.rd(t::kRegCtrl), 0u);  // WO reads 0
-  b.wr(t::kRegCtrl, 0);              // a 0 does nothing
+  b.pulse_errors(spec::kRegErrorFlagsAxiReadErrorMask);
+  EXPECT_EQ(b.rd(spec::kRegStatus), spec::kRegStatusDoneMask | spec::kRegStatusErrorMask);
+  EXPECT_EQ(b.rd(spec::kRegCtrl), 0u);  // WO reads 0
+  b.wr(spec::kRegCtrl, 0);              // a 0 does nothing
   b.sim.tick();
   EXPECT_EQ(b.start_pulses, 0);
   for (int run = 1; run <= 3; ++run) {
-    b.wr(t::kRegCtrl, 0xFFFFFFFFu);
+    b.wr(spec::kRegCtrl, 0xFFFFFFFFu);
     for (int i = 0; i < 5; ++i) b.sim.tick();
     EXPECT_EQ(b.start_pulses, run);
   }
   EXPECT_EQ(b.start_long, 0);
-  EXPECT_EQ(b.rd(t::kRegStatus), 0u);
-  EXPECT_EQ(b.rd(t::kRegErrorFlags), 0u);
-  EXPECT_EQ(b.rd(t::kRegCtrl), 0u);
+  EXPECT_EQ(b.rd(spec::kRegStatus), 0u);
+  EXPECT_EQ(b.rd(spec::kRegErrorFlags), 0u);
+  EXPECT_EQ(b.rd(spec::kRegCtrl), 0u);
   // Events stay until software clears them.
-  EXPECT_EQ(b.rd(t::kRegIrqStatus), t::kRegIrqStatusDoneMask | t::kRegIrqStatusErrorMask);
+  EXPECT_EQ(b.rd(spec::kRegIrqStatus), spec::kRegIrqStatusDoneMask | spec::kRegIrqStatusErrorMask);
 }
 
 TEST(RegfileRtl, StartWhileBusyIsIgnoredAndFlagged) {
   Bench b;
   b.pulse_done();
   b.top().busy_i = 1;
-  b.wr(t::kRegCtrl, t::kRegCtrlStartMask);
+  b.wr(spec::kRegCtrl, spec::kRegCtrlStartMask);
   for (int i = 0; i < 5; ++i) b.sim.tick();
   EXPECT_EQ(b.start_pulses, 0);
-  EXPECT_EQ(b.rd(t::kRegErrorFlags), t::kRegErrorFlagsStartWhileBusyMask);
-  EXPECT_EQ(b.rd(t::kRegStatus),
-            t::kRegStatusBusyMask | t::kRegStatusDoneMask | t::kRegStatusErrorMask);
-  EXPECT_EQ(b.rd(t::kRegIrqStatus), t::kRegIrqStatusDoneMask | t::kRegIrqStatusErrorMask);
+  EXPECT_EQ(b.rd(spec::kRegErrorFlags), spec::kRegErrorFlagsStartWhileBusyMask);
+  EXPECT_EQ(b.rd(spec::kRegStatus),
+            spec::kRegStatusBusyMask | spec::kRegStatusDoneMask | spec::kRegStatusErrorMask);
+  EXPECT_EQ(b.rd(spec::kRegIrqStatus), spec::kRegIrqStatusDoneMask | spec::kRegIrqStatusErrorMask);
   b.top().busy_i = 0;
-  b.wr(t::kRegCtrl, t::kRegCtrlStartMask);
+  b.wr(spec::kRegCtrl, spec::kRegCtrlStartMask);
   b.sim.tick();
   EXPECT_EQ(b.start_pulses, 1);
-  EXPECT_EQ(b.rd(t::kRegErrorFlags), 0u);
+  EXPECT_EQ(b.rd(spec::kRegErrorFlags), 0u);
 }
 
 // MATCH_CTRL.START: a matching-only run (QUERY_SOURCE 1) pulses the matcher
@@ -330,93 +557,94 @@ TEST(RegfileRtl, StartWhileBusyIsIgnoredAndFlagged) {
 // engines make it ignored and flagged in MATCH_ERROR_FLAGS only.
 TEST(RegfileRtl, MatchStartFollowsTheQuerySource) {
   Bench b;
-  b.wr(t::kRegQuerySource, t::kRegQuerySourceMemoryMask);
-  b.wr(t::kRegMatchCtrl, t::kRegMatchCtrlStartMask);
+  b.wr(spec::kRegQuerySource, spec::kRegQuerySourceMemoryMask);
+  b.wr(spec::kRegMatchCtrl, spec::kRegMatchCtrlStartMask);
   for (int i = 0; i < 5; ++i) b.sim.tick();
   EXPECT_EQ(b.match_pulses, 1);
   EXPECT_EQ(b.follow_pulses, 0);
   EXPECT_EQ(b.start_pulses, 0);
   b.top().busy_i = 1;  // an extraction runs: a memory-fed match may still start
-  b.wr(t::kRegMatchCtrl, t::kRegMatchCtrlStartMask);
+  b.wr(spec::kRegMatchCtrl, spec::kRegMatchCtrlStartMask);
   b.sim.tick();
   EXPECT_EQ(b.match_pulses, 2);
-  EXPECT_EQ(b.rd(t::kRegMatchErrorFlags), 0u);
+  EXPECT_EQ(b.rd(spec::kRegMatchErrorFlags), 0u);
   // Following the extractor while it is busy: ignored, flagged.
-  b.wr(t::kRegQuerySource, 0);
-  b.wr(t::kRegMatchCtrl, t::kRegMatchCtrlStartMask);
+  b.wr(spec::kRegQuerySource, 0);
+  b.wr(spec::kRegMatchCtrl, spec::kRegMatchCtrlStartMask);
   b.sim.tick();
   EXPECT_EQ(b.match_pulses, 2);
-  EXPECT_EQ(b.rd(t::kRegMatchErrorFlags), t::kRegMatchErrorFlagsStartWhileBusyMask);
-  EXPECT_EQ(b.rd(t::kRegErrorFlags), 0u);
-  EXPECT_EQ(b.rd(t::kRegIrqStatus), t::kRegIrqStatusMatchErrorMask);
+  EXPECT_EQ(b.rd(spec::kRegMatchErrorFlags), spec::kRegMatchErrorFlagsStartWhileBusyMask);
+  EXPECT_EQ(b.rd(spec::kRegErrorFlags), 0u);
+  EXPECT_EQ(b.rd(spec::kRegIrqStatus), spec::kRegIrqStatusMatchErrorMask);
   b.top().busy_i = 0;
   b.pulse_done();
-  b.wr(t::kRegMatchCtrl, t::kRegMatchCtrlStartMask);
+  b.wr(spec::kRegMatchCtrl, spec::kRegMatchCtrlStartMask);
   b.sim.tick();
   EXPECT_EQ(b.match_pulses, 3);
   EXPECT_EQ(b.follow_pulses, 1);
   EXPECT_EQ(b.start_pulses, 1);  // the extraction with it
-  EXPECT_EQ(b.rd(t::kRegMatchErrorFlags), 0u);
-  EXPECT_EQ(b.rd(t::kRegStatus) & t::kRegStatusDoneMask, 0u);  // cleared as by START
+  EXPECT_EQ(b.rd(spec::kRegMatchErrorFlags), 0u);
+  EXPECT_EQ(b.rd(spec::kRegStatus) & spec::kRegStatusDoneMask, 0u);  // cleared as by START
   // The matcher busy: ignored and flagged.
   b.top().match_busy_i = 1;
-  b.wr(t::kRegMatchCtrl, t::kRegMatchCtrlStartMask);
+  b.wr(spec::kRegMatchCtrl, spec::kRegMatchCtrlStartMask);
   b.sim.tick();
   EXPECT_EQ(b.match_pulses, 3);
-  EXPECT_EQ(b.rd(t::kRegMatchStatus),
-            t::kRegMatchStatusBusyMask | t::kRegMatchStatusErrorMask);
+  EXPECT_EQ(b.rd(spec::kRegMatchStatus),
+            spec::kRegMatchStatusBusyMask | spec::kRegMatchStatusErrorMask);
   b.top().match_busy_i = 0;
   // Done and errors of the matcher, its interrupt bits.
-  b.wr(t::kRegIrqStatus, t::kRegIrqStatusMask);
-  b.wr(t::kRegIrqEnable, t::kRegIrqEnableMatchDoneMask);
+  b.wr(spec::kRegIrqStatus, spec::kRegIrqStatusMask);
+  b.wr(spec::kRegIrqEnable, spec::kRegIrqEnableMatchDoneMask);
   b.top().match_done_pulse_i = 1;
-  b.top().match_error_flags_i = t::kRegMatchErrorFlagsAxiReadErrorMask;
+  b.top().match_error_flags_i = spec::kRegMatchErrorFlagsAxiReadErrorMask;
   b.top().match_count_i = 17;
   b.sim.tick();
   b.top().match_done_pulse_i = 0;
   b.top().match_error_flags_i = 0;
   EXPECT_EQ(b.top().irq_o, 1);
-  EXPECT_EQ(b.rd(t::kRegMatchStatus), t::kRegMatchStatusDoneMask | t::kRegMatchStatusErrorMask);
-  EXPECT_EQ(b.rd(t::kRegMatchErrorFlags),
-            t::kRegMatchErrorFlagsAxiReadErrorMask | t::kRegMatchErrorFlagsStartWhileBusyMask);
-  EXPECT_EQ(b.rd(t::kRegMatchCount), 17u);
-  EXPECT_EQ(b.rd(t::kRegIrqStatus), t::kRegIrqStatusMatchDoneMask | t::kRegIrqStatusMatchErrorMask);
-  EXPECT_EQ(b.rd(t::kRegStatus) & t::kRegStatusErrorMask, 0u);  // the extractor's untouched
+  EXPECT_EQ(b.rd(spec::kRegMatchStatus),
+            spec::kRegMatchStatusDoneMask | spec::kRegMatchStatusErrorMask);
+  EXPECT_EQ(b.rd(spec::kRegMatchErrorFlags), spec::kRegMatchErrorFlagsAxiReadErrorMask |
+                                                 spec::kRegMatchErrorFlagsStartWhileBusyMask);
+  EXPECT_EQ(b.rd(spec::kRegMatchCount), 17u);
+  EXPECT_EQ(b.rd(spec::kRegIrqStatus),
+            spec::kRegIrqStatusMatchDoneMask | spec::kRegIrqStatusMatchErrorMask);
+  EXPECT_EQ(b.rd(spec::kRegStatus) & spec::kRegStatusErrorMask, 0u);  // the extractor's untouched
 }
 
 TEST(RegfileRtl, ErrorFlagsAccumulateUntilStart) {
   Bench b;
   uint32_t want = 0;
-  for (const auto& f : t::kRegisterFields) {
-    if (std::string(f.reg) != "ERROR_FLAGS") continue;
-    b.wr(t::kRegIrqStatus, t::kRegIrqStatusMask);
-    EXPECT_EQ(b.rd(t::kRegIrqStatus), 0u);
+  for (const auto& f : spec::kErrorFlagBits) {
+    b.wr(spec::kRegIrqStatus, spec::kRegIrqStatusMask);
+    EXPECT_EQ(b.rd(spec::kRegIrqStatus), 0u);
     b.pulse_errors(f.mask);
     want |= f.mask;
-    EXPECT_EQ(b.rd(t::kRegErrorFlags), want) << f.name;
-    EXPECT_EQ(b.rd(t::kRegStatus), t::kRegStatusErrorMask) << f.name;
-    EXPECT_EQ(b.rd(t::kRegIrqStatus), t::kRegIrqStatusErrorMask) << f.name;
+    EXPECT_EQ(b.rd(spec::kRegErrorFlags), want) << f.name;
+    EXPECT_EQ(b.rd(spec::kRegStatus), spec::kRegStatusErrorMask) << f.name;
+    EXPECT_EQ(b.rd(spec::kRegIrqStatus), spec::kRegIrqStatusErrorMask) << f.name;
   }
-  EXPECT_EQ(want, t::kRegErrorFlagsMask);
-  b.wr(t::kRegCtrl, t::kRegCtrlStartMask);
-  EXPECT_EQ(b.rd(t::kRegErrorFlags), 0u);
-  EXPECT_EQ(b.rd(t::kRegStatus), 0u);
+  EXPECT_EQ(want, spec::kRegErrorFlagsMask);
+  b.wr(spec::kRegCtrl, spec::kRegCtrlStartMask);
+  EXPECT_EQ(b.rd(spec::kRegErrorFlags), 0u);
+  EXPECT_EQ(b.rd(spec::kRegStatus), 0u);
 }
 
 TEST(RegfileRtl, WriteOneToClear) {
   Bench b;
   b.pulse_done();
-  b.pulse_errors(t::kRegErrorFlagsBadSizeMask);
-  EXPECT_EQ(b.rd(t::kRegIrqStatus), t::kRegIrqStatusDoneMask | t::kRegIrqStatusErrorMask);
-  b.wr(t::kRegIrqStatus, 0);
-  EXPECT_EQ(b.rd(t::kRegIrqStatus), t::kRegIrqStatusDoneMask | t::kRegIrqStatusErrorMask);
-  b.wr(t::kRegIrqStatus, t::kRegIrqStatusDoneMask);
-  EXPECT_EQ(b.rd(t::kRegIrqStatus), t::kRegIrqStatusErrorMask);
-  b.wr(t::kRegIrqStatus, 0xFFFFFFFFu);
-  EXPECT_EQ(b.rd(t::kRegIrqStatus), 0u);
+  b.pulse_errors(spec::kRegErrorFlagsBadSizeMask);
+  EXPECT_EQ(b.rd(spec::kRegIrqStatus), spec::kRegIrqStatusDoneMask | spec::kRegIrqStatusErrorMask);
+  b.wr(spec::kRegIrqStatus, 0);
+  EXPECT_EQ(b.rd(spec::kRegIrqStatus), spec::kRegIrqStatusDoneMask | spec::kRegIrqStatusErrorMask);
+  b.wr(spec::kRegIrqStatus, spec::kRegIrqStatusDoneMask);
+  EXPECT_EQ(b.rd(spec::kRegIrqStatus), spec::kRegIrqStatusErrorMask);
+  b.wr(spec::kRegIrqStatus, 0xFFFFFFFFu);
+  EXPECT_EQ(b.rd(spec::kRegIrqStatus), 0u);
   // ERROR_FLAGS and STATUS.DONE are not touched by the W1C.
-  EXPECT_EQ(b.rd(t::kRegErrorFlags), t::kRegErrorFlagsBadSizeMask);
-  EXPECT_EQ(b.rd(t::kRegStatus), t::kRegStatusDoneMask | t::kRegStatusErrorMask);
+  EXPECT_EQ(b.rd(spec::kRegErrorFlags), spec::kRegErrorFlagsBadSizeMask);
+  EXPECT_EQ(b.rd(spec::kRegStatus), spec::kRegStatusDoneMask | spec::kRegStatusErrorMask);
 }
 
 TEST(RegfileRtl, AnEventInTheCycleOfItsClearWins) {
@@ -426,7 +654,7 @@ TEST(RegfileRtl, AnEventInTheCycleOfItsClearWins) {
   bool armed = true, fire = false;
   b.sim.on_sample([&] {
     auto& m = b.top();
-    if (armed && m.s_axi_awvalid && m.s_axi_awready && m.s_axi_awaddr == t::kRegIrqStatus) {
+    if (armed && m.s_axi_awvalid && m.s_axi_awready && m.s_axi_awaddr == spec::kRegIrqStatus) {
       fire = true;
       armed = false;
     }
@@ -435,11 +663,11 @@ TEST(RegfileRtl, AnEventInTheCycleOfItsClearWins) {
     b.top().done_pulse_i = fire;
     fire = false;
   });
-  b.wr(t::kRegIrqStatus, t::kRegIrqStatusDoneMask);
+  b.wr(spec::kRegIrqStatus, spec::kRegIrqStatusDoneMask);
   EXPECT_FALSE(armed);
-  EXPECT_EQ(b.rd(t::kRegIrqStatus), t::kRegIrqStatusDoneMask);
-  b.wr(t::kRegIrqStatus, t::kRegIrqStatusDoneMask);  // a clear alone still works
-  EXPECT_EQ(b.rd(t::kRegIrqStatus), 0u);
+  EXPECT_EQ(b.rd(spec::kRegIrqStatus), spec::kRegIrqStatusDoneMask);
+  b.wr(spec::kRegIrqStatus, spec::kRegIrqStatusDoneMask);  // a clear alone still works
+  EXPECT_EQ(b.rd(spec::kRegIrqStatus), 0u);
 }
 
 TEST(RegfileRtl, IrqIsEnableAndStatus) {
@@ -447,35 +675,35 @@ TEST(RegfileRtl, IrqIsEnableAndStatus) {
   for (uint32_t en = 0; en < 4; ++en) {
     for (uint32_t st = 0; st < 4; ++st) {
       SCOPED_TRACE("enable " + std::to_string(en) + " status " + std::to_string(st));
-      b.wr(t::kRegIrqEnable, 0);
-      b.wr(t::kRegIrqStatus, t::kRegIrqStatusMask);
+      b.wr(spec::kRegIrqEnable, 0);
+      b.wr(spec::kRegIrqStatus, spec::kRegIrqStatusMask);
       EXPECT_EQ(b.top().irq_o, 0);
-      b.wr(t::kRegIrqEnable, en);
-      if (st & t::kRegIrqStatusDoneMask) b.pulse_done();
-      if (st & t::kRegIrqStatusErrorMask) b.pulse_errors(t::kRegErrorFlagsBadAlignMask);
-      EXPECT_EQ(b.rd(t::kRegIrqStatus), st);
+      b.wr(spec::kRegIrqEnable, en);
+      if (st & spec::kRegIrqStatusDoneMask) b.pulse_done();
+      if (st & spec::kRegIrqStatusErrorMask) b.pulse_errors(spec::kRegErrorFlagsBadAlignMask);
+      EXPECT_EQ(b.rd(spec::kRegIrqStatus), st);
       EXPECT_EQ(b.top().irq_o, (en & st) ? 1 : 0);
     }
   }
   // irq_o rises with IRQ_STATUS: right after the edge that takes the event.
-  b.wr(t::kRegIrqEnable, t::kRegIrqEnableDoneMask);
-  b.wr(t::kRegIrqStatus, t::kRegIrqStatusMask);
+  b.wr(spec::kRegIrqEnable, spec::kRegIrqEnableDoneMask);
+  b.wr(spec::kRegIrqStatus, spec::kRegIrqStatusMask);
   EXPECT_EQ(b.top().irq_o, 0);
   b.pulse_done();
   EXPECT_EQ(b.top().irq_o, 1);
-  b.wr(t::kRegIrqStatus, t::kRegIrqStatusDoneMask);
+  b.wr(spec::kRegIrqStatus, spec::kRegIrqStatusDoneMask);
   EXPECT_EQ(b.top().irq_o, 0);
 }
 
 TEST(RegfileRtl, UnmappedAndMisalignedAnswerSlverrAndChangeNothing) {
   Bench b;
   std::mt19937 rng(5);
-  for (const auto* r : registers_of(t::RegAccess::kReadWrite)) b.wr(r->offset, rng());
+  for (const auto* r : registers_of(spec::Access::kRW)) b.wr(r->offset, rng());
   b.pulse_done();
   const auto before = b.snapshot();
   std::vector<uint32_t> bad = {0x01C, 0x050, 0x054, 0x07C, 0x09C, 0x0AC,
                                0x0C0, 0x0FC, 0x100, 0x800, 0xFFC};
-  for (const auto& r : t::kRegisters)
+  for (const auto& r : spec::kMap)
     for (uint32_t lo = 1; lo < 4; ++lo) bad.push_back(r.offset + lo);
   for (uint32_t a : bad) {
     const auto rd = b.axi().read(a);
@@ -505,13 +733,13 @@ TEST(RegfileRtl, AddressAndDataInEitherOrder) {
     for (unsigned gap = 0; gap < 4; ++gap) {
       SCOPED_TRACE("order " + std::to_string(static_cast<int>(order)) + " gap " +
                    std::to_string(gap));
-      for (const auto* r : registers_of(t::RegAccess::kReadWrite)) {
+      for (const auto* r : registers_of(spec::Access::kRW)) {
         const uint32_t v = rng();
         ASSERT_EQ(b.axi().write(r->offset, v, 0xF, order, gap), AxiLiteResp::kOkay);
         EXPECT_EQ(b.rd(r->offset), v & r->mask) << r->name;
       }
       const int pulses = b.start_pulses;
-      EXPECT_EQ(b.axi().write(t::kRegCtrl, 1, 0xF, order, gap), AxiLiteResp::kOkay);
+      EXPECT_EQ(b.axi().write(spec::kRegCtrl, 1, 0xF, order, gap), AxiLiteResp::kOkay);
       b.sim.tick();
       EXPECT_EQ(b.start_pulses, pulses + 1);
       EXPECT_EQ(b.axi().write(0x01C, 1, 0xF, order, gap), AxiLiteResp::kSlvErr);
@@ -534,7 +762,7 @@ struct FakeCore {
     b.sim.on_sample([this, &b] {
       if (!b.top().start_o) return;
       started_ = true;
-      for (const auto* r : registers_of(t::RegAccess::kReadWrite)) {
+      for (const auto* r : registers_of(spec::Access::kRW)) {
         uint32_t v = 0;
         if (b.port_of(r->offset, v)) latched[r->offset] = v;
       }
@@ -578,7 +806,7 @@ TEST(RegfileRtl, DriverRunsItsSequenceOverSimBus) {
   c.scratch_base = 0x1100'0000;
   c.scratch_size = 0x40000;
   c.result_base = 0x1200'0000;
-  c.result_size = 1024 * t::kFeatureRecordBytes;
+  c.result_size = 1024 * spec::kFeatureRecordBytes;
   c.fast_threshold = 31;
   c.fast_threshold_low = 8;
   c.max_features = 700;
@@ -592,19 +820,19 @@ TEST(RegfileRtl, DriverRunsItsSequenceOverSimBus) {
   EXPECT_EQ(r.cycles, 1234u);
   EXPECT_EQ(core.runs, 1);
   EXPECT_EQ(b.start_pulses, 1);
-  EXPECT_EQ(core.latched.at(t::kRegImageBase), c.image_base);
-  EXPECT_EQ(core.latched.at(t::kRegImageStride), c.image_stride);
-  EXPECT_EQ(core.latched.at(t::kRegImageWidth), c.image_width);
-  EXPECT_EQ(core.latched.at(t::kRegImageHeight), c.image_height);
-  EXPECT_EQ(core.latched.at(t::kRegScratchBase), c.scratch_base);
-  EXPECT_EQ(core.latched.at(t::kRegScratchSize), c.scratch_size);
-  EXPECT_EQ(core.latched.at(t::kRegResultBase), c.result_base);
-  EXPECT_EQ(core.latched.at(t::kRegResultSize), c.result_size);
-  EXPECT_EQ(core.latched.at(t::kRegFastThreshold), (8u << 8) | 31u);
-  EXPECT_EQ(core.latched.at(t::kRegMaxFeatures), 700u);
+  EXPECT_EQ(core.latched.at(spec::kRegImageBase), c.image_base);
+  EXPECT_EQ(core.latched.at(spec::kRegImageStride), c.image_stride);
+  EXPECT_EQ(core.latched.at(spec::kRegImageWidth), c.image_width);
+  EXPECT_EQ(core.latched.at(spec::kRegImageHeight), c.image_height);
+  EXPECT_EQ(core.latched.at(spec::kRegScratchBase), c.scratch_base);
+  EXPECT_EQ(core.latched.at(spec::kRegScratchSize), c.scratch_size);
+  EXPECT_EQ(core.latched.at(spec::kRegResultBase), c.result_base);
+  EXPECT_EQ(core.latched.at(spec::kRegResultSize), c.result_size);
+  EXPECT_EQ(core.latched.at(spec::kRegFastThreshold), (8u << 8) | 31u);
+  EXPECT_EQ(core.latched.at(spec::kRegMaxFeatures), 700u);
 
   // A failing run: the flag comes back as the driver's message.
-  core.errors = t::kRegErrorFlagsBadSizeMask;
+  core.errors = spec::kRegErrorFlagsBadSizeMask;
   c.image_width = 2000;
   try {
     acc.run(c, budget);
@@ -636,12 +864,12 @@ TEST(RegfileRtl, DriverSeesIrqOnDone) {
   Bench b;
   FakeCore core;
   core.attach(b);
-  b.wr(t::kRegIrqEnable, t::kRegIrqEnableDoneMask);
+  b.wr(spec::kRegIrqEnable, spec::kRegIrqEnableDoneMask);
   eslam::driver::Accelerator acc(b.bus);
   acc.start();
   EXPECT_EQ(b.top().irq_o, 0);
   b.sim.run_until([&] { return b.top().irq_o != 0; }, 1000);
-  EXPECT_EQ(b.rd(t::kRegStatus), t::kRegStatusDoneMask);
+  EXPECT_EQ(b.rd(spec::kRegStatus), spec::kRegStatusDoneMask);
 }
 
 }  // namespace
