@@ -13,8 +13,10 @@
 // Initial state: every variable starts at zero, unless $ESLAM_RAND_RESET holds
 // a seed (1 to 999999999): then Verilator gives every variable without a
 // reset a random initial value from that seed (randReset(2)), so a flop that
-// matters and is never reset shows up as a test failure. ctest runs the RTL
-// tests under a few seeds (tests/rtl/CMakeLists.txt).
+// matters and is never reset shows up as a test failure. The k-th model a
+// process makes uses seed + k, so a failure replays with the same seed and the
+// same test selection (--gtest_filter). ctest runs the RTL tests under a few
+// seeds (tests/rtl/CMakeLists.txt).
 #pragma once
 
 #include <verilated.h>
@@ -38,8 +40,13 @@ class SimCtrl {
   explicit SimCtrl(const std::string& name = "top", bool trace = false)
       : context_(std::make_unique<VerilatedContext>()) {
     if (const auto seed = rand_reset_seed()) {
+      // Each model of the process (of this type) from its own seed: seed,
+      // seed + 1, ..., never 0 (Verilator would pick one itself). With one
+      // seed for all, every test of a binary would start from the same state
+      // and a one-bit flop would be caught by about half the seeds.
+      static unsigned models_made = 0;
       context_->randReset(2);
-      context_->randSeed(static_cast<int>(*seed));
+      context_->randSeed(static_cast<int>(1 + (*seed - 1 + models_made++) % 999999999u));
     } else {
       context_->randReset(0);
     }

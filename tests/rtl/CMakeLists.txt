@@ -36,7 +36,7 @@ foreach(f ${ESLAM_RTL_TESTS})
     separate_arguments(params)
   endif()
   add_executable(${name} ${f})
-  target_link_libraries(${name} PRIVATE eslam_test_support GTest::gtest_main eslam_sim)
+  target_link_libraries(${name} PRIVATE eslam_test_support eslam_gtest_main eslam_sim)
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR})
   verilate(${name}
     SOURCES ${CMAKE_SOURCE_DIR}/rtl/eslam_pkg.sv ${CMAKE_SOURCE_DIR}/rtl/${module}.sv
