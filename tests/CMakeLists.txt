@@ -1,18 +1,24 @@
 # One ctest per test file; the tree mirrors sw/.
-add_library(eslam_test_support STATIC support/tum_data.cpp support/images.cpp support/shell.cpp)
+add_library(eslam_test_support STATIC support/tum_data.cpp support/images.cpp support/shell.cpp support/temp_dir.cpp)
 target_include_directories(eslam_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/sw)
 target_link_libraries(eslam_test_support PUBLIC eslam_io eslam_model GTest::gtest)
 
-# Every ctest: a time limit, and a test that skipped (GTEST_SKIP, e.g. for
-# missing TUM data outside CI) reported by ctest as skipped, not as passed.
+# Every ctest: a time limit, and a binary in which something skipped
+# (GTEST_SKIP, e.g. for missing TUM data outside CI) and nothing failed
+# reported by ctest as skipped, not as passed (support/gtest_main.cpp exits
+# with 77 then; a failure still fails).
 function(eslam_test_properties name)
-  set_tests_properties(${name} PROPERTIES TIMEOUT 600 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+  set_tests_properties(${name} PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
 endfunction()
+
+# main() for every test binary (instead of GTest::gtest_main).
+add_library(eslam_gtest_main STATIC support/gtest_main.cpp)
+target_link_libraries(eslam_gtest_main PUBLIC GTest::gtest)
 
 function(eslam_test file)
   get_filename_component(name ${file} NAME_WE)
   add_executable(${name} ${file})
-  target_link_libraries(${name} PRIVATE eslam_test_support GTest::gtest_main ${ARGN})
+  target_link_libraries(${name} PRIVATE eslam_test_support eslam_gtest_main ${ARGN})
   target_compile_definitions(${name} PRIVATE
     ESLAM_SOURCE_DIR="${CMAKE_SOURCE_DIR}" ESLAM_BINARY_DIR="${CMAKE_BINARY_DIR}")
   add_test(NAME ${name} COMMAND ${name})

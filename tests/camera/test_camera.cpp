@@ -2,7 +2,6 @@
 // equal to them, clear errors for a missing file or key, and undistortion as
 // the exact inverse of OpenCV's distortion model (cv::projectPoints).
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -16,6 +15,7 @@
 #include "camera/camera.h"
 #include "dataset/tum_sequence.h"
 #include "support/errors.h"
+#include "support/temp_dir.h"
 
 namespace eslam {
 namespace {
@@ -44,21 +44,16 @@ void expect_same(const Camera& a, const Camera& b) {
   EXPECT_DOUBLE_EQ(a.depth_factor, b.depth_factor);
 }
 
-class TempDir : public ::testing::Test {
+// Each test gets a fresh folder of its own (the fixture is made per test).
+class CameraFiles : public ::testing::Test {
  protected:
-  void SetUp() override {
-    root_ = fs::temp_directory_path() / ("eslam_test_camera_" + std::to_string(::getpid()));
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-  }
-  void TearDown() override { fs::remove_all(root_); }
   std::string write(const std::string& name, const std::string& text) {
-    const std::string p = (root_ / name).string();
+    const std::string p = dir_.file(name);
     fs::create_directories(fs::path(p).parent_path());
     std::ofstream(p) << text;
     return p;
   }
-  fs::path root_;
+  test::TempDir dir_{"camera"};
 };
 
 TEST(CameraPreset, PublishedTumCalibrations) {
@@ -101,7 +96,7 @@ TEST(CameraSettings, ConfigFilesEqualPresets) {
   expect_same(load_camera_settings(config("TUM3.yaml")), camera_preset("freiburg3"));
 }
 
-TEST_F(TempDir, SettingsOptionalKeysAndErrors) {
+TEST_F(CameraFiles, SettingsOptionalKeysAndErrors) {
   const std::string body =
       "Camera.fx: 500.0\nCamera.fy: 501\nCamera.cx: 320.5\nCamera.cy: 240.5\n"
       "Camera.k1: 0.1\nCamera.k2: -0.2\nCamera.p1: 0.0\nCamera.p2: 0.0\n";
@@ -129,7 +124,7 @@ TEST_F(TempDir, SettingsOptionalKeysAndErrors) {
   e = error_of([&] { load_camera_settings(p3); });
   EXPECT_NE(e.find("'DepthMapFactor' is not a number"), std::string::npos) << e;
 
-  const std::string missing = (root_ / "absent.yaml").string();
+  const std::string missing = dir_.file("absent.yaml");
   e = error_of([&] { load_camera_settings(missing); });
   EXPECT_NE(e.find("cannot open camera settings " + missing), std::string::npos) << e;
 
@@ -171,15 +166,15 @@ TEST(CameraUndistort, InverseOfProjectPoints) {
   EXPECT_TRUE(camera_preset("freiburg1").undistort({}).empty());
 }
 
-TEST_F(TempDir, CameraOfSequenceFromFolderName) {
+TEST_F(CameraFiles, CameraOfSequenceFromFolderName) {
   for (const std::string name : {"rgbd_dataset_freiburg3_walk", "recording"}) {
     write(name + "/rgb.txt", "1.0 rgb/a.png\n");
     write(name + "/depth.txt", "1.0 depth/a.png\n");
   }
-  expect_same(camera_for_sequence(TumSequence((root_ / "rgbd_dataset_freiburg3_walk").string())),
+  expect_same(camera_for_sequence(TumSequence(dir_.file("rgbd_dataset_freiburg3_walk"))),
               camera_preset("freiburg3"));
   const std::string e =
-      error_of([&] { camera_for_sequence(TumSequence((root_ / "recording").string())); });
+      error_of([&] { camera_for_sequence(TumSequence(dir_.file("recording"))); });
   EXPECT_NE(e.find("--settings"), std::string::npos) << e;
 }
 

@@ -3,7 +3,6 @@
 // the file:line in the message, depth maps of the wrong kind, and the real
 // fr1/rpy sequence against the association file shipped with the data.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -18,6 +17,7 @@
 #include "eval/associate.h"
 #include "support/tum_data.h"
 #include "support/errors.h"
+#include "support/temp_dir.h"
 
 namespace eslam {
 namespace {
@@ -73,15 +73,8 @@ TEST(Associate, UnsortedInputSortedOutputAndBadWindow) {
 
 class SequenceFiles : public ::testing::Test {
  protected:
-  void SetUp() override {
-    root_ = fs::temp_directory_path() / ("eslam_test_tum_sequence_" + std::to_string(::getpid()));
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-  }
-  void TearDown() override { fs::remove_all(root_); }
-
   std::string make_dir(const std::string& name) {
-    const fs::path d = root_ / name;
+    const fs::path d = dir_.path() / name;
     fs::create_directories(d / "rgb");
     fs::create_directories(d / "depth");
     return d.string();
@@ -91,7 +84,7 @@ class SequenceFiles : public ::testing::Test {
   }
   static std::string header() { return "# a\n# b\n# timestamp filename\n"; }
 
-  fs::path root_;
+  test::TempDir dir_{"tum_sequence"};
 };
 
 TEST_F(SequenceFiles, AssociatesInRgbOrderAndReadsGroundTruth) {

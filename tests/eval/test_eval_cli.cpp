@@ -3,7 +3,6 @@
 // and 1 for a bad file, and the standing-still baseline of docs/accuracy.md.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -12,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "support/temp_dir.h"
 #include "support/tum_data.h"
 
 namespace eslam {
@@ -40,15 +40,8 @@ std::string last_line(const std::string& text) {
 
 class EvalCli : public ::testing::Test {
  protected:
-  void SetUp() override {
-    root_ = fs::temp_directory_path() / ("eslam_test_eval_cli_" + std::to_string(::getpid()));
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-  }
-  void TearDown() override { fs::remove_all(root_); }
-
   std::string write(const std::string& name, const std::string& text) {
-    const std::string p = (root_ / name).string();
+    const std::string p = dir_.file(name);
     std::ofstream(p) << text;
     return p;
   }
@@ -56,15 +49,15 @@ class EvalCli : public ::testing::Test {
   Result run(const std::vector<std::string>& args) {
     std::string cmd = "'" + kEslam + "'";
     for (const std::string& a : args) cmd += " '" + a + "'";
-    cmd += " >'" + (root_ / "out").string() + "' 2>'" + (root_ / "err").string() + "'";
+    cmd += " >'" + dir_.file("out") + "' 2>'" + dir_.file("err") + "'";
     Result r;
     const int raw = std::system(cmd.c_str());
     if (raw != -1 && WIFEXITED(raw)) r.status = WEXITSTATUS(raw);
-    r.out = slurp(root_ / "out");
-    r.err = slurp(root_ / "err");
+    r.out = slurp(dir_.file("out"));
+    r.err = slurp(dir_.file("err"));
     return r;
   }
-  fs::path root_;
+  test::TempDir dir_{"eval_cli"};
 };
 
 TEST_F(EvalCli, ReportsAteAndRpeLastLineAteRmse) {
@@ -118,7 +111,7 @@ TEST_F(EvalCli, BadUsageExits2AndBadFilesExit1) {
   r = run({"eval", "--gt", gt, "--est", bad});
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find(bad + ":2:"), std::string::npos) << r.err;
-  r = run({"eval", "--gt", (root_ / "absent.txt").string(), "--est", gt});
+  r = run({"eval", "--gt", dir_.file("absent.txt"), "--est", gt});
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("absent.txt"), std::string::npos) << r.err;
   const std::string other = write("other.txt", "9.0 0 0 0 0 0 0 1\n");

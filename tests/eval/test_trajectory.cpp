@@ -1,9 +1,7 @@
 // Trajectory files (eval/trajectory.h): round trip, TUM's separators, and
 // errors naming file:line.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
-#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 #include <string>
@@ -11,28 +9,21 @@
 
 #include "eval/trajectory.h"
 #include "support/errors.h"
+#include "support/temp_dir.h"
 
 namespace eslam {
 namespace {
-
-namespace fs = std::filesystem;
 
 using test::error_of;
 
 class TrajectoryFiles : public ::testing::Test {
  protected:
-  void SetUp() override {
-    root_ = fs::temp_directory_path() / ("eslam_test_trajectory_" + std::to_string(::getpid()));
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-  }
-  void TearDown() override { fs::remove_all(root_); }
   std::string write(const std::string& name, const std::string& text) {
-    const std::string p = (root_ / name).string();
+    const std::string p = dir_.file(name);
     std::ofstream(p) << text;
     return p;
   }
-  fs::path root_;
+  test::TempDir dir_{"trajectory"};
 };
 
 TEST_F(TrajectoryFiles, RoundTripKeepsStampText) {
@@ -42,7 +33,7 @@ TEST_F(TrajectoryFiles, RoundTripKeepsStampText) {
   poses[0].t = Eigen::Vector3d(1.25, -0.5, 3);
   poses[0].q = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()));
   poses[1].timestamp = 2.5;  // no text: printed with 6 decimals
-  const std::string p = (root_ / "out.txt").string();
+  const std::string p = dir_.file("out.txt");
   write_trajectory(p, poses);
   const std::vector<StampedPose> back = read_trajectory(p);
   ASSERT_EQ(back.size(), 2u);
@@ -53,7 +44,7 @@ TEST_F(TrajectoryFiles, RoundTripKeepsStampText) {
   EXPECT_EQ(back[1].timestamp_text, "2.500000");
   EXPECT_DOUBLE_EQ(back[1].q.w(), 1);
   EXPECT_NE(error_of([&] {
-              write_trajectory((root_ / "no/dir.txt").string(), poses);
+              write_trajectory(dir_.file("no/dir.txt"), poses);
             }).find("cannot write trajectory"),
             std::string::npos);
 }
@@ -72,7 +63,7 @@ TEST_F(TrajectoryFiles, SeparatorsCommentsAndOrder) {
 }
 
 TEST_F(TrajectoryFiles, ErrorsNameFileAndLine) {
-  const std::string missing = (root_ / "absent.txt").string();
+  const std::string missing = dir_.file("absent.txt");
   EXPECT_NE(error_of([&] { read_trajectory(missing); }).find(missing), std::string::npos);
   const std::string p = write("bad.txt", "# h\n1.0 0 0 0 0 0 0 1\n2.0 0 0 0 0 0 0 1 9\n");
   std::string e = error_of([&] { read_trajectory(p); });

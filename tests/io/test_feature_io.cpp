@@ -2,8 +2,6 @@
 // every malformed line rejected with "NAME:LINE:" in the message.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <climits>
 #include <cstdint>
 #include <filesystem>
@@ -14,11 +12,10 @@
 #include <vector>
 
 #include "io/feature_io.h"
+#include "support/temp_dir.h"
 
 namespace eslam {
 namespace {
-
-namespace fs = std::filesystem;
 
 // 64 hex digits: bytes 00 01 02 ... 1f.
 const std::string kHex0to31 = "000102030405060708090a0b0c0d0e0f101112131415161718191a1b1c1d1e1f";
@@ -143,10 +140,8 @@ TEST(FeatureIo, RoundTripAllFields) {
 }
 
 TEST(FeatureIo, RoundTripThroughFile) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("eslam_test_feature_io_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const std::string path = (dir / "f.txt").string();
+  const test::TempDir dir("feature_io");
+  const std::string path = dir.file("f.txt");
   const std::vector<Feature> feats = {make_feature(1, 2, 3, -4, 5, 6),
                                       make_feature(3, 65535, 65535, INT32_MIN, 31, 250)};
   {
@@ -155,7 +150,6 @@ TEST(FeatureIo, RoundTripThroughFile) {
   }
   std::vector<Feature> back;
   EXPECT_NO_THROW(back = read_features_file(path));
-  fs::remove_all(dir);
   ASSERT_EQ(back.size(), 2u);
   EXPECT_EQ(back[0], feats[0]);
   EXPECT_EQ(back[1], feats[1]);
@@ -293,9 +287,8 @@ TEST(FeatureIoMalformed, MessageNamesTheColumns) {
 }
 
 TEST(FeatureIo, MissingFileNamesThePath) {
-  const std::string path = (fs::temp_directory_path() /
-                            ("eslam_no_such_dir_" + std::to_string(::getpid())) / "missing.txt")
-                               .string();
+  const test::TempDir dir("feature_io_missing");
+  const std::string path = (dir.path() / "no_such_dir" / "missing.txt").string();
   try {
     read_features_file(path);
     FAIL() << "no exception for " << path;
@@ -305,10 +298,8 @@ TEST(FeatureIo, MissingFileNamesThePath) {
 }
 
 TEST(FeatureIo, FileErrorsNameThePathAndLine) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("eslam_test_feature_io_bad_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const std::string path = (dir / "bad.txt").string();
+  const test::TempDir dir("feature_io_bad");
+  const std::string path = dir.file("bad.txt");
   {
     std::ofstream out(path);
     out << with_bad_third_line("0 10 20 -5 3 zz");
@@ -319,7 +310,6 @@ TEST(FeatureIo, FileErrorsNameThePathAndLine) {
   } catch (const std::runtime_error& e) {
     msg = e.what();
   }
-  fs::remove_all(dir);
   EXPECT_NE(msg.find(path + ":3:"), std::string::npos) << msg;
 }
 

@@ -3,12 +3,10 @@
 // with the path (or the size) in the message.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <cstdint>
-#include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <memory>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -18,22 +16,17 @@
 #include <vector>
 
 #include "io/image_io.h"
+#include "support/temp_dir.h"
 
 namespace eslam {
 namespace {
 
-namespace fs = std::filesystem;
-
 class ImageIo : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    dir_ = fs::temp_directory_path() / ("eslam_test_image_io_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  static void TearDownTestSuite() { fs::remove_all(dir_); }
+  static void SetUpTestSuite() { dir_ = std::make_unique<test::TempDir>("image_io"); }
+  static void TearDownTestSuite() { dir_.reset(); }
 
-  static std::string path(const std::string& name) { return (dir_ / name).string(); }
+  static std::string path(const std::string& name) { return dir_->file(name); }
 
   static std::string write_png(const std::string& name, const cv::Mat& m) {
     const std::string p = path(name);
@@ -86,10 +79,10 @@ class ImageIo : public ::testing::Test {
     EXPECT_EQ(wrong, 0);
   }
 
-  static fs::path dir_;
+  static std::unique_ptr<test::TempDir> dir_;
 };
 
-fs::path ImageIo::dir_;
+std::unique_ptr<test::TempDir> ImageIo::dir_;
 
 TEST_F(ImageIo, GreyPngLoadsUnchanged) {
   const cv::Mat m = noise(97, 71, CV_8UC1, 1);

@@ -4,8 +4,6 @@
 // and unpack path (TUM_BASE_URL replaces the server).
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +11,7 @@
 
 #include "io/data_root.h"
 #include "support/shell.h"
+#include "support/temp_dir.h"
 
 namespace {
 
@@ -69,9 +68,8 @@ TEST(GetTum, DownloadsChecksAndUnpacksALocalArchive) {
     if (eslam::running_under_ci()) FAIL() << "CI: neither curl nor wget found (make setup installs curl)";
     GTEST_SKIP() << "no curl or wget";
   }
-  const fs::path root =
-      fs::temp_directory_path() / ("eslam_test_get_tum_" + std::to_string(::getpid()));
-  fs::remove_all(root);
+  const eslam::test::TempDir dir("get_tum");
+  const fs::path root = dir.path();
   const fs::path seq = root / "server/freiburg1/rgbd_dataset_freiburg1_tiny";
   fs::create_directories(seq);
   for (const char* f : {"rgb.txt", "depth.txt", "groundtruth.txt"})
@@ -97,7 +95,6 @@ TEST(GetTum, DownloadsChecksAndUnpacksALocalArchive) {
   EXPECT_EQ(missing.status, 1);
   EXPECT_NE(missing.out.find("failed"), std::string::npos) << missing.out;
   EXPECT_FALSE(fs::exists(root / "dest/.rgbd_dataset_freiburg1_missing.tgz.part"));
-  fs::remove_all(root);
 }
 
 }  // namespace

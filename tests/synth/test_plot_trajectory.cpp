@@ -4,7 +4,6 @@
 // fails with a message for a malformed file. Needs /usr/bin/python3 with
 // matplotlib (python3-matplotlib): skipped without it, failed under CI.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -20,6 +19,7 @@
 #include "synth/trajectory.h"
 #include "synth/writer.h"
 #include "support/shell.h"
+#include "support/temp_dir.h"
 
 namespace eslam {
 namespace {
@@ -40,12 +40,8 @@ class PlotTrajectory : public ::testing::Test {
         FAIL() << "CI: /usr/bin/python3 lacks matplotlib (python3-matplotlib)";
       GTEST_SKIP() << "/usr/bin/python3 without matplotlib: apt-get install python3-matplotlib";
     }
-    dir_ = fs::temp_directory_path() / ("eslam_test_plot_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
   }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
+  test::TempDir dir_{"plot"};
 };
 
 TEST_F(PlotTrajectory, AteAgreesWithEvalAndPlotsAreWritten) {
@@ -72,13 +68,13 @@ TEST_F(PlotTrajectory, AteAgreesWithEvalAndPlotsAreWritten) {
           0.01 * Eigen::Vector3d(std::sin(k * 1.3), std::cos(k * 2.1), std::sin(k * 0.7));
     est.push_back(e);
   }
-  write_trajectory((dir_ / "gt.txt").string(), gt);
-  write_trajectory((dir_ / "est.txt").string(), est);
+  write_trajectory(dir_.file("gt.txt"), gt);
+  write_trajectory(dir_.file("est.txt"), est);
   const AteResult ate = compute_ate(gt, est);
 
   const ScriptRun r =
-      run("/usr/bin/python3 " + kScript + " --gt " + (dir_ / "gt.txt").string() + " --est " +
-          (dir_ / "est.txt").string() + " --out " + (dir_ / "plots").string() + " --title test");
+      run("/usr/bin/python3 " + kScript + " --gt " + dir_.file("gt.txt") + " --est " +
+          dir_.file("est.txt") + " --out " + dir_.file("plots") + " --title test");
   ASSERT_EQ(r.status, 0) << r.out;
   const size_t at = r.out.find("ate_rmse_m: ");
   ASSERT_NE(at, std::string::npos) << r.out;
@@ -87,24 +83,24 @@ TEST_F(PlotTrajectory, AteAgreesWithEvalAndPlotsAreWritten) {
   EXPECT_GT(ate.rmse, 0.005);
   EXPECT_NE(r.out.find("ate.pairs: " + std::to_string(ate.count)), std::string::npos) << r.out;
   for (const char* png : {"trajectory_top.png", "trajectory_xyz.png", "translation_error.png"})
-    EXPECT_GT(fs::file_size(dir_ / "plots" / png), 1000u) << png;
+    EXPECT_GT(fs::file_size(dir_.path() / "plots" / png), 1000u) << png;
 }
 
 TEST_F(PlotTrajectory, FailsWithAMessageForBadInput) {
-  std::ofstream(dir_ / "bad.txt") << "# header\n1.0 2.0 3.0\n";
-  std::ofstream(dir_ / "good.txt") << "1.0 0 0 0 0 0 0 1\n";
-  const std::string base = "/usr/bin/python3 " + kScript + " --out " + (dir_ / "p").string();
+  std::ofstream(dir_.file("bad.txt")) << "# header\n1.0 2.0 3.0\n";
+  std::ofstream(dir_.file("good.txt")) << "1.0 0 0 0 0 0 0 1\n";
+  const std::string base = "/usr/bin/python3 " + kScript + " --out " + dir_.file("p");
   const ScriptRun bad =
-      run(base + " --gt " + (dir_ / "bad.txt").string() + " --est " + (dir_ / "good.txt").string());
+      run(base + " --gt " + dir_.file("bad.txt") + " --est " + dir_.file("good.txt"));
   EXPECT_EQ(bad.status, 1);
   EXPECT_NE(bad.out.find("bad.txt:2: expected 8 numbers"), std::string::npos) << bad.out;
-  const ScriptRun missing = run(base + " --gt " + (dir_ / "nope.txt").string() + " --est " +
-                                (dir_ / "good.txt").string());
+  const ScriptRun missing = run(base + " --gt " + dir_.file("nope.txt") + " --est " +
+                                dir_.file("good.txt"));
   EXPECT_EQ(missing.status, 1);
   EXPECT_NE(missing.out.find("no such file"), std::string::npos) << missing.out;
-  std::ofstream(dir_ / "later.txt") << "5.0 0 0 0 0 0 0 1\n";
-  const ScriptRun apart = run(base + " --gt " + (dir_ / "good.txt").string() + " --est " +
-                              (dir_ / "later.txt").string());
+  std::ofstream(dir_.file("later.txt")) << "5.0 0 0 0 0 0 0 1\n";
+  const ScriptRun apart = run(base + " --gt " + dir_.file("good.txt") + " --est " +
+                              dir_.file("later.txt"));
   EXPECT_EQ(apart.status, 1);
   EXPECT_NE(apart.out.find("within 0.02 s"), std::string::npos) << apart.out;
 }

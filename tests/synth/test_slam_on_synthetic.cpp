@@ -15,12 +15,10 @@
 //    reported on the frame after the gap, which is still tracked.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <cmath>
-#include <filesystem>
 #include <functional>
 #include <iostream>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -30,43 +28,39 @@
 #include "slam/front_end.h"
 #include "slam/runner.h"
 #include "slam/tum_frame_source.h"
+#include "support/temp_dir.h"
 #include "synth/writer.h"
 
 namespace eslam::slam {
 namespace {
 
-namespace fs = std::filesystem;
-
 constexpr size_t kFrames = 40;
 
-fs::path sequence_path() {
-  return fs::temp_directory_path() / ("eslam_slam_synth_" + std::to_string(::getpid()));
-}
-
 // One synthetic sequence for every test of this file (40 frames, seed 4),
-// removed when the tests end.
-const std::string& sequence_dir() {
-  static const std::string dir = [] {
-    const fs::path d = sequence_path();
-    fs::remove_all(d);
-    synth::SequenceOptions o;
-    o.frames = static_cast<int>(kFrames);
-    o.seed = 4;
-    synth::write_sequence(d.string(), o);
-    return d.string();
-  }();
-  return dir;
-}
-
-class RemoveSequence : public ::testing::Environment {
+// written on first use and removed with its folder when the tests end.
+class SyntheticSequence : public ::testing::Environment {
  public:
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(sequence_path(), ec);
+  const std::string& dir() {
+    if (!folder_) {
+      folder_ = std::make_unique<test::TempDir>("slam_synth");
+      dir_ = folder_->path().string();
+      synth::SequenceOptions o;
+      o.frames = static_cast<int>(kFrames);
+      o.seed = 4;
+      synth::write_sequence(dir_, o);
+    }
+    return dir_;
   }
+  void TearDown() override { folder_.reset(); }
+
+ private:
+  std::unique_ptr<test::TempDir> folder_;
+  std::string dir_;
 };
-const ::testing::Environment* const kRemoveSequence =
-    ::testing::AddGlobalTestEnvironment(new RemoveSequence);
+SyntheticSequence* const kSequence = static_cast<SyntheticSequence*>(
+    ::testing::AddGlobalTestEnvironment(new SyntheticSequence));
+
+const std::string& sequence_dir() { return kSequence->dir(); }
 
 // The synthetic frames with a change applied to some of them.
 class AlteredSource : public FrameSource {

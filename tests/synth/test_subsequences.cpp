@@ -4,8 +4,6 @@
 // bad folders stop with a message.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -13,6 +11,7 @@
 #include <vector>
 
 #include "support/shell.h"
+#include "support/temp_dir.h"
 
 namespace {
 
@@ -35,9 +34,7 @@ std::vector<std::string> frames_of(const fs::path& rgb_txt) {
 class Subsequences : public ::testing::Test {
  protected:
   void SetUp() override {
-    root_ = fs::temp_directory_path() / ("eslam_test_subsequences_" + std::to_string(::getpid()));
-    fs::remove_all(root_);
-    seq_ = root_ / "rgbd_dataset_freiburg1_tiny";
+    seq_ = dir_.path() / "rgbd_dataset_freiburg1_tiny";
     fs::create_directories(seq_ / "rgb");
     fs::create_directories(seq_ / "depth");
     std::ofstream rgb(seq_ / "rgb.txt");
@@ -46,20 +43,20 @@ class Subsequences : public ::testing::Test {
     std::ofstream(seq_ / "depth.txt") << "# depth\n100.0 depth/100.0.png\n";
     std::ofstream(seq_ / "groundtruth.txt") << "# gt\n100.0 0 0 0 0 0 0 1\n";
   }
-  void TearDown() override { fs::remove_all(root_); }
 
-  fs::path root_, seq_;
+  eslam::test::TempDir dir_{"subsequences"};
+  fs::path seq_;
 };
 
 TEST_F(Subsequences, VariantsHaveTheirFramesAndLinkTheRest) {
-  const ScriptRun r = run("bash " + kScript + " " + seq_.string() + " " + (root_ / "out").string());
+  const ScriptRun r = run("bash " + kScript + " " + seq_.string() + " " + dir_.file("out"));
   ASSERT_EQ(r.status, 0) << r.out;
   const std::map<std::string, std::pair<size_t, std::string>> expected = {
       {"even", {100, "100.0"}},  {"odd", {100, "101.0"}},    {"from25", {175, "125.0"}},
       {"from50", {150, "150.0"}}, {"from100", {100, "200.0"}}, {"to150", {150, "100.0"}}};
   for (const auto& [v, want] : expected) {
     SCOPED_TRACE(v);
-    const fs::path d = root_ / "out" / ("rgbd_dataset_freiburg1_tiny_" + v);
+    const fs::path d = dir_.path() / "out" / ("rgbd_dataset_freiburg1_tiny_" + v);
     const std::vector<std::string> frames = frames_of(d / "rgb.txt");
     ASSERT_EQ(frames.size(), want.first);
     EXPECT_EQ(frames.front(), want.second);
@@ -72,17 +69,16 @@ TEST_F(Subsequences, VariantsHaveTheirFramesAndLinkTheRest) {
     EXPECT_EQ(first, "# color images");  // the header is kept
   }
   const std::vector<std::string> odd =
-      frames_of(root_ / "out" / "rgbd_dataset_freiburg1_tiny_odd" / "rgb.txt");
+      frames_of(dir_.path() / "out" / "rgbd_dataset_freiburg1_tiny_odd" / "rgb.txt");
   EXPECT_EQ(odd[1], "103.0");
 }
 
 TEST_F(Subsequences, BadFoldersStopWithAMessage) {
-  ScriptRun r = run("bash " + kScript + " " + (root_ / "none").string() + " " +
-                    (root_ / "out").string());
+  ScriptRun r = run("bash " + kScript + " " + dir_.file("none") + " " + dir_.file("out"));
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.out.find("no such folder"), std::string::npos) << r.out;
   fs::remove(seq_ / "groundtruth.txt");
-  r = run("bash " + kScript + " " + seq_.string() + " " + (root_ / "out").string());
+  r = run("bash " + kScript + " " + seq_.string() + " " + dir_.file("out"));
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.out.find("has no groundtruth.txt"), std::string::npos) << r.out;
   r = run("bash " + kScript + " " + seq_.string());

@@ -3,13 +3,13 @@
 // the rendering, rich enough for the golden extractor and matcher; and the
 // exact in-plane rotation pairs that check RS-BRIEF's rotation invariance.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <memory>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 #include <string>
@@ -26,6 +26,7 @@
 #include "synth/scene.h"
 #include "synth/trajectory.h"
 #include "synth/writer.h"
+#include "support/temp_dir.h"
 
 namespace eslam {
 namespace {
@@ -62,40 +63,35 @@ class SynthTest : public ::testing::Test {
   static constexpr uint64_t kSeed = 3;
 
   static void SetUpTestSuite() {
-    root_ = new fs::path(fs::temp_directory_path() /
-                         ("eslam_test_synth_" + std::to_string(::getpid())));
-    fs::remove_all(*root_);
+    dir_ = std::make_unique<test::TempDir>("synth");
     synth::SequenceOptions o;
     o.frames = kFrames;
     o.seed = kSeed;
-    synth::write_sequence((*root_ / "seq").string(), o);
+    synth::write_sequence(seq(), o);
   }
-  static void TearDownTestSuite() {
-    fs::remove_all(*root_);
-    delete root_;
-    root_ = nullptr;
-  }
-  static std::string seq() { return (*root_ / "seq").string(); }
-  static fs::path* root_;
+  static void TearDownTestSuite() { dir_.reset(); }
+  static fs::path root() { return dir_->path(); }
+  static std::string seq() { return dir_->file("seq"); }
+  static std::unique_ptr<test::TempDir> dir_;
 };
-fs::path* SynthTest::root_ = nullptr;
+std::unique_ptr<test::TempDir> SynthTest::dir_;
 
 TEST_F(SynthTest, SameSeedGivesByteIdenticalFilesOtherSeedDiffers) {
   synth::SequenceOptions o;
   o.frames = 3;
   o.seed = 11;
-  synth::write_sequence((*root_ / "a").string(), o);
-  synth::write_sequence((*root_ / "b").string(), o);
+  synth::write_sequence(dir_->file("a"), o);
+  synth::write_sequence(dir_->file("b"), o);
   o.seed = 12;
-  synth::write_sequence((*root_ / "c").string(), o);
-  const std::vector<std::string> files = files_under(*root_ / "a");
+  synth::write_sequence(dir_->file("c"), o);
+  const std::vector<std::string> files = files_under(root() / "a");
   ASSERT_EQ(files.size(), 3u * 2 + 5);  // 3 rgb + 3 depth PNGs, 4 lists, settings.yaml
-  EXPECT_EQ(files, files_under(*root_ / "b"));
+  EXPECT_EQ(files, files_under(root() / "b"));
   for (const std::string& f : files)
-    EXPECT_EQ(read_all(*root_ / "a" / f), read_all(*root_ / "b" / f)) << f;
+    EXPECT_EQ(read_all(root() / "a" / f), read_all(root() / "b" / f)) << f;
   const std::string first_rgb = "rgb/" + synth::frame_stamp(0, 30) + ".png";
-  EXPECT_NE(read_all(*root_ / "a" / first_rgb), read_all(*root_ / "c" / first_rgb));
-  EXPECT_NE(read_all(*root_ / "a" / "groundtruth.txt"), read_all(*root_ / "c" / "groundtruth.txt"));
+  EXPECT_NE(read_all(root() / "a" / first_rgb), read_all(root() / "c" / first_rgb));
+  EXPECT_NE(read_all(root() / "a" / "groundtruth.txt"), read_all(root() / "c" / "groundtruth.txt"));
 }
 
 TEST_F(SynthTest, StampsAre30HzWithSixDecimals) {

@@ -5,8 +5,6 @@
 // build of the project.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -14,6 +12,7 @@
 #include <vector>
 
 #include "support/shell.h"
+#include "support/temp_dir.h"
 
 namespace {
 
@@ -24,43 +23,42 @@ using eslam::test::ScriptRun;
 class Makefile : public ::testing::Test {
  protected:
   void SetUp() override {
-    root_ = fs::temp_directory_path() / ("eslam_test_makefile_" + std::to_string(::getpid()));
-    fs::remove_all(root_);
-    fs::create_directories(root_ / "bin");
-    build_ = root_ / "build";
+    fs::create_directories(dir_.path() / "bin");
+    build_ = dir_.path() / "build";
+    const std::string cmake = dir_.file("bin/cmake");
     // The stand-in: logs "configure" or "build"; a configure writes the
     // cache first and, unless $FAKE_CMAKE_FAIL is set, the build files.
-    std::ofstream(root_ / "bin/cmake") << "#!/bin/sh\n"
-                                          "log=\"" << (root_ / "calls").string() << "\"\n"
-                                          "case \"$1\" in\n"
-                                          "  --build) echo build >> \"$log\"; exit 0;;\n"
-                                          "  -S) echo configure >> \"$log\"\n"
-                                          "      mkdir -p \"$4\"; echo cache > \"$4/CMakeCache.txt\"\n"
-                                          "      [ -n \"$FAKE_CMAKE_FAIL\" ] && { echo 'CMake Error: "
-                                          "Could not find GTest' >&2; exit 1; }\n"
-                                          "      echo all: > \"$4/Makefile\"; exit 0;;\n"
-                                          "esac\n"
-                                          "exit 3\n";
-    fs::permissions(root_ / "bin/cmake", fs::perms::owner_all);
+    std::ofstream(cmake) << "#!/bin/sh\n"
+                            "log=\"" << dir_.file("calls") << "\"\n"
+                            "case \"$1\" in\n"
+                            "  --build) echo build >> \"$log\"; exit 0;;\n"
+                            "  -S) echo configure >> \"$log\"\n"
+                            "      mkdir -p \"$4\"; echo cache > \"$4/CMakeCache.txt\"\n"
+                            "      [ -n \"$FAKE_CMAKE_FAIL\" ] && { echo 'CMake Error: "
+                            "Could not find GTest' >&2; exit 1; }\n"
+                            "      echo all: > \"$4/Makefile\"; exit 0;;\n"
+                            "esac\n"
+                            "exit 3\n";
+    fs::permissions(cmake, fs::perms::owner_all);
   }
-  void TearDown() override { fs::remove_all(root_); }
 
   // `make TARGET` in the source tree with the stand-in cmake first on PATH.
   ScriptRun make(const std::string& target, const std::string& env = "") {
-    return eslam::test::run_shell(env + " PATH=" + (root_ / "bin").string() + ":$PATH make -s -C " +
+    return eslam::test::run_shell(env + " PATH=" + dir_.file("bin") + ":$PATH make -s -C " +
                                   ESLAM_SOURCE_DIR + " " + target + " BUILD=" + build_.string() +
                                   " 2>&1");
   }
 
   std::vector<std::string> calls() {
     std::vector<std::string> out;
-    std::ifstream in(root_ / "calls");
+    std::ifstream in(dir_.path() / "calls");
     for (std::string line; std::getline(in, line);) out.push_back(line);
-    fs::remove(root_ / "calls");
+    fs::remove(dir_.path() / "calls");
     return out;
   }
 
-  fs::path root_, build_;
+  eslam::test::TempDir dir_{"makefile"};
+  fs::path build_;
 };
 
 using Calls = std::vector<std::string>;
@@ -96,14 +94,14 @@ TEST_F(Makefile, AFailedConfigureIsRetriedByTheNextMake) {
 
 TEST_F(Makefile, WithoutCmakeItSaysToRunSetup) {
   // A PATH with make and a shell but no cmake.
-  fs::create_directories(root_ / "nocmake");
+  fs::create_directories(dir_.path() / "nocmake");
   for (const char* tool : {"make", "sh"}) {
     const ScriptRun where = eslam::test::run_shell(std::string("command -v ") + tool);
     ASSERT_EQ(where.status, 0) << tool;
     std::string path = where.out.substr(0, where.out.find('\n'));
-    fs::create_symlink(path, root_ / "nocmake" / tool);
+    fs::create_symlink(path, dir_.path() / "nocmake" / tool);
   }
-  const ScriptRun r = eslam::test::run_shell("PATH=" + (root_ / "nocmake").string() + " make -s -C " +
+  const ScriptRun r = eslam::test::run_shell("PATH=" + dir_.file("nocmake") + " make -s -C " +
                                              ESLAM_SOURCE_DIR + " build BUILD=" + build_.string() +
                                              " 2>&1");
   EXPECT_NE(r.status, 0) << r.out;
