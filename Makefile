@@ -34,7 +34,7 @@ help:
 	@echo "make lint     verilator --lint-only -Wall and yosys read on rtl/"
 	@echo "make gen      regenerate the tables shared by RTL and software"
 	@echo "make bench    golden-model extraction against cv::ORB (docs/performance.md)"
-	@echo "make sim-regress  every real frame through the verilated accelerator, two seeds"
+	@echo "make sim-regress  every real frame through the verilated accelerator, two seeds, JOBS shards (SIM_FRAMES=N)"
 	@echo "make synth-estimate  yosys LUT/FF/DSP/BRAM estimate of the accelerator (SYNTH_TOP=...)"
 	@echo "make bitstream  Vivado: ZC706 bitstream, .xsa/.hwh and reports in $(BUILD)/fpga (docs/fpga.md)"
 	@echo "make clean    remove $(BUILD)/"
@@ -163,11 +163,29 @@ demo: build
 	echo "demo: trajectory and plots in $(DEMO_DIR)/"
 
 # Every real frame of every sequence under ../shared/data/tum (or $$ESLAM_DATA),
-# through the verilated accelerator and the golden model, under two stall seeds.
+# through the verilated accelerator and the golden model, under two stall
+# seeds. Each sequence and seed runs as JOBS shards at once (`eslam sim
+# --shard I/N --record`), merged into one summary line (`eslam sim --merge`);
+# logs and records in $(SIM_REGRESS_DIR)/. SIM_FRAMES=N: only N frames a
+# sequence. The same shards spread over machines: docs/testing.md.
+SIM_REGRESS_DIR ?= $(BUILD)/sim-regress
+SIM_SEEDS  ?= 1 2
+SIM_FRAMES ?=
 sim-regress: build
-	@set -e; for seed in 1 2; do for seq in $(ESLAM_DATA)/*/; do \
-	  echo "== $$seq, seed $$seed"; $(BUILD)/eslam sim --dataset $$seq --seed $$seed; \
-	done; done
+	@set -e; rm -rf $(SIM_REGRESS_DIR); mkdir -p $(SIM_REGRESS_DIR); failed=""; start=$$(date +%s); \
+	for seed in $(SIM_SEEDS); do for seq in $(ESLAM_DATA)/*/; do \
+	  [ -f "$$seq/rgb.txt" ] || continue; name=$$(basename $$seq); out=$(SIM_REGRESS_DIR)/$$name.seed$$seed; \
+	  mkdir -p $$out; echo "== $$seq, seed $$seed, $(JOBS) shards (logs: $$out/)"; pids=""; \
+	  for i in $$(seq 0 $$(( $(JOBS) - 1 ))); do \
+	    $(BUILD)/eslam sim --dataset $$seq --seed $$seed $(if $(SIM_FRAMES),--frames $(SIM_FRAMES)) \
+	      --shard $$i/$(JOBS) --record $$out/shard$$i.simrec > $$out/shard$$i.log 2>&1 & pids="$$pids $$!"; \
+	  done; \
+	  for p in $$pids; do wait $$p || true; done; \
+	  if $(BUILD)/eslam sim --merge $$out > $$out/summary.txt 2>&1; then tail -1 $$out/summary.txt; \
+	  else cat $$out/summary.txt; grep -h -A3 "MISMATCH\|error" $$out/shard*.log || true; failed="$$failed $$name/seed$$seed"; fi; \
+	done; done; \
+	echo "sim-regress: $$(( $$(date +%s) - start )) s with JOBS=$(JOBS)"; \
+	[ -z "$$failed" ] || { echo "sim-regress: mismatches or errors in$$failed"; exit 1; }
 
 SYNTH_TOP ?= eslam_top
 synth-estimate:

@@ -86,15 +86,16 @@ bool AxiMem::written(uint64_t addr) const {
   return r->written[addr - r->base] != 0;
 }
 
-void AxiMem::inject_error(uint64_t base, uint64_t size, AxiResp resp) {
+void AxiMem::inject_error(uint64_t base, uint64_t size, AxiResp resp, AxiErrorOn on) {
   if (resp != AxiResp::kSlvErr && resp != AxiResp::kDecErr)
     throw std::runtime_error("AxiMem: inject_error takes SLVERR or DECERR");
-  errors_.push_back({base, size, resp});
+  errors_.push_back({base, size, resp, on});
 }
 
-AxiResp AxiMem::error_at(uint64_t addr, size_t n) const {
+AxiResp AxiMem::error_at(uint64_t addr, size_t n, bool read) const {
+  const AxiErrorOn skip = read ? AxiErrorOn::kWrites : AxiErrorOn::kReads;
   for (const ErrorRange& e : errors_)
-    if (addr < e.base + e.size && e.base < addr + n) return e.resp;
+    if (e.on != skip && addr < e.base + e.size && e.base < addr + n) return e.resp;
   return AxiResp::kOkay;
 }
 
@@ -148,7 +149,7 @@ void AxiMem::check_hold(Hold& h, const char* channel, bool valid, bool ready, co
   h.payload = payload;
 }
 
-void AxiMem::check_burst(const char* channel, uint64_t addr, unsigned len, unsigned size,
+void AxiMem::check_burst(const char* channel, bool read, uint64_t addr, unsigned len, unsigned size,
                          unsigned burst) const {
   const unsigned beats = len + 1;
   const std::string what = "burst at " + hex(addr) + " of " + std::to_string(beats) + " beats";
@@ -162,7 +163,7 @@ void AxiMem::check_burst(const char* channel, uint64_t addr, unsigned len, unsig
   if (addr % kPage + uint64_t{beats} * kBeatBytes > kPage) fail(channel, what + ": crosses a 4 KiB boundary");
   for (unsigned i = 0; i < beats; ++i) {
     const uint64_t a = addr + uint64_t{i} * kBeatBytes;
-    if (error_at(a, kBeatBytes) == AxiResp::kOkay && !find(a, kBeatBytes))
+    if (error_at(a, kBeatBytes, read) == AxiResp::kOkay && !find(a, kBeatBytes))
       fail(channel, what + ": address " + hex(a) + " is outside every region");
   }
 }
@@ -175,7 +176,7 @@ void AxiMem::sample() {
     check_hold(ar_hold_, "AR", arvalid, arready,
                {*rd_.araddr, *rd_.arlen, *rd_.arsize, *rd_.arburst, *rd_.arid});
     if (arvalid && arready) {
-      check_burst("AR", *rd_.araddr, *rd_.arlen, *rd_.arsize, *rd_.arburst);
+      check_burst("AR", true, *rd_.araddr, *rd_.arlen, *rd_.arsize, *rd_.arburst);
       reads_.push_back({*rd_.araddr, unsigned{*rd_.arlen} + 1u, 0, cycle_ + config_.read_latency, *rd_.arid,
                         AxiResp::kOkay});
       ++stats_.ar;
@@ -192,7 +193,7 @@ void AxiMem::sample() {
     check_hold(aw_hold_, "AW", awvalid, awready,
                {*wr_.awaddr, *wr_.awlen, *wr_.awsize, *wr_.awburst, *wr_.awid});
     if (awvalid && awready) {
-      check_burst("AW", *wr_.awaddr, *wr_.awlen, *wr_.awsize, *wr_.awburst);
+      check_burst("AW", false, *wr_.awaddr, *wr_.awlen, *wr_.awsize, *wr_.awburst);
       writes_.push_back({*wr_.awaddr, unsigned{*wr_.awlen} + 1u, 0, 0, *wr_.awid, AxiResp::kOkay});
       ++stats_.aw;
     }
@@ -223,7 +224,7 @@ void AxiMem::apply_w_beats() {
     if (w.last != last) fail("W", std::string("WLAST ") + (w.last ? "high" : "low") + " on " + where);
     if (config_.full_strobes && w.strb != 0xff)
       fail("W", "WSTRB " + hex(w.strb) + " not all ones on " + where);
-    const AxiResp err = error_at(addr, kBeatBytes);
+    const AxiResp err = error_at(addr, kBeatBytes, false);
     if (err != AxiResp::kOkay) {
       if (static_cast<uint8_t>(err) > static_cast<uint8_t>(b.resp)) b.resp = err;
     } else {
@@ -253,7 +254,7 @@ void AxiMem::drive() {
       if (!reads_.empty() && next >= reads_.front().ready && !stall(config_.stalls.r)) {
         const Burst& b = reads_.front();
         const uint64_t addr = b.addr + uint64_t{b.beat} * kBeatBytes;
-        const AxiResp err = error_at(addr, kBeatBytes);
+        const AxiResp err = error_at(addr, kBeatBytes, true);
         uint64_t data = 0;
         if (err == AxiResp::kOkay) {
           const Region* r = find(addr, kBeatBytes);

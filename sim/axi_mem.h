@@ -20,7 +20,10 @@
 //            VALID the model raised holds until READY.
 // Errors:    inject_error() makes every beat touching a range answer SLVERR or
 //            DECERR: reads return zero data, writes are not applied, and the B
-//            of a burst with such a beat carries the error.
+//            of a burst with such a beat carries the error. A range may fail
+//            reads only or writes only (AxiErrorOn); the other direction then
+//            works as if the range had no error (inside a region), so a buffer
+//            that is written and read back can fail on the read alone.
 // Checks:    a VALID dropped or a payload changed before READY, a burst that
 //            crosses 4 KiB, is too long, not INCR, not size 3 or misaligned,
 //            WLAST on the wrong beat, WSTRB not all ones (when full_strobes;
@@ -42,6 +45,9 @@
 namespace eslam::sim {
 
 enum class AxiResp : uint8_t { kOkay = 0, kExOkay = 1, kSlvErr = 2, kDecErr = 3 };
+
+// Which bursts an injected error range fails.
+enum class AxiErrorOn : uint8_t { kReadsAndWrites, kReads, kWrites };
 
 // Pointers to the master's read channels (Verilator port types: 1..8 bits
 // uint8_t, 32 bits uint32_t, 64 bits uint64_t). The model writes the
@@ -136,8 +142,15 @@ class AxiMem {
   std::vector<uint8_t> read(uint64_t addr, size_t n) const;
   uint8_t peek(uint64_t addr) const;
   bool written(uint64_t addr) const;
-  void inject_error(uint64_t base, uint64_t size, AxiResp resp);
+  void inject_error(uint64_t base, uint64_t size, AxiResp resp,
+                    AxiErrorOn on = AxiErrorOn::kReadsAndWrites);
   void clear_errors() { errors_.clear(); }
+  // Restarts the stall generator from `seed` (as if constructed with it): a
+  // run of several frames can give each frame stalls of its own seed.
+  void reseed(uint32_t seed) {
+    rng_.seed(seed);
+    coin_.reset();
+  }
 
   // Ports: a model serves one read port and / or one write port.
   void connect(const AxiReadPort& port);
@@ -168,6 +181,7 @@ class AxiMem {
   struct ErrorRange {
     uint64_t base, size;
     AxiResp resp;
+    AxiErrorOn on;
   };
   struct Burst {
     uint64_t addr;
@@ -195,10 +209,11 @@ class AxiMem {
 
   [[noreturn]] void fail(const char* channel, const std::string& what) const;
   void check_hold(Hold& h, const char* channel, bool valid, bool ready, const Payload& payload) const;
-  void check_burst(const char* channel, uint64_t addr, unsigned len, unsigned size, unsigned burst) const;
+  void check_burst(const char* channel, bool read, uint64_t addr, unsigned len, unsigned size,
+                   unsigned burst) const;
   Region* find(uint64_t addr, size_t n);
   const Region* find(uint64_t addr, size_t n) const;
-  AxiResp error_at(uint64_t addr, size_t n) const;
+  AxiResp error_at(uint64_t addr, size_t n, bool read) const;
   bool stall(double p);
   void apply_w_beats();
 

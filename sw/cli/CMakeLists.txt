@@ -1,4 +1,4 @@
-add_executable(eslam main.cpp args.cpp cmd_extract.cpp cmd_match.cpp cmd_sim.cpp cmd_eval.cpp cmd_run.cpp cmd_synth.cpp)
+add_executable(eslam main.cpp args.cpp cmd_extract.cpp cmd_match.cpp cmd_sim.cpp sim_record.cpp cmd_eval.cpp cmd_run.cpp cmd_synth.cpp)
 target_link_libraries(eslam PRIVATE eslam_io eslam_model eslam_rtl eslam_rtl_front_end eslam_board eslam_eval eslam_slam eslam_synth)
 target_include_directories(eslam PRIVATE ${CMAKE_SOURCE_DIR}/sw ${CMAKE_SOURCE_DIR})
 target_compile_definitions(eslam PRIVATE ESLAM_VERSION="${PROJECT_VERSION}")

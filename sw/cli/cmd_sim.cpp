@@ -3,12 +3,14 @@
 // each frame's features against the previous frame's.
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "cli/sim_record.h"
 #include "common/tables.h"
 #include "feature/extractor.h"
 #include "io/feature_io.h"
@@ -21,8 +23,10 @@ namespace eslam::cli {
 namespace {
 
 constexpr const char* kHelp =
-    "usage: eslam sim --dataset DIR [--frames N] [--seed S] [--latency L] [--stall P]\n"
+    "usage: eslam sim --dataset DIR [--frames N] [--skip K] [--shard I/N] [--record F]\n"
+    "                 [--seed S] [--latency L] [--stall P]\n"
     "                 [--features N] [--threshold T] [--threshold-low T] [--trace F.fst]\n"
+    "       eslam sim --merge F[,F...]\n"
     "\n"
     "Runs each frame of the TUM sequence in DIR (its rgb.txt) through the verilated\n"
     "accelerator (rtl/eslam_top.sv behind an AXI memory model, programmed by the\n"
@@ -38,8 +42,20 @@ constexpr const char* kHelp =
     "X: cycles from the extractor's done to the matcher's). Exits 1 when any\n"
     "frame differs.\n"
     "\n"
+    "Each frame's AXI stalls are seeded from --seed and the frame's number.\n"
+    "Shards: --shard I/N runs the I-th (0..N-1) of N equal consecutive parts of\n"
+    "the frames; a part's first frame is matched against the model's features of\n"
+    "the frame before it (what the RTL gives when that frame matches). --record F\n"
+    "writes every frame's result to F; --merge reads the records of all shards\n"
+    "(files, or folders of *.simrec files), checks each frame is there once and\n"
+    "prints the summary line of the whole run (docs/testing.md).\n"
+    "\n"
     "  --dataset DIR      TUM sequence folder (rgb.txt, rgb/)\n"
-    "  --frames N         the first N frames (default: all)\n"
+    "  --frames N         N frames (default: all after --skip)\n"
+    "  --skip K           leave out the first K frames (default 0)\n"
+    "  --shard I/N        the I-th of N parts of those frames (default 0/1)\n"
+    "  --record FILE      write each frame's result (for --merge)\n"
+    "  --merge F[,F...]   merge records: files or folders of *.simrec files\n"
     "  --seed S           seed of the AXI stalls (default 1)\n"
     "  --latency L        AXI read latency in cycles (default 40)\n"
     "  --stall P          stall probability per channel and cycle, 0..0.9 (default 0.1)\n"
@@ -63,16 +79,79 @@ size_t first_difference(const std::vector<T>& a, const std::vector<T>& b) {
   return n;
 }
 
+// "I/N" with 0 <= I < N.
+std::pair<int, int> parse_shard(const std::string& text) {
+  const size_t slash = text.find('/');
+  int i = -1, n = 0;
+  if (slash != std::string::npos && slash > 0 && slash + 1 < text.size() &&
+      text.find_first_not_of("0123456789/") == std::string::npos &&
+      text.find('/', slash + 1) == std::string::npos && slash <= 6 && text.size() - slash <= 7) {
+    i = std::stoi(text.substr(0, slash));
+    n = std::stoi(text.substr(slash + 1));
+  }
+  if (n < 1 || i < 0 || i >= n)
+    throw UsageError("--shard takes I/N with 0 <= I < N (e.g. 0/4), not '" + text + "'");
+  return {i, n};
+}
+
+// The record files named by --merge: files, and the *.simrec files of folders.
+std::vector<std::string> record_paths(const std::string& list) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> out;
+  std::stringstream ss(list);
+  for (std::string item; std::getline(ss, item, ',');) {
+    if (item.empty()) continue;
+    if (fs::is_directory(item)) {
+      std::vector<std::string> in_dir;
+      for (const auto& e : fs::directory_iterator(item))
+        if (e.is_regular_file() && e.path().extension() == ".simrec")
+          in_dir.push_back(e.path().string());
+      if (in_dir.empty()) throw std::runtime_error(item + " holds no *.simrec record files");
+      std::sort(in_dir.begin(), in_dir.end());
+      out.insert(out.end(), in_dir.begin(), in_dir.end());
+    } else {
+      out.push_back(item);
+    }
+  }
+  if (out.empty()) throw UsageError("--merge needs record files or folders");
+  return out;
+}
+
+int merge(const std::string& list) {
+  std::vector<SimRecord> shards;
+  for (const std::string& path : record_paths(list)) shards.push_back(read_sim_record(path));
+  const SimRecord all = merge_sim_records(shards);
+  const std::vector<int> missing = missing_frames(all);
+  for (const SimFrameResult& f : all.frames)
+    if (!f.features_ok || !f.matches_ok)
+      std::cout << "frame " << f.index << " (" << f.timestamp << "): "
+                << (f.features_ok ? "" : "feature records differ ")
+                << (f.matches_ok ? "" : "match records differ") << "\n";
+  if (!missing.empty()) {
+    std::cout << "missing: " << missing.size() << " of " << all.total << " frames (first "
+              << missing.front() << ")\n";
+  }
+  std::cout << "merged " << shards.size() << " records of " << all.run << "\n"
+            << sim_summary(all.frames) << "\n";
+  return all_match(all.frames) && missing.empty() ? 0 : 1;
+}
+
 }  // namespace
 
 int run_sim(const std::vector<std::string>& words) {
   const Args args("sim", words,
-                  {{"dataset", true}, {"frames", true}, {"seed", true}, {"latency", true},
+                  {{"dataset", true}, {"frames", true}, {"skip", true}, {"shard", true},
+                   {"record", true}, {"merge", true}, {"seed", true}, {"latency", true},
                    {"stall", true}, {"features", true}, {"threshold", true},
                    {"threshold-low", true}, {"trace", true}, {"help", false}});
   if (args.has("help")) {
     std::cout << kHelp;
     return 0;
+  }
+  if (const auto list = args.get("merge")) {
+    if (args.has("dataset") || args.has("record"))
+      throw UsageError("--merge takes no --dataset or --record: it only reads records");
+    return merge(*list);
   }
   const std::string dir = args.require("dataset");
   ExtractorConfig config;
@@ -100,51 +179,87 @@ int run_sim(const std::vector<std::string>& words) {
   }();
   options.stall = stall_pct / 100.0;
   options.trace_path = args.get("trace").value_or("");
+  const auto [shard, shards] = parse_shard(args.get("shard").value_or("0/1"));
 
-  std::vector<TumEntry> frames = read_tum_list(dir, "rgb.txt");
-  if (frames.empty()) throw std::runtime_error(dir + "/rgb.txt lists no frames");
-  const int n = args.get_int("frames", static_cast<int>(frames.size()), 1,
-                             static_cast<int>(frames.size()));
-  frames.resize(static_cast<size_t>(n));
+  const std::vector<TumEntry> listed = read_tum_list(dir, "rgb.txt");
+  if (listed.empty()) throw std::runtime_error(dir + "/rgb.txt lists no frames");
+  const int listed_n = static_cast<int>(listed.size());
+  const int skip = args.get_int("skip", 0, 0, listed_n - 1);
+  // The run: frames [skip, skip + total) of the list; this shard: [begin, end)
+  // of the run, numbered 1..total in what it prints and records.
+  const int total = args.get_int("frames", listed_n - skip, 1, listed_n - skip);
+  const int begin = static_cast<int>(static_cast<int64_t>(total) * shard / shards);
+  const int end = static_cast<int>(static_cast<int64_t>(total) * (shard + 1) / shards);
+
+  SimRecord record;
+  {
+    std::filesystem::path seq = std::filesystem::path(dir).lexically_normal();
+    if (seq.filename().empty()) seq = seq.parent_path();  // "DIR/"
+    std::ostringstream run;
+    run << (seq.filename().empty() ? std::string("sequence") : seq.filename().string()) << " skip="
+        << skip << " frames=" << total << " seed=" << options.seed
+        << " latency=" << options.read_latency << " stall=" << stall_pct
+        << "% features=" << config.max_features << " threshold=" << config.fast_threshold
+        << " threshold-low=" << config.fast_threshold_low;
+    record.run = run.str();
+  }
+  record.total = total;
 
   sim::RtlAccelerator accelerator(options);
-  std::vector<uint32_t> cycles, match_cycles;
-  int mismatching = 0, match_mismatching = 0;
   std::vector<Descriptor> want_map, got_map;  // the previous frame's descriptors
+  if (begin > 0 && begin < end) {
+    // A later shard: the frame before its first is not simulated here; its
+    // map is the model's features of that frame (the RTL's, when it matches).
+    for (const Feature& f :
+         extract_features(load_grey_image(listed[static_cast<size_t>(skip + begin - 1)].path),
+                          config))
+      want_map.push_back(f.descriptor);
+    got_map = want_map;
+  }
   const auto t0 = std::chrono::steady_clock::now();
-  for (int i = 0; i < n; ++i) {
-    const GreyImage image = load_grey_image(frames[i].path);
+  for (int i = begin; i < end; ++i) {
+    const TumEntry& entry = listed[static_cast<size_t>(skip + i)];
+    const GreyImage image = load_grey_image(entry.path);
     const std::vector<Feature> want = extract_features(image, config);
+    // Each frame's stalls from the run's seed and the frame's number: the
+    // same whichever shard runs it.
+    accelerator.memory().reseed(options.seed ^ (static_cast<uint32_t>(i + 1) * 0x9E3779B9u));
     const sim::RtlFrameRun frame = accelerator.extract_and_match(image, config, got_map);
     const sim::RtlRun& got = frame.extraction;
-    cycles.push_back(got.cycles);
-    match_cycles.push_back(frame.matching.cycles - got.cycles);
     std::vector<Descriptor> want_desc, got_desc;
     for (const Feature& f : want) want_desc.push_back(f.descriptor);
     for (const Feature& f : got.features) got_desc.push_back(f.descriptor);
     const std::vector<MatchResult> want_matches = match_descriptors(want_desc, want_map);
     const std::vector<MatchResult>& got_matches = frame.matching.matches;
     const size_t first_match_diff = first_difference(want_matches, got_matches);
-    const bool match_ok =
-        want_matches.size() == got_matches.size() && first_match_diff == want_matches.size();
     const size_t map_size = got_map.size();
     want_map = want_desc;
     got_map = got_desc;
     const size_t first_diff = first_difference(want, got.features);
-    const bool ok = want.size() == got.features.size() && first_diff == want.size();
+
+    SimFrameResult result;
+    result.index = i + 1;
+    result.timestamp = entry.timestamp_text;
+    result.features_ok = want.size() == got.features.size() && first_diff == want.size();
+    result.matches_ok =
+        want_matches.size() == got_matches.size() && first_match_diff == want_matches.size();
+    result.cycles = got.cycles;
+    result.match_cycles = frame.matching.cycles - got.cycles;
+    record.frames.push_back(result);
+
+    const int done = i - begin + 1, left = end - i - 1;
     const double secs =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::cout << "[" << i + 1 << "/" << n << "] " << frames[i].timestamp_text << ": "
+    std::cout << "[" << i + 1 << "/" << total << "] " << entry.timestamp_text << ": "
               << got.features.size() << " records, " << got.cycles << " cycles, "
-              << (ok ? "match" : "MISMATCH") << "; " << got_matches.size() << " x "
-              << map_size << " matches (previous frame), " << match_cycles.back()
-              << " cycles, " << (match_ok ? "match" : "MISMATCH") << "  (" << std::fixed
-              << std::setprecision(0)
+              << (result.features_ok ? "match" : "MISMATCH") << "; " << got_matches.size()
+              << " x " << map_size << " matches (previous frame), " << result.match_cycles
+              << " cycles, " << (result.matches_ok ? "match" : "MISMATCH") << "  ("
+              << std::fixed << std::setprecision(0)
               << accelerator.cycles_simulated() / std::max(secs, 1e-9) << " cycles/s, ETA "
-              << std::setprecision(0) << secs / (i + 1) * (n - i - 1) << " s)\n";
+              << std::setprecision(0) << secs / done * left << " s)\n";
     std::cout.unsetf(std::ios::fixed);
-    if (!ok) {
-      ++mismatching;
+    if (!result.features_ok) {
       if (first_diff < std::min(want.size(), got.features.size())) {
         std::cout << "  first differing record " << first_diff << ":\n    rtl:   "
                   << describe(got.features[first_diff]) << "\n    model: "
@@ -154,8 +269,7 @@ int run_sim(const std::vector<std::string>& words) {
                   << want.size() << "\n";
       }
     }
-    if (!match_ok) {
-      ++match_mismatching;
+    if (!result.matches_ok) {
       if (first_match_diff < std::min(want_matches.size(), got_matches.size())) {
         const MatchResult& a = got_matches[first_match_diff];
         const MatchResult& b = want_matches[first_match_diff];
@@ -170,15 +284,12 @@ int run_sim(const std::vector<std::string>& words) {
     }
     std::cout.flush();
   }
-  std::vector<uint32_t> sorted = cycles;
-  std::sort(sorted.begin(), sorted.end());
-  std::vector<uint32_t> sorted_match = match_cycles;
-  std::sort(sorted_match.begin(), sorted_match.end());
-  std::cout << "frames: " << n << ", mismatching: " << mismatching
-            << ", match-mismatching: " << match_mismatching
-            << ", cycles/frame median: " << sorted[sorted.size() / 2]
-            << ", match cycles median: " << sorted_match[sorted_match.size() / 2] << "\n";
-  return mismatching == 0 && match_mismatching == 0 ? 0 : 1;
+  if (const auto path = args.get("record")) write_sim_record(*path, record);
+  if (shards > 1)
+    std::cout << "shard " << shard << "/" << shards << ": frames " << begin + 1 << ".." << end
+              << " of " << total << "\n";
+  std::cout << sim_summary(record.frames) << "\n";
+  return all_match(record.frames) ? 0 : 1;
 }
 
 }  // namespace eslam::cli

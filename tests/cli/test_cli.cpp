@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -11,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <memory>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "support/temp_dir.h"
 #include "support/tum_data.h"
 
 namespace {
@@ -99,9 +100,7 @@ int hex_distance(const std::string& a, const std::string& b) {
 class Cli : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = fs::temp_directory_path() / ("eslam_test_cli_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = std::make_unique<eslam::test::TempDir>("cli");
     scene_ = path("scene.png");
     // 160x120: mild noise with bright and dark squares (clear FAST corners).
     cv::Mat img(120, 160, CV_8UC1);
@@ -114,9 +113,9 @@ class Cli : public ::testing::Test {
     }
     ASSERT_TRUE(cv::imwrite(scene_, img));
   }
-  static void TearDownTestSuite() { fs::remove_all(dir_); }
+  static void TearDownTestSuite() { dir_.reset(); }
 
-  static std::string path(const std::string& name) { return (dir_ / name).string(); }
+  static std::string path(const std::string& name) { return dir_->file(name); }
 
   static Result run(const std::vector<std::string>& args) {
     static int counter = 0;
@@ -142,11 +141,11 @@ class Cli : public ::testing::Test {
     return p;
   }
 
-  static fs::path dir_;
+  static std::unique_ptr<eslam::test::TempDir> dir_;
   static std::string scene_;
 };
 
-fs::path Cli::dir_;
+std::unique_ptr<eslam::test::TempDir> Cli::dir_;
 std::string Cli::scene_;
 
 ::testing::AssertionResult usage_error(const Result& r) {
@@ -539,6 +538,106 @@ TEST_F(Cli, RtlBackendMatchesGoldenAndSimSummarises) {
   EXPECT_EQ(out.back().rfind("frames: 1, mismatching: 0, match-mismatching: 0, cycles/frame median: ", 0), 0u) << out.back();
   EXPECT_EQ(run({"sim", "--dataset", path("no-such-sequence")}).status, 1);
   EXPECT_EQ(run({"sim", "--dataset", dir, "--stall", "2"}).status, 2);
+}
+
+// A run cut into shards and merged prints the whole run's last line: each
+// frame is simulated once, under the same stalls, and a later shard's first
+// frame is matched against the frame before it. Frames of 160x120 (the scene,
+// shifted) keep it fast.
+TEST_F(Cli, SimShardsMergeIntoTheWholeRunsSummary) {
+  const fs::path seq = dir_->path() / "tiny_sequence";
+  fs::create_directories(seq / "rgb");
+  const cv::Mat scene = cv::imread(scene_, cv::IMREAD_GRAYSCALE);
+  std::ofstream list(seq / "rgb.txt");
+  list << "# color images\n# file: 'tiny'\n# timestamp filename\n";
+  for (int k = 0; k < 4; ++k) {
+    cv::Mat shifted;
+    const cv::Mat m = (cv::Mat_<double>(2, 3) << 1, 0, 2 * k, 0, 1, k);
+    cv::warpAffine(scene, shifted, m, scene.size(), cv::INTER_NEAREST, cv::BORDER_REFLECT);
+    const std::string name = "rgb/" + std::to_string(100 + k) + ".5.png";
+    ASSERT_TRUE(cv::imwrite((seq / name).string(), shifted));
+    list << 100 + k << ".5 " << name << "\n";
+  }
+  list.close();
+  const std::string d = seq.string();
+
+  const Result whole = run({"sim", "--dataset", d, "--record", path("whole.simrec")});
+  ASSERT_EQ(whole.status, 0) << whole.out << whole.err;
+  const std::string summary = lines_of(whole.out).back();
+  EXPECT_EQ(summary.rfind("frames: 4, mismatching: 0, match-mismatching: 0, ", 0), 0u) << summary;
+
+  fs::create_directories(dir_->path() / "shards");
+  for (int i = 0; i < 3; ++i) {
+    const std::string rec = path("shards/s" + std::to_string(i) + ".simrec");
+    const Result r = run({"sim", "--dataset", d, "--shard", std::to_string(i) + "/3", "--record", rec});
+    ASSERT_EQ(r.status, 0) << r.out << r.err;
+    EXPECT_NE(r.out.find("shard " + std::to_string(i) + "/3: frames "), std::string::npos) << r.out;
+  }
+  const Result merged = run({"sim", "--merge", path("shards")});
+  ASSERT_EQ(merged.status, 0) << merged.out << merged.err;
+  EXPECT_EQ(lines_of(merged.out).back(), summary);
+  // Frame for frame the same results and cycles: the whole run's record is
+  // the shards' records together.
+  std::string frames_of_shards;
+  for (int i = 0; i < 3; ++i) {
+    const std::vector<std::string> lines =
+        lines_of(slurp(path("shards/s" + std::to_string(i) + ".simrec")));
+    for (size_t k = 3; k < lines.size(); ++k) frames_of_shards += lines[k] + "\n";
+  }
+  std::string frames_of_whole;
+  const std::vector<std::string> lines = lines_of(slurp(path("whole.simrec")));
+  ASSERT_EQ(lines.size(), 7u);
+  for (size_t k = 3; k < lines.size(); ++k) frames_of_whole += lines[k] + "\n";
+  EXPECT_EQ(frames_of_shards, frames_of_whole);
+
+  // A skipped range is a run of its own: frame 4 as frame 1 of 1.
+  const Result tail = run({"sim", "--dataset", d, "--skip", "3"});
+  ASSERT_EQ(tail.status, 0) << tail.out << tail.err;
+  EXPECT_EQ(lines_of(tail.out).back().rfind("frames: 1, mismatching: 0, ", 0), 0u) << tail.out;
+  EXPECT_EQ(lines_of(tail.out).front().rfind("[1/1] 103.5: ", 0), 0u) << tail.out;
+
+  EXPECT_TRUE(usage_error(run({"sim", "--dataset", d, "--shard", "3/3"})));
+  EXPECT_TRUE(usage_error(run({"sim", "--dataset", d, "--shard", "1"})));
+  EXPECT_TRUE(usage_error(run({"sim", "--dataset", d, "--shard", "-1/2"})));
+}
+
+// --merge refuses what would count a frame twice or not at all, and records
+// of another run; a missing or mismatching frame fails the merged run.
+TEST_F(Cli, SimMergeChecksTheRecords) {
+  const std::string head = "# eslam sim record 1\nrun: seq skip=0 frames=3\ntotal: 3\n";
+  const std::string a = write_bytes("a.simrec", head + "1 1.0 ok ok 100 10\n2 2.0 ok ok 300 30\n");
+  const std::string b = write_bytes("b.simrec", head + "3 3.0 ok ok 200 20\n");
+  const Result ok = run({"sim", "--merge", a + "," + b});
+  ASSERT_EQ(ok.status, 0) << ok.out << ok.err;
+  EXPECT_EQ(lines_of(ok.out).back(),
+            "frames: 3, mismatching: 0, match-mismatching: 0, cycles/frame median: 200, "
+            "match cycles median: 20");
+
+  const Result twice = run({"sim", "--merge", a + "," + a + "," + b});
+  EXPECT_TRUE(runtime_error(twice, "sim", "frame 1 is in more than one record"));
+
+  const Result gap = run({"sim", "--merge", a});
+  EXPECT_EQ(gap.status, 1) << gap.out;
+  EXPECT_NE(gap.out.find("missing: 1 of 3 frames (first 3)"), std::string::npos) << gap.out;
+
+  const std::string bad = write_bytes("bad.simrec", head + "3 3.0 MISMATCH ok 200 20\n");
+  const Result mismatch = run({"sim", "--merge", a + "," + bad});
+  EXPECT_EQ(mismatch.status, 1) << mismatch.out;
+  EXPECT_NE(mismatch.out.find("frame 3 (3.0): feature records differ"), std::string::npos)
+      << mismatch.out;
+  EXPECT_NE(mismatch.out.find("frames: 3, mismatching: 1, match-mismatching: 0"),
+            std::string::npos)
+      << mismatch.out;
+
+  const std::string other = write_bytes(
+      "other.simrec", "# eslam sim record 1\nrun: seq skip=0 frames=4\ntotal: 4\n4 4.0 ok ok 1 1\n");
+  EXPECT_TRUE(runtime_error(run({"sim", "--merge", a + "," + other}), "sim", "different runs"));
+  const std::string junk = write_bytes("junk.simrec", head + "1 1.0 ok maybe 100 10\n");
+  EXPECT_TRUE(runtime_error(run({"sim", "--merge", junk}), "sim", "junk.simrec:4: expected ok or MISMATCH"));
+  EXPECT_TRUE(runtime_error(run({"sim", "--merge", write_bytes("x.simrec", "hello\n")}), "sim",
+                            "x.simrec:1: not an 'eslam sim --record' file"));
+  EXPECT_TRUE(runtime_error(run({"sim", "--merge", path("none.simrec")}), "sim", "cannot read"));
+  EXPECT_TRUE(usage_error(run({"sim", "--merge", a, "--dataset", "x"})));
 }
 
 }  // namespace
