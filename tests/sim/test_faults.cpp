@@ -1,18 +1,25 @@
 // The verilated accelerator (eslam_top through the driver, sim/rtl_accelerator)
 // under abuse: read latencies from 1 to 200 cycles and long READY stalls on
-// every channel (results still equal the golden model), SLVERR / DECERR on
-// reads and writes of every buffer (the device reports the error and stops,
-// no hang, the next frame is correct), a reset in the middle of a frame and of
-// a matching run (the next frame is correct), START while busy (ignored and
-// flagged), register misuse (a flag, a driver message, no write outside the
-// result buffers), and random register values (no write outside the
-// programmed result and scratch buffers, every run ends).
+// every channel (results still equal the golden model); SLVERR / DECERR on
+// reads or writes of every buffer (the device reports exactly the flag of the
+// failing direction and stops, no hang, the next frame is correct); a reset
+// landing on a busy device in the middle of a frame and of a matching run (the
+// next frame is correct); START and MATCH_CTRL.START while busy (ignored and
+// flagged, the run's records equal the golden model); register misuse (a
+// flag, a driver message, no write outside the result buffers); random
+// register values for the extractor and for the matcher (every run ends with
+// the flags the RTL headers specify, nothing is written outside the
+// programmed buffers, and a run without flags, or truncated only, wrote the
+// golden model's records). Flags are compared whole: register values, and
+// the driver's message names exactly those flags.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdio>
 #include <functional>
 #include <random>
+#include <regex>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -21,11 +28,12 @@
 #include "driver/accelerator.h"
 #include "driver/buffers.h"
 #include "feature/extractor.h"
+#include "io/records.h"
 #include "match/brief_matcher.h"
 #include "sim/axi_mem.h"
 #include "sim/rtl_accelerator.h"
-#include "support/images.h"
 #include "support/errors.h"
+#include "support/images.h"
 
 namespace {
 
@@ -35,6 +43,7 @@ using eslam::ExtractorConfig;
 using eslam::Feature;
 using eslam::GreyImage;
 using eslam::MatchResult;
+using eslam::sim::AxiErrorOn;
 using eslam::sim::AxiResp;
 using eslam::sim::RtlAccelerator;
 using eslam::sim::RtlOptions;
@@ -58,6 +67,105 @@ ExtractorConfig small_config() {
   ExtractorConfig c;
   c.max_features = 300;
   return c;
+}
+
+// The simulated memory regions (sim/rtl_accelerator.cpp).
+constexpr uint32_t kImageRegion = t::kImageMaxWidth * t::kImageMaxHeight;
+const uint32_t kScratchRegion = eslam::driver::scratch_bytes(t::kImageMaxWidth, t::kImageMaxHeight);
+constexpr uint32_t kResultRegion = t::kMaxFeatures * t::kFeatureRecordBytes;
+constexpr uint32_t kMapRegion = RtlAccelerator::kMaxMapDescriptors * t::kDescriptorBytes;
+constexpr uint32_t kQueryRegion = t::kMaxFeatures * t::kDescriptorBytes;
+constexpr uint32_t kMatchResultRegion = t::kMaxFeatures * t::kMatchRecordBytes;
+
+struct Range {
+  uint64_t base, size;
+};
+
+const std::vector<Range>& memory_regions() {
+  static const std::vector<Range> r = {{RtlAccelerator::kImageBase, kImageRegion},
+                                       {RtlAccelerator::kScratchBase, kScratchRegion},
+                                       {RtlAccelerator::kResultBase, kResultRegion},
+                                       {RtlAccelerator::kMapBase, kMapRegion},
+                                       {RtlAccelerator::kQueryBase, kQueryRegion},
+                                       {RtlAccelerator::kMatchResultBase, kMatchResultRegion}};
+  return r;
+}
+
+// [addr, addr + n) lies inside one region.
+bool in_memory(uint64_t addr, uint64_t n) {
+  for (const Range& r : memory_regions())
+    if (addr >= r.base && addr + n <= r.base + r.size) return true;
+  return false;
+}
+
+// Every 32-bit address outside the regions answers DECERR: a stray read is an
+// AXI read error the device must report, a stray write shows in write_errors.
+void decerr_outside_memory(eslam::sim::AxiMem& m) {
+  uint64_t next = 0;
+  for (const Range& r : memory_regions()) {
+    if (r.base > next) m.inject_error(next, r.base - next, AxiResp::kDecErr);
+    next = r.base + r.size;
+  }
+  m.inject_error(next, (uint64_t{1} << 32) - next, AxiResp::kDecErr);
+}
+
+// "REG.FIELD" for every set bit of `value` in `reg` (ERROR_FLAGS or
+// MATCH_ERROR_FLAGS), in field order.
+std::vector<std::string> flag_names(const std::string& reg, uint32_t value) {
+  std::vector<std::string> out;
+  for (const auto& f : t::kRegisterFields)
+    if (reg == f.reg && (value & f.mask)) out.push_back(reg + "." + f.name);
+  return out;
+}
+
+// The flags a driver message explains ("ERROR_FLAGS.X: ...", "; MATCH_ERROR_FLAGS.Y:
+// ..."), whole names in order: ERROR_FLAGS.X never matches inside
+// MATCH_ERROR_FLAGS.X.
+std::vector<std::string> flags_explained(const std::string& message) {
+  static const std::regex flag("(^|[^A-Z_])((MATCH_)?ERROR_FLAGS\\.[A-Z_]+):");
+  std::vector<std::string> out;
+  for (auto it = std::sregex_iterator(message.begin(), message.end(), flag);
+       it != std::sregex_iterator(); ++it)
+    out.push_back((*it)[2]);
+  return out;
+}
+
+std::string joined(const std::vector<std::string>& v) {
+  std::string s;
+  for (const std::string& x : v) s += (s.empty() ? "" : " ") + x;
+  return s.empty() ? "none" : s;
+}
+
+// The records in memory, as the driver reads them.
+std::vector<Feature> features_at(const eslam::sim::AxiMem& m, uint64_t base, uint32_t count) {
+  std::vector<Feature> out;
+  for (uint32_t i = 0; i < count; ++i) {
+    const std::vector<uint8_t> b =
+        m.read(base + uint64_t{i} * t::kFeatureRecordBytes, t::kFeatureRecordBytes);
+    eslam::FeatureRecord r{};
+    std::copy(b.begin(), b.end(), r.begin());
+    out.push_back(eslam::unpack_feature(r));
+  }
+  return out;
+}
+
+std::vector<MatchResult> matches_at(const eslam::sim::AxiMem& m, uint64_t base, uint32_t count) {
+  std::vector<MatchResult> out;
+  for (uint32_t i = 0; i < count; ++i) {
+    const std::vector<uint8_t> b =
+        m.read(base + uint64_t{i} * t::kMatchRecordBytes, t::kMatchRecordBytes);
+    eslam::MatchRecord r{};
+    std::copy(b.begin(), b.end(), r.begin());
+    out.push_back(eslam::unpack_match(r));
+  }
+  return out;
+}
+
+Descriptor descriptor_at(const eslam::sim::AxiMem& m, uint64_t addr) {
+  const std::vector<uint8_t> b = m.read(addr, t::kDescriptorBytes);
+  Descriptor d{};
+  std::copy(b.begin(), b.end(), d.begin());
+  return d;
 }
 
 // One frame start to done on `acc` equals the golden model, features and
@@ -92,51 +200,90 @@ TEST(Faults, ReadLatenciesFrom1To200AndLongStalls) {
   }
 }
 
-// Every buffer answering SLVERR or DECERR: the run ends with the flag, the
-// driver names it, and the next frame (errors cleared) is correct.
+// Every buffer answering SLVERR or DECERR on the reads or the writes the case
+// names (and only those: a buffer the device writes and reads back, the
+// scratch, fails its reads alone): the run ends with exactly that flag (and
+// the matcher, fed by the failed extraction, with EXTRACTION_FAILED), the
+// driver names exactly those flags, and the next frame (errors cleared) is
+// correct.
 TEST(Faults, BusErrorsEndTheRunAndTheNextFrameIsCorrect) {
   const GreyImage img = test_image(160, 120, 3);
   const ExtractorConfig cfg = small_config();
   const std::vector<Descriptor> map = descriptors(eslam::extract_features(test_image(160, 120, 4), cfg));
+  constexpr uint32_t kRead = t::kRegErrorFlagsAxiReadErrorMask;
+  constexpr uint32_t kWrite = t::kRegErrorFlagsAxiWriteErrorMask;
+  constexpr uint32_t kExtFailed = t::kRegMatchErrorFlagsExtractionFailedMask;
   struct Case {
     const char* what;
     uint64_t base;
     uint64_t size;
-    const char* flag;  // in the driver's message
+    AxiErrorOn on;
+    uint32_t flags;        // ERROR_FLAGS after the run
+    uint32_t match_flags;  // MATCH_ERROR_FLAGS after the run
   };
   const Case cases[] = {
-      {"image read", RtlAccelerator::kImageBase + 8 * 160, 8, "ERROR_FLAGS.AXI_READ_ERROR"},
-      {"scratch write", RtlAccelerator::kScratchBase + 64, 8, "ERROR_FLAGS.AXI_WRITE_ERROR"},
-      {"scratch read", RtlAccelerator::kScratchBase + 4096, 4096, "ERROR_FLAGS.AXI_"},
-      {"result write", RtlAccelerator::kResultBase + 48 * 5, 8, "ERROR_FLAGS.AXI_WRITE_ERROR"},
-      {"map read", RtlAccelerator::kMapBase + 32 * 7, 8, "MATCH_ERROR_FLAGS.AXI_READ_ERROR"},
-      {"match write", RtlAccelerator::kMatchResultBase + 8 * 3, 8, "MATCH_ERROR_FLAGS.AXI_WRITE_ERROR"},
+      {"image read", RtlAccelerator::kImageBase + 8 * 160, 8, AxiErrorOn::kReadsAndWrites, kRead,
+       kExtFailed},
+      {"scratch write", RtlAccelerator::kScratchBase + 64, 8, AxiErrorOn::kWrites, kWrite,
+       kExtFailed},
+      {"scratch read", RtlAccelerator::kScratchBase + 4096, 4096, AxiErrorOn::kReads, kRead,
+       kExtFailed},
+      {"result write", RtlAccelerator::kResultBase + 48 * 5, 8, AxiErrorOn::kWrites, kWrite,
+       kExtFailed},
+      {"map read", RtlAccelerator::kMapBase + 32 * 7, 8, AxiErrorOn::kReads, 0,
+       t::kRegMatchErrorFlagsAxiReadErrorMask},
+      {"match write", RtlAccelerator::kMatchResultBase + 8 * 3, 8, AxiErrorOn::kWrites, 0,
+       t::kRegMatchErrorFlagsAxiWriteErrorMask},
   };
   for (AxiResp resp : {AxiResp::kSlvErr, AxiResp::kDecErr}) {
     RtlOptions o;
     o.stall = 0.2;
     RtlAccelerator acc(o);
+    eslam::driver::Bus& bus = acc.bus();
     for (const Case& c : cases) {
-      SCOPED_TRACE(c.what);
-      acc.memory().inject_error(c.base, c.size, resp);
+      SCOPED_TRACE(std::string(c.what) + (resp == AxiResp::kSlvErr ? ", SLVERR" : ", DECERR"));
+      acc.memory().inject_error(c.base, c.size, resp, c.on);
+      const eslam::sim::AxiMemStats before = acc.memory().stats();
       const std::string m = error_of([&] { acc.extract_and_match(img, cfg, map); });
-      EXPECT_NE(m.find(c.flag), std::string::npos) << m;
+      const eslam::sim::AxiMemStats& after = acc.memory().stats();
+      const bool read = c.on == AxiErrorOn::kReads || c.on == AxiErrorOn::kReadsAndWrites;
+      // The fault hit the direction it names, and only that one.
+      if (read) {
+        EXPECT_GT(after.read_errors, before.read_errors);
+        EXPECT_EQ(after.write_errors, before.write_errors);
+      } else {
+        EXPECT_GT(after.write_errors, before.write_errors);
+        EXPECT_EQ(after.read_errors, before.read_errors);
+      }
+      const uint32_t flags = bus.read32(t::kRegErrorFlags);
+      const uint32_t match_flags = bus.read32(t::kRegMatchErrorFlags);
+      EXPECT_EQ(flags, c.flags) << joined(flag_names("ERROR_FLAGS", flags));
+      EXPECT_EQ(match_flags, c.match_flags) << joined(flag_names("MATCH_ERROR_FLAGS", match_flags));
+      // extract_and_match reports the extraction's flags first.
+      const std::vector<std::string> named = c.flags
+                                                 ? flag_names("ERROR_FLAGS", c.flags)
+                                                 : flag_names("MATCH_ERROR_FLAGS", c.match_flags);
+      EXPECT_EQ(flags_explained(m), named) << m;
       acc.memory().clear_errors();
       EXPECT_TRUE(acc.memory().idle());
       expect_frame_correct(acc, img, cfg, map, std::string("after ") + c.what);
     }
     // Matching alone: a failing query read.
-    acc.memory().inject_error(RtlAccelerator::kQueryBase + 32, 8, resp);
+    acc.memory().inject_error(RtlAccelerator::kQueryBase + 32, 8, resp, AxiErrorOn::kReads);
     const std::vector<Descriptor> q = map;
     const std::string m = error_of([&] { acc.match(q, map); });
-    EXPECT_NE(m.find("MATCH_ERROR_FLAGS.AXI_READ_ERROR"), std::string::npos) << m;
+    EXPECT_EQ(bus.read32(t::kRegMatchErrorFlags), t::kRegMatchErrorFlagsAxiReadErrorMask);
+    EXPECT_EQ(flags_explained(m), std::vector<std::string>{"MATCH_ERROR_FLAGS.AXI_READ_ERROR"})
+        << m;
     acc.memory().clear_errors();
     EXPECT_EQ(acc.match(q, map).matches, eslam::match_descriptors(q, map));
   }
 }
 
 // A reset in the middle of a frame (at several points: level 0, a later level,
-// the heap flush, matching) leaves a device whose next frame is correct.
+// the heap flush, matching) lands on a busy device (checked: the matcher's
+// run, which covers the extraction, and the extractor while it extracts) and
+// leaves a device in its reset state whose next frame is correct.
 TEST(Faults, ResetInTheMiddleOfAFrame) {
   const GreyImage img = test_image(192, 144, 5);
   const ExtractorConfig cfg = small_config();
@@ -144,9 +291,13 @@ TEST(Faults, ResetInTheMiddleOfAFrame) {
   RtlOptions o;
   o.stall = 0.1;
   RtlAccelerator acc(o);
-  const uint64_t frame = acc.extract_and_match(img, cfg, map).matching.cycles;
+  const eslam::sim::RtlFrameRun first = acc.extract_and_match(img, cfg, map);
+  const uint64_t frame = first.matching.cycles;
+  const uint64_t extraction = first.extraction.cycles;
+  eslam::driver::Bus& bus = acc.bus();
   for (uint64_t at : {uint64_t{50}, uint64_t{5'000}, frame / 2, frame - 20'000, frame - 200}) {
-    SCOPED_TRACE("reset after " + std::to_string(at) + " of " + std::to_string(frame) + " cycles");
+    SCOPED_TRACE("reset after " + std::to_string(at) + " of " + std::to_string(frame) +
+                 " cycles (extraction " + std::to_string(extraction) + ")");
     eslam::driver::Accelerator& d = acc.device();
     eslam::driver::ExtractionConfig e;
     e.image_base = RtlAccelerator::kImageBase;
@@ -168,49 +319,108 @@ TEST(Faults, ResetInTheMiddleOfAFrame) {
     d.configure_match(m);
     d.start_match();
     acc.run_cycles(at);
+    // The reset must land on a run in progress, or it tests nothing.
+    const uint32_t match_status = bus.read32(t::kRegMatchStatus);
+    const uint32_t status = bus.read32(t::kRegStatus);
+    ASSERT_TRUE(match_status & t::kRegMatchStatusBusyMask) << "MATCH_STATUS " << match_status;
+    if (at < extraction) {
+      EXPECT_TRUE(status & t::kRegStatusBusyMask) << "STATUS " << status;
+    }
     acc.system_reset();
     EXPECT_TRUE(acc.memory().idle());
     d.check_device();
+    EXPECT_EQ(bus.read32(t::kRegStatus), t::kRegStatusReset);
+    EXPECT_EQ(bus.read32(t::kRegMatchStatus), t::kRegMatchStatusReset);
     expect_frame_correct(acc, img, cfg, map, "the frame after the reset");
   }
 }
 
 // START during a run is ignored and flagged (written behind the driver's
-// back, which refuses it); the run's records are right, and the next START
-// clears the flag.
+// back, which refuses it): exactly START_WHILE_BUSY, the run's records equal
+// the golden model (the stray START neither restarted nor cut the run), and
+// the next START clears the flag. Early in level 0, in the middle and near
+// the end of the run; the same for MATCH_CTRL.START during a matching run
+// from memory and during a run that follows the extractor (while it extracts
+// and while it matches).
 TEST(Faults, StartWhileBusyIsIgnoredAndFlagged) {
   const GreyImage img = test_image(160, 120, 7);
   const ExtractorConfig cfg = small_config();
-  RtlAccelerator acc(RtlOptions{});
+  RtlAccelerator acc(RtlOptions{});  // no stalls: every run takes the same cycles
   eslam::driver::Accelerator& d = acc.device();
   eslam::driver::Bus& bus = acc.bus();
+  const eslam::sim::AxiMem& mem = acc.memory();
   const std::vector<Feature> want = eslam::extract_features(img, cfg);
-  acc.extract(img, cfg);  // leaves the device configured for this image
   eslam::driver::WaitBudget budget;
   budget.cycles = 5'000'000;
 
-  d.start();
-  acc.run_cycles(1000);
-  EXPECT_NE(error_of([&] { d.start(); }).find("busy"), std::string::npos);
-  bus.write32(t::kRegCtrl, t::kRegCtrlStartMask);
-  EXPECT_TRUE(bus.read32(t::kRegErrorFlags) & t::kRegErrorFlagsStartWhileBusyMask);
-  d.wait_done(budget);
-  const std::string m = error_of([&] { d.result(); });
-  EXPECT_NE(m.find("START_WHILE_BUSY"), std::string::npos) << m;
-  ASSERT_EQ(bus.read32(t::kRegFeatureCount), want.size());
-  EXPECT_EQ(acc.extract(img, cfg).features, want);  // START cleared the flag
+  const uint32_t run = acc.extract(img, cfg).cycles;  // leaves the device configured for this image
+  for (uint64_t at : {uint64_t{1000}, uint64_t{run / 2}, uint64_t{run - 300}}) {
+    SCOPED_TRACE("START after " + std::to_string(at) + " of " + std::to_string(run) + " cycles");
+    d.start();
+    acc.run_cycles(at);
+    ASSERT_TRUE(bus.read32(t::kRegStatus) & t::kRegStatusBusyMask);
+    EXPECT_NE(error_of([&] { d.start(); }).find("busy"), std::string::npos);
+    bus.write32(t::kRegCtrl, t::kRegCtrlStartMask);
+    EXPECT_EQ(bus.read32(t::kRegErrorFlags), t::kRegErrorFlagsStartWhileBusyMask);
+    d.wait_done(budget);
+    EXPECT_EQ(bus.read32(t::kRegErrorFlags), t::kRegErrorFlagsStartWhileBusyMask);
+    const std::string m = error_of([&] { d.result(); });
+    EXPECT_EQ(flags_explained(m), std::vector<std::string>{"ERROR_FLAGS.START_WHILE_BUSY"}) << m;
+    ASSERT_EQ(bus.read32(t::kRegFeatureCount), want.size());
+    EXPECT_TRUE(features_at(mem, RtlAccelerator::kResultBase, bus.read32(t::kRegFeatureCount)) ==
+                want)
+        << "the run's records differ from the golden model's";
+    EXPECT_EQ(acc.extract(img, cfg).features, want);  // START cleared the flag
+  }
 
-  // The matcher: MATCH_CTRL.START during a matching run.
+  // The matcher: MATCH_CTRL.START during a matching run from memory.
   const std::vector<Descriptor> q = descriptors(want);
-  acc.match(q, q);  // configured: queries and map in memory
-  d.start_match();
-  acc.run_cycles(2000);
-  EXPECT_NE(error_of([&] { d.start_match(); }).find("busy"), std::string::npos);
-  bus.write32(t::kRegMatchCtrl, t::kRegMatchCtrlStartMask);
-  d.wait_match_done(budget);
-  const std::string mm = error_of([&] { d.match_result(); });
-  EXPECT_NE(mm.find("MATCH_ERROR_FLAGS.START_WHILE_BUSY"), std::string::npos) << mm;
-  EXPECT_EQ(acc.match(q, q).matches, eslam::match_descriptors(q, q));
+  const std::vector<MatchResult> want_matches = eslam::match_descriptors(q, q);
+  const uint32_t match_run = acc.match(q, q).cycles;  // configured: queries and map in memory
+  for (uint64_t at : {uint64_t{2000}, uint64_t{match_run / 2}, uint64_t{match_run - 100}}) {
+    SCOPED_TRACE("MATCH_CTRL.START after " + std::to_string(at) + " of " +
+                 std::to_string(match_run) + " cycles");
+    d.start_match();
+    acc.run_cycles(at);
+    ASSERT_TRUE(bus.read32(t::kRegMatchStatus) & t::kRegMatchStatusBusyMask);
+    EXPECT_NE(error_of([&] { d.start_match(); }).find("busy"), std::string::npos);
+    bus.write32(t::kRegMatchCtrl, t::kRegMatchCtrlStartMask);
+    d.wait_match_done(budget);
+    EXPECT_EQ(bus.read32(t::kRegMatchErrorFlags), t::kRegMatchErrorFlagsStartWhileBusyMask);
+    const std::string mm = error_of([&] { d.match_result(); });
+    EXPECT_EQ(flags_explained(mm), std::vector<std::string>{"MATCH_ERROR_FLAGS.START_WHILE_BUSY"})
+        << mm;
+    ASSERT_EQ(bus.read32(t::kRegMatchCount), want_matches.size());
+    EXPECT_TRUE(matches_at(mem, RtlAccelerator::kMatchResultBase, bus.read32(t::kRegMatchCount)) ==
+                want_matches)
+        << "the run's records differ from the golden model's";
+    EXPECT_EQ(acc.match(q, q).matches, want_matches);
+  }
+
+  // MATCH_CTRL.START while the run follows the extractor: during the
+  // extraction and during the matching after it.
+  const eslam::sim::RtlFrameRun frame = acc.extract_and_match(img, cfg, q);  // QUERY_SOURCE 0
+  for (uint64_t at : {uint64_t{3000}, uint64_t{frame.matching.cycles - 2000}}) {
+    SCOPED_TRACE("MATCH_CTRL.START after " + std::to_string(at) + " of " +
+                 std::to_string(frame.matching.cycles) + " cycles of a frame");
+    d.start_match();
+    acc.run_cycles(at);
+    ASSERT_TRUE(bus.read32(t::kRegMatchStatus) & t::kRegMatchStatusBusyMask);
+    bus.write32(t::kRegMatchCtrl, t::kRegMatchCtrlStartMask);
+    d.wait_match_done(budget);
+    d.wait_done(budget);
+    EXPECT_EQ(bus.read32(t::kRegErrorFlags), 0u);
+    EXPECT_EQ(bus.read32(t::kRegMatchErrorFlags), t::kRegMatchErrorFlagsStartWhileBusyMask);
+    EXPECT_TRUE(features_at(mem, RtlAccelerator::kResultBase, bus.read32(t::kRegFeatureCount)) ==
+                want)
+        << "the frame's feature records differ from the golden model's";
+    EXPECT_TRUE(matches_at(mem, RtlAccelerator::kMatchResultBase, bus.read32(t::kRegMatchCount)) ==
+                want_matches)
+        << "the frame's match records differ from the golden model's";
+    const eslam::sim::RtlFrameRun next = acc.extract_and_match(img, cfg, q);  // flag cleared
+    EXPECT_EQ(next.extraction.features, want);
+    EXPECT_EQ(next.matching.matches, want_matches);
+  }
 }
 
 // The extraction's configuration a test programs, as raw register writes (the
@@ -241,35 +451,102 @@ void write_raw(eslam::driver::Bus& bus, const RawConfig& c) {
   bus.write32(t::kRegMaxFeatures, c.n);
 }
 
-constexpr uint32_t kImageRegion = t::kImageMaxWidth * t::kImageMaxHeight;
-const uint32_t kScratchRegion = eslam::driver::scratch_bytes(t::kImageMaxWidth, t::kImageMaxHeight);
-constexpr uint32_t kResultRegion = t::kMaxFeatures * t::kFeatureRecordBytes;
-
-// The bytes of every region the extractor may touch.
-struct Snapshot {
-  std::vector<uint8_t> image, scratch, result;
-  explicit Snapshot(eslam::sim::AxiMem& m)
-      : image(m.read(RtlAccelerator::kImageBase, kImageRegion)),
-        scratch(m.read(RtlAccelerator::kScratchBase, kScratchRegion)),
-        result(m.read(RtlAccelerator::kResultBase, kResultRegion)) {}
+// What a run ends with: its flags and the records it wrote.
+template <typename Record>
+struct Outcome {
+  uint32_t flags = 0;
+  std::vector<Record> records;
 };
 
-// Offset of the first byte of `after` that differs from `before` outside
-// [lo, hi), or -1.
-long first_change_outside(const std::vector<uint8_t>& before, const std::vector<uint8_t>& after,
-                          uint64_t lo, uint64_t hi) {
-  for (size_t i = 0; i < before.size(); ++i)
-    if ((i < lo || i >= hi) && before[i] != after[i]) return static_cast<long>(i);
-  return -1;
+// The outcome rtl/eslam_orb_extractor.sv's header specifies for `c` (values
+// within the register widths): the setup flags (SCRATCH_TOO_SMALL only for a
+// supported size), else an AXI read error when a beat of level 0 lies outside
+// memory (the records dropped), else the golden model's records of the image
+// as the device sees it, cut to the buffer with RESULT_TRUNCATED.
+Outcome<Feature> expected_extraction(const eslam::sim::AxiMem& m, const RawConfig& c) {
+  Outcome<Feature> o;
+  const bool bad_size =
+      c.width < uint32_t{t::kImageMinWidth} || c.width > uint32_t{t::kImageMaxWidth} ||
+      c.height < uint32_t{t::kImageMinHeight} || c.height > uint32_t{t::kImageMaxHeight};
+  const uint32_t main = c.thresholds & t::kRegFastThresholdMainMask;
+  const uint32_t fallback =
+      (c.thresholds & t::kRegFastThresholdFallbackMask) >> t::kRegFastThresholdFallbackLsb;
+  if (bad_size) o.flags |= t::kRegErrorFlagsBadSizeMask;
+  if (c.image_base % 8 || c.stride % 8 || c.stride < c.width || c.scratch_base % 8 ||
+      c.result_base % 8 || c.result_size % 8)
+    o.flags |= t::kRegErrorFlagsBadAlignMask;
+  if (c.n == 0 || c.n > uint32_t{t::kMaxFeatures}) o.flags |= t::kRegErrorFlagsBadNMask;
+  if (fallback > main) o.flags |= t::kRegErrorFlagsBadThresholdMask;
+  if (!bad_size && eslam::driver::scratch_bytes(static_cast<int>(c.width),
+                                                static_cast<int>(c.height)) > c.scratch_size)
+    o.flags |= t::kRegErrorFlagsScratchTooSmallMask;
+  if (o.flags != 0) return o;
+  const uint32_t row_bytes = (c.width + 7) / 8 * 8;  // whole beats
+  GreyImage img(static_cast<int>(c.width), static_cast<int>(c.height));
+  for (uint32_t y = 0; y < c.height; ++y) {
+    const uint64_t row = uint64_t{c.image_base} + uint64_t{y} * c.stride;
+    if (!in_memory(row, row_bytes)) {
+      o.flags = t::kRegErrorFlagsAxiReadErrorMask;
+      return o;
+    }
+    const std::vector<uint8_t> px = m.read(row, c.width);
+    std::copy(px.begin(), px.end(), img.pixels.begin() + static_cast<std::ptrdiff_t>(y) * c.width);
+  }
+  ExtractorConfig cfg;
+  cfg.fast_threshold = static_cast<int>(main);
+  cfg.fast_threshold_low = static_cast<int>(fallback);
+  cfg.max_features = static_cast<int>(c.n);
+  o.records = eslam::extract_features(img, cfg);
+  const size_t room = c.result_size / t::kFeatureRecordBytes;
+  if (o.records.size() > room) {
+    o.flags |= t::kRegErrorFlagsResultTruncatedMask;
+    o.records.resize(room);
+  }
+  return o;
+}
+
+// The bytes of every region.
+struct Snapshot {
+  std::vector<std::vector<uint8_t>> bytes;
+  explicit Snapshot(const eslam::sim::AxiMem& m) {
+    for (const Range& r : memory_regions()) bytes.push_back(m.read(r.base, r.size));
+  }
+};
+
+std::string hex(uint64_t v) {
+  char s[24];
+  std::snprintf(s, sizeof s, "0x%llx", static_cast<unsigned long long>(v));
+  return s;
+}
+
+// The address of the first byte that differs between the snapshots outside
+// the allowed ranges, or "".
+std::string first_change_outside(const Snapshot& before, const Snapshot& after,
+                                 const std::vector<Range>& allowed) {
+  const std::vector<Range>& regions = memory_regions();
+  for (size_t k = 0; k < regions.size(); ++k) {
+    const std::vector<uint8_t>& b = before.bytes[k];
+    const std::vector<uint8_t>& a = after.bytes[k];
+    for (auto it = std::mismatch(b.begin(), b.end(), a.begin()); it.first != b.end();
+         it = std::mismatch(it.first + 1, b.end(), it.second + 1)) {
+      const uint64_t addr = regions[k].base + static_cast<uint64_t>(it.first - b.begin());
+      bool ok = false;
+      for (const Range& r : allowed) ok = ok || (addr >= r.base && addr < r.base + r.size);
+      if (!ok) return "byte at " + hex(addr);
+    }
+  }
+  return "";
 }
 
 // Runs one extraction from raw registers; returns the ERROR_FLAGS (0 when
-// fine) and checks that no byte outside the programmed scratch and result
-// buffers changed and the driver explains every flag.
+// fine) and checks them, FEATURE_COUNT and the records against
+// expected_extraction(), that the driver names exactly the flags raised, and
+// that no byte outside the programmed scratch and result buffers changed.
 uint32_t run_raw(RtlAccelerator& acc, const RawConfig& c, const std::string& what) {
   SCOPED_TRACE(what);
   eslam::driver::Bus& bus = acc.bus();
   eslam::driver::Accelerator& d = acc.device();
+  const Outcome<Feature> want = expected_extraction(acc.memory(), c);
   const Snapshot before(acc.memory());
   const uint64_t write_errors = acc.memory().stats().write_errors;
   write_raw(bus, c);
@@ -279,26 +556,27 @@ uint32_t run_raw(RtlAccelerator& acc, const RawConfig& c, const std::string& wha
   budget.cycles = 8'000'000;
   d.wait_done(budget);  // throws on a hang
   const uint32_t flags = bus.read32(t::kRegErrorFlags);
+  EXPECT_EQ(flags, want.flags) << "raised " << joined(flag_names("ERROR_FLAGS", flags)) << ", want "
+                               << joined(flag_names("ERROR_FLAGS", want.flags));
   const std::string m = error_of([&] { d.result(); });
-  EXPECT_EQ(flags != 0, !m.empty()) << m;
-  for (const auto& f : t::kRegisterFields) {
-    if (std::string(f.reg) == "ERROR_FLAGS" && (flags & f.mask)) {
-      EXPECT_NE(m.find(std::string("ERROR_FLAGS.") + f.name), std::string::npos) << m;
-    }
+  EXPECT_EQ(flags_explained(m), flag_names("ERROR_FLAGS", flags)) << m;
+  const uint32_t count = bus.read32(t::kRegFeatureCount);
+  EXPECT_EQ(count, want.records.size());
+  if (count == want.records.size()) {
+    EXPECT_TRUE(features_at(acc.memory(), c.result_base, count) == want.records)
+        << "the records differ from the golden model's";
   }
   const Snapshot after(acc.memory());
-  EXPECT_EQ(first_change_outside(before.image, after.image, 0, 0), -1) << "the image changed";
-  const uint64_t s_lo = c.scratch_base - RtlAccelerator::kScratchBase;
-  EXPECT_EQ(first_change_outside(before.scratch, after.scratch, s_lo, s_lo + c.scratch_size), -1)
-      << "a write outside the scratch buffer";
-  const uint64_t r_lo = c.result_base - RtlAccelerator::kResultBase;
-  EXPECT_EQ(first_change_outside(before.result, after.result, r_lo, r_lo + c.result_size), -1)
-      << "a write outside the result buffer";
+  EXPECT_EQ(first_change_outside(
+                before, after, {{c.scratch_base, c.scratch_size}, {c.result_base, c.result_size}}),
+            "")
+      << "a write outside the scratch and result buffers";
   EXPECT_EQ(acc.memory().stats().write_errors, write_errors) << "a write outside memory";
   return flags;
 }
 
-// Fills the regions with known bytes so changes show.
+// Fills the regions with known bytes so changes show, and puts `img` at the
+// image base with `stride`.
 void prime(RtlAccelerator& acc, const GreyImage& img, uint32_t stride) {
   eslam::sim::AxiMem& m = acc.memory();
   m.write(RtlAccelerator::kImageBase, eslam::test::random_bytes(kImageRegion, 11));
@@ -307,6 +585,9 @@ void prime(RtlAccelerator& acc, const GreyImage& img, uint32_t stride) {
             static_cast<size_t>(img.width));
   m.fill(RtlAccelerator::kScratchBase, kScratchRegion, 0x5A);
   m.fill(RtlAccelerator::kResultBase, kResultRegion, 0xC3);
+  m.write(RtlAccelerator::kMapBase, eslam::test::random_bytes(kMapRegion, 12));
+  m.write(RtlAccelerator::kQueryBase, eslam::test::random_bytes(kQueryRegion, 13));
+  m.fill(RtlAccelerator::kMatchResultBase, kMatchResultRegion, 0x3C);
 }
 
 TEST(Faults, RegisterMisuseRaisesAFlagAndWritesNothingOutside) {
@@ -352,29 +633,22 @@ TEST(Faults, RegisterMisuseRaisesAFlagAndWritesNothingOutside) {
   EXPECT_EQ(acc.bus().read32(t::kRegFeatureCount), 300u);
 }
 
-// Random register values, most of them wrong: every run ends, and nothing is
-// written outside the scratch and result buffers as programmed. Reads past
-// the regions answer DECERR (an AXI read error, not a failed test).
+// Random register values, most of them wrong: every run ends with the flags
+// the extractor's header specifies (expected_extraction), nothing is written
+// outside the scratch and result buffers as programmed, and a run without
+// flags wrote the golden model's records of the image as programmed (base,
+// stride, size, thresholds, N). Reads past the regions answer DECERR (an AXI
+// read error, not a failed test).
 TEST(Faults, RandomRegisterValuesNeverWriteOutsideTheBuffers) {
   RtlAccelerator acc(RtlOptions{});
-  eslam::sim::AxiMem& m = acc.memory();
-  m.inject_error(0, RtlAccelerator::kImageBase, AxiResp::kDecErr);
-  m.inject_error(uint64_t{RtlAccelerator::kImageBase} + kImageRegion,
-                 RtlAccelerator::kScratchBase - RtlAccelerator::kImageBase - kImageRegion,
-                 AxiResp::kDecErr);
-  m.inject_error(uint64_t{RtlAccelerator::kScratchBase} + kScratchRegion,
-                 RtlAccelerator::kResultBase - RtlAccelerator::kScratchBase - kScratchRegion,
-                 AxiResp::kDecErr);
-  m.inject_error(uint64_t{RtlAccelerator::kResultBase} + kResultRegion,
-                 RtlAccelerator::kMapBase - RtlAccelerator::kResultBase - kResultRegion,
-                 AxiResp::kDecErr);
+  decerr_outside_memory(acc.memory());
   const GreyImage img = test_image(400, 300, 9);
   prime(acc, img, 400);
   std::mt19937 rng(2024);
   auto pick = [&](uint32_t lo, uint32_t hi) {
     return std::uniform_int_distribution<uint32_t>(lo, hi)(rng);
   };
-  int ran = 0, failed_setup = 0;
+  int clean = 0;
   // Each field is wild with probability 1/6, else plausible.
   auto wild = [&] { return pick(0, 5) == 0; };
   for (int i = 0; i < 40; ++i) {
@@ -385,8 +659,8 @@ TEST(Faults, RandomRegisterValuesNeverWriteOutsideTheBuffers) {
     c.image_base = RtlAccelerator::kImageBase + (wild() ? pick(0, 4095) : 8 * pick(0, 4096));
     const uint32_t s_off = wild() ? pick(0, kScratchRegion) : 8 * pick(0, 1024);
     c.scratch_base = RtlAccelerator::kScratchBase + s_off;
-    c.scratch_size = wild() ? pick(0, kScratchRegion - s_off)
-                            : kScratchRegion - s_off - 8 * pick(0, 1024);
+    const uint32_t s_room = kScratchRegion - s_off;  // the buffer stays in memory
+    c.scratch_size = wild() ? pick(0, s_room) : s_room - std::min(s_room, 8 * pick(0, 1024));
     const uint32_t r_off = wild() ? pick(0, kResultRegion) : 8 * pick(0, 512);
     c.result_base = RtlAccelerator::kResultBase + r_off;
     c.result_size = pick(0, kResultRegion - r_off);
@@ -394,15 +668,216 @@ TEST(Faults, RandomRegisterValuesNeverWriteOutsideTheBuffers) {
     const uint32_t main = pick(0, 255);
     c.thresholds = wild() ? pick(0, 0xFFFF) : ((pick(0, main) << 8) | main);
     c.n = wild() ? pick(0, 4095) : pick(1, 1024);
-    const uint32_t flags = run_raw(acc, c, "random case " + std::to_string(i));
-    ++ran;
-    if (flags & (t::kRegErrorFlagsBadSizeMask | t::kRegErrorFlagsBadAlignMask |
-                 t::kRegErrorFlagsBadNMask | t::kRegErrorFlagsBadThresholdMask |
-                 t::kRegErrorFlagsScratchTooSmallMask))
-      ++failed_setup;
+    if (run_raw(acc, c, "random case " + std::to_string(i)) == 0) ++clean;
   }
-  EXPECT_EQ(ran, 40);
-  EXPECT_GT(ran - failed_setup, 5) << "too few random cases got past the setup checks";
+  EXPECT_GT(clean, 5) << "too few random cases ran without a flag";
+}
+
+// The matcher's configuration, as raw register writes.
+struct RawMatchConfig {
+  bool follow = false;  // QUERY_SOURCE 0: the extractor's features (its registers: a RawConfig{})
+  uint32_t map_base = RtlAccelerator::kMapBase;
+  uint32_t map_stride = t::kDescriptorBytes;
+  uint32_t map_count = 0;
+  uint32_t query_base = RtlAccelerator::kQueryBase;
+  uint32_t query_stride = t::kDescriptorBytes;
+  uint32_t query_count = 0;
+  uint32_t result_base = RtlAccelerator::kMatchResultBase;
+  uint32_t result_size = kMatchResultRegion;
+};
+
+void write_raw_match(eslam::driver::Bus& bus, const RawMatchConfig& c) {
+  bus.write32(t::kRegQuerySource, c.follow ? 0u : t::kRegQuerySourceMemoryMask);
+  bus.write32(t::kRegMapBase, c.map_base);
+  bus.write32(t::kRegMapStride, c.map_stride);
+  bus.write32(t::kRegMapCount, c.map_count);
+  bus.write32(t::kRegQueryBase, c.query_base);
+  bus.write32(t::kRegQueryStride, c.query_stride);
+  bus.write32(t::kRegQueryCount, c.query_count);
+  bus.write32(t::kRegMatchResultBase, c.result_base);
+  bus.write32(t::kRegMatchResultSize, c.result_size);
+}
+
+// The outcome rtl/eslam_brief_matcher.sv's header specifies for `c` (values
+// within the register widths; `extracted`: the extractor's descriptors when
+// following it): the setup flags; else, from memory, no queries end the run
+// at once; a query, then a map descriptor outside memory ends it with an AXI
+// read error and no records (following the extractor with no features only
+// tile 0 is read); else the golden matcher's records, cut to the buffer with
+// RESULT_TRUNCATED.
+Outcome<MatchResult> expected_match(const eslam::sim::AxiMem& m, const RawMatchConfig& c,
+                                    const std::vector<Descriptor>& extracted) {
+  Outcome<MatchResult> o;
+  const uint32_t desc = t::kDescriptorBytes;
+  bool bad_align = c.result_base % 8 || c.result_size % 8;
+  if (c.map_count != 0 && (c.map_base % 8 || c.map_stride % 8 || c.map_stride < desc))
+    bad_align = true;
+  if (!c.follow && c.query_count != 0 &&
+      (c.query_base % 8 || c.query_stride % 8 || c.query_stride < desc))
+    bad_align = true;
+  if (bad_align) o.flags |= t::kRegMatchErrorFlagsBadAlignMask;
+  if (!c.follow && c.query_count > uint32_t{t::kMaxFeatures})
+    o.flags |= t::kRegMatchErrorFlagsBadQueryCountMask;
+  if (o.flags != 0) return o;
+  std::vector<Descriptor> queries = extracted;
+  if (!c.follow) {
+    if (c.query_count == 0) return o;
+    for (uint32_t k = 0; k < c.query_count; ++k) {
+      const uint64_t a = uint64_t{c.query_base} + uint64_t{k} * c.query_stride;
+      if (!in_memory(a, desc)) {
+        o.flags = t::kRegMatchErrorFlagsAxiReadErrorMask;
+        return o;
+      }
+      queries.push_back(descriptor_at(m, a));
+    }
+  }
+  const uint32_t read =
+      queries.empty() ? std::min<uint32_t>(c.map_count, t::kMatchCacheSize) : c.map_count;
+  std::vector<Descriptor> map;
+  for (uint32_t j = 0; j < read; ++j) {
+    const uint64_t a = uint64_t{c.map_base} + uint64_t{j} * c.map_stride;
+    if (!in_memory(a, desc)) {
+      o.flags = t::kRegMatchErrorFlagsAxiReadErrorMask;
+      return o;
+    }
+    map.push_back(descriptor_at(m, a));
+  }
+  o.records = eslam::match_descriptors(queries, map);
+  const size_t room = c.result_size / t::kMatchRecordBytes;
+  if (o.records.size() > room) {
+    o.flags |= t::kRegMatchErrorFlagsResultTruncatedMask;
+    o.records.resize(room);
+  }
+  return o;
+}
+
+// Clock cycles a matching run of `c` takes at most, about: every query
+// against every map word read before the first descriptor outside memory
+// (the rest of its tile included).
+uint64_t match_cost(const RawMatchConfig& c, size_t extracted) {
+  uint64_t queries = c.follow ? extracted : c.query_count;
+  if (!c.follow && c.query_count > uint32_t{t::kMaxFeatures}) queries = 0;  // BAD_QUERY_COUNT
+  uint64_t read = c.map_count;
+  for (uint64_t j = 0; j < c.map_count; ++j) {
+    if (j > 64 * uint64_t{t::kMatchCacheSize}) return ~uint64_t{0};
+    if (!in_memory(uint64_t{c.map_base} + j * c.map_stride, t::kDescriptorBytes)) {
+      read = std::min<uint64_t>(c.map_count, (j / t::kMatchCacheSize + 1) * t::kMatchCacheSize);
+      break;
+    }
+  }
+  return queries * (read / t::kMatchLanes + 1) + 4 * (read + queries);
+}
+
+// Random matcher register values (map, queries from memory or the extractor,
+// result buffer), many of them wrong: every run ends with the flags the
+// matcher's header specifies (expected_match), nothing is written outside the
+// programmed match result buffer (and, following the extractor, its scratch
+// and result buffers), and a run without flags, or truncated only, wrote the
+// golden matcher's records of the queries and map as programmed, for maps of
+// up to several tiles.
+TEST(Faults, RandomMatcherRegisterValuesNeverWriteOutsideTheResultBuffer) {
+  RtlAccelerator acc(RtlOptions{});
+  eslam::sim::AxiMem& mem = acc.memory();
+  eslam::driver::Bus& bus = acc.bus();
+  eslam::driver::Accelerator& d = acc.device();
+  decerr_outside_memory(mem);
+  const GreyImage img = test_image(160, 120, 10);
+  prime(acc, img, 160);
+  const RawConfig extraction;  // for the runs that follow the extractor
+  const std::vector<Feature> extracted = eslam::extract_features(img, small_config());
+  std::mt19937 rng(77);
+  auto pick = [&](uint32_t lo, uint32_t hi) {
+    return std::uniform_int_distribution<uint32_t>(lo, hi)(rng);
+  };
+  // Each field is wild with probability 1/8, else plausible.
+  auto wild = [&] { return pick(0, 7) == 0; };
+  auto stride = [&] {
+    return wild() ? pick(0, 0xFFFF) : t::kDescriptorBytes + 8 * (pick(0, 1) ? 0 : pick(1, 4));
+  };
+  int compared = 0, compared_truncated = 0, compared_tiled = 0;
+  for (int i = 0; i < 40; ++i) {
+    RawMatchConfig c;
+    do {
+      c.follow = pick(0, 4) == 0;
+      c.map_stride = stride();
+      c.map_count = wild() ? pick(0, 0xFFFFFF) : pick(0, 3 * t::kMatchCacheSize);
+      switch (pick(0, 3)) {
+        case 0:  // anywhere about the map memory
+          c.map_base = RtlAccelerator::kMapBase - 4096 + 8 * pick(0, (kMapRegion + 8192) / 8);
+          break;
+        case 1:  // near its end: the map runs off it within a few tiles
+          c.map_base = RtlAccelerator::kMapBase + kMapRegion - 8 * pick(0, 12 * t::kMatchCacheSize);
+          break;
+        default:
+          c.map_base = RtlAccelerator::kMapBase + 8 * pick(0, 4096);
+      }
+      if (wild()) c.map_base += pick(1, 7);
+      c.query_count = wild() ? pick(0, 4095) : pick(0, 200);
+      c.query_stride = stride();
+      c.query_base =
+          RtlAccelerator::kQueryBase + (wild() ? pick(0, kQueryRegion + 4096) : 8 * pick(0, 64));
+      const uint32_t r_off = wild() ? pick(0, kMatchResultRegion) : 8 * pick(0, 128);
+      c.result_base = RtlAccelerator::kMatchResultBase + r_off;
+      const uint32_t room = kMatchResultRegion - r_off;  // the buffer stays in memory
+      const uint32_t queries = c.follow ? static_cast<uint32_t>(extracted.size()) : c.query_count;
+      if (wild()) {
+        c.result_size = pick(0, room);
+      } else {  // room for every record, or (1 in 4) for fewer
+        const uint32_t records = pick(0, 3) ? queries + pick(0, 64) : pick(0, queries);
+        c.result_size = std::min(room, t::kMatchRecordBytes * records) & ~7u;
+      }
+    } while (match_cost(c, extracted.size()) > 300'000);  // the run's time, not its outcome
+    SCOPED_TRACE("random matcher case " + std::to_string(i) + (c.follow ? ", following" : "") +
+                 ": map " + std::to_string(c.map_count) + " at +" +
+                 std::to_string(int64_t{c.map_base} - RtlAccelerator::kMapBase) + " stride " +
+                 std::to_string(c.map_stride) + ", queries " + std::to_string(c.query_count) +
+                 " stride " + std::to_string(c.query_stride) + ", result size " +
+                 std::to_string(c.result_size));
+    const Outcome<MatchResult> want =
+        expected_match(mem, c, c.follow ? descriptors(extracted) : std::vector<Descriptor>{});
+    const Snapshot before(mem);
+    const uint64_t write_errors = mem.stats().write_errors;
+    if (c.follow) write_raw(bus, extraction);
+    write_raw_match(bus, c);
+    bus.write32(t::kRegIrqStatus, t::kRegIrqStatusMask);
+    bus.write32(t::kRegMatchCtrl, t::kRegMatchCtrlStartMask);
+    eslam::driver::WaitBudget budget;
+    budget.cycles = 8'000'000;
+    d.wait_match_done(budget);  // throws on a hang
+    if (c.follow) d.wait_done(budget);
+    const uint32_t flags = bus.read32(t::kRegMatchErrorFlags);
+    EXPECT_EQ(flags, want.flags) << "raised " << joined(flag_names("MATCH_ERROR_FLAGS", flags))
+                                 << ", want "
+                                 << joined(flag_names("MATCH_ERROR_FLAGS", want.flags));
+    const std::string m = error_of([&] { d.match_result(); });
+    EXPECT_EQ(flags_explained(m), flag_names("MATCH_ERROR_FLAGS", flags)) << m;
+    if (c.follow) {
+      EXPECT_EQ(bus.read32(t::kRegErrorFlags), 0u);
+    }
+    const uint32_t count = bus.read32(t::kRegMatchCount);
+    EXPECT_EQ(count, want.records.size());
+    if (count == want.records.size()) {
+      const std::vector<MatchResult> got = matches_at(mem, c.result_base, count);
+      for (size_t k = 0; k < got.size(); ++k)
+        ASSERT_TRUE(got[k] == want.records[k]) << "match record " << k << " differs";
+    }
+    if ((want.flags & ~t::kRegMatchErrorFlagsResultTruncatedMask) == 0 && !want.records.empty()) {
+      ++compared;
+      if (want.flags != 0) ++compared_truncated;
+      if (c.map_count > uint32_t{t::kMatchCacheSize}) ++compared_tiled;
+    }
+    std::vector<Range> allowed = {{c.result_base, c.result_size}};
+    if (c.follow) {
+      allowed.push_back({extraction.scratch_base, extraction.scratch_size});
+      allowed.push_back({extraction.result_base, extraction.result_size});
+    }
+    EXPECT_EQ(first_change_outside(before, Snapshot(mem), allowed), "")
+        << "a write outside the match result buffer";
+    EXPECT_EQ(mem.stats().write_errors, write_errors) << "a write outside memory";
+  }
+  EXPECT_GT(compared, 10) << "too few random cases wrote records to compare";
+  EXPECT_GT(compared_truncated, 0) << "no random case compared the records of a truncated run";
+  EXPECT_GT(compared_tiled, 0) << "no random case compared a map of more than one tile";
 }
 
 }  // namespace
