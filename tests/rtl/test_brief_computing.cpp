@@ -4,13 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <deque>
-#include <random>
 
 #include "Veslam_brief_computing.h"
 #include "feature/descriptor.h"
 #include "feature/smooth.h"
 #include "io/image_io.h"
 #include "sim/sim_ctrl.h"
+#include "stream.h"
 #include "support/images.h"
 #include "support/tum_data.h"
 
@@ -22,48 +22,32 @@ void run(const eslam::GreyImage& s, int step, uint32_t seed, double p_valid, dou
     for (int x = 15; x < s.width - 15; x += step) centres.push_back({x, y});
   eslam::sim::SimCtrl<Veslam_brief_computing> sim;
   auto& top = sim.top();
-  std::mt19937 rng(seed);
-  std::bernoulli_distribution valid_coin(p_valid), ready_coin(p_ready);
   std::deque<eslam::Descriptor> expected;
-  size_t next = 0, checked = 0;
   int mismatches = 0;
-  bool have = false;
-  sim.on_sample([&] {
-    if (top.out_valid_o && top.out_ready_i) {
-      ASSERT_FALSE(expected.empty());
-      eslam::Descriptor got{};
-      for (int i = 0; i < 32; ++i) got[i] = static_cast<uint8_t>(top.raw_o[i / 4] >> (8 * (i % 4)));
-      if (got != expected.front() && ++mismatches <= 5)
-        ADD_FAILURE() << "window " << checked << " differs, seed " << seed;
-      expected.pop_front();
-      ++checked;
-    }
-    if (top.in_valid_i && top.in_ready_o) {
-      const auto [x, y] = centres[next];
-      expected.push_back(eslam::rsbrief_raw(s, x, y));
-      have = false;
-      ++next;
-    }
+  eslam::test::Stream stream(sim, {p_valid, p_ready, seed});
+  stream.feed(
+      centres.size(),
+      [&](size_t k) {
+        const auto [x, y] = centres[k];
+        for (int i = 0; i < 31 * 31; ++i) {
+          if (i % 4 == 0) top.win_i[i / 4] = 0;
+          top.win_i[i / 4] |= uint32_t{s.at(x + i % 31 - 15, y + i / 31 - 15)} << (8 * (i % 4));
+        }
+      },
+      [&](size_t k) {
+        const auto [x, y] = centres[k];
+        expected.push_back(eslam::rsbrief_raw(s, x, y));
+      });
+  stream.take([&](size_t k) {
+    ASSERT_FALSE(expected.empty());
+    eslam::Descriptor got{};
+    for (int i = 0; i < 32; ++i) got[i] = static_cast<uint8_t>(top.raw_o[i / 4] >> (8 * (i % 4)));
+    if (got != expected.front() && ++mismatches <= 5)
+      ADD_FAILURE() << "window " << k << " differs, seed " << seed;
+    expected.pop_front();
   });
-  // Idle handshakes through reset: every input starts random under
-  // ESLAM_RAND_RESET (sim/sim_ctrl.h), and no transfer happens in reset.
-  top.in_valid_i = 0;
-  top.out_ready_i = 0;
   sim.reset();
-  while (checked < centres.size()) {
-    if (!have && next < centres.size() && valid_coin(rng)) {
-      have = true;
-      const auto [x, y] = centres[next];
-      for (int i = 0; i < 31 * 31; ++i) {
-        if (i % 4 == 0) top.win_i[i / 4] = 0;
-        top.win_i[i / 4] |= uint32_t{s.at(x + i % 31 - 15, y + i / 31 - 15)} << (8 * (i % 4));
-      }
-    }
-    top.in_valid_i = have;
-    top.out_ready_i = ready_coin(rng);
-    sim.tick();
-    ASSERT_LT(sim.cycle(), 50 * centres.size() + 1000) << "hang, seed " << seed;
-  }
+  ASSERT_TRUE(stream.run(centres.size(), 50 * centres.size() + 1000));
   EXPECT_EQ(mismatches, 0);
 }
 

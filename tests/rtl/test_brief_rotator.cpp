@@ -8,6 +8,7 @@
 #include "Veslam_brief_rotator.h"
 #include "feature/descriptor.h"
 #include "sim/sim_ctrl.h"
+#include "stream.h"
 
 namespace {
 
@@ -35,65 +36,49 @@ struct Item {
 int run(uint32_t seed, double p_valid, double p_ready, int n) {
   eslam::sim::SimCtrl<Veslam_brief_rotator> sim;
   auto& top = sim.top();
-  std::mt19937 rng(seed);
-  std::bernoulli_distribution valid_coin(p_valid), ready_coin(p_ready);
   std::deque<Descriptor> expected;
-  int sent = 0, checked = 0;
-  bool have = false;
+  int checked = 0;
   Item cur{};
   bool prev_stalled = false;
   Descriptor prev_out{};
 
+  eslam::test::Stream stream(sim, {p_valid, p_ready, seed});
+  // Each item drawn as it goes on the bus, from the stream's generator.
+  std::mt19937& rng = stream.rng();
+  stream.feed(
+      n,
+      [&](size_t i) {
+        for (auto& b : cur.raw) b = static_cast<uint8_t>(rng());
+        cur.bin = (i < 32) ? static_cast<int>(i) : static_cast<int>(rng() % 32);
+        put_desc(top.in_desc_i, cur.raw);
+        top.in_bin_i = static_cast<uint8_t>(cur.bin);
+      },
+      [&](size_t) { expected.push_back(eslam::rotate_descriptor(cur.raw, cur.bin)); });
+  stream.take([&](size_t) {
+    EXPECT_FALSE(expected.empty()) << "unexpected output, seed " << seed;
+    if (!expected.empty()) {
+      EXPECT_EQ(get_desc(top.out_desc_o), expected.front())
+          << "record " << checked << ", seed " << seed;
+      expected.pop_front();
+      ++checked;
+    }
+  });
+  // The output holds while stalled.
   sim.on_sample([&] {
-    // Output side: check what is handed over on this edge.
     if (top.out_valid_o) {
       const Descriptor out = get_desc(top.out_desc_o);
       if (prev_stalled) {
         EXPECT_EQ(out, prev_out) << "output changed while stalled, seed " << seed;
-      }
-      if (top.out_ready_i) {
-        EXPECT_FALSE(expected.empty()) << "unexpected output, seed " << seed;
-        if (!expected.empty()) {
-          EXPECT_EQ(out, expected.front()) << "record " << checked << ", seed " << seed;
-          expected.pop_front();
-          ++checked;
-        }
       }
       prev_stalled = !top.out_ready_i;
       prev_out = out;
     } else {
       prev_stalled = false;
     }
-    // Input side: an accepted item leaves; a held item stays (valid never drops).
-    if (top.in_valid_i && top.in_ready_o) {
-      expected.push_back(eslam::rotate_descriptor(cur.raw, cur.bin));
-      have = false;
-      ++sent;
-    }
   });
-
-  // Idle handshakes through reset: every input starts random under
-  // ESLAM_RAND_RESET (sim/sim_ctrl.h), and no transfer happens in reset.
-  top.in_valid_i = 0;
-  top.out_ready_i = 0;
   sim.reset();
-  while (checked < n) {
-    // Drive the inputs for the next edge (after the previous one settled).
-    if (!have && sent < n && valid_coin(rng)) {
-      for (auto& b : cur.raw) b = static_cast<uint8_t>(rng());
-      cur.bin = (sent < 32) ? sent : static_cast<int>(rng() % 32);
-      have = true;
-    }
-    top.in_valid_i = have;
-    put_desc(top.in_desc_i, cur.raw);
-    top.in_bin_i = static_cast<uint8_t>(cur.bin);
-    top.out_ready_i = ready_coin(rng);
-    sim.tick();
-    if (sim.cycle() > 200u * static_cast<unsigned>(n) + 1000u) {
-      ADD_FAILURE() << "hang, seed " << seed;
-      break;
-    }
-  }
+  EXPECT_TRUE(
+      stream.run_until([&] { return checked >= n; }, 200u * static_cast<unsigned>(n) + 1001u));
   EXPECT_TRUE(expected.empty());
   return checked;
 }

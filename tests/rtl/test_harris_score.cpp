@@ -4,13 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <deque>
-#include <random>
 #include <vector>
 
 #include "Veslam_harris_score.h"
 #include "feature/harris.h"
 #include "io/image_io.h"
 #include "sim/sim_ctrl.h"
+#include "stream.h"
 #include "support/images.h"
 #include "support/tum_data.h"
 
@@ -26,60 +26,45 @@ struct Expect {
 void run(const eslam::GreyImage& img, uint32_t seed, double p_valid, double p_ready) {
   eslam::sim::SimCtrl<Veslam_harris_score> sim;
   auto& top = sim.top();
-  std::mt19937 rng(seed);
-  std::bernoulli_distribution valid_coin(p_valid), ready_coin(p_ready);
   std::vector<std::pair<int, int>> centres;
   for (int y = 4; y < img.height - 4; ++y)
     for (int x = 4; x < img.width - 4; ++x) centres.push_back({x, y});
   std::deque<Expect> expected;
-  size_t next = 0, checked = 0, compared = 0;
+  size_t compared = 0;
   int mismatches = 0;
-  bool have = false;
-  sim.on_sample([&] {
-    if (top.out_valid_o && top.out_ready_i) {
-      ASSERT_FALSE(expected.empty());
-      const Expect e = expected.front();
-      expected.pop_front();
-      ++checked;
-      EXPECT_EQ(top.full_o != 0, e.full) << "at (" << e.x << ", " << e.y << ")";
-      if (e.full) {
-        ++compared;
-        const int32_t got = static_cast<int32_t>(top.score_o);
-        if (got != e.score && ++mismatches <= 5)
-          ADD_FAILURE() << "(" << e.x << ", " << e.y << "): rtl " << got << ", model " << e.score
-                        << ", seed " << seed;
-      }
-    }
-    if (top.in_valid_i && top.in_ready_o) {
-      const auto [x, y] = centres[next];
-      const bool full = x - 4 >= 6;  // 7th window of the row or later
-      expected.push_back({x, y, full, full ? eslam::harris_score(img, x, y) : 0});
-      have = false;
-      ++next;
+  eslam::test::Stream stream(sim, {p_valid, p_ready, seed});
+  stream.feed(
+      centres.size(),
+      [&](size_t i) {
+        const auto [x, y] = centres[i];
+        for (int w = 0; w < 21; ++w) top.win_i[w] = 0;
+        for (int dy = -4; dy <= 4; ++dy)
+          for (int dx = -4; dx <= 4; ++dx) {
+            const int k = (dy + 4) * 9 + dx + 4;
+            top.win_i[k / 4] |= uint32_t{img.at(x + dx, y + dy)} << (8 * (k % 4));
+          }
+        top.in_row_start_i = (x == 4);
+      },
+      [&](size_t i) {
+        const auto [x, y] = centres[i];
+        const bool full = x - 4 >= 6;  // 7th window of the row or later
+        expected.push_back({x, y, full, full ? eslam::harris_score(img, x, y) : 0});
+      });
+  stream.take([&](size_t) {
+    ASSERT_FALSE(expected.empty());
+    const Expect e = expected.front();
+    expected.pop_front();
+    EXPECT_EQ(top.full_o != 0, e.full) << "at (" << e.x << ", " << e.y << ")";
+    if (e.full) {
+      ++compared;
+      const int32_t got = static_cast<int32_t>(top.score_o);
+      if (got != e.score && ++mismatches <= 5)
+        ADD_FAILURE() << "(" << e.x << ", " << e.y << "): rtl " << got << ", model " << e.score
+                      << ", seed " << seed;
     }
   });
-  // Idle handshakes through reset: every input starts random under
-  // ESLAM_RAND_RESET (sim/sim_ctrl.h), and no transfer happens in reset.
-  top.in_valid_i = 0;
-  top.out_ready_i = 0;
   sim.reset();
-  while (checked < centres.size()) {
-    if (!have && next < centres.size() && valid_coin(rng)) have = true;
-    top.in_valid_i = have;
-    if (have) {
-      const auto [x, y] = centres[next];
-      for (int w = 0; w < 21; ++w) top.win_i[w] = 0;
-      for (int dy = -4; dy <= 4; ++dy)
-        for (int dx = -4; dx <= 4; ++dx) {
-          const int i = (dy + 4) * 9 + dx + 4;
-          top.win_i[i / 4] |= uint32_t{img.at(x + dx, y + dy)} << (8 * (i % 4));
-        }
-      top.in_row_start_i = (x == 4);
-    }
-    top.out_ready_i = ready_coin(rng);
-    sim.tick();
-    ASSERT_LT(sim.cycle(), 50 * centres.size() + 1000) << "hang, seed " << seed;
-  }
+  ASSERT_TRUE(stream.run(centres.size(), 50 * centres.size() + 1000));
   EXPECT_EQ(mismatches, 0);
   EXPECT_GT(compared, centres.size() / 2);
 }

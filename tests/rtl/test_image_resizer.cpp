@@ -3,12 +3,12 @@
 // images of many sizes, several frames in a row, under random stalls.
 #include <gtest/gtest.h>
 
-#include <random>
 #include <vector>
 
 #include "Veslam_image_resizer.h"
 #include "feature/pyramid.h"
 #include "sim/sim_ctrl.h"
+#include "stream.h"
 #include "support/images.h"
 
 namespace {
@@ -29,48 +29,30 @@ void run_frame(eslam::sim::SimCtrl<Veslam_image_resizer>& sim, const eslam::Grey
                uint32_t seed, double p_valid, double p_ready) {
   auto& top = sim.top();
   const eslam::GreyImage want = eslam::downscale_level(img);
-  std::mt19937 rng(seed);
-  std::bernoulli_distribution valid_coin(p_valid), ready_coin(p_ready);
+  eslam::test::Stream stream(sim, {p_valid, p_ready, seed});
   top.width_i = static_cast<uint16_t>(img.width);
   top.height_i = static_cast<uint16_t>(img.height);
-  top.in_valid_i = 0;
   top.start_i = 1;
   sim.tick();
   top.start_i = 0;
-  size_t next = 0, got = 0;
   int mismatches = 0;
-  bool have = false;
-  const uint64_t limit = sim.cycle() + 20 * img.pixels.size() + 100;
-  while (next < img.pixels.size() || top.out_valid_o) {
-    if (!have && next < img.pixels.size() && valid_coin(rng)) have = true;
-    top.in_valid_i = have;
-    if (have) top.in_data_i = img.pixels[next];
-    top.out_ready_i = ready_coin(rng);
-    top.eval();
-    if (top.out_valid_o && top.out_ready_i) {
-      if (got >= want.pixels.size()) {
-        ADD_FAILURE() << "extra output pixel, seed " << seed;
-        return;
-      }
-      if (top.out_data_o != want.pixels[got] && ++mismatches <= 5)
-        ADD_FAILURE() << img.width << "x" << img.height << ": output " << got << " is "
-                      << int(top.out_data_o) << ", want " << int(want.pixels[got]);
-      ++got;
-    }
-    if (top.in_valid_i && top.in_ready_o) {
-      have = false;
-      ++next;
-    }
-    sim.tick();
-    ASSERT_LT(sim.cycle(), limit) << "hang, seed " << seed;
-  }
-  EXPECT_EQ(got, want.pixels.size()) << img.width << "x" << img.height;
+  stream.feed(img.pixels.size(), [&](size_t i) { top.in_data_i = img.pixels[i]; });
+  stream.take([&](size_t k) {
+    ASSERT_LT(k, want.pixels.size()) << "extra output pixel, seed " << seed;
+    if (top.out_data_o != want.pixels[k] && ++mismatches <= 5)
+      ADD_FAILURE() << img.width << "x" << img.height << ": output " << k << " is "
+                    << int(top.out_data_o) << ", want " << int(want.pixels[k]);
+  });
+  ASSERT_TRUE(
+      stream.run_until([&] { return stream.sent() == img.pixels.size() && !top.out_valid_o; },
+                       sim.cycle() + 20 * img.pixels.size() + 100));
+  EXPECT_EQ(stream.taken(), want.pixels.size()) << img.width << "x" << img.height;
   EXPECT_EQ(mismatches, 0);
 }
 
 TEST(ImageResizerRtl, LevelsOfManySizesUnderStalls) {
   eslam::sim::SimCtrl<Veslam_image_resizer> sim;
-  sim.reset();
+  eslam::test::reset_idle(sim);
   uint32_t seed = 1;
   for (auto [w, h] : std::vector<std::pair<int, int>>{
            {64, 64}, {53, 53}, {37, 41}, {97, 65}, {640, 12}, {1280, 7}, {66, 36}, {71, 71}}) {

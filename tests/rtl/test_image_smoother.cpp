@@ -12,6 +12,7 @@
 #include "feature/smooth.h"
 #include "io/image_io.h"
 #include "sim/sim_ctrl.h"
+#include "stream.h"
 #include "support/tum_data.h"
 
 namespace {
@@ -27,43 +28,25 @@ int golden(const Window& w) {
 void run(const std::vector<Window>& windows, uint32_t seed, double p_valid, double p_ready) {
   eslam::sim::SimCtrl<Veslam_image_smoother> sim;
   auto& top = sim.top();
-  std::mt19937 rng(seed);
-  std::bernoulli_distribution valid_coin(p_valid), ready_coin(p_ready);
   std::deque<int> expected;
-  size_t next = 0, checked = 0;
   int mismatches = 0;
-  bool have = false;
-  sim.on_sample([&] {
-    if (top.out_valid_o && top.out_ready_i) {
-      ASSERT_FALSE(expected.empty());
-      if (top.pixel_o != expected.front() && ++mismatches <= 5)
-        ADD_FAILURE() << "window " << checked << ": rtl " << int(top.pixel_o) << ", model "
-                      << expected.front() << ", seed " << seed;
-      expected.pop_front();
-      ++checked;
-    }
-    if (top.in_valid_i && top.in_ready_o) {
-      expected.push_back(golden(windows[next]));
-      have = false;
-      ++next;
-    }
+  eslam::test::Stream stream(sim, {p_valid, p_ready, seed});
+  stream.feed(
+      windows.size(),
+      [&](size_t i) {
+        for (int word = 0; word < 13; ++word) top.win_i[word] = 0;
+        for (int k = 0; k < 49; ++k) top.win_i[k / 4] |= uint32_t{windows[i][k]} << (8 * (k % 4));
+      },
+      [&](size_t i) { expected.push_back(golden(windows[i])); });
+  stream.take([&](size_t k) {
+    ASSERT_FALSE(expected.empty());
+    if (top.pixel_o != expected.front() && ++mismatches <= 5)
+      ADD_FAILURE() << "window " << k << ": rtl " << int(top.pixel_o) << ", model "
+                    << expected.front() << ", seed " << seed;
+    expected.pop_front();
   });
-  // Idle handshakes through reset: every input starts random under
-  // ESLAM_RAND_RESET (sim/sim_ctrl.h), and no transfer happens in reset.
-  top.in_valid_i = 0;
-  top.out_ready_i = 0;
   sim.reset();
-  while (checked < windows.size()) {
-    if (!have && next < windows.size() && valid_coin(rng)) have = true;
-    top.in_valid_i = have;
-    if (have) {
-      for (int word = 0; word < 13; ++word) top.win_i[word] = 0;
-      for (int i = 0; i < 49; ++i) top.win_i[i / 4] |= uint32_t{windows[next][i]} << (8 * (i % 4));
-    }
-    top.out_ready_i = ready_coin(rng);
-    sim.tick();
-    ASSERT_LT(sim.cycle(), 50 * windows.size() + 1000) << "hang, seed " << seed;
-  }
+  ASSERT_TRUE(stream.run(windows.size(), 50 * windows.size() + 1000));
   EXPECT_EQ(mismatches, 0);
 }
 

@@ -10,6 +10,7 @@
 #include "Veslam_nms.h"
 #include "feature/nms.h"
 #include "sim/sim_ctrl.h"
+#include "stream.h"
 
 namespace {
 
@@ -58,52 +59,36 @@ void run(const Map& m, uint32_t seed, double p_valid, double p_ready) {
 
   eslam::sim::SimCtrl<Veslam_nms> sim;
   auto& top = sim.top();
-  std::mt19937 rng(seed);
-  std::bernoulli_distribution valid_coin(p_valid), ready_coin(p_ready);
   std::deque<std::pair<int, int>> expected;
-  size_t next = 0, checked = 0, kept = 0;
+  size_t kept = 0;
   int mismatches = 0;
-  bool have = false;
-  sim.on_sample([&] {
-    if (top.out_valid_o && top.out_ready_i) {
-      ASSERT_FALSE(expected.empty());
-      const auto [x, y] = expected.front();
-      expected.pop_front();
-      ++checked;
-      const bool want = survivors.count({x, y}) != 0;
-      kept += want;
-      const bool ok = (top.survive_o != 0) == want && top.x_o == x && top.y_o == y &&
-                      static_cast<int32_t>(top.score_o) == m.at(x, y).score &&
-                      (top.strong_o != 0) == m.at(x, y).strong;
-      if (!ok && ++mismatches <= 5)
-        ADD_FAILURE() << "(" << x << ", " << y << "): rtl survive " << int(top.survive_o)
-                      << ", model " << want << ", seed " << seed;
-    }
-    if (top.in_valid_i && top.in_ready_o) {
-      expected.push_back(centres[next]);
-      have = false;
-      ++next;
-    }
+  eslam::test::Stream stream(sim, {p_valid, p_ready, seed});
+  stream.feed(
+      centres.size(),
+      [&](size_t i) {
+        const auto [x, y] = centres[i];
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx)
+            set_element(top.win_i, (dy + 1) * 3 + dx + 1, m.at(x + dx, y + dy));
+        top.x_i = static_cast<uint16_t>(x);
+        top.y_i = static_cast<uint16_t>(y);
+      },
+      [&](size_t i) { expected.push_back(centres[i]); });
+  stream.take([&](size_t) {
+    ASSERT_FALSE(expected.empty());
+    const auto [x, y] = expected.front();
+    expected.pop_front();
+    const bool want = survivors.count({x, y}) != 0;
+    kept += want;
+    const bool ok = (top.survive_o != 0) == want && top.x_o == x && top.y_o == y &&
+                    static_cast<int32_t>(top.score_o) == m.at(x, y).score &&
+                    (top.strong_o != 0) == m.at(x, y).strong;
+    if (!ok && ++mismatches <= 5)
+      ADD_FAILURE() << "(" << x << ", " << y << "): rtl survive " << int(top.survive_o)
+                    << ", model " << want << ", seed " << seed;
   });
-  // Idle handshakes through reset: every input starts random under
-  // ESLAM_RAND_RESET (sim/sim_ctrl.h), and no transfer happens in reset.
-  top.in_valid_i = 0;
-  top.out_ready_i = 0;
   sim.reset();
-  while (checked < centres.size()) {
-    if (!have && next < centres.size() && valid_coin(rng)) have = true;
-    top.in_valid_i = have;
-    if (have) {
-      const auto [x, y] = centres[next];
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) set_element(top.win_i, (dy + 1) * 3 + dx + 1, m.at(x + dx, y + dy));
-      top.x_i = static_cast<uint16_t>(x);
-      top.y_i = static_cast<uint16_t>(y);
-    }
-    top.out_ready_i = ready_coin(rng);
-    sim.tick();
-    ASSERT_LT(sim.cycle(), 50 * centres.size() + 1000) << "hang, seed " << seed;
-  }
+  ASSERT_TRUE(stream.run(centres.size(), 50 * centres.size() + 1000));
   EXPECT_EQ(mismatches, 0);
   EXPECT_GT(kept, 0u);
 }

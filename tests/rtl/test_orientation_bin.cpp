@@ -13,6 +13,7 @@
 #include "feature/smooth.h"
 #include "io/image_io.h"
 #include "sim/sim_ctrl.h"
+#include "stream.h"
 #include "support/tum_data.h"
 
 namespace {
@@ -24,44 +25,25 @@ constexpr int64_t kMax = (int64_t{1} << 21) - 1;
 void run(const std::vector<Moments>& in, uint32_t seed, double p_valid, double p_ready) {
   eslam::sim::SimCtrl<Veslam_orientation_bin> sim;
   auto& top = sim.top();
-  std::mt19937 rng(seed);
-  std::bernoulli_distribution valid_coin(p_valid), ready_coin(p_ready);
   std::deque<int> expected;
-  size_t next = 0, checked = 0;
   int mismatches = 0;
-  bool have = false;
-  sim.on_sample([&] {
-    if (top.out_valid_o && top.out_ready_i) {
-      ASSERT_FALSE(expected.empty());
-      if (top.bin_o != expected.front() && ++mismatches <= 5)
-        ADD_FAILURE() << "pair " << checked << " (" << in[checked].m10 << ", " << in[checked].m01
-                      << "): rtl " << int(top.bin_o) << ", model " << expected.front()
-                      << ", seed " << seed;
-      expected.pop_front();
-      ++checked;
-    }
-    if (top.in_valid_i && top.in_ready_o) {
-      expected.push_back(eslam::rsbrief_orientation_bin(in[next]));
-      have = false;
-      ++next;
-    }
+  eslam::test::Stream stream(sim, {p_valid, p_ready, seed});
+  stream.feed(
+      in.size(),
+      [&](size_t i) {
+        top.m10_i = static_cast<uint32_t>(in[i].m10) & 0x3FFFFF;
+        top.m01_i = static_cast<uint32_t>(in[i].m01) & 0x3FFFFF;
+      },
+      [&](size_t i) { expected.push_back(eslam::rsbrief_orientation_bin(in[i])); });
+  stream.take([&](size_t k) {
+    ASSERT_FALSE(expected.empty());
+    if (top.bin_o != expected.front() && ++mismatches <= 5)
+      ADD_FAILURE() << "pair " << k << " (" << in[k].m10 << ", " << in[k].m01 << "): rtl "
+                    << int(top.bin_o) << ", model " << expected.front() << ", seed " << seed;
+    expected.pop_front();
   });
-  // Idle handshakes through reset: every input starts random under
-  // ESLAM_RAND_RESET (sim/sim_ctrl.h), and no transfer happens in reset.
-  top.in_valid_i = 0;
-  top.out_ready_i = 0;
   sim.reset();
-  while (checked < in.size()) {
-    if (!have && next < in.size() && valid_coin(rng)) have = true;
-    top.in_valid_i = have;
-    if (have) {
-      top.m10_i = static_cast<uint32_t>(in[next].m10) & 0x3FFFFF;
-      top.m01_i = static_cast<uint32_t>(in[next].m01) & 0x3FFFFF;
-    }
-    top.out_ready_i = ready_coin(rng);
-    sim.tick();
-    ASSERT_LT(sim.cycle(), 50 * in.size() + 1000) << "hang, seed " << seed;
-  }
+  ASSERT_TRUE(stream.run(in.size(), 50 * in.size() + 1000));
   EXPECT_EQ(mismatches, 0);
 }
 

@@ -12,6 +12,7 @@
 #include "feature/smooth.h"
 #include "io/image_io.h"
 #include "sim/sim_ctrl.h"
+#include "stream.h"
 #include "support/images.h"
 #include "support/tum_data.h"
 
@@ -26,69 +27,55 @@ struct Expect {
 void run(const eslam::GreyImage& s, uint32_t seed, double p_valid, double p_ready) {
   eslam::sim::SimCtrl<Veslam_orientation_moments> sim;
   auto& top = sim.top();
-  std::mt19937 rng(seed);
-  std::bernoulli_distribution valid_coin(p_valid), ready_coin(p_ready);
   std::deque<Expect> expected;
-  int col = 0, yrow = 30;  // next window: newest column col of rows yrow-30..yrow
-  size_t checked = 0, compared = 0;
+  size_t compared = 0;
+  // Window i: newest column col of rows yrow-30..yrow.
   const size_t total = static_cast<size_t>(s.width) * (s.height - 30);
+  const auto col = [&](size_t i) { return static_cast<int>(i % s.width); };
+  const auto yrow = [&](size_t i) { return 30 + static_cast<int>(i / s.width); };
   int mismatches = 0;
-  bool have = false;
-  sim.on_sample([&] {
-    if (top.out_valid_o && top.out_ready_i) {
-      ASSERT_FALSE(expected.empty());
-      const Expect e = expected.front();
-      expected.pop_front();
-      ++checked;
-      EXPECT_EQ(top.full_o != 0, e.full);
-      if (e.full) {
-        ++compared;
-        const int64_t m10 = static_cast<int32_t>(top.m10_o << 10) >> 10;  // sign-extend 22 bits
-        const int64_t m01 = static_cast<int32_t>(top.m01_o << 10) >> 10;
-        const bool ok = m10 == e.m.m10 && m01 == e.m.m01 && top.x_o == e.x && top.y_o == e.y;
-        if (!ok && ++mismatches <= 5)
-          ADD_FAILURE() << "(" << e.x << ", " << e.y << "): rtl (" << m10 << ", " << m01
-                        << ") at (" << top.x_o << ", " << top.y_o << "), model (" << e.m.m10
-                        << ", " << e.m.m01 << "), seed " << seed;
-      }
-    }
-    if (top.in_valid_i && top.in_ready_o) {
-      const int x = col - 15, y = yrow - 15;
-      const bool full = col >= 30;
-      expected.push_back({x, y, full, full ? eslam::centroid_moments(s, x, y) : eslam::Moments{}});
-      have = false;
-      if (++col == s.width) {
-        col = 0;
-        ++yrow;
-      }
+  eslam::test::Stream stream(sim, {p_valid, p_ready, seed});
+  std::mt19937& rng = stream.rng();  // the garbage columns, drawn as a window goes out
+  stream.feed(
+      total,
+      [&](size_t i) {
+        for (int r = 0; r < 31; ++r)
+          for (int c = 0; c < 31; ++c) {
+            const int sx = col(i) - 30 + c, sy = yrow(i) - 30 + r;
+            const uint8_t v = sx >= 0 ? s.at(sx, sy) : static_cast<uint8_t>(rng());  // garbage
+            const int k = r * 31 + c;
+            if (k % 4 == 0) top.win_i[k / 4] = 0;
+            top.win_i[k / 4] |= uint32_t{v} << (8 * (k % 4));
+          }
+        top.row_start_i = col(i) == 0;
+        top.full_i = col(i) >= 30;
+        top.col_i = static_cast<uint16_t>(col(i));
+        top.y_i = static_cast<uint16_t>(yrow(i) - 15);
+      },
+      [&](size_t i) {
+        const int x = col(i) - 15, y = yrow(i) - 15;
+        const bool full = col(i) >= 30;
+        expected.push_back(
+            {x, y, full, full ? eslam::centroid_moments(s, x, y) : eslam::Moments{}});
+      });
+  stream.take([&](size_t) {
+    ASSERT_FALSE(expected.empty());
+    const Expect e = expected.front();
+    expected.pop_front();
+    EXPECT_EQ(top.full_o != 0, e.full);
+    if (e.full) {
+      ++compared;
+      const int64_t m10 = static_cast<int32_t>(top.m10_o << 10) >> 10;  // sign-extend 22 bits
+      const int64_t m01 = static_cast<int32_t>(top.m01_o << 10) >> 10;
+      const bool ok = m10 == e.m.m10 && m01 == e.m.m01 && top.x_o == e.x && top.y_o == e.y;
+      if (!ok && ++mismatches <= 5)
+        ADD_FAILURE() << "(" << e.x << ", " << e.y << "): rtl (" << m10 << ", " << m01 << ") at ("
+                      << top.x_o << ", " << top.y_o << "), model (" << e.m.m10 << ", " << e.m.m01
+                      << "), seed " << seed;
     }
   });
-  // Idle handshakes through reset: every input starts random under
-  // ESLAM_RAND_RESET (sim/sim_ctrl.h), and no transfer happens in reset.
-  top.in_valid_i = 0;
-  top.out_ready_i = 0;
   sim.reset();
-  while (checked < total) {
-    if (!have && yrow < s.height && valid_coin(rng)) {
-      have = true;
-      for (int r = 0; r < 31; ++r)
-        for (int c = 0; c < 31; ++c) {
-          const int sx = col - 30 + c, sy = yrow - 30 + r;
-          const uint8_t v = sx >= 0 ? s.at(sx, sy) : static_cast<uint8_t>(rng());  // garbage
-          const int i = r * 31 + c;
-          if (i % 4 == 0) top.win_i[i / 4] = 0;
-          top.win_i[i / 4] |= uint32_t{v} << (8 * (i % 4));
-        }
-      top.row_start_i = col == 0;
-      top.full_i = col >= 30;
-      top.col_i = static_cast<uint16_t>(col);
-      top.y_i = static_cast<uint16_t>(yrow - 15);
-    }
-    top.in_valid_i = have;
-    top.out_ready_i = ready_coin(rng);
-    sim.tick();
-    ASSERT_LT(sim.cycle(), 50 * total + 1000) << "hang, seed " << seed;
-  }
+  ASSERT_TRUE(stream.run(total, 50 * total + 1000));
   EXPECT_EQ(mismatches, 0);
   EXPECT_GT(compared, 0u);
 }

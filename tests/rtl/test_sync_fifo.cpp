@@ -4,46 +4,42 @@
 // against a std::deque reference.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <deque>
-#include <random>
 
 #include "Veslam_sync_fifo.h"
 #include "sim/sim_ctrl.h"
+#include "stream.h"
 
 namespace {
 
 void run(uint32_t seed, double p_push, double p_pop, int words) {
   eslam::sim::SimCtrl<Veslam_sync_fifo> sim;
   auto& top = sim.top();
-  std::mt19937 rng(seed);
-  std::bernoulli_distribution push_coin(p_push), pop_coin(p_pop);
   std::deque<uint16_t> model;
-  int pushed = 0, popped = 0, max_held = 0;
+  int max_held = 0;
   top.clear_i = 0;
-  sim.reset();
-  while (popped < words) {
-    top.push_valid_i = pushed < words && push_coin(rng);
-    top.push_data_i = static_cast<uint16_t>(pushed * 7 + 3);
-    top.pop_ready_i = pop_coin(rng);
-    top.eval();
-    if (top.pop_valid_o && top.pop_ready_i) {
-      ASSERT_FALSE(model.empty()) << "pop from an empty FIFO, seed " << seed;
-      ASSERT_EQ(top.pop_data_o, model.front()) << "word " << popped << ", seed " << seed;
-      model.pop_front();
-      ++popped;
-    }
-    if (top.push_valid_i && top.push_ready_o) {
-      model.push_back(static_cast<uint16_t>(pushed * 7 + 3));
-      ++pushed;
-    }
+  // push_valid a fresh coin every cycle: it may drop unaccepted, which a FIFO allows.
+  eslam::test::Stream stream(sim,
+                             {top.push_valid_i, top.push_ready_o, top.pop_valid_o, top.pop_ready_i},
+                             {p_push, p_pop, seed, false});
+  stream.feed(
+      words, [&](size_t i) { top.push_data_i = static_cast<uint16_t>(i * 7 + 3); },
+      [&](size_t i) { model.push_back(static_cast<uint16_t>(i * 7 + 3)); });
+  stream.take([&](size_t k) {
+    ASSERT_FALSE(model.empty()) << "pop from an empty FIFO, seed " << seed;
+    ASSERT_EQ(top.pop_data_o, model.front()) << "word " << k << ", seed " << seed;
+    model.pop_front();
+  });
+  sim.on_sample([&] {
     max_held = std::max(max_held, static_cast<int>(model.size()));
     // The FIFO refuses a push only when it holds Depth words in its memory.
     if (top.push_valid_i && !top.push_ready_o) {
       ASSERT_GE(model.size(), 16u) << "seed " << seed;
     }
-    sim.tick();
-    ASSERT_LT(sim.cycle(), 100u * words + 100) << "hang, seed " << seed;
-  }
+  });
+  sim.reset();
+  ASSERT_TRUE(stream.run(words, 100u * words + 100));
   EXPECT_TRUE(model.empty());
   if (p_pop < p_push) {
     EXPECT_GE(max_held, 16) << "never filled, seed " << seed;

@@ -4,10 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <deque>
-#include <random>
 
 #include "Veslam_window_buffer.h"
 #include "sim/sim_ctrl.h"
+#include "stream.h"
 #include "support/images.h"
 
 namespace {
@@ -21,81 +21,55 @@ struct Centre {
 void run_frames(eslam::sim::SimCtrl<Veslam_window_buffer>& sim, const eslam::GreyImage& img,
                 uint32_t seed, double p_valid, double p_ready) {
   auto& top = sim.top();
-  std::mt19937 rng(seed);
-  std::bernoulli_distribution valid_coin(p_valid), ready_coin(p_ready);
   std::deque<Centre> expected;
   for (int y = kR; y < img.height - kR; ++y)
     for (int x = kR; x < img.width - kR; ++x) expected.push_back({x, y});
   const size_t total = expected.size();
-  size_t next = 0, checked = 0;
   int mismatches = 0;
 
+  eslam::test::Stream stream(sim, {p_valid, p_ready, seed});
   top.width_i = static_cast<uint16_t>(img.width);
   top.start_i = 1;
-  top.in_valid_i = 0;
-  top.out_ready_i = 0;
   sim.tick();
   top.start_i = 0;
 
-  bool have = false;
-  auto sample = [&] {
-    if (top.out_valid_o && top.out_ready_i) {
-      ASSERT_FALSE(expected.empty()) << "extra window";
-      const Centre c = expected.front();
-      expected.pop_front();
-      ++checked;
-      bool ok = top.x_o == c.x && top.y_o == c.y && (top.row_start_o != 0) == (c.x == kR) &&
-                top.col_o == c.x + kR && top.full_o;
-      for (int dy = -kR; dy <= kR && ok; ++dy)
-        for (int dx = -kR; dx <= kR && ok; ++dx) {
-          const int i = (dy + kR) * kSize + dx + kR;
-          const uint8_t got = static_cast<uint8_t>(top.win_o[i / 4] >> (8 * (i % 4)));
-          ok = got == img.at(c.x + dx, c.y + dy);
-        }
-      if (!ok && ++mismatches <= 5)
-        ADD_FAILURE() << "window for (" << c.x << ", " << c.y << ") wrong: got centre ("
-                      << top.x_o << ", " << top.y_o << "), seed " << seed;
-    }
-    if (top.in_valid_i && top.in_ready_o) {
-      have = false;
-      ++next;
-    }
-  };
+  stream.feed(img.pixels.size(), [&](size_t i) { top.in_data_i = img.pixels[i]; });
+  stream.take([&](size_t) {
+    ASSERT_FALSE(expected.empty()) << "extra window";
+    const Centre c = expected.front();
+    expected.pop_front();
+    bool ok = top.x_o == c.x && top.y_o == c.y && (top.row_start_o != 0) == (c.x == kR) &&
+              top.col_o == c.x + kR && top.full_o;
+    for (int dy = -kR; dy <= kR && ok; ++dy)
+      for (int dx = -kR; dx <= kR && ok; ++dx) {
+        const int i = (dy + kR) * kSize + dx + kR;
+        const uint8_t got = static_cast<uint8_t>(top.win_o[i / 4] >> (8 * (i % 4)));
+        ok = got == img.at(c.x + dx, c.y + dy);
+      }
+    if (!ok && ++mismatches <= 5)
+      ADD_FAILURE() << "window for (" << c.x << ", " << c.y << ") wrong: got centre (" << top.x_o
+                    << ", " << top.y_o << "), seed " << seed;
+  });
   const uint64_t limit = sim.cycle() + 50 * static_cast<uint64_t>(img.width) * img.height + 1000;
-  while (checked < total) {
-    if (!have && next < img.pixels.size() && valid_coin(rng)) have = true;
-    top.in_valid_i = have;
-    if (have) top.in_data_i = img.pixels[next];
-    top.out_ready_i = ready_coin(rng);
-    top.eval();
-    sample();
-    sim.tick();
-    ASSERT_LT(sim.cycle(), limit) << "hang, seed " << seed;
-  }
+  ASSERT_TRUE(stream.run(total, limit));
   // Drain the rest of the frame (pixels of the last rows make no windows).
-  top.out_ready_i = 1;
-  while (next < img.pixels.size()) {
-    top.in_valid_i = 1;
-    top.in_data_i = img.pixels[next];
-    top.eval();
-    sample();
-    sim.tick();
-  }
+  stream.set_rates(1.0, 1.0);
+  ASSERT_TRUE(stream.run_until([&] { return stream.sent() == img.pixels.size(); }, limit));
   top.in_valid_i = 0;
   for (int i = 0; i < 4; ++i) sim.tick();
   EXPECT_EQ(mismatches, 0);
-  EXPECT_EQ(checked, total);
+  EXPECT_EQ(stream.taken(), total);
 }
 
 TEST(WindowBufferRtl, FullRate) {
   eslam::sim::SimCtrl<Veslam_window_buffer> sim;
-  sim.reset();
+  eslam::test::reset_idle(sim);
   run_frames(sim, eslam::test::noise_image(64, 20, 1), 1, 1.0, 1.0);
 }
 
 TEST(WindowBufferRtl, StallsAndSeveralFramesOfDifferentWidths) {
   eslam::sim::SimCtrl<Veslam_window_buffer> sim;
-  sim.reset();
+  eslam::test::reset_idle(sim);
   uint32_t seed = 2;
   for (int w : {37, 64, 101, 1280}) {
     run_frames(sim, eslam::test::noise_image(w, w == 1280 ? 12 : 23, seed), seed, 0.7, 0.6);
