@@ -1,4 +1,4 @@
-// eslam run: the whole SLAM on a TUM RGB-D sequence (paper Fig. 2 and 9):
+// eslam run: the whole SLAM on a TUM RGB-D sequence (paper Fig. 1 and 7):
 // FE and FM through a front end, PE, PO and, on key frames, MU on the host.
 #include <cstdio>
 #include <fstream>

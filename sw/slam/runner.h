@@ -1,5 +1,5 @@
 // The runner: feeds frames through FE -> FM -> PE -> PO (-> MU on key frames)
-// and times every stage. With `pipeline` it follows the paper's Fig. 9: while
+// and times every stage. With `pipeline` it follows the paper's Fig. 7: while
 // this thread does PE and PO of frame k (then loads frame k + 2), a second
 // thread runs FE and FM of frame k + 1 against the map as it is (the prior of
 // Tracker::speculative_fm_prediction). If frame k turns out a key frame, FM of

@@ -7,7 +7,7 @@
 //     the motion model over the poses of frames < k when frame k is a normal
 //     frame (so FM(k + 1) can start before PE/PO of frame k end), and over the
 //     poses of frames <= k when frame k is a key frame (FM waits for MU, as in
-//     the paper's Fig. 9);
+//     the paper's Fig. 7);
 //   * the map changes in update_map() only (MU: new points, culling, then
 //     local bundle adjustment of the last key frames and their points), and
 //     between frames;
