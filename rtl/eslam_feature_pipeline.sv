@@ -18,11 +18,19 @@
 //             deep enough for the worst case (survivors have no survivor among
 //             their 8 neighbours: at most a quarter of 16 rows), so the FIFO
 //             can never stall the stream that empties it.
-//             frame_done_o rises when every window of the frame has passed
-//             and the record pipeline is empty; start_i (one cycle, idle)
+//             frame_done_o rises when the frame has drained: every key has
+//             left the NMS ((W-10) x (H-10) Score Cache windows), every
+//             descriptor window has passed (W-8 per row of the rows 30 ..
+//             H-9 of the sub-image, none for H <= 38) and the record
+//             pipeline is empty. Nothing of the frame is left inside, so
+//             start_i (one cycle, idle) may come in the same cycle; it
 //             begins a frame with width_i x height_i (37..1280 x 37..1024).
 // Latency:    about 19 rows of the level plus ~20 cycles, from a pixel to the
 //             record of the feature 19 rows and columns above-left of it.
+//             frame_done_o, with no stall: high 14 cycles after the cycle of
+//             the last pixel's handshake for H >= 39 (the last descriptor
+//             window; up to 17 while the last row's records leave), 12 for
+//             H = 37, 38 (the last NMS result).
 // Throughput: one pixel per cycle.
 // Stalls:     out_ready_i low holds the record pipeline; the merge then holds
 //             the descriptor windows, which hold the pixel stream (in_ready_o).
@@ -319,20 +327,31 @@ module eslam_feature_pipeline #(
 
   // ------------------------------------------------------------ frame end
   // Descriptor windows in a frame: every column of the rows 30 .. sub_h - 1.
-  logic [2*CoordW-1:0] windows_left_q, pixels_left_q;
+  // NMS results in a frame: one per Score Cache window, centres 1 .. sub_w - 2
+  // x 1 .. sub_h - 2; the last one leaves with the last key, so the Image
+  // Cache, the detect pipeline, the Score Cache and the NMS are then empty.
+  // For sub_h > 30 the last descriptor window comes later still (its path is
+  // longer, and it is never ahead of the keys); for sub_h <= 30 there is none,
+  // and only this count keeps frame_done_o low while keys are in flight.
+  logic [2*CoordW-1:0] windows_left_q, pixels_left_q, scores_left_q;
   logic [7:0]          in_flight_q;   // records between the merge and the output
   logic                started_q;
   logic [CoordW-1:0]   sub_rows_30;   // full rows of the smoothed window stream
+  logic [CoordW-1:0]   nms_w, nms_h;  // Score Cache windows per row, rows
   assign sub_rows_30 = sub_h - CoordW'(30);
+  assign nms_w       = sub_w - CoordW'(2);
+  assign nms_h       = sub_h - CoordW'(2);
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       windows_left_q <= '0;
       pixels_left_q  <= '0;
+      scores_left_q  <= '0;
       in_flight_q    <= '0;
       started_q      <= 1'b0;
     end else if (start_i) begin
       pixels_left_q  <= (2*CoordW)'(width_i) * (2*CoordW)'(height_i);
+      scores_left_q  <= (2*CoordW)'(nms_w) * (2*CoordW)'(nms_h);
       windows_left_q <= (sub_h > CoordW'(30)) ? (2*CoordW)'(sub_w) * (2*CoordW)'(sub_rows_30)
                                               : '0;
       in_flight_q    <= '0;
@@ -344,12 +363,15 @@ module eslam_feature_pipeline #(
       if (in_valid_i && in_ready_o) begin
         pixels_left_q <= pixels_left_q - (2*CoordW)'(1);
       end
+      if (nms_valid && nms_ready && scores_left_q != '0) begin
+        scores_left_q <= scores_left_q - (2*CoordW)'(1);
+      end
       in_flight_q <= in_flight_q + 8'(emit && emit_ready) - 8'(out_valid_o && out_ready_i);
     end
   end
 
-  assign frame_done_o = started_q && (pixels_left_q == '0) && (windows_left_q == '0) &&
-                        (in_flight_q == '0);
+  assign frame_done_o = started_q && (pixels_left_q == '0) && (scores_left_q == '0) &&
+                        (windows_left_q == '0) && (in_flight_q == '0);
 
   // Unused window-buffer outputs.
   logic unused_outputs;
@@ -359,6 +381,9 @@ module eslam_feature_pipeline #(
   // A survivor always finds its window: the head never falls behind the windows.
   a_head_not_behind: assert property (@(posedge clk_i) disable iff (!rst_ni)
       desc_valid && mom_full && fifo_pop_valid |-> match || head_after);
+  // No NMS result beyond the frame's count (frame_done_o would be early).
+  a_scores_counted: assert property (@(posedge clk_i) disable iff (!rst_ni)
+      nms_valid && nms_ready && !start_i |-> scores_left_q != '0);
 `endif
 
 endmodule

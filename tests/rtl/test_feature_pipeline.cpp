@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <string>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include "Veslam_feature_pipeline.h"
@@ -31,16 +33,22 @@ std::string show(const Feature& f) {
 struct FrameResult {
   uint64_t cycles;  // start to frame_done
   size_t records;   // records compared with the model
+  uint64_t drain;   // last pixel handshake to frame_done
 };
 
-// Runs one frame.
+// Runs one frame. start_i comes after `idle` cycles with no input; with 0 it
+// comes in the first cycle frame_done_o of the previous frame is high.
 FrameResult run_frame(eslam::sim::SimCtrl<Veslam_feature_pipeline>& sim,
                       const eslam::GreyImage& img, int level, const eslam::ExtractorConfig& cfg,
-                      uint32_t seed, double p_valid, double p_ready) {
+                      uint32_t seed, double p_valid, double p_ready, int idle = 0) {
   auto& top = sim.top();
   const std::vector<Feature> want = eslam::level_features(img, level, cfg);
   std::mt19937 rng(seed);
   std::bernoulli_distribution valid_coin(p_valid), ready_coin(p_ready);
+  top.in_valid_i = 0;
+  top.out_ready_i = 0;
+  top.start_i = 0;
+  for (int i = 0; i < idle; ++i) sim.tick();
   top.width_i = static_cast<uint16_t>(img.width);
   top.height_i = static_cast<uint16_t>(img.height);
   top.level_i = static_cast<uint8_t>(level);
@@ -53,6 +61,7 @@ FrameResult run_frame(eslam::sim::SimCtrl<Veslam_feature_pipeline>& sim,
   top.start_i = 0;
   const uint64_t t0 = sim.cycle();
   size_t next = 0, got = 0;
+  uint64_t last_pixel = t0;
   int mismatches = 0;
   bool have = false;
   const uint64_t limit = t0 + 40 * img.pixels.size() + 100000;
@@ -79,6 +88,7 @@ FrameResult run_frame(eslam::sim::SimCtrl<Veslam_feature_pipeline>& sim,
     if (top.in_valid_i && top.in_ready_o) {
       have = false;
       ++next;
+      last_pixel = sim.cycle();
     }
     sim.tick();
     if (sim.cycle() > limit) {
@@ -90,9 +100,11 @@ FrameResult run_frame(eslam::sim::SimCtrl<Veslam_feature_pipeline>& sim,
   // No pixel beyond the frame: frame_done_o may come with the last handshake.
   top.in_valid_i = 0;
   EXPECT_EQ(got, want.size()) << img.width << "x" << img.height << ", seed " << seed;
-  std::cout << img.width << "x" << img.height << " level " << level << ": " << got << " records\n";
-  EXPECT_EQ(mismatches, 0);
-  return {sim.cycle() - t0, got};
+  std::cout << img.width << "x" << img.height << " level " << level << ": " << got
+            << " records, frame_done " << sim.cycle() - last_pixel
+            << " cycles after the last pixel\n";
+  EXPECT_EQ(mismatches, 0) << img.width << "x" << img.height << ", seed " << seed;
+  return {sim.cycle() - t0, got, sim.cycle() - last_pixel};
 }
 
 // Noise with bright squares: many corners, ties at saturated edges.
@@ -129,28 +141,79 @@ TEST(FeaturePipelineRtl, SmallLevels) {
     EXPECT_GT(r.records, 0u) << "level 3 of " << w << "x" << h << " compared no record";
   }
   // The smallest legal image, 64x64, has a 37x37 level 3 whose feature area
-  // (19 <= x < 37 - 19) is empty: no record may come out. Last on this
-  // instance: see DISABLED_StartRightAfterAFrameOfHeight37.
+  // (19 <= x < 37 - 19) is empty: no record may come out.
   const auto smallest = eslam::build_pyramid(blocks(64, 64, 4), 4);
   ASSERT_EQ(smallest[3].width, 37);
   ASSERT_EQ(smallest[3].height, 37);
   EXPECT_EQ(run_frame(sim, smallest[3], 3, cfg, 4, 1.0, 1.0).records, 0u);
 }
 
-// Known RTL bug (found with SmallLevels, not fixed here): for a frame of
-// height 37 or 38 (sub-image height <= 30: no descriptor window, so
-// windows_left_q starts at 0) frame_done_o rises with the last pixel, while
-// the frame's last keys are still in the Image Cache and the 6-stage detect
-// pipeline. A start_i within about 7 cycles of it lets them into the next
-// frame (its records come out shifted, or it hangs); from 8 idle cycles on
-// the next frame is right. Run with --gtest_also_run_disabled_tests.
-TEST(FeaturePipelineRtl, DISABLED_StartRightAfterAFrameOfHeight37) {
+// Frames of height 37 and 38 (sub-image at most 30 rows: no descriptor
+// window) once raised frame_done_o with the last pixel, while the frame's last
+// keys were still in the Image Cache and the detect pipeline; a start_i within
+// about 7 cycles let them into the next frame (records shifted by +6 in x, or
+// a hang). frame_done_o now waits for the frame's last NMS result, so the next
+// frame may start in the same cycle. The next frame must give records: that is
+// what shows the leak.
+TEST(FeaturePipelineRtl, StartRightAfterAFrameOfHeight37) {
   eslam::sim::SimCtrl<Veslam_feature_pipeline> sim;
   sim.reset();
   const eslam::ExtractorConfig cfg;
   run_frame(sim, blocks(64, 37, 4), 0, cfg, 4, 1.0, 1.0);
   const auto pyramid = eslam::build_pyramid(blocks(96, 96, 5), 4);
   EXPECT_GT(run_frame(sim, pyramid[3], 3, cfg, 5, 1.0, 1.0).records, 0u);
+}
+
+TEST(FeaturePipelineRtl, StartRightAfterAFrameOfHeight38) {
+  eslam::sim::SimCtrl<Veslam_feature_pipeline> sim;
+  sim.reset();
+  const eslam::ExtractorConfig cfg;
+  run_frame(sim, blocks(64, 38, 7), 0, cfg, 7, 1.0, 1.0);
+  const auto pyramid = eslam::build_pyramid(blocks(96, 96, 5), 4);
+  EXPECT_GT(run_frame(sim, pyramid[3], 3, cfg, 5, 1.0, 1.0).records, 0u);
+}
+
+// Back to back at the smallest heights (and widths), 0 and 1 idle cycles
+// between frames, at full rate and under input gaps and output stalls: every
+// frame bit for bit as the model, and a frame with records after each one.
+TEST(FeaturePipelineRtl, BackToBackSmallestHeights) {
+  const eslam::ExtractorConfig cfg;
+  const auto pyramid = eslam::build_pyramid(blocks(96, 96, 5), 4);  // level 3: 56x56
+  const eslam::GreyImage& with_records = pyramid[3];
+  ASSERT_GT(eslam::level_features(with_records, 3, cfg).size(), 0u);
+  const std::vector<std::pair<int, int>> sizes{{37, 37}, {37, 38}, {64, 37}, {41, 38},
+                                               {37, 39}, {64, 39}, {40, 40}};
+  for (const int idle : {0, 1}) {
+    for (const double rate : {1.0, 0.7}) {
+      eslam::sim::SimCtrl<Veslam_feature_pipeline> sim;
+      sim.reset();
+      uint32_t seed = 20 + static_cast<uint32_t>(idle) * 100 + (rate < 1.0 ? 50u : 0u);
+      for (const auto& [w, h] : sizes) {
+        SCOPED_TRACE(std::to_string(w) + "x" + std::to_string(h) + ", idle " +
+                     std::to_string(idle) + (rate < 1.0 ? ", gaps and stalls" : ", full rate"));
+        const FrameResult small =
+            run_frame(sim, blocks(w, h, seed), 0, cfg, seed, rate, rate, idle);
+        if (rate == 1.0) {
+          // With no stall, frame_done_o waits for the last NMS result (H <= 38:
+          // 12 cycles; it once came after 1), else for the last descriptor
+          // window (14 cycles, as before the fix) and the records of the last
+          // feature row still leaving (up to 3 more).
+          if (h <= 38) {
+            EXPECT_EQ(small.drain, 12u);
+          } else {
+            EXPECT_GE(small.drain, 14u);
+            EXPECT_LE(small.drain, 17u);
+          }
+        }
+        ++seed;
+        // Two small frames in a row, then one with records.
+        run_frame(sim, blocks(w, h, seed), 0, cfg, seed, rate, rate, idle);
+        ++seed;
+        EXPECT_GT(run_frame(sim, with_records, 3, cfg, seed, rate, rate, idle).records, 0u);
+        ++seed;
+      }
+    }
+  }
 }
 
 TEST(FeaturePipelineRtl, RealFrameAllLevels) {
