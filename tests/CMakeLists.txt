@@ -3,12 +3,13 @@ add_library(eslam_test_support STATIC support/tum_data.cpp support/images.cpp su
 target_include_directories(eslam_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/sw)
 target_link_libraries(eslam_test_support PUBLIC eslam_io eslam_model GTest::gtest)
 
-# Every ctest: a time limit, and a binary in which something skipped
+# Every ctest: a time limit (a hang guard, with room for a loaded machine:
+# the simulations of real frames take minutes), and a binary in which something skipped
 # (GTEST_SKIP, e.g. for missing TUM data outside CI) and nothing failed
 # reported by ctest as skipped, not as passed (support/gtest_main.cpp exits
 # with 77 then; a failure still fails).
 function(eslam_test_properties name)
-  set_tests_properties(${name} PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+  set_tests_properties(${name} PROPERTIES TIMEOUT 1500 SKIP_RETURN_CODE 77)
 endfunction()
 
 # main() for every test binary (instead of GTest::gtest_main).
