@@ -13,14 +13,14 @@ APT_PACKAGES := build-essential cmake pkg-config git curl python3 python3-matplo
   device-tree-compiler tcl
 
 RTL_PKG   := rtl/eslam_pkg.sv
-RTL_FILES := $(RTL_PKG) $(filter-out $(RTL_PKG),$(sort $(wildcard rtl/*.sv)))
+RTL_FILES := $(RTL_PKG) $(filter-out $(RTL_PKG),$(sort $(wildcard rtl/*.sv rtl/*.v)))
 RTL_TOPS  := $(basename $(notdir $(filter-out $(RTL_PKG),$(RTL_FILES))))
 # The one design source list (compile order, package first) that yosys, the
 # Vivado flow and the verilated top read; '#' comments.
 RTL_LIST  := rtl/sources.f
 RTL_LISTED = $(shell sed -e 's/\#.*//' $(RTL_LIST))
 
-.PHONY: all configure build setup test demo test-asan fuzz lint gen bench sim-regress synth-estimate bitstream clean help
+.PHONY: all configure build setup test demo test-asan fuzz lint gen bench sim-regress synth-estimate bitstream power clean help
 
 all: build
 
@@ -37,6 +37,7 @@ help:
 	@echo "make sim-regress  every real frame through the verilated accelerator, two seeds, JOBS shards (SIM_FRAMES=N)"
 	@echo "make synth-estimate  yosys LUT/FF/DSP/BRAM estimate of the accelerator (SYNTH_TOP=...)"
 	@echo "make bitstream  Vivado: ZC706 bitstream, .xsa/.hwh and reports in $(BUILD)/fpga (docs/fpga.md)"
+	@echo "make power ACTIVITY=F.saif  Vivado: report_power and energy/frame of the routed design with eslam sim --activity F.saif (docs/fpga.md, Energy)"
 	@echo "make clean    remove $(BUILD)/"
 
 setup:
@@ -71,7 +72,9 @@ test: build
 # ASAN_RTL_FRAMES sets the frames per sequence and seed of the RTL-vs-golden
 # test (empty: its own 3), ASAN_RTL_SLAM_FRAMES the frames of the rtl-SLAM
 # test (empty: its own 30); under CI they are CI_ASAN_RTL_FRAMES and
-# CI_ASAN_RTL_SLAM_FRAMES, to keep CI within its time.
+# CI_ASAN_RTL_SLAM_FRAMES, to keep CI within its time. The random-initial-state
+# runs of the RTL unit tests (rtl_*__randN) are left to `make test`: the
+# verilated models are not instrumented, so they would repeat the same check.
 ASAN_BUILD ?= build-asan
 CI_ASAN_RTL_FRAMES := 2
 CI_ASAN_RTL_SLAM_FRAMES := 8
@@ -88,7 +91,7 @@ test-asan:
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  $(if $(ASAN_RTL_FRAMES),ESLAM_RTL_FRAMES=$(ASAN_RTL_FRAMES)) \
 	  $(if $(ASAN_RTL_SLAM_FRAMES),ESLAM_RTL_SLAM_FRAMES=$(ASAN_RTL_SLAM_FRAMES)) \
-	  ctest --output-on-failure -j $(JOBS)
+	  ctest --output-on-failure -j $(JOBS) -E '__rand[0-9]+$$'
 
 # libFuzzer on every file parser (fuzz/entries.h), FUZZ_SECONDS each, seeds
 # from fuzz/corpus/NAME and tests/fuzz_regressions/NAME, the dictionary
@@ -120,15 +123,18 @@ fuzz:
 	 done; printf "== summary\n$$summary"; \
 	 [ -z "$$failed" ] || { echo "fuzz: crashes in$$failed (logs: $(FUZZ_BUILD)/fuzz_*.log)"; exit 1; }
 
+# Verilator parses rtl/*.v (the Vivado top) as plain Verilog-2005. Yosys 0.23
+# reads a struct access it does not support (a member of an array element, or
+# of a typedef of a typedef) as a new implicit wire: that warning fails here.
 lint:
 	@command -v verilator >/dev/null || { echo "verilator not found: run 'make setup' first"; exit 1; }
 	@command -v yosys >/dev/null || { echo "yosys not found: run 'make setup' first"; exit 1; }
 	@missing="$(filter-out $(RTL_LISTED),$(RTL_FILES))"; [ -z "$$missing" ] || \
 	  { echo "lint: not in $(RTL_LIST): $$missing (add them there)"; exit 1; }
 	@set -e; for top in $(RTL_TOPS); do \
-	  verilator --lint-only -Wall -Irtl rtl/lint/*.vlt $(RTL_FILES) --top-module $$top; \
+	  verilator --lint-only -Wall +1364-2005ext+v -Irtl rtl/lint/*.vlt $(RTL_FILES) --top-module $$top; \
 	done
-	@yosys -q -p 'read_verilog -sv $(RTL_LISTED); hierarchy -check'
+	@yosys -q -e 'is implicitly declared' -p 'read_verilog -sv $(RTL_LISTED); hierarchy -check'
 	@echo "lint: clean ($(words $(RTL_FILES)) files, tops: $(RTL_TOPS))"
 
 gen: configure
@@ -202,6 +208,18 @@ bitstream:
 	cd $(BUILD)/fpga && vivado -mode batch -nojournal -log vivado.log \
 	  -source $(CURDIR)/fpga/vivado/build.tcl -tclargs -part $(FPGA_PART) \
 	  $(if $(FPGA_BOARD),-board $(FPGA_BOARD)) -out $(abspath $(BUILD))/fpga
+
+# Power and energy per frame (fpga/vivado/power.tcl): the routed checkpoint of
+# `make bitstream` with the switching activity of `eslam sim --activity F`.
+ACTIVITY ?=
+FPGA_DCP ?= $(BUILD)/fpga/checkpoints/post_route.dcp
+power:
+	@command -v vivado >/dev/null || { echo "vivado not found on PATH: make power needs Vivado 2022.2 or later (source its settings64.sh) and the routed checkpoint of make bitstream (docs/fpga.md, Energy)"; exit 1; }
+	@test -n "$(ACTIVITY)" || { echo "make power needs ACTIVITY=F.saif, written by: eslam sim --dataset DIR --activity F.saif (docs/fpga.md, Energy)"; exit 1; }
+	@test -f "$(FPGA_DCP)" || { echo "$(FPGA_DCP) not found: run make bitstream first, or pass FPGA_DCP=routed.dcp"; exit 1; }
+	cd $(BUILD)/fpga && vivado -mode batch -nojournal -log power.log \
+	  -source $(CURDIR)/fpga/vivado/power.tcl -tclargs -activity $(abspath $(ACTIVITY)) \
+	  -checkpoint $(abspath $(FPGA_DCP)) -part $(FPGA_PART) -out $(abspath $(BUILD))/fpga
 
 clean:
 	rm -rf $(BUILD)

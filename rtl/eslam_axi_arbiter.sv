@@ -12,8 +12,8 @@
 //             taken from the master at the head of the first (popped at
 //             WLAST), B responses go to the head of the second. All bursts use
 //             ID 0, so the slave answers in order and the queues are exact.
-//             The slave's IDs are passed through (to the masters, which ignore
-//             them).
+//             The R and B payloads, with the slave's IDs, go to both masters
+//             (their VALIDs only to the one whose burst it is).
 // Latency:    none: the address, data and response paths are combinational
 //             muxes (no register stage); W of a burst may pass from the cycle
 //             after its AW was accepted.
@@ -21,64 +21,25 @@
 //             Outstanding write bursts in flight (further ARs / AWs wait).
 // Stalls:     a master not granted sees ARREADY / AWREADY low; W and R / B
 //             handshakes are those of the slave, routed.
+// Ports:      AXI4 as eslam_pkg::axi_req_t / axi_rsp_t: slv0_* and slv1_* from
+//             the masters, mst_* to the slave.
 module eslam_axi_arbiter #(
   parameter int Outstanding = 16   // bursts in flight per direction: a power of two
 ) (
   input  logic        clk_i,
   input  logic        rst_ni,
 
-  // Upstream: the masters' channels, master k in bits [k]. Payloads:
-  // AR / AW {addr[31:0], len[7:0], size[2:0], burst[1:0], lock, cache[3:0], prot[2:0]},
-  // W {data[63:0], strb[7:0], last}.
-  input  logic [1:0]     s_arvalid_i,
-  output logic [1:0]     s_arready_o,
-  input  logic [2*53-1:0] s_ar_i,
-  output logic [1:0]     s_rvalid_o,
-  input  logic [1:0]     s_rready_i,
-  input  logic [1:0]     s_awvalid_i,
-  output logic [1:0]     s_awready_o,
-  input  logic [2*53-1:0] s_aw_i,
-  input  logic [1:0]     s_wvalid_i,
-  output logic [1:0]     s_wready_o,
-  input  logic [2*73-1:0] s_w_i,
-  output logic [1:0]     s_bvalid_o,
-  input  logic [1:0]     s_bready_i,
+  // Upstream: the masters (port 0 the ORB Extractor, 1 the BRIEF Matcher).
+  input  eslam_pkg::axi_req_t slv0_req_i,
+  output eslam_pkg::axi_rsp_t slv0_rsp_o,
+  input  eslam_pkg::axi_req_t slv1_req_i,
+  output eslam_pkg::axi_rsp_t slv1_rsp_o,
 
-  // Downstream: the AXI4 master port (R and B payloads go to both masters).
-  output logic        m_axi_arid,
-  output logic [31:0] m_axi_araddr,
-  output logic [7:0]  m_axi_arlen,
-  output logic [2:0]  m_axi_arsize,
-  output logic [1:0]  m_axi_arburst,
-  output logic        m_axi_arlock,
-  output logic [3:0]  m_axi_arcache,
-  output logic [2:0]  m_axi_arprot,
-  output logic        m_axi_arvalid,
-  input  logic        m_axi_arready,
-  input  logic        m_axi_rvalid,
-  output logic        m_axi_rready,
-  input  logic        m_axi_rlast,
-  output logic        m_axi_awid,
-  output logic [31:0] m_axi_awaddr,
-  output logic [7:0]  m_axi_awlen,
-  output logic [2:0]  m_axi_awsize,
-  output logic [1:0]  m_axi_awburst,
-  output logic        m_axi_awlock,
-  output logic [3:0]  m_axi_awcache,
-  output logic [2:0]  m_axi_awprot,
-  output logic        m_axi_awvalid,
-  input  logic        m_axi_awready,
-  output logic [63:0] m_axi_wdata,
-  output logic [7:0]  m_axi_wstrb,
-  output logic        m_axi_wlast,
-  output logic        m_axi_wvalid,
-  input  logic        m_axi_wready,
-  input  logic        m_axi_bvalid,
-  output logic        m_axi_bready
+  // Downstream: the AXI4 master port.
+  output eslam_pkg::axi_req_t mst_req_o,
+  input  eslam_pkg::axi_rsp_t mst_rsp_i
 );
 
-  localparam int AW = 53;               // address channel payload bits
-  localparam int WW = 73;               // write data payload bits
   localparam int QW = $clog2(Outstanding);
 
   if ((1 << QW) != Outstanding || Outstanding < 2) begin : gen_depth_check
@@ -101,6 +62,15 @@ module eslam_axi_arbiter #(
   assign w_head   = wq_q[wq_rd_q[QW-1:0]];
   assign b_head   = bq_q[bq_rd_q[QW-1:0]];
 
+  // The masters' handshakes, master k in bit k.
+  logic [1:0] ar_valid, aw_valid, w_valid, r_ready, b_ready;  // from the masters
+  logic [1:0] ar_ready, aw_ready, w_ready, r_valid, b_valid;  // to the masters
+  assign ar_valid = {slv1_req_i.ar_valid, slv0_req_i.ar_valid};
+  assign aw_valid = {slv1_req_i.aw_valid, slv0_req_i.aw_valid};
+  assign w_valid  = {slv1_req_i.w_valid, slv0_req_i.w_valid};
+  assign r_ready  = {slv1_req_i.r_ready, slv0_req_i.r_ready};
+  assign b_ready  = {slv1_req_i.b_ready, slv0_req_i.b_ready};
+
   // ------------------------------------------------------------- address grants
   logic ar_lock_q, ar_sel_q, ar_last_q, ar_sel, ar_fire;
   logic aw_lock_q, aw_sel_q, aw_last_q, aw_sel, aw_fire;
@@ -108,55 +78,73 @@ module eslam_axi_arbiter #(
   always_comb begin
     if (ar_lock_q) begin
       ar_sel = ar_sel_q;
-    end else if (s_arvalid_i == 2'b11) begin
+    end else if (ar_valid == 2'b11) begin
       ar_sel = !ar_last_q;
     end else begin
-      ar_sel = s_arvalid_i[1];
+      ar_sel = ar_valid[1];
     end
     if (aw_lock_q) begin
       aw_sel = aw_sel_q;
-    end else if (s_awvalid_i == 2'b11) begin
+    end else if (aw_valid == 2'b11) begin
       aw_sel = !aw_last_q;
     end else begin
-      aw_sel = s_awvalid_i[1];
+      aw_sel = aw_valid[1];
     end
   end
 
-  logic [AW-1:0] ar_pl, aw_pl;
-  logic [WW-1:0] w_pl;
-  assign ar_pl = s_ar_i[AW*ar_sel +: AW];
-  assign aw_pl = s_aw_i[AW*aw_sel +: AW];
-  assign w_pl  = s_w_i[WW*w_head +: WW];
+  // The granted payloads; every burst goes out with ID 0.
+  eslam_pkg::axi_ar_chan_t ar;
+  eslam_pkg::axi_aw_chan_t aw;
+  always_comb begin
+    ar    = ar_sel ? slv1_req_i.ar : slv0_req_i.ar;
+    ar.id = '0;
+    aw    = aw_sel ? slv1_req_i.aw : slv0_req_i.aw;
+    aw.id = '0;
+  end
 
-  assign m_axi_arvalid = s_arvalid_i[ar_sel] && !rq_full;
-  assign {m_axi_araddr, m_axi_arlen, m_axi_arsize, m_axi_arburst, m_axi_arlock,
-          m_axi_arcache, m_axi_arprot} = ar_pl;
-  assign m_axi_arid  = 1'b0;
-  assign ar_fire     = m_axi_arvalid && m_axi_arready;
-  assign s_arready_o = (m_axi_arready && !rq_full) ? (ar_sel ? 2'b10 : 2'b01) : 2'b00;
+  always_comb begin
+    mst_req_o          = '0;
+    mst_req_o.ar       = ar;
+    mst_req_o.ar_valid = ar_valid[ar_sel] && !rq_full;
+    mst_req_o.aw       = aw;
+    mst_req_o.aw_valid = aw_valid[aw_sel] && !wq_full && !bq_full;
+    mst_req_o.w        = w_head ? slv1_req_i.w : slv0_req_i.w;
+    mst_req_o.w_valid  = !wq_empty && w_valid[w_head];
+    mst_req_o.r_ready  = !rq_empty && r_ready[r_head];
+    mst_req_o.b_ready  = !bq_empty && b_ready[b_head];
+  end
 
-  assign m_axi_awvalid = s_awvalid_i[aw_sel] && !wq_full && !bq_full;
-  assign {m_axi_awaddr, m_axi_awlen, m_axi_awsize, m_axi_awburst, m_axi_awlock,
-          m_axi_awcache, m_axi_awprot} = aw_pl;
-  assign m_axi_awid  = 1'b0;
-  assign aw_fire     = m_axi_awvalid && m_axi_awready;
-  assign s_awready_o = (m_axi_awready && !wq_full && !bq_full) ? (aw_sel ? 2'b10 : 2'b01) : 2'b00;
+  assign ar_fire     = mst_req_o.ar_valid && mst_rsp_i.ar_ready;
+  assign ar_ready = (mst_rsp_i.ar_ready && !rq_full) ? (ar_sel ? 2'b10 : 2'b01) : 2'b00;
+  assign aw_fire     = mst_req_o.aw_valid && mst_rsp_i.aw_ready;
+  assign aw_ready = (mst_rsp_i.aw_ready && !wq_full && !bq_full) ?
+                       (aw_sel ? 2'b10 : 2'b01) : 2'b00;
 
   // ------------------------------------------------------------- data and responses
   logic r_fire_last, w_fire_last, b_fire;
 
-  assign m_axi_rready = !rq_empty && s_rready_i[r_head];
-  assign s_rvalid_o   = (!rq_empty && m_axi_rvalid) ? (r_head ? 2'b10 : 2'b01) : 2'b00;
-  assign r_fire_last  = m_axi_rvalid && m_axi_rready && m_axi_rlast;
+  assign r_valid  = (!rq_empty && mst_rsp_i.r_valid) ? (r_head ? 2'b10 : 2'b01) : 2'b00;
+  assign r_fire_last = mst_rsp_i.r_valid && mst_req_o.r_ready && mst_rsp_i.r.last;
+  assign w_ready  = (!wq_empty && mst_rsp_i.w_ready) ? (w_head ? 2'b10 : 2'b01) : 2'b00;
+  assign w_fire_last = mst_req_o.w_valid && mst_rsp_i.w_ready && mst_req_o.w.last;
+  assign b_valid  = (!bq_empty && mst_rsp_i.b_valid) ? (b_head ? 2'b10 : 2'b01) : 2'b00;
+  assign b_fire      = mst_rsp_i.b_valid && mst_req_o.b_ready;
 
-  assign m_axi_wvalid = !wq_empty && s_wvalid_i[w_head];
-  assign {m_axi_wdata, m_axi_wstrb, m_axi_wlast} = w_pl;
-  assign s_wready_o   = (!wq_empty && m_axi_wready) ? (w_head ? 2'b10 : 2'b01) : 2'b00;
-  assign w_fire_last  = m_axi_wvalid && m_axi_wready && m_axi_wlast;
-
-  assign m_axi_bready = !bq_empty && s_bready_i[b_head];
-  assign s_bvalid_o   = (!bq_empty && m_axi_bvalid) ? (b_head ? 2'b10 : 2'b01) : 2'b00;
-  assign b_fire       = m_axi_bvalid && m_axi_bready;
+  // Each master gets the slave's payloads and its own handshakes.
+  always_comb begin
+    slv0_rsp_o          = mst_rsp_i;
+    slv0_rsp_o.ar_ready = ar_ready[0];
+    slv0_rsp_o.aw_ready = aw_ready[0];
+    slv0_rsp_o.w_ready  = w_ready[0];
+    slv0_rsp_o.r_valid  = r_valid[0];
+    slv0_rsp_o.b_valid  = b_valid[0];
+    slv1_rsp_o          = mst_rsp_i;
+    slv1_rsp_o.ar_ready = ar_ready[1];
+    slv1_rsp_o.aw_ready = aw_ready[1];
+    slv1_rsp_o.w_ready  = w_ready[1];
+    slv1_rsp_o.r_valid  = r_valid[1];
+    slv1_rsp_o.b_valid  = b_valid[1];
+  end
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
@@ -176,9 +164,9 @@ module eslam_axi_arbiter #(
       wq_q      <= '0;
       bq_q      <= '0;
     end else begin
-      ar_lock_q <= m_axi_arvalid && !m_axi_arready;
+      ar_lock_q <= mst_req_o.ar_valid && !mst_rsp_i.ar_ready;
       ar_sel_q  <= ar_sel;
-      aw_lock_q <= m_axi_awvalid && !m_axi_awready;
+      aw_lock_q <= mst_req_o.aw_valid && !mst_rsp_i.aw_ready;
       aw_sel_q  <= aw_sel;
       if (ar_fire) begin
         ar_last_q <= ar_sel;
@@ -200,13 +188,13 @@ module eslam_axi_arbiter #(
 
 `ifndef SYNTHESIS
   a_ar_stable: assert property (@(posedge clk_i) disable iff (!rst_ni)
-      m_axi_arvalid && !m_axi_arready |=> m_axi_arvalid && $stable(m_axi_araddr));
+      mst_req_o.ar_valid && !mst_rsp_i.ar_ready |=> mst_req_o.ar_valid && $stable(mst_req_o.ar));
   a_aw_stable: assert property (@(posedge clk_i) disable iff (!rst_ni)
-      m_axi_awvalid && !m_axi_awready |=> m_axi_awvalid && $stable(m_axi_awaddr));
+      mst_req_o.aw_valid && !mst_rsp_i.aw_ready |=> mst_req_o.aw_valid && $stable(mst_req_o.aw));
   a_r_expected: assert property (@(posedge clk_i) disable iff (!rst_ni)
-      m_axi_rvalid |-> !rq_empty);
+      mst_rsp_i.r_valid |-> !rq_empty);
   a_b_expected: assert property (@(posedge clk_i) disable iff (!rst_ni)
-      m_axi_bvalid |-> !bq_empty);
+      mst_rsp_i.b_valid |-> !bq_empty);
 `endif
 
 endmodule

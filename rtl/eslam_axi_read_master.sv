@@ -15,7 +15,7 @@
 //             be a multiple of OutBytes.
 //             Up to MaxBursts bursts are outstanding. An AR is issued only
 //             when the data FIFO (FifoDepth beats) has room for all its beats
-//             (credits), so m_axi_rready is always high and R never stalls.
+//             (credits), so RREADY is always high and R never stalls.
 // Status:     busy_o from start_i to the end of the job. done_o and error_o
 //             are levels: set at the end of the job, cleared by the next
 //             start_i. A misaligned base_i or stride_i (not a multiple of 8),
@@ -33,9 +33,10 @@
 //             latencies up to about 300 cycles are hidden at OutBytes 1, up to
 //             64 / MaxBursts x burst beats at OutBytes 8.
 // Stalls:     out_valid_o / out_data_o come from a register and hold while
-//             !out_ready_i. AR payload holds until m_axi_arready.
-// Ports:      the AXI signals use the flat Xilinx names (m_axi_*), without the
-//             _i/_o suffix, so the IP packager infers the interface. ID is 0.
+//             !out_ready_i. AR payload holds until ARREADY.
+// Ports:      an AXI4 master as eslam_pkg::axi_req_t / axi_rsp_t that only
+//             reads: AW, W and B stay idle (eslam_axi_rw_join joins it with a
+//             writer). ID is 0.
 module eslam_axi_read_master #(
   parameter int MaxBursts = 4,    // outstanding read bursts
   parameter int FifoDepth = 64,   // data FIFO in beats: a power of two, >= 16
@@ -58,22 +59,8 @@ module eslam_axi_read_master #(
   input  logic              out_ready_i,
   output logic [8*OutBytes-1:0] out_data_o,
 
-  output logic              m_axi_arid,
-  output logic [31:0]       m_axi_araddr,
-  output logic [7:0]        m_axi_arlen,
-  output logic [2:0]        m_axi_arsize,
-  output logic [1:0]        m_axi_arburst,
-  output logic              m_axi_arlock,
-  output logic [3:0]        m_axi_arcache,
-  output logic [2:0]        m_axi_arprot,
-  output logic              m_axi_arvalid,
-  input  logic              m_axi_arready,
-  input  logic              m_axi_rid,
-  input  logic [63:0]       m_axi_rdata,
-  input  logic [1:0]        m_axi_rresp,
-  input  logic              m_axi_rlast,
-  input  logic              m_axi_rvalid,
-  output logic              m_axi_rready
+  output eslam_pkg::axi_req_t axi_req_o,
+  input  eslam_pkg::axi_rsp_t axi_rsp_i
 );
 
   localparam int PtrW  = $clog2(FifoDepth);
@@ -157,12 +144,12 @@ module eslam_axi_read_master #(
   assign burst_beats = burst_len[4:0];
 
   assign credit    = CntW'(FifoDepth) - reserved_q;
-  assign can_issue = !error_q && (!ar_valid_q || m_axi_arready) &&
+  assign can_issue = !error_q && (!ar_valid_q || axi_rsp_i.ar_ready) &&
                      (outstanding_q < OutW'(MaxBursts)) && (CmpW'(credit) >= burst_len);
 
   // R: always ready; a beat enters the FIFO while no error has been seen.
-  assign r_fire = m_axi_rvalid && (outstanding_q != '0);
-  assign r_ok   = m_axi_rresp == 2'b00;
+  assign r_fire = axi_rsp_i.r_valid && (outstanding_q != '0);
+  assign r_ok   = axi_rsp_i.r.resp == 2'b00;
   assign push   = r_fire && r_ok && !error_q;
 
   // Output: bytes col_q[2:0] .. + OutBytes - 1 of the FIFO head; the head is
@@ -236,7 +223,7 @@ module eslam_axi_read_master #(
   end
 
   always_comb begin
-    outstanding_d = outstanding_q + OutW'(ar_load) - OutW'(r_fire && m_axi_rlast);
+    outstanding_d = outstanding_q + OutW'(ar_load) - OutW'(r_fire && axi_rsp_i.r.last);
     reserved_d    = reserved_q + (ar_load ? CntW'(burst_beats) : '0) - CntW'(pop);
     wr_ptr_d      = wr_ptr_q + CntW'(push);
     rd_ptr_d      = rd_ptr_q + CntW'(pop);
@@ -244,7 +231,7 @@ module eslam_axi_read_master #(
       reserved_d = '0;   // entries of beats dropped after an error
     end
 
-    ar_valid_d = ar_load || (ar_valid_q && !m_axi_arready);
+    ar_valid_d = ar_load || (ar_valid_q && !axi_rsp_i.ar_ready);
 
     out_valid_d = out_load || (out_valid_q && !out_ready_i);
     col_d       = col_q;
@@ -297,7 +284,7 @@ module eslam_axi_read_master #(
       ar_len_q  <= 4'(burst_beats - 5'd1);
     end
     if (push) begin
-      fifo_q[wr_ptr_q[PtrW-1:0]] <= m_axi_rdata;
+      fifo_q[wr_ptr_q[PtrW-1:0]] <= axi_rsp_i.r.data;
     end
     if (out_load) begin
       out_data_q <= head[{col_q[2:0], 3'd0} +: 8 * OutBytes];
@@ -310,25 +297,30 @@ module eslam_axi_read_master #(
   assign out_valid_o = out_valid_q;
   assign out_data_o  = out_data_q;
 
-  assign m_axi_arid    = 1'b0;
-  assign m_axi_araddr  = ar_addr_q;
-  assign m_axi_arlen   = {4'd0, ar_len_q};
-  assign m_axi_arsize  = 3'd3;       // 8 bytes
-  assign m_axi_arburst = 2'b01;      // INCR
-  assign m_axi_arlock  = 1'b0;
-  assign m_axi_arcache = 4'b0011;    // normal, non-cacheable, bufferable
-  assign m_axi_arprot  = 3'b000;
-  assign m_axi_arvalid = ar_valid_q;
-  assign m_axi_rready  = 1'b1;
+  always_comb begin
+    axi_req_o          = '0;         // AW, W and B idle
+    axi_req_o.ar.id    = '0;
+    axi_req_o.ar.addr  = ar_addr_q;
+    axi_req_o.ar.len   = {4'd0, ar_len_q};
+    axi_req_o.ar.size  = 3'd3;       // 8 bytes
+    axi_req_o.ar.burst = 2'b01;      // INCR
+    axi_req_o.ar.lock  = 1'b0;
+    axi_req_o.ar.cache = 4'b0011;    // normal, non-cacheable, bufferable
+    axi_req_o.ar.prot  = 3'b000;
+    axi_req_o.ar_valid = ar_valid_q;
+    axi_req_o.r_ready  = 1'b1;
+  end
 
-  logic unused_rid;
-  assign unused_rid = m_axi_rid;
+  logic unused_rsp;
+  assign unused_rsp = ^{axi_rsp_i.aw_ready, axi_rsp_i.w_ready, axi_rsp_i.b_valid, axi_rsp_i.b,
+                        axi_rsp_i.r.id};
 
 `ifndef SYNTHESIS
   a_ar_stable: assert property (@(posedge clk_i) disable iff (!rst_ni)
-      m_axi_arvalid && !m_axi_arready |=> m_axi_arvalid && $stable({m_axi_araddr, m_axi_arlen}));
+      axi_req_o.ar_valid && !axi_rsp_i.ar_ready |=> axi_req_o.ar_valid && $stable(axi_req_o.ar));
   a_ar_no_4k_cross: assert property (@(posedge clk_i) disable iff (!rst_ni)
-      m_axi_arvalid |-> 13'(m_axi_araddr[11:0]) + {2'd0, m_axi_arlen[7:0] + 8'd1, 3'd0} <= 13'h1000);
+      axi_req_o.ar_valid |->
+          13'(axi_req_o.ar.addr[11:0]) + {2'd0, axi_req_o.ar.len + 8'd1, 3'd0} <= 13'h1000);
   a_out_stable: assert property (@(posedge clk_i) disable iff (!rst_ni)
       out_valid_o && !out_ready_i |=> out_valid_o && $stable(out_data_o));
   a_fifo_no_overflow: assert property (@(posedge clk_i) disable iff (!rst_ni)
@@ -336,7 +328,7 @@ module eslam_axi_read_master #(
   a_credit: assert property (@(posedge clk_i) disable iff (!rst_ni)
       (wr_ptr_q - rd_ptr_q) <= reserved_q);
   a_r_expected: assert property (@(posedge clk_i) disable iff (!rst_ni)
-      m_axi_rvalid |-> outstanding_q != '0);
+      axi_rsp_i.r_valid |-> outstanding_q != '0);
 `endif
 
 endmodule

@@ -28,9 +28,10 @@
 //             after AWVALID.
 // Throughput: one word per cycle (in_ready_o high while the FIFO has room).
 // Stalls:     AW and W come from registers and hold until accepted; VALID
-//             never waits for READY. m_axi_bready is always high.
-// Ports:      the AXI signals use the flat Xilinx names (m_axi_*), without the
-//             _i/_o suffix, so the IP packager infers the interface. ID is 0.
+//             never waits for READY. BREADY is always high.
+// Ports:      an AXI4 master as eslam_pkg::axi_req_t / axi_rsp_t that only
+//             writes: AR and R stay idle (eslam_axi_rw_join joins it with a
+//             reader). ID is 0.
 module eslam_axi_write_master #(
   parameter int MaxBursts = 4,    // bursts awaiting B: a power of two, >= 2
   parameter int FifoDepth = 32    // data FIFO in words: a power of two, >= 16
@@ -52,25 +53,8 @@ module eslam_axi_write_master #(
   input  logic [63:0] in_data_i,
   input  logic        in_last_i,        // the last word of the stream
 
-  output logic        m_axi_awid,
-  output logic [31:0] m_axi_awaddr,
-  output logic [7:0]  m_axi_awlen,
-  output logic [2:0]  m_axi_awsize,
-  output logic [1:0]  m_axi_awburst,
-  output logic        m_axi_awlock,
-  output logic [3:0]  m_axi_awcache,
-  output logic [2:0]  m_axi_awprot,
-  output logic        m_axi_awvalid,
-  input  logic        m_axi_awready,
-  output logic [63:0] m_axi_wdata,
-  output logic [7:0]  m_axi_wstrb,
-  output logic        m_axi_wlast,
-  output logic        m_axi_wvalid,
-  input  logic        m_axi_wready,
-  input  logic        m_axi_bid,
-  input  logic [1:0]  m_axi_bresp,
-  input  logic        m_axi_bvalid,
-  output logic        m_axi_bready
+  output eslam_pkg::axi_req_t axi_req_o,
+  input  eslam_pkg::axi_rsp_t axi_rsp_i
 );
 
   localparam int PtrW = $clog2(FifoDepth);
@@ -149,20 +133,20 @@ module eslam_axi_write_master #(
   assign burst_beats = burst_len[4:0];
 
   assign outstanding = bq_wr_q - bq_b_q;
-  assign aw_load     = (state_q != StIdle) && !error_q && (!aw_valid_q || m_axi_awready) &&
+  assign aw_load     = (state_q != StIdle) && !error_q && (!aw_valid_q || axi_rsp_i.aw_ready) &&
                        (outstanding != (QW+1)'(MaxBursts)) && (uncommitted_q != '0) &&
                        (CmpW'(uncommitted_q) >= max_len || flush);
 
   // W: the words of the issued bursts, in order.
   assign w_len       = bq_len_q[bq_w_q[QW-1:0]];
-  assign w_load      = (!w_valid_q || m_axi_wready) && (bq_w_q != bq_wr_q);
+  assign w_load      = (!w_valid_q || axi_rsp_i.w_ready) && (bq_w_q != bq_wr_q);
   assign w_burst_end = w_beat_q == w_len;
   assign pop         = w_load;
 
   // B: always ready.
   assign b_len  = bq_len_q[bq_b_q[QW-1:0]];
-  assign b_fire = m_axi_bvalid && (outstanding != '0);
-  assign b_ok   = m_axi_bresp == 2'b00;
+  assign b_fire = axi_rsp_i.b_valid && (outstanding != '0);
+  assign b_ok   = axi_rsp_i.b.resp == 2'b00;
 
   always_comb begin
     state_d         = state_q;
@@ -224,8 +208,8 @@ module eslam_axi_write_master #(
     bq_w_d     = bq_w_q + (QW+1)'(w_load && w_burst_end);
     bq_b_d     = bq_b_q + (QW+1)'(b_fire);
     w_beat_d   = w_load ? (w_burst_end ? 4'd0 : w_beat_q + 4'd1) : w_beat_q;
-    aw_valid_d = aw_load || (aw_valid_q && !m_axi_awready);
-    w_valid_d  = w_load || (w_valid_q && !m_axi_wready);
+    aw_valid_d = aw_load || (aw_valid_q && !axi_rsp_i.aw_ready);
+    w_valid_d  = w_load || (w_valid_q && !axi_rsp_i.w_ready);
   end
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
@@ -291,33 +275,37 @@ module eslam_axi_write_master #(
   assign overflow_o      = overflow_q;
   assign words_written_o = words_written_q;
 
-  assign m_axi_awid    = 1'b0;
-  assign m_axi_awaddr  = aw_addr_q;
-  assign m_axi_awlen   = {4'd0, aw_len_q};
-  assign m_axi_awsize  = 3'd3;       // 8 bytes
-  assign m_axi_awburst = 2'b01;      // INCR
-  assign m_axi_awlock  = 1'b0;
-  assign m_axi_awcache = 4'b0011;    // normal, non-cacheable, bufferable
-  assign m_axi_awprot  = 3'b000;
-  assign m_axi_awvalid = aw_valid_q;
-  assign m_axi_wdata   = w_data_q;
-  assign m_axi_wstrb   = 8'hff;
-  assign m_axi_wlast   = w_last_q;
-  assign m_axi_wvalid  = w_valid_q;
-  assign m_axi_bready  = 1'b1;
+  always_comb begin
+    axi_req_o          = '0;         // AR and R idle
+    axi_req_o.aw.id    = '0;
+    axi_req_o.aw.addr  = aw_addr_q;
+    axi_req_o.aw.len   = {4'd0, aw_len_q};
+    axi_req_o.aw.size  = 3'd3;       // 8 bytes
+    axi_req_o.aw.burst = 2'b01;      // INCR
+    axi_req_o.aw.lock  = 1'b0;
+    axi_req_o.aw.cache = 4'b0011;    // normal, non-cacheable, bufferable
+    axi_req_o.aw.prot  = 3'b000;
+    axi_req_o.aw_valid = aw_valid_q;
+    axi_req_o.w.data   = w_data_q;
+    axi_req_o.w.strb   = 8'hff;
+    axi_req_o.w.last   = w_last_q;
+    axi_req_o.w_valid  = w_valid_q;
+    axi_req_o.b_ready  = 1'b1;
+  end
 
-  logic unused_bid;
-  assign unused_bid = m_axi_bid;
+  logic unused_rsp;
+  assign unused_rsp = ^{axi_rsp_i.ar_ready, axi_rsp_i.r_valid, axi_rsp_i.r, axi_rsp_i.b.id};
 
 `ifndef SYNTHESIS
   a_aw_stable: assert property (@(posedge clk_i) disable iff (!rst_ni)
-      m_axi_awvalid && !m_axi_awready |=> m_axi_awvalid && $stable({m_axi_awaddr, m_axi_awlen}));
+      axi_req_o.aw_valid && !axi_rsp_i.aw_ready |=> axi_req_o.aw_valid && $stable(axi_req_o.aw));
   a_w_stable: assert property (@(posedge clk_i) disable iff (!rst_ni)
-      m_axi_wvalid && !m_axi_wready |=> m_axi_wvalid && $stable({m_axi_wdata, m_axi_wlast}));
+      axi_req_o.w_valid && !axi_rsp_i.w_ready |=> axi_req_o.w_valid && $stable(axi_req_o.w));
   a_aw_no_4k_cross: assert property (@(posedge clk_i) disable iff (!rst_ni)
-      m_axi_awvalid |-> 13'(m_axi_awaddr[11:0]) + {2'd0, m_axi_awlen[7:0] + 8'd1, 3'd0} <= 13'h1000);
+      axi_req_o.aw_valid |->
+          13'(axi_req_o.aw.addr[11:0]) + {2'd0, axi_req_o.aw.len + 8'd1, 3'd0} <= 13'h1000);
   a_aw_in_buffer: assert property (@(posedge clk_i) disable iff (!rst_ni)
-      m_axi_awvalid |-> 33'(m_axi_awaddr) + {22'd0, m_axi_awlen[7:0] + 8'd1, 3'd0} <= end_q);
+      axi_req_o.aw_valid |-> 33'(axi_req_o.aw.addr) + {22'd0, axi_req_o.aw.len + 8'd1, 3'd0} <= end_q);
   a_fifo_no_overflow: assert property (@(posedge clk_i) disable iff (!rst_ni)
       push |-> (wr_ptr_q - rd_ptr_q) != CntW'(FifoDepth));
   a_committed_in_fifo: assert property (@(posedge clk_i) disable iff (!rst_ni)

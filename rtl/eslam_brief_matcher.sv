@@ -73,41 +73,8 @@ module eslam_brief_matcher #(
   output logic [31:0] cycles_o,        // clock cycles of the last run, start to done
 
   // AXI4 master (64-bit data).
-  output logic        m_axi_arid,
-  output logic [31:0] m_axi_araddr,
-  output logic [7:0]  m_axi_arlen,
-  output logic [2:0]  m_axi_arsize,
-  output logic [1:0]  m_axi_arburst,
-  output logic        m_axi_arlock,
-  output logic [3:0]  m_axi_arcache,
-  output logic [2:0]  m_axi_arprot,
-  output logic        m_axi_arvalid,
-  input  logic        m_axi_arready,
-  input  logic        m_axi_rid,
-  input  logic [63:0] m_axi_rdata,
-  input  logic [1:0]  m_axi_rresp,
-  input  logic        m_axi_rlast,
-  input  logic        m_axi_rvalid,
-  output logic        m_axi_rready,
-  output logic        m_axi_awid,
-  output logic [31:0] m_axi_awaddr,
-  output logic [7:0]  m_axi_awlen,
-  output logic [2:0]  m_axi_awsize,
-  output logic [1:0]  m_axi_awburst,
-  output logic        m_axi_awlock,
-  output logic [3:0]  m_axi_awcache,
-  output logic [2:0]  m_axi_awprot,
-  output logic        m_axi_awvalid,
-  input  logic        m_axi_awready,
-  output logic [63:0] m_axi_wdata,
-  output logic [7:0]  m_axi_wstrb,
-  output logic        m_axi_wlast,
-  output logic        m_axi_wvalid,
-  input  logic        m_axi_wready,
-  input  logic        m_axi_bid,
-  input  logic [1:0]  m_axi_bresp,
-  input  logic        m_axi_bvalid,
-  output logic        m_axi_bready
+  output eslam_pkg::axi_req_t axi_req_o,
+  input  eslam_pkg::axi_rsp_t axi_rsp_i
 );
 
   localparam int QW = $clog2(MaxQueries + 1);   // bits of a query count
@@ -157,6 +124,17 @@ module eslam_brief_matcher #(
   assign tile_n    = (map_left_q > 24'(CacheSize)) ? TW'(CacheSize) : TW'(map_left_q);
   assign last_tile = map_left_q <= 24'(CacheSize);
 
+  // ------------------------------------------------------------ AXI masters
+  // The read master (queries, map tiles) and the write master (records) share
+  // the port.
+  eslam_pkg::axi_req_t rd_req, wr_req;
+  eslam_pkg::axi_rsp_t rd_rsp, wr_rsp;
+
+  eslam_axi_rw_join u_axi_join (
+    .rd_req_i(rd_req), .rd_rsp_o(rd_rsp), .wr_req_i(wr_req), .wr_rsp_o(wr_rsp),
+    .axi_req_o, .axi_rsp_i
+  );
+
   // ------------------------------------------------------------ read master
   logic rd_start, rd_busy, rd_done, rd_error, rd_valid, rd_ready;
   logic [63:0] rd_data;
@@ -191,9 +169,7 @@ module eslam_brief_matcher #(
     .width_i(rd_width), .height_i(rd_height),
     .busy_o(rd_busy), .done_o(rd_done), .error_o(rd_error),
     .out_valid_o(rd_valid), .out_ready_i(rd_ready), .out_data_o(rd_data),
-    .m_axi_arid, .m_axi_araddr, .m_axi_arlen, .m_axi_arsize, .m_axi_arburst, .m_axi_arlock,
-    .m_axi_arcache, .m_axi_arprot, .m_axi_arvalid, .m_axi_arready,
-    .m_axi_rid, .m_axi_rdata, .m_axi_rresp, .m_axi_rlast, .m_axi_rvalid, .m_axi_rready
+    .axi_req_o(rd_req), .axi_rsp_i(rd_rsp)
   );
 
   // ------------------------------------------------------------ query cache
@@ -331,10 +307,7 @@ module eslam_brief_matcher #(
     .busy_o(wr_busy), .done_o(wr_done), .error_o(wr_error), .overflow_o(wr_overflow),
     .words_written_o(wr_words),
     .in_valid_i(wr_valid), .in_ready_o(wr_ready), .in_data_i(out_rec), .in_last_i(wr_last),
-    .m_axi_awid, .m_axi_awaddr, .m_axi_awlen, .m_axi_awsize, .m_axi_awburst, .m_axi_awlock,
-    .m_axi_awcache, .m_axi_awprot, .m_axi_awvalid, .m_axi_awready,
-    .m_axi_wdata, .m_axi_wstrb, .m_axi_wlast, .m_axi_wvalid, .m_axi_wready,
-    .m_axi_bid, .m_axi_bresp, .m_axi_bvalid, .m_axi_bready
+    .axi_req_o(wr_req), .axi_rsp_i(wr_rsp)
   );
 
   // ------------------------------------------------------------ control

@@ -60,41 +60,8 @@ module eslam_orb_extractor (
   output logic [255:0] desc_o,
 
   // AXI4 master (64-bit data); the read and write channels are independent.
-  output logic        m_axi_arid,
-  output logic [31:0] m_axi_araddr,
-  output logic [7:0]  m_axi_arlen,
-  output logic [2:0]  m_axi_arsize,
-  output logic [1:0]  m_axi_arburst,
-  output logic        m_axi_arlock,
-  output logic [3:0]  m_axi_arcache,
-  output logic [2:0]  m_axi_arprot,
-  output logic        m_axi_arvalid,
-  input  logic        m_axi_arready,
-  input  logic        m_axi_rid,
-  input  logic [63:0] m_axi_rdata,
-  input  logic [1:0]  m_axi_rresp,
-  input  logic        m_axi_rlast,
-  input  logic        m_axi_rvalid,
-  output logic        m_axi_rready,
-  output logic        m_axi_awid,
-  output logic [31:0] m_axi_awaddr,
-  output logic [7:0]  m_axi_awlen,
-  output logic [2:0]  m_axi_awsize,
-  output logic [1:0]  m_axi_awburst,
-  output logic        m_axi_awlock,
-  output logic [3:0]  m_axi_awcache,
-  output logic [2:0]  m_axi_awprot,
-  output logic        m_axi_awvalid,
-  input  logic        m_axi_awready,
-  output logic [63:0] m_axi_wdata,
-  output logic [7:0]  m_axi_wstrb,
-  output logic        m_axi_wlast,
-  output logic        m_axi_wvalid,
-  input  logic        m_axi_wready,
-  input  logic        m_axi_bid,
-  input  logic [1:0]  m_axi_bresp,
-  input  logic        m_axi_bvalid,
-  output logic        m_axi_bready
+  output eslam_pkg::axi_req_t axi_req_o,
+  input  eslam_pkg::axi_rsp_t axi_rsp_i
 );
 
   localparam int CoordW = 11;
@@ -143,6 +110,9 @@ module eslam_orb_extractor (
   logic pk_start, pk_valid, pk_ready, pk_last;
   logic [63:0] pk_data;
 
+  eslam_pkg::axi_req_t rd_req, wr_req;
+  eslam_pkg::axi_rsp_t rd_rsp, wr_rsp;
+
   logic hp_start, hp_flush, hp_in_valid, hp_in_ready, hp_out_valid, hp_out_ready, hp_last, hp_done;
   eslam_pkg::feature_rec_t hp_in_rec, hp_out_rec;
   logic [NW-1:0] hp_count;
@@ -156,9 +126,7 @@ module eslam_orb_extractor (
     .width_i(w_q[CoordW*level_q +: CoordW]), .height_i(h_q[CoordW*level_q +: CoordW]),
     .busy_o(rd_busy), .done_o(rd_done), .error_o(rd_error),
     .out_valid_o(rd_valid), .out_ready_i(rd_ready), .out_data_o(rd_data),
-    .m_axi_arid, .m_axi_araddr, .m_axi_arlen, .m_axi_arsize, .m_axi_arburst, .m_axi_arlock,
-    .m_axi_arcache, .m_axi_arprot, .m_axi_arvalid, .m_axi_arready,
-    .m_axi_rid, .m_axi_rdata, .m_axi_rresp, .m_axi_rlast, .m_axi_rvalid, .m_axi_rready
+    .axi_req_o(rd_req), .axi_rsp_i(rd_rsp)
   );
 
   assign rd_base   = (level_q == 2'd0) ? img_base_q : scr_base_q + off_q[32*level_q +: 32];
@@ -263,10 +231,12 @@ module eslam_orb_extractor (
     .busy_o(wr_busy), .done_o(wr_done), .error_o(wr_error), .overflow_o(wr_overflow),
     .words_written_o(wr_words),
     .in_valid_i(wr_valid), .in_ready_o(wr_ready), .in_data_i(wr_data), .in_last_i(wr_last),
-    .m_axi_awid, .m_axi_awaddr, .m_axi_awlen, .m_axi_awsize, .m_axi_awburst, .m_axi_awlock,
-    .m_axi_awcache, .m_axi_awprot, .m_axi_awvalid, .m_axi_awready,
-    .m_axi_wdata, .m_axi_wstrb, .m_axi_wlast, .m_axi_wvalid, .m_axi_wready,
-    .m_axi_bid, .m_axi_bresp, .m_axi_bvalid, .m_axi_bready
+    .axi_req_o(wr_req), .axi_rsp_i(wr_rsp)
+  );
+
+  eslam_axi_rw_join u_axi_join (
+    .rd_req_i(rd_req), .rd_rsp_o(rd_rsp), .wr_req_i(wr_req), .wr_rsp_o(wr_rsp),
+    .axi_req_o, .axi_rsp_i
   );
 
   // Scratch target of the level being made, or the result buffer.

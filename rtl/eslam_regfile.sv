@@ -79,29 +79,13 @@
 //             AWREADY / WREADY low while their beat is held or BVALID.
 // Stalls:     RVALID / RDATA / RRESP and BVALID / BRESP come from registers and
 //             hold until RREADY / BREADY.
-// Ports:      the AXI signals use the flat Xilinx names (s_axi_*), without the
-//             _i/_o suffix, so the IP packager infers the interface.
+// Ports:      the AXI4-Lite slave as eslam_pkg::axi_lite_req_t / axi_lite_rsp_t.
 module eslam_regfile (
   input  logic                                        clk_i,
   input  logic                                        rst_ni,
 
-  input  logic [eslam_pkg::REG_ADDR_BITS-1:0]         s_axi_awaddr,
-  input  logic                                        s_axi_awvalid,
-  output logic                                        s_axi_awready,
-  input  logic [31:0]                                 s_axi_wdata,
-  input  logic [3:0]                                  s_axi_wstrb,
-  input  logic                                        s_axi_wvalid,
-  output logic                                        s_axi_wready,
-  output logic [1:0]                                  s_axi_bresp,
-  output logic                                        s_axi_bvalid,
-  input  logic                                        s_axi_bready,
-  input  logic [eslam_pkg::REG_ADDR_BITS-1:0]         s_axi_araddr,
-  input  logic                                        s_axi_arvalid,
-  output logic                                        s_axi_arready,
-  output logic [31:0]                                 s_axi_rdata,
-  output logic [1:0]                                  s_axi_rresp,
-  output logic                                        s_axi_rvalid,
-  input  logic                                        s_axi_rready,
+  input  eslam_pkg::axi_lite_req_t                    axi_lite_req_i,
+  output eslam_pkg::axi_lite_rsp_t                    axi_lite_rsp_o,
 
   output logic                                        start_o,
   output logic [eslam_pkg::REG_IMAGE_BASE_BITS-1:0]   image_base_o,
@@ -213,24 +197,24 @@ module eslam_regfile (
   logic [31:0]       mres_size_q, mres_size_d;
 
   // ---------------------------------------------------------------- AXI handshakes
-  logic aw_hs, w_hs, ar_hs, wr_en;
+  logic aw_ready, w_ready, ar_ready, aw_hs, w_hs, ar_hs, wr_en;
 
-  assign s_axi_awready = !aw_have_q && !bvalid_q;
-  assign s_axi_wready  = !w_have_q && !bvalid_q;
-  assign s_axi_arready = !rvalid_q;
-  assign aw_hs = s_axi_awvalid && s_axi_awready;
-  assign w_hs  = s_axi_wvalid && s_axi_wready;
-  assign ar_hs = s_axi_arvalid && s_axi_arready;
+  assign aw_ready = !aw_have_q && !bvalid_q;
+  assign w_ready  = !w_have_q && !bvalid_q;
+  assign ar_ready = !rvalid_q;
+  assign aw_hs = axi_lite_req_i.aw_valid && aw_ready;
+  assign w_hs  = axi_lite_req_i.w_valid && w_ready;
+  assign ar_hs = axi_lite_req_i.ar_valid && ar_ready;
   assign wr_en = aw_have_q && w_have_q;  // both halves held: perform the write
 
   always_comb begin
     aw_have_d = (aw_have_q && !wr_en) || aw_hs;
-    aw_addr_d = aw_hs ? s_axi_awaddr : aw_addr_q;
+    aw_addr_d = aw_hs ? axi_lite_req_i.aw.addr : aw_addr_q;
     w_have_d  = (w_have_q && !wr_en) || w_hs;
-    w_data_d  = w_hs ? s_axi_wdata : w_data_q;
-    w_strb_d  = w_hs ? s_axi_wstrb : w_strb_q;
-    bvalid_d  = wr_en || (bvalid_q && !s_axi_bready);
-    rvalid_d  = ar_hs || (rvalid_q && !s_axi_rready);
+    w_data_d  = w_hs ? axi_lite_req_i.w.data : w_data_q;
+    w_strb_d  = w_hs ? axi_lite_req_i.w.strb : w_strb_q;
+    bvalid_d  = wr_en || (bvalid_q && !axi_lite_req_i.b_ready);
+    rvalid_d  = ar_hs || (rvalid_q && !axi_lite_req_i.r_ready);
   end
 
   // ---------------------------------------------------------------- register views
@@ -398,10 +382,10 @@ module eslam_regfile (
     if (ar_hs) begin
       rdata_d = '0;
       rresp_d = RespOkay;
-      if (s_axi_araddr[1:0] != 2'b00) begin
+      if (axi_lite_req_i.ar.addr[1:0] != 2'b00) begin
         rresp_d = RespSlvErr;
       end else begin
-        unique case (s_axi_araddr)
+        unique case (axi_lite_req_i.ar.addr)
           eslam_pkg::REG_ID:             rdata_d = eslam_pkg::REG_ID_RESET;
           eslam_pkg::REG_VERSION:        rdata_d = eslam_pkg::REG_VERSION_RESET;
           eslam_pkg::REG_CTRL:           rdata_d = '0;
@@ -530,11 +514,17 @@ module eslam_regfile (
   end
 
   // ---------------------------------------------------------------- outputs
-  assign s_axi_bvalid         = bvalid_q;
-  assign s_axi_bresp          = bresp_q;
-  assign s_axi_rvalid         = rvalid_q;
-  assign s_axi_rdata          = rdata_q;
-  assign s_axi_rresp          = rresp_q;
+  always_comb begin
+    axi_lite_rsp_o          = '0;
+    axi_lite_rsp_o.aw_ready = aw_ready;
+    axi_lite_rsp_o.w_ready  = w_ready;
+    axi_lite_rsp_o.b.resp   = bresp_q;
+    axi_lite_rsp_o.b_valid  = bvalid_q;
+    axi_lite_rsp_o.ar_ready = ar_ready;
+    axi_lite_rsp_o.r.data   = rdata_q;
+    axi_lite_rsp_o.r.resp   = rresp_q;
+    axi_lite_rsp_o.r_valid  = rvalid_q;
+  end
   assign start_o              = start_q;
   assign image_base_o         = image_base_q;
   assign image_stride_o       = image_stride_q;
@@ -563,9 +553,9 @@ module eslam_regfile (
   a_start_one_cycle: assert property (@(posedge clk_i) disable iff (!rst_ni)
       start_q |=> !start_q);
   a_b_stable: assert property (@(posedge clk_i) disable iff (!rst_ni)
-      bvalid_q && !s_axi_bready |=> bvalid_q && $stable(bresp_q));
+      bvalid_q && !axi_lite_req_i.b_ready |=> bvalid_q && $stable(bresp_q));
   a_r_stable: assert property (@(posedge clk_i) disable iff (!rst_ni)
-      rvalid_q && !s_axi_rready |=> rvalid_q && $stable({rdata_q, rresp_q}));
+      rvalid_q && !axi_lite_req_i.r_ready |=> rvalid_q && $stable({rdata_q, rresp_q}));
   a_one_write: assert property (@(posedge clk_i) disable iff (!rst_ni)
       !(bvalid_q && (aw_have_q || w_have_q)));
 `endif

@@ -3,7 +3,8 @@
 # The one list read by `make lint` (yosys), `make synth-estimate`
 # (fpga/yosys/estimate.sh), the Vivado flow (fpga/vivado/common.tcl) and the
 # verilated top (sim/CMakeLists.txt). tests/fpga/test_file_list.cpp checks
-# that every rtl/*.sv is listed exactly once and the package comes first.
+# that every rtl/*.sv and rtl/*.v is listed exactly once and the package comes
+# first.
 # A new RTL file must be added here.
 
 # The generated package (sw/gen): constants, register map, AXI structs.
@@ -13,9 +14,11 @@ rtl/eslam_pkg.sv
 rtl/eslam_sync_fifo.sv
 rtl/eslam_pipe_delay.sv
 
-# AXI4 masters, and the arbiter that shares the HP port between them.
+# AXI4 masters (eslam_pkg::axi_req_t / axi_rsp_t ports), the join of a reader
+# and a writer into one port, and the arbiter that shares the HP port.
 rtl/eslam_axi_read_master.sv
 rtl/eslam_axi_write_master.sv
+rtl/eslam_axi_rw_join.sv
 rtl/eslam_axi_arbiter.sv
 
 # ORB Extractor: image resizer, feature pipeline stages (paper Fig. 4), heap.
@@ -38,6 +41,8 @@ rtl/eslam_orb_extractor.sv
 rtl/eslam_match_core.sv
 rtl/eslam_brief_matcher.sv
 
-# Register file (AXI4-Lite, GP port) and the top.
+# Register file (AXI4-Lite, GP port), the accelerator, and the top Vivado
+# packages: plain Verilog, the AXI structs as flat m_axi_* / s_axi_* wires.
 rtl/eslam_regfile.sv
-rtl/eslam_top.sv
+rtl/eslam_core.sv
+rtl/eslam_top.v

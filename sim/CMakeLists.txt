@@ -8,13 +8,17 @@ target_include_directories(eslam_sim PUBLIC ${CMAKE_SOURCE_DIR})
 # axi_lite_master.h (header-only) puts the driver's Bus on a verilated slave.
 target_link_libraries(eslam_sim PUBLIC eslam_driver)
 
-# The verilated accelerator (rtl/eslam_top.sv) behind the memory model and the
+# The verilated accelerator (rtl/eslam_top.v, flat AXI ports) behind the memory model and the
 # driver: what `eslam extract --backend rtl` and `eslam sim` run.
 find_package(verilator REQUIRED HINTS /usr/share/verilator)
 add_library(eslam_rtl STATIC rtl_accelerator.cpp)
 target_link_libraries(eslam_rtl PUBLIC eslam_sim eslam_driver eslam_io eslam_model)
 target_include_directories(eslam_rtl SYSTEM PRIVATE ${VERILATOR_ROOT}/include)
 target_compile_options(eslam_rtl PRIVATE -Wno-unused-parameter -Wno-format -Wno-pedantic)
+# Switching activity (sim/activity.h): SAIF from a windowed FST, read back
+# with the fstapi reader that verilated_fst_c.cpp compiles into the model.
+target_sources(eslam_rtl PRIVATE activity.cpp)
+target_include_directories(eslam_rtl SYSTEM PRIVATE ${VERILATOR_ROOT}/include/gtkwave)
 # The design files come from rtl/sources.f, the one list (package first) that
 # lint, yosys and Vivado read too; editing it re-runs CMake.
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/rtl/sources.f)

@@ -38,7 +38,17 @@ AxiMemConfig memory_config(const RtlOptions& o) {
 
 struct RtlAccelerator::Impl {
   explicit Impl(const RtlOptions& o)
-      : sim("top", !o.trace_path.empty()), mem(memory_config(o)), bus(sim) {
+      : sim("top", !o.trace_path.empty() || o.activity), mem(memory_config(o)), bus(sim) {
+    if (o.activity) {
+      activity = std::make_unique<VerilatedFstC>();
+      sim.top().trace(activity.get(), 99);
+      sim.on_edge([this](uint64_t t) {
+        if (activity->isOpen() && t >= 2 * activity_from && t <= 2 * activity_to) {
+          activity->dump(t);
+          activity_last = t;
+        }
+      });
+    }
     if (!o.trace_path.empty()) {
       trace = std::make_unique<VerilatedFstC>();
       sim.top().trace(trace.get(), 99);
@@ -61,6 +71,7 @@ struct RtlAccelerator::Impl {
 
   ~Impl() {
     if (trace) trace->close();
+    if (activity && activity->isOpen()) activity->close();
   }
 
   std::vector<Feature> read_features(uint32_t count) {
@@ -136,15 +147,52 @@ struct RtlAccelerator::Impl {
 
   SimCtrl<Veslam_top> sim;
   std::unique_ptr<VerilatedFstC> trace;
+  std::unique_ptr<VerilatedFstC> activity;  // the switching-activity window
+  uint64_t activity_from = 0, activity_to = 0, activity_last = 0;  // cycles; last: half cycles
+  bool activity_used = false;
   AxiMem mem;
   SimBus<Veslam_top> bus;
   driver::Accelerator driver{bus};
 };
 
-RtlAccelerator::RtlAccelerator(const RtlOptions& options) : impl_(std::make_unique<Impl>(options)) {}
+namespace {
+// Checked before the model exists (a throw from Impl's body, with the model
+// built, hangs in Verilator's scope teardown).
+const RtlOptions& checked(const RtlOptions& o) {
+  if (o.activity && !o.trace_path.empty())
+    throw std::runtime_error("switching activity and a trace cannot be written in one run");
+  return o;
+}
+}  // namespace
+
+RtlAccelerator::RtlAccelerator(const RtlOptions& options)
+    : impl_(std::make_unique<Impl>(checked(options))) {}
 RtlAccelerator::~RtlAccelerator() = default;
 
 uint64_t RtlAccelerator::cycles_simulated() const { return impl_->sim.cycle(); }
+
+void RtlAccelerator::activity_begin(const std::string& fst_path, uint64_t from, uint64_t to) {
+  Impl& m = *impl_;
+  if (!m.activity) throw std::logic_error("activity_begin needs RtlOptions::activity");
+  if (m.activity_used) throw std::logic_error("activity_begin: one window per accelerator");
+  if (to <= from) throw std::invalid_argument("activity window: the end must follow the start");
+  m.activity_used = true;
+  const uint64_t now = m.sim.cycle();
+  m.activity_from = now + from;
+  m.activity_to = to > UINT64_MAX / 4 - now ? UINT64_MAX / 4 : now + to;
+  m.activity->open(fst_path.c_str());
+  if (!m.activity->isOpen()) throw std::runtime_error("cannot write " + fst_path);
+  m.activity_last = 2 * now;
+  if (from == 0) m.activity->dump(2 * now);  // the window's initial state
+}
+
+uint64_t RtlAccelerator::activity_end() {
+  Impl& m = *impl_;
+  if (!m.activity || !m.activity->isOpen()) return 0;
+  m.activity->close();
+  const uint64_t first = 2 * m.activity_from;
+  return m.activity_last > first ? (m.activity_last - first) / 2 : 0;
+}
 
 AxiMem& RtlAccelerator::memory() { return impl_->mem; }
 driver::Accelerator& RtlAccelerator::device() { return impl_->driver; }

@@ -32,6 +32,7 @@ struct RtlOptions {
   double stall = 0.0;          // probability per cycle that a channel stalls
   uint32_t seed = 1;           // of the stalls
   std::string trace_path;      // non-empty: write an FST waveform of every cycle there
+  bool activity = false;       // allow activity_begin() (switching activity; not with trace_path)
 };
 
 struct RtlRun {
@@ -94,6 +95,15 @@ class RtlAccelerator {
 
   // Clock cycles simulated so far (for the simulation-speed report).
   uint64_t cycles_simulated() const;
+
+  // Switching activity of a window (RtlOptions::activity): from `from` to `to`
+  // cycles after now, every clock edge is dumped to an FST at fst_path (times
+  // in half cycles: time 2c is the state after cycle c's falling edge, before
+  // the next rising edge). activity_end() closes it early or at the window's
+  // end and returns the cycles covered; sim/activity.h turns it into SAIF.
+  // One window per accelerator.
+  void activity_begin(const std::string& fst_path, uint64_t from, uint64_t to);
+  uint64_t activity_end();
 
  private:
   struct Impl;

@@ -67,7 +67,11 @@ proc eslam::package_ip {part ip_dir work_dir} {
   # ipx::package_project packages a project, so a small one on disk.
   create_project -force eslam_ip_pkg $work_dir -part $part
   add_files -norecurse $sources
-  foreach f $sources { set_property file_type SystemVerilog [get_files $f] }
+  # The top stays Verilog (.v): the packager takes a Verilog or VHDL top
+  # (UG1118), with literal port widths; the rest is SystemVerilog.
+  foreach f $sources {
+    if {[file extension $f] eq ".sv"} { set_property file_type SystemVerilog [get_files $f] }
+  }
   set_property top $top_module [current_fileset]
   update_compile_order -fileset sources_1
 
@@ -82,16 +86,13 @@ proc eslam::package_ip {part ip_dir work_dir} {
   # Zynq-7000 is what the flow is written and checked for.
   set_property supported_families {zynq Production} $core
 
-  # The register address width comes from the package; check the packager
-  # resolved eslam_pkg::REG_ADDR_BITS and pin it if it did not.
+  # The top's register address ports are literally REG_ADDR_BITS wide (make
+  # lint checks them against the package's struct); stop if they are not.
   foreach port {s_axi_awaddr s_axi_araddr} {
     set p [ipx::get_ports $port -of_objects $core]
     if {$p eq ""} { eslam::fail "port $port missing from the packaged $top_module" }
     if {[get_property size_left $p] != $addr_bits - 1} {
-      puts "INFO: \[eslam\] $port: setting width to REG_ADDR_BITS = $addr_bits"
-      set_property size_left_dependency {} $p
-      set_property size_left [expr {$addr_bits - 1}] $p
-      set_property size_right 0 $p
+      eslam::fail "port $port of $top_module is [expr {[get_property size_left $p] + 1}] bits, eslam_pkg::REG_ADDR_BITS is $addr_bits: make the top's literal widths the package's"
     }
   }
 

@@ -224,6 +224,7 @@ Tables generate_tables() {
     for (const Field& f : *rec)
       if (f.bits % 8 != 0) throw std::logic_error("record field " + f.name + " is not whole bytes");
   add_register_map(t);
+  add_axi_structs(t);
   return t;
 }
 

@@ -1,7 +1,8 @@
 // The one source of truth for every constant the RTL and the software share:
 // the RS-BRIEF and steered-BRIEF test patterns, the orientation thresholds,
-// the smoothing weights, the fixed-point constants, the record layouts and the
-// register map of the AXI4-Lite slave (rtl/eslam_regfile.sv, sw/driver/).
+// the smoothing weights, the fixed-point constants, the record layouts, the
+// register map of the AXI4-Lite slave (rtl/eslam_regfile.sv, sw/driver/) and
+// the AXI channel structs of the RTL's ports.
 // generate_tables() computes them (deterministically, from fixed seeds);
 // emit_cpp.h and emit_sv.h print them as sw/common/tables.h and rtl/eslam_pkg.sv.
 // Both outputs are checked in; tests/gen/test_tables_fresh.cpp regenerates and compares.
@@ -27,6 +28,24 @@ struct Field {
   std::string name;
   int bits;         // width; every field is a whole number of bytes
   std::string doc;  // one line for the generated comment
+};
+
+// A member of a packed struct of the AXI ports (rtl/eslam_pkg.sv), in
+// declaration order: the first member is the highest, as SystemVerilog packs.
+// Either a channel struct declared before it (type), or a logic vector of
+// `bits`: a number, or an expression of the package's constants.
+struct BusMember {
+  std::string name;
+  std::string type;  // "axi_aw_chan_t"; empty for a logic vector
+  std::string bits;  // "AXI_ADDR_BITS", "8"; "1" is one logic bit; empty with a type
+  std::string doc;   // one line for the generated comment; may be empty
+};
+
+// One packed struct: a channel's payload, or a port's request or response.
+struct BusStruct {
+  std::string name;  // "axi_req_t"
+  std::string doc;
+  std::vector<BusMember> members;
 };
 
 // Register access types (rtl/eslam_regfile.sv).
@@ -80,6 +99,11 @@ struct Tables {
 
   int reg_addr_bits = 0;            // AXI4-Lite address width of the register file
   std::vector<Register> registers;  // in offset order
+
+  // The AXI ports as packed structs (axi_gen.cpp): their widths, then the
+  // channel, request and response structs, in declaration order.
+  std::vector<Constant> bus_widths;
+  std::vector<BusStruct> bus_structs;
 };
 
 Tables generate_tables();
@@ -87,6 +111,10 @@ Tables generate_tables();
 // Fills t.reg_addr_bits and t.registers (regmap_gen.cpp). Reset values come
 // from t.constants; throws std::logic_error when the map is inconsistent.
 void add_register_map(Tables& t);
+
+// Fills t.bus_widths and t.bus_structs (axi_gen.cpp); throws std::logic_error
+// when a struct uses a type declared after it, or has no members.
+void add_axi_structs(Tables& t);
 
 // Deterministic 64-bit generator (SplitMix64) and its isotropic 2-D Gaussian
 // draw (Box-Muller); exposed for tests.

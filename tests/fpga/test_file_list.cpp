@@ -1,6 +1,7 @@
-// rtl/sources.f is the one list of design files: every rtl/*.sv exactly
-// once, the package first, and every consumer (Vivado, yosys, make lint, the
-// verilated top) reads it instead of a list of its own.
+// rtl/sources.f is the one list of design files: every rtl/*.sv and rtl/*.v
+// exactly once, the package first, and every consumer (Vivado, yosys, make
+// lint, the verilated top) reads it instead of a list of its own. The top that
+// Vivado packages is plain Verilog with literal port widths.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -25,6 +26,9 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 
+// A design file: SystemVerilog, or plain Verilog (the top Vivado packages).
+bool is_design_file(const fs::path& p) { return p.extension() == ".sv" || p.extension() == ".v"; }
+
 // The paths of rtl/sources.f: '#' comments and blank lines dropped.
 std::vector<std::string> listed() {
   std::vector<std::string> files;
@@ -43,7 +47,7 @@ TEST(FileList, EveryRtlFileListedExactlyOnce) {
   std::map<std::string, int> count;
   for (const auto& f : listed()) ++count[f];
   for (const auto& e : fs::directory_iterator(kRoot / "rtl")) {
-    if (e.path().extension() != ".sv") continue;
+    if (!is_design_file(e.path())) continue;
     const std::string rel = "rtl/" + e.path().filename().string();
     EXPECT_EQ(count[rel], 1) << rel << " must appear exactly once in rtl/sources.f"
                              << (count[rel] == 0 ? " (a new RTL file: add it there)" : "");
@@ -55,7 +59,7 @@ TEST(FileList, EveryListedFileExists) {
   ASSERT_FALSE(files.empty()) << "rtl/sources.f lists no file";
   for (const auto& f : files) {
     EXPECT_TRUE(fs::is_regular_file(kRoot / f)) << "rtl/sources.f lists " << f << ", not a file";
-    EXPECT_EQ(fs::path(f).extension(), ".sv") << f;
+    EXPECT_TRUE(is_design_file(f)) << f << ": not a .sv or .v file";
   }
 }
 
@@ -70,7 +74,7 @@ TEST(FileList, PackageFirst) {
 void expect_reads_list(const fs::path& file) {
   const std::string text = slurp(file);
   EXPECT_NE(text.find("sources.f"), std::string::npos) << file << " does not read rtl/sources.f";
-  const std::regex sv(R"(eslam_[a-z0-9_]+\.sv)");
+  const std::regex sv(R"(eslam_[a-z0-9_]+\.s?v\b)");
   for (auto it = std::sregex_iterator(text.begin(), text.end(), sv); it != std::sregex_iterator();
        ++it) {
     EXPECT_EQ(it->str(), "eslam_pkg.sv")
@@ -83,7 +87,7 @@ TEST(FileList, VivadoFlowReadsTheList) {
   for (const auto& e : fs::directory_iterator(kRoot / "fpga/vivado")) {
     if (e.path().extension() != ".tcl") continue;
     const std::string text = slurp(e.path());
-    const std::regex sv(R"(eslam_[a-z0-9_]+\.sv)");
+    const std::regex sv(R"(eslam_[a-z0-9_]+\.s?v\b)");
     for (auto it = std::sregex_iterator(text.begin(), text.end(), sv); it != std::sregex_iterator();
          ++it)
       EXPECT_EQ(it->str(), "eslam_pkg.sv") << e.path() << " names " << it->str();
@@ -106,10 +110,37 @@ TEST(FileList, VivadoTopIsTheRtlTop) {
   ASSERT_TRUE(std::regex_search(tcl, m, std::regex(R"(variable\s+top_module\s+([A-Za-z_]\w*))")))
       << "fpga/vivado/common.tcl sets no top_module";
   const std::string tcl_top = m[1];
-  const std::string sv = slurp(kRoot / "rtl/eslam_top.sv");
-  ASSERT_TRUE(std::regex_search(sv, m, std::regex(R"((^|\n)\s*module\s+([A-Za-z_]\w*))")))
-      << "no module in rtl/eslam_top.sv";
+  const std::string v = slurp(kRoot / "rtl/eslam_top.v");
+  ASSERT_TRUE(std::regex_search(v, m, std::regex(R"((^|\n)\s*module\s+([A-Za-z_]\w*))")))
+      << "no module in rtl/eslam_top.v";
   EXPECT_EQ(tcl_top, m[2].str());
+}
+
+// UG1118: the IP packager's top is Verilog or VHDL. rtl/eslam_top.v is plain
+// Verilog: no SystemVerilog types or package names, every port range literal
+// (make lint parses it as Verilog-2005 and checks the widths against eslam_pkg).
+TEST(FileList, VivadoTopIsPlainVerilog) {
+  const std::string v = slurp(kRoot / "rtl/eslam_top.v");
+  ASSERT_FALSE(v.empty());
+  std::string code;  // without // comments
+  std::istringstream in(v);
+  for (std::string line; std::getline(in, line);) code += line.substr(0, line.find("//")) + "\n";
+  for (const char* sv : {"logic", "eslam_pkg", "::", "typedef", "import", "always_comb", "always_ff"})
+    EXPECT_EQ(code.find(sv), std::string::npos) << "rtl/eslam_top.v uses " << sv;
+  const std::regex port(R"((input|output)\s+wire\s*(\[([^\]]*)\])?\s*(\w+))");
+  std::map<std::string, int> ports;
+  for (auto it = std::sregex_iterator(code.begin(), code.end(), port); it != std::sregex_iterator();
+       ++it) {
+    const std::string range = (*it)[3];
+    ++ports[(*it)[4]];
+    if (!range.empty()) {
+      EXPECT_TRUE(std::regex_match(range, std::regex(R"(\s*\d+\s*:\s*0\s*)")))
+          << (*it)[4] << ": range [" << range << "] is not literal";
+    }
+  }
+  for (const char* p : {"clk_i", "rst_ni", "irq_o", "s_axi_awaddr", "s_axi_rdata", "m_axi_araddr",
+                        "m_axi_wdata", "m_axi_bready"})
+    EXPECT_EQ(ports[p], 1) << "rtl/eslam_top.v: no port " << p;
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 // The Vivado flow without Vivado: what fpga/vivado/*.tcl must say, read from
 // the scripts. package_ip.tcl declares the AXI bus parameters of s_axi and
 // m_axi (PROTOCOL, widths, optional signals) instead of leaving them to the
-// packager's inference, with the widths of the ports of rtl/eslam_top.sv;
+// packager's inference, with the widths of the ports of rtl/eslam_top.v;
 // build.tcl gives write_cfgmem the -size UG835 lists as required, and
 // common.tcl's eslam::cfgmem_size_mb (run by tclsh when it is installed)
 // sizes it to the part's full bitstream.
@@ -35,12 +35,12 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 
-// Ports of rtl/eslam_top.sv: name -> width in bits ("" when the range is not
-// a number, e.g. eslam_pkg::REG_ADDR_BITS-1:0).
+// Ports of rtl/eslam_top.v (the top Vivado packages, plain Verilog): name ->
+// width in bits ("" when the range is not a number).
 std::map<std::string, std::string> top_ports() {
   std::map<std::string, std::string> ports;
-  const std::string sv = slurp(kRoot / "rtl/eslam_top.sv");
-  const std::regex port(R"((input|output)\s+logic\s*(\[([^\]]*)\])?\s*(\w+))");
+  const std::string sv = slurp(kRoot / "rtl/eslam_top.v");
+  const std::regex port(R"((input|output)\s+wire\s*(\[([^\]]*)\])?\s*(\w+))");
   for (auto it = std::sregex_iterator(sv.begin(), sv.end(), port); it != std::sregex_iterator();
        ++it) {
     const std::string range = (*it)[3];
@@ -76,7 +76,7 @@ std::string has(const std::map<std::string, std::string>& ports, const std::stri
 TEST(VivadoTcl, PackageIpDeclaresTheRegisterSlave) {
   const std::string tcl = slurp(kRoot / "fpga/vivado/package_ip.tcl");
   const auto ports = top_ports();
-  ASSERT_TRUE(ports.count("s_axi_wdata")) << "no s_axi_wdata port in rtl/eslam_top.sv";
+  ASSERT_TRUE(ports.count("s_axi_wdata")) << "no s_axi_wdata port in rtl/eslam_top.v";
   const auto p = bus_parameters(tcl, "s_bi");
   EXPECT_EQ(p.count("PROTOCOL") ? p.at("PROTOCOL") : "", "AXI4LITE");
   EXPECT_EQ(p.count("DATA_WIDTH") ? p.at("DATA_WIDTH") : "", ports.at("s_axi_wdata"));
@@ -95,7 +95,7 @@ TEST(VivadoTcl, PackageIpDeclaresTheMemoryMaster) {
   const std::string tcl = slurp(kRoot / "fpga/vivado/package_ip.tcl");
   const auto ports = top_ports();
   for (const char* port : {"m_axi_wdata", "m_axi_araddr", "m_axi_awaddr", "m_axi_arid"})
-    ASSERT_TRUE(ports.count(port)) << "no " << port << " port in rtl/eslam_top.sv";
+    ASSERT_TRUE(ports.count(port)) << "no " << port << " port in rtl/eslam_top.v";
   const auto p = bus_parameters(tcl, "m_bi");
   const auto get = [&](const char* k) { return p.count(k) ? p.at(k) : std::string("(unset)"); };
   EXPECT_EQ(get("PROTOCOL"), "AXI4");

@@ -20,6 +20,7 @@
 #include "sim/axi_mem.h"
 #include "sim/sim_ctrl.h"
 #include "support/images.h"
+#include "tests/rtl/flat_axi.h"
 
 namespace {
 
@@ -27,7 +28,8 @@ using eslam::sim::AxiMem;
 using eslam::sim::AxiMemConfig;
 using eslam::sim::AxiResp;
 using eslam::sim::AxiStalls;
-using Top = Veslam_axi_read_master;
+// The module with the m_axi_* names of its axi_req_o / axi_rsp_i (sim/axi_mem.h binds them).
+using Top = eslam::test::FlatAxiMaster<Veslam_axi_read_master>;
 
 constexpr uint64_t kRegion = 0x10000000;
 constexpr uint64_t kRegionSize = 1 << 20;

@@ -25,6 +25,7 @@
 #include "sim/axi_mem.h"
 #include "sim/sim_ctrl.h"
 #include "support/images.h"
+#include "tests/rtl/flat_axi.h"
 
 namespace {
 
@@ -34,7 +35,8 @@ using eslam::sim::AxiMem;
 using eslam::sim::AxiMemConfig;
 using eslam::sim::AxiResp;
 using eslam::sim::AxiStalls;
-using Top = Veslam_brief_matcher;
+// The module with the m_axi_* names of its axi_req_o / axi_rsp_i (sim/axi_mem.h binds them).
+using Top = eslam::test::FlatAxiMaster<Veslam_brief_matcher>;
 
 // The verilated parameters (test_brief_matcher__*.cpp override them).
 #ifndef ESLAM_TEST_CACHE

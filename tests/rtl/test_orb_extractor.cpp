@@ -15,6 +15,7 @@
 #include "sim/sim_ctrl.h"
 #include "support/images.h"
 #include "support/tum_data.h"
+#include "tests/rtl/flat_axi.h"
 
 namespace {
 
@@ -36,7 +37,8 @@ RunResult run(const eslam::GreyImage& img, const eslam::ExtractorConfig& cfg, un
               double stall, uint32_t seed, uint32_t result_size = kResultSize,
               uint32_t stride = 0) {
   if (stride == 0) stride = (static_cast<uint32_t>(img.width) + 7) / 8 * 8;
-  eslam::sim::SimCtrl<Veslam_orb_extractor> sim;
+  // The extractor with the m_axi_* names of its axi_req_o / axi_rsp_i (for AxiMem).
+  eslam::sim::SimCtrl<eslam::test::FlatAxiMaster<Veslam_orb_extractor>> sim;
   auto& top = sim.top();
   eslam::sim::AxiMemConfig mc;
   mc.read_latency = latency;

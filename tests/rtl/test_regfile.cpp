@@ -21,13 +21,16 @@
 #include "driver/accelerator.h"
 #include "sim/axi_lite_master.h"
 #include "sim/sim_ctrl.h"
+#include "tests/rtl/flat_axi.h"
 
 namespace {
 
 namespace t = eslam::tables;  // the generated map: only compared with spec:: below
 using eslam::sim::AxiLiteResp;
 using eslam::sim::WriteOrder;
-using Model = Veslam_regfile;
+// The register file with the s_axi_* names of its axi_lite_req_i / axi_lite_rsp_o
+// (sim/axi_lite_master.h drives them).
+using Model = eslam::test::FlatAxiLiteSlave<Veslam_regfile>;
 
 // The register map as the header of rtl/eslam_regfile.sv and docs/spec.md
 // (section 0) state it, written out by hand. Every expected offset, reset
