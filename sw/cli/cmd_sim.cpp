@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -17,6 +18,7 @@
 #include "io/image_io.h"
 #include "io/tum_list.h"
 #include "match/brief_matcher.h"
+#include "sim/activity.h"
 #include "sim/rtl_accelerator.h"
 
 namespace eslam::cli {
@@ -26,10 +28,12 @@ constexpr const char* kHelp =
     "usage: eslam sim --dataset DIR [--frames N] [--skip K] [--shard I/N] [--record F]\n"
     "                 [--seed S] [--latency L] [--stall P]\n"
     "                 [--features N] [--threshold T] [--threshold-low T] [--trace F.fst]\n"
+    "                 [--activity F.saif [--activity-frame K] [--activity-window A:B]\n"
+    "                  [--activity-instance PATH]]\n"
     "       eslam sim --merge F[,F...]\n"
     "\n"
     "Runs each frame of the TUM sequence in DIR (its rgb.txt) through the verilated\n"
-    "accelerator (rtl/eslam_top.sv behind an AXI memory model, programmed by the\n"
+    "accelerator (rtl/eslam_top.v behind an AXI memory model, programmed by the\n"
     "register-level driver) and through the golden model, and compares every\n"
     "feature record. Each frame runs start to done: extraction, then the BRIEF\n"
     "Matcher matches its features against the previous frame's (the map; empty\n"
@@ -60,7 +64,15 @@ constexpr const char* kHelp =
     "  --latency L        AXI read latency in cycles (default 40)\n"
     "  --stall P          stall probability per channel and cycle, 0..0.9 (default 0.1)\n"
     "  --features N, --threshold T, --threshold-low T   as for 'eslam extract'\n"
-    "  --trace FILE.fst   waveform of every cycle (large: about 1 GB per frame)\n";
+    "  --trace FILE.fst   waveform of every cycle (large: about 1 GB per frame)\n"
+    "  --activity F.saif  switching activity of one frame as SAIF for Vivado's power\n"
+    "                     analysis (make power ACTIVITY=F.saif; docs/fpga.md, Energy),\n"
+    "                     and F.saif.info: the frame's cycles for the energy\n"
+    "  --activity-frame K the frame (1..N as printed; default the first one run)\n"
+    "  --activity-window A:B  cycles A to B from the frame's start (default: all of\n"
+    "                     it; the start is the driver's first register access)\n"
+    "  --activity-instance PATH  eslam_top's cell in the implemented design\n"
+    "                     (default eslam_bd_i/eslam/inst, fpga/vivado/block_design.tcl)\n";
 
 std::string describe(const Feature& f) {
   std::ostringstream s;
@@ -136,6 +148,19 @@ int merge(const std::string& list) {
   return all_match(all.frames) && missing.empty() ? 0 : 1;
 }
 
+// "A:B" with 0 <= A < B (B may be empty: to the frame's end).
+std::pair<uint64_t, uint64_t> parse_window(const std::string& text) {
+  const size_t colon = text.find(':');
+  const std::string a = colon == std::string::npos ? "" : text.substr(0, colon);
+  const std::string b = colon == std::string::npos ? "" : text.substr(colon + 1);
+  const auto number = [](const std::string& t) {
+    return !t.empty() && t.size() <= 12 && t.find_first_not_of("0123456789") == std::string::npos;
+  };
+  if (!number(a) || !(b.empty() || number(b)) || (!b.empty() && std::stoull(b) <= std::stoull(a)))
+    throw UsageError("--activity-window takes A:B cycles with A < B (or A:), not '" + text + "'");
+  return {std::stoull(a), b.empty() ? UINT64_MAX : std::stoull(b)};
+}
+
 }  // namespace
 
 int run_sim(const std::vector<std::string>& words) {
@@ -143,7 +168,9 @@ int run_sim(const std::vector<std::string>& words) {
                   {{"dataset", true}, {"frames", true}, {"skip", true}, {"shard", true},
                    {"record", true}, {"merge", true}, {"seed", true}, {"latency", true},
                    {"stall", true}, {"features", true}, {"threshold", true},
-                   {"threshold-low", true}, {"trace", true}, {"help", false}});
+                   {"threshold-low", true}, {"trace", true}, {"activity", true},
+                   {"activity-frame", true}, {"activity-window", true},
+                   {"activity-instance", true}, {"help", false}});
   if (args.has("help")) {
     std::cout << kHelp;
     return 0;
@@ -179,6 +206,14 @@ int run_sim(const std::vector<std::string>& words) {
   }();
   options.stall = stall_pct / 100.0;
   options.trace_path = args.get("trace").value_or("");
+  const std::string activity_path = args.get("activity").value_or("");
+  if (activity_path.empty() && (args.has("activity-frame") || args.has("activity-window") ||
+                                args.has("activity-instance")))
+    throw UsageError("--activity-frame, --activity-window and --activity-instance need --activity");
+  if (!activity_path.empty() && !options.trace_path.empty())
+    throw UsageError("--activity and --trace cannot be combined (one trace per model)");
+  options.activity = !activity_path.empty();
+  const auto activity_window = parse_window(args.get("activity-window").value_or("0:"));
   const auto [shard, shards] = parse_shard(args.get("shard").value_or("0/1"));
 
   const std::vector<TumEntry> listed = read_tum_list(dir, "rgb.txt");
@@ -205,6 +240,9 @@ int run_sim(const std::vector<std::string>& words) {
   }
   record.total = total;
 
+  const int activity_frame =
+      activity_path.empty() ? 0 : args.get_int("activity-frame", begin + 1, begin + 1, end);
+  const std::string activity_fst = activity_path + ".fst.tmp";
   sim::RtlAccelerator accelerator(options);
   std::vector<Descriptor> want_map, got_map;  // the previous frame's descriptors
   if (begin > 0 && begin < end) {
@@ -224,7 +262,42 @@ int run_sim(const std::vector<std::string>& words) {
     // Each frame's stalls from the run's seed and the frame's number: the
     // same whichever shard runs it.
     accelerator.memory().reseed(options.seed ^ (static_cast<uint32_t>(i + 1) * 0x9E3779B9u));
+    if (i + 1 == activity_frame)
+      accelerator.activity_begin(activity_fst, activity_window.first, activity_window.second);
+    const auto activity_t0 = std::chrono::steady_clock::now();
+    const uint64_t frame_start = accelerator.cycles_simulated();
     const sim::RtlFrameRun frame = accelerator.extract_and_match(image, config, got_map);
+    if (i + 1 == activity_frame) {
+      const uint64_t frame_span = accelerator.cycles_simulated() - frame_start;
+      const uint64_t covered = accelerator.activity_end();
+      if (covered == 0) {
+        std::filesystem::remove(activity_fst);
+        throw UsageError("--activity-window starts after the frame's end (" +
+                         std::to_string(frame_span) + " cycles)");
+      }
+      sim::SaifOptions so;
+      so.instance = args.get("activity-instance").value_or(so.instance);
+      const auto t1 = std::chrono::steady_clock::now();
+      const sim::SaifSummary sum = sim::write_saif_from_fst(activity_fst, activity_path, so);
+      std::filesystem::remove(activity_fst);
+      const auto t2 = std::chrono::steady_clock::now();
+      std::ofstream info(activity_path + ".info");
+      info << "frame " << i + 1 << "\ntimestamp " << entry.timestamp_text
+           << "\nframe_cycles " << frame.matching.cycles << "\nextraction_cycles "
+           << frame.extraction.cycles << "\nframe_span " << frame_span << "\nwindow_begin "
+           << activity_window.first << "\nwindow_cycles " << sum.cycles << "\nclock_mhz 100"
+           << "\nstrip_path " << so.root << "\ninstance " << so.instance << "\nnets " << sum.nets
+           << "\n";
+      if (!info) throw std::runtime_error("cannot write " + activity_path + ".info");
+      std::cout << "activity: frame " << i + 1 << ", cycles " << activity_window.first << ".."
+                << activity_window.first + sum.cycles << " of " << frame_span << ", " << sum.nets
+                << " nets, " << sum.toggles << " toggles -> " << activity_path << " ("
+                << std::filesystem::file_size(activity_path) << " bytes; simulated with dump "
+                << std::fixed << std::setprecision(1)
+                << std::chrono::duration<double>(t1 - activity_t0).count() << " s, SAIF "
+                << std::chrono::duration<double>(t2 - t1).count() << " s)\n";
+      std::cout.unsetf(std::ios::fixed);
+    }
     const sim::RtlRun& got = frame.extraction;
     std::vector<Descriptor> want_desc, got_desc;
     for (const Feature& f : want) want_desc.push_back(f.descriptor);
