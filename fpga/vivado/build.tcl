@@ -26,17 +26,6 @@ source [file join $script_dir package_ip.tcl]
 source [file join $script_dir block_design.tcl]
 
 # --- options ---------------------------------------------------------------
-proc eslam::option {name env default} {
-  global argv
-  set i [lsearch -exact $argv "-$name"]
-  if {$i >= 0} {
-    if {$i + 1 >= [llength $argv]} { eslam::fail "-$name needs a value" }
-    return [lindex $argv [expr {$i + 1}]]
-  }
-  if {[info exists ::env($env)] && $::env($env) ne ""} { return $::env($env) }
-  return $default
-}
-
 set known {-part -board -out -reg_base -jobs}
 for {set i 0} {$i < [llength $argv]} {incr i 2} {
   if {[lsearch -exact $known [lindex $argv $i]] < 0} {

@@ -99,3 +99,16 @@ proc eslam::xilinx_ip {name} {
   }
   return [lindex $defs end]
 }
+
+# The value of option -NAME in argv, else of the environment variable ENV,
+# else DEFAULT (build.tcl and power.tcl).
+proc eslam::option {name env default} {
+  global argv
+  set i [lsearch -exact $argv "-$name"]
+  if {$i >= 0} {
+    if {$i + 1 >= [llength $argv]} { eslam::fail "-$name needs a value" }
+    return [lindex $argv [expr {$i + 1}]]
+  }
+  if {[info exists ::env($env)] && $::env($env) ne ""} { return $::env($env) }
+  return $default
+}

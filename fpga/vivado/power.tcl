@@ -20,17 +20,6 @@
 set script_dir [file dirname [file normalize [info script]]]
 source [file join $script_dir common.tcl]
 
-proc eslam::option {name env default} {
-  global argv
-  set i [lsearch -exact $argv "-$name"]
-  if {$i >= 0} {
-    if {$i + 1 >= [llength $argv]} { eslam::fail "-$name needs a value" }
-    return [lindex $argv [expr {$i + 1}]]
-  }
-  if {[info exists ::env($env)] && $::env($env) ne ""} { return $::env($env) }
-  return $default
-}
-
 # The F.info file of `eslam sim --activity F`: "key value" lines.
 proc eslam::read_activity_info {path} {
   if {![file exists $path]} {
