@@ -1,11 +1,11 @@
 // eslam eval: how far an estimated trajectory is from the ground truth, with
 // the rules of TUM's evaluate_ate.py and evaluate_rpe.py (sw/eval/).
-#include <cmath>
 #include <iomanip>
 #include <iostream>
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "common/parse_number.h"
 #include "eval/ate.h"
 #include "eval/rpe.h"
 #include "eval/trajectory.h"
@@ -38,14 +38,8 @@ constexpr const char* kHelp =
 double get_seconds(const Args& args, const std::string& name, double fallback) {
   const auto v = args.get(name);
   if (!v) return fallback;
-  size_t used = 0;
   double x = 0;
-  try {
-    x = std::stod(*v, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != v->size() || v->empty() || !std::isfinite(x) || x <= 0)
+  if (!parse_finite_double(*v, x) || x <= 0)
     throw UsageError("--" + name + " takes a positive number of seconds, not '" + *v + "'");
   return x;
 }

@@ -1,11 +1,10 @@
 // eslam extract: ORB features of one image, as the accelerator computes them.
-#include <algorithm>
 #include <iostream>
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "cli/extractor_options.h"
 #include "cli/output.h"
-#include "common/tables.h"
 #include "feature/extractor.h"
 #include "io/feature_io.h"
 #include "io/image_io.h"
@@ -54,12 +53,7 @@ int run_extract(const std::vector<std::string>& words) {
     std::cout << kHelp;
     return 0;
   }
-  ExtractorConfig config;
-  config.max_features = args.get_int("features", config.max_features, 1, tables::kMaxFeatures);
-  config.fast_threshold = args.get_int("threshold", config.fast_threshold, 0, 255);
-  config.fast_threshold_low = args.get_int(
-      "threshold-low", std::min(config.fast_threshold_low, config.fast_threshold), 0,
-      config.fast_threshold);
+  ExtractorConfig config = extractor_config(args);
   config.descriptor = args.get_choice("descriptor", "rsbrief", {"rsbrief", "orb"}) == "orb"
                           ? DescriptorKind::kSteeredBrief
                           : DescriptorKind::kRsBrief;

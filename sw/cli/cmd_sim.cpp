@@ -11,8 +11,9 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "cli/extractor_options.h"
 #include "cli/sim_record.h"
-#include "common/tables.h"
+#include "common/parse_number.h"
 #include "feature/extractor.h"
 #include "io/feature_io.h"
 #include "io/image_io.h"
@@ -181,26 +182,15 @@ int run_sim(const std::vector<std::string>& words) {
     return merge(*list);
   }
   const std::string dir = args.require("dataset");
-  ExtractorConfig config;
-  config.max_features = args.get_int("features", config.max_features, 1, tables::kMaxFeatures);
-  config.fast_threshold = args.get_int("threshold", config.fast_threshold, 0, 255);
-  config.fast_threshold_low = args.get_int(
-      "threshold-low", std::min(config.fast_threshold_low, config.fast_threshold), 0,
-      config.fast_threshold);
+  const ExtractorConfig config = extractor_config(args);
   sim::RtlOptions options;
   options.seed = static_cast<uint32_t>(args.get_int("seed", 1, 0, 1 << 30));
   options.read_latency = static_cast<unsigned>(args.get_int("latency", 40, 1, 1000));
   const int stall_pct = [&] {
     const auto v = args.get("stall");
     if (!v) return 10;
-    size_t used = 0;
     double p = -1;
-    try {
-      p = std::stod(*v, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != v->size() || p < 0 || p > 0.9)
+    if (!parse_finite_double(*v, p) || !(p >= 0 && p <= 0.9))
       throw UsageError("--stall takes a probability from 0 to 0.9, not '" + *v + "'");
     return static_cast<int>(p * 100 + 0.5);
   }();

@@ -9,18 +9,8 @@
 #include "io/tum_list.h"
 
 namespace eslam {
-namespace {
 
 namespace fs = std::filesystem;
-
-std::vector<double> stamps_of(const std::vector<TumEntry>& entries) {
-  std::vector<double> out;
-  out.reserve(entries.size());
-  for (const TumEntry& e : entries) out.push_back(e.timestamp);
-  return out;
-}
-
-}  // namespace
 
 TumSequence::TumSequence(const std::string& dir) : dir_(dir) {
   if (!fs::is_directory(dir))

@@ -23,4 +23,15 @@ std::vector<StampPair> associate_stamps(const std::vector<double>& first,
                                         const std::vector<double>& second,
                                         double max_difference = kTumMaxDifference);
 
+// The stamps of stamped items (anything with a `double timestamp`: poses, TUM
+// list entries), in list order: associate_stamps' input, whose indices are
+// then the items' indices.
+template <class Stamped>
+std::vector<double> stamps_of(const std::vector<Stamped>& items) {
+  std::vector<double> out;
+  out.reserve(items.size());
+  for (const Stamped& item : items) out.push_back(item.timestamp);
+  return out;
+}
+
 }  // namespace eslam

@@ -5,16 +5,6 @@
 #include <string>
 
 namespace eslam {
-namespace {
-
-std::vector<double> stamps_of(const std::vector<StampedPose>& poses) {
-  std::vector<double> out;
-  out.reserve(poses.size());
-  for (const StampedPose& p : poses) out.push_back(p.timestamp);
-  return out;
-}
-
-}  // namespace
 
 AteResult compute_ate(const std::vector<StampedPose>& groundtruth,
                       const std::vector<StampedPose>& estimate, const AteOptions& options) {

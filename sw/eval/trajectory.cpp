@@ -6,20 +6,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/parse_number.h"
+
 namespace eslam {
-namespace {
-
-bool parse_number(const std::string& text, double& value) {
-  size_t used = 0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    return false;
-  }
-  return used == text.size() && std::isfinite(value);
-}
-
-}  // namespace
 
 std::vector<StampedPose> read_trajectory(const std::string& path) {
   std::ifstream in(path);
@@ -43,7 +32,7 @@ std::vector<StampedPose> read_trajectory(const std::string& path) {
                                std::to_string(fields.size()) + " fields: '" + line + "'");
     double v[8];
     for (int i = 0; i < 8; ++i)
-      if (!parse_number(fields[i], v[i]))
+      if (!parse_finite_double(fields[i], v[i]))
         throw std::runtime_error(where + "field " + std::to_string(i + 1) + " '" + fields[i] +
                                  "' is not a finite number");
     StampedPose p;

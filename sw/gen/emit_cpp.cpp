@@ -1,6 +1,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "gen/access_names.h"
 #include "gen/emit.h"
 
 namespace eslam::gen {
@@ -59,34 +60,6 @@ std::string quoted(const std::string& s) {
 
 uint32_t low_mask(int bits) { return bits >= 32 ? 0xFFFFFFFFu : (1u << bits) - 1u; }
 
-const char* access_name(Access a) {
-  switch (a) {
-    case Access::kReadOnly:
-      return "RO";
-    case Access::kReadWrite:
-      return "RW";
-    case Access::kWriteOneToClear:
-      return "W1C";
-    case Access::kWritePulse:
-      return "WO";
-  }
-  return "?";
-}
-
-const char* access_enum(Access a) {
-  switch (a) {
-    case Access::kReadOnly:
-      return "RegAccess::kReadOnly";
-    case Access::kReadWrite:
-      return "RegAccess::kReadWrite";
-    case Access::kWriteOneToClear:
-      return "RegAccess::kWriteOneToClear";
-    case Access::kWritePulse:
-      return "RegAccess::kWritePulse";
-  }
-  return "?";
-}
-
 void emit_registers(std::ostringstream& o, const Tables& t) {
   o << "// Register map of the AXI4-Lite slave (rtl/eslam_regfile.sv; driver: sw/driver/).\n"
        "// 32-bit registers at byte offsets; bits outside kReg<Name>Mask read 0.\n"
@@ -102,7 +75,7 @@ void emit_registers(std::ostringstream& o, const Tables& t) {
     << t.reg_addr_bits << ";\n";
   for (const Register& r : t.registers) {
     const std::string n = "kReg" + camel(r.name);
-    o << "\n// " << r.name << " (" << access_name(r.access) << "): " << r.doc << "\n"
+    o << "\n// " << r.name << " (" << access_names(r.access).abbrev << "): " << r.doc << "\n"
       << "inline constexpr uint32_t " << n << " = " << hex32(r.offset, 3) << ";\n"
       << "inline constexpr uint32_t " << n << "Reset = " << hex32(r.reset) << "u;\n"
       << "inline constexpr uint32_t " << n << "Mask = " << hex32(low_mask(r.bits)) << "u;\n";
@@ -115,9 +88,9 @@ void emit_registers(std::ostringstream& o, const Tables& t) {
   }
   o << "\n// Every register, in offset order.\ninline constexpr RegisterInfo kRegisters[] = {\n";
   for (const Register& r : t.registers)
-    o << "    {" << quoted(r.name) << ", " << hex32(r.offset, 3) << ", " << access_enum(r.access)
-      << ", " << hex32(r.reset) << "u, " << hex32(low_mask(r.bits)) << "u, " << quoted(r.doc)
-      << "},\n";
+    o << "    {" << quoted(r.name) << ", " << hex32(r.offset, 3) << ", RegAccess::"
+      << access_names(r.access).enumerator << ", " << hex32(r.reset) << "u, "
+      << hex32(low_mask(r.bits)) << "u, " << quoted(r.doc) << "},\n";
   o << "};\n\n// Every named bit range, by register.\ninline constexpr RegisterField "
        "kRegisterFields[] = {\n";
   for (const Register& r : t.registers)

@@ -1,6 +1,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "gen/access_names.h"
 #include "gen/emit.h"
 
 namespace eslam::gen {
@@ -19,20 +20,6 @@ void emit_struct(std::ostringstream& o, const std::string& name, const std::vect
   o << "  } " << name << "_t;\n";
 }
 
-const char* access_name(Access a) {
-  switch (a) {
-    case Access::kReadOnly:
-      return "RO";
-    case Access::kReadWrite:
-      return "RW";
-    case Access::kWriteOneToClear:
-      return "W1C";
-    case Access::kWritePulse:
-      return "WO";
-  }
-  return "?";
-}
-
 std::string hex(uint32_t v, int digits) {
   std::ostringstream o;
   o << std::hex << std::setw(digits) << std::setfill('0') << v;
@@ -46,7 +33,7 @@ void emit_registers(std::ostringstream& o, const Tables& t) {
        "  localparam int REG_ADDR_BITS = "
     << t.reg_addr_bits << ";\n";
   for (const Register& r : t.registers) {
-    o << "  // " << r.name << " (" << access_name(r.access) << "): " << r.doc << "\n"
+    o << "  // " << r.name << " (" << access_names(r.access).abbrev << "): " << r.doc << "\n"
       << "  localparam logic [REG_ADDR_BITS-1:0] REG_" << r.name << " = " << t.reg_addr_bits << "'h"
       << hex(r.offset, 3) << ";\n"
       << "  localparam logic [31:0] REG_" << r.name << "_RESET = 32'h" << hex(r.reset, 8) << ";\n"

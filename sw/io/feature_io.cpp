@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "common/tables.h"
+#include "io/data_lines.h"
 
 namespace eslam {
 namespace {
@@ -68,10 +69,7 @@ std::vector<Feature> read_features(std::istream& in, const std::string& name) {
   std::vector<Feature> out;
   std::string line;
   int line_no = 0;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty() || line[0] == '#') continue;
+  while (next_data_line(in, line, line_no)) {
     auto fail = [&](const std::string& why) {
       throw std::runtime_error(name + ":" + std::to_string(line_no) + ": " + why +
                                " (expected: level x y score orientation descriptor)");
