@@ -41,6 +41,12 @@ find_package(benchmark REQUIRED)
 # Where tests and tools look for the TUM data when $ESLAM_DATA is not set.
 set(ESLAM_DEFAULT_DATA "${CMAKE_SOURCE_DIR}/../shared/data/tum")
 
+# Verilator's own optimisation flags for every verilated model (sim/ and
+# tests/rtl); their C++ is compiled with the build type's flags (-O3 in
+# Release). The figures behind the default: docs/performance.md, Verilator.
+set(ESLAM_VERILATOR_OPT "-O2" CACHE STRING "Verilator optimisation flags of the verilated models")
+separate_arguments(ESLAM_VERILATOR_OPT_LIST UNIX_COMMAND "${ESLAM_VERILATOR_OPT}")
+
 add_subdirectory(sw)
 add_subdirectory(sim)
 add_subdirectory(tests)

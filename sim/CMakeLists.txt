@@ -31,11 +31,13 @@ foreach(line ${ESLAM_RTL_LIST})
     list(APPEND ESLAM_RTL_SOURCES ${CMAKE_SOURCE_DIR}/${line})
   endif()
 endforeach()
+# ESLAM_VERILATOR_OPT_LIST: the top-level CMakeLists.txt (ESLAM_VERILATOR_OPT).
 verilate(eslam_rtl
   SOURCES ${ESLAM_RTL_SOURCES}
   TOP_MODULE eslam_top PREFIX Veslam_top TRACE_FST
-  VERILATOR_ARGS --assert -O2 -y ${CMAKE_SOURCE_DIR}/rtl)
+  VERILATOR_ARGS --assert ${ESLAM_VERILATOR_OPT_LIST} -y ${CMAKE_SOURCE_DIR}/rtl)
 
 # The verilated accelerator as the SLAM's front end (`eslam run --backend rtl`).
-add_library(eslam_rtl_front_end STATIC rtl_front_end.cpp)
-target_link_libraries(eslam_rtl_front_end PUBLIC eslam_rtl eslam_slam)
+# Header-only (sim/rtl_front_end.h): the shared slam::AcceleratorFrontEnd over RtlAccelerator.
+add_library(eslam_rtl_front_end INTERFACE)
+target_link_libraries(eslam_rtl_front_end INTERFACE eslam_rtl eslam_slam)

@@ -15,15 +15,12 @@
 #include <vector>
 
 #include "common/image.h"
+#include "driver/frame_session.h"
 #include "feature/extractor.h"
 #include "feature/feature.h"
 #include "match/brief_matcher.h"
 #include "sim/axi_mem.h"
 
-namespace eslam::driver {
-class Accelerator;
-class Bus;
-}
 
 namespace eslam::sim {
 
@@ -35,22 +32,11 @@ struct RtlOptions {
   bool activity = false;       // allow activity_begin() (switching activity; not with trace_path)
 };
 
-struct RtlRun {
-  std::vector<Feature> features;  // the result buffer, unpacked
-  uint32_t cycles = 0;            // CYCLES register: START to done
-};
-
-struct RtlMatchRun {
-  std::vector<MatchResult> matches;  // one per query, in query order
-  uint32_t cycles = 0;               // MATCH_CYCLES, summed over the device runs
-};
-
-// One frame start to done: the extraction, then matching of its features
-// (the extractor's heap feeds the matcher, no CPU in between).
-struct RtlFrameRun {
-  RtlRun extraction;
-  RtlMatchRun matching;  // matching.cycles: MATCH_CTRL.START to done, extraction included
-};
+// The runs' results: the records unpacked and the cycle registers
+// (driver/frame_session.h, the path the board front end takes too).
+using RtlRun = driver::Extraction;
+using RtlMatchRun = driver::Matching;
+using RtlFrameRun = driver::FrameRun;
 
 class RtlAccelerator {
  public:
@@ -89,6 +75,7 @@ class RtlAccelerator {
   // without the driver.
   AxiMem& memory();
   driver::Accelerator& device();
+  driver::FrameSession& session();  // what extract(), match() and extract_and_match() use
   driver::Bus& bus();
   void system_reset();
   void run_cycles(uint64_t n);

@@ -1,39 +1,31 @@
 // RtlFrontEnd: the verilated accelerator as the SLAM's front end (the `rtl`
 // back end of `eslam run`): FE is one extraction on eslam_top, FM one
 // matching-only run of its BRIEF Matcher, both through the register-level
-// driver, so the trajectory equals the golden back end's bit for bit while
+// driver and the record path the board takes (slam/accelerator_front_end.h),
+// so the trajectory equals the golden back end's bit for bit while
 // last_cycles() reports what the hardware would take.
 #pragma once
 
-#include <cstdint>
-#include <mutex>
 #include <string>
-#include <vector>
 
 #include "feature/extractor.h"
 #include "sim/rtl_accelerator.h"
-#include "slam/front_end.h"
+#include "slam/accelerator_front_end.h"
 
 namespace eslam::sim {
 
-class RtlFrontEnd : public slam::FrontEnd {
+class RtlFrontEnd : public slam::AcceleratorFrontEnd {
  public:
-  RtlFrontEnd(const ExtractorConfig& config, const RtlOptions& options);
+  RtlFrontEnd(const ExtractorConfig& config, const RtlOptions& options)
+      : AcceleratorFrontEnd(config), accelerator_(options) {}
 
-  std::vector<Feature> extract(const GreyImage& image) override;
-  std::vector<MatchResult> match(const std::vector<Descriptor>& queries,
-                                 const std::vector<Descriptor>& map) override;
   std::string name() const override { return "rtl"; }
-  uint64_t last_cycles() const override;
 
-  slam::CycleTotals cycle_totals() const override;
+ protected:
+  driver::FrameSession& session() override { return accelerator_.session(); }
 
  private:
-  ExtractorConfig config_;
-  mutable std::mutex mutex_;  // one device: the pipeline's threads take turns
   RtlAccelerator accelerator_;
-  uint64_t last_cycles_ = 0;
-  slam::CycleTotals totals_;
 };
 
 }  // namespace eslam::sim

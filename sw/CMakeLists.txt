@@ -33,9 +33,11 @@ target_compile_definitions(eslam_io PRIVATE ESLAM_DEFAULT_DATA="${ESLAM_DEFAULT_
 add_subdirectory(io)
 
 # Register-level driver: programs the accelerator through a Bus (simulated or
-# real) with the generated register map only.
+# real) with the generated register map only; FrameSession, the record path of
+# both front ends, unpacks the records with io/records.h.
 add_library(eslam_driver STATIC)
 target_include_directories(eslam_driver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(eslam_driver PUBLIC eslam_io)
 add_subdirectory(driver)
 
 # Trajectory evaluation as TUM's scripts do it (Eigen only, no OpenCV).
@@ -66,7 +68,7 @@ find_package(Ceres REQUIRED)
 find_package(Threads REQUIRED)
 add_library(eslam_slam STATIC)
 target_include_directories(eslam_slam PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(eslam_slam PUBLIC eslam_model eslam_camera eslam_dataset Ceres::ceres opencv_calib3d
+target_link_libraries(eslam_slam PUBLIC eslam_model eslam_camera eslam_dataset eslam_driver Ceres::ceres opencv_calib3d
                       ${OpenCV_LIBS} Threads::Threads)
 add_subdirectory(slam)
 

@@ -8,7 +8,8 @@
 //   [match records][map descriptors: the rest of the buffer]
 //
 // so map_capacity() grows with the u-dma-buf's size. FE is one extraction, FM
-// one matching-only run (queries in parts of kMaxFeatures). Throws
+// one matching-only run (queries in parts of kMaxFeatures), both through
+// driver/frame_session.h, the record path of the simulated front end too. Throws
 // std::runtime_error when the device or the buffer is absent (the message says
 // what to load, docs/fpga.md), when the buffer is smaller than
 // DmaLayout::min_bytes() or a map does not fit it (naming the bytes needed),
@@ -18,16 +19,17 @@
 #include <chrono>
 #include <cstdint>
 #include <memory>
-#include <mutex>
 #include <string>
 #include <vector>
 
 #include "board/dma_layout.h"
+#include "board/dma_memory.h"
 #include "driver/accelerator.h"
 #include "driver/dma_buffer.h"
+#include "driver/frame_session.h"
 #include "driver/uio_bus.h"
 #include "feature/extractor.h"
-#include "slam/front_end.h"
+#include "slam/accelerator_front_end.h"
 
 namespace eslam::board {
 
@@ -38,30 +40,26 @@ struct BoardOptions {
   std::chrono::milliseconds timeout{1000};  // per device run
 };
 
-class FpgaFrontEnd : public slam::FrontEnd {
+class FpgaFrontEnd : public slam::AcceleratorFrontEnd {
  public:
   FpgaFrontEnd(const ExtractorConfig& config, const BoardOptions& options);
+  ~FpgaFrontEnd() override;
 
-  std::vector<Feature> extract(const GreyImage& image) override;
-  std::vector<MatchResult> match(const std::vector<Descriptor>& queries,
-                                 const std::vector<Descriptor>& map) override;
   std::string name() const override { return "fpga"; }
-  uint64_t last_cycles() const override;
-  slam::CycleTotals cycle_totals() const override;
 
   // Map descriptors the buffer holds: all of it behind the fixed parts.
   size_t map_capacity() const { return layout_.map_capacity; }
 
+ protected:
+  driver::FrameSession& session() override { return *session_; }
+
  private:
-  ExtractorConfig config_;
-  BoardOptions options_;
   std::unique_ptr<driver::UioBus> bus_;
   std::unique_ptr<driver::DmaBuffer> dma_;
   std::unique_ptr<driver::Accelerator> device_;
+  std::unique_ptr<DmaMemory> memory_;
+  std::unique_ptr<driver::FrameSession> session_;
   DmaLayout layout_;
-  mutable std::mutex mutex_;  // one device: the pipeline's threads take turns
-  uint64_t last_cycles_ = 0;
-  slam::CycleTotals totals_;
 };
 
 }  // namespace eslam::board

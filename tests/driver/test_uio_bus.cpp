@@ -16,6 +16,7 @@
 
 #include "common/tables.h"
 #include "board/dma_layout.h"
+#include "board/dma_memory.h"
 #include "driver/accelerator.h"
 #include "driver/dma_buffer.h"
 #include "driver/uio_bus.h"
@@ -337,6 +338,42 @@ TEST_F(FakeRoot, UdmabufMapsAndSyncs) {
   const std::string bytes = read_text(root_ / "dev/udmabuf1");
   EXPECT_EQ(static_cast<unsigned char>(bytes[100]), 0xA5);
   EXPECT_EQ(static_cast<unsigned char>(bytes[(1 << 16) - 1]), 0x5A);
+}
+
+// The front end's DeviceMemory: bus addresses become buffer offsets, both
+// for the bytes and for the cache syncs, and a range past either end throws.
+TEST_F(FakeRoot, DmaMemoryTakesBusAddresses) {
+  fake_udmabuf("udmabuf0", "0x38100000", 1 << 16);
+  {
+    DmaBuffer b("udmabuf0", 0, dma_options());
+    eslam::board::DmaMemory m(b);
+    const uint8_t in[4] = {1, 2, 3, 4};
+    m.write(0x38100000 + 100, in, sizeof in);
+    EXPECT_EQ(b.data()[100], 1);
+    EXPECT_EQ(b.data()[103], 4);
+    uint8_t out[4] = {};
+    m.read(0x38100000 + 101, out, 2);
+    EXPECT_EQ(out[0], 2);
+    EXPECT_EQ(out[1], 3);
+    m.to_device(0x38100000 + 64, 128);
+    const fs::path dir = root_ / "sys/class/u-dma-buf/udmabuf0";
+    EXPECT_EQ(read_text(dir / "sync_offset"), "64");
+    EXPECT_EQ(read_text(dir / "sync_size"), "128");
+    EXPECT_EQ(read_text(dir / "sync_for_device"), "1");
+    m.to_cpu(0x38100000 + 4096, 48);
+    EXPECT_EQ(read_text(dir / "sync_offset"), "4096");
+    EXPECT_EQ(read_text(dir / "sync_size"), "48");
+    EXPECT_EQ(read_text(dir / "sync_for_cpu"), "1");
+    m.write(0x38100000 + (1 << 16) - 4, in, 4);  // the last bytes
+    const std::string past = error_of([&] { m.write(0x38100000 + (1 << 16) - 2, in, 4); });
+    EXPECT_NE(past.find("0x3810fffe + 4 bytes lies outside the u-dma-buf buffer at 0x38100000 "
+                        "(65536 bytes)"),
+              std::string::npos)
+        << past;
+    EXPECT_THROW(m.read(0x380fffff, out, 2), std::runtime_error);  // below the buffer
+    EXPECT_THROW(m.to_cpu(0x38100000 + (1 << 16), 1), std::runtime_error);
+  }
+  EXPECT_EQ(static_cast<unsigned char>(read_text(root_ / "dev/udmabuf0")[102]), 3);
 }
 
 TEST_F(FakeRoot, UncachedUdmabufNeedsNoSync) {

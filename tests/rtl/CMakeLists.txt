@@ -41,7 +41,7 @@ foreach(f ${ESLAM_RTL_TESTS})
   verilate(${name}
     SOURCES ${CMAKE_SOURCE_DIR}/rtl/eslam_pkg.sv ${CMAKE_SOURCE_DIR}/rtl/${module}.sv
     TOP_MODULE ${module} PREFIX V${module}
-    VERILATOR_ARGS --assert -O2 -y ${CMAKE_SOURCE_DIR}/rtl ${params})  # lint (-Wall) is `make lint`'s job
+    VERILATOR_ARGS --assert ${ESLAM_VERILATOR_OPT_LIST} -y ${CMAKE_SOURCE_DIR}/rtl ${params})  # lint (-Wall) is `make lint`'s job
   get_target_property(sources ${name} SOURCES)
   list(FILTER sources EXCLUDE REGEX "^${VERILATOR_ROOT}/include/")
   set_property(TARGET ${name} PROPERTY SOURCES ${sources})

@@ -1,0 +1,153 @@
+#include "driver/frame_session.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "common/tables.h"
+#include "driver/buffers.h"
+#include "io/records.h"
+
+namespace eslam::driver {
+namespace t = eslam::tables;
+
+ExtractionConfig extraction_config(const BufferMap& buffers, const GreyImage& image,
+                                   const ExtractorConfig& config) {
+  ExtractionConfig c;
+  c.image_base = buffers.image;
+  c.image_stride = padded_stride(image.width);
+  c.image_width = static_cast<uint32_t>(image.width);
+  c.image_height = static_cast<uint32_t>(image.height);
+  c.scratch_base = buffers.scratch;
+  c.scratch_size = scratch_bytes(image.width, image.height);
+  c.result_base = buffers.result;
+  c.result_size = static_cast<uint32_t>(config.max_features) * t::kFeatureRecordBytes;
+  c.fast_threshold = static_cast<uint32_t>(config.fast_threshold);
+  c.fast_threshold_low = static_cast<uint32_t>(config.fast_threshold_low);
+  c.max_features = static_cast<uint32_t>(config.max_features);
+  return c;
+}
+
+FrameSession::FrameSession(Accelerator& device, DeviceMemory& memory, BufferMap buffers,
+                           RunBudgets budgets)
+    : device_(device), memory_(memory), buffers_(std::move(buffers)), budgets_(std::move(budgets)) {}
+
+void FrameSession::write_image(const GreyImage& image, const ExtractorConfig& config) {
+  if (config.descriptor != DescriptorKind::kRsBrief)
+    throw std::runtime_error("the accelerator computes RS-BRIEF only; use --descriptor rsbrief");
+  check_image_size(image.width, image.height);
+  const uint32_t stride = padded_stride(image.width);
+  for (int y = 0; y < image.height; ++y)
+    memory_.write(buffers_.image + static_cast<uint32_t>(y) * stride, image.row(y),
+                  static_cast<size_t>(image.width));
+  memory_.to_device(buffers_.image, static_cast<size_t>(stride) * image.height);
+}
+
+void FrameSession::write_map(const std::vector<Descriptor>& map) {
+  buffers_.check_map(map.size());
+  for (size_t j = 0; j < map.size(); ++j)
+    memory_.write(buffers_.map + static_cast<uint32_t>(j * t::kDescriptorBytes), map[j].data(),
+                  map[j].size());
+  memory_.to_device(buffers_.map, map.size() * t::kDescriptorBytes);
+}
+
+MatchConfig FrameSession::match_config(size_t map_size, QuerySource source, size_t queries) const {
+  MatchConfig c;
+  c.source = source;
+  c.map_base = buffers_.map;
+  c.map_stride = t::kDescriptorBytes;
+  c.map_count = static_cast<uint32_t>(map_size);
+  c.query_base = buffers_.query;
+  c.query_stride = t::kDescriptorBytes;
+  c.query_count = static_cast<uint32_t>(queries);
+  c.result_base = buffers_.match;
+  c.result_size = t::kMaxFeatures * t::kMatchRecordBytes;
+  return c;
+}
+
+std::vector<Feature> FrameSession::read_features(uint32_t count) {
+  const size_t bytes = size_t{count} * t::kFeatureRecordBytes;
+  memory_.to_cpu(buffers_.result, bytes);
+  std::vector<Feature> out;
+  out.reserve(count);
+  for (uint32_t i = 0; i < count; ++i) {
+    FeatureRecord rec{};
+    memory_.read(buffers_.result + i * t::kFeatureRecordBytes, rec.data(), rec.size());
+    out.push_back(unpack_feature(rec));
+  }
+  return out;
+}
+
+std::vector<MatchResult> FrameSession::read_matches(uint32_t count) {
+  const size_t bytes = size_t{count} * t::kMatchRecordBytes;
+  memory_.to_cpu(buffers_.match, bytes);
+  std::vector<MatchResult> out;
+  out.reserve(count);
+  for (uint32_t i = 0; i < count; ++i) {
+    MatchRecord rec{};
+    memory_.read(buffers_.match + i * t::kMatchRecordBytes, rec.data(), rec.size());
+    out.push_back(unpack_match(rec));
+  }
+  return out;
+}
+
+Extraction FrameSession::extract(const GreyImage& image, const ExtractorConfig& config) {
+  write_image(image, config);
+  const RunResult r = device_.run(extraction_config(buffers_, image, config), budgets_.extraction);
+  Extraction out;
+  out.cycles = r.cycles;
+  out.features = read_features(r.feature_count);
+  return out;
+}
+
+Matching FrameSession::match(const std::vector<Descriptor>& queries,
+                             const std::vector<Descriptor>& map) {
+  write_map(map);
+  Matching out;
+  out.matches.reserve(queries.size());
+  size_t first = 0;
+  do {
+    const size_t n = std::min<size_t>(queries.size() - first, t::kMaxFeatures);
+    for (size_t k = 0; k < n; ++k)
+      memory_.write(buffers_.query + static_cast<uint32_t>(k * t::kDescriptorBytes),
+                    queries[first + k].data(), queries[first + k].size());
+    memory_.to_device(buffers_.query, n * t::kDescriptorBytes);
+    const MatchRunResult r = device_.run_match(match_config(map.size(), QuerySource::kMemory, n),
+                                               budgets_.match(n, map.size()));
+    if (r.match_count != n)
+      throw std::runtime_error("the matcher wrote " + std::to_string(r.match_count) +
+                               " records for " + std::to_string(n) + " queries");
+    std::vector<MatchResult> part = read_matches(r.match_count);
+    out.matches.insert(out.matches.end(), part.begin(), part.end());
+    out.cycles += r.cycles;
+    first += n;
+  } while (first < queries.size());
+  return out;
+}
+
+FrameRun FrameSession::extract_and_match(const GreyImage& image, const ExtractorConfig& config,
+                                         const std::vector<Descriptor>& map) {
+  write_image(image, config);
+  write_map(map);
+  device_.configure(extraction_config(buffers_, image, config));
+  device_.configure_match(match_config(map.size(), QuerySource::kExtractor, 0));
+  device_.start_match();
+  // One run: the extraction, then the matching of its features.
+  WaitBudget budget = budgets_.match(t::kMaxFeatures, map.size());
+  budget.cycles += budgets_.extraction.cycles;
+  budget.time += budgets_.extraction.time;
+  device_.wait_match_done(budget);
+  device_.wait_done(budget);  // done before the matcher: returns at once
+
+  FrameRun out;
+  const RunResult e = device_.result();
+  out.extraction.cycles = e.cycles;
+  out.extraction.features = read_features(e.feature_count);
+  const MatchRunResult m = device_.match_result();
+  out.matching.cycles = m.cycles;
+  out.matching.matches = read_matches(m.match_count);
+  return out;
+}
+
+}  // namespace eslam::driver

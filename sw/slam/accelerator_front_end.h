@@ -1,0 +1,40 @@
+// AcceleratorFrontEnd: the accelerator as the SLAM's front end, whichever
+// back end carries it (the verilated model, sim/rtl_front_end.h; the board,
+// sw/board/fpga_front_end.h). FE is one extraction, FM one matching-only run,
+// both through the back end's driver::FrameSession (the one record and config
+// path); it keeps the cycles of the last call and the totals. One device: the
+// pipeline's threads take turns.
+#pragma once
+
+#include <cstdint>
+#include <mutex>
+#include <vector>
+
+#include "driver/frame_session.h"
+#include "feature/extractor.h"
+#include "slam/front_end.h"
+
+namespace eslam::slam {
+
+class AcceleratorFrontEnd : public FrontEnd {
+ public:
+  explicit AcceleratorFrontEnd(const ExtractorConfig& config) : config_(config) {}
+
+  std::vector<Feature> extract(const GreyImage& image) override;
+  std::vector<MatchResult> match(const std::vector<Descriptor>& queries,
+                                 const std::vector<Descriptor>& map) override;
+  uint64_t last_cycles() const override;
+  CycleTotals cycle_totals() const override;
+
+ protected:
+  // The back end's session; called with the lock held.
+  virtual driver::FrameSession& session() = 0;
+
+ private:
+  ExtractorConfig config_;
+  mutable std::mutex mutex_;
+  uint64_t last_cycles_ = 0;
+  CycleTotals totals_;
+};
+
+}  // namespace eslam::slam
