@@ -10,6 +10,7 @@
 #include <opencv2/core.hpp>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "camera/camera.h"
@@ -32,16 +33,11 @@ void expect_same(const Camera& a, const Camera& b) {
   EXPECT_EQ(a.name, b.name);
   EXPECT_EQ(a.width, b.width);
   EXPECT_EQ(a.height, b.height);
-  EXPECT_DOUBLE_EQ(a.fx, b.fx);
-  EXPECT_DOUBLE_EQ(a.fy, b.fy);
-  EXPECT_DOUBLE_EQ(a.cx, b.cx);
-  EXPECT_DOUBLE_EQ(a.cy, b.cy);
-  EXPECT_DOUBLE_EQ(a.k1, b.k1);
-  EXPECT_DOUBLE_EQ(a.k2, b.k2);
-  EXPECT_DOUBLE_EQ(a.p1, b.p1);
-  EXPECT_DOUBLE_EQ(a.p2, b.p2);
-  EXPECT_DOUBLE_EQ(a.k3, b.k3);
-  EXPECT_DOUBLE_EQ(a.depth_factor, b.depth_factor);
+  const std::pair<const char*, double Camera::*> doubles[] = {
+      {"fx", &Camera::fx}, {"fy", &Camera::fy}, {"cx", &Camera::cx}, {"cy", &Camera::cy},
+      {"k1", &Camera::k1}, {"k2", &Camera::k2}, {"p1", &Camera::p1}, {"p2", &Camera::p2},
+      {"k3", &Camera::k3}, {"depth_factor", &Camera::depth_factor}};
+  for (const auto& [name, field] : doubles) EXPECT_DOUBLE_EQ(a.*field, b.*field) << name;
 }
 
 // Each test gets a fresh folder of its own (the fixture is made per test).

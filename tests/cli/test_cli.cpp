@@ -135,10 +135,18 @@ class Cli : public ::testing::Test {
   }
 
   static std::string write_bytes(const std::string& name, const std::string& bytes) {
-    const std::string p = path(name);
-    std::ofstream f(p, std::ios::binary);
-    f << bytes;
-    return p;
+    return dir_->write(name, bytes);
+  }
+
+  // `eslam CMD --help`: exit 0, stdout starting with CMD's usage line and
+  // naming every one of `options`, nothing on stderr.
+  static void expect_command_help(const std::string& cmd, const std::vector<std::string>& options) {
+    SCOPED_TRACE(cmd + " --help");
+    const Result r = run({cmd, "--help"});
+    EXPECT_EQ(r.status, 0);
+    EXPECT_EQ(r.out.rfind("usage: eslam " + cmd, 0), 0u) << r.out;
+    for (const std::string& o : options) EXPECT_NE(r.out.find(o), std::string::npos) << o;
+    EXPECT_EQ(r.err, "");
   }
 
   static std::unique_ptr<eslam::test::TempDir> dir_;
@@ -196,23 +204,9 @@ TEST_F(Cli, TopLevelHelp) {
   }
 }
 
-TEST_F(Cli, ExtractHelp) {
-  const Result r = run({"extract", "--help"});
-  EXPECT_EQ(r.status, 0);
-  EXPECT_EQ(r.out.rfind("usage: eslam extract", 0), 0u) << r.out;
-  EXPECT_NE(r.out.find("--image"), std::string::npos);
-  EXPECT_NE(r.out.find("--features"), std::string::npos);
-  EXPECT_EQ(r.err, "");
-}
+TEST_F(Cli, ExtractHelp) { expect_command_help("extract", {"--image", "--features"}); }
 
-TEST_F(Cli, MatchHelp) {
-  const Result r = run({"match", "--help"});
-  EXPECT_EQ(r.status, 0);
-  EXPECT_EQ(r.out.rfind("usage: eslam match", 0), 0u) << r.out;
-  EXPECT_NE(r.out.find("--query"), std::string::npos);
-  EXPECT_NE(r.out.find("--map"), std::string::npos);
-  EXPECT_EQ(r.err, "");
-}
+TEST_F(Cli, MatchHelp) { expect_command_help("match", {"--query", "--map"}); }
 
 TEST_F(Cli, NoArgumentsIsUsageError) {
   const Result r = run({});

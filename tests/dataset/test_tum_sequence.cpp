@@ -11,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "dataset/tum_sequence.h"
@@ -26,6 +27,13 @@ namespace fs = std::filesystem;
 
 using test::error_of;
 
+// An association as (first, second) index pairs, to compare whole.
+std::vector<std::pair<size_t, size_t>> index_pairs(const std::vector<StampPair>& pairs) {
+  std::vector<std::pair<size_t, size_t>> out;
+  for (const StampPair& p : pairs) out.emplace_back(p.first, p.second);
+  return out;
+}
+
 TEST(Associate, NearestWithinWindowEachStampOnce) {
   // first 1.000: two candidates, 1.005 (5 ms) and 0.990 (10 ms) -> 1.005.
   // first 1.012: its nearest, 1.005 (7 ms), went to the closer pair above, so
@@ -33,14 +41,8 @@ TEST(Associate, NearestWithinWindowEachStampOnce) {
   // first 2.000: the nearest second stamp, 2.0201, is beyond 0.02 s: unpaired.
   const std::vector<double> first = {1.000, 1.012, 2.000, 3.000};
   const std::vector<double> second = {0.990, 1.005, 1.025, 2.0201, 3.001};
-  const std::vector<StampPair> pairs = associate_stamps(first, second);
-  ASSERT_EQ(pairs.size(), 3u);
-  EXPECT_EQ(pairs[0].first, 0u);
-  EXPECT_EQ(pairs[0].second, 1u);
-  EXPECT_EQ(pairs[1].first, 1u);
-  EXPECT_EQ(pairs[1].second, 2u);
-  EXPECT_EQ(pairs[2].first, 3u);
-  EXPECT_EQ(pairs[2].second, 4u);
+  EXPECT_EQ(index_pairs(associate_stamps(first, second)),
+            (std::vector<std::pair<size_t, size_t>>{{0, 1}, {1, 2}, {3, 4}}));
 }
 
 TEST(Associate, GreedyOnSmallestDifferenceNotFirstCome) {
@@ -49,12 +51,8 @@ TEST(Associate, GreedyOnSmallestDifferenceNotFirstCome) {
   // taken first and 0.100 gets 0.085 (15 ms).
   const std::vector<double> first = {0.100, 0.112};
   const std::vector<double> second = {0.109, 0.085};
-  const std::vector<StampPair> pairs = associate_stamps(first, second);
-  ASSERT_EQ(pairs.size(), 2u);
-  EXPECT_EQ(pairs[0].first, 0u);
-  EXPECT_EQ(pairs[0].second, 1u);
-  EXPECT_EQ(pairs[1].first, 1u);
-  EXPECT_EQ(pairs[1].second, 0u);
+  EXPECT_EQ(index_pairs(associate_stamps(first, second)),
+            (std::vector<std::pair<size_t, size_t>>{{0, 1}, {1, 0}}));
 }
 
 TEST(Associate, UnsortedInputSortedOutputAndBadWindow) {

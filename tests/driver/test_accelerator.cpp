@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <initializer_list>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -29,26 +30,41 @@ using eslam::driver::MatchConfig;
 using eslam::driver::QuerySource;
 using eslam::driver::WaitBudget;
 
-// What the fake core does after START.
-struct FakeRun {
-  uint32_t polls = 3;  // wait_until steps until it finishes
-  uint32_t feature_count = 0;
-  uint32_t cycles = 0;
-  uint32_t errors = 0;     // ERROR_FLAGS bits raised at the end
+// What a fake engine does after its START: the extractor after CTRL.START,
+// the matcher after MATCH_CTRL.START (following the extractor: once the
+// extraction has finished).
+struct FakeJob {
+  uint32_t polls = 3;      // wait_until steps until it finishes
+  uint32_t count = 0;      // FEATURE_COUNT / MATCH_COUNT at the end
+  uint32_t cycles = 0;     // CYCLES / MATCH_CYCLES at the end
+  uint32_t errors = 0;     // ERROR_FLAGS / MATCH_ERROR_FLAGS bits raised at the end
   bool pulse_done = true;  // false: aborts with BUSY low and no DONE
   bool hang = false;       // never finishes
 };
+using FakeRun = FakeJob;
+using FakeMatch = FakeJob;
 
-// What the fake matcher does after MATCH_CTRL.START (following the extractor:
-// once the extraction has finished).
-struct FakeMatch {
-  uint32_t polls = 3;  // wait_until steps of matching
-  uint32_t match_count = 0;
-  uint32_t cycles = 0;
-  uint32_t errors = 0;     // MATCH_ERROR_FLAGS bits raised at the end
-  bool pulse_done = true;  // false: aborts with BUSY low and no DONE
-  bool hang = false;       // never finishes
-};
+// A job that never finishes.
+FakeJob hanging() {
+  FakeJob j;
+  j.hang = true;
+  return j;
+}
+
+// A job that ends raising `errors` with BUSY low and no DONE.
+FakeJob aborting(uint32_t errors) {
+  FakeJob j;
+  j.errors = errors;
+  j.pulse_done = false;
+  return j;
+}
+
+// A wait budget of `n` simulated cycles.
+WaitBudget budget_of(uint64_t n) {
+  WaitBudget b;
+  b.cycles = n;
+  return b;
+}
 
 class FakeDevice : public eslam::driver::Bus {
  public:
@@ -59,13 +75,10 @@ class FakeDevice : public eslam::driver::Bus {
   uint32_t read32(uint32_t offset) override {
     const t::RegisterInfo& r = find(offset, "read");
     if (r.access == t::RegAccess::kWritePulse) return 0;
-    if (offset == t::kRegStatus)
-      return (busy_ ? t::kRegStatusBusyMask : 0u) | (done_ ? t::kRegStatusDoneMask : 0u) |
-             (regs_[t::kRegErrorFlags] ? t::kRegStatusErrorMask : 0u);
-    if (offset == t::kRegMatchStatus)
-      return (m_busy_ ? t::kRegMatchStatusBusyMask : 0u) |
-             (m_done_ ? t::kRegMatchStatusDoneMask : 0u) |
-             (regs_[t::kRegMatchErrorFlags] ? t::kRegMatchStatusErrorMask : 0u);
+    for (const Engine* e : {&ext_, &match_})
+      if (offset == e->status)
+        return (e->busy ? e->status_busy : 0u) | (e->done ? e->status_done : 0u) |
+               (regs_[e->error_flags] ? e->status_error : 0u);
     return regs_[offset];
   }
 
@@ -99,14 +112,25 @@ class FakeDevice : public eslam::driver::Bus {
   // Test controls.
   void set(uint32_t offset, uint32_t value) { regs_[offset] = value; }  // behind the bus
   uint32_t reg(uint32_t offset) { return regs_.at(offset); }
-  void next_run(const FakeRun& run) { run_ = run; }
-  void next_match(const FakeMatch& match) { match_ = match; }
+  void next_run(const FakeRun& run) { ext_.job = run; }
+  void next_match(const FakeMatch& match) { match_.job = match; }
   bool absent = false;  // every access fails like an unmapped bus
   int starts = 0;        // extractions started (by CTRL or a following MATCH_CTRL)
   int match_starts = 0;  // matching runs started
   std::vector<std::pair<uint32_t, uint32_t>> writes;
 
  private:
+  // One engine: its registers and IRQ_STATUS bits, its job and its state.
+  struct Engine {
+    uint32_t status, status_busy, status_done, status_error;  // STATUS register and bits
+    uint32_t error_flags, start_while_busy;                   // ERROR_FLAGS register and bit
+    uint32_t count, cycles;                                   // registers set at the end
+    uint32_t irq_done, irq_error;                             // IRQ_STATUS bits
+    FakeJob job{};
+    bool busy = false, done = false;
+    uint32_t elapsed = 0;
+  };
+
   const t::RegisterInfo& find(uint32_t offset, const char* what) {
     if (!absent && offset % 4 == 0)
       for (const auto& r : t::kRegisters)
@@ -115,17 +139,23 @@ class FakeDevice : public eslam::driver::Bus {
                              std::to_string(offset) + " answered SLVERR");
   }
 
-  void start() {
-    if (busy_) {
-      regs_[t::kRegErrorFlags] |= t::kRegErrorFlagsStartWhileBusyMask;
-      regs_[t::kRegIrqStatus] |= t::kRegIrqStatusErrorMask;
-      return;
+  // A START of `e`: ignored and flagged (START_WHILE_BUSY) when `busy`, else
+  // its job runs from now on; whether it started.
+  bool start(Engine& e, bool busy) {
+    if (busy) {
+      regs_[e.error_flags] |= e.start_while_busy;
+      regs_[t::kRegIrqStatus] |= e.irq_error;
+      return false;
     }
-    ++starts;
-    busy_ = true;
-    done_ = false;
-    regs_[t::kRegErrorFlags] = 0;
-    elapsed_ = 0;
+    e.busy = true;
+    e.done = false;
+    regs_[e.error_flags] = 0;
+    e.elapsed = 0;
+    return true;
+  }
+
+  void start() {
+    if (start(ext_, ext_.busy)) ++starts;
   }
 
   // MATCH_CTRL.START: ignored (START_WHILE_BUSY) while the matcher, or with
@@ -133,62 +163,74 @@ class FakeDevice : public eslam::driver::Bus {
   // extraction too.
   void start_match() {
     const bool follow = !(regs_[t::kRegQuerySource] & t::kRegQuerySourceMemoryMask);
-    if (m_busy_ || (follow && busy_)) {
-      regs_[t::kRegMatchErrorFlags] |= t::kRegMatchErrorFlagsStartWhileBusyMask;
-      regs_[t::kRegIrqStatus] |= t::kRegIrqStatusMatchErrorMask;
-      return;
-    }
+    if (!start(match_, match_.busy || (follow && ext_.busy))) return;
     ++match_starts;
-    m_busy_ = true;
-    m_done_ = false;
     m_follow_ = follow;
-    regs_[t::kRegMatchErrorFlags] = 0;
-    m_elapsed_ = 0;
     if (follow) start();
   }
 
   void step() {
-    step_extractor();
-    step_matcher();
+    advance(ext_, false, 0);
+    // Following: matching after the extraction, failed if the extraction did.
+    advance(match_, m_follow_ && ext_.busy,
+            m_follow_ && regs_[t::kRegErrorFlags] ? t::kRegMatchErrorFlagsExtractionFailedMask : 0);
   }
 
-  void step_matcher() {
-    if (!m_busy_ || match_.hang || (m_follow_ && busy_)) return;  // following: after the extraction
-    if (++m_elapsed_ < match_.polls) return;
-    m_busy_ = false;
-    regs_[t::kRegMatchCount] = match_.match_count;
-    regs_[t::kRegMatchCycles] = match_.cycles;
-    uint32_t errors = match_.errors;
-    if (m_follow_ && regs_[t::kRegErrorFlags]) errors |= t::kRegMatchErrorFlagsExtractionFailedMask;
-    regs_[t::kRegMatchErrorFlags] |= errors;
-    if (errors) regs_[t::kRegIrqStatus] |= t::kRegIrqStatusMatchErrorMask;
-    if (match_.pulse_done) {
-      m_done_ = true;
-      regs_[t::kRegIrqStatus] |= t::kRegIrqStatusMatchDoneMask;
-    }
-  }
-
-  void step_extractor() {
-    if (!busy_ || run_.hang || ++elapsed_ < run_.polls) return;
-    busy_ = false;
-    regs_[t::kRegFeatureCount] = run_.feature_count;
-    regs_[t::kRegCycles] = run_.cycles;
-    regs_[t::kRegErrorFlags] |= run_.errors;
-    if (run_.errors) regs_[t::kRegIrqStatus] |= t::kRegIrqStatusErrorMask;
-    if (run_.pulse_done) {
-      done_ = true;
-      regs_[t::kRegIrqStatus] |= t::kRegIrqStatusDoneMask;
+  // One wait step of `e` (none while `held`): after job.polls of them the job
+  // ends with its counts, its error bits and `more_errors`.
+  void advance(Engine& e, bool held, uint32_t more_errors) {
+    if (!e.busy || e.job.hang || held || ++e.elapsed < e.job.polls) return;
+    e.busy = false;
+    regs_[e.count] = e.job.count;
+    regs_[e.cycles] = e.job.cycles;
+    const uint32_t errors = e.job.errors | more_errors;
+    regs_[e.error_flags] |= errors;
+    if (errors) regs_[t::kRegIrqStatus] |= e.irq_error;
+    if (e.job.pulse_done) {
+      e.done = true;
+      regs_[t::kRegIrqStatus] |= e.irq_done;
     }
   }
 
   std::map<uint32_t, uint32_t> regs_;
-  FakeRun run_;
-  bool busy_ = false, done_ = false;
-  uint32_t elapsed_ = 0;
-  FakeMatch match_;
-  bool m_busy_ = false, m_done_ = false, m_follow_ = false;
-  uint32_t m_elapsed_ = 0;
+  Engine ext_{t::kRegStatus, t::kRegStatusBusyMask, t::kRegStatusDoneMask, t::kRegStatusErrorMask,
+              t::kRegErrorFlags, t::kRegErrorFlagsStartWhileBusyMask,
+              t::kRegFeatureCount, t::kRegCycles,
+              t::kRegIrqStatusDoneMask, t::kRegIrqStatusErrorMask};
+  Engine match_{t::kRegMatchStatus, t::kRegMatchStatusBusyMask, t::kRegMatchStatusDoneMask,
+                t::kRegMatchStatusErrorMask,
+                t::kRegMatchErrorFlags, t::kRegMatchErrorFlagsStartWhileBusyMask,
+                t::kRegMatchCount, t::kRegMatchCycles,
+                t::kRegIrqStatusMatchDoneMask, t::kRegIrqStatusMatchErrorMask};
+  bool m_follow_ = false;
 };
+
+// A device whose register at `offset` keeps only the bits of `mask`: one
+// narrower than the driver's register map.
+class NarrowDevice : public FakeDevice {
+ public:
+  NarrowDevice(uint32_t offset, uint32_t mask) : offset_(offset), mask_(mask) {}
+  void write32(uint32_t offset, uint32_t value) override {
+    FakeDevice::write32(offset, offset == offset_ ? value & mask_ : value);
+  }
+
+ private:
+  uint32_t offset_, mask_;
+};
+
+// The name of the register at `offset`.
+std::string register_name(uint32_t offset) {
+  for (const auto& r : t::kRegisters)
+    if (r.offset == offset) return r.name;
+  return "offset " + std::to_string(offset);
+}
+
+// Every {register offset, value} holds that value on `dev`.
+void expect_registers(FakeDevice& dev,
+                      std::initializer_list<std::pair<uint32_t, uint32_t>> registers) {
+  for (const auto& [offset, value] : registers)
+    EXPECT_EQ(dev.reg(offset), value) << register_name(offset);
+}
 
 ExtractionConfig vga_config() {
   ExtractionConfig c;
@@ -253,16 +295,11 @@ TEST(Accelerator, ConfigureWritesEveryRegister) {
   Accelerator acc(dev);
   const ExtractionConfig c = vga_config();
   acc.configure(c);
-  EXPECT_EQ(dev.reg(t::kRegImageBase), c.image_base);
-  EXPECT_EQ(dev.reg(t::kRegImageStride), c.image_stride);
-  EXPECT_EQ(dev.reg(t::kRegImageWidth), c.image_width);
-  EXPECT_EQ(dev.reg(t::kRegImageHeight), c.image_height);
-  EXPECT_EQ(dev.reg(t::kRegScratchBase), c.scratch_base);
-  EXPECT_EQ(dev.reg(t::kRegScratchSize), c.scratch_size);
-  EXPECT_EQ(dev.reg(t::kRegResultBase), c.result_base);
-  EXPECT_EQ(dev.reg(t::kRegResultSize), c.result_size);
-  EXPECT_EQ(dev.reg(t::kRegFastThreshold), (9u << 8) | 25u);
-  EXPECT_EQ(dev.reg(t::kRegMaxFeatures), 500u);
+  expect_registers(dev, {{t::kRegImageBase, c.image_base}, {t::kRegImageStride, c.image_stride},
+                         {t::kRegImageWidth, c.image_width}, {t::kRegImageHeight, c.image_height},
+                         {t::kRegScratchBase, c.scratch_base}, {t::kRegScratchSize, c.scratch_size},
+                         {t::kRegResultBase, c.result_base}, {t::kRegResultSize, c.result_size},
+                         {t::kRegFastThreshold, (9u << 8) | 25u}, {t::kRegMaxFeatures, 500u}});
   EXPECT_EQ(dev.starts, 0);
 }
 
@@ -318,9 +355,7 @@ TEST(Accelerator, RunStartsAfterTheConfigurationAndReturnsTheCounts) {
 
 TEST(Accelerator, StartWhileBusyThrowsWithoutTouchingTheDevice) {
   FakeDevice dev;
-  FakeRun hang;
-  hang.hang = true;
-  dev.next_run(hang);
+  dev.next_run(hanging());
   Accelerator acc(dev);
   acc.configure(vga_config());
   acc.start();
@@ -333,13 +368,10 @@ TEST(Accelerator, StartWhileBusyThrowsWithoutTouchingTheDevice) {
 
 TEST(Accelerator, WaitDoneTimesOutNamingTheBudget) {
   FakeDevice dev;
-  FakeRun hang;
-  hang.hang = true;
-  dev.next_run(hang);
+  dev.next_run(hanging());
   Accelerator acc(dev);
   acc.start();
-  WaitBudget b;
-  b.cycles = 77;
+  const WaitBudget b = budget_of(77);
   const std::string m = error_of([&] { acc.wait_done(b); });
   EXPECT_NE(m.find("77 cycles"), std::string::npos) << m;
   EXPECT_NE(m.find("BUSY"), std::string::npos) << m;
@@ -347,14 +379,10 @@ TEST(Accelerator, WaitDoneTimesOutNamingTheBudget) {
 
 TEST(Accelerator, WaitDoneEndsOnAnAbortWithoutDone) {
   FakeDevice dev;
-  FakeRun abort;
-  abort.errors = t::kRegErrorFlagsBadSizeMask;
-  abort.pulse_done = false;
-  dev.next_run(abort);
+  dev.next_run(aborting(t::kRegErrorFlagsBadSizeMask));
   Accelerator acc(dev);
   acc.start();
-  WaitBudget b;
-  b.cycles = 100;
+  const WaitBudget b = budget_of(100);
   EXPECT_NO_THROW(acc.wait_done(b));
   EXPECT_NE(error_of([&] { acc.result(); }).find("BAD_SIZE"), std::string::npos);
 }
@@ -388,7 +416,7 @@ TEST(Accelerator, ErrorMessagesNameTheValues) {
   FakeRun run;
   run.errors = t::kRegErrorFlagsBadSizeMask | t::kRegErrorFlagsBadThresholdMask |
                t::kRegErrorFlagsResultTruncatedMask | t::kRegErrorFlagsBadAlignMask;
-  run.feature_count = 10;
+  run.count = 10;
   dev.next_run(run);
   Accelerator acc(dev);
   ExtractionConfig c = vga_config();
@@ -416,13 +444,7 @@ TEST(Accelerator, ExplainsUnknownFlags) {
 }
 
 TEST(Accelerator, ConfigureDetectsARegisterThatDoesNotHoldItsValue) {
-  // A device whose IMAGE_STRIDE is narrower than the driver's map.
-  class NarrowDevice : public FakeDevice {
-   public:
-    void write32(uint32_t offset, uint32_t value) override {
-      FakeDevice::write32(offset, offset == t::kRegImageStride ? value & 0xFF : value);
-    }
-  } dev;
+  NarrowDevice dev(t::kRegImageStride, 0xFF);  // IMAGE_STRIDE 8 bits wide instead of 16
   Accelerator acc(dev);
   const std::string m = error_of([&] { acc.configure(vga_config()); });
   EXPECT_NE(m.find("IMAGE_STRIDE reads back 0x00000080 after writing 0x00000280"),
@@ -459,6 +481,12 @@ std::vector<const t::RegisterField*> match_error_flags() {
   return flags;
 }
 
+// Programs memory_match() and starts it.
+void start_memory_match(Accelerator& acc) {
+  acc.configure_match(memory_match());
+  acc.start_match();
+}
+
 size_t count_of(const std::string& s, const std::string& what) {
   size_t n = 0;
   for (size_t p = s.find(what); p != std::string::npos; p = s.find(what, p + 1)) ++n;
@@ -470,15 +498,12 @@ TEST(MatchDriver, ConfigureMatchWritesEveryRegister) {
   Accelerator acc(dev);
   const MatchConfig c = memory_match();
   acc.configure_match(c);
-  EXPECT_EQ(dev.reg(t::kRegQuerySource), t::kRegQuerySourceMemoryMask);
-  EXPECT_EQ(dev.reg(t::kRegMapBase), c.map_base);
-  EXPECT_EQ(dev.reg(t::kRegMapStride), c.map_stride);
-  EXPECT_EQ(dev.reg(t::kRegMapCount), c.map_count);
-  EXPECT_EQ(dev.reg(t::kRegQueryBase), c.query_base);
-  EXPECT_EQ(dev.reg(t::kRegQueryStride), c.query_stride);
-  EXPECT_EQ(dev.reg(t::kRegQueryCount), c.query_count);
-  EXPECT_EQ(dev.reg(t::kRegMatchResultBase), c.result_base);
-  EXPECT_EQ(dev.reg(t::kRegMatchResultSize), c.result_size);
+  expect_registers(dev, {{t::kRegQuerySource, t::kRegQuerySourceMemoryMask},
+                         {t::kRegMapBase, c.map_base}, {t::kRegMapStride, c.map_stride},
+                         {t::kRegMapCount, c.map_count}, {t::kRegQueryBase, c.query_base},
+                         {t::kRegQueryStride, c.query_stride}, {t::kRegQueryCount, c.query_count},
+                         {t::kRegMatchResultBase, c.result_base},
+                         {t::kRegMatchResultSize, c.result_size}});
   EXPECT_EQ(dev.starts, 0);
   EXPECT_EQ(dev.match_starts, 0);
   for (const auto& w : dev.writes)
@@ -549,13 +574,7 @@ TEST(MatchDriver, ConfigureMatchAcceptsTheLimits) {
 }
 
 TEST(MatchDriver, ConfigureMatchDetectsARegisterThatDoesNotHoldItsValue) {
-  // A device whose MAP_COUNT is 16 bits wide instead of 24.
-  class NarrowDevice : public FakeDevice {
-   public:
-    void write32(uint32_t offset, uint32_t value) override {
-      FakeDevice::write32(offset, offset == t::kRegMapCount ? value & 0xFFFF : value);
-    }
-  } dev;
+  NarrowDevice dev(t::kRegMapCount, 0xFFFF);  // MAP_COUNT 16 bits wide instead of 24
   Accelerator acc(dev);
   MatchConfig c = memory_match();
   c.map_count = 0x12345;
@@ -608,7 +627,7 @@ std::string match_failure(uint32_t flags) {
     dev.next_run(run);
   }
   FakeMatch match;
-  match.match_count = 123;
+  match.count = 123;
   match.errors = flags & ~t::kRegMatchErrorFlagsExtractionFailedMask;
   dev.next_match(match);
   acc.configure_match(follow ? following_match() : memory_match());
@@ -699,7 +718,7 @@ TEST(MatchDriver, RunMatchProgramsThenStartsAndReturnsTheCounts) {
   FakeDevice dev;
   FakeMatch match;
   match.polls = 4;
-  match.match_count = 500;
+  match.count = 500;
   match.cycles = 140294;
   dev.next_match(match);
   dev.set(t::kRegIrqStatus, t::kRegIrqStatusMask);  // stale events of both engines
@@ -732,7 +751,7 @@ TEST(MatchDriver, RunMatchFollowingTheExtractorRunsBoth) {
   dev.next_run({10, 321, 789171, 0, true, false});
   FakeMatch match;
   match.polls = 5;
-  match.match_count = 321;
+  match.count = 321;
   match.cycles = 920000;
   dev.next_match(match);
   dev.set(t::kRegIrqStatus, t::kRegIrqStatusMask);
@@ -747,8 +766,7 @@ TEST(MatchDriver, RunMatchFollowingTheExtractorRunsBoth) {
             std::make_pair(t::kRegIrqStatus, t::kRegIrqStatusMask));  // both engines' events
   // 10 steps of extraction, then 5 of matching: a budget of 12 is too short,
   // wait_match_done covers the extraction.
-  WaitBudget shortb;
-  shortb.cycles = 12;
+  const WaitBudget shortb = budget_of(12);
   EXPECT_NE(error_of([&] { acc.wait_match_done(shortb); }).find("did not finish within 12 cycles"),
             std::string::npos);
   acc.wait_match_done(WaitBudget{});
@@ -763,9 +781,7 @@ TEST(MatchDriver, RunMatchFollowingTheExtractorRunsBoth) {
 TEST(MatchDriver, StartMatchWhileTheMatcherIsBusyThrowsWithoutTouchingTheDevice) {
   for (const MatchConfig& c : {memory_match(), following_match()}) {
     FakeDevice dev;
-    FakeMatch hang;
-    hang.hang = true;
-    dev.next_match(hang);
+    dev.next_match(hanging());
     Accelerator acc(dev);
     acc.configure_match(c);
     acc.start_match();
@@ -783,9 +799,7 @@ TEST(MatchDriver, StartMatchWhileTheMatcherIsBusyThrowsWithoutTouchingTheDevice)
 
 TEST(MatchDriver, StartMatchFollowingAnExtractorThatIsBusyThrowsWithoutTouchingTheDevice) {
   FakeDevice dev;
-  FakeRun hang;
-  hang.hang = true;
-  dev.next_run(hang);
+  dev.next_run(hanging());
   Accelerator acc(dev);
   acc.configure(vga_config());
   acc.start();  // an extraction of its own, still running
@@ -822,11 +836,9 @@ TEST(MatchDriver, StartMatchFromMemoryRunsBesideABusyExtractor) {
   // matching-only run may start while an extraction runs, and does not
   // disturb it.
   FakeDevice dev;
-  FakeRun hang;
-  hang.hang = true;
-  dev.next_run(hang);
+  dev.next_run(hanging());
   FakeMatch match;
-  match.match_count = 500;
+  match.count = 500;
   dev.next_match(match);
   Accelerator acc(dev);
   acc.configure(vga_config());
@@ -841,14 +853,10 @@ TEST(MatchDriver, StartMatchFromMemoryRunsBesideABusyExtractor) {
 
 TEST(MatchDriver, WaitMatchDoneTimesOutNamingTheBudget) {
   FakeDevice dev;
-  FakeMatch hang;
-  hang.hang = true;
-  dev.next_match(hang);
+  dev.next_match(hanging());
   Accelerator acc(dev);
-  acc.configure_match(memory_match());
-  acc.start_match();
-  WaitBudget b;
-  b.cycles = 77;
+  start_memory_match(acc);
+  const WaitBudget b = budget_of(77);
   const std::string m = error_of([&] { acc.wait_match_done(b); });
   EXPECT_NE(m.find("matcher did not finish within 77 cycles"), std::string::npos) << m;
   EXPECT_NE(m.find("MATCH_STATUS 0x00000001, BUSY)"), std::string::npos) << m;
@@ -863,15 +871,10 @@ TEST(MatchDriver, WaitMatchDoneTimesOutNamingTheBudget) {
 
 TEST(MatchDriver, WaitMatchDoneEndsOnAnAbortWithoutDone) {
   FakeDevice dev;
-  FakeMatch abort;
-  abort.errors = t::kRegMatchErrorFlagsBadAlignMask;
-  abort.pulse_done = false;
-  dev.next_match(abort);
+  dev.next_match(aborting(t::kRegMatchErrorFlagsBadAlignMask));
   Accelerator acc(dev);
-  acc.configure_match(memory_match());
-  acc.start_match();
-  WaitBudget b;
-  b.cycles = 100;
+  start_memory_match(acc);
+  const WaitBudget b = budget_of(100);
   EXPECT_NO_THROW(acc.wait_match_done(b));
   EXPECT_EQ(dev.read32(t::kRegMatchStatus), t::kRegMatchStatusErrorMask);
   const std::string m = error_of([&] { acc.match_result(); });
@@ -881,12 +884,11 @@ TEST(MatchDriver, WaitMatchDoneEndsOnAnAbortWithoutDone) {
 TEST(MatchDriver, MatchResultThrowsOnAnyFlagEvenWithRecordsWritten) {
   FakeDevice dev;
   FakeMatch match;
-  match.match_count = 123;
+  match.count = 123;
   match.errors = t::kRegMatchErrorFlagsResultTruncatedMask;
   dev.next_match(match);
   Accelerator acc(dev);
-  acc.configure_match(memory_match());
-  acc.start_match();
+  start_memory_match(acc);
   acc.wait_match_done(WaitBudget{});
   EXPECT_EQ(dev.read32(t::kRegMatchStatus),
             t::kRegMatchStatusDoneMask | t::kRegMatchStatusErrorMask);
@@ -940,90 +942,82 @@ class IrqWatch : public eslam::driver::Bus {
 constexpr uint32_t kExtractionIrqs = t::kRegIrqEnableDoneMask | t::kRegIrqEnableErrorMask;
 constexpr uint32_t kMatchIrqs = t::kRegIrqEnableMatchDoneMask | t::kRegIrqEnableMatchErrorMask;
 
-TEST(Interrupts, AnExtractionWaitEnablesDoneAndError) {
+// Each test: the fake device behind an IrqWatch, the driver on the watch.
+class Interrupts : public ::testing::Test {
+ protected:
+  // No step of a wait had the interrupt up before its end (else `storm`
+  // names the likely cause), and every wait ended with it up (else `silent`).
+  void expect_clean_waits(const std::string& storm = "", const std::string& silent = "") {
+    EXPECT_EQ(bus.storms, 0) << storm;
+    EXPECT_EQ(bus.unannounced, 0) << silent;
+  }
+  // The IRQ_STATUS event(s) of `mask` are set.
+  bool event_set(uint32_t mask) { return (dev.reg(t::kRegIrqStatus) & mask) == mask; }
+
   FakeDevice dev;
+  IrqWatch bus{dev};
+  Accelerator acc{bus};
+};
+
+TEST_F(Interrupts, AnExtractionWaitEnablesDoneAndError) {
   dev.next_run({5, 10, 1000, 0, true, false});
-  IrqWatch bus(dev);
-  Accelerator acc(bus);
   acc.run(vga_config(), WaitBudget{});
   EXPECT_EQ(bus.enables, std::vector<uint32_t>{kExtractionIrqs});
-  EXPECT_EQ(bus.storms, 0);
-  EXPECT_EQ(bus.unannounced, 0) << "the finished run raised no interrupt";
+  expect_clean_waits("", "the finished run raised no interrupt");
   // An aborted run (ERROR, no DONE) interrupts too.
   dev.next_run({5, 0, 0, t::kRegErrorFlagsAxiReadErrorMask, false, false});
   acc.configure(vga_config());
   acc.start();
   acc.wait_done(WaitBudget{});
-  EXPECT_EQ(bus.storms, 0);
-  EXPECT_EQ(bus.unannounced, 0);
+  expect_clean_waits();
 }
 
-TEST(Interrupts, AMemoryMatchAfterAnExtractionEnablesOnlyTheMatcher) {
+TEST_F(Interrupts, AMemoryMatchAfterAnExtractionEnablesOnlyTheMatcher) {
   // The case of the board front end: extract, then match from memory. The
   // extraction's DONE stays set through the match.
-  FakeDevice dev;
   dev.next_run({5, 10, 1000, 0, true, false});
-  FakeMatch match;
-  match.polls = 6;
-  match.match_count = 10;
+  const FakeMatch match{6, 10};
   dev.next_match(match);
-  IrqWatch bus(dev);
-  Accelerator acc(bus);
   acc.run(vga_config(), WaitBudget{});
   acc.run_match(memory_match(), WaitBudget{});
   ASSERT_EQ(bus.enables.size(), 2u);
   EXPECT_EQ(bus.enables[1], kMatchIrqs);
-  EXPECT_EQ(dev.reg(t::kRegIrqStatus) & t::kRegIrqStatusDoneMask, t::kRegIrqStatusDoneMask)
+  EXPECT_TRUE(event_set(t::kRegIrqStatusDoneMask))
       << "the scenario needs the extraction's event still set";
-  EXPECT_EQ(bus.storms, 0) << "the extraction's DONE held the interrupt up during the match";
-  EXPECT_EQ(bus.unannounced, 0);
+  expect_clean_waits("the extraction's DONE held the interrupt up during the match");
 }
 
-TEST(Interrupts, AMatchFollowingTheExtractorEnablesOnlyTheMatcher) {
+TEST_F(Interrupts, AMatchFollowingTheExtractorEnablesOnlyTheMatcher) {
   // The extraction finishes (and sets DONE) in the middle of this wait.
-  FakeDevice dev;
   dev.next_run({4, 10, 1000, 0, true, false});
-  FakeMatch match;
-  match.polls = 6;
-  match.match_count = 10;
+  const FakeMatch match{6, 10};
   dev.next_match(match);
-  IrqWatch bus(dev);
-  Accelerator acc(bus);
   acc.configure(vga_config());
   acc.run_match(following_match(), WaitBudget{});
   EXPECT_EQ(bus.enables, std::vector<uint32_t>{kMatchIrqs});
-  EXPECT_EQ(dev.reg(t::kRegIrqStatus) & t::kRegIrqStatusDoneMask, t::kRegIrqStatusDoneMask);
-  EXPECT_EQ(bus.storms, 0) << "the extraction's DONE interrupted the wait for the match";
-  EXPECT_EQ(bus.unannounced, 0);
+  EXPECT_TRUE(event_set(t::kRegIrqStatusDoneMask));
+  expect_clean_waits("the extraction's DONE interrupted the wait for the match");
   // A failed extraction ends the matching run with a MATCH_ERROR interrupt.
   dev.next_run({4, 0, 0, t::kRegErrorFlagsAxiReadErrorMask, false, false});
   dev.next_match(match);
   acc.start_match();
   acc.wait_match_done(WaitBudget{});
-  EXPECT_EQ(bus.storms, 0);
-  EXPECT_EQ(bus.unannounced, 0);
+  expect_clean_waits();
 }
 
-TEST(Interrupts, AWaitRestoresItsSourcesAfterAnotherStart) {
+TEST_F(Interrupts, AWaitRestoresItsSourcesAfterAnotherStart) {
   // An extraction, and beside it a matching-only run started and waited for:
   // the extraction's wait comes last and must not sleep on the matcher's
   // (finished, still set) event.
-  FakeDevice dev;
   dev.next_run({20, 10, 1000, 0, true, false});
-  FakeMatch match;
-  match.polls = 3;
-  dev.next_match(match);
-  IrqWatch bus(dev);
-  Accelerator acc(bus);
+  dev.next_match({3});
   acc.configure(vga_config());
   acc.start();
   acc.run_match(memory_match(), WaitBudget{});
   acc.wait_done(WaitBudget{});
   EXPECT_EQ(bus.enables, (std::vector<uint32_t>{kMatchIrqs, kExtractionIrqs}));
-  EXPECT_EQ(dev.reg(t::kRegIrqStatus) & t::kRegIrqStatusMatchDoneMask,
-            t::kRegIrqStatusMatchDoneMask);
-  EXPECT_EQ(bus.storms, 0) << "the matcher's DONE held the interrupt up during the extraction";
-  EXPECT_EQ(bus.unannounced, 0);
+  EXPECT_TRUE(event_set(t::kRegIrqStatusMatchDoneMask));
+  expect_clean_waits("the matcher's DONE held the interrupt up during the extraction");
 }
 
 }  // namespace

@@ -10,19 +10,13 @@
 #include "dataset/tum_sequence.h"
 #include "eval/ate.h"
 #include "eval/rpe.h"
+#include "support/poses.h"
 #include "support/tum_data.h"
 
 namespace eslam {
 namespace {
 
-StampedPose pose(double t, const Eigen::Vector3d& p,
-                 const Eigen::Quaterniond& q = Eigen::Quaterniond::Identity()) {
-  StampedPose s;
-  s.timestamp = t;
-  s.t = p;
-  s.q = q;
-  return s;
-}
+using test::pose;
 
 // A wiggly 3D ground-truth path at 100 Hz.
 std::vector<StampedPose> ground_truth(int n) {

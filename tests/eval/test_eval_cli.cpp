@@ -41,9 +41,7 @@ std::string last_line(const std::string& text) {
 class EvalCli : public ::testing::Test {
  protected:
   std::string write(const std::string& name, const std::string& text) {
-    const std::string p = dir_.file(name);
-    std::ofstream(p) << text;
-    return p;
+    return dir_.write(name, text);
   }
   // Runs eslam with the arguments (single-quoted; no quote in them).
   Result run(const std::vector<std::string>& args) {

@@ -8,20 +8,14 @@
 #include <vector>
 
 #include "eval/rpe.h"
+#include "support/poses.h"
 
 namespace eslam {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-StampedPose pose(double t, const Eigen::Vector3d& p,
-                 const Eigen::Quaterniond& q = Eigen::Quaterniond::Identity()) {
-  StampedPose s;
-  s.timestamp = t;
-  s.t = p;
-  s.q = q;
-  return s;
-}
+using test::pose;
 
 // Ground truth at 100 Hz from 0 to 3.5 s: moving along x at v m/s and turning
 // about z at w deg/s.

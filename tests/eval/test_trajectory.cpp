@@ -2,7 +2,6 @@
 // errors naming file:line.
 #include <gtest/gtest.h>
 
-#include <fstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -19,9 +18,7 @@ using test::error_of;
 class TrajectoryFiles : public ::testing::Test {
  protected:
   std::string write(const std::string& name, const std::string& text) {
-    const std::string p = dir_.file(name);
-    std::ofstream(p) << text;
-    return p;
+    return dir_.write(name, text);
   }
   test::TempDir dir_{"trajectory"};
 };

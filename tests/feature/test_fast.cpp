@@ -9,6 +9,7 @@
 #include <opencv2/features2d.hpp>
 #include <set>
 #include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -345,32 +346,38 @@ TEST(Fast, TwoThresholdsEqualMakesAllStrong) {
 }
 
 TEST(Fast, TwoThresholdsHandWorked) {
-  // Bright arc of 9 at p + 15: a corner at low = 7 (115 > 107), not at high = 20
-  // (115 > 120 false): weak. At p + 21 it is strong (121 > 120).
-  const GreyImage weak = arc_image(100, 100, 100, 115, 2, 9);
-  std::vector<eslam::FastCorner> c = eslam::detect_fast9_two(weak, 7, 20, 3);
-  auto at_centre = [&](const std::vector<eslam::FastCorner>& v) {
-    return std::find_if(v.begin(), v.end(), [](const eslam::FastCorner& f) { return f.x == kC && f.y == kC; });
+  // A centre of 100 on a background of 100, low = 7 and high = 20, and an arc
+  // of 9 at `arc` from circle position `start`.
+  struct Case {
+    int arc, start;
+    bool corner, strong;
   };
-  ASSERT_NE(at_centre(c), c.end());
-  EXPECT_FALSE(at_centre(c)->strong);
-  c = eslam::detect_fast9_two(arc_image(100, 100, 100, 121, 2, 9), 7, 20, 3);
-  ASSERT_NE(at_centre(c), c.end());
-  EXPECT_TRUE(at_centre(c)->strong);
-  // At exactly 100 + 20 it is weak (120 > 120 is false), one more makes it strong.
-  c = eslam::detect_fast9_two(arc_image(100, 100, 100, 120, 2, 9), 7, 20, 3);
-  ASSERT_NE(at_centre(c), c.end());
-  EXPECT_FALSE(at_centre(c)->strong);
-  // Dark arcs likewise: 100 - 20 = 80 is weak, 79 strong.
-  c = eslam::detect_fast9_two(arc_image(100, 100, 100, 80, 11, 9), 7, 20, 3);
-  ASSERT_NE(at_centre(c), c.end());
-  EXPECT_FALSE(at_centre(c)->strong);
-  c = eslam::detect_fast9_two(arc_image(100, 100, 100, 79, 11, 9), 7, 20, 3);
-  ASSERT_NE(at_centre(c), c.end());
-  EXPECT_TRUE(at_centre(c)->strong);
-  // At 100 + 7 exactly it is not a corner even at low.
-  c = eslam::detect_fast9_two(arc_image(100, 100, 100, 107, 2, 9), 7, 20, 3);
-  EXPECT_EQ(at_centre(c), c.end());
+  const Case cases[] = {
+      // Bright arc of 9 at p + 15: a corner at low = 7 (115 > 107), not at high = 20
+      // (115 > 120 false): weak. At p + 21 it is strong (121 > 120).
+      {115, 2, true, false},
+      {121, 2, true, true},
+      // At exactly 100 + 20 it is weak (120 > 120 is false), one more makes it strong.
+      {120, 2, true, false},
+      // Dark arcs likewise: 100 - 20 = 80 is weak, 79 strong.
+      {80, 11, true, false},
+      {79, 11, true, true},
+      // At 100 + 7 exactly it is not a corner even at low.
+      {107, 2, false, false},
+  };
+  for (const Case& k : cases) {
+    SCOPED_TRACE("arc " + std::to_string(k.arc) + " from " + std::to_string(k.start));
+    const std::vector<eslam::FastCorner> c =
+        eslam::detect_fast9_two(arc_image(100, 100, 100, k.arc, k.start, 9), 7, 20, 3);
+    const auto at_centre = std::find_if(
+        c.begin(), c.end(), [](const eslam::FastCorner& f) { return f.x == kC && f.y == kC; });
+    if (!k.corner) {
+      EXPECT_EQ(at_centre, c.end());
+      continue;
+    }
+    ASSERT_NE(at_centre, c.end());
+    EXPECT_EQ(at_centre->strong, k.strong);
+  }
 }
 
 TEST(Fast, InvalidArgumentsThrow) {

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/image.h"
@@ -171,32 +172,38 @@ TEST(RsbriefBin, ThresholdsAndWrap) {
   EXPECT_EQ(rsbrief_orientation_bin(mom(4096, 41586)), 7);
 }
 
-TEST(RsbriefBin, MatchesFloatAtan2AwayFromBoundaries) {
-  std::mt19937_64 rng(42);
-  int checked = 0;
+// bin_of(m) equals the float bin of `bins` sectors for 50000 random vectors
+// (generator seeded with `seed`) in each of four ranges and for every small
+// vector, (0, 0) and vectors within 0.01 degree of a boundary left out; more
+// than 200000 compared.
+void expect_float_bins_away_from_boundaries(int (*bin_of)(const Moments&), int bins,
+                                            uint64_t seed) {
+  std::vector<std::pair<int64_t, int64_t>> vectors;
+  std::mt19937_64 rng(seed);
   for (int64_t range : {int64_t{3}, int64_t{50}, int64_t{5000}, (int64_t{1} << 21) - 1}) {
     std::uniform_int_distribution<int64_t> d(-range, range);
     for (int n = 0; n < 50000; ++n) {
       const int64_t u = d(rng), v = d(rng);
-      if (u == 0 && v == 0) continue;
-      bool near = false;
-      const int expect = float_bin(u, v, 32, near);
-      if (near) continue;
-      ++checked;
-      ASSERT_EQ(rsbrief_orientation_bin(mom(u, v)), expect) << "m = (" << u << ", " << v << ")";
+      vectors.push_back({u, v});
     }
   }
   // Every small vector too.
   for (int u = -60; u <= 60; ++u)
-    for (int v = -60; v <= 60; ++v) {
-      if (u == 0 && v == 0) continue;
-      bool near = false;
-      const int expect = float_bin(u, v, 32, near);
-      if (near) continue;
-      ++checked;
-      ASSERT_EQ(rsbrief_orientation_bin(mom(u, v)), expect) << "m = (" << u << ", " << v << ")";
-    }
+    for (int v = -60; v <= 60; ++v) vectors.push_back({u, v});
+  int checked = 0;
+  for (const auto& [u, v] : vectors) {
+    if (u == 0 && v == 0) continue;
+    bool near = false;
+    const int expect = float_bin(u, v, bins, near);
+    if (near) continue;
+    ++checked;
+    ASSERT_EQ(bin_of(mom(u, v)), expect) << "m = (" << u << ", " << v << ")";
+  }
   EXPECT_GT(checked, 200000);
+}
+
+TEST(RsbriefBin, MatchesFloatAtan2AwayFromBoundaries) {
+  expect_float_bins_away_from_boundaries(rsbrief_orientation_bin, 32, 42);
 }
 
 TEST(RsbriefBin, QuarterTurnAddsEight) {
@@ -325,31 +332,7 @@ TEST(SteeredBin, AxesAndBoundaries) {
 }
 
 TEST(SteeredBin, MatchesFloatAtan2AwayFromBoundaries) {
-  std::mt19937_64 rng(43);
-  int checked = 0;
-  for (int64_t range : {int64_t{3}, int64_t{50}, int64_t{5000}, (int64_t{1} << 21) - 1}) {
-    std::uniform_int_distribution<int64_t> d(-range, range);
-    for (int n = 0; n < 50000; ++n) {
-      const int64_t u = d(rng), v = d(rng);
-      if (u == 0 && v == 0) continue;
-      bool near = false;
-      const int expect = float_bin(u, v, 30, near);
-      if (near) continue;
-      ++checked;
-      const int b = steered_orientation_bin(mom(u, v));
-      ASSERT_EQ(b, expect) << "m = (" << u << ", " << v << ")";
-    }
-  }
-  for (int u = -60; u <= 60; ++u)
-    for (int v = -60; v <= 60; ++v) {
-      if (u == 0 && v == 0) continue;
-      bool near = false;
-      const int expect = float_bin(u, v, 30, near);
-      if (near) continue;
-      ++checked;
-      ASSERT_EQ(steered_orientation_bin(mom(u, v)), expect) << "m = (" << u << ", " << v << ")";
-    }
-  EXPECT_GT(checked, 200000);
+  expect_float_bins_away_from_boundaries(steered_orientation_bin, 30, 43);
 }
 
 TEST(SteeredBin, SatisfiesTheDefiningCrossProducts) {

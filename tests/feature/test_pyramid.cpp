@@ -50,27 +50,25 @@ void expect_downscaled(const GreyImage& src, const GreyImage& dst) {
   EXPECT_EQ(bad, 0);
 }
 
+// next_level_extent(n) == extent for every {n, extent}.
+void expect_extents(std::initializer_list<std::pair<int, int>> cases) {
+  for (const auto& [n, extent] : cases) EXPECT_EQ(eslam::next_level_extent(n), extent) << "n = " << n;
+}
+
 TEST(Pyramid, LevelSizesOfVga) {
   // 640 / 1.2 = 533.3 -> 533, 533 / 1.2 = 444.2 -> 444, 444 / 1.2 = 370.
-  EXPECT_EQ(eslam::next_level_extent(640), 533);
-  EXPECT_EQ(eslam::next_level_extent(533), 444);
-  EXPECT_EQ(eslam::next_level_extent(444), 370);
+  expect_extents({{640, 533}, {533, 444}, {444, 370}});
   // 480 / 1.2 = 400, 400 / 1.2 = 333.3 -> 333, 333 / 1.2 = 277.5 -> 278 (half up).
-  EXPECT_EQ(eslam::next_level_extent(480), 400);
-  EXPECT_EQ(eslam::next_level_extent(400), 333);
-  EXPECT_EQ(eslam::next_level_extent(333), 278);
+  expect_extents({{480, 400}, {400, 333}, {333, 278}});
 }
 
 TEST(Pyramid, ExtentIsRoundHalfUpOfNOver1_2) {
   for (int n = 1; n <= 2 * eslam::kMaxImageWidth; ++n)
     ASSERT_EQ(eslam::next_level_extent(n), ref_extent(n)) << "n = " << n;
   // Exact halves round up: 3 / 1.2 = 2.5 -> 3, 9 / 1.2 = 7.5 -> 8, 711 / 1.2 = 592.5 -> 593.
-  EXPECT_EQ(eslam::next_level_extent(3), 3);
-  EXPECT_EQ(eslam::next_level_extent(9), 8);
-  EXPECT_EQ(eslam::next_level_extent(711), 593);
+  expect_extents({{3, 3}, {9, 8}, {711, 593}});
   // 6 / 1.2 = 5 exactly, 1 / 1.2 = 0.83 -> 1.
-  EXPECT_EQ(eslam::next_level_extent(6), 5);
-  EXPECT_EQ(eslam::next_level_extent(1), 1);
+  expect_extents({{6, 5}, {1, 1}});
 }
 
 TEST(Pyramid, SourceIndexIsFloorSixFifths) {

@@ -6,25 +6,19 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "support/slurp.h"
+
 namespace {
 
 namespace fs = std::filesystem;
+using eslam::test::slurp;
 const fs::path kRoot = ESLAM_SOURCE_DIR;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  EXPECT_TRUE(in) << "cannot read " << p;
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // A design file: SystemVerilog, or plain Verilog (the top Vivado packages).
 bool is_design_file(const fs::path& p) { return p.extension() == ".sv" || p.extension() == ".v"; }

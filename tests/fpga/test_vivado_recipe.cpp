@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "support/shell.h"
+#include "support/slurp.h"
 
 namespace {
 
@@ -29,14 +30,6 @@ using eslam::test::ScriptRun;
 
 const fs::path kRoot = ESLAM_SOURCE_DIR;
 constexpr const char* kMarker = "<!-- recipe: vivado-build";
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  EXPECT_TRUE(in) << "cannot read " << p;
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // The ```sh block right after the marker; "" when there is none.
 std::string recipe(const std::string& doc) {
@@ -95,7 +88,7 @@ class Recipe : public ::testing::Test {
 };
 
 TEST_F(Recipe, TheDocumentHasOneMarkedRecipe) {
-  const std::string doc = slurp(kRoot / "docs/fpga.md");
+  const std::string doc = eslam::test::slurp(kRoot / "docs/fpga.md");
   const size_t first = doc.find(kMarker);
   ASSERT_NE(first, std::string::npos) << "docs/fpga.md lost the marker " << kMarker;
   EXPECT_EQ(doc.find(kMarker, first + 1), std::string::npos) << "two marked recipes";
@@ -103,7 +96,7 @@ TEST_F(Recipe, TheDocumentHasOneMarkedRecipe) {
 }
 
 TEST_F(Recipe, RunsFromTheRepositoryRootWithTheFilesItNames) {
-  const std::string block = recipe(slurp(kRoot / "docs/fpga.md"));
+  const std::string block = recipe(eslam::test::slurp(kRoot / "docs/fpga.md"));
   ASSERT_NE(block, "");
   const ScriptRun r = run(block);
   ASSERT_EQ(r.status, 0) << "the recipe of docs/fpga.md fails as written:\n" << block << r.out;
@@ -130,7 +123,7 @@ TEST_F(Recipe, RunsFromTheRepositoryRootWithTheFilesItNames) {
 
   // The options after -tclargs, in pairs, each one build.tcl knows.
   std::smatch m;
-  const std::string tcl = slurp(kRoot / "fpga/vivado/build.tcl");
+  const std::string tcl = eslam::test::slurp(kRoot / "fpga/vivado/build.tcl");
   ASSERT_TRUE(std::regex_search(tcl, m, std::regex(R"(set known \{([^}]*)\})")));
   std::set<std::string> known;
   std::istringstream names(m[1].str());

@@ -14,26 +14,19 @@
 #include <fstream>
 #include <map>
 #include <regex>
-#include <sstream>
 #include <string>
 
 #include "support/shell.h"
+#include "support/slurp.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using eslam::test::run_shell;
 using eslam::test::ScriptRun;
+using eslam::test::slurp;
 
 const fs::path kRoot = ESLAM_SOURCE_DIR;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  EXPECT_TRUE(in) << "cannot read " << p;
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // Ports of rtl/eslam_top.v (the top Vivado packages, plain Verilog): name ->
 // width in bits ("" when the range is not a number).

@@ -35,10 +35,7 @@ class ImageIo : public ::testing::Test {
   }
 
   static std::string write_bytes(const std::string& name, const std::string& bytes) {
-    const std::string p = path(name);
-    std::ofstream out(p, std::ios::binary);
-    out << bytes;
-    return p;
+    return dir_->write(name, bytes);
   }
 
   static std::string slurp(const std::string& p) {
@@ -65,6 +62,30 @@ class ImageIo : public ::testing::Test {
     return "";
   }
 
+  // For each size WxH: noise of `type` from `seed` written as PREFIXWxH.png is
+  // refused with a message naming the size and the path (stops at the first
+  // size accepted).
+  static void expect_sizes_rejected(const std::string& prefix,
+                                    const std::vector<std::pair<int, int>>& sizes, int type,
+                                    uint64_t seed) {
+    for (const auto& [w, h] : sizes) {
+      const std::string name = std::to_string(w) + "x" + std::to_string(h);
+      const std::string p = write_png(prefix + name + ".png", noise(w, h, type, seed));
+      const std::string msg = error_of(p);
+      ASSERT_FALSE(msg.empty()) << name << " accepted";
+      EXPECT_NE(msg.find(name), std::string::npos) << msg;
+      EXPECT_NE(msg.find(p), std::string::npos) << msg;
+    }
+  }
+
+  // The file at `p` is refused with a runtime_error naming it.
+  static void expect_rejected_with_path(const std::string& p, const char* accepted = "") {
+    const std::string msg = error_of(p);
+    ASSERT_FALSE(msg.empty()) << accepted;
+    EXPECT_EQ(msg.find("WRONG EXCEPTION TYPE"), std::string::npos) << msg;
+    EXPECT_NE(msg.find(p), std::string::npos) << msg;
+  }
+
   static void expect_equal(const GreyImage& img, const cv::Mat& grey) {
     ASSERT_EQ(grey.type(), CV_8UC1);
     ASSERT_EQ(img.width, grey.cols);
@@ -79,6 +100,13 @@ class ImageIo : public ::testing::Test {
     EXPECT_EQ(wrong, 0);
   }
 
+  // `m` written as `name` loads as the grey image cv::cvtColor(m, code) gives.
+  static void expect_loads_as_converted(const std::string& name, const cv::Mat& m, int code) {
+    cv::Mat want;
+    cv::cvtColor(m, want, code);
+    expect_equal(load_grey_image(write_png(name, m)), want);
+  }
+
   static std::unique_ptr<test::TempDir> dir_;
 };
 
@@ -91,11 +119,7 @@ TEST_F(ImageIo, GreyPngLoadsUnchanged) {
 }
 
 TEST_F(ImageIo, BgrPngLoadsAsCvtColorBgr2Gray) {
-  const cv::Mat m = noise(123, 65, CV_8UC3, 2);
-  cv::Mat want;
-  cv::cvtColor(m, want, cv::COLOR_BGR2GRAY);
-  const GreyImage img = load_grey_image(write_png("bgr.png", m));
-  expect_equal(img, want);
+  expect_loads_as_converted("bgr.png", noise(123, 65, CV_8UC3, 2), cv::COLOR_BGR2GRAY);
   // Channel order matters: a pure blue and a pure red image differ.
   cv::Mat blue(64, 64, CV_8UC3, cv::Scalar(255, 0, 0)), red(64, 64, CV_8UC3, cv::Scalar(0, 0, 255));
   const GreyImage b = load_grey_image(write_png("blue.png", blue));
@@ -105,11 +129,7 @@ TEST_F(ImageIo, BgrPngLoadsAsCvtColorBgr2Gray) {
 }
 
 TEST_F(ImageIo, BgraPngLoads) {
-  const cv::Mat m = noise(80, 90, CV_8UC4, 3);
-  cv::Mat want;
-  cv::cvtColor(m, want, cv::COLOR_BGRA2GRAY);
-  const GreyImage img = load_grey_image(write_png("bgra.png", m));
-  expect_equal(img, want);
+  expect_loads_as_converted("bgra.png", noise(80, 90, CV_8UC4, 3), cv::COLOR_BGRA2GRAY);
 }
 
 TEST_F(ImageIo, SixteenBitPngRejected) {
@@ -122,29 +142,17 @@ TEST_F(ImageIo, SixteenBitPngRejected) {
 }
 
 TEST_F(ImageIo, MissingFileRejectedWithPath) {
-  const std::string p = path("does_not_exist.png");
-  const std::string msg = error_of(p);
-  ASSERT_FALSE(msg.empty());
-  EXPECT_EQ(msg.find("WRONG EXCEPTION TYPE"), std::string::npos) << msg;
-  EXPECT_NE(msg.find(p), std::string::npos) << msg;
+  expect_rejected_with_path(path("does_not_exist.png"));
 }
 
 TEST_F(ImageIo, EmptyFileRejectedWithPath) {
-  const std::string p = write_bytes("empty.png", "");
-  const std::string msg = error_of(p);
-  ASSERT_FALSE(msg.empty());
-  EXPECT_EQ(msg.find("WRONG EXCEPTION TYPE"), std::string::npos) << msg;
-  EXPECT_NE(msg.find(p), std::string::npos) << msg;
+  expect_rejected_with_path(write_bytes("empty.png", ""));
 }
 
 TEST_F(ImageIo, GarbageFileRejectedWithPath) {
   std::string bytes;
   for (int i = 0; i < 4096; ++i) bytes += static_cast<char>((i * 131 + 7) & 0xFF);
-  const std::string p = write_bytes("garbage.png", bytes);
-  const std::string msg = error_of(p);
-  ASSERT_FALSE(msg.empty());
-  EXPECT_EQ(msg.find("WRONG EXCEPTION TYPE"), std::string::npos) << msg;
-  EXPECT_NE(msg.find(p), std::string::npos) << msg;
+  expect_rejected_with_path(write_bytes("garbage.png", bytes));
 }
 
 TEST_F(ImageIo, TruncatedPngRejectedWithPath) {
@@ -152,11 +160,8 @@ TEST_F(ImageIo, TruncatedPngRejectedWithPath) {
   const std::string bytes = slurp(good);
   ASSERT_GT(bytes.size(), 1000u);
   // Signature and IHDR intact, image data cut short.
-  const std::string p = write_bytes("truncated.png", bytes.substr(0, bytes.size() / 2));
-  const std::string msg = error_of(p);
-  ASSERT_FALSE(msg.empty()) << "truncated PNG accepted";
-  EXPECT_EQ(msg.find("WRONG EXCEPTION TYPE"), std::string::npos) << msg;
-  EXPECT_NE(msg.find(p), std::string::npos) << msg;
+  expect_rejected_with_path(write_bytes("truncated.png", bytes.substr(0, bytes.size() / 2)),
+                            "truncated PNG accepted");
 }
 
 TEST_F(ImageIo, PngSignatureOnlyRejected) {
@@ -167,25 +172,11 @@ TEST_F(ImageIo, PngSignatureOnlyRejected) {
 }
 
 TEST_F(ImageIo, TooSmallRejectedNamingTheSize) {
-  for (auto wh : {std::pair<int, int>{63, 64}, {64, 63}, {32, 32}}) {
-    const std::string name = std::to_string(wh.first) + "x" + std::to_string(wh.second);
-    const std::string p = write_png("small_" + name + ".png", noise(wh.first, wh.second, CV_8UC1, 6));
-    const std::string msg = error_of(p);
-    ASSERT_FALSE(msg.empty()) << name << " accepted";
-    EXPECT_NE(msg.find(name), std::string::npos) << msg;
-    EXPECT_NE(msg.find(p), std::string::npos) << msg;
-  }
+  expect_sizes_rejected("small_", {{63, 64}, {64, 63}, {32, 32}}, CV_8UC1, 6);
 }
 
 TEST_F(ImageIo, TooLargeRejectedNamingTheSize) {
-  for (auto wh : {std::pair<int, int>{1281, 100}, {100, 1025}, {1281, 1025}}) {
-    const std::string name = std::to_string(wh.first) + "x" + std::to_string(wh.second);
-    const std::string p = write_png("large_" + name + ".png", noise(wh.first, wh.second, CV_8UC3, 7));
-    const std::string msg = error_of(p);
-    ASSERT_FALSE(msg.empty()) << name << " accepted";
-    EXPECT_NE(msg.find(name), std::string::npos) << msg;
-    EXPECT_NE(msg.find(p), std::string::npos) << msg;
-  }
+  expect_sizes_rejected("large_", {{1281, 100}, {100, 1025}, {1281, 1025}}, CV_8UC3, 7);
 }
 
 TEST_F(ImageIo, SizeLimitsAccepted) {

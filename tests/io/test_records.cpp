@@ -49,33 +49,37 @@ TEST(Records, Sizes) {
   EXPECT_EQ(sizeof(MatchRecord), 8u);
 }
 
-TEST(Records, FeatureFieldsTileTheRecord) {
-  // offset, size of every field: together they cover bytes 0..47 once.
-  const int fields[][2] = {{kFeatureRecordXOffset, 2},           {kFeatureRecordYOffset, 2},
-                           {kFeatureRecordLevelOffset, 1},       {kFeatureRecordOrientationOffset, 1},
-                           {kFeatureRecordFlagsOffset, 1},       {kFeatureRecordReserved0Offset, 1},
-                           {kFeatureRecordScoreOffset, 4},       {kFeatureRecordReserved1Offset, 4},
-                           {kFeatureRecordDescriptorOffset, 32}};
-  std::vector<int> used(kFeatureRecordBytes, 0);
+// The fields, each {offset, size}, cover bytes 0 .. record_bytes - 1 of the
+// record exactly once.
+void expect_fields_tile(const std::vector<std::array<int, 2>>& fields, int record_bytes) {
+  std::vector<int> used(record_bytes, 0);
   for (const auto& f : fields)
     for (int i = 0; i < f[1]; ++i) {
-      ASSERT_LT(f[0] + i, kFeatureRecordBytes);
+      ASSERT_LT(f[0] + i, record_bytes);
       ++used[f[0] + i];
     }
-  for (int i = 0; i < kFeatureRecordBytes; ++i) EXPECT_EQ(used[i], 1) << "byte " << i;
+  for (int i = 0; i < record_bytes; ++i) EXPECT_EQ(used[i], 1) << "byte " << i;
+}
+
+TEST(Records, FeatureFieldsTileTheRecord) {
+  // offset, size of every field: together they cover bytes 0..47 once.
+  expect_fields_tile({{kFeatureRecordXOffset, 2},
+                      {kFeatureRecordYOffset, 2},
+                      {kFeatureRecordLevelOffset, 1},
+                      {kFeatureRecordOrientationOffset, 1},
+                      {kFeatureRecordFlagsOffset, 1},
+                      {kFeatureRecordReserved0Offset, 1},
+                      {kFeatureRecordScoreOffset, 4},
+                      {kFeatureRecordReserved1Offset, 4},
+                      {kFeatureRecordDescriptorOffset, 32}},
+                     kFeatureRecordBytes);
 }
 
 TEST(Records, MatchFieldsTileTheRecord) {
-  const int fields[][2] = {{kMatchRecordBestIndexOffset, 4},
-                           {kMatchRecordBestDistanceOffset, 2},
-                           {kMatchRecordSecondDistanceOffset, 2}};
-  std::vector<int> used(kMatchRecordBytes, 0);
-  for (const auto& f : fields)
-    for (int i = 0; i < f[1]; ++i) {
-      ASSERT_LT(f[0] + i, kMatchRecordBytes);
-      ++used[f[0] + i];
-    }
-  for (int i = 0; i < kMatchRecordBytes; ++i) EXPECT_EQ(used[i], 1) << "byte " << i;
+  expect_fields_tile({{kMatchRecordBestIndexOffset, 4},
+                      {kMatchRecordBestDistanceOffset, 2},
+                      {kMatchRecordSecondDistanceOffset, 2}},
+                     kMatchRecordBytes);
 }
 
 TEST(Records, PackFeatureRawBytes) {
@@ -107,13 +111,8 @@ TEST(Records, PackFeatureWeakHasFlagsZero) {
 }
 
 TEST(Records, PackFeatureExtremeValues) {
-  Feature f;
-  f.x = 65535;
-  f.y = 0;
-  f.level = 0;
-  f.orientation = 0;
-  f.strong = false;
-  f.score = INT32_MIN;
+  // Level 0, x 65535, y 0, the lowest score, weak, orientation 0, every descriptor bit set.
+  Feature f{0, 65535, 0, INT32_MIN, false, 0, {}};
   f.descriptor.fill(0xFF);
   FeatureRecord r = pack_feature(f);
   EXPECT_EQ(r[kFeatureRecordXOffset], 0xFF);

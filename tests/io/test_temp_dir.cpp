@@ -1,10 +1,12 @@
 // The tests' temporary folder (support/temp_dir.h): fresh and empty, a
-// different folder for each TempDir, file() inside it, and the folder gone
-// with everything in it once the TempDir is destroyed.
+// different folder for each TempDir, file() inside it, write() replacing a
+// file with exact bytes, and the folder gone with everything in it once the
+// TempDir is destroyed.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <optional>
 #include <string>
 
@@ -38,6 +40,16 @@ TEST(TempDir, FileIsAPathInsideTheFolder) {
   EXPECT_FALSE(fs::exists(dir.file("a.txt")));  // named, not created
   std::ofstream(dir.file("a.txt")) << "text\n";
   EXPECT_TRUE(fs::is_regular_file(dir.path() / "a.txt"));
+}
+
+TEST(TempDir, WriteReplacesTheFileWithTheBytes) {
+  const TempDir dir("temp_dir");
+  EXPECT_EQ(dir.write("a.bin", "first, longer\n"), dir.file("a.bin"));
+  const std::string bytes("x\0\r\ny", 5);
+  EXPECT_EQ(dir.write("a.bin", bytes), dir.file("a.bin"));
+  std::ifstream in(dir.file("a.bin"), std::ios::binary);
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()),
+            bytes);
 }
 
 TEST(TempDir, RemovedWithItsContentsOnDestruction) {

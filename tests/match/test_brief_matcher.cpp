@@ -26,6 +26,14 @@ Descriptor random_descriptor(std::mt19937_64& rng) {
   return d;
 }
 
+// n descriptors, one random_descriptor after another from a generator seeded with `seed`.
+std::vector<Descriptor> random_descriptors(size_t n, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<Descriptor> out;
+  for (size_t k = 0; k < n; ++k) out.push_back(random_descriptor(rng));
+  return out;
+}
+
 // `base` with `flips` distinct random bits inverted: distance exactly `flips`.
 Descriptor flip_bits(const Descriptor& base, int flips, std::mt19937_64& rng) {
   std::vector<int> bits(256);
@@ -77,21 +85,15 @@ MatchResult naive_match(const Descriptor& q, const std::vector<Descriptor>& map)
 // ---------------------------------------------------------------- hamming
 
 TEST(HammingDistance, EqualDescriptorsAreZero) {
-  std::mt19937_64 rng(1);
   EXPECT_EQ(hamming_distance(filled(0), filled(0)), 0);
   EXPECT_EQ(hamming_distance(filled(0xFF), filled(0xFF)), 0);
-  for (int k = 0; k < 20; ++k) {
-    const Descriptor d = random_descriptor(rng);
-    EXPECT_EQ(hamming_distance(d, d), 0);
-  }
+  for (const Descriptor& d : random_descriptors(20, 1)) EXPECT_EQ(hamming_distance(d, d), 0);
 }
 
 TEST(HammingDistance, ComplementIs256) {
-  std::mt19937_64 rng(2);
   EXPECT_EQ(hamming_distance(filled(0), filled(0xFF)), 256);
   EXPECT_EQ(hamming_distance(filled(0x55), filled(0xAA)), 256);
-  for (int k = 0; k < 20; ++k) {
-    const Descriptor d = random_descriptor(rng);
+  for (const Descriptor& d : random_descriptors(20, 2)) {
     Descriptor c;
     for (int i = 0; i < 32; ++i) c[i] = static_cast<uint8_t>(~d[i]);
     EXPECT_EQ(hamming_distance(d, c), 256);

@@ -9,17 +9,15 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <memory>
 #include <random>
 #include <sstream>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "Veslam_axi_read_master.h"
 #include "sim/axi_mem.h"
 #include "sim/sim_ctrl.h"
-#include "support/images.h"
+#include "tests/rtl/axi_bench.h"
 #include "tests/rtl/flat_axi.h"
 
 namespace {
@@ -27,14 +25,16 @@ namespace {
 using eslam::sim::AxiMem;
 using eslam::sim::AxiMemConfig;
 using eslam::sim::AxiResp;
-using eslam::sim::AxiStalls;
 // The module with the m_axi_* names of its axi_req_o / axi_rsp_i (sim/axi_mem.h binds them).
 using Top = eslam::test::FlatAxiMaster<Veslam_axi_read_master>;
 
 constexpr uint64_t kRegion = 0x10000000;
 constexpr uint64_t kRegionSize = 1 << 20;
 
-using eslam::test::random_bytes;
+using eslam::test::axi_settings;
+using eslam::test::AxiSetting;
+using eslam::test::expect_failure;
+using eslam::test::expect_rule_broken;
 
 struct Region {
   uint64_t base;
@@ -49,12 +49,10 @@ std::string describe(const Region& r) {
 }
 
 // The master on one memory, with a consumer whose ready is a seeded coin.
-class Bench {
+class Bench : public eslam::test::AxiMasterBench<Top> {
  public:
   Bench(const AxiMemConfig& cfg, double p_ready, uint32_t seed)
-      : mem_(cfg), rng_(seed * 7919u + 13u), ready_(p_ready) {
-    mem_.add_region(kRegion, kRegionSize);
-    mem_.write(kRegion, random_bytes(kRegionSize, seed));
+      : AxiMasterBench(cfg, kRegion, kRegionSize, seed), rng_(seed * 7919u + 13u), ready_(p_ready) {
     mem_.connect(eslam::sim::axi_read_port(sim_.top()));
     mem_.attach(sim_);
     sim_.on_sample([this] {
@@ -65,11 +63,6 @@ class Bench {
     sim_.reset();
   }
 
-  // Named in every failure thrown from run() (the case and its seed).
-  void label(const std::string& text) { label_ = text; }
-  Top& top() { return sim_.top(); }
-  AxiMem& mem() { return mem_; }
-  eslam::sim::SimCtrl<Top>& sim() { return sim_; }
   const std::vector<uint8_t>& got() const { return got_; }
 
   // Starts a job; returns the cycles to the end of the job (busy_o low).
@@ -84,12 +77,7 @@ class Bench {
     sim_.tick();
     t.start_i = 0;
     const uint64_t t0 = sim_.cycle();
-    try {
-      sim_.run_until([&t] { return !t.busy_o; }, max_cycles);
-    } catch (const std::runtime_error& e) {
-      // A protocol failure or a hang: name the case and the seed.
-      throw std::runtime_error(label_ + ": " + e.what());
-    }
+    run_to_idle(max_cycles);
     return sim_.cycle() - t0 + 1;
   }
 
@@ -103,9 +91,6 @@ class Bench {
   }
 
  private:
-  eslam::sim::SimCtrl<Top> sim_;
-  AxiMem mem_;
-  std::string label_;
   std::vector<uint8_t> got_;
   std::mt19937 rng_;
   std::bernoulli_distribution ready_;
@@ -137,34 +122,22 @@ const std::vector<Region> kRegions = {
 };
 
 TEST(AxiReadMasterRtl, RegionsUnderLatenciesAndStalls) {
-  for (unsigned latency : {1u, 20u, 200u}) {
-    for (double stall : {0.0, 0.3, 0.7}) {
-      for (uint32_t seed : {1u, 2u, 3u}) {
-        AxiMemConfig cfg;
-        cfg.read_latency = latency;
-        cfg.stalls = AxiStalls::all(stall);
-        cfg.seed = seed;
-        const double p_ready = stall == 0.0 ? 1.0 : 1.0 - stall / 2;
-        std::ostringstream what;
-        what << "latency " << latency << ", stall " << stall << ", seed " << seed;
-        SCOPED_TRACE(what.str());
-        auto bench = std::make_unique<Bench>(cfg, p_ready, seed);
-        for (const Region& r : kRegions) {
-          SCOPED_TRACE(describe(r));
-          bench->label(what.str() + ", " + describe(r));
-          bench->run(r, cycle_bound(r, latency));  // back to back, no reset between jobs
-          const std::vector<uint8_t> want = bench->expected(r);
-          ASSERT_EQ(bench->got().size(), want.size());
-          ASSERT_EQ(first_mismatch(bench->got(), want), -1);
-          EXPECT_TRUE(bench->top().done_o);
-          EXPECT_FALSE(bench->top().error_o);
-          EXPECT_TRUE(bench->mem().idle());
-        }
-        EXPECT_EQ(bench->mem().stats().unwritten_reads, 0u);
-        EXPECT_EQ(bench->mem().stats().read_errors, 0u);
-      }
-    }
-  }
+  eslam::test::sweep_jobs<Bench, Region>(
+      axi_settings({1u, 20u, 200u}, {0.0, 0.3, 0.7}, {1u, 2u, 3u}), "latency",
+      &AxiMemConfig::read_latency, kRegions, describe,
+      [](Bench& bench, const Region& r, const AxiSetting& s) {
+        bench.run(r, cycle_bound(r, s.latency));
+        const std::vector<uint8_t> want = bench.expected(r);
+        ASSERT_EQ(bench.got().size(), want.size());
+        ASSERT_EQ(first_mismatch(bench.got(), want), -1);
+        EXPECT_TRUE(bench.top().done_o);
+        EXPECT_FALSE(bench.top().error_o);
+        EXPECT_TRUE(bench.mem().idle());
+      },
+      [](Bench& bench) {
+        EXPECT_EQ(bench.mem().stats().unwritten_reads, 0u);
+        EXPECT_EQ(bench.mem().stats().read_errors, 0u);
+      });
 }
 
 TEST(AxiReadMasterRtl, ThroughputAtLatency100) {
@@ -187,7 +160,7 @@ TEST(AxiReadMasterRtl, ThroughputAtLatency100) {
   // With stalls on every channel (30 %) the bus still keeps up with the stream.
   AxiMemConfig cfg;
   cfg.read_latency = 100;
-  cfg.stalls = AxiStalls::all(0.3);
+  cfg.stalls = eslam::sim::AxiStalls::all(0.3);
   Bench bench(cfg, 1.0, 6);
   const uint64_t cycles = bench.run(frame, cycle_bound(frame, 100));
   ASSERT_EQ(bench.got().size(), size_t(640 * 480));
@@ -196,20 +169,16 @@ TEST(AxiReadMasterRtl, ThroughputAtLatency100) {
 
 // One error response in a frame: the bytes before the failed beat are
 // delivered, nothing after it, and the job ends with error_o.
-void run_error_case(const Region& r, uint64_t err_addr, AxiResp resp, size_t delivered, unsigned latency,
-                    double stall, uint32_t seed) {
+void run_error_case(const Region& r, uint64_t err_addr, AxiResp resp, size_t delivered,
+                    const AxiSetting& s) {
   std::ostringstream what;
-  what << describe(r) << ", error at 0x" << std::hex << err_addr << std::dec << ", latency " << latency
-       << ", stall " << stall << ", seed " << seed;
+  what << describe(r) << ", error at 0x" << std::hex << err_addr << std::dec << ", "
+       << s.describe("latency");
   SCOPED_TRACE(what.str());
-  AxiMemConfig cfg;
-  cfg.read_latency = latency;
-  cfg.stalls = AxiStalls::all(stall);
-  cfg.seed = seed;
-  Bench bench(cfg, stall == 0.0 ? 1.0 : 0.6, seed);
+  Bench bench(s.config(&AxiMemConfig::read_latency), s.stall == 0.0 ? 1.0 : 0.6, s.seed);
   bench.label(what.str());
   bench.mem().inject_error(err_addr, 8, resp);
-  bench.run(r, cycle_bound(r, latency));
+  bench.run(r, cycle_bound(r, s.latency));
   const std::vector<uint8_t> want = bench.expected(r);
   EXPECT_TRUE(bench.top().error_o);
   EXPECT_TRUE(bench.top().done_o);
@@ -222,7 +191,7 @@ void run_error_case(const Region& r, uint64_t err_addr, AxiResp resp, size_t del
 
   // The next job, without the error, runs normally.
   bench.mem().clear_errors();
-  bench.run(r, cycle_bound(r, latency));
+  bench.run(r, cycle_bound(r, s.latency));
   EXPECT_FALSE(bench.top().error_o);
   EXPECT_TRUE(bench.top().done_o);
   ASSERT_EQ(bench.got().size(), want.size());
@@ -231,16 +200,12 @@ void run_error_case(const Region& r, uint64_t err_addr, AxiResp resp, size_t del
 
 TEST(AxiReadMasterRtl, ErrorResponseEndsTheFrameCleanly) {
   const Region r{kRegion + 0x9000, 200, 131, 17};
-  for (unsigned latency : {1u, 20u, 200u}) {
-    for (double stall : {0.0, 0.5}) {
-      for (uint32_t seed : {1u, 2u}) {
-        // Row 9, beat 5: SLVERR in the middle of the frame.
-        run_error_case(r, r.base + 9 * 200 + 40, AxiResp::kSlvErr, 9 * 131 + 40, latency, stall, seed);
-        // DECERR on the very first beat and on the last one.
-        run_error_case(r, r.base, AxiResp::kDecErr, 0, latency, stall, seed);
-        run_error_case(r, r.base + 16 * 200 + 128, AxiResp::kDecErr, 16 * 131 + 128, latency, stall, seed);
-      }
-    }
+  for (const AxiSetting& s : axi_settings({1u, 20u, 200u}, {0.0, 0.5}, {1u, 2u})) {
+    // Row 9, beat 5: SLVERR in the middle of the frame.
+    run_error_case(r, r.base + 9 * 200 + 40, AxiResp::kSlvErr, 9 * 131 + 40, s);
+    // DECERR on the very first beat and on the last one.
+    run_error_case(r, r.base, AxiResp::kDecErr, 0, s);
+    run_error_case(r, r.base + 16 * 200 + 128, AxiResp::kDecErr, 16 * 131 + 128, s);
   }
 }
 
@@ -304,39 +269,28 @@ struct FakeBench {
   AxiMem mem;
 };
 
-// Runs f, expecting a std::runtime_error whose message has every part.
-template <typename F>
-void expect_failure(F f, const std::vector<std::string>& parts) {
-  try {
-    f();
-    ADD_FAILURE() << "no protocol failure";
-  } catch (const std::runtime_error& e) {
-    for (const std::string& p : parts)
-      EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << e.what();
-  }
+// An AR request at kRegion held up by a memory whose ARREADY never comes.
+AxiMemConfig no_arready() {
+  AxiMemConfig cfg;
+  cfg.stalls.ar = 1.0;
+  return cfg;
+}
+
+void request_ar(FakeReadMaster& m) {
+  m.m_axi_araddr = kRegion;
+  m.m_axi_arvalid = 1;
 }
 
 TEST(AxiMemReadChecks, ValidDroppedBeforeReady) {
-  AxiMemConfig cfg;
-  cfg.stalls.ar = 1.0;  // ARREADY never comes
-  FakeBench b(cfg);
-  b.m.m_axi_araddr = kRegion;
-  b.m.m_axi_arvalid = 1;
-  b.step();
-  b.step();
-  b.m.m_axi_arvalid = 0;
-  expect_failure([&] { b.step(); }, {"cycle 3", "AR", "VALID dropped before READY"});
+  expect_rule_broken<FakeBench, FakeReadMaster>(
+      no_arready(), request_ar, 2, [](FakeReadMaster& m) { m.m_axi_arvalid = 0; },
+      {"cycle 3", "AR", "VALID dropped before READY"});
 }
 
 TEST(AxiMemReadChecks, PayloadChangedBeforeReady) {
-  AxiMemConfig cfg;
-  cfg.stalls.ar = 1.0;
-  FakeBench b(cfg);
-  b.m.m_axi_araddr = kRegion;
-  b.m.m_axi_arvalid = 1;
-  b.step();
-  b.m.m_axi_araddr = kRegion + 8;
-  expect_failure([&] { b.step(); }, {"AR", "payload changed"});
+  expect_rule_broken<FakeBench, FakeReadMaster>(
+      no_arready(), request_ar, 1, [](FakeReadMaster& m) { m.m_axi_araddr = kRegion + 8; },
+      {"AR", "payload changed"});
 }
 
 TEST(AxiMemReadChecks, BurstRules) {

@@ -9,10 +9,9 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <memory>
+#include <functional>
 #include <random>
 #include <sstream>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -20,6 +19,7 @@
 #include "sim/axi_mem.h"
 #include "sim/sim_ctrl.h"
 #include "support/images.h"
+#include "tests/rtl/axi_bench.h"
 #include "tests/rtl/flat_axi.h"
 
 namespace {
@@ -27,13 +27,16 @@ namespace {
 using eslam::sim::AxiMem;
 using eslam::sim::AxiMemConfig;
 using eslam::sim::AxiResp;
-using eslam::sim::AxiStalls;
 // The module with the m_axi_* names of its axi_req_o / axi_rsp_i (sim/axi_mem.h binds them).
 using Top = eslam::test::FlatAxiMaster<Veslam_axi_write_master>;
 
 constexpr uint64_t kRegion = 0x20000000;
 constexpr uint64_t kRegionSize = 1 << 18;
 
+using eslam::test::axi_settings;
+using eslam::test::AxiSetting;
+using eslam::test::expect_failure;
+using eslam::test::expect_rule_broken;
 using eslam::test::random_bytes;
 
 std::vector<uint64_t> random_words(size_t n, uint64_t seed) {
@@ -57,12 +60,13 @@ std::string describe(const Job& j) {
 
 // The master on one memory (random old contents), with a producer whose
 // valid is a seeded coin.
-class Bench {
+class Bench : public eslam::test::AxiMasterBench<Top> {
  public:
   Bench(const AxiMemConfig& cfg, double p_valid, uint32_t seed)
-      : mem_(cfg), rng_(seed * 7919u + 17u), valid_(p_valid), seed_(seed) {
-    mem_.add_region(kRegion, kRegionSize);
-    mem_.write(kRegion, random_bytes(kRegionSize, seed));
+      : AxiMasterBench(cfg, kRegion, kRegionSize, seed),
+        rng_(seed * 7919u + 17u),
+        valid_(p_valid),
+        seed_(seed) {
     mem_.connect(eslam::sim::axi_write_port(sim_.top()));
     mem_.attach(sim_);
     sim_.on_sample([this] {
@@ -82,11 +86,6 @@ class Bench {
     sim_.reset();
   }
 
-  // Named in every failure thrown from run() (the case and its seed).
-  void label(const std::string& text) { label_ = text; }
-  Top& top() { return sim_.top(); }
-  AxiMem& mem() { return mem_; }
-  eslam::sim::SimCtrl<Top>& sim() { return sim_; }
   size_t taken() const { return next_; }
   const std::vector<uint64_t>& words() const { return words_; }
 
@@ -113,13 +112,7 @@ class Bench {
 
   // Runs to the end of the job (busy_o low); returns the cycles since start_i.
   uint64_t finish(uint64_t max_cycles) {
-    Top& t = sim_.top();
-    try {
-      sim_.run_until([&t] { return !t.busy_o; }, max_cycles);
-    } catch (const std::runtime_error& e) {
-      // A protocol failure or a hang: name the case and the seed.
-      throw std::runtime_error(label_ + ": " + e.what());
-    }
+    run_to_idle(max_cycles);
     return sim_.cycle() - start_cycle_ + 1;
   }
 
@@ -135,9 +128,6 @@ class Bench {
   const std::vector<uint8_t>& before() const { return before_; }
 
  private:
-  eslam::sim::SimCtrl<Top> sim_;
-  AxiMem mem_;
-  std::string label_;
   std::vector<uint64_t> words_;
   std::vector<uint8_t> before_;
   size_t next_ = 0;
@@ -171,36 +161,23 @@ const std::vector<Job> kJobs = {
 };
 
 TEST(AxiWriteMasterRtl, StreamsUnderLatenciesAndStalls) {
-  for (unsigned latency : {1u, 20u, 200u}) {
-    for (double stall : {0.0, 0.3, 0.7}) {
-      for (uint32_t seed : {1u, 2u, 3u}) {
-        AxiMemConfig cfg;
-        cfg.write_latency = latency;
-        cfg.stalls = AxiStalls::all(stall);
-        cfg.seed = seed;
-        const double p_valid = stall == 0.0 ? 1.0 : 1.0 - stall / 2;
-        std::ostringstream what;
-        what << "B latency " << latency << ", stall " << stall << ", seed " << seed;
-        SCOPED_TRACE(what.str());
-        auto bench = std::make_unique<Bench>(cfg, p_valid, seed);
-        for (const Job& j : kJobs) {
-          SCOPED_TRACE(describe(j));
-          bench->label(what.str() + ", " + describe(j));
-          bench->run(j, cycle_bound(j, latency));  // back to back, no reset between jobs
-          const size_t fit = std::min(j.words, size_t(j.size / 8));
-          EXPECT_EQ(bench->taken(), j.words);
-          EXPECT_TRUE(bench->top().done_o);
-          EXPECT_FALSE(bench->top().error_o);
-          EXPECT_EQ(bool(bench->top().overflow_o), j.words > fit);
-          EXPECT_EQ(bench->top().words_written_o, fit);
-          EXPECT_TRUE(bench->mem().idle());
-          const uint64_t diff = first_difference(bench->mem().read(kRegion, kRegionSize), bench->expected(j));
-          ASSERT_EQ(diff, 0u) << "first wrong byte at 0x" << std::hex << diff;
-        }
-        EXPECT_EQ(bench->mem().stats().write_errors, 0u);
-      }
-    }
-  }
+  eslam::test::sweep_jobs<Bench, Job>(
+      axi_settings({1u, 20u, 200u}, {0.0, 0.3, 0.7}, {1u, 2u, 3u}), "B latency",
+      &AxiMemConfig::write_latency, kJobs, describe,
+      [](Bench& bench, const Job& j, const AxiSetting& s) {
+        bench.run(j, cycle_bound(j, s.latency));
+        const size_t fit = std::min(j.words, size_t(j.size / 8));
+        EXPECT_EQ(bench.taken(), j.words);
+        EXPECT_TRUE(bench.top().done_o);
+        EXPECT_FALSE(bench.top().error_o);
+        EXPECT_EQ(bool(bench.top().overflow_o), j.words > fit);
+        EXPECT_EQ(bench.top().words_written_o, fit);
+        EXPECT_TRUE(bench.mem().idle());
+        const uint64_t diff =
+            first_difference(bench.mem().read(kRegion, kRegionSize), bench.expected(j));
+        ASSERT_EQ(diff, 0u) << "first wrong byte at 0x" << std::hex << diff;
+      },
+      [](Bench& bench) { EXPECT_EQ(bench.mem().stats().write_errors, 0u); });
 }
 
 TEST(AxiWriteMasterRtl, Throughput) {
@@ -220,51 +197,42 @@ TEST(AxiWriteMasterRtl, Throughput) {
 }
 
 TEST(AxiWriteMasterRtl, BErrorEndsTheJobCleanly) {
-  for (unsigned latency : {1u, 20u, 200u}) {
-    for (double stall : {0.0, 0.5}) {
-      for (uint32_t seed : {1u, 2u}) {
-        for (size_t words : {size_t(100), size_t(2000)}) {
-          const Job j{kRegion + 0x8000, uint32_t(words * 8), words};
-          std::ostringstream what;
-          what << describe(j) << ", B latency " << latency << ", stall " << stall << ", seed " << seed;
-          SCOPED_TRACE(what.str());
-          AxiMemConfig cfg;
-          cfg.write_latency = latency;
-          cfg.stalls = AxiStalls::all(stall);
-          cfg.seed = seed;
-          Bench bench(cfg, stall == 0.0 ? 1.0 : 0.6, seed);
-          bench.label(what.str());
-          const uint64_t err_addr = j.base + 40 * 8;  // word 40, in the burst of words 32..47
-          bench.mem().inject_error(err_addr, 8, AxiResp::kSlvErr);
-          bench.run(j, cycle_bound(j, latency));
-          EXPECT_TRUE(bench.top().error_o);
-          EXPECT_TRUE(bench.top().done_o);
-          EXPECT_EQ(bench.taken(), words);  // the rest of the stream was taken
-          EXPECT_TRUE(bench.mem().idle());
-          EXPECT_GE(bench.top().words_written_o, 32u);
-          EXPECT_LE(bench.top().words_written_o, words - 16);
-          // Outside the buffer nothing changed; inside, each byte is old or its word.
-          const std::vector<uint8_t> got = bench.mem().read(kRegion, kRegionSize);
-          const std::vector<uint8_t> want = bench.expected(j);
-          const std::vector<uint8_t>& old = bench.before();
-          for (size_t i = 0; i < got.size(); ++i) {
-            if (got[i] != want[i] && got[i] != old[i]) {
-              ADD_FAILURE() << "byte 0x" << std::hex << kRegion + i << " is neither old nor new";
-              break;
-            }
-          }
-          EXPECT_EQ(bench.mem().read(err_addr, 8),
-                    std::vector<uint8_t>(old.begin() + long(err_addr - kRegion),
-                                         old.begin() + long(err_addr - kRegion) + 8));
-          // The next job, without the error, runs normally.
-          bench.mem().clear_errors();
-          const Job k{kRegion + 0x100, 64 * 8, 64};
-          bench.run(k, cycle_bound(k, latency));
-          EXPECT_FALSE(bench.top().error_o);
-          EXPECT_EQ(bench.top().words_written_o, 64u);
-          EXPECT_EQ(first_difference(bench.mem().read(kRegion, kRegionSize), bench.expected(k)), 0u);
+  for (const AxiSetting& s : axi_settings({1u, 20u, 200u}, {0.0, 0.5}, {1u, 2u})) {
+    for (size_t words : {size_t(100), size_t(2000)}) {
+      const Job j{kRegion + 0x8000, uint32_t(words * 8), words};
+      const std::string what = describe(j) + ", " + s.describe("B latency");
+      SCOPED_TRACE(what);
+      Bench bench(s.config(&AxiMemConfig::write_latency), s.stall == 0.0 ? 1.0 : 0.6, s.seed);
+      bench.label(what);
+      const uint64_t err_addr = j.base + 40 * 8;  // word 40, in the burst of words 32..47
+      bench.mem().inject_error(err_addr, 8, AxiResp::kSlvErr);
+      bench.run(j, cycle_bound(j, s.latency));
+      EXPECT_TRUE(bench.top().error_o);
+      EXPECT_TRUE(bench.top().done_o);
+      EXPECT_EQ(bench.taken(), words);  // the rest of the stream was taken
+      EXPECT_TRUE(bench.mem().idle());
+      EXPECT_GE(bench.top().words_written_o, 32u);
+      EXPECT_LE(bench.top().words_written_o, words - 16);
+      // Outside the buffer nothing changed; inside, each byte is old or its word.
+      const std::vector<uint8_t> got = bench.mem().read(kRegion, kRegionSize);
+      const std::vector<uint8_t> want = bench.expected(j);
+      const std::vector<uint8_t>& old = bench.before();
+      for (size_t i = 0; i < got.size(); ++i) {
+        if (got[i] != want[i] && got[i] != old[i]) {
+          ADD_FAILURE() << "byte 0x" << std::hex << kRegion + i << " is neither old nor new";
+          break;
         }
       }
+      EXPECT_EQ(bench.mem().read(err_addr, 8),
+                std::vector<uint8_t>(old.begin() + long(err_addr - kRegion),
+                                     old.begin() + long(err_addr - kRegion) + 8));
+      // The next job, without the error, runs normally.
+      bench.mem().clear_errors();
+      const Job k{kRegion + 0x100, 64 * 8, 64};
+      bench.run(k, cycle_bound(k, s.latency));
+      EXPECT_FALSE(bench.top().error_o);
+      EXPECT_EQ(bench.top().words_written_o, 64u);
+      EXPECT_EQ(first_difference(bench.mem().read(kRegion, kRegionSize), bench.expected(k)), 0u);
     }
   }
 }
@@ -309,28 +277,28 @@ struct FakeBench {
     mem.sample();
     mem.drive();
   }
+  // Raises `valid`, steps through the cycle in which `ready` is high, and
+  // lowers it: one handshake.
+  void handshake(uint8_t& valid, const uint8_t& ready) {
+    valid = 1;
+    for (bool done = false; !done;) {
+      done = ready != 0;
+      step();
+    }
+    valid = 0;
+  }
   // Holds AW until accepted.
   void aw(uint32_t addr, uint8_t len) {
     m.m_axi_awaddr = addr;
     m.m_axi_awlen = len;
-    m.m_axi_awvalid = 1;
-    for (bool done = false; !done;) {
-      done = m.m_axi_awready != 0;
-      step();
-    }
-    m.m_axi_awvalid = 0;
+    handshake(m.m_axi_awvalid, m.m_axi_awready);
   }
   // Holds one W beat until accepted.
   void w(uint64_t data, bool last, uint8_t strb = 0xff) {
     m.m_axi_wdata = data;
     m.m_axi_wlast = last;
     m.m_axi_wstrb = strb;
-    m.m_axi_wvalid = 1;
-    for (bool done = false; !done;) {
-      done = m.m_axi_wready != 0;
-      step();
-    }
-    m.m_axi_wvalid = 0;
+    handshake(m.m_axi_wvalid, m.m_axi_wready);
   }
   // Waits for B; returns BRESP.
   int b() {
@@ -348,17 +316,6 @@ struct FakeBench {
   AxiMem mem;
 };
 
-template <typename F>
-void expect_failure(F f, const std::vector<std::string>& parts) {
-  try {
-    f();
-    ADD_FAILURE() << "no protocol failure";
-  } catch (const std::runtime_error& e) {
-    for (const std::string& p : parts)
-      EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << e.what();
-  }
-}
-
 uint64_t word_at(const AxiMem& mem, uint64_t addr) {
   const std::vector<uint8_t> b = mem.read(addr, 8);
   uint64_t v = 0;
@@ -370,74 +327,68 @@ TEST(AxiMemWriteChecks, ValidDroppedBeforeReady) {
   AxiMemConfig cfg;
   cfg.stalls.aw = 1.0;
   cfg.stalls.w = 1.0;
-  {
-    FakeBench b(cfg);
-    b.m.m_axi_awaddr = kRegion;
-    b.m.m_axi_awvalid = 1;
-    b.step();
-    b.m.m_axi_awvalid = 0;
-    expect_failure([&] { b.step(); }, {"cycle 2", "AW", "VALID dropped before READY"});
-  }
-  {
-    FakeBench b(cfg);
-    b.m.m_axi_wvalid = 1;
-    b.m.m_axi_wlast = 1;
-    b.step();
-    b.step();
-    b.m.m_axi_wvalid = 0;
-    expect_failure([&] { b.step(); }, {"cycle 3", "W", "VALID dropped before READY"});
-  }
-  {
-    FakeBench b(cfg);
-    b.m.m_axi_wvalid = 1;
-    b.m.m_axi_wdata = 1;
-    b.step();
-    b.m.m_axi_wdata = 2;
-    expect_failure([&] { b.step(); }, {"W", "payload changed"});
-  }
+  expect_rule_broken<FakeBench, FakeWriteMaster>(
+      cfg,
+      [](FakeWriteMaster& m) {
+        m.m_axi_awaddr = kRegion;
+        m.m_axi_awvalid = 1;
+      },
+      1, [](FakeWriteMaster& m) { m.m_axi_awvalid = 0; },
+      {"cycle 2", "AW", "VALID dropped before READY"});
+  expect_rule_broken<FakeBench, FakeWriteMaster>(
+      cfg,
+      [](FakeWriteMaster& m) {
+        m.m_axi_wvalid = 1;
+        m.m_axi_wlast = 1;
+      },
+      2, [](FakeWriteMaster& m) { m.m_axi_wvalid = 0; },
+      {"cycle 3", "W", "VALID dropped before READY"});
+  expect_rule_broken<FakeBench, FakeWriteMaster>(
+      cfg,
+      [](FakeWriteMaster& m) {
+        m.m_axi_wvalid = 1;
+        m.m_axi_wdata = 1;
+      },
+      1, [](FakeWriteMaster& m) { m.m_axi_wdata = 2; }, {"W", "payload changed"});
 }
 
 TEST(AxiMemWriteChecks, BurstAndBeatRules) {
-  expect_failure(
-      [] {
-        FakeBench b(AxiMemConfig{});
-        b.aw(uint32_t(kRegion + 0xf88), 15);
-      },
-      {"AW", "crosses a 4 KiB boundary"});
-  expect_failure(
-      [] {
-        FakeBench b(AxiMemConfig{});
-        b.aw(uint32_t(kRegion), 16);
-      },
-      {"AW", "longer than 16 beats"});
-  expect_failure(
-      [] {
-        FakeBench b(AxiMemConfig{});
-        b.aw(uint32_t(kRegion + 0x10000), 0);
-      },
-      {"AW", "address 0x20010000 is outside every region"});
-  expect_failure(
-      [] {
-        FakeBench b(AxiMemConfig{});
-        b.aw(uint32_t(kRegion), 1);
-        b.w(1, true);  // WLAST on the first of 2 beats
-      },
-      {"W", "WLAST high on beat 0 of the 2-beat burst"});
-  expect_failure(
-      [] {
-        FakeBench b(AxiMemConfig{});
-        b.aw(uint32_t(kRegion), 1);
-        b.w(1, false);
-        b.w(2, false);  // no WLAST on the last beat
-      },
-      {"W", "WLAST low on beat 1 of the 2-beat burst"});
-  expect_failure(
-      [] {
-        FakeBench b(AxiMemConfig{});
-        b.aw(uint32_t(kRegion), 0);
-        b.w(1, true, 0x0f);
-      },
-      {"W", "WSTRB 0xf not all ones"});
+  // What a case drives on a fresh bench, and what the failure must name.
+  struct Case {
+    std::function<void(FakeBench&)> drive;
+    std::vector<std::string> parts;
+  };
+  const Case cases[] = {
+      {[](FakeBench& b) { b.aw(uint32_t(kRegion + 0xf88), 15); }, {"AW", "crosses a 4 KiB boundary"}},
+      {[](FakeBench& b) { b.aw(uint32_t(kRegion), 16); }, {"AW", "longer than 16 beats"}},
+      {[](FakeBench& b) { b.aw(uint32_t(kRegion + 0x10000), 0); },
+       {"AW", "address 0x20010000 is outside every region"}},
+      {[](FakeBench& b) {
+         b.aw(uint32_t(kRegion), 1);
+         b.w(1, true);  // WLAST on the first of 2 beats
+       },
+       {"W", "WLAST high on beat 0 of the 2-beat burst"}},
+      {[](FakeBench& b) {
+         b.aw(uint32_t(kRegion), 1);
+         b.w(1, false);
+         b.w(2, false);  // no WLAST on the last beat
+       },
+       {"W", "WLAST low on beat 1 of the 2-beat burst"}},
+      {[](FakeBench& b) {
+         b.aw(uint32_t(kRegion), 0);
+         b.w(1, true, 0x0f);
+       },
+       {"W", "WSTRB 0xf not all ones"}},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.parts.back());
+    expect_failure(
+        [&] {
+          FakeBench b(AxiMemConfig{});
+          c.drive(b);
+        },
+        c.parts);
+  }
 }
 
 TEST(AxiMemWriteChecks, WBeforeAwStrobesAndErrors) {

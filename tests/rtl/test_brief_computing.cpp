@@ -3,52 +3,38 @@
 // under random gaps and stalls.
 #include <gtest/gtest.h>
 
-#include <deque>
 
 #include "Veslam_brief_computing.h"
 #include "feature/descriptor.h"
 #include "feature/smooth.h"
 #include "io/image_io.h"
 #include "sim/sim_ctrl.h"
-#include "stream.h"
+#include "pipeline.h"
 #include "support/images.h"
 #include "support/tum_data.h"
 
 namespace {
 
 void run(const eslam::GreyImage& s, int step, uint32_t seed, double p_valid, double p_ready) {
-  std::vector<std::pair<int, int>> centres;
-  for (int y = 15; y < s.height - 15; y += step)
-    for (int x = 15; x < s.width - 15; x += step) centres.push_back({x, y});
-  eslam::sim::SimCtrl<Veslam_brief_computing> sim;
-  auto& top = sim.top();
-  std::deque<eslam::Descriptor> expected;
-  int mismatches = 0;
-  eslam::test::Stream stream(sim, {p_valid, p_ready, seed});
-  stream.feed(
-      centres.size(),
-      [&](size_t k) {
+  const std::vector<std::pair<int, int>> centres =
+      eslam::test::window_centres(s.width, s.height, 15, step);
+  eslam::test::expect_one_output_per_input<Veslam_brief_computing>(
+      {p_valid, p_ready, seed}, centres.size(),
+      [&](Veslam_brief_computing& top, size_t k) {
         const auto [x, y] = centres[k];
         for (int i = 0; i < 31 * 31; ++i) {
           if (i % 4 == 0) top.win_i[i / 4] = 0;
           top.win_i[i / 4] |= uint32_t{s.at(x + i % 31 - 15, y + i / 31 - 15)} << (8 * (i % 4));
         }
       },
-      [&](size_t k) {
+      [&](const Veslam_brief_computing& top, size_t k) {
         const auto [x, y] = centres[k];
-        expected.push_back(eslam::rsbrief_raw(s, x, y));
+        eslam::Descriptor got{};
+        for (int i = 0; i < 32; ++i)
+          got[i] = static_cast<uint8_t>(top.raw_o[i / 4] >> (8 * (i % 4)));
+        if (got == eslam::rsbrief_raw(s, x, y)) return ::testing::AssertionSuccess();
+        return ::testing::AssertionFailure() << "window " << k << " differs, seed " << seed;
       });
-  stream.take([&](size_t k) {
-    ASSERT_FALSE(expected.empty());
-    eslam::Descriptor got{};
-    for (int i = 0; i < 32; ++i) got[i] = static_cast<uint8_t>(top.raw_o[i / 4] >> (8 * (i % 4)));
-    if (got != expected.front() && ++mismatches <= 5)
-      ADD_FAILURE() << "window " << k << " differs, seed " << seed;
-    expected.pop_front();
-  });
-  sim.reset();
-  ASSERT_TRUE(stream.run(centres.size(), 50 * centres.size() + 1000));
-  EXPECT_EQ(mismatches, 0);
 }
 
 TEST(BriefComputingRtl, NoiseFlatAndSaturated) {

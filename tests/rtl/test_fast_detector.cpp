@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <array>
-#include <deque>
 #include <random>
 #include <vector>
 
@@ -13,7 +12,7 @@
 #include "feature/fast.h"
 #include "io/image_io.h"
 #include "sim/sim_ctrl.h"
-#include "stream.h"
+#include "pipeline.h"
 #include "support/tum_data.h"
 
 namespace {
@@ -36,34 +35,23 @@ Flags golden(const Window& w) {
 
 // Streams the windows through the RTL and compares every output in order.
 void run(const std::vector<Window>& windows, uint32_t seed, double p_valid, double p_ready) {
-  eslam::sim::SimCtrl<Veslam_fast_detector> sim;
-  auto& top = sim.top();
-  std::deque<Flags> expected;
-  int mismatches = 0;
-  eslam::test::Stream stream(sim, {p_valid, p_ready, seed});
-  stream.feed(
-      windows.size(),
-      [&](size_t i) {
+  eslam::test::expect_one_output_per_input<Veslam_fast_detector>(
+      {p_valid, p_ready, seed}, windows.size(),
+      [&](Veslam_fast_detector& top, size_t i) {
         const Window& w = windows[i];
         for (int word = 0; word < 13; ++word) top.win_i[word] = 0;
         for (int k = 0; k < 49; ++k) top.win_i[k / 4] |= uint32_t{w.px[k]} << (8 * (k % 4));
         top.thresh_hi_i = static_cast<uint8_t>(w.t_hi);
         top.thresh_lo_i = static_cast<uint8_t>(w.t_lo);
       },
-      [&](size_t i) { expected.push_back(golden(windows[i])); });
-  stream.take([&](size_t k) {
-    ASSERT_FALSE(expected.empty());
-    const Flags got{top.corner_o != 0, top.strong_o != 0};
-    if (!(got == expected.front()) && ++mismatches <= 5) {
-      ADD_FAILURE() << "window " << k << " (seed " << seed << "): corner " << got.corner << "/"
-                    << expected.front().corner << ", strong " << got.strong << "/"
-                    << expected.front().strong;
-    }
-    expected.pop_front();
-  });
-  sim.reset();
-  ASSERT_TRUE(stream.run(windows.size(), 50 * windows.size() + 1000));
-  EXPECT_EQ(mismatches, 0);
+      [&](const Veslam_fast_detector& top, size_t k) {
+        const Flags got{top.corner_o != 0, top.strong_o != 0};
+        const Flags want = golden(windows[k]);
+        if (got == want) return ::testing::AssertionSuccess();
+        return ::testing::AssertionFailure()
+               << "window " << k << " (seed " << seed << "): corner " << got.corner << "/"
+               << want.corner << ", strong " << got.strong << "/" << want.strong;
+      });
 }
 
 // Circle pixels drawn from the values around v +- t, so that every strict
@@ -100,15 +88,8 @@ TEST(FastDetectorRtl, EveryWindowOfARealFrame) {
   ESLAM_REQUIRE_FRAMES(frames, "rgbd_dataset_freiburg1_desk");
   const eslam::GreyImage img = eslam::load_grey_image(frames[0]);
   std::vector<Window> windows;
-  for (int y = 3; y < img.height - 3; ++y)
-    for (int x = 3; x < img.width - 3; ++x) {
-      Window w{};
-      for (int dy = -3; dy <= 3; ++dy)
-        for (int dx = -3; dx <= 3; ++dx) w.px[(dy + 3) * 7 + dx + 3] = img.at(x + dx, y + dy);
-      w.t_hi = 20;
-      w.t_lo = 7;
-      windows.push_back(w);
-    }
+  for (const auto& [x, y] : eslam::test::window_centres(img.width, img.height, 3))
+    windows.push_back({eslam::test::window_7x7(img, x, y), 20, 7});
   run(windows, 7, 1.0, 0.9);
 }
 

@@ -148,6 +148,17 @@ TEST(FeaturePipelineRtl, SmallLevels) {
   EXPECT_EQ(run_frame(sim, smallest[3], 3, cfg, 4, 1.0, 1.0).records, 0u);
 }
 
+// A fresh model: a level-0 frame blocks(64, height, seed), and right after it
+// level 3 of blocks(96, 96, 5), which must give records.
+void expect_records_right_after_a_frame_of_height(int height, uint32_t seed) {
+  eslam::sim::SimCtrl<Veslam_feature_pipeline> sim;
+  sim.reset();
+  const eslam::ExtractorConfig cfg;
+  run_frame(sim, blocks(64, height, seed), 0, cfg, seed, 1.0, 1.0);
+  const auto pyramid = eslam::build_pyramid(blocks(96, 96, 5), 4);
+  EXPECT_GT(run_frame(sim, pyramid[3], 3, cfg, 5, 1.0, 1.0).records, 0u);
+}
+
 // Frames of height 37 and 38 (sub-image at most 30 rows: no descriptor
 // window) once raised frame_done_o with the last pixel, while the frame's last
 // keys were still in the Image Cache and the detect pipeline; a start_i within
@@ -156,21 +167,11 @@ TEST(FeaturePipelineRtl, SmallLevels) {
 // frame may start in the same cycle. The next frame must give records: that is
 // what shows the leak.
 TEST(FeaturePipelineRtl, StartRightAfterAFrameOfHeight37) {
-  eslam::sim::SimCtrl<Veslam_feature_pipeline> sim;
-  sim.reset();
-  const eslam::ExtractorConfig cfg;
-  run_frame(sim, blocks(64, 37, 4), 0, cfg, 4, 1.0, 1.0);
-  const auto pyramid = eslam::build_pyramid(blocks(96, 96, 5), 4);
-  EXPECT_GT(run_frame(sim, pyramid[3], 3, cfg, 5, 1.0, 1.0).records, 0u);
+  expect_records_right_after_a_frame_of_height(37, 4);
 }
 
 TEST(FeaturePipelineRtl, StartRightAfterAFrameOfHeight38) {
-  eslam::sim::SimCtrl<Veslam_feature_pipeline> sim;
-  sim.reset();
-  const eslam::ExtractorConfig cfg;
-  run_frame(sim, blocks(64, 38, 7), 0, cfg, 7, 1.0, 1.0);
-  const auto pyramid = eslam::build_pyramid(blocks(96, 96, 5), 4);
-  EXPECT_GT(run_frame(sim, pyramid[3], 3, cfg, 5, 1.0, 1.0).records, 0u);
+  expect_records_right_after_a_frame_of_height(38, 7);
 }
 
 // Back to back at the smallest heights (and widths), 0 and 1 idle cycles

@@ -3,39 +3,26 @@
 // window buffer delivers them, under random input gaps and output stalls.
 #include <gtest/gtest.h>
 
-#include <deque>
 #include <vector>
 
 #include "Veslam_harris_score.h"
 #include "feature/harris.h"
 #include "io/image_io.h"
 #include "sim/sim_ctrl.h"
-#include "stream.h"
+#include "pipeline.h"
 #include "support/images.h"
 #include "support/tum_data.h"
 
 namespace {
 
-struct Expect {
-  int x, y;
-  bool full;
-  int32_t score;
-};
-
 // Streams every 9x9 window of `img` (centres 4 <= x < W-4, 4 <= y < H-4).
 void run(const eslam::GreyImage& img, uint32_t seed, double p_valid, double p_ready) {
-  eslam::sim::SimCtrl<Veslam_harris_score> sim;
-  auto& top = sim.top();
-  std::vector<std::pair<int, int>> centres;
-  for (int y = 4; y < img.height - 4; ++y)
-    for (int x = 4; x < img.width - 4; ++x) centres.push_back({x, y});
-  std::deque<Expect> expected;
+  const std::vector<std::pair<int, int>> centres =
+      eslam::test::window_centres(img.width, img.height, 4);
   size_t compared = 0;
-  int mismatches = 0;
-  eslam::test::Stream stream(sim, {p_valid, p_ready, seed});
-  stream.feed(
-      centres.size(),
-      [&](size_t i) {
+  eslam::test::expect_one_output_per_input<Veslam_harris_score>(
+      {p_valid, p_ready, seed}, centres.size(),
+      [&](Veslam_harris_score& top, size_t i) {
         const auto [x, y] = centres[i];
         for (int w = 0; w < 21; ++w) top.win_i[w] = 0;
         for (int dy = -4; dy <= 4; ++dy)
@@ -45,27 +32,19 @@ void run(const eslam::GreyImage& img, uint32_t seed, double p_valid, double p_re
           }
         top.in_row_start_i = (x == 4);
       },
-      [&](size_t i) {
+      [&](const Veslam_harris_score& top, size_t i) {
         const auto [x, y] = centres[i];
         const bool full = x - 4 >= 6;  // 7th window of the row or later
-        expected.push_back({x, y, full, full ? eslam::harris_score(img, x, y) : 0});
+        EXPECT_EQ(top.full_o != 0, full) << "at (" << x << ", " << y << ")";
+        if (!full) return ::testing::AssertionSuccess();
+        ++compared;
+        const int32_t got = static_cast<int32_t>(top.score_o);
+        const int32_t want = eslam::harris_score(img, x, y);
+        if (got == want) return ::testing::AssertionSuccess();
+        return ::testing::AssertionFailure() << "(" << x << ", " << y << "): rtl " << got
+                                             << ", model " << want << ", seed " << seed;
       });
-  stream.take([&](size_t) {
-    ASSERT_FALSE(expected.empty());
-    const Expect e = expected.front();
-    expected.pop_front();
-    EXPECT_EQ(top.full_o != 0, e.full) << "at (" << e.x << ", " << e.y << ")";
-    if (e.full) {
-      ++compared;
-      const int32_t got = static_cast<int32_t>(top.score_o);
-      if (got != e.score && ++mismatches <= 5)
-        ADD_FAILURE() << "(" << e.x << ", " << e.y << "): rtl " << got << ", model " << e.score
-                      << ", seed " << seed;
-    }
-  });
-  sim.reset();
-  ASSERT_TRUE(stream.run(centres.size(), 50 * centres.size() + 1000));
-  EXPECT_EQ(mismatches, 0);
+  if (::testing::Test::HasFatalFailure()) return;  // the run stopped
   EXPECT_GT(compared, centres.size() / 2);
 }
 

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <initializer_list>
 #include <map>
 #include <random>
 #include <set>
@@ -228,60 +229,60 @@ std::vector<eslam::Feature> in_rank_order(std::vector<eslam::Feature> v, bool be
 
 const Scores kFull{INT32_MIN, INT32_MAX};
 
-TEST(HeapRtl, SmallNAnyCount) {
-  Sim sim;
-  sim.reset();
-  uint32_t seed = 100;
-  for (int n : {1, 7})
-    for (int count : {0, 1, 5, 7, 8, 100, 1500}) {
-      SCOPED_TRACE("n " + std::to_string(n) + ", records " + std::to_string(count));
-      run_frame(sim, random_features(count, seed, kFull, 0.5), n, seed, {0.8, 0.7});
-      ++seed;
-    }
-}
+// Every test: one model, reset once, for all its frames.
+class HeapRtl : public ::testing::Test {
+ protected:
+  HeapRtl() { sim.reset(); }
 
-TEST(HeapRtl, FullSizeFewerAndMoreRecordsThanN) {
-  Sim sim;
-  sim.reset();
-  uint32_t seed = 200;
-  for (int count : {0, 1, 300, 1023, 1024, 1025, 6000}) {
-    SCOPED_TRACE("records " + std::to_string(count));
-    run_frame(sim, random_features(count, seed, kFull, 0.5), kMaxN, seed, {0.9, 0.8});
-    ++seed;
+  // What run_frames() draws its frames from.
+  struct Draw {
+    Scores scores;
+    double p_strong;
+    Stalls stalls;
+    int max_x = 1280, max_y = 1024;
+  };
+
+  // One frame of random_features(count, seed, ...) as `d` says, kept to n, for
+  // every n of `ns` and each count of `counts`, the seed counting up from
+  // `seed` frame by frame; returns the seed after the last.
+  uint32_t run_frames(std::initializer_list<int> ns, std::initializer_list<int> counts,
+                      uint32_t seed, const Draw& d) {
+    for (int n : ns)
+      for (int count : counts) {
+        SCOPED_TRACE("n " + std::to_string(n) + ", records " + std::to_string(count));
+        run_frame(sim, random_features(count, seed, d.scores, d.p_strong, d.max_x, d.max_y), n,
+                  seed, d.stalls);
+        ++seed;
+      }
+    return seed;
   }
-}
 
-TEST(HeapRtl, NSmallerThanMax) {
   Sim sim;
-  sim.reset();
-  uint32_t seed = 300;
-  for (int n : {2, 100, 513, 1000}) {
-    SCOPED_TRACE("n " + std::to_string(n));
-    run_frame(sim, random_features(5000, seed, {-100000, 100000}, 0.7), n, seed, {0.6, 0.6});
-    ++seed;
-  }
+};
+
+TEST_F(HeapRtl, SmallNAnyCount) {
+  run_frames({1, 7}, {0, 1, 5, 7, 8, 100, 1500}, 100, {kFull, 0.5, {0.8, 0.7}});
 }
 
-TEST(HeapRtl, HeavyTies) {
+TEST_F(HeapRtl, FullSizeFewerAndMoreRecordsThanN) {
+  run_frames({kMaxN}, {0, 1, 300, 1023, 1024, 1025, 6000}, 200, {kFull, 0.5, {0.9, 0.8}});
+}
+
+TEST_F(HeapRtl, NSmallerThanMax) {
+  run_frames({2, 100, 513, 1000}, {5000}, 300, {{-100000, 100000}, 0.7, {0.6, 0.6}});
+}
+
+TEST_F(HeapRtl, HeavyTies) {
   // Three scores and strong / weak: almost every order decision falls to
   // (level, y, x), on a dense grid of positions.
-  Sim sim;
-  sim.reset();
-  uint32_t seed = 400;
-  for (int n : {1, 7, 300, kMaxN}) {
-    SCOPED_TRACE("n " + std::to_string(n));
-    run_frame(sim, random_features(5000, seed, {-1, 1}, 0.5, 40, 40), n, seed, {0.7, 0.5});
-    ++seed;
-  }
+  uint32_t seed = run_frames({1, 7, 300, kMaxN}, {5000}, 400, {{-1, 1}, 0.5, {0.7, 0.5}, 40, 40});
   // One score for all: the order is (level, y, x) alone; strong beats weak.
   run_frame(sim, random_features(3000, seed, {5, 5}, 1.0, 30, 30), kMaxN, seed, {1.0, 1.0});
   ++seed;
   run_frame(sim, random_features(3000, seed, {5, 5}, 0.3, 30, 30), 500, seed, {1.0, 1.0});
 }
 
-TEST(HeapRtl, AdversarialOrders) {
-  Sim sim;
-  sim.reset();
+TEST_F(HeapRtl, AdversarialOrders) {
   uint32_t seed = 500;
   for (int n : {7, kMaxN})
     for (bool best_first : {false, true}) {
@@ -292,9 +293,7 @@ TEST(HeapRtl, AdversarialOrders) {
     }
 }
 
-TEST(HeapRtl, StallsUnderSeeds) {
-  Sim sim;
-  sim.reset();
+TEST_F(HeapRtl, StallsUnderSeeds) {
   const Stalls patterns[] = {{1.0, 0.3}, {0.3, 1.0}, {0.5, 0.5}, {0.1, 0.9}, {1.0, 0.05}};
   for (uint32_t seed = 600; seed < 604; ++seed)
     for (const auto& st : patterns) {
@@ -306,11 +305,9 @@ TEST(HeapRtl, StallsUnderSeeds) {
     }
 }
 
-TEST(HeapRtl, RandomSweep) {
+TEST_F(HeapRtl, RandomSweep) {
   // Random n, record count, score range, strong rate and stalls per seed, all
   // frames on one instance without reset.
-  Sim sim;
-  sim.reset();
   const Scores ranges[] = {kFull, {-1, 1}, {-20, 20}, {0, 1000000}};
   for (uint32_t seed = 1000; seed < 1030; ++seed) {
     std::mt19937 pick(seed);
@@ -325,9 +322,7 @@ TEST(HeapRtl, RandomSweep) {
   }
 }
 
-TEST(HeapRtl, FramesInARowAndRestart) {
-  Sim sim;
-  sim.reset();
+TEST_F(HeapRtl, FramesInARowAndRestart) {
   run_frame(sim, random_features(2000, 700, kFull, 0.5), kMaxN, 700, {0.9, 0.9});
   run_frame(sim, random_features(50, 701, kFull, 0.5), 7, 701, {1.0, 1.0}, true);
   run_frame(sim, random_features(0, 702, kFull, 0.5), 7, 702, {1.0, 1.0});
@@ -352,18 +347,14 @@ TEST(HeapRtl, FramesInARowAndRestart) {
   run_frame(sim, random_features(1200, 705, kFull, 0.2), 600, 705, {0.8, 0.8});
 }
 
-TEST(HeapRtl, KeepNothingAndClampN) {
-  Sim sim;
-  sim.reset();
+TEST_F(HeapRtl, KeepNothingAndClampN) {
   run_frame(sim, random_features(100, 800, kFull, 0.5), 0, 800, {1.0, 1.0});
   // n_i above MaxN keeps MaxN.
   run_frame(sim, random_features(1500, 801, kFull, 0.5), kMaxN, 801, {1.0, 1.0}, false, 2047);
 }
 
-TEST(HeapRtl, CostAtFullSize) {
+TEST_F(HeapRtl, CostAtFullSize) {
   // Full rate (no gaps, no stalls): cycles per record and flush cycles.
-  Sim sim;
-  sim.reset();
   const auto feats = random_features(6000, 900, kFull, 0.5);
   FrameStats r, a, d, f;
   run_frame(sim, feats, kMaxN, 900, {1.0, 1.0}, false, -1, &r);

@@ -8,7 +8,7 @@
 #include "Veslam_image_resizer.h"
 #include "feature/pyramid.h"
 #include "sim/sim_ctrl.h"
-#include "stream.h"
+#include "pipeline.h"
 #include "support/images.h"
 
 namespace {
@@ -30,13 +30,8 @@ void run_frame(eslam::sim::SimCtrl<Veslam_image_resizer>& sim, const eslam::Grey
   auto& top = sim.top();
   const eslam::GreyImage want = eslam::downscale_level(img);
   eslam::test::Stream stream(sim, {p_valid, p_ready, seed});
-  top.width_i = static_cast<uint16_t>(img.width);
-  top.height_i = static_cast<uint16_t>(img.height);
-  top.start_i = 1;
-  sim.tick();
-  top.start_i = 0;
+  eslam::test::start_image_frame(sim, stream, img);
   int mismatches = 0;
-  stream.feed(img.pixels.size(), [&](size_t i) { top.in_data_i = img.pixels[i]; });
   stream.take([&](size_t k) {
     ASSERT_LT(k, want.pixels.size()) << "extra output pixel, seed " << seed;
     if (top.out_data_o != want.pixels[k] && ++mismatches <= 5)

@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <array>
-#include <deque>
 #include <random>
 #include <vector>
 
@@ -12,7 +11,7 @@
 #include "feature/smooth.h"
 #include "io/image_io.h"
 #include "sim/sim_ctrl.h"
-#include "stream.h"
+#include "pipeline.h"
 #include "support/tum_data.h"
 
 namespace {
@@ -26,28 +25,18 @@ int golden(const Window& w) {
 }
 
 void run(const std::vector<Window>& windows, uint32_t seed, double p_valid, double p_ready) {
-  eslam::sim::SimCtrl<Veslam_image_smoother> sim;
-  auto& top = sim.top();
-  std::deque<int> expected;
-  int mismatches = 0;
-  eslam::test::Stream stream(sim, {p_valid, p_ready, seed});
-  stream.feed(
-      windows.size(),
-      [&](size_t i) {
+  eslam::test::expect_one_output_per_input<Veslam_image_smoother>(
+      {p_valid, p_ready, seed}, windows.size(),
+      [&](Veslam_image_smoother& top, size_t i) {
         for (int word = 0; word < 13; ++word) top.win_i[word] = 0;
         for (int k = 0; k < 49; ++k) top.win_i[k / 4] |= uint32_t{windows[i][k]} << (8 * (k % 4));
       },
-      [&](size_t i) { expected.push_back(golden(windows[i])); });
-  stream.take([&](size_t k) {
-    ASSERT_FALSE(expected.empty());
-    if (top.pixel_o != expected.front() && ++mismatches <= 5)
-      ADD_FAILURE() << "window " << k << ": rtl " << int(top.pixel_o) << ", model "
-                    << expected.front() << ", seed " << seed;
-    expected.pop_front();
-  });
-  sim.reset();
-  ASSERT_TRUE(stream.run(windows.size(), 50 * windows.size() + 1000));
-  EXPECT_EQ(mismatches, 0);
+      [&](const Veslam_image_smoother& top, size_t k) {
+        const int want = golden(windows[k]);
+        if (top.pixel_o == want) return ::testing::AssertionSuccess();
+        return ::testing::AssertionFailure() << "window " << k << ": rtl " << int(top.pixel_o)
+                                             << ", model " << want << ", seed " << seed;
+      });
 }
 
 TEST(ImageSmootherRtl, FlatSaturatedAndRandomWindows) {
@@ -80,13 +69,8 @@ TEST(ImageSmootherRtl, EveryWindowOfARealFrame) {
   ESLAM_REQUIRE_FRAMES(frames, "rgbd_dataset_freiburg3_long_office_household");
   const eslam::GreyImage img = eslam::load_grey_image(frames[0]);
   std::vector<Window> windows;
-  for (int y = 3; y < img.height - 3; ++y)
-    for (int x = 3; x < img.width - 3; ++x) {
-      Window w;
-      for (int dy = -3; dy <= 3; ++dy)
-        for (int dx = -3; dx <= 3; ++dx) w[(dy + 3) * 7 + dx + 3] = img.at(x + dx, y + dy);
-      windows.push_back(w);
-    }
+  for (const auto& [x, y] : eslam::test::window_centres(img.width, img.height, 3))
+    windows.push_back(eslam::test::window_7x7(img, x, y));
   run(windows, 3, 1.0, 0.9);
 }
 

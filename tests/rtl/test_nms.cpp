@@ -2,7 +2,6 @@
 // with dense candidates, many ties and mixed strong / weak keys, under stalls.
 #include <gtest/gtest.h>
 
-#include <deque>
 #include <random>
 #include <set>
 #include <vector>
@@ -10,7 +9,7 @@
 #include "Veslam_nms.h"
 #include "feature/nms.h"
 #include "sim/sim_ctrl.h"
-#include "stream.h"
+#include "pipeline.h"
 
 namespace {
 
@@ -53,19 +52,12 @@ void run(const Map& m, uint32_t seed, double p_valid, double p_ready) {
   std::set<std::pair<int, int>> survivors;
   for (const auto& c : eslam::suppress_non_maxima(corners, m.w, m.h, 1)) survivors.insert({c.x, c.y});
 
-  std::vector<std::pair<int, int>> centres;
-  for (int y = 1; y < m.h - 1; ++y)
-    for (int x = 1; x < m.w - 1; ++x) centres.push_back({x, y});
+  const std::vector<std::pair<int, int>> centres = eslam::test::window_centres(m.w, m.h, 1);
 
-  eslam::sim::SimCtrl<Veslam_nms> sim;
-  auto& top = sim.top();
-  std::deque<std::pair<int, int>> expected;
   size_t kept = 0;
-  int mismatches = 0;
-  eslam::test::Stream stream(sim, {p_valid, p_ready, seed});
-  stream.feed(
-      centres.size(),
-      [&](size_t i) {
+  eslam::test::expect_one_output_per_input<Veslam_nms>(
+      {p_valid, p_ready, seed}, centres.size(),
+      [&](Veslam_nms& top, size_t i) {
         const auto [x, y] = centres[i];
         for (int dy = -1; dy <= 1; ++dy)
           for (int dx = -1; dx <= 1; ++dx)
@@ -73,23 +65,19 @@ void run(const Map& m, uint32_t seed, double p_valid, double p_ready) {
         top.x_i = static_cast<uint16_t>(x);
         top.y_i = static_cast<uint16_t>(y);
       },
-      [&](size_t i) { expected.push_back(centres[i]); });
-  stream.take([&](size_t) {
-    ASSERT_FALSE(expected.empty());
-    const auto [x, y] = expected.front();
-    expected.pop_front();
-    const bool want = survivors.count({x, y}) != 0;
-    kept += want;
-    const bool ok = (top.survive_o != 0) == want && top.x_o == x && top.y_o == y &&
-                    static_cast<int32_t>(top.score_o) == m.at(x, y).score &&
-                    (top.strong_o != 0) == m.at(x, y).strong;
-    if (!ok && ++mismatches <= 5)
-      ADD_FAILURE() << "(" << x << ", " << y << "): rtl survive " << int(top.survive_o)
-                    << ", model " << want << ", seed " << seed;
-  });
-  sim.reset();
-  ASSERT_TRUE(stream.run(centres.size(), 50 * centres.size() + 1000));
-  EXPECT_EQ(mismatches, 0);
+      [&](const Veslam_nms& top, size_t i) {
+        const auto [x, y] = centres[i];
+        const bool want = survivors.count({x, y}) != 0;
+        kept += want;
+        const bool ok = (top.survive_o != 0) == want && top.x_o == x && top.y_o == y &&
+                        static_cast<int32_t>(top.score_o) == m.at(x, y).score &&
+                        (top.strong_o != 0) == m.at(x, y).strong;
+        if (ok) return ::testing::AssertionSuccess();
+        return ::testing::AssertionFailure() << "(" << x << ", " << y << "): rtl survive "
+                                             << int(top.survive_o) << ", model " << want
+                                             << ", seed " << seed;
+      });
+  if (::testing::Test::HasFatalFailure()) return;  // the run stopped
   EXPECT_GT(kept, 0u);
 }
 

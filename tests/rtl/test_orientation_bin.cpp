@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <deque>
 #include <random>
 #include <vector>
 
@@ -13,7 +12,7 @@
 #include "feature/smooth.h"
 #include "io/image_io.h"
 #include "sim/sim_ctrl.h"
-#include "stream.h"
+#include "pipeline.h"
 #include "support/tum_data.h"
 
 namespace {
@@ -23,28 +22,19 @@ using eslam::Moments;
 constexpr int64_t kMax = (int64_t{1} << 21) - 1;
 
 void run(const std::vector<Moments>& in, uint32_t seed, double p_valid, double p_ready) {
-  eslam::sim::SimCtrl<Veslam_orientation_bin> sim;
-  auto& top = sim.top();
-  std::deque<int> expected;
-  int mismatches = 0;
-  eslam::test::Stream stream(sim, {p_valid, p_ready, seed});
-  stream.feed(
-      in.size(),
-      [&](size_t i) {
+  eslam::test::expect_one_output_per_input<Veslam_orientation_bin>(
+      {p_valid, p_ready, seed}, in.size(),
+      [&](Veslam_orientation_bin& top, size_t i) {
         top.m10_i = static_cast<uint32_t>(in[i].m10) & 0x3FFFFF;
         top.m01_i = static_cast<uint32_t>(in[i].m01) & 0x3FFFFF;
       },
-      [&](size_t i) { expected.push_back(eslam::rsbrief_orientation_bin(in[i])); });
-  stream.take([&](size_t k) {
-    ASSERT_FALSE(expected.empty());
-    if (top.bin_o != expected.front() && ++mismatches <= 5)
-      ADD_FAILURE() << "pair " << k << " (" << in[k].m10 << ", " << in[k].m01 << "): rtl "
-                    << int(top.bin_o) << ", model " << expected.front() << ", seed " << seed;
-    expected.pop_front();
-  });
-  sim.reset();
-  ASSERT_TRUE(stream.run(in.size(), 50 * in.size() + 1000));
-  EXPECT_EQ(mismatches, 0);
+      [&](const Veslam_orientation_bin& top, size_t k) {
+        const int want = eslam::rsbrief_orientation_bin(in[k]);
+        if (top.bin_o == want) return ::testing::AssertionSuccess();
+        return ::testing::AssertionFailure()
+               << "pair " << k << " (" << in[k].m10 << ", " << in[k].m01 << "): rtl "
+               << int(top.bin_o) << ", model " << want << ", seed " << seed;
+      });
 }
 
 // Axes, diagonals, extremes, and points just either side of every bin boundary.

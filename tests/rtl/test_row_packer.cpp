@@ -6,7 +6,7 @@
 
 #include "Veslam_row_packer.h"
 #include "sim/sim_ctrl.h"
-#include "stream.h"
+#include "pipeline.h"
 #include "support/images.h"
 
 namespace {
@@ -23,13 +23,8 @@ void run_frame(eslam::sim::SimCtrl<Veslam_row_packer>& sim, const eslam::GreyIma
       want.push_back(w);
     }
   eslam::test::Stream stream(sim, {p_valid, p_ready, seed});
-  top.width_i = static_cast<uint16_t>(img.width);
-  top.height_i = static_cast<uint16_t>(img.height);
-  top.start_i = 1;
-  sim.tick();
-  top.start_i = 0;
+  eslam::test::start_image_frame(sim, stream, img);
   int mismatches = 0;
-  stream.feed(img.pixels.size(), [&](size_t i) { top.in_data_i = img.pixels[i]; });
   stream.take([&](size_t k) {
     const bool last = k + 1 == want.size();
     if ((top.out_data_o != want[k] || (top.out_last_o != 0) != last) && ++mismatches <= 5)

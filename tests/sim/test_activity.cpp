@@ -25,14 +25,7 @@ namespace {
 using eslam::GreyImage;
 using eslam::sim::RtlAccelerator;
 using eslam::sim::RtlOptions;
-
-GreyImage test_image(int w, int h, uint64_t seed) {
-  const GreyImage noise = eslam::test::noise_image(w / 4 + 1, h / 4 + 1, seed);
-  GreyImage img(w, h);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) img.at(x, y) = noise.at(x / 4, y / 4);
-  return img;
-}
+using eslam::test::block_noise_image;
 
 std::string slurp(const std::string& p) {
   std::ifstream in(p);
@@ -97,7 +90,7 @@ Window run_window(const eslam::test::TempDir& dir, uint64_t from, uint64_t to) {
   cfg.max_features = 200;
   const std::string fst = dir.file("w.fst"), saif = dir.file("w.saif");
   acc.activity_begin(fst, from, to);
-  acc.extract(test_image(128, 96, 3), cfg);
+  acc.extract(block_noise_image(128, 96, 3), cfg);
   Window w;
   w.covered = acc.activity_end();
   w.summary = eslam::sim::write_saif_from_fst(fst, saif);

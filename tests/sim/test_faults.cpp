@@ -18,10 +18,12 @@
 #include <cstdint>
 #include <cstdio>
 #include <functional>
+#include <initializer_list>
 #include <random>
 #include <regex>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/tables.h"
@@ -47,15 +49,7 @@ using eslam::sim::AxiErrorOn;
 using eslam::sim::AxiResp;
 using eslam::sim::RtlAccelerator;
 using eslam::sim::RtlOptions;
-
-// A small frame with enough corners: noise blocks of 4x4 pixels.
-GreyImage test_image(int w, int h, uint64_t seed) {
-  const GreyImage noise = eslam::test::noise_image(w / 4 + 1, h / 4 + 1, seed);
-  GreyImage img(w, h);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) img.at(x, y) = noise.at(x / 4, y / 4);
-  return img;
-}
+using eslam::test::block_noise_image;
 
 std::vector<Descriptor> descriptors(const std::vector<Feature>& f) {
   std::vector<Descriptor> d;
@@ -136,36 +130,37 @@ std::string joined(const std::vector<std::string>& v) {
   return s.empty() ? "none" : s;
 }
 
-// The records in memory, as the driver reads them.
-std::vector<Feature> features_at(const eslam::sim::AxiMem& m, uint64_t base, uint32_t count) {
-  std::vector<Feature> out;
-  for (uint32_t i = 0; i < count; ++i) {
-    const std::vector<uint8_t> b =
-        m.read(base + uint64_t{i} * t::kFeatureRecordBytes, t::kFeatureRecordBytes);
-    eslam::FeatureRecord r{};
-    std::copy(b.begin(), b.end(), r.begin());
-    out.push_back(eslam::unpack_feature(r));
-  }
+// The sizeof(T) bytes at `addr` as a T (a byte array: a record or a descriptor).
+template <typename T>
+T bytes_at(const eslam::sim::AxiMem& m, uint64_t addr) {
+  const std::vector<uint8_t> b = m.read(addr, sizeof(T));
+  T out{};
+  std::copy(b.begin(), b.end(), out.begin());
   return out;
+}
+
+// The `count` records at `base`, unpacked as the driver reads them.
+template <typename Record, typename T>
+std::vector<T> records_at(const eslam::sim::AxiMem& m, uint64_t base, uint32_t count,
+                          T (*unpack)(const Record&)) {
+  std::vector<T> out;
+  for (uint32_t i = 0; i < count; ++i)
+    out.push_back(unpack(bytes_at<Record>(m, base + uint64_t{i} * sizeof(Record))));
+  return out;
+}
+
+std::vector<Feature> features_at(const eslam::sim::AxiMem& m, uint64_t base, uint32_t count) {
+  return records_at(m, base, count, eslam::unpack_feature);
 }
 
 std::vector<MatchResult> matches_at(const eslam::sim::AxiMem& m, uint64_t base, uint32_t count) {
-  std::vector<MatchResult> out;
-  for (uint32_t i = 0; i < count; ++i) {
-    const std::vector<uint8_t> b =
-        m.read(base + uint64_t{i} * t::kMatchRecordBytes, t::kMatchRecordBytes);
-    eslam::MatchRecord r{};
-    std::copy(b.begin(), b.end(), r.begin());
-    out.push_back(eslam::unpack_match(r));
-  }
-  return out;
+  return records_at(m, base, count, eslam::unpack_match);
 }
 
-Descriptor descriptor_at(const eslam::sim::AxiMem& m, uint64_t addr) {
-  const std::vector<uint8_t> b = m.read(addr, t::kDescriptorBytes);
-  Descriptor d{};
-  std::copy(b.begin(), b.end(), d.begin());
-  return d;
+// The descriptors the golden model extracts from block_noise_image(w, h,
+// seed) with `cfg`: a map to match frames against.
+std::vector<Descriptor> map_of_image(int w, int h, uint64_t seed, const ExtractorConfig& cfg) {
+  return descriptors(eslam::extract_features(block_noise_image(w, h, seed), cfg));
 }
 
 // One frame start to done on `acc` equals the golden model, features and
@@ -184,9 +179,9 @@ void expect_frame_correct(RtlAccelerator& acc, const GreyImage& img, const Extra
 using eslam::test::error_of;
 
 TEST(Faults, ReadLatenciesFrom1To200AndLongStalls) {
-  const GreyImage img = test_image(192, 144, 1);
+  const GreyImage img = block_noise_image(192, 144, 1);
   const ExtractorConfig cfg = small_config();
-  const std::vector<Descriptor> map = descriptors(eslam::extract_features(test_image(192, 144, 2), cfg));
+  const std::vector<Descriptor> map = map_of_image(192, 144, 2, cfg);
   for (unsigned latency : {1u, 2u, 13u, 64u, 200u}) {
     for (double stall : {0.0, 0.5, 0.85}) {
       RtlOptions o;
@@ -207,9 +202,9 @@ TEST(Faults, ReadLatenciesFrom1To200AndLongStalls) {
 // driver names exactly those flags, and the next frame (errors cleared) is
 // correct.
 TEST(Faults, BusErrorsEndTheRunAndTheNextFrameIsCorrect) {
-  const GreyImage img = test_image(160, 120, 3);
+  const GreyImage img = block_noise_image(160, 120, 3);
   const ExtractorConfig cfg = small_config();
-  const std::vector<Descriptor> map = descriptors(eslam::extract_features(test_image(160, 120, 4), cfg));
+  const std::vector<Descriptor> map = map_of_image(160, 120, 4, cfg);
   constexpr uint32_t kRead = t::kRegErrorFlagsAxiReadErrorMask;
   constexpr uint32_t kWrite = t::kRegErrorFlagsAxiWriteErrorMask;
   constexpr uint32_t kExtFailed = t::kRegMatchErrorFlagsExtractionFailedMask;
@@ -285,9 +280,9 @@ TEST(Faults, BusErrorsEndTheRunAndTheNextFrameIsCorrect) {
 // run, which covers the extraction, and the extractor while it extracts) and
 // leaves a device in its reset state whose next frame is correct.
 TEST(Faults, ResetInTheMiddleOfAFrame) {
-  const GreyImage img = test_image(192, 144, 5);
+  const GreyImage img = block_noise_image(192, 144, 5);
   const ExtractorConfig cfg = small_config();
-  const std::vector<Descriptor> map = descriptors(eslam::extract_features(test_image(192, 144, 6), cfg));
+  const std::vector<Descriptor> map = map_of_image(192, 144, 6, cfg);
   RtlOptions o;
   o.stall = 0.1;
   RtlAccelerator acc(o);
@@ -343,7 +338,7 @@ TEST(Faults, ResetInTheMiddleOfAFrame) {
 // from memory and during a run that follows the extractor (while it extracts
 // and while it matches).
 TEST(Faults, StartWhileBusyIsIgnoredAndFlagged) {
-  const GreyImage img = test_image(160, 120, 7);
+  const GreyImage img = block_noise_image(160, 120, 7);
   const ExtractorConfig cfg = small_config();
   RtlAccelerator acc(RtlOptions{});  // no stalls: every run takes the same cycles
   eslam::driver::Accelerator& d = acc.device();
@@ -438,17 +433,18 @@ struct RawConfig {
   uint32_t n = 300;
 };
 
+// Writes each {register offset, value}, in order, behind the driver's checks.
+void write_registers(eslam::driver::Bus& bus,
+                     std::initializer_list<std::pair<uint32_t, uint32_t>> registers) {
+  for (const auto& [offset, value] : registers) bus.write32(offset, value);
+}
+
 void write_raw(eslam::driver::Bus& bus, const RawConfig& c) {
-  bus.write32(t::kRegImageBase, c.image_base);
-  bus.write32(t::kRegImageStride, c.stride);
-  bus.write32(t::kRegImageWidth, c.width);
-  bus.write32(t::kRegImageHeight, c.height);
-  bus.write32(t::kRegScratchBase, c.scratch_base);
-  bus.write32(t::kRegScratchSize, c.scratch_size);
-  bus.write32(t::kRegResultBase, c.result_base);
-  bus.write32(t::kRegResultSize, c.result_size);
-  bus.write32(t::kRegFastThreshold, c.thresholds);
-  bus.write32(t::kRegMaxFeatures, c.n);
+  write_registers(bus, {{t::kRegImageBase, c.image_base}, {t::kRegImageStride, c.stride},
+                        {t::kRegImageWidth, c.width}, {t::kRegImageHeight, c.height},
+                        {t::kRegScratchBase, c.scratch_base}, {t::kRegScratchSize, c.scratch_size},
+                        {t::kRegResultBase, c.result_base}, {t::kRegResultSize, c.result_size},
+                        {t::kRegFastThreshold, c.thresholds}, {t::kRegMaxFeatures, c.n}});
 }
 
 // What a run ends with: its flags and the records it wrote.
@@ -456,6 +452,14 @@ template <typename Record>
 struct Outcome {
   uint32_t flags = 0;
   std::vector<Record> records;
+
+  // Cuts the records to the `room` of the result buffer, raising `truncated`
+  // (the RESULT_TRUNCATED flag) when some do not fit.
+  void truncate_to(size_t room, uint32_t truncated) {
+    if (records.size() <= room) return;
+    flags |= truncated;
+    records.resize(room);
+  }
 };
 
 // The outcome rtl/eslam_orb_extractor.sv's header specifies for `c` (values
@@ -497,11 +501,7 @@ Outcome<Feature> expected_extraction(const eslam::sim::AxiMem& m, const RawConfi
   cfg.fast_threshold_low = static_cast<int>(fallback);
   cfg.max_features = static_cast<int>(c.n);
   o.records = eslam::extract_features(img, cfg);
-  const size_t room = c.result_size / t::kFeatureRecordBytes;
-  if (o.records.size() > room) {
-    o.flags |= t::kRegErrorFlagsResultTruncatedMask;
-    o.records.resize(room);
-  }
+  o.truncate_to(c.result_size / t::kFeatureRecordBytes, t::kRegErrorFlagsResultTruncatedMask);
   return o;
 }
 
@@ -538,6 +538,50 @@ std::string first_change_outside(const Snapshot& before, const Snapshot& after,
   return "";
 }
 
+// What a run changes in memory: a snapshot of every region and the count of
+// failed writes when it is made; expect_writes_only_in() compares after the run.
+class WriteWatch {
+ public:
+  explicit WriteWatch(const eslam::sim::AxiMem& m)
+      : m_(m), before_(m), write_errors_(m.stats().write_errors) {}
+
+  // No byte changed outside `allowed` (`what` names them in a failure) and no
+  // write went outside memory.
+  void expect_writes_only_in(const std::vector<Range>& allowed, const std::string& what) const {
+    EXPECT_EQ(first_change_outside(before_, Snapshot(m_), allowed), "")
+        << "a write outside " << what;
+    EXPECT_EQ(m_.stats().write_errors, write_errors_) << "a write outside memory";
+  }
+
+ private:
+  const eslam::sim::AxiMem& m_;
+  const Snapshot before_;
+  const uint64_t write_errors_;
+};
+
+// Clears every interrupt event and writes `start_mask` to `ctrl` (CTRL or
+// MATCH_CTRL): a run started on raw register values.
+void start_raw(eslam::driver::Bus& bus, uint32_t ctrl, uint32_t start_mask) {
+  bus.write32(t::kRegIrqStatus, t::kRegIrqStatusMask);
+  bus.write32(ctrl, start_mask);
+}
+
+// The wait for a run started raw: enough for any of them, so a hang throws.
+eslam::driver::WaitBudget raw_run_budget() {
+  eslam::driver::WaitBudget budget;
+  budget.cycles = 8'000'000;
+  return budget;
+}
+
+// Expects the flags of `reg` (ERROR_FLAGS or MATCH_ERROR_FLAGS) a run raised
+// to be `want`, and the driver's `message` to name exactly those raised.
+void expect_flags(const std::string& reg, uint32_t raised, uint32_t want,
+                  const std::string& message) {
+  EXPECT_EQ(raised, want) << "raised " << joined(flag_names(reg, raised)) << ", want "
+                          << joined(flag_names(reg, want));
+  EXPECT_EQ(flags_explained(message), flag_names(reg, raised)) << message;
+}
+
 // Runs one extraction from raw registers; returns the ERROR_FLAGS (0 when
 // fine) and checks them, FEATURE_COUNT and the records against
 // expected_extraction(), that the driver names exactly the flags raised, and
@@ -547,31 +591,20 @@ uint32_t run_raw(RtlAccelerator& acc, const RawConfig& c, const std::string& wha
   eslam::driver::Bus& bus = acc.bus();
   eslam::driver::Accelerator& d = acc.device();
   const Outcome<Feature> want = expected_extraction(acc.memory(), c);
-  const Snapshot before(acc.memory());
-  const uint64_t write_errors = acc.memory().stats().write_errors;
+  const WriteWatch watch(acc.memory());
   write_raw(bus, c);
-  bus.write32(t::kRegIrqStatus, t::kRegIrqStatusMask);
-  bus.write32(t::kRegCtrl, t::kRegCtrlStartMask);
-  eslam::driver::WaitBudget budget;
-  budget.cycles = 8'000'000;
-  d.wait_done(budget);  // throws on a hang
+  start_raw(bus, t::kRegCtrl, t::kRegCtrlStartMask);
+  d.wait_done(raw_run_budget());  // throws on a hang
   const uint32_t flags = bus.read32(t::kRegErrorFlags);
-  EXPECT_EQ(flags, want.flags) << "raised " << joined(flag_names("ERROR_FLAGS", flags)) << ", want "
-                               << joined(flag_names("ERROR_FLAGS", want.flags));
-  const std::string m = error_of([&] { d.result(); });
-  EXPECT_EQ(flags_explained(m), flag_names("ERROR_FLAGS", flags)) << m;
+  expect_flags("ERROR_FLAGS", flags, want.flags, error_of([&] { d.result(); }));
   const uint32_t count = bus.read32(t::kRegFeatureCount);
   EXPECT_EQ(count, want.records.size());
   if (count == want.records.size()) {
     EXPECT_TRUE(features_at(acc.memory(), c.result_base, count) == want.records)
         << "the records differ from the golden model's";
   }
-  const Snapshot after(acc.memory());
-  EXPECT_EQ(first_change_outside(
-                before, after, {{c.scratch_base, c.scratch_size}, {c.result_base, c.result_size}}),
-            "")
-      << "a write outside the scratch and result buffers";
-  EXPECT_EQ(acc.memory().stats().write_errors, write_errors) << "a write outside memory";
+  watch.expect_writes_only_in({{c.scratch_base, c.scratch_size}, {c.result_base, c.result_size}},
+                              "the scratch and result buffers");
   return flags;
 }
 
@@ -591,7 +624,7 @@ void prime(RtlAccelerator& acc, const GreyImage& img, uint32_t stride) {
 }
 
 TEST(Faults, RegisterMisuseRaisesAFlagAndWritesNothingOutside) {
-  const GreyImage img = test_image(160, 120, 8);
+  const GreyImage img = block_noise_image(160, 120, 8);
   RtlAccelerator acc(RtlOptions{});
   prime(acc, img, 160);
   struct Case {
@@ -642,7 +675,7 @@ TEST(Faults, RegisterMisuseRaisesAFlagAndWritesNothingOutside) {
 TEST(Faults, RandomRegisterValuesNeverWriteOutsideTheBuffers) {
   RtlAccelerator acc(RtlOptions{});
   decerr_outside_memory(acc.memory());
-  const GreyImage img = test_image(400, 300, 9);
+  const GreyImage img = block_noise_image(400, 300, 9);
   prime(acc, img, 400);
   std::mt19937 rng(2024);
   auto pick = [&](uint32_t lo, uint32_t hi) {
@@ -687,15 +720,12 @@ struct RawMatchConfig {
 };
 
 void write_raw_match(eslam::driver::Bus& bus, const RawMatchConfig& c) {
-  bus.write32(t::kRegQuerySource, c.follow ? 0u : t::kRegQuerySourceMemoryMask);
-  bus.write32(t::kRegMapBase, c.map_base);
-  bus.write32(t::kRegMapStride, c.map_stride);
-  bus.write32(t::kRegMapCount, c.map_count);
-  bus.write32(t::kRegQueryBase, c.query_base);
-  bus.write32(t::kRegQueryStride, c.query_stride);
-  bus.write32(t::kRegQueryCount, c.query_count);
-  bus.write32(t::kRegMatchResultBase, c.result_base);
-  bus.write32(t::kRegMatchResultSize, c.result_size);
+  write_registers(bus, {{t::kRegQuerySource, c.follow ? 0u : t::kRegQuerySourceMemoryMask},
+                        {t::kRegMapBase, c.map_base}, {t::kRegMapStride, c.map_stride},
+                        {t::kRegMapCount, c.map_count}, {t::kRegQueryBase, c.query_base},
+                        {t::kRegQueryStride, c.query_stride}, {t::kRegQueryCount, c.query_count},
+                        {t::kRegMatchResultBase, c.result_base},
+                        {t::kRegMatchResultSize, c.result_size}});
 }
 
 // The outcome rtl/eslam_brief_matcher.sv's header specifies for `c` (values
@@ -728,7 +758,7 @@ Outcome<MatchResult> expected_match(const eslam::sim::AxiMem& m, const RawMatchC
         o.flags = t::kRegMatchErrorFlagsAxiReadErrorMask;
         return o;
       }
-      queries.push_back(descriptor_at(m, a));
+      queries.push_back(bytes_at<Descriptor>(m, a));
     }
   }
   const uint32_t read =
@@ -740,14 +770,10 @@ Outcome<MatchResult> expected_match(const eslam::sim::AxiMem& m, const RawMatchC
       o.flags = t::kRegMatchErrorFlagsAxiReadErrorMask;
       return o;
     }
-    map.push_back(descriptor_at(m, a));
+    map.push_back(bytes_at<Descriptor>(m, a));
   }
   o.records = eslam::match_descriptors(queries, map);
-  const size_t room = c.result_size / t::kMatchRecordBytes;
-  if (o.records.size() > room) {
-    o.flags |= t::kRegMatchErrorFlagsResultTruncatedMask;
-    o.records.resize(room);
-  }
+  o.truncate_to(c.result_size / t::kMatchRecordBytes, t::kRegMatchErrorFlagsResultTruncatedMask);
   return o;
 }
 
@@ -781,7 +807,7 @@ TEST(Faults, RandomMatcherRegisterValuesNeverWriteOutsideTheResultBuffer) {
   eslam::driver::Bus& bus = acc.bus();
   eslam::driver::Accelerator& d = acc.device();
   decerr_outside_memory(mem);
-  const GreyImage img = test_image(160, 120, 10);
+  const GreyImage img = block_noise_image(160, 120, 10);
   prime(acc, img, 160);
   const RawConfig extraction;  // for the runs that follow the extractor
   const std::vector<Feature> extracted = eslam::extract_features(img, small_config());
@@ -835,22 +861,14 @@ TEST(Faults, RandomMatcherRegisterValuesNeverWriteOutsideTheResultBuffer) {
                  std::to_string(c.result_size));
     const Outcome<MatchResult> want =
         expected_match(mem, c, c.follow ? descriptors(extracted) : std::vector<Descriptor>{});
-    const Snapshot before(mem);
-    const uint64_t write_errors = mem.stats().write_errors;
+    const WriteWatch watch(mem);
     if (c.follow) write_raw(bus, extraction);
     write_raw_match(bus, c);
-    bus.write32(t::kRegIrqStatus, t::kRegIrqStatusMask);
-    bus.write32(t::kRegMatchCtrl, t::kRegMatchCtrlStartMask);
-    eslam::driver::WaitBudget budget;
-    budget.cycles = 8'000'000;
-    d.wait_match_done(budget);  // throws on a hang
-    if (c.follow) d.wait_done(budget);
+    start_raw(bus, t::kRegMatchCtrl, t::kRegMatchCtrlStartMask);
+    d.wait_match_done(raw_run_budget());  // throws on a hang
+    if (c.follow) d.wait_done(raw_run_budget());
     const uint32_t flags = bus.read32(t::kRegMatchErrorFlags);
-    EXPECT_EQ(flags, want.flags) << "raised " << joined(flag_names("MATCH_ERROR_FLAGS", flags))
-                                 << ", want "
-                                 << joined(flag_names("MATCH_ERROR_FLAGS", want.flags));
-    const std::string m = error_of([&] { d.match_result(); });
-    EXPECT_EQ(flags_explained(m), flag_names("MATCH_ERROR_FLAGS", flags)) << m;
+    expect_flags("MATCH_ERROR_FLAGS", flags, want.flags, error_of([&] { d.match_result(); }));
     if (c.follow) {
       EXPECT_EQ(bus.read32(t::kRegErrorFlags), 0u);
     }
@@ -871,9 +889,7 @@ TEST(Faults, RandomMatcherRegisterValuesNeverWriteOutsideTheResultBuffer) {
       allowed.push_back({extraction.scratch_base, extraction.scratch_size});
       allowed.push_back({extraction.result_base, extraction.result_size});
     }
-    EXPECT_EQ(first_change_outside(before, Snapshot(mem), allowed), "")
-        << "a write outside the match result buffer";
-    EXPECT_EQ(mem.stats().write_errors, write_errors) << "a write outside memory";
+    watch.expect_writes_only_in(allowed, "the match result buffer");
   }
   EXPECT_GT(compared, 10) << "too few random cases wrote records to compare";
   EXPECT_GT(compared_truncated, 0) << "no random case compared the records of a truncated run";

@@ -51,22 +51,22 @@ TEST(ReprojectionError, JacobianMatchesCentralDifferences) {
     EXPECT_TRUE(cost->Evaluate(p, out.data(), nullptr));
     return out;
   };
-  for (int k = 0; k < 4; ++k) {
-    Eigen::Vector4d qp = q, qm = q;
-    qp[k] += h;
-    qm[k] -= h;
-    const Eigen::Vector2d d = (residual(qp, t) - residual(qm, t)) / (2 * h);
-    EXPECT_NEAR(jq[0 * 4 + k], d[0], 1e-4 * (1 + std::abs(d[0]))) << "q" << k;
-    EXPECT_NEAR(jq[1 * 4 + k], d[1], 1e-4 * (1 + std::abs(d[1]))) << "q" << k;
-  }
-  for (int k = 0; k < 3; ++k) {
-    Eigen::Vector3d tp = t, tm = t;
-    tp[k] += h;
-    tm[k] -= h;
-    const Eigen::Vector2d d = (residual(q, tp) - residual(q, tm)) / (2 * h);
-    EXPECT_NEAR(jt[0 * 3 + k], d[0], 1e-4 * (1 + std::abs(d[0]))) << "t" << k;
-    EXPECT_NEAR(jt[1 * 3 + k], d[1], 1e-4 * (1 + std::abs(d[1]))) << "t" << k;
-  }
+  // The 2 x n row-major Jacobian `j` of the parameter block `x` (named `name`)
+  // against central differences of residual_at(x) in each coordinate.
+  const auto expect_block = [&](const char* name, const auto& x, const double* j,
+                                const auto& residual_at) {
+    const int n = static_cast<int>(x.size());
+    for (int k = 0; k < n; ++k) {
+      auto xp = x, xm = x;
+      xp[k] += h;
+      xm[k] -= h;
+      const Eigen::Vector2d d = (residual_at(xp) - residual_at(xm)) / (2 * h);
+      EXPECT_NEAR(j[0 * n + k], d[0], 1e-4 * (1 + std::abs(d[0]))) << name << k;
+      EXPECT_NEAR(j[1 * n + k], d[1], 1e-4 * (1 + std::abs(d[1]))) << name << k;
+    }
+  };
+  expect_block("q", q, jq, [&](const Eigen::Vector4d& qq) { return residual(qq, t); });
+  expect_block("t", t, jt, [&](const Eigen::Vector3d& tt) { return residual(q, tt); });
 }
 
 }  // namespace

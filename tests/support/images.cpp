@@ -27,6 +27,14 @@ GreyImage noise_image(int w, int h, uint64_t seed, int lo, int hi) {
   return img;
 }
 
+GreyImage block_noise_image(int w, int h, uint64_t seed) {
+  const GreyImage noise = noise_image(w / 4 + 1, h / 4 + 1, seed);
+  GreyImage img(w, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) img.at(x, y) = noise.at(x / 4, y / 4);
+  return img;
+}
+
 // A pixel at (x, y) of `in` lands at (H - 1 - y, x) of the W' = H, H' = W
 // output: offsets (dx, dy) become (-dy, dx), the quarter turn of the spec.
 GreyImage rotate_quarter(const GreyImage& in) {

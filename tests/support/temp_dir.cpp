@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <fstream>
 #include <system_error>
 
 namespace eslam::test {
@@ -32,5 +33,11 @@ TempDir::~TempDir() {
 }
 
 std::string TempDir::file(const std::string& name) const { return (path_ / name).string(); }
+
+std::string TempDir::write(const std::string& name, const std::string& bytes) const {
+  const std::string p = file(name);
+  std::ofstream(p, std::ios::binary) << bytes;
+  return p;
+}
 
 }  // namespace eslam::test

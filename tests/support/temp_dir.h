@@ -22,6 +22,9 @@ class TempDir {
   const std::filesystem::path& path() const { return path_; }
   // The path of `name` inside the folder (the file is not created).
   std::string file(const std::string& name) const;
+  // Writes `bytes` (as they are: binary) to the file `name` inside the
+  // folder, replacing it, and returns its path.
+  std::string write(const std::string& name, const std::string& bytes) const;
 
  private:
   std::filesystem::path path_;

@@ -148,6 +148,16 @@ void expect_a_pose_for_every_frame(const Outcome& o, size_t frames) {
   for (const FrameResult& f : o.run.frames) EXPECT_TRUE(f.T_w_c.matrix().allFinite()) << f.index;
 }
 
+// Every frame `altered` holds for warns `message` (after the frame's
+// prefix); every other frame has no warning.
+void expect_warnings(const Outcome& o, const std::function<bool(size_t)>& altered,
+                     const std::string& message) {
+  for (const FrameResult& f : o.run.frames) {
+    const size_t k = static_cast<size_t>(f.index);
+    EXPECT_EQ(f.warning, altered(k) ? warning_prefix(k, stamp_text(k)) + message : "") << k;
+  }
+}
+
 bool is_tracking(TrackState s) {
   return s == TrackState::kTracked || s == TrackState::kRelocalised;
 }
@@ -172,21 +182,17 @@ TEST(SlamOnSynthetic, TexturelessFramesAreReportedAndTrackedThrough) {
     if (grey(i)) std::fill(in.grey.pixels.begin(), in.grey.pixels.end(), uint8_t{128});
   });
   expect_a_pose_for_every_frame(o, kFrames);
+  expect_warnings(o, grey,
+                  "no usable features, tracking and relocalisation failed; motion-model pose used");
   for (const FrameResult& f : o.run.frames) {
     const size_t k = static_cast<size_t>(f.index);
     if (grey(k)) {
-      EXPECT_EQ(f.warning, warning_prefix(k, stamp_text(k)) +
-                               "no usable features, tracking and relocalisation failed; "
-                               "motion-model pose used");
       EXPECT_EQ(f.state, TrackState::kLost) << k;
       EXPECT_EQ(f.features, 0) << k;
-    } else {
-      EXPECT_EQ(f.warning, "") << k;
+    } else if (k > 0) {
       // From the first textured frame after them on, tracked against the
       // same map (a restart would be kInitialised).
-      if (k > 0) {
-        EXPECT_TRUE(is_tracking(f.state)) << k << ": " << to_string(f.state);
-      }
+      EXPECT_TRUE(is_tracking(f.state)) << k << ": " << to_string(f.state);
     }
   }
   // A lost frame gets the constant-velocity prediction from the two frames
@@ -222,16 +228,8 @@ TEST(SlamOnSynthetic, AllZeroDepthIsReportedAndTrackedThrough) {
     if (no_depth(i)) in.depth_m.setTo(0.0f);
   });
   expect_a_pose_for_every_frame(o, kFrames);
-  for (const FrameResult& f : o.run.frames) {
-    const size_t k = static_cast<size_t>(f.index);
-    if (no_depth(k)) {
-      EXPECT_EQ(f.warning, warning_prefix(k, stamp_text(k)) +
-                               "no depth reading in the whole depth image: the frame adds no "
-                               "map points");
-    } else {
-      EXPECT_EQ(f.warning, "") << k;
-    }
-  }
+  expect_warnings(o, no_depth,
+                  "no depth reading in the whole depth image: the frame adds no map points");
   // Frame 0 starts a map that gets no point, so frame 1 starts it again.
   EXPECT_EQ(o.run.frames[0].state, TrackState::kInitialised);
   EXPECT_EQ(o.run.frames[0].map_points, 0);
