@@ -58,7 +58,7 @@ endif()
 # the sanitizers: instrumented, its 17 MB take hours to compile at -j1 on two
 # cores. Our harness, driver and tests around it stay instrumented.
 if(ESLAM_SANITIZE)
-  foreach(dir sim tests/rtl)
+  foreach(dir sim)
     get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
     foreach(target ${targets})
       get_target_property(sources ${target} SOURCES)

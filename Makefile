@@ -20,7 +20,7 @@ RTL_TOPS  := $(basename $(notdir $(filter-out $(RTL_PKG),$(RTL_FILES))))
 RTL_LIST  := rtl/sources.f
 RTL_LISTED = $(shell sed -e 's/\#.*//' $(RTL_LIST))
 
-.PHONY: all configure build setup test demo test-asan fuzz lint gen bench sim-regress synth-estimate bitstream power clean help
+.PHONY: all configure build setup test demo test-asan fuzz lint gen bench sim-regress synth-estimate timing-estimate bitstream power clean help
 
 all: build
 
@@ -36,6 +36,7 @@ help:
 	@echo "make bench    golden-model extraction against cv::ORB (docs/performance.md)"
 	@echo "make sim-regress  every real frame through the verilated accelerator, two seeds, JOBS shards (SIM_FRAMES=N)"
 	@echo "make synth-estimate  yosys LUT/FF/DSP/BRAM estimate of the accelerator (SYNTH_TOP=...)"
+	@echo "make timing-estimate  yosys sta: the longest path in ns of cell delay, against TIMING_BAR_NS (SYNTH_TOP=... or TIMING_TOPS=...)"
 	@echo "make bitstream  Vivado: ZC706 bitstream, .xsa/.hwh and reports in $(BUILD)/fpga (docs/fpga.md)"
 	@echo "make power ACTIVITY=F.saif  Vivado: report_power and energy/frame of the routed design with eslam sim --activity F.saif (docs/fpga.md, Energy)"
 	@echo "make clean    remove $(BUILD)/"
@@ -196,6 +197,19 @@ sim-regress: build
 SYNTH_TOP ?= eslam_top
 synth-estimate:
 	fpga/yosys/estimate.sh $(SYNTH_TOP) $(RTL_LIST)
+
+# Longest register-to-register path in ns of cell delay (yosys synth_xilinx +
+# sta), against TIMING_BAR_NS (5.0); TIMING_TOPS: several tops in one go (the
+# major blocks: docs/performance.md, Timing), a summary line each at the end.
+TIMING_BAR_NS ?= 5.0
+TIMING_TOPS ?= $(SYNTH_TOP)
+timing-estimate:
+	@mkdir -p $(BUILD); status=0; summary=""; for top in $(TIMING_TOPS); do \
+	  rc=0; TIMING_BAR_NS=$(TIMING_BAR_NS) fpga/yosys/timing.sh $$top $(RTL_LIST) \
+	    > $(BUILD)/timing-$$top.txt || rc=$$?; cat $(BUILD)/timing-$$top.txt; \
+	  [ $$rc -eq 0 ] || [ $$rc -eq 3 ] || exit $$rc; [ $$rc -eq 0 ] || status=3; \
+	  summary="$$summary  $$(tail -1 $(BUILD)/timing-$$top.txt)\n"; \
+	done; printf "\ntiming-estimate:\n$$summary"; exit $$status
 
 # Vivado non-project flow (fpga/vivado/build.tcl): IP package, block design,
 # bitstream, .xsa/.hwh and reports under $(BUILD)/fpga. FPGA_PART/FPGA_BOARD

@@ -59,4 +59,11 @@ foreach(f ${ESLAM_TEST_FILES})
   endif()
 endforeach()
 
-add_subdirectory(rtl)
+# The RTL unit tests (one verilated model each, 25 of them) are left out of the
+# sanitizer build: the models are not instrumented anyway (CMakeLists.txt) and
+# building them a second time took a third of CI's time; the harness they share
+# (sim/axi_mem, the driver, the records) stays under ASan through the
+# end-to-end tests of tests/sim on eslam_top (docs/reliability.md).
+if(NOT ESLAM_SANITIZE)
+  add_subdirectory(rtl)
+endif()

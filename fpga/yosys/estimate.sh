@@ -10,18 +10,14 @@
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 top=${1:?usage: fpga/yosys/estimate.sh TOP [LIST] (LIST defaults to rtl/sources.f)}
+# shellcheck source=fpga/yosys/sources.sh
+. "$root/fpga/yosys/sources.sh"
+eslam_read_sources "$root" "${2:-}" || exit 1
+files=("${eslam_files[@]}")
 list=${2:-$root/rtl/sources.f}
-[ -f "$list" ] || { echo "source list $list not found" >&2; exit 1; }
-files=()
-while read -r f; do
-  [ -f "$root/$f" ] || { echo "$list names $f, which does not exist under $root" >&2; exit 1; }
-  files+=("$root/$f")
-done < <(sed -e 's/#.*//' -e 's/^[[:space:]]*//' -e 's/[[:space:]]*$//' -e '/^$/d' "$list")
-[ ${#files[@]} -gt 0 ] || { echo "source list $list names no file" >&2; exit 1; }
 out=${ESLAM_SYNTH_DIR:-build/synth}
 mkdir -p "$out"
 log="$out/$top.log"
-command -v yosys >/dev/null || { echo "yosys not found: run 'make setup'" >&2; exit 1; }
 echo "synth_xilinx -family xc7 -top $top (${#files[@]} files from $list); log: $log"
 yosys -q -l "$log" -p "read_verilog -sv ${files[*]}; synth_xilinx -family xc7 -top $top -flatten; tee -o $out/$top.stat stat" >/dev/null
 stat="$out/$top.stat"

@@ -66,30 +66,31 @@ MatchConfig FrameSession::match_config(size_t map_size, QuerySource source, size
   return c;
 }
 
-std::vector<Feature> FrameSession::read_features(uint32_t count) {
-  const size_t bytes = size_t{count} * t::kFeatureRecordBytes;
-  memory_.to_cpu(buffers_.result, bytes);
-  std::vector<Feature> out;
+namespace {
+
+// The `count` records at `base`, made visible to the CPU and unpacked.
+template <typename Record, typename T>
+std::vector<T> read_records(DeviceMemory& memory, uint32_t base, uint32_t count,
+                            T (*unpack)(const Record&)) {
+  memory.to_cpu(base, size_t{count} * sizeof(Record));
+  std::vector<T> out;
   out.reserve(count);
   for (uint32_t i = 0; i < count; ++i) {
-    FeatureRecord rec{};
-    memory_.read(buffers_.result + i * t::kFeatureRecordBytes, rec.data(), rec.size());
-    out.push_back(unpack_feature(rec));
+    Record rec{};
+    memory.read(base + static_cast<uint32_t>(i * sizeof(Record)), rec.data(), rec.size());
+    out.push_back(unpack(rec));
   }
   return out;
 }
 
+}  // namespace
+
+std::vector<Feature> FrameSession::read_features(uint32_t count) {
+  return read_records(memory_, buffers_.result, count, unpack_feature);
+}
+
 std::vector<MatchResult> FrameSession::read_matches(uint32_t count) {
-  const size_t bytes = size_t{count} * t::kMatchRecordBytes;
-  memory_.to_cpu(buffers_.match, bytes);
-  std::vector<MatchResult> out;
-  out.reserve(count);
-  for (uint32_t i = 0; i < count; ++i) {
-    MatchRecord rec{};
-    memory_.read(buffers_.match + i * t::kMatchRecordBytes, rec.data(), rec.size());
-    out.push_back(unpack_match(rec));
-  }
-  return out;
+  return read_records(memory_, buffers_.match, count, unpack_match);
 }
 
 Extraction FrameSession::extract(const GreyImage& image, const ExtractorConfig& config) {

@@ -7,9 +7,7 @@ namespace eslam::slam {
 std::vector<Feature> AcceleratorFrontEnd::extract(const GreyImage& image) {
   const std::lock_guard<std::mutex> lock(mutex_);
   driver::Extraction run = session().extract(image, config_);
-  last_cycles_ = run.cycles;
-  totals_.fe_cycles += run.cycles;
-  ++totals_.fe_calls;
+  count(run.cycles, totals_.fe_cycles, totals_.fe_calls);
   return std::move(run.features);
 }
 
@@ -17,10 +15,14 @@ std::vector<MatchResult> AcceleratorFrontEnd::match(const std::vector<Descriptor
                                                     const std::vector<Descriptor>& map) {
   const std::lock_guard<std::mutex> lock(mutex_);
   driver::Matching run = session().match(queries, map);
-  last_cycles_ = run.cycles;
-  totals_.fm_cycles += run.cycles;
-  ++totals_.fm_calls;
+  count(run.cycles, totals_.fm_cycles, totals_.fm_calls);
   return std::move(run.matches);
+}
+
+void AcceleratorFrontEnd::count(uint32_t cycles, uint64_t& total, uint64_t& calls) {
+  last_cycles_ = cycles;
+  total += cycles;
+  ++calls;
 }
 
 uint64_t AcceleratorFrontEnd::last_cycles() const {

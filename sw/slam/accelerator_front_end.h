@@ -31,6 +31,9 @@ class AcceleratorFrontEnd : public FrontEnd {
   virtual driver::FrameSession& session() = 0;
 
  private:
+  // One device run of `cycles` into the last call's count and a total.
+  void count(uint32_t cycles, uint64_t& total, uint64_t& calls);
+
   ExtractorConfig config_;
   mutable std::mutex mutex_;
   uint64_t last_cycles_ = 0;

@@ -532,6 +532,11 @@ TEST_F(Cli, RtlBackendMatchesGoldenAndSimSummarises) {
   EXPECT_EQ(out.back().rfind("frames: 1, mismatching: 0, match-mismatching: 0, cycles/frame median: ", 0), 0u) << out.back();
   EXPECT_EQ(run({"sim", "--dataset", path("no-such-sequence")}).status, 1);
   EXPECT_EQ(run({"sim", "--dataset", dir, "--stall", "2"}).status, 2);
+  for (const char* bad : {"nan", "-nan", "inf", "0.1x", ""}) {
+    const Result r = run({"sim", "--dataset", dir, "--stall", bad});
+    EXPECT_EQ(r.status, 2) << "--stall " << bad;
+    EXPECT_NE(r.err.find("--stall takes a probability from 0 to 0.9"), std::string::npos) << r.err;
+  }
 }
 
 // A run cut into shards and merged prints the whole run's last line: each

@@ -91,7 +91,14 @@ TEST(FileList, VivadoFlowReadsTheList) {
             std::string::npos);
 }
 
-TEST(FileList, YosysEstimateReadsTheList) { expect_reads_list(kRoot / "fpga/yosys/estimate.sh"); }
+TEST(FileList, YosysScriptsReadTheList) {
+  expect_reads_list(kRoot / "fpga/yosys/sources.sh");
+  for (const char* script : {"estimate.sh", "timing.sh"}) {
+    const fs::path p = kRoot / "fpga/yosys" / script;
+    expect_reads_list(p);
+    EXPECT_NE(slurp(p).find("eslam_read_sources"), std::string::npos) << p;
+  }
+}
 
 TEST(FileList, MakeLintAndVerilatedTopReadTheList) {
   EXPECT_NE(slurp(kRoot / "Makefile").find("rtl/sources.f"), std::string::npos);

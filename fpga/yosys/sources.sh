@@ -1,0 +1,16 @@
+# Sourced by the yosys scripts (estimate.sh, timing.sh): the design files of
+# a source list, one path a line relative to the repository root, '#'
+# comments; the default list is rtl/sources.f, the one list lint, Vivado and
+# the verilated top read too.
+#   eslam_read_sources ROOT [LIST]   sets the array eslam_files (absolute paths)
+eslam_read_sources() {
+  local root=$1 list=${2:-$1/rtl/sources.f} f
+  [ -f "$list" ] || { echo "source list $list not found" >&2; return 1; }
+  eslam_files=()
+  while read -r f; do
+    [ -f "$root/$f" ] || { echo "$list names $f, which does not exist under $root" >&2; return 1; }
+    eslam_files+=("$root/$f")
+  done < <(sed -e 's/#.*//' -e 's/^[[:space:]]*//' -e 's/[[:space:]]*$//' -e '/^$/d' "$list")
+  [ ${#eslam_files[@]} -gt 0 ] || { echo "source list $list names no file" >&2; return 1; }
+  command -v yosys >/dev/null || { echo "yosys not found: run 'make setup'" >&2; return 1; }
+}

@@ -1,0 +1,134 @@
+// fpga/yosys/timing.sh (make timing-estimate) on two small blocks of our own,
+// written here: a register-to-register path through a 32-bit adder (eight
+// CARRY4 in a row) and the same adder with a register in the middle. Checks
+// that the report names the path's start and end nets and its cells, that
+// the figure is the one sta computed (CARRY4 arcs included), that the bar
+// decides the exit status (3 over the bar, 0 within), that the pipelined
+// adder is faster, and that bad input stops with a message.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <regex>
+#include <string>
+
+#include "support/shell.h"
+#include "support/temp_dir.h"
+
+namespace {
+
+using eslam::test::run_shell;
+using eslam::test::ScriptRun;
+using eslam::test::TempDir;
+
+const std::string kRoot = ESLAM_SOURCE_DIR;
+
+// sum_q <= a_q + b_q with registered inputs; Stages 2 splits the add in two
+// 16-bit halves with the carry registered between them.
+const char* kAdder = R"(
+module adder_t #(parameter int Stages = 1) (
+  input  logic        clk_i,
+  input  logic [31:0] a_i, b_i,
+  output logic [31:0] sum_o
+);
+  logic [31:0] a_q, b_q;
+  always_ff @(posedge clk_i) begin
+    a_q <= a_i;
+    b_q <= b_i;
+  end
+  if (Stages == 1) begin : g_one
+    always_ff @(posedge clk_i) sum_o <= a_q + b_q;
+  end else begin : g_two
+    logic [16:0] low_q;
+    logic [15:0] a_hi_q, b_hi_q;
+    always_ff @(posedge clk_i) begin
+      low_q  <= {1'b0, a_q[15:0]} + {1'b0, b_q[15:0]};
+      a_hi_q <= a_q[31:16];
+      b_hi_q <= b_q[31:16];
+      sum_o  <= {a_hi_q + b_hi_q + 16'(low_q[16]), low_q[15:0]};
+    end
+  end
+endmodule
+module adder_one (input logic clk_i, input logic [31:0] a_i, b_i, output logic [31:0] sum_o);
+  adder_t #(.Stages(1)) u_add (.*);
+endmodule
+module adder_two (input logic clk_i, input logic [31:0] a_i, b_i, output logic [31:0] sum_o);
+  adder_t #(.Stages(2)) u_add (.*);
+endmodule
+)";
+
+struct Estimate {
+  ScriptRun run;
+  double ns = -1;  // the worst path, as the table prints it
+};
+
+class TimingEstimate : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (run_shell("command -v yosys >/dev/null").status != 0)
+      GTEST_SKIP() << "yosys not installed (make setup)";
+    std::ofstream(dir_.file("adder.sv")) << kAdder;
+    // A source list outside the repository: absolute paths are not allowed
+    // (paths are relative to the root), so the list names the file from there.
+    std::ofstream(dir_.file("adder.f")) << "# test list\n"
+                                        << std::filesystem::relative(dir_.file("adder.sv"), kRoot)
+                                               .string()
+                                        << "\n";
+  }
+
+  Estimate estimate(const std::string& top, const std::string& bar = "") {
+    Estimate e;
+    e.run = run_shell("cd " + kRoot + " && " + (bar.empty() ? "" : "TIMING_BAR_NS=" + bar + " ") +
+                      "ESLAM_SYNTH_DIR=" + dir_.file("out") + " fpga/yosys/timing.sh " + top +
+                      " " + dir_.file("adder.f"));
+    std::smatch m;
+    if (std::regex_search(e.run.out, m, std::regex(R"(yosys sta, cell delay +\| +([0-9.]+) ns)")))
+      e.ns = std::stod(m[1]);
+    return e;
+  }
+
+  TempDir dir_{"timing"};
+};
+
+TEST_F(TimingEstimate, ReportsTheAddersPathAndItsCells) {
+  const Estimate e = estimate("adder_one");
+  ASSERT_EQ(e.run.status, 0) << e.run.out;
+  // Clock-to-Q, a LUT, eight CARRY4 (2.2 ns by the library's delays): well
+  // within the bar, but more than a LUT and a flip-flop alone.
+  EXPECT_GT(e.ns, 1.5) << e.run.out;
+  EXPECT_LT(e.ns, 3.5) << e.run.out;
+  EXPECT_TRUE(std::regex_search(e.run.out, std::regex(R"(\nstart: u_add\.[ab]_q \[[0-9]+\])")))
+      << "the start point is an input register\n"
+      << e.run.out;
+  EXPECT_TRUE(std::regex_search(e.run.out, std::regex(R"(\nend: +\S+ \[[0-9]+\] \(FDRE\.D\))")))
+      << "the end point is a flip-flop's D\n"
+      << e.run.out;
+  EXPECT_NE(e.run.out.find("8 CARRY4"), std::string::npos) << "CARRY4 arcs counted\n" << e.run.out;
+  EXPECT_NE(e.run.out.find("adder_one: every path within 5.0 ns of cell delay"), std::string::npos)
+      << e.run.out;
+  EXPECT_NE(e.run.out.find("Arrival histogram"), std::string::npos) << e.run.out;
+}
+
+TEST_F(TimingEstimate, TheBarDecidesTheStatus) {
+  const Estimate e = estimate("adder_one", "1.0");
+  EXPECT_EQ(e.run.status, 3) << e.run.out;
+  EXPECT_NE(e.run.out.find("is over the bar of 1.0 ns"), std::string::npos) << e.run.out;
+  const Estimate pipelined = estimate("adder_two", "1.0");
+  ASSERT_GT(pipelined.ns, 0) << pipelined.run.out;
+  EXPECT_LT(pipelined.ns, e.ns) << "a register in the middle shortens the path";
+}
+
+TEST_F(TimingEstimate, BadInputStops) {
+  ScriptRun r = run_shell("cd " + kRoot + " && TIMING_BAR_NS=fast fpga/yosys/timing.sh adder_one " +
+                          dir_.file("adder.f"));
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("TIMING_BAR_NS must be a number of ns, not 'fast'"), std::string::npos)
+      << r.out;
+  r = run_shell("cd " + kRoot + " && fpga/yosys/timing.sh adder_one " + dir_.file("none.f"));
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("none.f not found"), std::string::npos) << r.out;
+  r = run_shell("cd " + kRoot + " && fpga/yosys/timing.sh");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.out.find("usage: fpga/yosys/timing.sh TOP [LIST]"), std::string::npos) << r.out;
+}
+
+}  // namespace
