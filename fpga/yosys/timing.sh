@@ -33,7 +33,8 @@ log="$out/$top.timing.log"
 sta="$out/$top.sta"
 echo "synth_xilinx -family xc7 -top $top, then sta (${#eslam_files[@]} files from ${2:-rtl/sources.f}); log: $log"
 yosys -q -l "$log" -p "read_verilog -sv ${eslam_files[*]}; synth_xilinx -family xc7 -top $top -flatten; \
-read_verilog -lib -specify -overwrite +/xilinx/cells_sim.v; tee -q -o $sta sta" >/dev/null
+read_verilog -lib -specify -overwrite +/xilinx/cells_sim.v; tee -q -o $sta sta" >/dev/null 2>&1 ||
+  { echo "yosys failed on $top; the end of $log:" >&2; tail -20 "$log" >&2; exit 1; }
 grep -q "^Latest arrival time" "$sta" || { echo "sta reported no path for $top (see $log)" >&2; exit 1; }
 
 # sta lists the path from its end point back to the clock, two lines a cell:

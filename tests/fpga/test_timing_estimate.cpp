@@ -126,6 +126,11 @@ TEST_F(TimingEstimate, BadInputStops) {
   r = run_shell("cd " + kRoot + " && fpga/yosys/timing.sh adder_one " + dir_.file("none.f"));
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.out.find("none.f not found"), std::string::npos) << r.out;
+  r = run_shell("cd " + kRoot + " && ESLAM_SYNTH_DIR=" + dir_.file("out") +
+                " fpga/yosys/timing.sh no_such_top " + dir_.file("adder.f"));
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("yosys failed on no_such_top"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("Module `no_such_top' not found"), std::string::npos) << r.out;
   r = run_shell("cd " + kRoot + " && fpga/yosys/timing.sh");
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.out.find("usage: fpga/yosys/timing.sh TOP [LIST]"), std::string::npos) << r.out;
