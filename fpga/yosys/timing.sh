@@ -3,7 +3,7 @@
 # module, then Yosys's static timing pass (sta) on the mapped netlist with the
 # cell delays of Yosys's 7-series cell library (cells_sim.v read with
 # -specify: LUT1..6, MUXF7/8, CARRY4, DSP48E1, RAMB18E1/36E1, SRL, flip-flop
-# clock-to-Q, in ps). It prints the longest register-to-register path in ns
+# clock-to-Q, in ps; the asynchronous clear/preset arcs left out). It prints the longest register-to-register path in ns
 # of cell delay with its start and end points, the cells on it by type, and
 # the arrival histogram of every end point.
 #   fpga/yosys/timing.sh TOP [LIST]   (make timing-estimate; LIST defaults to
@@ -31,9 +31,15 @@ out=${ESLAM_SYNTH_DIR:-build/synth}
 mkdir -p "$out"
 log="$out/$top.timing.log"
 sta="$out/$top.sta"
+# The cell library with its asynchronous clear/preset arcs (CLR/PRE -> Q)
+# dropped: a reset is not a data path (Vivado times it as recovery/removal),
+# and with them sta would start paths at rst_ni through every FDCE.
+cells="$(dirname "$(readlink -f "$(command -v yosys)")")/../share/yosys/xilinx/cells_sim.v"
+[ -f "$cells" ] || { echo "yosys's 7-series cell library not found at $cells" >&2; exit 1; }
+grep -v -E '\((pos|neg)edge (CLR|PRE) =>|\((CLR|PRE) => Q\)' "$cells" > "$out/cells_sim_no_reset_arcs.v"
 echo "synth_xilinx -family xc7 -top $top, then sta (${#eslam_files[@]} files from ${2:-rtl/sources.f}); log: $log"
 yosys -q -l "$log" -p "read_verilog -sv ${eslam_files[*]}; synth_xilinx -family xc7 -top $top -flatten; \
-read_verilog -lib -specify -overwrite +/xilinx/cells_sim.v; tee -q -o $sta sta" >/dev/null 2>&1 ||
+read_verilog -lib -specify -overwrite $out/cells_sim_no_reset_arcs.v; tee -q -o $sta sta" >/dev/null 2>&1 ||
   { echo "yosys failed on $top; the end of $log:" >&2; tail -20 "$log" >&2; exit 1; }
 grep -q "^Latest arrival time" "$sta" || { echo "sta reported no path for $top (see $log)" >&2; exit 1; }
 
@@ -55,7 +61,9 @@ awk -v root="$root/" -v top="$top" -v bar="$bar" '
   /^Latest arrival time/ { on = 1; next }
   /^Arrival histogram/ { on = 0; hist = 1 }
   on && /^ +[0-9]+ .*\(.*\)$/ {
-    n++; t[n] = $1; cell[n] = $2; kind[n] = $NF; gsub(/[()]/, "", kind[n]); next
+    n++; t[n] = $1; cell[n] = $2; kind[n] = $NF; gsub(/[()]/, "", kind[n])
+    if ($0 ~ /\(<primary input>\)$/) kind[n] = "module input"
+    next
   }
   on && NF >= 1 && n > 0 && !(n in net) { net[n] = $0; sub(/^ +/, "", net[n]); next }
   hist { h = h $0 "\n" }
@@ -65,6 +73,7 @@ awk -v root="$root/" -v top="$top" -v bar="$bar" '
     for (i = 1; i <= n; i++) {
       split(kind[i], k, "."); type = k[1]; arc = k[2]
       if (s == 0 && type !~ /^(BUFG|IBUF)$/ && arc ~ /^(C|CLK|CLKARDCLK|CLKBWRCLK)->/) s = i
+      if (s == 0 && kind[i] == "module input") s = i
     }
     if (s == 0) s = n
     printf "\n| %-22s | %12s | %8s |\n", top, "worst path", "bar"
@@ -74,7 +83,7 @@ awk -v root="$root/" -v top="$top" -v bar="$bar" '
     printf "       launched by %s\n", rtl(cell[s])
     printf "end:   %s (%s)\n", rtl(net[1]), kind[1]
     printf "       into %s\n", rtl(cell[1])
-    for (i = 2; i <= s; i++) { split(kind[i], k, "."); by[k[1]]++ }
+    for (i = 2; i <= s; i++) if (kind[i] != "module input") { split(kind[i], k, "."); by[k[1]]++ }
     line = ""
     for (c in by) line = line sprintf("%s%d %s", line == "" ? "" : ", ", by[c], c)
     printf "cells on the path: %s\n", line

@@ -22,18 +22,25 @@ using eslam::test::TempDir;
 
 const std::string kRoot = ESLAM_SOURCE_DIR;
 
-// sum_q <= a_q + b_q with registered inputs; Stages 2 splits the add in two
-// 16-bit halves with the carry registered between them.
+// sum_q <= a_q + b_q with registered inputs (asynchronous reset: FDCE, whose
+// clear arc is no data path); Stages 2 splits the add in two 16-bit halves
+// with the carry registered between them.
 const char* kAdder = R"(
 module adder_t #(parameter int Stages = 1) (
   input  logic        clk_i,
+  input  logic        rst_ni,
   input  logic [31:0] a_i, b_i,
   output logic [31:0] sum_o
 );
   logic [31:0] a_q, b_q;
-  always_ff @(posedge clk_i) begin
-    a_q <= a_i;
-    b_q <= b_i;
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      a_q <= '0;
+      b_q <= '0;
+    end else begin
+      a_q <= a_i;
+      b_q <= b_i;
+    end
   end
   if (Stages == 1) begin : g_one
     always_ff @(posedge clk_i) sum_o <= a_q + b_q;
@@ -48,10 +55,10 @@ module adder_t #(parameter int Stages = 1) (
     end
   end
 endmodule
-module adder_one (input logic clk_i, input logic [31:0] a_i, b_i, output logic [31:0] sum_o);
+module adder_one (input logic clk_i, rst_ni, input logic [31:0] a_i, b_i, output logic [31:0] sum_o);
   adder_t #(.Stages(1)) u_add (.*);
 endmodule
-module adder_two (input logic clk_i, input logic [31:0] a_i, b_i, output logic [31:0] sum_o);
+module adder_two (input logic clk_i, rst_ni, input logic [31:0] a_i, b_i, output logic [31:0] sum_o);
   adder_t #(.Stages(2)) u_add (.*);
 endmodule
 )";
@@ -97,8 +104,10 @@ TEST_F(TimingEstimate, ReportsTheAddersPathAndItsCells) {
   EXPECT_GT(e.ns, 1.5) << e.run.out;
   EXPECT_LT(e.ns, 3.5) << e.run.out;
   EXPECT_TRUE(std::regex_search(e.run.out, std::regex(R"(\nstart: u_add\.[ab]_q \[[0-9]+\])")))
-      << "the start point is an input register\n"
+      << "the start point is an input register, launched by the clock (not the reset)\n"
       << e.run.out;
+  EXPECT_NE(e.run.out.find("(FDCE.C->Q)"), std::string::npos) << e.run.out;
+  EXPECT_EQ(e.run.out.find("module input"), std::string::npos) << e.run.out;
   EXPECT_TRUE(std::regex_search(e.run.out, std::regex(R"(\nend: +\S+ \[[0-9]+\] \(FDRE\.D\))")))
       << "the end point is a flip-flop's D\n"
       << e.run.out;
