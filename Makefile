@@ -173,7 +173,7 @@ demo: build
 # through the verilated accelerator and the golden model, under two stall
 # seeds. Each sequence and seed runs as JOBS shards at once (`eslam sim
 # --shard I/N --record`), merged into one summary line (`eslam sim --merge`);
-# logs and records in $(SIM_REGRESS_DIR)/. SIM_FRAMES=N: only N frames a
+# logs and records in $(SIM_REGRESS_DIR)/. SIM_FRAMES=N: at most N frames a
 # sequence. The same shards spread over machines: docs/testing.md.
 SIM_REGRESS_DIR ?= $(BUILD)/sim-regress
 SIM_SEEDS  ?= 1 2
@@ -183,8 +183,10 @@ sim-regress: build
 	for seed in $(SIM_SEEDS); do for seq in $(ESLAM_DATA)/*/; do \
 	  [ -f "$$seq/rgb.txt" ] || continue; name=$$(basename $$seq); out=$(SIM_REGRESS_DIR)/$$name.seed$$seed; \
 	  mkdir -p $$out; echo "== $$seq, seed $$seed, $(JOBS) shards (logs: $$out/)"; pids=""; \
+	  frames=$$(grep -c -v '^[[:space:]]*\(#\|$$\)' $$seq/rgb.txt || true); \
+	  $(if $(SIM_FRAMES),[ $$frames -le $(SIM_FRAMES) ] || frames=$(SIM_FRAMES);) \
 	  for i in $$(seq 0 $$(( $(JOBS) - 1 ))); do \
-	    $(BUILD)/eslam sim --dataset $$seq --seed $$seed $(if $(SIM_FRAMES),--frames $(SIM_FRAMES)) \
+	    $(BUILD)/eslam sim --dataset $$seq --seed $$seed $(if $(SIM_FRAMES),--frames $$frames) \
 	      --shard $$i/$(JOBS) --record $$out/shard$$i.simrec > $$out/shard$$i.log 2>&1 & pids="$$pids $$!"; \
 	  done; \
 	  for p in $$pids; do wait $$p || true; done; \
