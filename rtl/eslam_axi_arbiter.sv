@@ -2,10 +2,11 @@
 // two AXI4 masters, the ORB Extractor (port 0) and the BRIEF Matcher (port 1),
 // share the one AXI4 master port to the Zynq HP port.
 //
-// Job:        AR and AW are granted per burst, round robin when both masters
-//             ask in the same cycle (the master not granted last wins), else
-//             to the one asking. A grant holds while the address is offered
-//             and not accepted (VALID and its payload stay stable downstream).
+// Job:        AR and AW are granted per burst (one eslam_axi_grant each),
+//             round robin when both masters ask in the same cycle (the master
+//             not granted last wins), else to the one asking. A grant holds
+//             while the address is offered and not accepted (VALID and its
+//             payload stay stable downstream).
 //             Every accepted AR pushes its master into an order queue; R beats
 //             go to the master at the queue's head, which is popped at RLAST.
 //             Every accepted AW pushes its master into two queues: W beats are
@@ -72,25 +73,17 @@ module eslam_axi_arbiter #(
   assign b_ready  = {slv1_req_i.b_ready, slv0_req_i.b_ready};
 
   // ------------------------------------------------------------- address grants
-  logic ar_lock_q, ar_sel_q, ar_last_q, ar_sel, ar_fire;
-  logic aw_lock_q, aw_sel_q, aw_last_q, aw_sel, aw_fire;
+  logic ar_sel, ar_fire, aw_sel, aw_fire;
 
-  always_comb begin
-    if (ar_lock_q) begin
-      ar_sel = ar_sel_q;
-    end else if (ar_valid == 2'b11) begin
-      ar_sel = !ar_last_q;
-    end else begin
-      ar_sel = ar_valid[1];
-    end
-    if (aw_lock_q) begin
-      aw_sel = aw_sel_q;
-    end else if (aw_valid == 2'b11) begin
-      aw_sel = !aw_last_q;
-    end else begin
-      aw_sel = aw_valid[1];
-    end
-  end
+  eslam_axi_grant u_ar_grant (
+    .clk_i, .rst_ni, .req_i(ar_valid),
+    .hold_i(mst_req_o.ar_valid && !mst_rsp_i.ar_ready), .fire_i(ar_fire), .sel_o(ar_sel)
+  );
+
+  eslam_axi_grant u_aw_grant (
+    .clk_i, .rst_ni, .req_i(aw_valid),
+    .hold_i(mst_req_o.aw_valid && !mst_rsp_i.aw_ready), .fire_i(aw_fire), .sel_o(aw_sel)
+  );
 
   // The granted payloads; every burst goes out with ID 0.
   eslam_pkg::axi_ar_chan_t ar;
@@ -130,30 +123,20 @@ module eslam_axi_arbiter #(
   assign b_valid  = (!bq_empty && mst_rsp_i.b_valid) ? (b_head ? 2'b10 : 2'b01) : 2'b00;
   assign b_fire      = mst_rsp_i.b_valid && mst_req_o.b_ready;
 
-  // Each master gets the slave's payloads and its own handshakes.
+  // Each master gets the slave's payloads and its own handshakes (bit k of
+  // each vector, as the requests were gathered).
   always_comb begin
-    slv0_rsp_o          = mst_rsp_i;
-    slv0_rsp_o.ar_ready = ar_ready[0];
-    slv0_rsp_o.aw_ready = aw_ready[0];
-    slv0_rsp_o.w_ready  = w_ready[0];
-    slv0_rsp_o.r_valid  = r_valid[0];
-    slv0_rsp_o.b_valid  = b_valid[0];
-    slv1_rsp_o          = mst_rsp_i;
-    slv1_rsp_o.ar_ready = ar_ready[1];
-    slv1_rsp_o.aw_ready = aw_ready[1];
-    slv1_rsp_o.w_ready  = w_ready[1];
-    slv1_rsp_o.r_valid  = r_valid[1];
-    slv1_rsp_o.b_valid  = b_valid[1];
+    slv0_rsp_o = mst_rsp_i;
+    slv1_rsp_o = mst_rsp_i;
+    {slv1_rsp_o.ar_ready, slv0_rsp_o.ar_ready} = ar_ready;
+    {slv1_rsp_o.aw_ready, slv0_rsp_o.aw_ready} = aw_ready;
+    {slv1_rsp_o.w_ready, slv0_rsp_o.w_ready}   = w_ready;
+    {slv1_rsp_o.r_valid, slv0_rsp_o.r_valid}   = r_valid;
+    {slv1_rsp_o.b_valid, slv0_rsp_o.b_valid}   = b_valid;
   end
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      ar_lock_q <= 1'b0;
-      ar_sel_q  <= 1'b0;
-      ar_last_q <= 1'b1;
-      aw_lock_q <= 1'b0;
-      aw_sel_q  <= 1'b0;
-      aw_last_q <= 1'b1;
       rq_wr_q   <= '0;
       rq_rd_q   <= '0;
       wq_wr_q   <= '0;
@@ -164,17 +147,11 @@ module eslam_axi_arbiter #(
       wq_q      <= '0;
       bq_q      <= '0;
     end else begin
-      ar_lock_q <= mst_req_o.ar_valid && !mst_rsp_i.ar_ready;
-      ar_sel_q  <= ar_sel;
-      aw_lock_q <= mst_req_o.aw_valid && !mst_rsp_i.aw_ready;
-      aw_sel_q  <= aw_sel;
       if (ar_fire) begin
-        ar_last_q <= ar_sel;
         rq_q[rq_wr_q[QW-1:0]] <= ar_sel;
         rq_wr_q <= rq_wr_q + (QW+1)'(1);
       end
       if (aw_fire) begin
-        aw_last_q <= aw_sel;
         wq_q[wq_wr_q[QW-1:0]] <= aw_sel;
         bq_q[bq_wr_q[QW-1:0]] <= aw_sel;
         wq_wr_q <= wq_wr_q + (QW+1)'(1);

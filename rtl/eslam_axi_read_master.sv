@@ -106,7 +106,6 @@ module eslam_axi_read_master #(
   logic [CntW-1:0]   reserved_q, reserved_d;       // FIFO entries held or promised to issued ARs
   logic [CntW-1:0]   wr_ptr_q, wr_ptr_d;
   logic [CntW-1:0]   rd_ptr_q, rd_ptr_d;
-  logic              ar_valid_q, ar_valid_d;
   logic              out_valid_q, out_valid_d;
   logic [CoordW-1:0] col_q, col_d;                 // column of the next output byte
 
@@ -115,8 +114,6 @@ module eslam_axi_read_master #(
   logic [31:0]       row_addr_q, row_addr_d;       // start of the current row
   logic [31:0]       stride_q;
   logic [CoordW-1:0] width_q;
-  logic [31:0]       ar_addr_q;
-  logic [3:0]        ar_len_q;                     // beats - 1
   logic [8*OutBytes-1:0] out_data_q;
   logic [63:0]       fifo_q [FifoDepth];
 
@@ -125,7 +122,7 @@ module eslam_axi_read_master #(
   logic [CmpW-1:0]   burst_len;      // beats of the next burst, 1..16
   logic [4:0]        burst_beats;
   logic [CntW-1:0]   credit;         // FIFO entries not held or promised
-  logic              can_issue, ar_load;
+  logic              can_issue, ar_load, ar_free;
   logic              r_fire, r_ok, push, pop;
   logic              fifo_empty, out_load, row_end;
   logic [63:0]       head;
@@ -144,7 +141,7 @@ module eslam_axi_read_master #(
   assign burst_beats = burst_len[4:0];
 
   assign credit    = CntW'(FifoDepth) - reserved_q;
-  assign can_issue = !error_q && (!ar_valid_q || axi_rsp_i.ar_ready) &&
+  assign can_issue = !error_q && ar_free &&
                      (outstanding_q < OutW'(MaxBursts)) && (CmpW'(credit) >= burst_len);
 
   // R: always ready; a beat enters the FIFO while no error has been seen.
@@ -231,7 +228,6 @@ module eslam_axi_read_master #(
       reserved_d = '0;   // entries of beats dropped after an error
     end
 
-    ar_valid_d = ar_load || (ar_valid_q && !axi_rsp_i.ar_ready);
 
     out_valid_d = out_load || (out_valid_q && !out_ready_i);
     col_d       = col_q;
@@ -253,7 +249,6 @@ module eslam_axi_read_master #(
       reserved_q    <= '0;
       wr_ptr_q      <= '0;
       rd_ptr_q      <= '0;
-      ar_valid_q    <= 1'b0;
       out_valid_q   <= 1'b0;
       col_q         <= '0;
     end else begin
@@ -266,7 +261,6 @@ module eslam_axi_read_master #(
       reserved_q    <= reserved_d;
       wr_ptr_q      <= wr_ptr_d;
       rd_ptr_q      <= rd_ptr_d;
-      ar_valid_q    <= ar_valid_d;
       out_valid_q   <= out_valid_d;
       col_q         <= col_d;
     end
@@ -278,10 +272,6 @@ module eslam_axi_read_master #(
     if (state_q == StIdle && start_i) begin
       stride_q <= stride_i;
       width_q  <= width_i;
-    end
-    if (ar_load) begin
-      ar_addr_q <= addr_q;
-      ar_len_q  <= 4'(burst_beats - 5'd1);
     end
     if (push) begin
       fifo_q[wr_ptr_q[PtrW-1:0]] <= axi_rsp_i.r.data;
@@ -297,17 +287,19 @@ module eslam_axi_read_master #(
   assign out_valid_o = out_valid_q;
   assign out_data_o  = out_data_q;
 
+  logic                    ar_valid;
+  eslam_pkg::axi_ar_chan_t ar_chan;
+
+  eslam_axi_addr_chan u_ar (
+    .clk_i, .rst_ni,
+    .load_i(ar_load), .addr_i(addr_q), .len_i(4'(burst_beats - 5'd1)), .free_o(ar_free),
+    .valid_o(ar_valid), .ready_i(axi_rsp_i.ar_ready), .chan_o(ar_chan)
+  );
+
   always_comb begin
     axi_req_o          = '0;         // AW, W and B idle
-    axi_req_o.ar.id    = '0;
-    axi_req_o.ar.addr  = ar_addr_q;
-    axi_req_o.ar.len   = {4'd0, ar_len_q};
-    axi_req_o.ar.size  = 3'd3;       // 8 bytes
-    axi_req_o.ar.burst = 2'b01;      // INCR
-    axi_req_o.ar.lock  = 1'b0;
-    axi_req_o.ar.cache = 4'b0011;    // normal, non-cacheable, bufferable
-    axi_req_o.ar.prot  = 3'b000;
-    axi_req_o.ar_valid = ar_valid_q;
+    axi_req_o.ar       = ar_chan;
+    axi_req_o.ar_valid = ar_valid;
     axi_req_o.r_ready  = 1'b1;
   end
 
@@ -316,11 +308,7 @@ module eslam_axi_read_master #(
                         axi_rsp_i.r.id};
 
 `ifndef SYNTHESIS
-  a_ar_stable: assert property (@(posedge clk_i) disable iff (!rst_ni)
-      axi_req_o.ar_valid && !axi_rsp_i.ar_ready |=> axi_req_o.ar_valid && $stable(axi_req_o.ar));
-  a_ar_no_4k_cross: assert property (@(posedge clk_i) disable iff (!rst_ni)
-      axi_req_o.ar_valid |->
-          13'(axi_req_o.ar.addr[11:0]) + {2'd0, axi_req_o.ar.len + 8'd1, 3'd0} <= 13'h1000);
+  // AR stable while stalled and inside 4 KiB: asserted in eslam_axi_addr_chan.
   a_out_stable: assert property (@(posedge clk_i) disable iff (!rst_ni)
       out_valid_o && !out_ready_i |=> out_valid_o && $stable(out_data_o));
   a_fifo_no_overflow: assert property (@(posedge clk_i) disable iff (!rst_ni)

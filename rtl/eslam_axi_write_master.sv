@@ -89,15 +89,12 @@ module eslam_axi_write_master #(
   logic [QW:0]     bq_w_q, bq_w_d;               // burst whose W beats go out
   logic [QW:0]     bq_b_q, bq_b_d;               // burst whose B is awaited
   logic [3:0]      w_beat_q, w_beat_d;           // beat of burst bq_w_q
-  logic            aw_valid_q, aw_valid_d;
   logic            w_valid_q, w_valid_d;
   logic [31:0]     words_written_q, words_written_d;
 
   // Data.
   logic [31:0]     addr_q, addr_d;               // address of the next burst
   logic [32:0]     end_q;                        // base + size (for the assertions)
-  logic [31:0]     aw_addr_q;
-  logic [3:0]      aw_len_q;                     // beats - 1
   logic [63:0]     w_data_q;
   logic            w_last_q;
   logic [63:0]     fifo_q [FifoDepth];
@@ -108,7 +105,7 @@ module eslam_axi_write_master #(
   logic [CmpW-1:0] max_len, burst_len;
   logic [4:0]      burst_beats;
   logic [QW:0]     outstanding;
-  logic            aw_load, w_load, w_burst_end, pop;
+  logic            aw_load, aw_free, w_load, w_burst_end, pop;
   logic            b_fire, b_ok;
   logic [3:0]      w_len, b_len;
 
@@ -133,7 +130,7 @@ module eslam_axi_write_master #(
   assign burst_beats = burst_len[4:0];
 
   assign outstanding = bq_wr_q - bq_b_q;
-  assign aw_load     = (state_q != StIdle) && !error_q && (!aw_valid_q || axi_rsp_i.aw_ready) &&
+  assign aw_load     = (state_q != StIdle) && !error_q && aw_free &&
                        (outstanding != (QW+1)'(MaxBursts)) && (uncommitted_q != '0) &&
                        (CmpW'(uncommitted_q) >= max_len || flush);
 
@@ -208,7 +205,6 @@ module eslam_axi_write_master #(
     bq_w_d     = bq_w_q + (QW+1)'(w_load && w_burst_end);
     bq_b_d     = bq_b_q + (QW+1)'(b_fire);
     w_beat_d   = w_load ? (w_burst_end ? 4'd0 : w_beat_q + 4'd1) : w_beat_q;
-    aw_valid_d = aw_load || (aw_valid_q && !axi_rsp_i.aw_ready);
     w_valid_d  = w_load || (w_valid_q && !axi_rsp_i.w_ready);
   end
 
@@ -227,7 +223,6 @@ module eslam_axi_write_master #(
       bq_w_q          <= '0;
       bq_b_q          <= '0;
       w_beat_q        <= '0;
-      aw_valid_q      <= 1'b0;
       w_valid_q       <= 1'b0;
       words_written_q <= '0;
     end else begin
@@ -244,7 +239,6 @@ module eslam_axi_write_master #(
       bq_w_q          <= bq_w_d;
       bq_b_q          <= bq_b_d;
       w_beat_q        <= w_beat_d;
-      aw_valid_q      <= aw_valid_d;
       w_valid_q       <= w_valid_d;
       words_written_q <= words_written_d;
     end
@@ -259,9 +253,7 @@ module eslam_axi_write_master #(
       fifo_q[wr_ptr_q[PtrW-1:0]] <= in_data_i;
     end
     if (aw_load) begin
-      aw_addr_q                   <= addr_q;
-      aw_len_q                    <= 4'(burst_beats - 5'd1);
-      bq_len_q[bq_wr_q[QW-1:0]]   <= 4'(burst_beats - 5'd1);
+      bq_len_q[bq_wr_q[QW-1:0]] <= 4'(burst_beats - 5'd1);
     end
     if (w_load) begin
       w_data_q <= fifo_q[rd_ptr_q[PtrW-1:0]];
@@ -275,17 +267,19 @@ module eslam_axi_write_master #(
   assign overflow_o      = overflow_q;
   assign words_written_o = words_written_q;
 
+  logic                    aw_valid;
+  eslam_pkg::axi_ar_chan_t aw_chan;   // eslam_pkg's AW has the AR layout
+
+  eslam_axi_addr_chan u_aw (
+    .clk_i, .rst_ni,
+    .load_i(aw_load), .addr_i(addr_q), .len_i(4'(burst_beats - 5'd1)), .free_o(aw_free),
+    .valid_o(aw_valid), .ready_i(axi_rsp_i.aw_ready), .chan_o(aw_chan)
+  );
+
   always_comb begin
     axi_req_o          = '0;         // AR and R idle
-    axi_req_o.aw.id    = '0;
-    axi_req_o.aw.addr  = aw_addr_q;
-    axi_req_o.aw.len   = {4'd0, aw_len_q};
-    axi_req_o.aw.size  = 3'd3;       // 8 bytes
-    axi_req_o.aw.burst = 2'b01;      // INCR
-    axi_req_o.aw.lock  = 1'b0;
-    axi_req_o.aw.cache = 4'b0011;    // normal, non-cacheable, bufferable
-    axi_req_o.aw.prot  = 3'b000;
-    axi_req_o.aw_valid = aw_valid_q;
+    axi_req_o.aw       = aw_chan;
+    axi_req_o.aw_valid = aw_valid;
     axi_req_o.w.data   = w_data_q;
     axi_req_o.w.strb   = 8'hff;
     axi_req_o.w.last   = w_last_q;
@@ -297,13 +291,9 @@ module eslam_axi_write_master #(
   assign unused_rsp = ^{axi_rsp_i.ar_ready, axi_rsp_i.r_valid, axi_rsp_i.r, axi_rsp_i.b.id};
 
 `ifndef SYNTHESIS
-  a_aw_stable: assert property (@(posedge clk_i) disable iff (!rst_ni)
-      axi_req_o.aw_valid && !axi_rsp_i.aw_ready |=> axi_req_o.aw_valid && $stable(axi_req_o.aw));
+  // AW stable while stalled and inside 4 KiB: asserted in eslam_axi_addr_chan.
   a_w_stable: assert property (@(posedge clk_i) disable iff (!rst_ni)
       axi_req_o.w_valid && !axi_rsp_i.w_ready |=> axi_req_o.w_valid && $stable(axi_req_o.w));
-  a_aw_no_4k_cross: assert property (@(posedge clk_i) disable iff (!rst_ni)
-      axi_req_o.aw_valid |->
-          13'(axi_req_o.aw.addr[11:0]) + {2'd0, axi_req_o.aw.len + 8'd1, 3'd0} <= 13'h1000);
   a_aw_in_buffer: assert property (@(posedge clk_i) disable iff (!rst_ni)
       axi_req_o.aw_valid |-> 33'(axi_req_o.aw.addr) + {22'd0, axi_req_o.aw.len + 8'd1, 3'd0} <= end_q);
   a_fifo_no_overflow: assert property (@(posedge clk_i) disable iff (!rst_ni)

@@ -9,8 +9,8 @@
 //             [8 * ((dy + 15) * 31 + dx + 15) +: 8], as eslam_window_buffer
 //             #(.Size(31)) delivers it.
 // Latency:    Latency cycles (parameter, >= 2), so that it runs in lockstep
-//             with eslam_orientation_moments (3): the comparisons are
-//             registered, then delayed.
+//             with eslam_orientation_moments (3): the comparisons go into an
+//             eslam_pipe_delay of Latency stages.
 // Throughput: one window per cycle.
 // Stalls:     the pipeline holds while out_valid_o && !out_ready_i;
 //             in_ready_o = !out_valid_o || out_ready_i.
@@ -33,13 +33,7 @@ module eslam_brief_computing #(
     $error("eslam_brief_computing: Latency must be at least 2");
   end
 
-  logic               advance;
-  logic [Latency-1:0] valid_q;
-  logic [255:0]       raw_d;
-  logic [256*Latency-1:0] raw_q;   // stage k at [256*k +: 256]
-
-  assign advance    = !valid_q[Latency-1] || out_ready_i;
-  assign in_ready_o = advance;
+  logic [255:0] raw_d;
 
   // Window index of offset (dx, dy).
   function automatic int tap(input logic [4:0] dx, input logic [4:0] dy);
@@ -53,26 +47,15 @@ module eslam_brief_computing #(
     assign raw_d[i] = win_i[S +: 8] > win_i[D +: 8];
   end
 
-  always_ff @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) begin
-      valid_q <= '0;
-    end else if (advance) begin
-      valid_q <= {valid_q[Latency-2:0], in_valid_i};
-    end
-  end
-
-  always_ff @(posedge clk_i) begin
-    if (advance) begin
-      raw_q <= {raw_q[256*(Latency-1)-1:0], raw_d};
-    end
-  end
+  eslam_pipe_delay #(.Width(256), .Stages(Latency)) u_raw (
+    .clk_i, .rst_ni,
+    .in_valid_i, .in_ready_o, .in_data_i(raw_d),
+    .out_valid_o, .out_ready_i, .out_data_o(raw_o)
+  );
 
   // Most window pixels are no test's tap.
   logic unused_win;
   assign unused_win = ^win_i;
-
-  assign out_valid_o = valid_q[Latency-1];
-  assign raw_o       = raw_q[256*(Latency-1) +: 256];
 
 `ifndef SYNTHESIS
   a_out_stable: assert property (@(posedge clk_i) disable iff (!rst_ni)

@@ -115,7 +115,7 @@ module eslam_brief_matcher #(
   logic [31:0] tile_index_q;     // global index of this tile's first descriptor
   logic [QW-1:0] q_count_q;      // queries of this run
   logic [6:0]  err_q;
-  logic [31:0] count_q, cycles_q;
+  logic [31:0] count_q;
   logic        ext_done_q, ext_err_q;
   logic [QW-1:0] tap_count_q;
 
@@ -404,7 +404,6 @@ module eslam_brief_matcher #(
       follow_q    <= 1'b0;
       err_q       <= 7'd0;
       count_q     <= 32'd0;
-      cycles_q    <= 32'd0;
       ext_done_q  <= 1'b0;
       ext_err_q   <= 1'b0;
       tap_count_q <= '0;
@@ -417,11 +416,6 @@ module eslam_brief_matcher #(
       tile_index_q <= '0;
     end else begin
       state_q <= state_d;
-      if (state_q == StIdle && start_i) begin
-        cycles_q <= 32'd1;
-      end else if (state_q != StIdle && state_q != StDone) begin
-        cycles_q <= cycles_q + 32'd1;
-      end
 
       // The extractor's descriptors and end, while following.
       if (qc_we == 4'b1111) tap_count_q <= tap_count_q + QW'(1);
@@ -499,11 +493,15 @@ module eslam_brief_matcher #(
     end
   end
 
+  eslam_run_cycles u_cycles (
+    .clk_i, .rst_ni, .start_i(state_q == StIdle && start_i),
+    .run_i(state_q != StIdle && state_q != StDone), .cycles_o
+  );
+
   assign busy_o        = state_q != StIdle;
   assign done_o        = state_q == StDone;
   assign error_o       = err_q;
   assign match_count_o = count_q;
-  assign cycles_o      = cycles_q;
 
 `ifndef SYNTHESIS
   a_out_in_order: assert property (@(posedge clk_i) disable iff (!rst_ni)

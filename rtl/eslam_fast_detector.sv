@@ -7,8 +7,8 @@
 //             weak_o) and t_hi (strong_o). Equals cv::FAST(TYPE_9_16).
 //             Window pixel (dx, dy), dx, dy in -3..3, is at bits
 //             [8 * ((dy + 3) * 7 + dx + 3) +: 8] of win_i.
-// Latency:    Latency cycles (>= 2: comparisons registered, arc detection
-//             registered, then Latency - 2 delay stages).
+// Latency:    Latency cycles (>= 2: comparisons registered, then arc
+//             detection and Latency - 2 delay stages in an eslam_pipe_delay).
 // Throughput: one window per cycle.
 // Stalls:     the whole pipeline holds while out_valid_o && !out_ready_i;
 //             in_ready_o = !out_valid_o || out_ready_i. Bubbles are not squeezed.
@@ -50,18 +50,15 @@ module eslam_fast_detector #(
   endfunction
 
   logic        advance;
-  logic [Latency-1:0] valid_q;
+  logic        cmp_valid_q;
   logic [15:0] bright_hi_q, dark_hi_q, bright_lo_q, dark_lo_q;
-  logic [2*Latency-3:0] flags_q;   // {strong, corner} of stage k >= 2 at [2*(k-2) +: 2]
+  logic [1:0]  flags_d, flags;   // {strong, corner}
 
   logic [15:0] bright_hi_d, dark_hi_d, bright_lo_d, dark_lo_d;
 
   if (Latency < 2) begin : gen_latency_check
     $error("eslam_fast_detector: Latency must be at least 2");
   end
-
-  assign advance    = !valid_q[Latency-1] || out_ready_i;
-  assign in_ready_o = advance;
 
   // Stage 1: the 64 comparisons, in 10-bit signed arithmetic.
   always_comb begin
@@ -82,12 +79,9 @@ module eslam_fast_detector #(
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      valid_q <= '0;
+      cmp_valid_q <= 1'b0;
     end else if (advance) begin
-      valid_q[0] <= in_valid_i;
-      for (int k = 1; k < Latency; k++) begin
-        valid_q[k] <= valid_q[k-1];
-      end
+      cmp_valid_q <= in_valid_i;
     end
   end
 
@@ -97,18 +91,23 @@ module eslam_fast_detector #(
       dark_hi_q   <= dark_hi_d;
       bright_lo_q <= bright_lo_d;
       dark_lo_q   <= dark_lo_d;
-      // Stage 2: arc detection; later stages only delay.
-      flags_q[1:0] <= {has_arc9(bright_hi_q) || has_arc9(dark_hi_q),
-                       has_arc9(bright_lo_q) || has_arc9(dark_lo_q)};
-      for (int k = 1; k < Latency - 1; k++) begin
-        flags_q[2*k +: 2] <= flags_q[2*(k-1) +: 2];
-      end
     end
   end
 
-  assign out_valid_o = valid_q[Latency-1];
-  assign corner_o    = flags_q[2*(Latency-2)];
-  assign strong_o    = flags_q[2*(Latency-2) + 1];
+  // Stage 2: arc detection; later stages only delay. The delay line's advance
+  // is the whole pipeline's, so stage 1 moves with it.
+  assign flags_d = {has_arc9(bright_hi_q) || has_arc9(dark_hi_q),
+                    has_arc9(bright_lo_q) || has_arc9(dark_lo_q)};
+
+  eslam_pipe_delay #(.Width(2), .Stages(Latency - 1)) u_flags (
+    .clk_i, .rst_ni,
+    .in_valid_i(cmp_valid_q), .in_ready_o(advance), .in_data_i(flags_d),
+    .out_valid_o, .out_ready_i, .out_data_o(flags)
+  );
+
+  assign in_ready_o = advance;
+  assign corner_o   = flags[0];
+  assign strong_o   = flags[1];
 
   // Only the circle pixels and the centre are read.
   logic unused_win;

@@ -115,10 +115,7 @@ module eslam_heap #(
   logic            out_valid_d, out_valid_q;
   logic            out_last_d, out_last_q;
 
-  // Plain vectors: Yosys 0.23 turns an array of packed structs into one register.
-  logic [RecW-1:0]         mem0 [Depth];     // even positions
-  logic [RecW-1:0]         mem1 [Depth];     // odd positions
-  eslam_pkg::feature_rec_t rd0_q, rd1_q;     // registered read data
+  eslam_pkg::feature_rec_t rd0_q, rd1_q;     // registered read data of banks 0 (even), 1 (odd)
   eslam_pkg::feature_rec_t root_q;           // copy of position 1
   eslam_pkg::feature_rec_t rec_d, rec_q;     // the record being sifted
   eslam_pkg::feature_rec_t out_q;
@@ -156,6 +153,8 @@ module eslam_heap #(
   always_comb begin
     state_e                  done_state;   // where a finished sift returns
     logic [NW-1:0]           parent, child;
+    logic                    up_go, dn_go;  // the hole moves to up_pos / dn_pos
+    logic [NW-1:0]           up_pos, dn_pos, dn_size;
     logic                    pick1, c3_ok;
     eslam_pkg::feature_rec_t worse;
     logic [KeyW-1:0]         key_worse, key_par;
@@ -185,6 +184,11 @@ module eslam_heap #(
     wr_en       = 1'b0;
     wr_pos      = pos_q;
     wr_data     = rec_q;
+    up_go       = 1'b0;
+    up_pos      = pos_q;
+    dn_go       = 1'b0;
+    dn_pos      = pos_q;
+    dn_size     = size_q;
 
     done_state = sorting_q ? StSortRead : StFill;
     parent     = pos_q >> 1;
@@ -214,25 +218,12 @@ module eslam_heap #(
             // Insert at size + 1, then sift up.
             count_d = count_q + NW'(1);
             size_d  = size_q + NW'(1);
-            pos_d   = size_q + NW'(1);
-            if (size_q == '0) begin
-              state_d = StPlace;
-            end else begin
-              rd_one_en  = 1'b1;
-              rd_one_pos = (size_q + NW'(1)) >> 1;
-              state_d    = StUp;
-            end
+            up_go   = 1'b1;
+            up_pos  = size_q + NW'(1);
           end else if (size_q != '0 && key_in > key_root) begin
             // Replace the root, then sift down.
-            pos_d = NW'(1);
-            if (size_q >= NW'(2)) begin
-              rd_pair_en   = 1'b1;
-              rd_pair_k    = NW'(1);
-              rd_pair_both = size_q >= NW'(3);
-              state_d      = StDn;
-            end else begin
-              state_d = StPlace;
-            end
+            dn_go  = 1'b1;
+            dn_pos = NW'(1);
           end
           // Otherwise it ranks after every kept record: dropped.
         end
@@ -243,13 +234,8 @@ module eslam_heap #(
         if (key_par > key_rec) begin
           // The parent ranks before the new record: it moves down.
           wr_data = parent[0] ? rd1_q : rd0_q;
-          pos_d   = parent;
-          if (parent == NW'(1)) begin
-            state_d = StPlace;
-          end else begin
-            rd_one_en  = 1'b1;
-            rd_one_pos = parent >> 1;
-          end
+          up_go   = 1'b1;
+          up_pos  = parent;
         end else begin
           state_d = done_state;
         end
@@ -260,14 +246,8 @@ module eslam_heap #(
         if (key_rec > key_worse) begin
           // The worse child ranks after the record: it moves up.
           wr_data = worse;
-          pos_d   = child;
-          if ({child, 1'b0} <= {1'b0, size_q}) begin
-            rd_pair_en   = 1'b1;
-            rd_pair_k    = child;
-            rd_pair_both = {child, 1'b1} <= {1'b0, size_q};
-          end else begin
-            state_d = StPlace;
-          end
+          dn_go   = 1'b1;
+          dn_pos  = child;
         end else begin
           state_d = done_state;
         end
@@ -301,15 +281,9 @@ module eslam_heap #(
         wr_pos   = size_q;
         wr_data  = root_q;
         size_d   = size_q - NW'(1);
-        pos_d    = NW'(1);
-        if (size_q >= NW'(3)) begin
-          rd_pair_en   = 1'b1;
-          rd_pair_k    = NW'(1);
-          rd_pair_both = size_q >= NW'(4);
-          state_d      = StDn;
-        end else begin
-          state_d = StPlace;
-        end
+        dn_go    = 1'b1;
+        dn_pos   = NW'(1);
+        dn_size  = size_q - NW'(1);
       end
 
       StOut: begin
@@ -339,6 +313,31 @@ module eslam_heap #(
         state_d = StIdle;
       end
     endcase
+
+    // One step of a sift: the hole moves to up_pos (read its parent, or place
+    // at the root) or to dn_pos (read its children in a heap of dn_size, or
+    // place at a leaf).
+    if (up_go) begin
+      pos_d = up_pos;
+      if (up_pos == NW'(1)) begin
+        state_d = StPlace;
+      end else begin
+        rd_one_en  = 1'b1;
+        rd_one_pos = up_pos >> 1;
+        state_d    = StUp;
+      end
+    end
+    if (dn_go) begin
+      pos_d = dn_pos;
+      if ({dn_pos, 1'b0} <= {1'b0, dn_size}) begin
+        rd_pair_en   = 1'b1;
+        rd_pair_k    = dn_pos;
+        rd_pair_both = {dn_pos, 1'b1} <= {1'b0, dn_size};
+        state_d      = StDn;
+      end else begin
+        state_d = StPlace;
+      end
+    end
 
     if (start_i) begin
       state_d     = StFill;
@@ -401,24 +400,16 @@ module eslam_heap #(
   end
 
   // Block RAMs: one registered read and one write port each. Datapath only:
-  // everything read was written in this frame.
-  always_ff @(posedge clk_i) begin
-    if (wr_en && !wr_pos[0]) begin
-      mem0[wr_addr] <= wr_data;
-    end
-    if (rd0_en) begin
-      rd0_q <= mem0[rd0_addr];
-    end
-  end
-
-  always_ff @(posedge clk_i) begin
-    if (wr_en && wr_pos[0]) begin
-      mem1[wr_addr] <= wr_data;
-    end
-    if (rd1_en) begin
-      rd1_q <= mem1[rd1_addr];
-    end
-  end
+  // everything read was written in this frame. Plain vectors inside: Yosys
+  // 0.23 turns an array of packed structs into one register.
+  eslam_ram_1r1w #(.Width(RecW), .Depth(Depth)) u_bank0 (
+    .clk_i, .we_i(wr_en && !wr_pos[0]), .waddr_i(wr_addr), .wdata_i(wr_data),
+    .re_i(rd0_en), .raddr_i(rd0_addr), .rdata_o(rd0_q)
+  );
+  eslam_ram_1r1w #(.Width(RecW), .Depth(Depth)) u_bank1 (
+    .clk_i, .we_i(wr_en && wr_pos[0]), .waddr_i(wr_addr), .wdata_i(wr_data),
+    .re_i(rd1_en), .raddr_i(rd1_addr), .rdata_o(rd1_q)
+  );
 
   // Datapath registers: qualified by the state (root_q by size_q != 0).
   always_ff @(posedge clk_i) begin

@@ -59,12 +59,7 @@ module eslam_image_resizer #(
       oy_q    <= '0;
       valid_q <= 1'b0;
     end else if (start_i) begin
-      x_q     <= '0;
-      xm_q    <= 3'd0;
-      ym_q    <= 3'd0;
-      ox_q    <= '0;
-      oy_q    <= '0;
-      valid_q <= 1'b0;
+      {x_q, xm_q, ym_q, ox_q, oy_q, valid_q} <= '0;   // as after reset
     end else begin
       if (in_ready_o) begin
         valid_q <= load && keep;

@@ -5,8 +5,8 @@
 // Job:        S = (sum_{i,j} w[i] w[j] p(i, j) + 2^15) >> 16, 0..255. Window
 //             pixel (dx, dy), dx, dy in -3..3, is at bits
 //             [8 * ((dy + 3) * 7 + dx + 3) +: 8] of win_i (as eslam_fast_detector).
-// Latency:    Latency cycles (>= 2: column sums registered, row sum and
-//             rounding registered, then Latency - 2 delay stages).
+// Latency:    Latency cycles (>= 2: column sums registered, then row sum and
+//             rounding and Latency - 2 delay stages in an eslam_pipe_delay).
 // Throughput: one window per cycle.
 // Stalls:     the pipeline holds while out_valid_o && !out_ready_i;
 //             in_ready_o = !out_valid_o || out_ready_i.
@@ -26,18 +26,14 @@ module eslam_image_smoother #(
 );
 
   logic              advance;
-  logic [Latency-1:0] valid_q;
+  logic              col_valid_q;
   logic [111:0]      col_d, col_q;   // column c at [16*c +: 16]: vertical sums < 256 * 255
   logic [7:0]        pixel_d;
-  logic [8*Latency-9:0] pixel_q;     // stage k >= 2 at [8*(k-2) +: 8]
   logic              unused_low;     // the bits the rounding shift drops
 
   if (Latency < 2) begin : gen_latency_check
     $error("eslam_image_smoother: Latency must be at least 2");
   end
-
-  assign advance    = !valid_q[Latency-1] || out_ready_i;
-  assign in_ready_o = advance;
 
   // Stage 1: one vertical 7-tap sum per window column.
   always_comb begin
@@ -63,27 +59,27 @@ module eslam_image_smoother #(
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      valid_q <= '0;
+      col_valid_q <= 1'b0;
     end else if (advance) begin
-      valid_q[0] <= in_valid_i;
-      for (int k = 1; k < Latency; k++) begin
-        valid_q[k] <= valid_q[k-1];
-      end
+      col_valid_q <= in_valid_i;
     end
   end
 
   always_ff @(posedge clk_i) begin
     if (advance) begin
-      col_q          <= col_d;
-      pixel_q[7:0]   <= pixel_d;
-      for (int k = 1; k < Latency - 1; k++) begin
-        pixel_q[8*k +: 8] <= pixel_q[8*(k-1) +: 8];
-      end
+      col_q <= col_d;
     end
   end
 
-  assign out_valid_o = valid_q[Latency-1];
-  assign pixel_o     = pixel_q[8*(Latency-2) +: 8];
+  // Stage 2 onwards: the delay line's advance is the whole pipeline's, so
+  // stage 1 moves with it.
+  eslam_pipe_delay #(.Width(8), .Stages(Latency - 1)) u_pixel (
+    .clk_i, .rst_ni,
+    .in_valid_i(col_valid_q), .in_ready_o(advance), .in_data_i(pixel_d),
+    .out_valid_o, .out_ready_i, .out_data_o(pixel_o)
+  );
+
+  assign in_ready_o = advance;
 
 `ifndef SYNTHESIS
   a_out_stable: assert property (@(posedge clk_i) disable iff (!rst_ni)

@@ -234,13 +234,10 @@ module eslam_match_core #(
   assign wr_lane = wr_cnt_q[LW-1:0];
 
   for (genvar l = 0; l < Lanes; l++) begin : gen_cache
-    logic [255:0] mem [Words];
-    logic [255:0] rd_q;
-    always_ff @(posedge clk_i) begin
-      if (map_take && wr_lane == LW'(l)) mem[wr_word] <= map_desc_i;
-      if (issue) rd_q <= mem[word_q];
-    end
-    assign rd_data[256*l +: 256] = rd_q;
+    eslam_ram_1r1w #(.Width(256), .Depth(Words)) u_lane (
+      .clk_i, .we_i(map_take && wr_lane == LW'(l)), .waddr_i(wr_word), .wdata_i(map_desc_i),
+      .re_i(issue), .raddr_i(word_q), .rdata_o(rd_data[256*l +: 256])
+    );
   end
 
   // --------------------------------------------------------------------

@@ -82,7 +82,6 @@ module eslam_orb_extractor (
   logic [127:0] off_q;            // scratch offset of level l (l >= 1) at [32*l +: 32]
   logic [1:0]   level_next;
   logic [31:0] need_now;
-  logic [31:0] cycles_q;
   logic [1:0]  level_q;
   logic [8:0]  err_q;
   logic [31:0] count_q;
@@ -320,14 +319,8 @@ module eslam_orb_extractor (
       level_q <= 2'd0;
       err_q   <= 9'd0;
       count_q <= 32'd0;
-      cycles_q <= 32'd0;
     end else begin
       state_q <= state_d;
-      if (state_q == StIdle && start_i) begin
-        cycles_q <= 32'd1;
-      end else if (state_q != StIdle && state_q != StDone) begin
-        cycles_q <= cycles_q + 32'd1;
-      end
       unique case (state_q)
         StIdle: begin
           if (start_i) begin
@@ -424,11 +417,15 @@ module eslam_orb_extractor (
   // Scratch bytes the levels 1..3 need.
   assign need_now = off_q[32*3 +: 32] + 32'(stride8(w_q[CoordW*3 +: CoordW])) * 32'(h_q[CoordW*3 +: CoordW]);
 
+  eslam_run_cycles u_cycles (
+    .clk_i, .rst_ni, .start_i(state_q == StIdle && start_i),
+    .run_i(state_q != StIdle && state_q != StDone), .cycles_o
+  );
+
   assign busy_o          = state_q != StIdle;
   assign done_o          = state_q == StDone;
   assign error_o         = err_q;
   assign feature_count_o = count_q;
-  assign cycles_o        = cycles_q;
 
   logic unused_setup;
   assign unused_setup = ^{hp_count, n_q[11]};

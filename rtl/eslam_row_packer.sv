@@ -30,15 +30,21 @@ module eslam_row_packer #(
   output logic              out_last_o
 );
 
-  logic [CoordW-1:0] x_q, y_q;
+  logic [CoordW-1:0] x, y;        // position of the next byte
   logic [55:0]       acc_q;       // lanes 0..6 of the word being filled
   logic              valid_q, last_q;
   logic [63:0]       word_q;
   logic              row_end, completes, take;
   logic [63:0]       word_d;
 
-  assign row_end    = x_q == width_i - CoordW'(1);
-  assign completes  = (x_q[2:0] == 3'd7) || row_end;
+  eslam_raster_counter #(.CoordW(CoordW)) u_pos (
+    .clk_i, .rst_ni, .start_i, .step_i(take), .width_i,
+    .x_o(x), .y_o(y), .row_end_o(row_end)
+  );
+
+  logic unused_x;   // only the lane of x counts; the counter finds the row end
+  assign unused_x   = ^x[CoordW-1:3];
+  assign completes  = (x[2:0] == 3'd7) || row_end;
   assign in_ready_o = !completes || !valid_q || out_ready_i;
   assign take       = in_valid_i && in_ready_o;
 
@@ -46,39 +52,27 @@ module eslam_row_packer #(
   always_comb begin
     word_d = {8'd0, acc_q};
     for (int lane = 0; lane < 8; lane++) begin
-      if (3'(lane) > x_q[2:0]) begin
+      if (3'(lane) > x[2:0]) begin
         word_d[8*lane +: 8] = 8'd0;
       end
     end
-    word_d[8*x_q[2:0] +: 8] = in_data_i;
+    word_d[8*x[2:0] +: 8] = in_data_i;
   end
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      x_q     <= '0;
-      y_q     <= '0;
       valid_q <= 1'b0;
       last_q  <= 1'b0;
     end else if (start_i) begin
-      x_q     <= '0;
-      y_q     <= '0;
       valid_q <= 1'b0;
       last_q  <= 1'b0;
     end else begin
       if (valid_q && out_ready_i) begin
         valid_q <= 1'b0;
       end
-      if (take) begin
-        if (completes) begin
-          valid_q <= 1'b1;
-          last_q  <= row_end && (y_q == height_i - CoordW'(1));
-        end
-        if (row_end) begin
-          x_q <= '0;
-          y_q <= y_q + CoordW'(1);
-        end else begin
-          x_q <= x_q + CoordW'(1);
-        end
+      if (take && completes) begin
+        valid_q <= 1'b1;
+        last_q  <= row_end && (y == height_i - CoordW'(1));
       end
     end
   end

@@ -28,11 +28,9 @@ module eslam_sync_fifo #(
     $error("eslam_sync_fifo: Depth must be a power of two");
   end
 
-  logic [Width-1:0] mem_q [Depth];
   logic [AddrW-1:0] wr_q, rd_q;
   logic [AddrW:0]   count_q;
   logic             out_valid_q;
-  logic [Width-1:0] out_q;
   logic             push, fetch;
 
   assign push_ready_o = count_q != (AddrW+1)'(Depth);
@@ -66,17 +64,12 @@ module eslam_sync_fifo #(
     end
   end
 
-  always_ff @(posedge clk_i) begin
-    if (push) begin
-      mem_q[wr_q] <= push_data_i;
-    end
-    if (fetch) begin
-      out_q <= mem_q[rd_q];
-    end
-  end
+  eslam_ram_1r1w #(.Width(Width), .Depth(Depth)) u_mem (
+    .clk_i, .we_i(push), .waddr_i(wr_q), .wdata_i(push_data_i),
+    .re_i(fetch), .raddr_i(rd_q), .rdata_o(pop_data_o)
+  );
 
   assign pop_valid_o = out_valid_q;
-  assign pop_data_o  = out_q;
   assign count_o     = count_q;
 
 endmodule

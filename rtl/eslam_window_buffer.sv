@@ -64,7 +64,7 @@ module eslam_window_buffer #(
 
   logic              advance;
   logic              s1_valid_q, s2_valid_q;
-  logic [CoordW-1:0] x_q, y_q;                 // position of the next input pixel
+  logic [CoordW-1:0] x, y;                     // position of the next input pixel
   logic [CoordW-1:0] s1_x_q, s1_y_q;
   logic [DataW-1:0]  s1_data_q;
   logic [LineW-1:0]  s1_col_q;                 // the stored column read for s1
@@ -79,38 +79,32 @@ module eslam_window_buffer #(
   assign column     = {s1_data_q, s1_col_q};
 
   // Input position.
+  logic unused_row_end;
+  eslam_raster_counter #(.CoordW(CoordW)) u_pos (
+    .clk_i, .rst_ni, .start_i, .step_i(advance && in_valid_i), .width_i,
+    .x_o(x), .y_o(y), .row_end_o(unused_row_end)
+  );
+
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      x_q        <= '0;
-      y_q        <= '0;
       s1_valid_q <= 1'b0;
       s2_valid_q <= 1'b0;
     end else if (start_i) begin
-      x_q        <= '0;
-      y_q        <= '0;
       s1_valid_q <= 1'b0;
       s2_valid_q <= 1'b0;
     end else if (advance) begin
       s1_valid_q <= in_valid_i;
       s2_valid_q <= s1_valid_q;
-      if (in_valid_i) begin
-        if (x_q == width_i - CoordW'(1)) begin
-          x_q <= '0;
-          y_q <= y_q + CoordW'(1);
-        end else begin
-          x_q <= x_q + CoordW'(1);
-        end
-      end
     end
   end
 
   // Stage 1: read the stored column of this x (block RAM, registered read).
   always_ff @(posedge clk_i) begin
     if (advance && in_valid_i) begin
-      s1_col_q  <= lines_q[AddrW'(x_q)];
+      s1_col_q  <= lines_q[AddrW'(x)];
       s1_data_q <= in_data_i;
-      s1_x_q    <= x_q;
-      s1_y_q    <= y_q;
+      s1_x_q    <= x;
+      s1_y_q    <= y;
     end
   end
 

@@ -11,14 +11,21 @@
 rtl/eslam_pkg.sv
 
 # Shared building blocks.
+rtl/eslam_ram_1r1w.sv
 rtl/eslam_sync_fifo.sv
 rtl/eslam_pipe_delay.sv
+rtl/eslam_raster_counter.sv
+rtl/eslam_run_cycles.sv
 
-# AXI4 masters (eslam_pkg::axi_req_t / axi_rsp_t ports), the join of a reader
-# and a writer into one port, and the arbiter that shares the HP port.
+# AXI4 masters (eslam_pkg::axi_req_t / axi_rsp_t ports) with their shared
+# address channel, the join of a reader and a writer into one port, and the
+# arbiter that shares the HP port (with one address-channel grant each for AR
+# and AW).
+rtl/eslam_axi_addr_chan.sv
 rtl/eslam_axi_read_master.sv
 rtl/eslam_axi_write_master.sv
 rtl/eslam_axi_rw_join.sv
+rtl/eslam_axi_grant.sv
 rtl/eslam_axi_arbiter.sv
 
 # ORB Extractor: image resizer, feature pipeline stages (paper Fig. 4), heap.
