@@ -361,7 +361,7 @@ module eslam_orb_extractor (
         StResults: begin
           if (wr_error) err_q[5] <= 1'b1;
           if (wr_done) begin
-            count_q <= wr_words / 32'd6;
+            count_q <= recs_q + 32'(new_recs);
             if (wr_overflow) err_q[6] <= 1'b1;
           end
         end
@@ -372,6 +372,56 @@ module eslam_orb_extractor (
         default: begin
         end
       endcase
+    end
+  end
+
+  // The feature count, floor(words written / 6) (a record is 6 words), kept
+  // as the write master's count grows rather than divided at the end (a
+  // 32-bit divider was the accelerator's longest path, 72 ns): the count grows
+  // by one burst, at most 16 words, at a time, so each step adds
+  // (words of the record in progress + new words) / 6, 0..3 records, to the
+  // whole records so far. Cleared by every start of the write master.
+  logic [4:0]  words_seen_q;  // wr_words[4:0] as last seen
+  logic [2:0]  rec_words_q;   // words of the record in progress, 0..5
+  logic [31:0] recs_q;        // whole records so far
+  logic [4:0]  new_words;     // words since the last cycle, 0..16
+  logic [4:0]  pending;       // rec_words_q + new_words, 0..21
+  logic [1:0]  new_recs;      // pending / 6
+  logic [2:0]  pending_left;  // pending % 6
+  logic        unused_words;  // the count's high bits: only its growth is used
+  assign unused_words = ^wr_words[31:5];
+
+  assign new_words = wr_words[4:0] - words_seen_q;
+  assign pending   = 5'(rec_words_q) + new_words;
+  always_comb begin
+    if (pending >= 5'd18) begin
+      new_recs = 2'd3;
+      pending_left = 3'(pending - 5'd18);
+    end else if (pending >= 5'd12) begin
+      new_recs = 2'd2;
+      pending_left = 3'(pending - 5'd12);
+    end else if (pending >= 5'd6) begin
+      new_recs = 2'd1;
+      pending_left = 3'(pending - 5'd6);
+    end else begin
+      new_recs = 2'd0;
+      pending_left = pending[2:0];
+    end
+  end
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      words_seen_q <= 5'd0;
+      rec_words_q  <= 3'd0;
+      recs_q       <= 32'd0;
+    end else if (wr_start) begin  // the write master's count is 0 from the next cycle
+      words_seen_q <= 5'd0;
+      rec_words_q  <= 3'd0;
+      recs_q       <= 32'd0;
+    end else begin
+      words_seen_q <= wr_words[4:0];
+      rec_words_q  <= pending_left;
+      recs_q       <= recs_q + 32'(new_recs);
     end
   end
 
