@@ -10,6 +10,8 @@
 #                                      rtl/sources.f, the one source list)
 # TIMING_BAR_NS (default 5.0: half of the 10 ns clock, the other half left
 # for routing) is the bar: a longer path exits with status 3 after the report.
+# TIMING_STA_REPORT=FILE reads an earlier run's sta report (build/synth/TOP.sta)
+# again instead of synthesising.
 #
 # What the estimate cannot see: routing (on a 7-series part often half a
 # path's delay or more), flip-flop setup time and clock skew, fan-out (a
@@ -24,29 +26,35 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 top=${1:?usage: fpga/yosys/timing.sh TOP [LIST] (LIST defaults to rtl/sources.f)}
 bar=${TIMING_BAR_NS:-5.0}
 [[ $bar =~ ^[0-9]+(\.[0-9]+)?$ ]] || { echo "TIMING_BAR_NS must be a number of ns, not '$bar'" >&2; exit 1; }
-# shellcheck source=fpga/yosys/sources.sh
-. "$root/fpga/yosys/sources.sh"
-eslam_read_sources "$root" "${2:-}" || exit 1
 out=${ESLAM_SYNTH_DIR:-build/synth}
 mkdir -p "$out"
 log="$out/$top.timing.log"
 sta="$out/$top.sta"
-# The cell library with its asynchronous clear/preset arcs (CLR/PRE -> Q)
-# dropped: a reset is not a data path (Vivado times it as recovery/removal),
-# and with them sta would start paths at rst_ni through every FDCE.
-cells="$(dirname "$(readlink -f "$(command -v yosys)")")/../share/yosys/xilinx/cells_sim.v"
-[ -f "$cells" ] || { echo "yosys's 7-series cell library not found at $cells" >&2; exit 1; }
-grep -v -E '\((pos|neg)edge (CLR|PRE) =>|\((CLR|PRE) => Q\)' "$cells" > "$out/cells_sim_no_reset_arcs.v"
-echo "synth_xilinx -family xc7 -top $top, then sta (${#eslam_files[@]} files from ${2:-rtl/sources.f}); log: $log"
-yosys -q -l "$log" -p "read_verilog -sv ${eslam_files[*]}; synth_xilinx -family xc7 -top $top -flatten; \
-read_verilog -lib -specify -overwrite $out/cells_sim_no_reset_arcs.v; tee -q -o $sta sta" >/dev/null 2>&1 ||
-  { echo "yosys failed on $top; the end of $log:" >&2; tail -20 "$log" >&2; exit 1; }
+if [ -n "${TIMING_STA_REPORT:-}" ]; then
+  # Only the report of an earlier run (sta's output, e.g. build/synth/TOP.sta) read again.
+  [ -f "$TIMING_STA_REPORT" ] || { echo "TIMING_STA_REPORT $TIMING_STA_REPORT not found" >&2; exit 1; }
+  sta=$TIMING_STA_REPORT
+else
+  # shellcheck source=fpga/yosys/sources.sh
+  . "$root/fpga/yosys/sources.sh"
+  eslam_read_sources "$root" "${2:-}" || exit 1
+  # The cell library with its asynchronous clear/preset arcs (CLR/PRE -> Q)
+  # dropped: a reset is not a data path (Vivado times it as recovery/removal),
+  # and with them sta would start paths at rst_ni through every FDCE.
+  cells="$(dirname "$(readlink -f "$(command -v yosys)")")/../share/yosys/xilinx/cells_sim.v"
+  [ -f "$cells" ] || { echo "yosys's 7-series cell library not found at $cells" >&2; exit 1; }
+  grep -v -E '\((pos|neg)edge (CLR|PRE) =>|\((CLR|PRE) => Q\)' "$cells" > "$out/cells_sim_no_reset_arcs.v"
+  echo "synth_xilinx -family xc7 -top $top, then sta (${#eslam_files[@]} files from ${2:-rtl/sources.f}); log: $log"
+  yosys -q -l "$log" -p "read_verilog -sv ${eslam_files[*]}; synth_xilinx -family xc7 -top $top -flatten; \
+  read_verilog -lib -specify -overwrite $out/cells_sim_no_reset_arcs.v; tee -q -o $sta sta" >/dev/null 2>&1 ||
+    { echo "yosys failed on $top; the end of $log:" >&2; tail -20 "$log" >&2; exit 1; }
+fi
 grep -q "^Latest arrival time" "$sta" || { echo "sta reported no path for $top (see $log)" >&2; exit 1; }
 
 # sta lists the path from its end point back to the clock, two lines a cell:
 #   "  ARRIVAL CELL (TYPE.FROM->TO)" then "    NET [BIT]", NET the cell's input.
-# The start point is the first cell launched by the clock (FROM is C or CLK,
-# the clock buffers aside); its output is the NET of the line before it.
+# The start point is the first cell launched by a clock (C of a flip-flop,
+# CLK of a DSP, SRL or BRAM); its output is the NET of the line before it.
 awk -v root="$root/" -v top="$top" -v bar="$bar" '
   # A cell or net name as the RTL reads: the root path dropped, and
   # "$mul$rtl/x.sv:90$1118" (an operator Yosys mapped) as "rtl/x.sv:90 ($mul)".
@@ -72,7 +80,9 @@ awk -v root="$root/" -v top="$top" -v bar="$bar" '
     worst = t[1] / 1000.0
     for (i = 1; i <= n; i++) {
       split(kind[i], k, "."); type = k[1]; arc = k[2]
-      if (s == 0 && type !~ /^(BUFG|IBUF)$/ && arc ~ /^(C|CLK|CLKARDCLK|CLKBWRCLK)->/) s = i
+      # launched by a clock: C of a flip-flop, CLK of a DSP or SRL, the port clocks of a BRAM
+      # (C of a DSP48E1 is a data input)
+      if (s == 0 && ((type ~ /^FD/ && arc ~ /^C->/) || arc ~ /^(CLK|CLKARDCLK|CLKBWRCLK)->/)) s = i
       if (s == 0 && kind[i] == "module input") s = i
     }
     if (s == 0) s = n

@@ -117,6 +117,50 @@ TEST_F(TimingEstimate, ReportsTheAddersPathAndItsCells) {
   EXPECT_NE(e.run.out.find("Arrival histogram"), std::string::npos) << e.run.out;
 }
 
+// A report as sta writes it (TIMING_STA_REPORT: no synthesis) with the shape
+// of eslam_orientation_moments' path: DSPs chained through their C data
+// input (C->P arcs) after a DSP launched by the clock. The start point is the
+// clocked DSP, not a C input; cells are counted by type.
+TEST_F(TimingEstimate, ReadsAReportAndStartsAtTheClock) {
+  const std::string report = dir_.file("moments.sta");
+  std::ofstream(report) << R"(Latest arrival time in 'top_t' is 4120:
+    4120 $mul$rtl/m.sv:113$9 (DSP48E1.C)
+           $auto$alumacc.cc:485:replace_alu$7.Y [20]
+    2876 $auto$alumacc.cc:485:replace_alu$7.genblk1.slice[0].genblk1.carry4 (CARRY4.S->CO)
+           $abc$1$auto$blifparse.cc:525:parse_blif$2.Y [0]
+    2348 $abc$1$auto$blifparse.cc:525:parse_blif$3 (LUT2.I1->O)
+           $mul$rtl/m.sv:113$8.P [3]
+    2221 $mul$rtl/m.sv:113$8 (DSP48E1.C->P)
+           \u_m.sum_q [5]
+     896 $mul$rtl/m.sv:113$5 (DSP48E1.CLK->P)
+           $iopadmap$clk_i
+      96 $auto$clkbufmap.cc:261:execute$11 (BUFG.I->O)
+           $auto$clkbufmap.cc:262:execute$12
+       0 $iopadmap$top_t.clk_i (IBUF.I->O)
+       0   \clk_i (<primary input>)
+
+Arrival histogram:
+ legend: * represents 1 endpoint(s)
+(  4120,   0] |*
+)";
+  const ScriptRun r = run_shell("cd " + kRoot + " && TIMING_STA_REPORT=" + report +
+                                " ESLAM_SYNTH_DIR=" + dir_.file("out") +
+                                " fpga/yosys/timing.sh top_t");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("|     4.120 ns |"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("start: u_m.sum_q [5] (DSP48E1.CLK->P)\n       launched by rtl/m.sv:113 ($mul)"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("end:   $auto$alumacc.cc:485:replace_alu$7.Y [20] (DSP48E1.C)"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("cells on the path: "), std::string::npos) << r.out;
+  for (const char* cells : {"2 DSP48E1", "1 LUT2", "1 CARRY4"})
+    EXPECT_NE(r.out.find(cells), std::string::npos) << cells << "\n" << r.out;
+  EXPECT_EQ(r.out.find("BUFG"), std::string::npos) << "the clock buffers are not on the path\n"
+                                                   << r.out;
+}
+
 TEST_F(TimingEstimate, TheBarDecidesTheStatus) {
   const Estimate e = estimate("adder_one", "1.0");
   EXPECT_EQ(e.run.status, 3) << e.run.out;
