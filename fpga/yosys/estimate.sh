@@ -19,8 +19,8 @@ out=${ESLAM_SYNTH_DIR:-build/synth}
 mkdir -p "$out"
 log="$out/$top.log"
 echo "synth_xilinx -family xc7 -top $top (${#files[@]} files from $list); log: $log"
-yosys -q -l "$log" -p "read_verilog -sv ${files[*]}; synth_xilinx -family xc7 -top $top -flatten; tee -o $out/$top.stat stat" >/dev/null 2>&1 ||
-  { echo "yosys failed on $top; the end of $log:" >&2; tail -20 "$log" >&2; exit 1; }
+eslam_yosys "$top" "$log" "read_verilog -sv ${files[*]}; synth_xilinx -family xc7 -top $top -flatten; \
+tee -o $out/$top.stat stat" || exit 1
 stat="$out/$top.stat"
 count() { awk -v pat="$1" '$1 ~ pat && $2 ~ /^[0-9]+$/ {s += $2} END {print s + 0}' "$stat"; }
 lut=$(count '^LUT[1-6]$')

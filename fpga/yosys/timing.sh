@@ -45,9 +45,8 @@ else
   [ -f "$cells" ] || { echo "yosys's 7-series cell library not found at $cells" >&2; exit 1; }
   grep -v -E '\((pos|neg)edge (CLR|PRE) =>|\((CLR|PRE) => Q\)' "$cells" > "$out/cells_sim_no_reset_arcs.v"
   echo "synth_xilinx -family xc7 -top $top, then sta (${#eslam_files[@]} files from ${2:-rtl/sources.f}); log: $log"
-  yosys -q -l "$log" -p "read_verilog -sv ${eslam_files[*]}; synth_xilinx -family xc7 -top $top -flatten; \
-  read_verilog -lib -specify -overwrite $out/cells_sim_no_reset_arcs.v; tee -q -o $sta sta" >/dev/null 2>&1 ||
-    { echo "yosys failed on $top; the end of $log:" >&2; tail -20 "$log" >&2; exit 1; }
+  eslam_yosys "$top" "$log" "read_verilog -sv ${eslam_files[*]}; synth_xilinx -family xc7 -top $top -flatten; \
+  read_verilog -lib -specify -overwrite $out/cells_sim_no_reset_arcs.v; tee -q -o $sta sta" || exit 1
 fi
 grep -q "^Latest arrival time" "$sta" || { echo "sta reported no path for $top (see $log)" >&2; exit 1; }
 

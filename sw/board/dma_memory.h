@@ -8,13 +8,13 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 #include <string>
 
 #include "driver/device_memory.h"
 #include "driver/dma_buffer.h"
+#include "driver/hex.h"
 
 namespace eslam::board {
 
@@ -35,16 +35,11 @@ class DmaMemory : public driver::DeviceMemory {
   size_t offset(uint32_t addr, size_t n) const {
     const uint64_t first = dma_.bus_addr();
     if (addr < first || addr - first + uint64_t{n} > dma_.size())
-      throw std::runtime_error("the bus address range 0x" + hex(addr) + " + " + std::to_string(n) +
-                               " bytes lies outside the u-dma-buf buffer at 0x" +
-                               hex(dma_.bus_addr()) + " (" + std::to_string(dma_.size()) +
+      throw std::runtime_error("the bus address range " + driver::hex(addr) + " + " +
+                               std::to_string(n) + " bytes lies outside the u-dma-buf buffer at " +
+                               driver::hex(dma_.bus_addr()) + " (" + std::to_string(dma_.size()) +
                                " bytes)");
     return static_cast<size_t>(addr - first);
-  }
-  static std::string hex(uint32_t v) {
-    char b[16];
-    std::snprintf(b, sizeof b, "%08x", v);
-    return b;
   }
 
   driver::DmaBuffer& dma_;

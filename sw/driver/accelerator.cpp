@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "driver/hex.h"
+
 namespace eslam::driver {
 namespace t = eslam::tables;
 
@@ -15,12 +17,6 @@ namespace {
 static_assert(t::kRegErrorFlagsMask == 0x1FFu, "ERROR_FLAGS changed: update explain_errors()");
 static_assert(t::kRegMatchErrorFlagsMask == 0x7Fu,
               "MATCH_ERROR_FLAGS changed: update explain_match_errors()");
-
-std::string hex(uint32_t v) {
-  char buf[16];
-  std::snprintf(buf, sizeof buf, "0x%08X", v);
-  return buf;
-}
 
 uint32_t field(uint32_t reg, uint32_t mask, int lsb) { return (reg & mask) >> lsb; }
 

@@ -12,15 +12,11 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "driver/hex.h"
+
 namespace eslam::driver {
 
 namespace {
-
-std::string hex(uint64_t v) {
-  char buf[24];
-  std::snprintf(buf, sizeof buf, "0x%08llX", static_cast<unsigned long long>(v));
-  return buf;
-}
 
 // The first line of a sysfs attribute; throws naming the file when absent.
 std::string read_attr(const std::string& path, const std::string& name) {

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "common/tables.h"
+#include "driver/hex.h"
 
 namespace eslam::driver {
 namespace t = eslam::tables;
@@ -24,12 +25,6 @@ namespace t = eslam::tables;
 namespace {
 
 constexpr size_t kWindowBytes = size_t{1} << t::kRegAddrBits;
-
-std::string hex(uint64_t v) {
-  char buf[24];
-  std::snprintf(buf, sizeof buf, "0x%08llX", static_cast<unsigned long long>(v));
-  return buf;
-}
 
 std::string errno_text() { return std::strerror(errno); }
 

@@ -366,7 +366,7 @@ TEST_F(FakeRoot, DmaMemoryTakesBusAddresses) {
     EXPECT_EQ(read_text(dir / "sync_for_cpu"), "1");
     m.write(0x38100000 + (1 << 16) - 4, in, 4);  // the last bytes
     const std::string past = error_of([&] { m.write(0x38100000 + (1 << 16) - 2, in, 4); });
-    EXPECT_NE(past.find("0x3810fffe + 4 bytes lies outside the u-dma-buf buffer at 0x38100000 "
+    EXPECT_NE(past.find("0x3810FFFE + 4 bytes lies outside the u-dma-buf buffer at 0x38100000 "
                         "(65536 bytes)"),
               std::string::npos)
         << past;
