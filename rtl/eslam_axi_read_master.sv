@@ -118,8 +118,10 @@ module eslam_axi_read_master #(
   logic [63:0]       fifo_q [FifoDepth];
 
   logic              bad_job;
-  logic [9:0]        to_4k;          // beats to the next 4 KiB boundary, 1..512
-  logic [CmpW-1:0]   burst_len;      // beats of the next burst, 1..16
+  logic [4:0]        to_4k;          // min(16, beats to the next 4 KiB boundary)
+  logic [CmpW-1:0]   burst_len;      // beats of the next burst, 1..16 (burst_len_q)
+  logic [CmpW-1:0]   burst_len_d, burst_len_q;
+  logic              stale_q;        // addr_q / beats_left_q changed: burst_len_q is not theirs yet
   logic [4:0]        burst_beats;
   logic [CntW-1:0]   credit;         // FIFO entries not held or promised
   logic              can_issue, ar_load, ar_free;
@@ -132,16 +134,17 @@ module eslam_axi_read_master #(
                    ((width_i & CoordW'(OutBytes - 1)) != '0);
 
   // Next burst: at most 16 beats, the rest of the row, up to the 4 KiB boundary.
-  assign to_4k = 10'd512 - 10'(addr_q[11:3]);
-  always_comb begin
-    burst_len = CmpW'(16);
-    if (CmpW'(beats_left_q) < burst_len) burst_len = CmpW'(beats_left_q);
-    if (CmpW'(to_4k) < burst_len)        burst_len = CmpW'(to_4k);
-  end
+  // min(16, 512 - addr[11:3]) without the 9-bit subtraction: only the last
+  // 16 beats of a 4 KiB page (addr[11:7] all ones) come closer than 16. It is
+  // registered, so that the issue decision starts from registers (issue 16):
+  // after an AR (or the start) one cycle passes before the next may issue.
+  assign to_4k = (&addr_q[11:7]) ? 5'd16 - 5'(addr_q[6:3]) : 5'd16;
+  assign burst_len_d = (CmpW'(beats_left_q) < CmpW'(to_4k)) ? CmpW'(beats_left_q) : CmpW'(to_4k);
+  assign burst_len   = burst_len_q;
   assign burst_beats = burst_len[4:0];
 
   assign credit    = CntW'(FifoDepth) - reserved_q;
-  assign can_issue = !error_q && ar_free &&
+  assign can_issue = !error_q && ar_free && !stale_q &&
                      (outstanding_q < OutW'(MaxBursts)) && (CmpW'(credit) >= burst_len);
 
   // R: always ready; a beat enters the FIFO while no error has been seen.
@@ -267,8 +270,10 @@ module eslam_axi_read_master #(
   end
 
   always_ff @(posedge clk_i) begin
-    addr_q     <= addr_d;
-    row_addr_q <= row_addr_d;
+    addr_q      <= addr_d;
+    row_addr_q  <= row_addr_d;
+    burst_len_q <= burst_len_d;
+    stale_q     <= ar_load || (state_q == StIdle && start_i);
     if (state_q == StIdle && start_i) begin
       stride_q <= stride_i;
       width_q  <= width_i;

@@ -101,8 +101,9 @@ module eslam_axi_write_master #(
   logic [3:0]      bq_len_q [MaxBursts];         // beats - 1 of each queued burst
 
   logic            start, drop, in_fire, push, flush;
-  logic [9:0]      to_4k;
-  logic [CmpW-1:0] max_len, burst_len;
+  logic [4:0]      to_4k, to_4k_d, to_4k_q;  // min(16, beats to the next 4 KiB boundary)
+  logic            stale_q;                 // addr_q changed: to_4k_q is not its yet
+  logic [CmpW-1:0] max_len;
   logic [4:0]      burst_beats;
   logic [QW:0]     outstanding;
   logic            aw_load, aw_free, w_load, w_burst_end, pop;
@@ -120,17 +121,16 @@ module eslam_axi_write_master #(
   // Next burst: the uncommitted words, at most 16, up to the 4 KiB boundary;
   // a short burst only when no more words can come.
   assign flush = (state_q == StDrain) || (accepted_q == capacity_q);
-  assign to_4k = 10'd512 - 10'(addr_q[11:3]);
-  always_comb begin
-    max_len = CmpW'(16);
-    if (CmpW'(to_4k) < max_len) max_len = CmpW'(to_4k);
-    burst_len = max_len;
-    if (CmpW'(uncommitted_q) < burst_len) burst_len = CmpW'(uncommitted_q);
-  end
-  assign burst_beats = burst_len[4:0];
+  // min(16, 512 - addr[11:3]) without the 9-bit subtraction: only the last
+  // 16 beats of a 4 KiB page (addr[11:7] all ones) come closer than 16. It is
+  // registered (issue 16): after an AW one cycle passes before the next.
+  assign to_4k_d   = (&addr_q[11:7]) ? 5'd16 - 5'(addr_q[6:3]) : 5'd16;
+  assign to_4k     = to_4k_q;
+  assign max_len   = CmpW'(to_4k);
+  assign burst_beats = (CmpW'(uncommitted_q) < max_len) ? 5'(uncommitted_q) : to_4k;
 
   assign outstanding = bq_wr_q - bq_b_q;
-  assign aw_load     = (state_q != StIdle) && !error_q && aw_free &&
+  assign aw_load     = (state_q != StIdle) && !error_q && aw_free && !stale_q &&
                        (outstanding != (QW+1)'(MaxBursts)) && (uncommitted_q != '0) &&
                        (CmpW'(uncommitted_q) >= max_len || flush);
 
@@ -245,7 +245,9 @@ module eslam_axi_write_master #(
   end
 
   always_ff @(posedge clk_i) begin
-    addr_q <= addr_d;
+    addr_q  <= addr_d;
+    to_4k_q <= to_4k_d;
+    stale_q <= aw_load || state_q == StIdle;
     if (start) begin
       end_q <= 33'(base_i) + 33'(size_i);
     end

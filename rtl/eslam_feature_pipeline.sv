@@ -16,8 +16,9 @@
 //             (a (W-8) x (H-8) image); a survivor is decided about 14 rows
 //             before its 31x31 window arrives, and waits in the FIFO, which is
 //             deep enough for the worst case (survivors have no survivor among
-//             their 8 neighbours: at most a quarter of 16 rows), so the FIFO
-//             can never stall the stream that empties it.
+//             their 8 neighbours, so at most one in a 2x2 block: a quarter of
+//             16 rows of MaxWidth, 5,120 at 1280), so the FIFO can never stall
+//             the stream that empties it (a_survivors_fit).
 //             frame_done_o rises when the frame has drained: every key has
 //             left the NMS ((W-10) x (H-10) Score Cache windows), every
 //             descriptor window has passed (W-8 per row of the rows 30 ..
@@ -27,9 +28,9 @@
 //             begins a frame with width_i x height_i (37..1280 x 37..1024).
 // Latency:    about 19 rows of the level plus ~20 cycles, from a pixel to the
 //             record of the feature 19 rows and columns above-left of it.
-//             frame_done_o, with no stall: high 14 cycles after the cycle of
+//             frame_done_o, with no stall: high 23 cycles after the cycle of
 //             the last pixel's handshake for H >= 39 (the last descriptor
-//             window; up to 17 while the last row's records leave), 12 for
+//             window; up to 31 while the last row's records leave), 18 for
 //             H = 37, 38 (the last NMS result).
 // Throughput: one pixel per cycle.
 // Stalls:     out_ready_i low holds the record pipeline; the merge then holds
@@ -37,7 +38,8 @@
 module eslam_feature_pipeline #(
   parameter int CoordW    = 11,
   parameter int MaxWidth  = 1280,
-  parameter int FifoDepth = 8192    // survivors waiting for their window
+  parameter int FifoDepth = 4 * MaxWidth,  // survivors waiting for their window
+  parameter int EmitDepth = 8              // records between the merge and the orientation bin
 ) (
   input  logic              clk_i,
   input  logic              rst_ni,
@@ -90,8 +92,8 @@ module eslam_feature_pipeline #(
     end
   end
 
-  // ------------------------------------ FAST, Harris, smoother: 6-stage lockstep
-  localparam int DetectLatency = 6;
+  // ------------------------------------ FAST, Harris, smoother: 12-stage lockstep
+  localparam int DetectLatency = 12;
   logic fast_in_ready, harris_in_ready, smooth_in_ready, pos_in_ready, detect_ready;
   logic fast_valid, harris_valid, smooth_valid, pos_valid, detect_valid, detect_take;
   logic fast_corner, fast_strong, harris_full;
@@ -177,17 +179,19 @@ module eslam_feature_pipeline #(
   localparam int SurvW = 2 * CoordW + 33;
   logic             keep_survivor, fifo_push_ready, fifo_pop_valid, fifo_pop_ready;
   logic [SurvW-1:0] fifo_pop_data;
-  logic [$clog2(FifoDepth):0] fifo_count;
+  logic [$clog2(FifoDepth+1):0] fifo_count;
 
   assign keep_survivor = nms_survive &&
                          (nms_x >= CoordW'(Border)) && (nms_x < width_i - CoordW'(Border)) &&
                          (nms_y >= CoordW'(Border)) && (nms_y < height_i - CoordW'(Border));
-  assign nms_ready     = !keep_survivor || fifo_push_ready;
+  // The FIFO is never full (a_survivors_fit): its ready, a register, holds
+  // the NMS without the keep test in the path of the key stream (issue 16).
+  assign nms_ready     = fifo_push_ready;
 
   eslam_sync_fifo #(.Width(SurvW), .Depth(FifoDepth)) u_survivors (
     .clk_i, .rst_ni, .clear_i(start_i),
     .push_valid_i(nms_valid && keep_survivor), .push_ready_o(fifo_push_ready),
-    .push_data_i({nms_strong, nms_score, nms_y, nms_x}),
+    .push_data_i({nms_strong, nms_score, nms_y - CoordW'(4), nms_x - CoordW'(4)}),
     .pop_valid_o(fifo_pop_valid), .pop_ready_i(fifo_pop_ready), .pop_data_o(fifo_pop_data),
     .count_o(fifo_count)
   );
@@ -222,7 +226,7 @@ module eslam_feature_pipeline #(
     .m10_o(m10), .m01_o(m01), .full_o(mom_full), .x_o(mom_x), .y_o(mom_y)
   );
 
-  eslam_brief_computing #(.Latency(3)) u_brief (
+  eslam_brief_computing #(.Latency(6)) u_brief (
     .clk_i, .rst_ni,
     .in_valid_i(w31_valid && w31_ready), .in_ready_o(brief_in_ready), .win_i(w31_win),
     .out_valid_o(brief_valid), .out_ready_i(desc_take), .raw_o(raw)
@@ -232,60 +236,69 @@ module eslam_feature_pipeline #(
 
   // ------------------------------------------ merge windows with survivors
   // The window centre in level coordinates, and the FIFO head.
-  logic [CoordW-1:0] cx, cy, hx, hy;
+  logic [CoordW-1:0] wx, wy, hx, hy;   // window and head, in window-stream coordinates (level - 4)
   logic              head_strong;
   logic [31:0]       head_score;
-  logic              match, head_after, emit, emit_ready;
+  logic              match, head_after, emit, fetching, rec_fifo_ready;
 
-  assign cx          = mom_x + CoordW'(4);
-  assign cy          = mom_y + CoordW'(4);
+  assign wx          = mom_x;
+  assign wy          = mom_y;
   assign hx          = fifo_pop_data[CoordW-1:0];
   assign hy          = fifo_pop_data[2*CoordW-1:CoordW];
   assign head_score  = fifo_pop_data[2*CoordW +: 32];
   assign head_strong = fifo_pop_data[2*CoordW + 32];
-  assign match       = fifo_pop_valid && (hx == cx) && (hy == cy);
-  assign head_after  = fifo_pop_valid && ((hy > cy) || ((hy == cy) && (hx > cx)));
+  assign match       = fifo_pop_valid && (hx == wx) && (hy == wy);
+  assign head_after  = fifo_pop_valid && ((hy > wy) || ((hy == wy) && (hx > wx)));
 
   // A window is dropped unless it is full and the survivor at its centre is
-  // the FIFO head; it waits while the FIFO is fetching its next word.
-  always_comb begin
-    desc_take      = 1'b0;
-    fifo_pop_ready = 1'b0;
-    emit           = 1'b0;
-    if (desc_valid) begin
-      if (!mom_full || head_after || (!fifo_pop_valid && fifo_count == '0)) begin
-        desc_take = 1'b1;
-      end else if (match) begin
-        emit           = 1'b1;
-        desc_take      = emit_ready;
-        fifo_pop_ready = emit_ready;
-      end else if (fifo_pop_valid) begin
-        // A head behind the windows cannot happen (a_head_not_behind); if it
-        // did, dropping it keeps the stream going instead of hanging.
-        fifo_pop_ready = 1'b1;
-      end
-    end
-  end
+  // the FIFO head, which then goes with it into the record FIFO. Every
+  // window waits while the survivor FIFO fetches its next word or the record
+  // FIFO is full: registers only, so that neither the head comparison nor
+  // the record path's ready reaches the window stream (issue 16). No two
+  // survivors are neighbours, so the next head is in place before the
+  // window that could match it.
+  assign fetching  = !fifo_pop_valid && fifo_count != '0;
+  assign desc_take = desc_valid && rec_fifo_ready && !fetching;
+  // A head behind the windows cannot happen (a_head_not_behind); if it did,
+  // popping it with the window keeps the stream going instead of hanging.
+  assign emit           = desc_take && mom_full && match;
+  assign fifo_pop_ready = desc_take && mom_full && fifo_pop_valid && !head_after;
 
   // ----------------------------- orientation bin and BRIEF Rotator, records
+  // The record FIFO decouples the merge from the record path (and the heap
+  // behind it): its ready is a register.
   localparam int SideW = 256 + 2 * CoordW + 33;
+  localparam int EmitW = 44 + SideW;
   logic bin_in_ready, side_in_ready, bin_valid, side_valid, bin_take;
+  logic em_valid, em_ready;
+  logic [EmitW-1:0] em_data;
   logic [4:0]       bin;
   logic [SideW-1:0] side;
+  logic [$clog2(EmitDepth+1):0] em_count;
+  logic             unused_em_count;
 
-  assign emit_ready = bin_in_ready && side_in_ready;
+  eslam_sync_fifo #(.Width(EmitW), .Depth(EmitDepth)) u_emitted (
+    .clk_i, .rst_ni, .clear_i(1'b0),
+    .push_valid_i(emit), .push_ready_o(rec_fifo_ready),
+    .push_data_i({m10, m01, raw, head_strong, head_score, hy + CoordW'(4), hx + CoordW'(4)}),
+    .pop_valid_o(em_valid), .pop_ready_i(em_ready), .pop_data_o(em_data),
+    .count_o(em_count)
+  );
+
+  assign unused_em_count = ^em_count;
+  assign em_ready        = em_valid && bin_in_ready && side_in_ready;
 
   eslam_orientation_bin u_bin (
     .clk_i, .rst_ni,
-    .in_valid_i(emit && emit_ready), .in_ready_o(bin_in_ready),
-    .m10_i(m10), .m01_i(m01),
+    .in_valid_i(em_ready), .in_ready_o(bin_in_ready),
+    .m10_i(em_data[EmitW-1 -: 22]), .m01_i(em_data[EmitW-23 -: 22]),
     .out_valid_o(bin_valid), .out_ready_i(bin_take), .bin_o(bin)
   );
 
-  eslam_pipe_delay #(.Width(SideW), .Stages(2)) u_bin_side (
+  eslam_pipe_delay #(.Width(SideW), .Stages(4)) u_bin_side (
     .clk_i, .rst_ni,
-    .in_valid_i(emit && emit_ready), .in_ready_o(side_in_ready),
-    .in_data_i({raw, head_strong, head_score, hy, hx}),
+    .in_valid_i(em_ready), .in_ready_o(side_in_ready),
+    .in_data_i(em_data[SideW-1:0]),
     .out_valid_o(side_valid), .out_ready_i(bin_take), .out_data_o(side)
   );
 
@@ -333,57 +346,68 @@ module eslam_feature_pipeline #(
   // For sub_h > 30 the last descriptor window comes later still (its path is
   // longer, and it is never ahead of the keys); for sub_h <= 30 there is none,
   // and only this count keeps frame_done_o low while keys are in flight.
-  logic [2*CoordW-1:0] windows_left_q, pixels_left_q, scores_left_q;
+  // Each count is a raster position (eslam_raster_counter: no multiplier
+  // for W x H, issue 16): a stream is done when its row reaches its height.
   logic [7:0]          in_flight_q;   // records between the merge and the output
   logic                started_q;
   logic [CoordW-1:0]   sub_rows_30;   // full rows of the smoothed window stream
   logic [CoordW-1:0]   nms_w, nms_h;  // Score Cache windows per row, rows
+  logic [CoordW-1:0]   pix_row, score_row, win_row;
+  logic                pixels_done, scores_done, windows_done, score_step;
+  logic [3*CoordW-1:0] unused_cols;
+  logic [2:0]          unused_ends;
   assign sub_rows_30 = sub_h - CoordW'(30);
   assign nms_w       = sub_w - CoordW'(2);
   assign nms_h       = sub_h - CoordW'(2);
 
+  eslam_raster_counter #(.CoordW(CoordW)) u_pixels_in (
+    .clk_i, .rst_ni, .start_i, .step_i(in_valid_i && in_ready_o), .width_i,
+    .x_o(unused_cols[0 +: CoordW]), .y_o(pix_row), .row_end_o(unused_ends[0])
+  );
+  eslam_raster_counter #(.CoordW(CoordW)) u_scores_out (
+    .clk_i, .rst_ni, .start_i, .step_i(score_step), .width_i(nms_w),
+    .x_o(unused_cols[CoordW +: CoordW]), .y_o(score_row), .row_end_o(unused_ends[1])
+  );
+  eslam_raster_counter #(.CoordW(CoordW)) u_windows_out (
+    .clk_i, .rst_ni, .start_i, .step_i(desc_valid && desc_take), .width_i(sub_w),
+    .x_o(unused_cols[2*CoordW +: CoordW]), .y_o(win_row), .row_end_o(unused_ends[2])
+  );
+
+  assign score_step   = nms_valid && nms_ready && !scores_done;
+  assign pixels_done  = pix_row == height_i;
+  assign scores_done  = score_row == nms_h;
+  assign windows_done = (sub_h <= CoordW'(30)) || (win_row == sub_rows_30);
+
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      windows_left_q <= '0;
-      pixels_left_q  <= '0;
-      scores_left_q  <= '0;
       in_flight_q    <= '0;
       started_q      <= 1'b0;
     end else if (start_i) begin
-      pixels_left_q  <= (2*CoordW)'(width_i) * (2*CoordW)'(height_i);
-      scores_left_q  <= (2*CoordW)'(nms_w) * (2*CoordW)'(nms_h);
-      windows_left_q <= (sub_h > CoordW'(30)) ? (2*CoordW)'(sub_w) * (2*CoordW)'(sub_rows_30)
-                                              : '0;
       in_flight_q    <= '0;
       started_q      <= 1'b1;
     end else begin
-      if (desc_valid && desc_take) begin
-        windows_left_q <= windows_left_q - (2*CoordW)'(1);
-      end
-      if (in_valid_i && in_ready_o) begin
-        pixels_left_q <= pixels_left_q - (2*CoordW)'(1);
-      end
-      if (nms_valid && nms_ready && scores_left_q != '0) begin
-        scores_left_q <= scores_left_q - (2*CoordW)'(1);
-      end
-      in_flight_q <= in_flight_q + 8'(emit && emit_ready) - 8'(out_valid_o && out_ready_i);
+      in_flight_q <= in_flight_q + 8'(emit) - 8'(out_valid_o && out_ready_i);
     end
   end
 
-  assign frame_done_o = started_q && (pixels_left_q == '0) && (scores_left_q == '0) &&
-                        (windows_left_q == '0) && (in_flight_q == '0);
+  assign frame_done_o = started_q && pixels_done && scores_done && windows_done &&
+                        (in_flight_q == '0);
 
   // Unused window-buffer outputs.
   logic unused_outputs;
-  assign unused_outputs = ^{w9_col, w9_full, w3_row_start, w3_col, w3_full, w31_x};
+  assign unused_outputs = ^{w9_col, w9_full, w3_row_start, w3_col, w3_full, w31_x, unused_cols,
+                            unused_ends};
 
 `ifndef SYNTHESIS
   // A survivor always finds its window: the head never falls behind the windows.
   a_head_not_behind: assert property (@(posedge clk_i) disable iff (!rst_ni)
       desc_valid && mom_full && fifo_pop_valid |-> match || head_after);
+  // The survivor FIFO is never full when a survivor comes (the bound above).
+  a_survivors_fit: assert property (@(posedge clk_i) disable iff (!rst_ni)
+      nms_valid && keep_survivor |-> fifo_push_ready);
   // No NMS result beyond the frame's count (frame_done_o would be early).
   a_scores_counted: assert property (@(posedge clk_i) disable iff (!rst_ni)
-      nms_valid && nms_ready && !start_i |-> scores_left_q != '0);
+      nms_valid && nms_ready && !start_i |-> !scores_done);
 `endif
 
 endmodule

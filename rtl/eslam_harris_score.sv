@@ -14,9 +14,13 @@
 //             first window of a row and clears the column history; full_o says
 //             the columns x-3..x+3 were all seen in this row (from the 7th
 //             window of a row on); otherwise score_o is not meaningful.
-// Latency:    6 cycles (gradients, products, column sums, box sums, products
-//             of the shifted sums, score; each registered).
-// Throughput: one window per cycle; 21 11x11 and 4 16x16 multipliers.
+// Latency:    12 cycles, each stage registered: gradients; products (the
+//             DSP's M register) and again (its P register, so that no add is
+//             packed behind a product in the same cycle); column sums (an
+//             eslam_sum_tree, 2 stages); box sums over the 7 held columns (2
+//             stages); a, b, c and a + b; their products (M, P); 41 (a + b)^2
+//             by shift-add and ab - c^2; the score.
+// Throughput: one window per cycle; 21 11x11 and 3 17x17/18x18 multipliers.
 // Stalls:     the pipeline holds while out_valid_o && !out_ready_i;
 //             in_ready_o = !out_valid_o || out_ready_i.
 module eslam_harris_score (
@@ -34,32 +38,41 @@ module eslam_harris_score (
   output logic               full_o
 );
 
-  localparam int Stages = 6;
+  localparam int Stages = 12;
 
   logic               advance;
   logic [Stages-1:0]  valid_q;
-  logic [4:0]         row_start_q;   // travels with the data; used at stage 4
+  logic [Stages-1:0]  row_start_q;   // travels with the data; used at the box sums
 
   // Stage 1: gradients of the 7 pixels of column x + 3, rows y-3..y+3.
   logic [76:0]        ix_d, ix_q, iy_d, iy_q;    // 7 x 11-bit signed, row r at [11*r +: 11]
-  // Stage 2: products.
-  logic [153:0]       xx_d, xx_q, yy_d, yy_q, xy_d, xy_q;  // 7 x 22-bit signed
-  // Stage 3: column sums.
-  logic signed [24:0] cxx_d, cxx_q, cyy_d, cyy_q, cxy_d, cxy_q;
-  // Stage 4: the last 7 column sums of the row and their box sums.
+  // Stages 2-3: products, twice registered.
+  logic [153:0]       xx_d, xx_q, xx2_q, yy_d, yy_q, yy2_q, xy_d, xy_q, xy2_q;  // 7 x 22-bit signed
+  // Stages 4-5: column sums.
+  logic signed [24:0] cxx, cyy, cxy;
+  // Stages 6-7: the last 7 column sums of the row and their box sums.
   logic [174:0]       hxx_q, hyy_q, hxy_q;     // 7 x 25-bit, newest at [24:0]
   logic [174:0]       hxx_d, hyy_d, hxy_d;
   logic [2:0]         count_d, count_q;        // columns seen in this row, saturating at 7
-  logic signed [27:0] sxx_d, sxx_q, syy_d, syy_q, sxy_d, sxy_q;
-  logic               full_s4_q;
-  // Stage 5: shifted sums and their products.
-  logic signed [33:0] ab_d, ab_q, cc_d, cc_q;
-  logic [37:0]        ktr2_d, ktr2_q;
-  logic               full_s5_q;
-  // Stage 6: the score.
+  logic signed [27:0] sxx, syy, sxy;
+  // Stage 8: a, b, c = the box sums >>> HARRIS_SHIFT, and a + b.
+  localparam int SumW = 28 - eslam_pkg::HARRIS_SHIFT;
+  logic signed [SumW-1:0] a_q, b_q, c_q;
+  logic signed [SumW:0]   tr_q;
+  // Stages 9-10: products, twice registered.
+  logic signed [33:0] ab_q, ab2_q, cc_q, cc2_q;
+  logic [37:0]        tr2_q, tr22_q;
+  // Stage 11: 41 (a + b)^2 (38 bits) and ab - c^2.
+  logic [37:0]        ktr2_q;
+  logic signed [38:0] det_q;
+  // Stage 12: the score.
   logic signed [31:0] score_d, score_q;
-  logic               full_q;
+  logic [6:0]         full_q;                  // full_q[i]: stage i + 6 (counted at the box sums)
   logic               unused_bits;
+
+  if (eslam_pkg::HARRIS_K_Q10 != 41) begin : gen_k_check
+    $error("eslam_harris_score: stage 11 multiplies by 41 = 32 + 8 + 1 (HARRIS_K_Q10)");
+  end
 
   assign advance    = !valid_q[Stages-1] || out_ready_i;
   assign in_ready_o = advance;
@@ -93,54 +106,43 @@ module eslam_harris_score (
     end
   end
 
+  // Stages 4-5: the column sums of the 7 products.
+  eslam_sum_tree #(.N(7), .InW(22), .OutW(25)) u_cxx (
+    .clk_i, .en_i(advance), .terms_i(xx2_q), .sum_o(cxx)
+  );
+  eslam_sum_tree #(.N(7), .InW(22), .OutW(25)) u_cyy (
+    .clk_i, .en_i(advance), .terms_i(yy2_q), .sum_o(cyy)
+  );
+  eslam_sum_tree #(.N(7), .InW(22), .OutW(25)) u_cxy (
+    .clk_i, .en_i(advance), .terms_i(xy2_q), .sum_o(cxy)
+  );
+
+  // Stages 6-7: shift the newest column in; the box sum is over the 7 held columns.
   always_comb begin
-    cxx_d = '0;
-    cyy_d = '0;
-    cxy_d = '0;
-    for (int r = 0; r < 7; r++) begin
-      cxx_d = cxx_d + 25'($signed(xx_q[22*r +: 22]));
-      cyy_d = cyy_d + 25'($signed(yy_q[22*r +: 22]));
-      cxy_d = cxy_d + 25'($signed(xy_q[22*r +: 22]));
-    end
+    hxx_d   = {hxx_q[149:0], cxx};
+    hyy_d   = {hyy_q[149:0], cyy};
+    hxy_d   = {hxy_q[149:0], cxy};
+    count_d = row_start_q[4] ? 3'd1 : (count_q == 3'd7 ? 3'd7 : count_q + 3'd1);
   end
 
-  // Stage 4: shift the newest column in; the box sum is over the 7 held columns.
-  always_comb begin
-    hxx_d   = {hxx_q[149:0], cxx_q};
-    hyy_d   = {hyy_q[149:0], cyy_q};
-    hxy_d   = {hxy_q[149:0], cxy_q};
-    count_d = row_start_q[2] ? 3'd1 : (count_q == 3'd7 ? 3'd7 : count_q + 3'd1);
-    sxx_d   = '0;
-    syy_d   = '0;
-    sxy_d   = '0;
-    for (int c = 0; c < 7; c++) begin
-      sxx_d = sxx_d + 28'($signed(hxx_d[25*c +: 25]));
-      syy_d = syy_d + 28'($signed(hyy_d[25*c +: 25]));
-      sxy_d = sxy_d + 28'($signed(hxy_d[25*c +: 25]));
-    end
-  end
+  eslam_sum_tree #(.N(7), .InW(25), .OutW(28)) u_sxx (
+    .clk_i, .en_i(advance), .terms_i(hxx_d), .sum_o(sxx)
+  );
+  eslam_sum_tree #(.N(7), .InW(25), .OutW(28)) u_syy (
+    .clk_i, .en_i(advance), .terms_i(hyy_d), .sum_o(syy)
+  );
+  eslam_sum_tree #(.N(7), .InW(25), .OutW(28)) u_sxy (
+    .clk_i, .en_i(advance), .terms_i(hxy_d), .sum_o(sxy)
+  );
 
-  // Stage 5: a, b, c and the three products.
-  always_comb begin
-    logic signed [27:0] a, b, c;
-    logic signed [33:0] tr;
-    logic [37:0]        tr2;
-    a      = sxx_q >>> eslam_pkg::HARRIS_SHIFT;
-    b      = syy_q >>> eslam_pkg::HARRIS_SHIFT;
-    c      = sxy_q >>> eslam_pkg::HARRIS_SHIFT;
-    ab_d   = 34'(a) * 34'(b);
-    cc_d   = 34'(c) * 34'(c);
-    tr     = 34'(a) + 34'(b);
-    tr2    = 38'(tr) * 38'(tr);
-    ktr2_d = 38'(tr2 * 38'(eslam_pkg::HARRIS_K_Q10));
-  end
-
-  // Stage 6: the score (fits 32 bits: docs/spec.md, 3).
+  // Stage 12: the score (fits 32 bits: docs/spec.md, 3).
   always_comb begin
     logic signed [38:0] s;
-    s           = 39'(ab_q) - 39'(cc_q) - 39'({1'b0, ktr2_q} >> 10);
+    s           = det_q - 39'({1'b0, ktr2_q} >> 10);
     score_d     = s[31:0];
-    unused_bits = ^{s[38:32], row_start_q[4], hxx_q[174:150], hyy_q[174:150], hxy_q[174:150]};
+    unused_bits = ^{s[38:32], row_start_q[Stages-1:5], hxx_q[174:150], hyy_q[174:150],
+                    hxy_q[174:150], sxx[eslam_pkg::HARRIS_SHIFT-1:0],
+                    syy[eslam_pkg::HARRIS_SHIFT-1:0], sxy[eslam_pkg::HARRIS_SHIFT-1:0]};
   end
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
@@ -149,7 +151,7 @@ module eslam_harris_score (
       count_q <= 3'd0;
     end else if (advance) begin
       valid_q <= {valid_q[Stages-2:0], in_valid_i};
-      if (valid_q[2]) begin
+      if (valid_q[4]) begin
         count_q <= count_d;
       end
     end
@@ -157,36 +159,43 @@ module eslam_harris_score (
 
   always_ff @(posedge clk_i) begin
     if (advance) begin
-      row_start_q <= {row_start_q[3:0], in_row_start_i};
+      row_start_q <= {row_start_q[Stages-2:0], in_row_start_i};
       ix_q        <= ix_d;
       iy_q        <= iy_d;
       xx_q        <= xx_d;
       yy_q        <= yy_d;
       xy_q        <= xy_d;
-      cxx_q       <= cxx_d;
-      cyy_q       <= cyy_d;
-      cxy_q       <= cxy_d;
-      if (valid_q[2]) begin
+      xx2_q       <= xx_q;
+      yy2_q       <= yy_q;
+      xy2_q       <= xy_q;
+      if (valid_q[4]) begin
         hxx_q <= hxx_d;
         hyy_q <= hyy_d;
         hxy_q <= hxy_d;
       end
-      sxx_q       <= sxx_d;
-      syy_q       <= syy_d;
-      sxy_q       <= sxy_d;
-      full_s4_q   <= count_d == 3'd7;
-      ab_q        <= ab_d;
-      cc_q        <= cc_d;
-      ktr2_q      <= ktr2_d;
-      full_s5_q   <= full_s4_q;
+      full_q      <= {full_q[5:0], count_d == 3'd7};
+      // Stage 8.
+      a_q         <= sxx[27 -: SumW];
+      b_q         <= syy[27 -: SumW];
+      c_q         <= sxy[27 -: SumW];
+      tr_q        <= (SumW+1)'(sxx[27 -: SumW]) + (SumW+1)'(syy[27 -: SumW]);
+      // Stages 9-10.
+      ab_q        <= 34'(a_q) * 34'(b_q);
+      cc_q        <= 34'(c_q) * 34'(c_q);
+      tr2_q       <= 38'(38'(tr_q) * 38'(tr_q));
+      ab2_q       <= ab_q;
+      cc2_q       <= cc_q;
+      tr22_q      <= tr2_q;
+      // Stage 11: 41 = 32 + 8 + 1.
+      ktr2_q      <= (tr22_q << 5) + (tr22_q << 3) + tr22_q;
+      det_q       <= 39'(ab2_q) - 39'(cc2_q);
       score_q     <= score_d;
-      full_q      <= full_s5_q;
     end
   end
 
   assign out_valid_o = valid_q[Stages-1];
   assign score_o     = score_q;
-  assign full_o      = full_q;
+  assign full_o      = full_q[6];
 
 `ifndef SYNTHESIS
   a_out_stable: assert property (@(posedge clk_i) disable iff (!rst_ni)

@@ -35,20 +35,27 @@
 //             frame are ever read.
 // Cost:       m = levels a record moves (at most log2(n_i)); "busy" = cycles
 //             from the handshake until in_ready_o is high again, counting
-//             the handshake cycle:
-//             drop (full, ranks after the root): 1 cycle, so back to back;
-//             insert while not full: 2 + m; replace the root: 2 + m.
-//             Measured, n_i = 1024, 6000 records at full rate: 4.1 cycles a
-//             record in random order, 9.5 ascending (every record replaces
-//             the root, worst case 12), 2.5 descending.
-//             Flush (heap idle at flush_i): the first record is on out_*
-//             5 + sum over s = count..2 of (3 + m_s) cycles after the flush_i
-//             cycle (heapsort steps), then one record per cycle.
-//             Measured, count = 1024: the first record 10,654 cycles after
-//             flush_i, done_o after 11,678 (about count * (3 + log2 count)).
+//             the handshake cycle. Each level of a sift takes 2 cycles: the
+//             block RAM read, then the comparison of its registered copy (the
+//             RAM's clock-to-out and a 73-bit compare do not fit one 10 ns
+//             cycle with room for routing: issue 16); a sift from the root
+//             compares the copies of positions 2 and 3 without a read.
+//             drop (full, ranks after the root): 2 cycles (the comparison
+//             with the root is registered); insert while not full: 2 + 2m;
+//             replace the root: 3 + 2m - 1.
+//             Measured, n_i = 1024, 6000 records at full rate: 7.6 cycles a
+//             record in random order, 17.1 ascending (every record replaces
+//             the root, worst case 22), 4.7 descending.
+//             Flush (heap idle at flush_i): heapsort steps of about 2 + 2m_s
+//             cycles (the read of the last position goes with the previous
+//             step's last write), then one record per cycle.
+//             Measured, count = 1024: the first record 16,481 cycles after
+//             flush_i, done_o after 17,505 (10,654 and 11,678 with one cycle
+//             a level; the whole frame about 6,800 cycles, 0.9 %, longer).
 //             Memory: 2 banks x ceil(MaxN / 2) words x 384 bits (MaxN 1024:
-//             393,216 bits, 2 x 512 x 384), plus 5 x 384-bit registers (root,
-//             record in flight, output, 2 read registers).
+//             393,216 bits, 2 x 512 x 384), plus 9 x 384-bit registers (root
+//             and its two children, record in flight, output, 2 read
+//             registers and their copies).
 // Latency:    see Cost; done_o follows the last output handshake by 1 cycle.
 // Stalls:     in_ready_o is high only while the heap is idle in a frame (not
 //             sifting, not flushing). The output is a 2-stage pipeline (block
@@ -81,8 +88,11 @@ module eslam_heap #(
   localparam int NW    = $clog2(MaxN + 1);     // bits of a position or count
   localparam int Depth = (MaxN + 1) / 2;       // words per bank
   localparam int AW    = $clog2(Depth);
-  localparam int KeyW  = 73;
-  localparam int RecW  = 8 * eslam_pkg::FEATURE_RECORD_BYTES;
+  // Inside, a record keeps only the bits its fields use (RecW of the 384):
+  // {descriptor, score, strong, orientation (5), level (2), y (11), x (11)};
+  // the zero bits are put back on the way out (a_record_fits).
+  localparam int RecW  = 256 + 32 + 1 + 5 + 2 + 11 + 11;   // 318
+  localparam int KeyW  = 1 + 32 + 2 + 11 + 11;             // 57
 
   if (MaxN < 4) begin : gen_param_check
     $error("eslam_heap: MaxN must be at least 4");
@@ -91,8 +101,12 @@ module eslam_heap #(
   typedef enum logic [3:0] {
     StIdle,      // after reset: waits for start_i
     StFill,      // frame open, heap idle: accepts a record
-    StUp,        // sift up: the parent of pos_q was read
-    StDn,        // sift down: the children of pos_q were read
+    StUpWait,    // sift up: the parent of pos_q is being read
+    StUp,        // ... and is in rd0_r / rd1_r
+    StDnWait,    // sift down: the children of pos_q are being read (or, for a
+                 // record that came to a full heap, it is being compared
+                 // with the root)
+    StDn,        // ... and are in rd0_r / rd1_r
     StPlace,     // write rec_q to pos_q
     StSortRead,  // heapsort step: read the last position
     StSortSwap,  // last position <- root, sift the last record down
@@ -114,50 +128,99 @@ module eslam_heap #(
   logic            rd_last_d, rd_last_q;     // ... and it is the last one
   logic            out_valid_d, out_valid_q;
   logic            out_last_d, out_last_q;
+  logic            tentative_d, tentative_q; // StDnWait: the record may still be dropped
+  logic            replace_d, replace_q;     // ... it ranks before the root
+  logic            kids_d, kids_q;           // StDnWait: the hole has children
 
-  eslam_pkg::feature_rec_t rd0_q, rd1_q;     // registered read data of banks 0 (even), 1 (odd)
-  eslam_pkg::feature_rec_t root_q;           // copy of position 1
-  eslam_pkg::feature_rec_t rec_d, rec_q;     // the record being sifted
+  logic [RecW-1:0]         rd0_q, rd1_q;     // registered read data of banks 0 (even), 1 (odd)
+  logic [RecW-1:0]         rd0_r, rd1_r;     // ... one cycle later: what the sift compares
+  logic [RecW-1:0]         root_q;           // copy of position 1
+  logic [RecW-1:0]         kid2_q, kid3_q;   // copies of positions 2 and 3: a sift
+                                             // from the root needs no read
+  logic [RecW-1:0]         in_packed;
+  logic [RecW-1:0]         rec_d, rec_q;     // the record being sifted
   eslam_pkg::feature_rec_t out_q;
   logic                    rec_load, out_load;
 
-  // Memory requests of the state machine: one position, or both children of
-  // a node (the second only if it exists).
-  logic            rd_one_en, rd_pair_en, rd_pair_both;
-  logic [NW-1:0]   rd_one_pos, rd_pair_k;
+  // Memory requests of the state machine: {bank 0 enable, bank 1 enable,
+  // bank 0 word, bank 1 word} for one position (one_req) or both children of
+  // a node (pair_req, the second only if it exists).
+  localparam int ReqW = 2 + 2 * AW;
+  logic [ReqW-1:0] rd_req;
   logic            wr_en;
   logic [NW-1:0]   wr_pos;
-  eslam_pkg::feature_rec_t wr_data;
+  logic [RecW-1:0]         wr_data;
   logic            rd0_en, rd1_en;
   logic [AW-1:0]   rd0_addr, rd1_addr, wr_addr;
 
   // Rank keys: a ranks before b iff key(a) > key(b).
   logic [KeyW-1:0] key_in, key_root, key_rec, key_rd0, key_rd1;
-  assign key_in   = {in_rec_i.flags[0], ~in_rec_i.score[31], in_rec_i.score[30:0],
-                     ~in_rec_i.level, ~in_rec_i.y, ~in_rec_i.x};
-  assign key_root = {root_q.flags[0], ~root_q.score[31], root_q.score[30:0],
-                     ~root_q.level, ~root_q.y, ~root_q.x};
-  assign key_rec  = {rec_q.flags[0], ~rec_q.score[31], rec_q.score[30:0],
-                     ~rec_q.level, ~rec_q.y, ~rec_q.x};
-  assign key_rd0  = {rd0_q.flags[0], ~rd0_q.score[31], rd0_q.score[30:0],
-                     ~rd0_q.level, ~rd0_q.y, ~rd0_q.x};
-  assign key_rd1  = {rd1_q.flags[0], ~rd1_q.score[31], rd1_q.score[30:0],
-                     ~rd1_q.level, ~rd1_q.y, ~rd1_q.x};
+  // Packed on the way in, rebuilt on the way out (Yosys 0.23 takes no
+  // struct-typed function arguments).
+  eslam_pkg::feature_rec_t out_d;
+  logic [RecW-1:0]         out_sel;
+
+  assign in_packed = {in_rec_i.descriptor, in_rec_i.score, in_rec_i.flags[0], in_rec_i.orientation[4:0],
+                      in_rec_i.level[1:0], in_rec_i.y[10:0], in_rec_i.x[10:0]};
+
+  always_comb begin
+    out_sel           = rd_bank_q ? rd1_q : rd0_q;
+    out_d             = '0;
+    out_d.descriptor  = out_sel[RecW-1 -: 256];
+    out_d.score       = out_sel[61:30];
+    out_d.flags       = {7'd0, out_sel[29]};
+    out_d.orientation = {3'd0, out_sel[28:24]};
+    out_d.level       = {6'd0, out_sel[23:22]};
+    out_d.y           = {5'd0, out_sel[21:11]};
+    out_d.x           = {5'd0, out_sel[10:0]};
+  end
+
+  // {strong, score offset to unsigned, ~level, ~y, ~x}.
+  function automatic logic [KeyW-1:0] key(input logic [RecW-1:0] p);
+    key = {p[29], ~p[61], p[60:30], ~p[23:0]};
+  endfunction
+
+  assign key_in    = key(in_packed);
+  assign key_root  = key(root_q);
+  assign key_rec   = key(rec_q);
+  assign key_rd0   = key(rd0_r);
+  assign key_rd1   = key(rd1_r);
+
+  function automatic logic gt(input logic [KeyW-1:0] a, input logic [KeyW-1:0] b);
+    gt = a > b;
+  endfunction
+
+  // Position p is word p/2 - 1 of bank 0 (p even) or word (p - 1) / 2 of
+  // bank 1 (p odd); the children of k are word k - 1 of bank 0 and word k of
+  // bank 1.
+  function automatic logic [ReqW-1:0] one_req(input logic [NW-1:0] p);
+    logic [NW-1:0] half;
+    half    = p >> 1;
+    one_req = p[0] ? {1'b0, 1'b1, AW'(0), AW'(half)} : {1'b1, 1'b0, AW'(half - NW'(1)), AW'(0)};
+  endfunction
+
+  function automatic logic [ReqW-1:0] pair_req(input logic [NW-1:0] k, input logic both);
+    pair_req = {1'b1, both, AW'(k - NW'(1)), AW'(k)};
+  endfunction
 
   logic collecting;  // a frame's records may still come
-  assign collecting = !sorting_q && (state_q == StFill || state_q == StUp ||
-                                     state_q == StDn || state_q == StPlace);
+  assign collecting = !sorting_q && (state_q == StFill || state_q == StUpWait || state_q == StUp ||
+                                     state_q == StDnWait || state_q == StDn || state_q == StPlace);
 
   assign in_ready_o = state_q == StFill && !flush_q;
 
+  // A sift step compares registered copies of the read data (rd0_r, rd1_r:
+  // the block RAM's output is slow) and picks its next read among requests
+  // computed from registers only, so the compare result drives only
+  // selects: a step takes 2 cycles (read, compare).
   always_comb begin
     state_e                  done_state;   // where a finished sift returns
-    logic [NW-1:0]           parent, child;
+    logic [NW-1:0]           parent, child0, child1;
     logic                    up_go, dn_go;  // the hole moves to up_pos / dn_pos
     logic [NW-1:0]           up_pos, dn_pos, dn_size;
-    logic                    pick1, c3_ok;
-    eslam_pkg::feature_rec_t worse;
-    logic [KeyW-1:0]         key_worse, key_par;
+    logic                    pick1, c3_ok, gt01, rec_gt0, rec_gt1, par_gt0, par_gt1;
+    logic                    kids0, kids1, both0, both1;
+    logic [ReqW-1:0]         req_kids0, req_kids1, req_grand;
 
     state_d     = state_q;
     sorting_d   = sorting_q;
@@ -173,14 +236,13 @@ module eslam_heap #(
     rd_last_d   = rd_last_q;
     out_valid_d = out_valid_q;
     out_last_d  = out_last_q;
+    tentative_d = 1'b0;
+    replace_d   = replace_q;
+    kids_d      = 1'b1;
     rec_load    = 1'b0;
-    rec_d       = in_rec_i;
+    rec_d       = in_packed;
     out_load    = 1'b0;
-    rd_one_en   = 1'b0;
-    rd_one_pos  = pos_q;
-    rd_pair_en  = 1'b0;
-    rd_pair_k   = pos_q;
-    rd_pair_both = 1'b0;
+    rd_req      = '0;
     wr_en       = 1'b0;
     wr_pos      = pos_q;
     wr_data     = rec_q;
@@ -192,12 +254,24 @@ module eslam_heap #(
 
     done_state = sorting_q ? StSortRead : StFill;
     parent     = pos_q >> 1;
-    key_par    = parent[0] ? key_rd1 : key_rd0;
+    // Sift down: the three comparisons side by side.
     c3_ok      = {pos_q, 1'b1} <= {1'b0, size_q};
-    pick1      = c3_ok && (key_rd0 > key_rd1);   // child 2k+1 is the worse one
-    worse      = pick1 ? rd1_q : rd0_q;
-    key_worse  = pick1 ? key_rd1 : key_rd0;
-    child      = {pos_q[NW-2:0], pick1};
+    gt01       = gt(key_rd0, key_rd1);
+    rec_gt0    = gt(key_rec, key_rd0);
+    rec_gt1    = gt(key_rec, key_rd1);
+    pick1      = c3_ok && gt01;                    // child 2k+1 is the worse one
+    child0     = {pos_q[NW-2:0], 1'b0};
+    child1     = {pos_q[NW-2:0], 1'b1};
+    kids0      = {child0, 1'b0} <= {1'b0, size_q};  // the next level, from either child
+    kids1      = {child1, 1'b0} <= {1'b0, size_q};
+    both0      = {child0, 1'b1} <= {1'b0, size_q};
+    both1      = {child1, 1'b1} <= {1'b0, size_q};
+    req_kids0  = pair_req(child0, both0);
+    req_kids1  = pair_req(child1, both1);
+    // Sift up: the parent against the record, for either bank.
+    par_gt0    = gt(key_rd0, key_rec);
+    par_gt1    = gt(key_rd1, key_rec);
+    req_grand  = one_req(parent >> 1);
 
     if (collecting && flush_i) begin
       flush_d = 1'b1;
@@ -220,34 +294,68 @@ module eslam_heap #(
             size_d  = size_q + NW'(1);
             up_go   = 1'b1;
             up_pos  = size_q + NW'(1);
-          end else if (size_q != '0 && key_in > key_root) begin
-            // Replace the root, then sift down.
-            dn_go  = 1'b1;
-            dn_pos = NW'(1);
+            if (size_q != '0) begin
+              rd_req = one_req((size_q + NW'(1)) >> 1);
+            end
+          end else begin
+            // Full: the root's children are read whether or not the record
+            // ranks before the root (a read of a dropped record is
+            // harmless), so the comparison drives no address.
+            // The comparison with the root is registered too: StDnWait
+            // drops the record or sifts it down from the root (whose
+            // children are in kid2_q, kid3_q).
+            replace_d   = size_q != '0 && gt(key_in, key_root);
+            tentative_d = 1'b1;
+            kids_d      = size_q >= NW'(2);
+            pos_d       = NW'(1);
+            state_d     = StDnWait;
           end
-          // Otherwise it ranks after every kept record: dropped.
         end
+      end
+
+      StUpWait: begin
+        state_d = StUp;
       end
 
       StUp: begin
         wr_en = 1'b1;
-        if (key_par > key_rec) begin
-          // The parent ranks before the new record: it moves down.
-          wr_data = parent[0] ? rd1_q : rd0_q;
-          up_go   = 1'b1;
-          up_pos  = parent;
+        if (parent[0] ? par_gt1 : par_gt0) begin
+          // The parent ranks before the new record: it moves down, the hole
+          // moves up (to the root: place; else read the next parent).
+          wr_data = parent[0] ? rd1_r : rd0_r;
+          pos_d   = parent;
+          if (parent == NW'(1)) begin
+            state_d = StPlace;
+          end else begin
+            rd_req  = req_grand;
+            state_d = StUpWait;
+          end
         end else begin
           state_d = done_state;
         end
       end
 
+      StDnWait: begin
+        if (tentative_q && !replace_q) begin
+          state_d = StFill;         // ranks after every kept record: dropped
+        end else begin
+          state_d = kids_q ? StDn : StPlace;
+        end
+      end
+
       StDn: begin
         wr_en = 1'b1;
-        if (key_rec > key_worse) begin
-          // The worse child ranks after the record: it moves up.
-          wr_data = worse;
-          dn_go   = 1'b1;
-          dn_pos  = child;
+        if (pick1 ? rec_gt1 : rec_gt0) begin
+          // The worse child ranks after the record: it moves up, the hole
+          // moves down (to a leaf: place; else read its children).
+          wr_data = pick1 ? rd1_r : rd0_r;
+          pos_d   = pick1 ? child1 : child0;
+          if (pick1 ? kids1 : kids0) begin
+            rd_req  = pick1 ? req_kids1 : req_kids0;
+            state_d = StDnWait;
+          end else begin
+            state_d = StPlace;
+          end
         end else begin
           state_d = done_state;
         end
@@ -256,6 +364,12 @@ module eslam_heap #(
       StPlace: begin
         wr_en   = 1'b1;
         state_d = done_state;
+        // Sorting: the next step's read of the last position goes with this
+        // write unless it is the word written (then StSortRead reads it).
+        if (sorting_q && size_q > NW'(1) && pos_q != size_q) begin
+          rd_req  = one_req(size_q);
+          state_d = StSortSwap;
+        end
       end
 
       StSortRead: begin
@@ -266,9 +380,8 @@ module eslam_heap #(
           rd_valid_d = 1'b0;
           state_d    = count_q == '0 ? StDone : StOut;
         end else begin
-          rd_one_en  = 1'b1;
-          rd_one_pos = size_q;
-          state_d    = StSortSwap;
+          rd_req  = one_req(size_q);
+          state_d = StSortSwap;
         end
       end
 
@@ -293,8 +406,7 @@ module eslam_heap #(
           out_load    = rd_valid_q;
           rd_valid_d  = !rd_done_q;
           if (!rd_done_q) begin
-            rd_one_en  = 1'b1;
-            rd_one_pos = rd_pos_q;
+            rd_req     = one_req(rd_pos_q);
             rd_bank_d  = rd_pos_q[0];
             rd_last_d  = rd_pos_q == count_q;
             rd_done_d  = rd_pos_q == count_q;
@@ -314,29 +426,18 @@ module eslam_heap #(
       end
     endcase
 
-    // One step of a sift: the hole moves to up_pos (read its parent, or place
-    // at the root) or to dn_pos (read its children in a heap of dn_size, or
-    // place at a leaf).
+    // The first step of a sift (from StFill or StSortSwap, which issue its
+    // read): the hole at up_pos (wait for its parent, or place at the root)
+    // or at dn_pos = 1 (wait for its children in a heap of dn_size, or place
+    // at a leaf).
     if (up_go) begin
-      pos_d = up_pos;
-      if (up_pos == NW'(1)) begin
-        state_d = StPlace;
-      end else begin
-        rd_one_en  = 1'b1;
-        rd_one_pos = up_pos >> 1;
-        state_d    = StUp;
-      end
+      pos_d   = up_pos;
+      state_d = (up_pos == NW'(1)) ? StPlace : StUpWait;
     end
     if (dn_go) begin
-      pos_d = dn_pos;
-      if ({dn_pos, 1'b0} <= {1'b0, dn_size}) begin
-        rd_pair_en   = 1'b1;
-        rd_pair_k    = dn_pos;
-        rd_pair_both = {dn_pos, 1'b1} <= {1'b0, dn_size};
-        state_d      = StDn;
-      end else begin
-        state_d = StPlace;
-      end
+      // From the root (StSortSwap): its children are the copies, no wait.
+      pos_d   = dn_pos;
+      state_d = ({dn_pos, 1'b0} <= {1'b0, dn_size}) ? StDn : StPlace;
     end
 
     if (start_i) begin
@@ -368,6 +469,9 @@ module eslam_heap #(
       rd_last_q   <= 1'b0;
       out_valid_q <= 1'b0;
       out_last_q  <= 1'b0;
+      tentative_q <= 1'b0;
+      replace_q   <= 1'b0;
+      kids_q      <= 1'b0;
     end else begin
       state_q     <= state_d;
       sorting_q   <= sorting_d;
@@ -383,20 +487,16 @@ module eslam_heap #(
       rd_last_q   <= rd_last_d;
       out_valid_q <= out_valid_d;
       out_last_q  <= out_last_d;
+      tentative_q <= tentative_d;
+      replace_q   <= replace_d;
+      kids_q      <= kids_d;
     end
   end
 
-  // Bank addresses: position p is word p/2 - 1 of bank 0 (p even) or word
-  // (p - 1) / 2 of bank 1 (p odd); the children of k are word k - 1 of bank 0
-  // and word k of bank 1.
+  // Bank requests and the write address.
   always_comb begin
-    logic [NW-1:0] half;
-    half     = rd_one_pos >> 1;
-    rd0_en   = rd_pair_en || (rd_one_en && !rd_one_pos[0]);
-    rd1_en   = (rd_pair_en && rd_pair_both) || (rd_one_en && rd_one_pos[0]);
-    rd0_addr = rd_pair_en ? AW'(rd_pair_k - NW'(1)) : AW'(half - NW'(1));
-    rd1_addr = rd_pair_en ? AW'(rd_pair_k) : AW'(half);
-    wr_addr  = wr_pos[0] ? AW'(wr_pos >> 1) : AW'((wr_pos >> 1) - NW'(1));
+    {rd0_en, rd1_en, rd0_addr, rd1_addr} = rd_req;
+    wr_addr = wr_pos[0] ? AW'(wr_pos >> 1) : AW'((wr_pos >> 1) - NW'(1));
   end
 
   // Block RAMs: one registered read and one write port each. Datapath only:
@@ -420,7 +520,21 @@ module eslam_heap #(
       rec_q <= rec_d;
     end
     if (out_load) begin
-      out_q <= rd_bank_q ? rd1_q : rd0_q;
+      out_q <= out_d;
+    end
+    if (wr_en && wr_pos == NW'(2)) begin
+      kid2_q <= wr_data;
+    end
+    if (wr_en && wr_pos == NW'(3)) begin
+      kid3_q <= wr_data;
+    end
+    // What the next StDn compares: the root's children from their copies.
+    if (state_q == StSortSwap || (state_q == StDnWait && pos_q == NW'(1))) begin
+      rd0_r <= kid2_q;
+      rd1_r <= kid3_q;
+    end else begin
+      rd0_r <= rd0_q;
+      rd1_r <= rd1_q;
     end
   end
 
@@ -433,17 +547,25 @@ module eslam_heap #(
 `ifndef SYNTHESIS
   a_out_stable: assert property (@(posedge clk_i) disable iff (!rst_ni)
       out_valid_o && !out_ready_i && !start_i |=> out_valid_o && $stable({out_rec_o, out_last_o}));
+  // Every record fits the bits the heap keeps (docs/spec.md, the record).
+  a_record_fits: assert property (@(posedge clk_i) disable iff (!rst_ni)
+      in_valid_i && in_ready_o |-> in_rec_i.x[15:11] == '0 && in_rec_i.y[15:11] == '0 &&
+      in_rec_i.level[7:2] == '0 && in_rec_i.orientation[7:5] == '0 &&
+      in_rec_i.flags[7:1] == '0 && in_rec_i.reserved0 == '0 && in_rec_i.reserved1 == '0);
   a_kept_bound: assert property (@(posedge clk_i) disable iff (!rst_ni)
       count_q <= n_q && size_q <= count_q && n_q <= NW'(MaxN));
   a_no_read_of_written_word: assert property (@(posedge clk_i) disable iff (!rst_ni)
       !(wr_en && (wr_pos[0] ? rd1_en && rd1_addr == wr_addr : rd0_en && rd0_addr == wr_addr)));
   a_write_in_heap: assert property (@(posedge clk_i) disable iff (!rst_ni)
       wr_en |-> wr_pos != '0 && wr_pos <= NW'(MaxN));
+  // Every position read is one of this frame's (the heap only shrinks
+  // below count_q while sorting).
   a_read_in_heap: assert property (@(posedge clk_i) disable iff (!rst_ni)
-      rd_one_en |-> rd_one_pos != '0 && rd_one_pos <= count_q);
-  a_children_in_heap: assert property (@(posedge clk_i) disable iff (!rst_ni)
-      rd_pair_en |-> {rd_pair_k, 1'b0} <= {1'b0, size_d} &&
-                     (!rd_pair_both || {rd_pair_k, 1'b1} <= {1'b0, size_d}));
+      (!rd0_en || (NW+1)'({rd0_addr, 1'b0}) + (NW+1)'(2) <= (NW+1)'(count_q)) &&
+      (!rd1_en || (NW+1)'({rd1_addr, 1'b1}) <= (NW+1)'(count_q)));
+  // A sift compares the data of the read two cycles before.
+  a_sift_read: assert property (@(posedge clk_i) disable iff (!rst_ni)
+      (state_q == StUpWait || state_q == StDnWait) |-> !rd0_en && !rd1_en);
 `endif
 
 endmodule

@@ -3,11 +3,10 @@
 // processed, by nearest-neighbour downsampling with scale 1.2 (docs/spec.md, 1).
 //
 // Job:        of every run of 6 source columns (rows) the one at offset 5 is
-//             dropped, and the output stops after next_width_o columns and
-//             next_height_o rows, with next = (5 n + 3) / 6 (n / 1.2 rounded
-//             half up). Output pixel (i, j) is source pixel (i + i/5, j + j/5).
-//             The extent is eslam_pkg::next_level_extent (generated with the
-//             spec; exact for every n of the size range, tested).
+//             dropped, and the output stops after next_width_i columns and
+//             next_height_i rows, next = (5 n + 3) / 6 (n / 1.2 rounded half
+//             up; eslam_level_sizes computes it once a frame). Output pixel
+//             (i, j) is source pixel (i + i/5, j + j/5).
 // Latency:    1 cycle (registered output).
 // Throughput: one source pixel per cycle; 25 of 36 produce an output.
 // Stalls:     in_ready_o = !out_valid_o || out_ready_i; a dropped pixel is
@@ -21,9 +20,8 @@ module eslam_image_resizer #(
 
   input  logic              start_i,
   input  logic [CoordW-1:0] width_i,       // source level
-  input  logic [CoordW-1:0] height_i,
-  output logic [CoordW-1:0] next_width_o,  // the level made
-  output logic [CoordW-1:0] next_height_o,
+  input  logic [CoordW-1:0] next_width_i,  // the level made
+  input  logic [CoordW-1:0] next_height_i,
 
   input  logic              in_valid_i,
   output logic              in_ready_o,
@@ -42,13 +40,10 @@ module eslam_image_resizer #(
   logic              keep;
   logic              load;
 
-  assign next_width_o  = CoordW'(eslam_pkg::next_level_extent(11'(width_i)));
-  assign next_height_o = CoordW'(eslam_pkg::next_level_extent(11'(height_i)));
-
   assign in_ready_o = !valid_q || out_ready_i;
   assign load       = in_valid_i && in_ready_o;
   assign keep       = (xm_q != 3'd5) && (ym_q != 3'd5) &&
-                      (ox_q < next_width_o) && (oy_q < next_height_o);
+                      (ox_q < next_width_i) && (oy_q < next_height_i);
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin

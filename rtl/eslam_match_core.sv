@@ -38,13 +38,14 @@
 //             else (a.best, a.index, min(a.second, b.best)).
 // Latency:    a query accepted in cycle t issues its words in cycles
 //             t+1 .. t+W (W = max(1, ceil(M / Lanes))); the record is on
-//             out_* in cycle t+W+5 (read, 2 popcount, lane merge, word merge).
+//             out_* in cycle t+W+7 (read, XOR, 2 popcount, 2 lane merge,
+//             word merge).
 // Throughput: one word per cycle: W cycles per query, back to back (the next
 //             query is taken while the last word of the current one issues).
 //             Measured (tests/rtl/test_match_core.cpp), 1024 queries x
-//             1024 map descriptors, no stalls: Lanes 8: 131,078 cycles from
+//             1024 map descriptors, no stalls: Lanes 8: 131,079 cycles from
 //             the first query to the last record (128.0 a query); Lanes 16:
-//             65,542 cycles (64.0 a query).
+//             65,543 cycles (64.0 a query).
 // Stalls:     the whole pipeline holds while out_valid_o && !out_ready_i
 //             (the block RAM reads have an enable); q_ready_o = not loading,
 //             no load_i, not stalled, and no query issuing or its last word
@@ -137,13 +138,15 @@ module eslam_match_core #(
   logic            adv;                    // the pipeline moves
   logic            issue, issue_last, q_take, map_take;
 
-  // Pipeline stage valids and flags: R (read data), P1, P2 (popcount),
-  // C (lanes merged). Flags: {first, last} word of a query.
-  logic            r_valid_q, p1_valid_q, p2_valid_q, c_valid_q;
-  logic [1:0]      r_fl_q, p1_fl_q, p2_fl_q, c_fl_q;
-  logic [AW-1:0]   r_word_q, p1_word_q, p2_word_q;
-  logic [Lanes-1:0] r_mask_q, p1_mask_q;
-  logic [TileW-1:0] r_tile_q, p1_tile_q, p2_tile_q, c_tile_q;
+  // Pipeline stage valids and flags: R (read data), X (XOR), P1, P2 (popcount),
+  // M (lanes half merged), C (lanes merged). Flags: {first, last} word of a
+  // query.
+  logic            r_valid_q, x_valid_q, p1_valid_q, p2_valid_q, m_valid_q, c_valid_q;
+  logic [1:0]      r_fl_q, x_fl_q, p1_fl_q, p2_fl_q, m_fl_q, c_fl_q;
+  logic [AW-1:0]   r_word_q, x_word_q, p1_word_q, p2_word_q;
+  logic [Lanes-1:0] r_mask_q, x_mask_q, p1_mask_q;
+  logic [TileW-1:0] r_tile_q, x_tile_q, p1_tile_q, p2_tile_q, m_tile_q;
+  logic [Lanes*256-1:0] x_q;               // lane l's descriptor XOR the query (stage X)
   logic [255:0]    r_query_q;
   logic            out_valid_q;
 
@@ -154,8 +157,8 @@ module eslam_match_core #(
   assign q_take      = q_valid_i && q_ready_o;
   assign map_ready_o = (state_q == StLoad) && (wr_cnt_q != count_q);
   assign map_take    = map_valid_i && map_ready_o;
-  assign idle_o      = (state_q == StMatch) && !busy_q && !r_valid_q && !p1_valid_q &&
-                       !p2_valid_q && !c_valid_q && !out_valid_q;
+  assign idle_o      = (state_q == StMatch) && !busy_q && !r_valid_q && !x_valid_q && !p1_valid_q &&
+                       !p2_valid_q && !m_valid_q && !c_valid_q && !out_valid_q;
 
   always_comb begin
     state_d     = state_q;
@@ -253,7 +256,7 @@ module eslam_match_core #(
   always_comb begin
     for (int l = 0; l < Lanes; l++) begin
       for (int c = 0; c < 8; c++) begin
-        p1_cnt_d[48*l + 6*c +: 6] = popcount32(rd_data[256*l + 32*c +: 32] ^ r_query_q[32*c +: 32]);
+        p1_cnt_d[48*l + 6*c +: 6] = popcount32(x_q[256*l + 32*c +: 32]);
       end
     end
   end
@@ -276,10 +279,18 @@ module eslam_match_core #(
       r_mask_q  <= mask_d;
       r_tile_q  <= tile_q;
       p1_cnt_q  <= p1_cnt_d;
-      p1_fl_q   <= r_fl_q;
-      p1_word_q <= r_word_q;
-      p1_mask_q <= r_mask_q;
-      p1_tile_q <= r_tile_q;
+      // Stage X: the XOR registered, off the block RAM's slow clock-to-out.
+      for (int l = 0; l < Lanes; l++) begin
+        x_q[256*l +: 256] <= rd_data[256*l +: 256] ^ r_query_q;
+      end
+      x_fl_q    <= r_fl_q;
+      x_word_q  <= r_word_q;
+      x_mask_q  <= r_mask_q;
+      x_tile_q  <= r_tile_q;
+      p1_fl_q   <= x_fl_q;
+      p1_word_q <= x_word_q;
+      p1_mask_q <= x_mask_q;
+      p1_tile_q <= x_tile_q;
       p2_dist_q <= p2_dist_d;
       p2_fl_q   <= p1_fl_q;
       p2_word_q <= p1_word_q;
@@ -288,56 +299,75 @@ module eslam_match_core #(
   end
 
   // --------------------------------------------------------------------
-  // Comparator: merge the lanes of a word (tree), then the word into the
-  // running result of the query.
+  // Comparator: merge the lanes of a word (tree: its first Split levels in
+  // stage M, the rest in stage C), then the word into the running result of
+  // the query.
+  localparam int Split = (LW + 1) / 2;
+  localparam int Mid   = Lanes >> Split;    // nodes left after stage M
   logic [Lanes*ResW-1:0] node;              // node n at [ResW*n +: ResW]
+  logic [Mid*ResW-1:0]   m_node_d, m_node_q;
+  logic [Mid*ResW-1:0]   c_node;
   logic [ResW-1:0]       c_res_q;
 
   always_comb begin
     for (int l = 0; l < Lanes; l++) begin
       node[ResW*l +: ResW] = {p2_dist_q[DW*l +: DW], NONE, 32'({p2_word_q, LW'(l)})};
     end
-    for (int step = 1; step < Lanes; step = step * 2) begin
+    for (int step = 1; step < (1 << Split); step = step * 2) begin
       for (int n = 0; n + step < Lanes; n = n + 2 * step) begin
         node[ResW*n +: ResW] = merge(node[ResW*n +: ResW], node[ResW*(n + step) +: ResW]);
       end
     end
-  end
-
-  always_ff @(posedge clk_i) begin
-    if (adv) begin
-      c_res_q  <= node[ResW-1:0];
-      c_fl_q   <= p2_fl_q;
-      c_tile_q <= p2_tile_q;
+    for (int n = 0; n < Mid; n++) begin
+      m_node_d[ResW*n +: ResW] = node[ResW*(n << Split) +: ResW];
     end
   end
 
-  // Result Cache: the running result and the output register.
-  logic [ResW-1:0] acc_q, acc_d, start_res, word_res;
-  logic [DW-1:0]   prev_best, prev_second, acc_best, acc_second;
-  eslam_pkg::match_rec_t c_prev, out_q;
-  logic [31:0]     c_base;
-  logic            c_merge;
+  always_comb begin
+    c_node = m_node_q;
+    for (int step = 1; step < Mid; step = step * 2) begin
+      for (int n = 0; n + step < Mid; n = n + 2 * step) begin
+        c_node[ResW*n +: ResW] = merge(c_node[ResW*n +: ResW], c_node[ResW*(n + step) +: ResW]);
+      end
+    end
+  end
 
-  assign c_base  = c_tile_q[TileW-1 -: 32];
-  assign c_merge = c_tile_q[64];
-  assign c_prev  = c_tile_q[63:0];
-  assign prev_best   = (c_prev.best_distance > 16'd256) ? NONE : c_prev.best_distance[DW-1:0];
-  assign prev_second = (c_prev.second_distance > 16'd256) ? NONE : c_prev.second_distance[DW-1:0];
-  assign start_res   = c_merge ? {prev_best, prev_second, c_prev.best_index}
-                               : {NONE, NONE, 32'hFFFF_FFFF};
-  assign word_res    = {c_res_q[ResW-1:32], c_base + 32'(c_res_q[IW-1:0])};
-  assign acc_d       = merge(c_fl_q[1] ? start_res : acc_q, word_res);
-  assign acc_best    = acc_d[ResW-1 -: DW];
-  assign acc_second  = acc_d[32 +: DW];
+  // Result Cache: the running result and the output register. The start of
+  // a query's result (from the earlier tiles' record) and the tile's base
+  // index are registered beside the lane merge, so that the word merge
+  // starts from registers.
+  logic [ResW-1:0] acc_q, acc_d, start_res_d, start_res_q, word_res;
+  logic [DW-1:0]   prev_best, prev_second;
+  eslam_pkg::match_rec_t m_prev;
+  logic [31:0]     c_base_q;
+  logic [ResW-1:0] out_q;                   // {best, second, index}, NONE = none
+
+  assign m_prev      = m_tile_q[63:0];
+  assign prev_best   = (m_prev.best_distance > 16'd256) ? NONE : m_prev.best_distance[DW-1:0];
+  assign prev_second = (m_prev.second_distance > 16'd256) ? NONE : m_prev.second_distance[DW-1:0];
+  assign start_res_d = m_tile_q[64] ? {prev_best, prev_second, m_prev.best_index}
+                                    : {NONE, NONE, 32'hFFFF_FFFF};
+
+  always_ff @(posedge clk_i) begin
+    if (adv) begin
+      m_node_q    <= m_node_d;
+      m_fl_q      <= p2_fl_q;
+      m_tile_q    <= p2_tile_q;
+      c_res_q     <= c_node[ResW-1:0];
+      c_fl_q      <= m_fl_q;
+      c_base_q    <= m_tile_q[TileW-1 -: 32];
+      start_res_q <= start_res_d;
+    end
+  end
+
+  assign word_res = {c_res_q[ResW-1:32], c_base_q + 32'(c_res_q[IW-1:0])};
+  assign acc_d    = merge(c_fl_q[1] ? start_res_q : acc_q, word_res);
 
   always_ff @(posedge clk_i) begin
     if (adv && c_valid_q) begin
       acc_q <= acc_d;
       if (c_fl_q[0]) begin
-        out_q.best_index      <= acc_d[31:0];
-        out_q.best_distance   <= (acc_best == NONE) ? 16'hFFFF : 16'(acc_best);
-        out_q.second_distance <= (acc_second == NONE) ? 16'hFFFF : 16'(acc_second);
+        out_q <= acc_d;
       end
     end
   end
@@ -345,21 +375,33 @@ module eslam_match_core #(
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       r_valid_q   <= 1'b0;
+      x_valid_q   <= 1'b0;
       p1_valid_q  <= 1'b0;
       p2_valid_q  <= 1'b0;
+      m_valid_q   <= 1'b0;
       c_valid_q   <= 1'b0;
       out_valid_q <= 1'b0;
     end else if (adv) begin
       r_valid_q   <= busy_q;
-      p1_valid_q  <= r_valid_q;
+      x_valid_q   <= r_valid_q;
+      p1_valid_q  <= x_valid_q;
       p2_valid_q  <= p1_valid_q;
-      c_valid_q   <= p2_valid_q;
+      m_valid_q   <= p2_valid_q;
+      c_valid_q   <= m_valid_q;
       out_valid_q <= c_valid_q && c_fl_q[0];
     end
   end
 
   assign out_valid_o = out_valid_q;
-  assign out_rec_o   = out_q;
+  always_comb begin
+    logic [DW-1:0] best, second;
+    best                      = out_q[ResW-1 -: DW];
+    second                    = out_q[32 +: DW];
+    out_rec_o                 = '0;
+    out_rec_o.best_index      = out_q[31:0];
+    out_rec_o.best_distance   = (best == NONE) ? 16'hFFFF : 16'(best);
+    out_rec_o.second_distance = (second == NONE) ? 16'hFFFF : 16'(second);
+  end
 
   logic unused_idx;
   assign unused_idx = ^c_res_q[31:IW];

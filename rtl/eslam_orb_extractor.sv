@@ -68,7 +68,7 @@ module eslam_orb_extractor (
   localparam int NW     = $clog2(eslam_pkg::MAX_FEATURES + 1);
 
   typedef enum logic [3:0] {
-    StIdle, StSize1, StSize2, StSize3, StCheck, StLevelStart, StLevelRun,
+    StIdle, StSize, StCheck, StLevelStart, StLevelRun,
     StFlush, StResults, StAbort, StDone
   } state_e;
 
@@ -78,8 +78,10 @@ module eslam_orb_extractor (
   logic [31:0] img_base_q, img_stride_q, scr_base_q, scr_size_q, res_base_q, res_size_q;
   logic [11:0] n_q;
   logic [7:0]  t_hi_q, t_lo_q;
-  logic [4*CoordW-1:0] w_q, h_q;  // level l at [CoordW*l +: CoordW]
+  logic [4*CoordW-1:0] w_q, h_q;  // level l at [CoordW*l +: CoordW] (eslam_level_sizes)
   logic [127:0] off_q;            // scratch offset of level l (l >= 1) at [32*l +: 32]
+  logic [127:0] bytes_q;          // scratch bytes of level l (l >= 1) at [32*l +: 32]
+  logic         sizes_done;
   logic [1:0]   level_next;
   logic [31:0] need_now;
   logic [1:0]  level_q;
@@ -104,7 +106,7 @@ module eslam_orb_extractor (
 
   logic rs_start, rs_in_valid, rs_in_ready, rs_out_valid, rs_out_ready;
   logic [7:0] rs_data;
-  logic [CoordW-1:0] rs_next_w, rs_next_h;
+  logic [CoordW-1:0] rs_next_w, rs_next_h;   // the level the resizer makes
 
   logic pk_start, pk_valid, pk_ready, pk_last;
   logic [63:0] pk_data;
@@ -135,24 +137,38 @@ module eslam_orb_extractor (
   // After an AXI error (StAbort) the pixels still in the read master are
   // dropped, so it drains and goes idle whatever the stalled datapath holds
   // (the next start clears the datapath).
-  logic drop_pixels;
+  // The pipeline takes its pixels through a small FIFO whose ready is a
+  // register, so that the pipeline's ready chain ends there and does not
+  // reach the read master (issue 16); start clears it (after an abort).
+  logic drop_pixels, sk_ready, sk_push;
+  logic [7:0] fp_in_data;
+  logic [2:0] sk_count;
+  logic       unused_sk_count;
   assign drop_pixels = state_q == StAbort;
-  assign fp_in_valid = rd_valid && !drop_pixels && (!resize || rs_in_ready);
-  assign rs_in_valid = rd_valid && !drop_pixels && resize && fp_in_ready;
-  assign rd_ready    = drop_pixels || (fp_in_ready && (!resize || rs_in_ready));
+  assign sk_push     = rd_valid && !drop_pixels && (!resize || rs_in_ready);
+  assign rs_in_valid = rd_valid && !drop_pixels && resize && sk_ready;
+  assign rd_ready    = drop_pixels || (sk_ready && (!resize || rs_in_ready));
+
+  eslam_sync_fifo #(.Width(8), .Depth(2)) u_pixels (
+    .clk_i, .rst_ni, .clear_i(fp_start),
+    .push_valid_i(sk_push), .push_ready_o(sk_ready), .push_data_i(rd_data),
+    .pop_valid_o(fp_in_valid), .pop_ready_i(fp_in_ready), .pop_data_o(fp_in_data),
+    .count_o(sk_count)
+  );
+  assign unused_sk_count = ^sk_count;
 
   eslam_feature_pipeline #(.CoordW(CoordW)) u_pipeline (
     .clk_i, .rst_ni, .start_i(fp_start),
     .width_i(w_q[CoordW*level_q +: CoordW]), .height_i(h_q[CoordW*level_q +: CoordW]), .level_i(level_q),
     .thresh_hi_i(t_hi_q), .thresh_lo_i(t_lo_q),
-    .in_valid_i(fp_in_valid), .in_ready_o(fp_in_ready), .in_data_i(rd_data),
+    .in_valid_i(fp_in_valid), .in_ready_o(fp_in_ready), .in_data_i(fp_in_data),
     .out_valid_o(fp_out_valid), .out_ready_i(fp_out_ready), .out_rec_o(fp_rec),
     .frame_done_o(fp_done)
   );
 
   eslam_image_resizer #(.CoordW(CoordW)) u_resizer (
-    .clk_i, .rst_ni, .start_i(rs_start), .width_i(w_q[CoordW*level_q +: CoordW]), .height_i(h_q[CoordW*level_q +: CoordW]),
-    .next_width_o(rs_next_w), .next_height_o(rs_next_h),
+    .clk_i, .rst_ni, .start_i(rs_start), .width_i(w_q[CoordW*level_q +: CoordW]),
+    .next_width_i(rs_next_w), .next_height_i(rs_next_h),
     .in_valid_i(rs_in_valid), .in_ready_o(rs_in_ready), .in_data_i(rd_data),
     .out_valid_o(rs_out_valid), .out_ready_i(rs_out_ready), .out_data_o(rs_data)
   );
@@ -245,7 +261,7 @@ module eslam_orb_extractor (
       wr_size = res_size_q;
     end else begin
       wr_base = scr_base_q + off_q[32*level_next +: 32];
-      wr_size = 32'(stride8(w_q[CoordW*level_next +: CoordW])) * 32'(h_q[CoordW*level_next +: CoordW]);
+      wr_size = bytes_q[32*level_next +: 32];
     end
   end
 
@@ -263,10 +279,8 @@ module eslam_orb_extractor (
     hp_start = 1'b0;
     hp_flush = 1'b0;
     unique case (state_q)
-      StIdle:  if (start_i) state_d = StSize1;
-      StSize1: state_d = StSize2;
-      StSize2: state_d = StSize3;
-      StSize3: state_d = StCheck;
+      StIdle:  if (start_i) state_d = StSize;
+      StSize:  if (sizes_done) state_d = StCheck;
       StCheck: begin
         if (err_q != 9'd0 || need_now > scr_size_q) begin
           state_d = StDone;
@@ -425,7 +439,7 @@ module eslam_orb_extractor (
     end
   end
 
-  // The setup, and the level sizes and scratch offsets, one step a cycle.
+  // The setup, latched at the start (the level sizes: u_sizes below).
   always_ff @(posedge clk_i) begin
     unique case (state_q)
       StIdle: begin
@@ -439,33 +453,24 @@ module eslam_orb_extractor (
           n_q          <= max_features_i;
           t_hi_q       <= thresh_hi_i;
           t_lo_q       <= thresh_lo_i;
-          w_q[CoordW*0 +: CoordW]       <= CoordW'(image_width_i);
-          h_q[CoordW*0 +: CoordW]       <= CoordW'(image_height_i);
         end
-      end
-      StSize1: begin
-        w_q[CoordW*1 +: CoordW] <= eslam_pkg::next_level_extent(w_q[CoordW*0 +: CoordW]);
-        h_q[CoordW*1 +: CoordW] <= eslam_pkg::next_level_extent(h_q[CoordW*0 +: CoordW]);
-        off_q[32*0 +: 32] <= 32'd0;
-        off_q[32*1 +: 32] <= 32'd0;
-      end
-      StSize2: begin
-        w_q[CoordW*2 +: CoordW] <= eslam_pkg::next_level_extent(w_q[CoordW*1 +: CoordW]);
-        h_q[CoordW*2 +: CoordW] <= eslam_pkg::next_level_extent(h_q[CoordW*1 +: CoordW]);
-        off_q[32*2 +: 32] <= 32'(stride8(w_q[CoordW*1 +: CoordW])) * 32'(h_q[CoordW*1 +: CoordW]);
-      end
-      StSize3: begin
-        w_q[CoordW*3 +: CoordW] <= eslam_pkg::next_level_extent(w_q[CoordW*2 +: CoordW]);
-        h_q[CoordW*3 +: CoordW] <= eslam_pkg::next_level_extent(h_q[CoordW*2 +: CoordW]);
-        off_q[32*3 +: 32] <= off_q[32*2 +: 32] + 32'(stride8(w_q[CoordW*2 +: CoordW])) * 32'(h_q[CoordW*2 +: CoordW]);
       end
       default: begin
       end
     endcase
   end
 
-  // Scratch bytes the levels 1..3 need.
-  assign need_now = off_q[32*3 +: 32] + 32'(stride8(w_q[CoordW*3 +: CoordW])) * 32'(h_q[CoordW*3 +: CoordW]);
+  // The level extents, their scratch offsets and sizes, and the bytes the
+  // levels 1..3 need, computed in the StSize cycles.
+  assign rs_next_w = w_q[CoordW*level_next +: CoordW];
+  assign rs_next_h = h_q[CoordW*level_next +: CoordW];
+
+  eslam_level_sizes #(.CoordW(CoordW)) u_sizes (
+    .clk_i, .rst_ni, .start_i(state_q == StIdle && start_i),
+    .width_i(CoordW'(image_width_i)), .height_i(CoordW'(image_height_i)),
+    .done_o(sizes_done), .width_o(w_q), .height_o(h_q), .bytes_o(bytes_q), .offset_o(off_q),
+    .need_o(need_now)
+  );
 
   eslam_run_cycles u_cycles (
     .clk_i, .rst_ni, .start_i(state_q == StIdle && start_i),

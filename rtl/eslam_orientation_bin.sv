@@ -5,7 +5,9 @@
 // Job:        (0, 0) -> 0. Otherwise fold (m10, m01) into quadrant q and a
 //             first-quadrant vector (a, b), a > 0, b >= 0; r = number of i in
 //             0..7 with b * 4096 >= a * ORIENT_TAN_Q12[i]; bin = (8q + r) mod 32.
-// Latency:    2 cycles (fold registered, then the 8 comparisons registered).
+// Latency:    4 cycles: the fold; the 8 products a * ORIENT_TAN_Q12[i] (a
+//             DSP each, its P register); the 8 comparisons; the count and the
+//             bin. Each registered.
 // Throughput: one moment pair per cycle.
 // Stalls:     the pipeline holds while out_valid_o && !out_ready_i;
 //             in_ready_o = !out_valid_o || out_ready_i.
@@ -24,14 +26,17 @@ module eslam_orientation_bin (
 );
 
   logic        advance;
-  logic        s1_valid_q, s2_valid_q;
-  logic [1:0]  q_d, q_q;
+  logic [3:0]  valid_q;
+  logic [1:0]  q_d, q_q, q2_q, q3_q;
   logic [20:0] a_d, a_q, b_d, b_q;
-  logic        zero_d, zero_q;
+  logic [37:0] lhs_q;                 // b * 4096 at stage 2
+  logic [8*38-1:0] rhs_q;             // threshold i at [38*i +: 38]
+  logic [7:0]  pass_d, pass_q;        // b * 4096 >= a * tan_i
+  logic        zero_d, zero_q, zero2_q, zero3_q;
   logic [4:0]  bin_d, bin_q;
   logic        unused_sign;  // the negations' top bits: magnitudes fit 21 bits
 
-  assign advance    = !s2_valid_q || out_ready_i;
+  assign advance    = !valid_q[3] || out_ready_i;
   assign in_ready_o = advance;
 
   // Stage 1: quadrant fold. Magnitudes are below 2^21, so 21 bits hold them.
@@ -54,40 +59,54 @@ module eslam_orientation_bin (
     end
   end
 
-  // Stage 2: r = count of thresholds passed; the bin.
+  // Stage 3: the thresholds passed.
   always_comb begin
-    logic [37:0] lhs, rhs;
-    logic [3:0]  r;
-    lhs = {5'd0, b_q, 12'd0};
-    r   = 4'd0;
     for (int i = 0; i < 8; i++) begin
-      rhs = 38'(a_q) * 38'(eslam_pkg::ORIENT_TAN_Q12[17*i +: 17]);
-      r   = r + {3'd0, lhs >= rhs};
+      pass_d[i] = lhs_q >= rhs_q[38*i +: 38];
     end
-    bin_d = zero_q ? 5'd0 : 5'({q_q, 3'd0} + {1'b0, r});
+  end
+
+  // Stage 4: r = count of thresholds passed; the bin.
+  always_comb begin
+    logic [3:0] r;
+    r = 4'd0;
+    for (int i = 0; i < 8; i++) begin
+      r = r + {3'd0, pass_q[i]};
+    end
+    bin_d = zero3_q ? 5'd0 : 5'({q3_q, 3'd0} + {1'b0, r});
   end
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      s1_valid_q <= 1'b0;
-      s2_valid_q <= 1'b0;
+      valid_q <= '0;
     end else if (advance) begin
-      s1_valid_q <= in_valid_i;
-      s2_valid_q <= s1_valid_q;
+      valid_q <= {valid_q[2:0], in_valid_i};
     end
   end
 
   always_ff @(posedge clk_i) begin
     if (advance) begin
-      q_q    <= q_d;
-      a_q    <= a_d;
-      b_q    <= b_d;
-      zero_q <= zero_d;
-      bin_q  <= bin_d;
+      q_q     <= q_d;
+      a_q     <= a_d;
+      b_q     <= b_d;
+      zero_q  <= zero_d;
+      // Stage 2.
+      lhs_q   <= {5'd0, b_q, 12'd0};
+      for (int i = 0; i < 8; i++) begin
+        rhs_q[38*i +: 38] <= 38'(a_q) * 38'(eslam_pkg::ORIENT_TAN_Q12[17*i +: 17]);
+      end
+      q2_q    <= q_q;
+      zero2_q <= zero_q;
+      // Stage 3.
+      pass_q  <= pass_d;
+      q3_q    <= q2_q;
+      zero3_q <= zero2_q;
+      // Stage 4.
+      bin_q   <= bin_d;
     end
   end
 
-  assign out_valid_o = s2_valid_q;
+  assign out_valid_o = valid_q[3];
   assign bin_o       = bin_q;
 
 `ifndef SYNTHESIS

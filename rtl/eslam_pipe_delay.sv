@@ -26,7 +26,7 @@ module eslam_pipe_delay #(
 
   logic                    advance;
   logic [Stages-1:0]       valid_q;
-  logic [Width*Stages-1:0] data_q;    // stage k at [Width*k +: Width]
+  logic [Width-1:0]        last_q;    // the last stage
 
   assign advance    = !valid_q[Stages-1] || out_ready_i;
   assign in_ready_o = advance;
@@ -42,16 +42,30 @@ module eslam_pipe_delay #(
     end
   end
 
-  always_ff @(posedge clk_i) begin
-    if (advance) begin
-      data_q[0 +: Width] <= in_data_i;
-      for (int k = 1; k < Stages; k++) begin
-        data_q[Width*k +: Width] <= data_q[Width*(k-1) +: Width];
+  // The last stage is a register of its own, so that an assertion on
+  // out_data_o samples Width bits, not the chain (Verilator 5.006 emits a
+  // copy loop with an undeclared index for a sampled signal of 48 or more
+  // words: verilator/verilator#4824).
+  if (Stages > 1) begin : gen_chain
+    logic [Width*(Stages-1)-1:0] chain_q;   // stage k at [Width*k +: Width]
+    always_ff @(posedge clk_i) begin
+      if (advance) begin
+        chain_q[0 +: Width] <= in_data_i;
+        for (int k = 1; k < Stages - 1; k++) begin
+          chain_q[Width*k +: Width] <= chain_q[Width*(k-1) +: Width];
+        end
+        last_q <= chain_q[Width*(Stages-2) +: Width];
+      end
+    end
+  end else begin : gen_single
+    always_ff @(posedge clk_i) begin
+      if (advance) begin
+        last_q <= in_data_i;
       end
     end
   end
 
   assign out_valid_o = valid_q[Stages-1];
-  assign out_data_o  = data_q[Width*(Stages-1) +: Width];
+  assign out_data_o  = last_q;
 
 endmodule

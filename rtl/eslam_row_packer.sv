@@ -49,14 +49,18 @@ module eslam_row_packer #(
   assign take       = in_valid_i && in_ready_o;
 
   // The word with this byte in its lane and zeros above it.
+  // (Lane by lane with constant selects: an index computed from x made a
+  // shifter with a 32-bit add in front, 5.1 ns in the timing estimate.)
   always_comb begin
-    word_d = {8'd0, acc_q};
     for (int lane = 0; lane < 8; lane++) begin
-      if (3'(lane) > x[2:0]) begin
+      if (3'(lane) == x[2:0]) begin
+        word_d[8*lane +: 8] = in_data_i;
+      end else if (lane < 7 && 3'(lane) < x[2:0]) begin
+        word_d[8*lane +: 8] = acc_q[8*(lane % 7) +: 8];
+      end else begin
         word_d[8*lane +: 8] = 8'd0;
       end
     end
-    word_d[8*x[2:0] +: 8] = in_data_i;
   end
 
   always_ff @(posedge clk_i or negedge rst_ni) begin

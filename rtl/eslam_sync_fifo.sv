@@ -1,14 +1,19 @@
-// eslam_sync_fifo: a first-word-fall-through FIFO in block RAM.
+// eslam_sync_fifo: a first-word-fall-through FIFO in block RAM, its head in
+// a flip-flop register (not the RAM's slow clock-to-out: issue 16).
 //
-// Job:        stores up to Depth + 1 words (Depth in the memory, one in the
-//             output register, which is the memory's registered read port).
-// Latency:    a word pushed at cycle t can be popped at t + 2.
+// Job:        stores up to Depth + 2 words: Depth in the memory, one in the
+//             memory's registered read port (stage A), one in the head
+//             register (stage B, pop_data_o). A moves to B when B is empty
+//             or popped; the memory is read into A when A is empty or moves.
+// Latency:    a word pushed at cycle t can be popped at t + 3.
 // Throughput: one push and one pop per cycle.
-// Stalls:     push_ready_o = the memory is not full; pop_valid_o holds, with
-//             its data, until pop_ready_i.
+// Stalls:     push_ready_o = the memory is not full (a register compare);
+//             pop_valid_o holds, with its data, until pop_ready_i. count_o
+//             counts the words behind the head (memory and stage A), so
+//             pop_valid_o || count_o != 0 is "not empty".
 module eslam_sync_fifo #(
   parameter int Width = 8,
-  parameter int Depth = 16   // a power of two
+  parameter int Depth = 16   // at least 2 (a power of two or not: the pointers wrap at Depth)
 ) (
   input  logic                     clk_i,
   input  logic                     rst_ni,
@@ -19,57 +24,85 @@ module eslam_sync_fifo #(
   output logic                     pop_valid_o,
   input  logic                     pop_ready_i,
   output logic [Width-1:0]         pop_data_o,
-  output logic [$clog2(Depth):0]   count_o      // words in the memory (not the output)
+  output logic [$clog2(Depth+1):0] count_o      // words behind the head (memory and stage A)
 );
 
   localparam int AddrW = $clog2(Depth);
 
-  if ((1 << AddrW) != Depth) begin : gen_depth_check
-    $error("eslam_sync_fifo: Depth must be a power of two");
+  if (Depth < 2) begin : gen_depth_check
+    $error("eslam_sync_fifo: Depth must be at least 2");
   end
 
-  logic [AddrW-1:0] wr_q, rd_q;
-  logic [AddrW:0]   count_q;
-  logic             out_valid_q;
-  logic             push, fetch;
+  function automatic logic [AddrW-1:0] next(input logic [AddrW-1:0] p);
+    next = (32'(p) == Depth - 1) ? '0 : p + AddrW'(1);
+  endfunction
 
+  logic [AddrW-1:0] wr_q, rd_q;
+  logic [AddrW:0]   count_q;          // words in the memory
+  logic [AddrW:0]   count_inc, count_dec;
+  logic             a_valid_q, b_valid_q;
+  logic [Width-1:0] a_data, b_q;
+  logic             push, fetch, a_to_b;
+
+  assign count_inc    = count_q + (AddrW+1)'(1);
+  assign count_dec    = count_q - (AddrW+1)'(1);
   assign push_ready_o = count_q != (AddrW+1)'(Depth);
   assign push         = push_valid_i && push_ready_o;
-  assign fetch        = (count_q != '0) && (!out_valid_q || pop_ready_i);
+  assign a_to_b       = a_valid_q && (!b_valid_q || pop_ready_i);
+  assign fetch        = (count_q != '0) && (!a_valid_q || a_to_b);
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      wr_q        <= '0;
-      rd_q        <= '0;
-      count_q     <= '0;
-      out_valid_q <= 1'b0;
+      wr_q      <= '0;
+      rd_q      <= '0;
+      count_q   <= '0;
+      a_valid_q <= 1'b0;
+      b_valid_q <= 1'b0;
     end else if (clear_i) begin
-      wr_q        <= '0;
-      rd_q        <= '0;
-      count_q     <= '0;
-      out_valid_q <= 1'b0;
+      wr_q      <= '0;
+      rd_q      <= '0;
+      count_q   <= '0;
+      a_valid_q <= 1'b0;
+      b_valid_q <= 1'b0;
     end else begin
       if (push) begin
-        wr_q <= wr_q + AddrW'(1);
+        wr_q <= next(wr_q);
       end
       if (fetch) begin
-        rd_q <= rd_q + AddrW'(1);
+        rd_q <= next(rd_q);
       end
-      count_q <= count_q + (AddrW+1)'(push) - (AddrW+1)'(fetch);
+      // Both neighbours from the register, picked late by push and fetch.
+      unique case ({push, fetch})
+        2'b10:   count_q <= count_inc;
+        2'b01:   count_q <= count_dec;
+        default: count_q <= count_q;
+      endcase
       if (fetch) begin
-        out_valid_q <= 1'b1;
+        a_valid_q <= 1'b1;
+      end else if (a_to_b) begin
+        a_valid_q <= 1'b0;
+      end
+      if (a_to_b) begin
+        b_valid_q <= 1'b1;
       end else if (pop_ready_i) begin
-        out_valid_q <= 1'b0;
+        b_valid_q <= 1'b0;
       end
+    end
+  end
+
+  always_ff @(posedge clk_i) begin
+    if (a_to_b) begin
+      b_q <= a_data;
     end
   end
 
   eslam_ram_1r1w #(.Width(Width), .Depth(Depth)) u_mem (
     .clk_i, .we_i(push), .waddr_i(wr_q), .wdata_i(push_data_i),
-    .re_i(fetch), .raddr_i(rd_q), .rdata_o(pop_data_o)
+    .re_i(fetch), .raddr_i(rd_q), .rdata_o(a_data)
   );
 
-  assign pop_valid_o = out_valid_q;
-  assign count_o     = count_q;
+  assign pop_valid_o = b_valid_q;
+  assign pop_data_o  = b_q;
+  assign count_o     = ($clog2(Depth+1)+1)'(count_q) + ($clog2(Depth+1)+1)'(a_valid_q);
 
 endmodule

@@ -14,6 +14,7 @@ rtl/eslam_pkg.sv
 rtl/eslam_ram_1r1w.sv
 rtl/eslam_sync_fifo.sv
 rtl/eslam_pipe_delay.sv
+rtl/eslam_sum_tree.sv
 rtl/eslam_raster_counter.sv
 rtl/eslam_run_cycles.sv
 
@@ -29,6 +30,7 @@ rtl/eslam_axi_grant.sv
 rtl/eslam_axi_arbiter.sv
 
 # ORB Extractor: image resizer, feature pipeline stages (paper Fig. 4), heap.
+rtl/eslam_level_sizes.sv
 rtl/eslam_image_resizer.sv
 rtl/eslam_row_packer.sv
 rtl/eslam_window_buffer.sv

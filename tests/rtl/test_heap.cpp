@@ -382,23 +382,24 @@ TEST_F(HeapRtl, CostAtFullSize) {
     uint64_t got, measured;
   };
   const Bound bounds[] = {
-      {"random order: fill", r.fill_cycles, 24558},      // 4.09 cycles a record
-      {"ascending order: fill", a.fill_cycles, 56793},   // 9.47 a record
-      {"descending order: fill", d.fill_cycles, 15229},  // 2.54 a record
-      {"first 1024: fill", f.fill_cycles, 3198},         // 3.12 a record
-      {"random order: flush to the first record", r.sort_cycles, 10654},
-      {"random order: flush to done_o", r.flush_cycles, 11678},
-      {"ascending order: flush to done_o", a.flush_cycles, 11546},
-      {"descending order: flush to done_o", d.flush_cycles, 11279},
-      {"first 1024: flush to done_o", f.flush_cycles, 11627},
+      {"random order: fill", r.fill_cycles, 45355},      // 7.56 cycles a record
+      {"ascending order: fill", a.fill_cycles, 102609},  // 17.10 a record
+      {"descending order: fill", d.fill_cycles, 28408},  // 4.73 a record
+      {"first 1024: fill", f.fill_cycles, 5364},         // 5.24 a record
+      {"random order: flush to the first record", r.sort_cycles, 16481},
+      {"random order: flush to done_o", r.flush_cycles, 17505},
+      {"ascending order: flush to done_o", a.flush_cycles, 17370},
+      {"descending order: flush to done_o", d.flush_cycles, 17438},
+      {"first 1024: flush to done_o", f.flush_cycles, 17470},
   };
   for (const auto& b : bounds)
     EXPECT_LE(b.got, b.measured * 6 / 5) << b.what << ": measured " << b.measured << " cycles";
-  // A waiting record sees in_ready_o low for at most 1 + log2(1024) = 11
-  // cycles: the header's 2 + m busy cycles of a sift over all m = 10 levels,
-  // less the handshake cycle. Measured 11 in random and in ascending order.
-  EXPECT_LE(r.max_ready_low, 11);
-  EXPECT_LE(a.max_ready_low, 11);
+  // A waiting record sees in_ready_o low for at most 1 + 2 log2(1024) = 21
+  // cycles: the header's 2 + 2m busy cycles of a sift over all m = 10 levels
+  // (a read and a compare cycle each), less the handshake cycle. Measured 21
+  // in random and in ascending order.
+  EXPECT_LE(r.max_ready_low, 21);
+  EXPECT_LE(a.max_ready_low, 21);
 }
 
 }  // namespace

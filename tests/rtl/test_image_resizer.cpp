@@ -1,6 +1,6 @@
-// eslam_image_resizer against downscale_level / next_level_extent
-// (docs/spec.md, 1): the extent for every size, and the output stream of
-// images of many sizes, several frames in a row, under random stalls.
+// eslam_image_resizer against downscale_level (docs/spec.md, 1): the output
+// stream of images of many sizes, several frames in a row, under random
+// stalls (the extent itself: test_level_sizes.cpp).
 #include <gtest/gtest.h>
 
 #include <vector>
@@ -13,24 +13,19 @@
 
 namespace {
 
-TEST(ImageResizerRtl, NextExtentForEverySize) {
-  eslam::sim::SimCtrl<Veslam_image_resizer> sim;
-  auto& top = sim.top();
-  for (int n = 1; n < 2048; ++n) {
-    top.width_i = static_cast<uint16_t>(n);
-    top.height_i = static_cast<uint16_t>(2047 - n + 1);
-    top.eval();
-    ASSERT_EQ(top.next_width_o, eslam::next_level_extent(n)) << n;
-    ASSERT_EQ(top.next_height_o, eslam::next_level_extent(2048 - n)) << 2048 - n;
-  }
-}
-
 void run_frame(eslam::sim::SimCtrl<Veslam_image_resizer>& sim, const eslam::GreyImage& img,
                uint32_t seed, double p_valid, double p_ready) {
   auto& top = sim.top();
   const eslam::GreyImage want = eslam::downscale_level(img);
   eslam::test::Stream stream(sim, {p_valid, p_ready, seed});
-  eslam::test::start_image_frame(sim, stream, img);
+  // The next level's extent comes from eslam_level_sizes (test_level_sizes).
+  top.width_i = static_cast<uint16_t>(img.width);
+  top.next_width_i = static_cast<uint16_t>(eslam::next_level_extent(img.width));
+  top.next_height_i = static_cast<uint16_t>(eslam::next_level_extent(img.height));
+  top.start_i = 1;
+  sim.tick();
+  top.start_i = 0;
+  stream.feed(img.pixels.size(), [&top, &img](size_t i) { top.in_data_i = img.pixels[i]; });
   int mismatches = 0;
   stream.take([&](size_t k) {
     ASSERT_LT(k, want.pixels.size()) << "extra output pixel, seed " << seed;

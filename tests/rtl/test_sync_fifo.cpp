@@ -1,8 +1,13 @@
 // verilator-params: -GWidth=16 -GDepth=16
 // eslam_sync_fifo: order, capacity (Depth in memory + 1 in the output
 // register), full/empty back-pressure, clear, under random push/pop patterns
-// against a std::deque reference.
+// against a std::deque reference. test_sync_fifo__depth12.cpp runs the same
+// with a depth that is not a power of two.
 #include <gtest/gtest.h>
+
+#ifndef ESLAM_FIFO_DEPTH
+#define ESLAM_FIFO_DEPTH 16  // = -GDepth above
+#endif
 
 #include <algorithm>
 #include <deque>
@@ -35,14 +40,14 @@ void run(uint32_t seed, double p_push, double p_pop, int words) {
     max_held = std::max(max_held, static_cast<int>(model.size()));
     // The FIFO refuses a push only when it holds Depth words in its memory.
     if (top.push_valid_i && !top.push_ready_o) {
-      ASSERT_GE(model.size(), 16u) << "seed " << seed;
+      ASSERT_GE(model.size(), size_t{ESLAM_FIFO_DEPTH}) << "seed " << seed;
     }
   });
   sim.reset();
   ASSERT_TRUE(stream.run(words, 100u * words + 100));
   EXPECT_TRUE(model.empty());
   if (p_pop < p_push) {
-    EXPECT_GE(max_held, 16) << "never filled, seed " << seed;
+    EXPECT_GE(max_held, ESLAM_FIFO_DEPTH) << "never filled, seed " << seed;
   }
 }
 
