@@ -247,8 +247,12 @@ module eslam_brief_matcher #(
   end
 
   always_ff @(posedge clk_i) begin
-    if (state_q == StMapLoad && rd_take) begin
-      asm_q[64*asm_cnt_q +: 64] <= rd_data;
+    // Word by word with constant selects (an index computed from the count
+    // made a shifter in front of the register: issue 16).
+    for (int k = 0; k < 4; k++) begin
+      if (state_q == StMapLoad && rd_take && asm_cnt_q == 2'(k)) begin
+        asm_q[64*k +: 64] <= rd_data;
+      end
     end
   end
 

@@ -122,16 +122,38 @@ module eslam_orb_extractor (
   assign resize = level_q != 2'd3;
   assign level_next = level_q + 2'd1;
 
+  // The current and the next level's extents and scratch place, by a 4-way
+  // select (an index computed from the level made a shifter: issue 16).
+  logic [CoordW-1:0] cur_w, cur_h, nxt_w, nxt_h;
+  logic [31:0]       cur_off, nxt_off, nxt_bytes;
+  always_comb begin
+    cur_w = '0; cur_h = '0; cur_off = '0;
+    nxt_w = '0; nxt_h = '0; nxt_off = '0; nxt_bytes = '0;
+    for (int l = 0; l < 4; l++) begin
+      if (level_q == 2'(l)) begin
+        cur_w   = w_q[CoordW*l +: CoordW];
+        cur_h   = h_q[CoordW*l +: CoordW];
+        cur_off = off_q[32*l +: 32];
+      end
+      if (level_next == 2'(l)) begin
+        nxt_w     = w_q[CoordW*l +: CoordW];
+        nxt_h     = h_q[CoordW*l +: CoordW];
+        nxt_off   = off_q[32*l +: 32];
+        nxt_bytes = bytes_q[32*l +: 32];
+      end
+    end
+  end
+
   eslam_axi_read_master #(.CoordW(CoordW)) u_axi_read (
     .clk_i, .rst_ni, .start_i(rd_start), .base_i(rd_base), .stride_i(rd_stride),
-    .width_i(w_q[CoordW*level_q +: CoordW]), .height_i(h_q[CoordW*level_q +: CoordW]),
+    .width_i(cur_w), .height_i(cur_h),
     .busy_o(rd_busy), .done_o(rd_done), .error_o(rd_error),
     .out_valid_o(rd_valid), .out_ready_i(rd_ready), .out_data_o(rd_data),
     .axi_req_o(rd_req), .axi_rsp_i(rd_rsp)
   );
 
-  assign rd_base   = (level_q == 2'd0) ? img_base_q : scr_base_q + off_q[32*level_q +: 32];
-  assign rd_stride = (level_q == 2'd0) ? img_stride_q : 32'(stride8(w_q[CoordW*level_q +: CoordW]));
+  assign rd_base   = (level_q == 2'd0) ? img_base_q : scr_base_q + cur_off;
+  assign rd_stride = (level_q == 2'd0) ? img_stride_q : 32'(stride8(cur_w));
 
   // The pixel stream feeds the feature pipeline and, below level 3, the resizer.
   // After an AXI error (StAbort) the pixels still in the read master are
@@ -159,7 +181,7 @@ module eslam_orb_extractor (
 
   eslam_feature_pipeline #(.CoordW(CoordW)) u_pipeline (
     .clk_i, .rst_ni, .start_i(fp_start),
-    .width_i(w_q[CoordW*level_q +: CoordW]), .height_i(h_q[CoordW*level_q +: CoordW]), .level_i(level_q),
+    .width_i(cur_w), .height_i(cur_h), .level_i(level_q),
     .thresh_hi_i(t_hi_q), .thresh_lo_i(t_lo_q),
     .in_valid_i(fp_in_valid), .in_ready_o(fp_in_ready), .in_data_i(fp_in_data),
     .out_valid_o(fp_out_valid), .out_ready_i(fp_out_ready), .out_rec_o(fp_rec),
@@ -167,7 +189,7 @@ module eslam_orb_extractor (
   );
 
   eslam_image_resizer #(.CoordW(CoordW)) u_resizer (
-    .clk_i, .rst_ni, .start_i(rs_start), .width_i(w_q[CoordW*level_q +: CoordW]),
+    .clk_i, .rst_ni, .start_i(rs_start), .width_i(cur_w),
     .next_width_i(rs_next_w), .next_height_i(rs_next_h),
     .in_valid_i(rs_in_valid), .in_ready_o(rs_in_ready), .in_data_i(rd_data),
     .out_valid_o(rs_out_valid), .out_ready_i(rs_out_ready), .out_data_o(rs_data)
@@ -196,7 +218,12 @@ module eslam_orb_extractor (
   logic         rec_word_valid, rec_word_last;
   logic [63:0]  rec_word;
   assign rec_bits       = hp_out_rec;
-  assign rec_word       = rec_bits[64*word_q +: 64];
+  always_comb begin
+    rec_word = '0;
+    for (int k = 0; k < 6; k++) begin
+      if (word_q == 3'(k)) rec_word = rec_bits[64*k +: 64];
+    end
+  end
   assign rec_word_valid = hp_out_valid;
   assign rec_word_last  = hp_last && (word_q == 3'd5);
   assign hp_out_ready   = (state_q == StResults) && wr_ready && (word_q == 3'd5);
@@ -260,8 +287,8 @@ module eslam_orb_extractor (
       wr_base = res_base_q;
       wr_size = res_size_q;
     end else begin
-      wr_base = scr_base_q + off_q[32*level_next +: 32];
-      wr_size = bytes_q[32*level_next +: 32];
+      wr_base = scr_base_q + nxt_off;
+      wr_size = nxt_bytes;
     end
   end
 
@@ -462,8 +489,8 @@ module eslam_orb_extractor (
 
   // The level extents, their scratch offsets and sizes, and the bytes the
   // levels 1..3 need, computed in the StSize cycles.
-  assign rs_next_w = w_q[CoordW*level_next +: CoordW];
-  assign rs_next_h = h_q[CoordW*level_next +: CoordW];
+  assign rs_next_w = nxt_w;
+  assign rs_next_h = nxt_h;
 
   eslam_level_sizes #(.CoordW(CoordW)) u_sizes (
     .clk_i, .rst_ni, .start_i(state_q == StIdle && start_i),
