@@ -134,11 +134,10 @@ module eslam_axi_read_master #(
                    ((width_i & CoordW'(OutBytes - 1)) != '0);
 
   // Next burst: at most 16 beats, the rest of the row, up to the 4 KiB boundary.
-  // min(16, 512 - addr[11:3]) without the 9-bit subtraction: only the last
-  // 16 beats of a 4 KiB page (addr[11:7] all ones) come closer than 16. It is
+  // min(16, 512 - addr[11:3]) is eslam_pkg::beats_to_4k. It is
   // registered, so that the issue decision starts from registers (issue 16):
   // after an AR (or the start) one cycle passes before the next may issue.
-  assign to_4k = (&addr_q[11:7]) ? 5'd16 - 5'(addr_q[6:3]) : 5'd16;
+  assign to_4k = eslam_pkg::beats_to_4k(addr_q[11:3]);
   assign burst_len_d = (CmpW'(beats_left_q) < CmpW'(to_4k)) ? CmpW'(beats_left_q) : CmpW'(to_4k);
   assign burst_len   = burst_len_q;
   assign burst_beats = burst_len[4:0];

@@ -101,6 +101,8 @@ module eslam_axi_write_master #(
   logic [3:0]      bq_len_q [MaxBursts];         // beats - 1 of each queued burst
 
   logic            start, drop, in_fire, push, flush;
+  logic            full_q, full_d;   // accepted_q == capacity_q, kept as a register (issue 16)
+  logic            one_left;         // accepted_q + 1 == capacity_q
   logic [4:0]      to_4k, to_4k_d, to_4k_q;  // min(16, beats to the next 4 KiB boundary)
   logic            stale_q;                 // addr_q changed: to_4k_q is not its yet
   logic [CmpW-1:0] max_len;
@@ -113,18 +115,21 @@ module eslam_axi_write_master #(
   assign start = state_q == StIdle && start_i;
 
   // Input: words past the buffer, and every word after an error, are dropped.
-  assign drop       = error_q || (accepted_q == capacity_q);
+  // The buffer-full test is a register, so that no 29-bit compare sits in
+  // front of in_ready_o (and the writer's ready chain): full_d follows
+  // accepted_d and capacity_d, from the test one word ahead.
+  assign one_left   = (accepted_q + 29'd1) == capacity_q;
+  assign drop       = error_q || full_q;
   assign in_ready_o = (state_q == StRun) && (drop || (wr_ptr_q - rd_ptr_q) != CntW'(FifoDepth));
   assign in_fire    = in_valid_i && in_ready_o;
   assign push       = in_fire && !drop;
 
   // Next burst: the uncommitted words, at most 16, up to the 4 KiB boundary;
   // a short burst only when no more words can come.
-  assign flush = (state_q == StDrain) || (accepted_q == capacity_q);
-  // min(16, 512 - addr[11:3]) without the 9-bit subtraction: only the last
-  // 16 beats of a 4 KiB page (addr[11:7] all ones) come closer than 16. It is
+  assign flush = (state_q == StDrain) || full_q;
+  // min(16, 512 - addr[11:3]) is eslam_pkg::beats_to_4k. It is
   // registered (issue 16): after an AW one cycle passes before the next.
-  assign to_4k_d   = (&addr_q[11:7]) ? 5'd16 - 5'(addr_q[6:3]) : 5'd16;
+  assign to_4k_d   = eslam_pkg::beats_to_4k(addr_q[11:3]);
   assign to_4k     = to_4k_q;
   assign max_len   = CmpW'(to_4k);
   assign burst_beats = (CmpW'(uncommitted_q) < max_len) ? 5'(uncommitted_q) : to_4k;
@@ -152,6 +157,7 @@ module eslam_axi_write_master #(
     overflow_d      = overflow_q;
     capacity_d      = capacity_q;
     accepted_d      = accepted_q + 29'(push);
+    full_d          = push ? one_left : full_q;
     uncommitted_d   = uncommitted_q + CntW'(push) - (aw_load ? CntW'(burst_beats) : '0);
     wr_ptr_d        = wr_ptr_q + CntW'(push);
     rd_ptr_d        = rd_ptr_q + CntW'(pop);
@@ -167,6 +173,7 @@ module eslam_axi_write_master #(
           overflow_d      = 1'b0;
           capacity_d      = size_i[31:3];
           accepted_d      = '0;
+          full_d          = size_i[31:3] == '0;
           uncommitted_d   = '0;
           wr_ptr_d        = '0;
           rd_ptr_d        = '0;
@@ -175,7 +182,7 @@ module eslam_axi_write_master #(
         end
       end
       StRun: begin
-        if (in_fire && !error_q && accepted_q == capacity_q) begin
+        if (in_fire && !error_q && full_q) begin
           overflow_d = 1'b1;
         end
         if (in_fire && in_last_i) begin
@@ -216,6 +223,7 @@ module eslam_axi_write_master #(
       overflow_q      <= 1'b0;
       capacity_q      <= '0;
       accepted_q      <= '0;
+      full_q          <= 1'b1;
       uncommitted_q   <= '0;
       wr_ptr_q        <= '0;
       rd_ptr_q        <= '0;
@@ -232,6 +240,7 @@ module eslam_axi_write_master #(
       overflow_q      <= overflow_d;
       capacity_q      <= capacity_d;
       accepted_q      <= accepted_d;
+      full_q          <= full_d;
       uncommitted_q   <= uncommitted_d;
       wr_ptr_q        <= wr_ptr_d;
       rd_ptr_q        <= rd_ptr_d;
@@ -304,6 +313,8 @@ module eslam_axi_write_master #(
       uncommitted_q <= (wr_ptr_q - rd_ptr_q));
   a_accepted_in_buffer: assert property (@(posedge clk_i) disable iff (!rst_ni)
       accepted_q <= capacity_q);
+  a_full_register: assert property (@(posedge clk_i) disable iff (!rst_ni)
+      full_q == (accepted_q == capacity_q));
 `endif
 
 endmodule

@@ -25,12 +25,13 @@
 //             H-9 of the sub-image, none for H <= 38) and the record
 //             pipeline is empty. Nothing of the frame is left inside, so
 //             start_i (one cycle, idle) may come in the same cycle; it
-//             begins a frame with width_i x height_i (37..1280 x 37..1024).
+//             begins a frame with width_i x height_i (37..1280 x 37..1024),
+//             both sampled at start_i.
 // Latency:    about 19 rows of the level plus ~20 cycles, from a pixel to the
 //             record of the feature 19 rows and columns above-left of it.
-//             frame_done_o, with no stall: high 23 cycles after the cycle of
+//             frame_done_o, with no stall: high 24 cycles after the cycle of
 //             the last pixel's handshake for H >= 39 (the last descriptor
-//             window; up to 31 while the last row's records leave), 18 for
+//             window; up to 33 while the last row's records leave), 19 for
 //             H = 37, 38 (the last NMS result).
 // Throughput: one pixel per cycle.
 // Stalls:     out_ready_i low holds the record pipeline; the merge then holds
@@ -63,10 +64,29 @@ module eslam_feature_pipeline #(
 
   localparam int Border = eslam_pkg::FEATURE_BORDER;   // 19
 
-  // Sub-image of window centres (4 .. W-5): the key and smoothed streams.
+  // Sub-image of window centres (4 .. W-5): the key and smoothed streams
+  // (its width goes to the window buffers, which sample it at start_i).
   logic [CoordW-1:0] sub_w, sub_h;
   assign sub_w = width_i - CoordW'(8);
   assign sub_h = height_i - CoordW'(8);
+
+  // The frame's limits, registered at start_i, so that no subtraction of the
+  // extent sits in a stream's path (issue 16).
+  logic [CoordW-1:0] h_q;             // H
+  logic [CoordW-1:0] x_hi_q, y_hi_q;  // W - Border, H - Border
+  logic [CoordW-1:0] nms_h_q;         // Score Cache window rows, sub_h - 2
+  logic [CoordW-1:0] win_rows_q;      // full rows of the smoothed window stream, sub_h - 30
+  logic              no_windows_q;    // sub_h <= 30: no descriptor window
+  always_ff @(posedge clk_i) begin
+    if (start_i) begin
+      h_q          <= height_i;
+      x_hi_q       <= width_i - CoordW'(Border);
+      y_hi_q       <= height_i - CoordW'(Border);
+      nms_h_q      <= sub_h - CoordW'(2);
+      win_rows_q   <= sub_h - CoordW'(30);
+      no_windows_q <= sub_h <= CoordW'(30);
+    end
+  end
 
   // ---------------------------------------------------------------- Image Cache
   logic              w9_valid, w9_ready, w9_row_start, w9_full;
@@ -92,8 +112,8 @@ module eslam_feature_pipeline #(
     end
   end
 
-  // ------------------------------------ FAST, Harris, smoother: 12-stage lockstep
-  localparam int DetectLatency = 12;
+  // ------------------------------------ FAST, Harris, smoother: 13-stage lockstep
+  localparam int DetectLatency = 13;
   logic fast_in_ready, harris_in_ready, smooth_in_ready, pos_in_ready, detect_ready;
   logic fast_valid, harris_valid, smooth_valid, pos_valid, detect_valid, detect_take;
   logic fast_corner, fast_strong, harris_full;
@@ -145,8 +165,8 @@ module eslam_feature_pipeline #(
   assign det_y        = pos_data[2*CoordW-1:CoordW];
   // Candidates: FAST corners at Border - 1 .. W - Border (docs/spec.md, 2).
   assign candidate    = fast_corner && harris_full &&
-                        (det_x >= CoordW'(Border - 1)) && (det_x <= width_i - CoordW'(Border)) &&
-                        (det_y >= CoordW'(Border - 1)) && (det_y <= height_i - CoordW'(Border));
+                        (det_x >= CoordW'(Border - 1)) && (det_x <= x_hi_q) &&
+                        (det_y >= CoordW'(Border - 1)) && (det_y <= y_hi_q);
   assign key          = {candidate, fast_strong, harris_score};
 
   // ----------------------------------------------------- Score Cache and NMS
@@ -180,10 +200,11 @@ module eslam_feature_pipeline #(
   logic             keep_survivor, fifo_push_ready, fifo_pop_valid, fifo_pop_ready;
   logic [SurvW-1:0] fifo_pop_data;
   logic [$clog2(FifoDepth+1):0] fifo_count;
+  logic             fifo_behind;
 
   assign keep_survivor = nms_survive &&
-                         (nms_x >= CoordW'(Border)) && (nms_x < width_i - CoordW'(Border)) &&
-                         (nms_y >= CoordW'(Border)) && (nms_y < height_i - CoordW'(Border));
+                         (nms_x >= CoordW'(Border)) && (nms_x < x_hi_q) &&
+                         (nms_y >= CoordW'(Border)) && (nms_y < y_hi_q);
   // The FIFO is never full (a_survivors_fit): its ready, a register, holds
   // the NMS without the keep test in the path of the key stream (issue 16).
   assign nms_ready     = fifo_push_ready;
@@ -193,7 +214,7 @@ module eslam_feature_pipeline #(
     .push_valid_i(nms_valid && keep_survivor), .push_ready_o(fifo_push_ready),
     .push_data_i({nms_strong, nms_score, nms_y - CoordW'(4), nms_x - CoordW'(4)}),
     .pop_valid_o(fifo_pop_valid), .pop_ready_i(fifo_pop_ready), .pop_data_o(fifo_pop_data),
-    .count_o(fifo_count)
+    .count_o(fifo_count), .behind_o(fifo_behind)
   );
 
   // --------------------------------- Smoothened Image Cache, moments, BRIEF
@@ -257,7 +278,7 @@ module eslam_feature_pipeline #(
   // the record path's ready reaches the window stream (issue 16). No two
   // survivors are neighbours, so the next head is in place before the
   // window that could match it.
-  assign fetching  = !fifo_pop_valid && fifo_count != '0;
+  assign fetching  = !fifo_pop_valid && fifo_behind;
   assign desc_take = desc_valid && rec_fifo_ready && !fetching;
   // A head behind the windows cannot happen (a_head_not_behind); if it did,
   // popping it with the window keeps the stream going instead of hanging.
@@ -275,17 +296,17 @@ module eslam_feature_pipeline #(
   logic [4:0]       bin;
   logic [SideW-1:0] side;
   logic [$clog2(EmitDepth+1):0] em_count;
-  logic             unused_em_count;
+  logic             unused_em_count, em_behind;
 
   eslam_sync_fifo #(.Width(EmitW), .Depth(EmitDepth)) u_emitted (
     .clk_i, .rst_ni, .clear_i(1'b0),
     .push_valid_i(emit), .push_ready_o(rec_fifo_ready),
     .push_data_i({m10, m01, raw, head_strong, head_score, hy + CoordW'(4), hx + CoordW'(4)}),
     .pop_valid_o(em_valid), .pop_ready_i(em_ready), .pop_data_o(em_data),
-    .count_o(em_count)
+    .count_o(em_count), .behind_o(em_behind)
   );
 
-  assign unused_em_count = ^em_count;
+  assign unused_em_count = ^{em_count, em_behind};
   assign em_ready        = em_valid && bin_in_ready && side_in_ready;
 
   eslam_orientation_bin u_bin (
@@ -295,7 +316,7 @@ module eslam_feature_pipeline #(
     .out_valid_o(bin_valid), .out_ready_i(bin_take), .bin_o(bin)
   );
 
-  eslam_pipe_delay #(.Width(SideW), .Stages(4)) u_bin_side (
+  eslam_pipe_delay #(.Width(SideW), .Stages(5)) u_bin_side (
     .clk_i, .rst_ni,
     .in_valid_i(em_ready), .in_ready_o(side_in_ready),
     .in_data_i(em_data[SideW-1:0]),
@@ -350,15 +371,12 @@ module eslam_feature_pipeline #(
   // for W x H, issue 16): a stream is done when its row reaches its height.
   logic [7:0]          in_flight_q;   // records between the merge and the output
   logic                started_q;
-  logic [CoordW-1:0]   sub_rows_30;   // full rows of the smoothed window stream
-  logic [CoordW-1:0]   nms_w, nms_h;  // Score Cache windows per row, rows
+  logic [CoordW-1:0]   nms_w;         // Score Cache windows per row
   logic [CoordW-1:0]   pix_row, score_row, win_row;
   logic                pixels_done, scores_done, windows_done, score_step;
   logic [3*CoordW-1:0] unused_cols;
   logic [2:0]          unused_ends;
-  assign sub_rows_30 = sub_h - CoordW'(30);
   assign nms_w       = sub_w - CoordW'(2);
-  assign nms_h       = sub_h - CoordW'(2);
 
   eslam_raster_counter #(.CoordW(CoordW)) u_pixels_in (
     .clk_i, .rst_ni, .start_i, .step_i(in_valid_i && in_ready_o), .width_i,
@@ -374,9 +392,9 @@ module eslam_feature_pipeline #(
   );
 
   assign score_step   = nms_valid && nms_ready && !scores_done;
-  assign pixels_done  = pix_row == height_i;
-  assign scores_done  = score_row == nms_h;
-  assign windows_done = (sub_h <= CoordW'(30)) || (win_row == sub_rows_30);
+  assign pixels_done  = pix_row == h_q;
+  assign scores_done  = score_row == nms_h_q;
+  assign windows_done = no_windows_q || (win_row == win_rows_q);
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
@@ -396,6 +414,7 @@ module eslam_feature_pipeline #(
   // Unused window-buffer outputs.
   logic unused_outputs;
   assign unused_outputs = ^{w9_col, w9_full, w3_row_start, w3_col, w3_full, w31_x, unused_cols,
+                            fifo_count,
                             unused_ends};
 
 `ifndef SYNTHESIS

@@ -14,7 +14,10 @@
 //             first window of a row and clears the column history; full_o says
 //             the columns x-3..x+3 were all seen in this row (from the 7th
 //             window of a row on); otherwise score_o is not meaningful.
-// Latency:    12 cycles, each stage registered: gradients; products (the
+// Latency:    13 cycles, each stage registered: gradients; the gradients
+//             again (the DSP's A register: from a register that follows an
+//             add, Yosys packs the add into the DSP's pre-adder, whose input
+//             needs 2.4 ns before the clock: issue 16); products (the
 //             DSP's M register) and again (its P register, so that no add is
 //             packed behind a product in the same cycle); column sums (an
 //             eslam_sum_tree, 2 stages); box sums over the 7 held columns (2
@@ -38,40 +41,40 @@ module eslam_harris_score (
   output logic               full_o
 );
 
-  localparam int Stages = 12;
+  localparam int Stages = 13;
 
   logic               advance;
   logic [Stages-1:0]  valid_q;
   logic [Stages-1:0]  row_start_q;   // travels with the data; used at the box sums
 
-  // Stage 1: gradients of the 7 pixels of column x + 3, rows y-3..y+3.
-  logic [76:0]        ix_d, ix_q, iy_d, iy_q;    // 7 x 11-bit signed, row r at [11*r +: 11]
-  // Stages 2-3: products, twice registered.
+  // Stages 1-2: gradients of the 7 pixels of column x + 3, rows y-3..y+3.
+  logic [76:0]        ix_d, ix_q, ix2_q, iy_d, iy_q, iy2_q;  // 7 x 11-bit signed, row r at [11*r +: 11]
+  // Stages 3-4: products, twice registered.
   logic [153:0]       xx_d, xx_q, xx2_q, yy_d, yy_q, yy2_q, xy_d, xy_q, xy2_q;  // 7 x 22-bit signed
-  // Stages 4-5: column sums.
+  // Stages 5-6: column sums.
   logic signed [24:0] cxx, cyy, cxy;
-  // Stages 6-7: the last 7 column sums of the row and their box sums.
+  // Stages 7-8: the last 7 column sums of the row and their box sums.
   logic [174:0]       hxx_q, hyy_q, hxy_q;     // 7 x 25-bit, newest at [24:0]
   logic [174:0]       hxx_d, hyy_d, hxy_d;
   logic [2:0]         count_d, count_q;        // columns seen in this row, saturating at 7
   logic signed [27:0] sxx, syy, sxy;
-  // Stage 8: a, b, c = the box sums >>> HARRIS_SHIFT, and a + b.
+  // Stage 9: a, b, c = the box sums >>> HARRIS_SHIFT, and a + b.
   localparam int SumW = 28 - eslam_pkg::HARRIS_SHIFT;
   logic signed [SumW-1:0] a_q, b_q, c_q;
   logic signed [SumW:0]   tr_q;
-  // Stages 9-10: products, twice registered.
+  // Stages 10-11: products, twice registered.
   logic signed [33:0] ab_q, ab2_q, cc_q, cc2_q;
   logic [37:0]        tr2_q, tr22_q;
-  // Stage 11: 41 (a + b)^2 (38 bits) and ab - c^2.
+  // Stage 12: 41 (a + b)^2 (38 bits) and ab - c^2.
   logic [37:0]        ktr2_q;
   logic signed [38:0] det_q;
-  // Stage 12: the score.
+  // Stage 13: the score.
   logic signed [31:0] score_d, score_q;
-  logic [6:0]         full_q;                  // full_q[i]: stage i + 6 (counted at the box sums)
+  logic [6:0]         full_q;                  // full_q[i]: stage i + 7 (counted at the box sums)
   logic               unused_bits;
 
   if (eslam_pkg::HARRIS_K_Q10 != 41) begin : gen_k_check
-    $error("eslam_harris_score: stage 11 multiplies by 41 = 32 + 8 + 1 (HARRIS_K_Q10)");
+    $error("eslam_harris_score: stage 12 multiplies by 41 = 32 + 8 + 1 (HARRIS_K_Q10)");
   end
 
   assign advance    = !valid_q[Stages-1] || out_ready_i;
@@ -98,15 +101,15 @@ module eslam_harris_score (
   always_comb begin
     for (int r = 0; r < 7; r++) begin
       logic signed [21:0] gx, gy;
-      gx = 22'($signed(ix_q[11*r +: 11]));
-      gy = 22'($signed(iy_q[11*r +: 11]));
+      gx = 22'($signed(ix2_q[11*r +: 11]));
+      gy = 22'($signed(iy2_q[11*r +: 11]));
       xx_d[22*r +: 22] = gx * gx;
       yy_d[22*r +: 22] = gy * gy;
       xy_d[22*r +: 22] = gx * gy;
     end
   end
 
-  // Stages 4-5: the column sums of the 7 products.
+  // Stages 5-6: the column sums of the 7 products.
   eslam_sum_tree #(.N(7), .InW(22), .OutW(25)) u_cxx (
     .clk_i, .en_i(advance), .terms_i(xx2_q), .sum_o(cxx)
   );
@@ -117,12 +120,12 @@ module eslam_harris_score (
     .clk_i, .en_i(advance), .terms_i(xy2_q), .sum_o(cxy)
   );
 
-  // Stages 6-7: shift the newest column in; the box sum is over the 7 held columns.
+  // Stages 7-8: shift the newest column in; the box sum is over the 7 held columns.
   always_comb begin
     hxx_d   = {hxx_q[149:0], cxx};
     hyy_d   = {hyy_q[149:0], cyy};
     hxy_d   = {hxy_q[149:0], cxy};
-    count_d = row_start_q[4] ? 3'd1 : (count_q == 3'd7 ? 3'd7 : count_q + 3'd1);
+    count_d = row_start_q[5] ? 3'd1 : (count_q == 3'd7 ? 3'd7 : count_q + 3'd1);
   end
 
   eslam_sum_tree #(.N(7), .InW(25), .OutW(28)) u_sxx (
@@ -135,12 +138,12 @@ module eslam_harris_score (
     .clk_i, .en_i(advance), .terms_i(hxy_d), .sum_o(sxy)
   );
 
-  // Stage 12: the score (fits 32 bits: docs/spec.md, 3).
+  // Stage 13: the score (fits 32 bits: docs/spec.md, 3).
   always_comb begin
     logic signed [38:0] s;
     s           = det_q - 39'({1'b0, ktr2_q} >> 10);
     score_d     = s[31:0];
-    unused_bits = ^{s[38:32], row_start_q[Stages-1:5], hxx_q[174:150], hyy_q[174:150],
+    unused_bits = ^{s[38:32], row_start_q[Stages-1:6], hxx_q[174:150], hyy_q[174:150],
                     hxy_q[174:150], sxx[eslam_pkg::HARRIS_SHIFT-1:0],
                     syy[eslam_pkg::HARRIS_SHIFT-1:0], sxy[eslam_pkg::HARRIS_SHIFT-1:0]};
   end
@@ -151,7 +154,7 @@ module eslam_harris_score (
       count_q <= 3'd0;
     end else if (advance) begin
       valid_q <= {valid_q[Stages-2:0], in_valid_i};
-      if (valid_q[4]) begin
+      if (valid_q[5]) begin
         count_q <= count_d;
       end
     end
@@ -162,31 +165,33 @@ module eslam_harris_score (
       row_start_q <= {row_start_q[Stages-2:0], in_row_start_i};
       ix_q        <= ix_d;
       iy_q        <= iy_d;
+      ix2_q       <= ix_q;
+      iy2_q       <= iy_q;
       xx_q        <= xx_d;
       yy_q        <= yy_d;
       xy_q        <= xy_d;
       xx2_q       <= xx_q;
       yy2_q       <= yy_q;
       xy2_q       <= xy_q;
-      if (valid_q[4]) begin
+      if (valid_q[5]) begin
         hxx_q <= hxx_d;
         hyy_q <= hyy_d;
         hxy_q <= hxy_d;
       end
       full_q      <= {full_q[5:0], count_d == 3'd7};
-      // Stage 8.
+      // Stage 9.
       a_q         <= sxx[27 -: SumW];
       b_q         <= syy[27 -: SumW];
       c_q         <= sxy[27 -: SumW];
       tr_q        <= (SumW+1)'(sxx[27 -: SumW]) + (SumW+1)'(syy[27 -: SumW]);
-      // Stages 9-10.
+      // Stages 10-11.
       ab_q        <= 34'(a_q) * 34'(b_q);
       cc_q        <= 34'(c_q) * 34'(c_q);
       tr2_q       <= 38'(38'(tr_q) * 38'(tr_q));
       ab2_q       <= ab_q;
       cc2_q       <= cc_q;
       tr22_q      <= tr2_q;
-      // Stage 11: 41 = 32 + 8 + 1.
+      // Stage 12: 41 = 32 + 8 + 1.
       ktr2_q      <= (tr22_q << 5) + (tr22_q << 3) + tr22_q;
       det_q       <= 39'(ab2_q) - 39'(cc2_q);
       score_q     <= score_d;

@@ -186,10 +186,6 @@ module eslam_heap #(
   assign key_rd0   = key(rd0_r);
   assign key_rd1   = key(rd1_r);
 
-  function automatic logic gt(input logic [KeyW-1:0] a, input logic [KeyW-1:0] b);
-    gt = a > b;
-  endfunction
-
   // Position p is word p/2 - 1 of bank 0 (p even) or word (p - 1) / 2 of
   // bank 1 (p odd); the children of k are word k - 1 of bank 0 and word k of
   // bank 1.
@@ -256,9 +252,9 @@ module eslam_heap #(
     parent     = pos_q >> 1;
     // Sift down: the three comparisons side by side.
     c3_ok      = {pos_q, 1'b1} <= {1'b0, size_q};
-    gt01       = gt(key_rd0, key_rd1);
-    rec_gt0    = gt(key_rec, key_rd0);
-    rec_gt1    = gt(key_rec, key_rd1);
+    gt01       = key_rd0 > key_rd1;
+    rec_gt0    = key_rec > key_rd0;
+    rec_gt1    = key_rec > key_rd1;
     pick1      = c3_ok && gt01;                    // child 2k+1 is the worse one
     child0     = {pos_q[NW-2:0], 1'b0};
     child1     = {pos_q[NW-2:0], 1'b1};
@@ -269,8 +265,8 @@ module eslam_heap #(
     req_kids0  = pair_req(child0, both0);
     req_kids1  = pair_req(child1, both1);
     // Sift up: the parent against the record, for either bank.
-    par_gt0    = gt(key_rd0, key_rec);
-    par_gt1    = gt(key_rd1, key_rec);
+    par_gt0    = key_rd0 > key_rec;
+    par_gt1    = key_rd1 > key_rec;
     req_grand  = one_req(parent >> 1);
 
     if (collecting && flush_i) begin
@@ -304,7 +300,7 @@ module eslam_heap #(
             // The comparison with the root is registered too: StDnWait
             // drops the record or sifts it down from the root (whose
             // children are in kid2_q, kid3_q).
-            replace_d   = size_q != '0 && gt(key_in, key_root);
+            replace_d   = size_q != '0 && key_in > key_root;
             tentative_d = 1'b1;
             kids_d      = size_q >= NW'(2);
             pos_d       = NW'(1);

@@ -34,19 +34,12 @@ module eslam_image_smoother #(
     weight = 32'(eslam_pkg::GAUSS_WEIGHTS[8*(3-k) +: 8]);
   endfunction
 
-  function automatic int ones_below(input int v, input int b);   // set bits of v below bit b
-    int n;
-    n = 0;
-    for (int i = 0; i < 8; i++) if (i < b && ((v >> i) & 1) == 1) n = n + 1;
-    ones_below = n;
-  endfunction
-
   // Tree term of (tap k, weight bit b): the bits of the taps before k first.
   function automatic int term(input int k, input int b);
     int n;
     n = 0;
-    for (int j = 0; j < Taps; j++) if (j < k) n = n + ones_below(weight(j), 8);
-    term = n + ones_below(weight(k), b);
+    for (int j = 0; j < Taps; j++) if (j < k) n = n + eslam_pkg::ones_below(weight(j), 8);
+    term = n + eslam_pkg::ones_below(weight(k), b);
   endfunction
 
   localparam int Terms = term(Taps, 0);    // 11 for 18, 34, 49, 54

@@ -7,7 +7,8 @@
 //             level by level, n_l = (5 n_(l-1) + 3) / 6 for the width and
 //             the height (eslam_pkg::next_level_extent: 5n + 3, then x 43691
 //             >> 18 as nine shifted terms in an eslam_sum_tree, exact for
-//             n < 2^11), bytes_l = stride8(w_l) x h_l (the level's scratch
+//             n < 2^11), the row stride s_l = stride8(w_l) (w_l rounded up to
+//             8 bytes), bytes_l = s_l x h_l (the level's scratch
 //             size, rows padded to 8 bytes) and the scratch offsets off_1 = 0,
 //             off_(l+1) = off_l + bytes_l; need_o = off_3 + bytes_3, the
 //             scratch bytes the frame needs. Level 0 has off 0 and bytes 0
@@ -29,6 +30,7 @@ module eslam_level_sizes #(
   output logic                done_o,
   output logic [4*CoordW-1:0] width_o,    // level l at [CoordW*l +: CoordW]
   output logic [4*CoordW-1:0] height_o,
+  output logic [4*CoordW-1:0] stride_o,   // stride8(w_l) at [CoordW*l +: CoordW]; 0 for level 0
   output logic [4*32-1:0]     bytes_o,    // level l at [32*l +: 32]; 0 for level 0
   output logic [4*32-1:0]     offset_o,   // scratch offset of level l; 0 for levels 0, 1
   output logic [31:0]         need_o
@@ -57,7 +59,7 @@ module eslam_level_sizes #(
     term_bit = b;
   endfunction
 
-  logic [4*CoordW-1:0] w_q, h_q;        // level l at [CoordW*l +: CoordW]
+  logic [4*CoordW-1:0] w_q, h_q, s_q;   // level l at [CoordW*l +: CoordW]
   logic [4*32-1:0]     bytes_q, off_q;   // level l at [32*l +: 32]
   logic [CoordW-1:0]   w_prev, h_prev;   // the last extent computed (level_q - 1, then level_q)
   logic [1:0]          level_q;        // the level being computed (1..3)
@@ -125,6 +127,7 @@ module eslam_level_sizes #(
     if (start_i) begin
       w_q[CoordW*0 +: CoordW] <= width_i;
       h_q[CoordW*0 +: CoordW] <= height_i;
+      s_q[CoordW*0 +: CoordW] <= '0;
       bytes_q[32*0 +: 32]     <= '0;
       off_q[32*0 +: 32]       <= '0;
       off_q[32*1 +: 32]       <= '0;
@@ -158,6 +161,11 @@ module eslam_level_sizes #(
         3'd4: begin
           stride_q <= stride8(w_prev);
           hl_q     <= h_prev;
+          for (int l = 1; l < 4; l++) begin
+            if (level_q == 2'(l)) begin
+              s_q[CoordW*l +: CoordW] <= stride8(w_prev);
+            end
+          end
         end
         3'd5: begin
           prod_q <= 32'(stride_q) * 32'(hl_q);
@@ -184,6 +192,7 @@ module eslam_level_sizes #(
 
   assign width_o  = w_q;
   assign height_o = h_q;
+  assign stride_o = s_q;
   assign bytes_o  = bytes_q;
   assign offset_o = off_q;
   assign need_o   = need_q;

@@ -78,19 +78,14 @@ module eslam_orb_extractor (
   logic [31:0] img_base_q, img_stride_q, scr_base_q, scr_size_q, res_base_q, res_size_q;
   logic [11:0] n_q;
   logic [7:0]  t_hi_q, t_lo_q;
-  logic [4*CoordW-1:0] w_q, h_q;  // level l at [CoordW*l +: CoordW] (eslam_level_sizes)
+  logic [4*CoordW-1:0] w_q, h_q, s_q;  // level l at [CoordW*l +: CoordW] (eslam_level_sizes)
   logic [127:0] off_q;            // scratch offset of level l (l >= 1) at [32*l +: 32]
   logic [127:0] bytes_q;          // scratch bytes of level l (l >= 1) at [32*l +: 32]
   logic         sizes_done;
-  logic [1:0]   level_next;
   logic [31:0] need_now;
   logic [1:0]  level_q;
   logic [8:0]  err_q;
   logic [31:0] count_q;
-
-  function automatic logic [CoordW-1:0] stride8(input logic [CoordW-1:0] w);
-    stride8 = (w + CoordW'(7)) & ~CoordW'(7);
-  endfunction
 
   // --------------------------------------------------------- datapath
   logic rd_start, rd_busy, rd_done, rd_error, rd_valid, rd_ready;
@@ -120,26 +115,30 @@ module eslam_orb_extractor (
 
   logic resize;   // this level also makes the next one
   assign resize = level_q != 2'd3;
-  assign level_next = level_q + 2'd1;
 
-  // The current and the next level's extents and scratch place, by a 4-way
-  // select (an index computed from the level made a shifter: issue 16).
+  // The current and the next level's extents and scratch place, in registers
+  // loaded by a 4-way select on the level the next cycle has (level_d): the
+  // select and the level sizes' wiring are then no part of the pixel stream's
+  // ready paths (issue 16). The sizes are final from sizes_done on, the level
+  // changes only from StIdle and StLevelRun, and every user reads them from
+  // StLevelStart on, so the registers always belong to level_q.
+  logic [1:0]        level_d, level_d_next;
   logic [CoordW-1:0] cur_w, cur_h, nxt_w, nxt_h;
-  logic [31:0]       cur_off, nxt_off, nxt_bytes;
-  always_comb begin
-    cur_w = '0; cur_h = '0; cur_off = '0;
-    nxt_w = '0; nxt_h = '0; nxt_off = '0; nxt_bytes = '0;
+  logic [31:0]       cur_off, nxt_off, nxt_bytes, cur_stride;
+  assign level_d_next = level_d + 2'd1;
+  always_ff @(posedge clk_i) begin
     for (int l = 0; l < 4; l++) begin
-      if (level_q == 2'(l)) begin
-        cur_w   = w_q[CoordW*l +: CoordW];
-        cur_h   = h_q[CoordW*l +: CoordW];
-        cur_off = off_q[32*l +: 32];
+      if (level_d == 2'(l)) begin
+        cur_w      <= w_q[CoordW*l +: CoordW];
+        cur_h      <= h_q[CoordW*l +: CoordW];
+        cur_off    <= off_q[32*l +: 32];
+        cur_stride <= 32'(s_q[CoordW*l +: CoordW]);
       end
-      if (level_next == 2'(l)) begin
-        nxt_w     = w_q[CoordW*l +: CoordW];
-        nxt_h     = h_q[CoordW*l +: CoordW];
-        nxt_off   = off_q[32*l +: 32];
-        nxt_bytes = bytes_q[32*l +: 32];
+      if (level_d_next == 2'(l)) begin
+        nxt_w     <= w_q[CoordW*l +: CoordW];
+        nxt_h     <= h_q[CoordW*l +: CoordW];
+        nxt_off   <= off_q[32*l +: 32];
+        nxt_bytes <= bytes_q[32*l +: 32];
       end
     end
   end
@@ -153,7 +152,7 @@ module eslam_orb_extractor (
   );
 
   assign rd_base   = (level_q == 2'd0) ? img_base_q : scr_base_q + cur_off;
-  assign rd_stride = (level_q == 2'd0) ? img_stride_q : 32'(stride8(cur_w));
+  assign rd_stride = (level_q == 2'd0) ? img_stride_q : cur_stride;
 
   // The pixel stream feeds the feature pipeline and, below level 3, the resizer.
   // After an AXI error (StAbort) the pixels still in the read master are
@@ -165,7 +164,7 @@ module eslam_orb_extractor (
   logic drop_pixels, sk_ready, sk_push;
   logic [7:0] fp_in_data;
   logic [2:0] sk_count;
-  logic       unused_sk_count;
+  logic       unused_sk_count, sk_behind;
   assign drop_pixels = state_q == StAbort;
   assign sk_push     = rd_valid && !drop_pixels && (!resize || rs_in_ready);
   assign rs_in_valid = rd_valid && !drop_pixels && resize && sk_ready;
@@ -175,9 +174,9 @@ module eslam_orb_extractor (
     .clk_i, .rst_ni, .clear_i(fp_start),
     .push_valid_i(sk_push), .push_ready_o(sk_ready), .push_data_i(rd_data),
     .pop_valid_o(fp_in_valid), .pop_ready_i(fp_in_ready), .pop_data_o(fp_in_data),
-    .count_o(sk_count)
+    .count_o(sk_count), .behind_o(sk_behind)
   );
-  assign unused_sk_count = ^sk_count;
+  assign unused_sk_count = ^{sk_count, sk_behind};
 
   eslam_feature_pipeline #(.CoordW(CoordW)) u_pipeline (
     .clk_i, .rst_ni, .start_i(fp_start),
@@ -354,6 +353,15 @@ module eslam_orb_extractor (
     endcase
   end
 
+  always_comb begin
+    level_d = level_q;
+    if (state_q == StIdle && start_i) begin
+      level_d = 2'd0;
+    end else if (state_q == StLevelRun && level_finished && resize && !rd_error && !wr_error) begin
+      level_d = level_q + 2'd1;
+    end
+  end
+
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       state_q <= StIdle;
@@ -362,10 +370,10 @@ module eslam_orb_extractor (
       count_q <= 32'd0;
     end else begin
       state_q <= state_d;
+      level_q <= level_d;
       unique case (state_q)
         StIdle: begin
           if (start_i) begin
-            level_q <= 2'd0;
             err_q   <= 9'd0;
             count_q <= 32'd0;
             if (image_width_i < 12'd64 || image_width_i > 12'd1280 ||
@@ -395,9 +403,6 @@ module eslam_orb_extractor (
         StLevelRun: begin
           if (rd_error) err_q[4] <= 1'b1;
           if (wr_error) err_q[5] <= 1'b1;
-          if (level_finished && resize && !rd_error && !wr_error) begin
-            level_q <= level_q + 2'd1;
-          end
         end
         StResults: begin
           if (wr_error) err_q[5] <= 1'b1;
@@ -495,7 +500,7 @@ module eslam_orb_extractor (
   eslam_level_sizes #(.CoordW(CoordW)) u_sizes (
     .clk_i, .rst_ni, .start_i(state_q == StIdle && start_i),
     .width_i(CoordW'(image_width_i)), .height_i(CoordW'(image_height_i)),
-    .done_o(sizes_done), .width_o(w_q), .height_o(h_q), .bytes_o(bytes_q), .offset_o(off_q),
+    .done_o(sizes_done), .width_o(w_q), .height_o(h_q), .stride_o(s_q), .bytes_o(bytes_q), .offset_o(off_q),
     .need_o(need_now)
   );
 

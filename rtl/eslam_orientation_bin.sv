@@ -5,9 +5,10 @@
 // Job:        (0, 0) -> 0. Otherwise fold (m10, m01) into quadrant q and a
 //             first-quadrant vector (a, b), a > 0, b >= 0; r = number of i in
 //             0..7 with b * 4096 >= a * ORIENT_TAN_Q12[i]; bin = (8q + r) mod 32.
-// Latency:    4 cycles: the fold; the 8 products a * ORIENT_TAN_Q12[i] (a
-//             DSP each, its P register); the 8 comparisons; the count and the
-//             bin. Each registered.
+// Latency:    5 cycles: the fold; the 8 products a * ORIENT_TAN_Q12[i] (a
+//             DSP each, its P register); the products again in flip-flops
+//             (a DSP's clock-to-out is 1.8 ns: issue 16); the 8 comparisons;
+//             the count and the bin. Each registered.
 // Throughput: one moment pair per cycle.
 // Stalls:     the pipeline holds while out_valid_o && !out_ready_i;
 //             in_ready_o = !out_valid_o || out_ready_i.
@@ -26,17 +27,17 @@ module eslam_orientation_bin (
 );
 
   logic        advance;
-  logic [3:0]  valid_q;
-  logic [1:0]  q_d, q_q, q2_q, q3_q;
+  logic [4:0]  valid_q;
+  logic [1:0]  q_d, q_q, q2_q, q2b_q, q3_q;
   logic [20:0] a_d, a_q, b_d, b_q;
-  logic [37:0] lhs_q;                 // b * 4096 at stage 2
-  logic [8*38-1:0] rhs_q;             // threshold i at [38*i +: 38]
+  logic [37:0] lhs_q, lhs2_q;         // b * 4096 at stages 2, 2b
+  logic [8*38-1:0] rhs_q, rhs2_q;     // threshold i at [38*i +: 38]
   logic [7:0]  pass_d, pass_q;        // b * 4096 >= a * tan_i
-  logic        zero_d, zero_q, zero2_q, zero3_q;
+  logic        zero_d, zero_q, zero2_q, zero2b_q, zero3_q;
   logic [4:0]  bin_d, bin_q;
   logic        unused_sign;  // the negations' top bits: magnitudes fit 21 bits
 
-  assign advance    = !valid_q[3] || out_ready_i;
+  assign advance    = !valid_q[4] || out_ready_i;
   assign in_ready_o = advance;
 
   // Stage 1: quadrant fold. Magnitudes are below 2^21, so 21 bits hold them.
@@ -62,7 +63,7 @@ module eslam_orientation_bin (
   // Stage 3: the thresholds passed.
   always_comb begin
     for (int i = 0; i < 8; i++) begin
-      pass_d[i] = lhs_q >= rhs_q[38*i +: 38];
+      pass_d[i] = lhs2_q >= rhs2_q[38*i +: 38];
     end
   end
 
@@ -80,7 +81,7 @@ module eslam_orientation_bin (
     if (!rst_ni) begin
       valid_q <= '0;
     end else if (advance) begin
-      valid_q <= {valid_q[2:0], in_valid_i};
+      valid_q <= {valid_q[3:0], in_valid_i};
     end
   end
 
@@ -97,16 +98,21 @@ module eslam_orientation_bin (
       end
       q2_q    <= q_q;
       zero2_q <= zero_q;
+      // Stage 2b: off the DSPs.
+      lhs2_q   <= lhs_q;
+      rhs2_q   <= rhs_q;
+      q2b_q    <= q2_q;
+      zero2b_q <= zero2_q;
       // Stage 3.
       pass_q  <= pass_d;
-      q3_q    <= q2_q;
-      zero3_q <= zero2_q;
+      q3_q    <= q2b_q;
+      zero3_q <= zero2b_q;
       // Stage 4.
       bin_q   <= bin_d;
     end
   end
 
-  assign out_valid_o = valid_q[3];
+  assign out_valid_o = valid_q[4];
   assign bin_o       = bin_q;
 
 `ifndef SYNTHESIS

@@ -59,24 +59,17 @@ module eslam_orientation_moments #(
     half_width = 32'(eslam_pkg::ORIENT_HALF_WIDTH[4*k +: 4]);
   endfunction
 
-  function automatic int ones_below(input int v, input int b);   // set bits of v below bit b
-    int n;
-    n = 0;
-    for (int i = 0; i < 4; i++) if (i < b && ((v >> i) & 1) == 1) n = n + 1;
-    ones_below = n;
-  endfunction
-
   // The m10 tree's terms: the bits of u_0, u_1, ... (pair k's bit b at
   // m10_term(k, b)), then the Pairs out-terms.
   function automatic int m10_ones(input int k);   // bits of u_j over the pairs j < k
     int n;
     n = 0;
-    for (int j = 0; j < Pairs; j++) if (j < k) n = n + ones_below(half_width(j), 4);
+    for (int j = 0; j < Pairs; j++) if (j < k) n = n + eslam_pkg::ones_below(half_width(j), 4);
     m10_ones = n;
   endfunction
 
   function automatic int m10_term(input int k, input int b);
-    m10_term = m10_ones(k) + ones_below(half_width(k), b);
+    m10_term = m10_ones(k) + eslam_pkg::ones_below(half_width(k), b);
   endfunction
 
   // The m01 tree's terms: the bits of k for k = 1, 2, ... (pair k's bit b at
@@ -84,8 +77,8 @@ module eslam_orientation_moments #(
   function automatic int m01_term(input int k, input int b);
     int n;
     n = 0;
-    for (int j = 1; j < Pairs; j++) if (j < k) n = n + ones_below(j, 4);
-    m01_term = n + ones_below(k, b);
+    for (int j = 1; j < Pairs; j++) if (j < k) n = n + eslam_pkg::ones_below(j, 4);
+    m01_term = n + eslam_pkg::ones_below(k, b);
   endfunction
 
   localparam int M10Terms = m10_ones(Pairs) + Pairs;
@@ -118,7 +111,12 @@ module eslam_orientation_moments #(
 
   // Side data beside the stages: {full, row start, y, x}.
   localparam int SideW = 2 * CoordW + 2;
-  logic [SideW*Stages-1:0] side_q;                 // stage i at [SideW*i +: SideW]
+  // Stages 0 .. Stages-2 shift (a shift-register LUT in the FPGA); the last
+  // one is a flip-flop with reset, which a shift-register LUT cannot hold, so
+  // that x_o / y_o leave from a fast clock-to-out (issue 16: the merge
+  // compares them with the survivor FIFO's head).
+  logic [SideW*(Stages-1)-1:0] side_q;             // stage i at [SideW*i +: SideW]
+  logic [SideW-1:0]        side_out_q;             // stage Stages-1
   logic [SideW-1:0]        side_in, side_acc;
   logic                    row_start_acc;
 
@@ -195,9 +193,11 @@ module eslam_orientation_moments #(
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      valid_q <= '0;
+      valid_q    <= '0;
+      side_out_q <= '0;
     end else if (advance) begin
-      valid_q <= {valid_q[Stages-2:0], in_valid_i};
+      valid_q    <= {valid_q[Stages-2:0], in_valid_i};
+      side_out_q <= side_acc;
     end
   end
 
@@ -212,7 +212,7 @@ module eslam_orientation_moments #(
       q_q    <= q_d;
       o_q    <= o_d;
       e_q    <= e_d;
-      side_q <= {side_q[SideW*(Stages-1)-1:0], side_in};
+      side_q <= {side_q[SideW*(Stages-2)-1:0], side_in};
       if (valid_q[Stages-2]) begin
         m00_q <= m00_old + dm00;
         m10_q <= m10_old + dm10 - m00_old;
@@ -224,9 +224,9 @@ module eslam_orientation_moments #(
   assign out_valid_o = valid_q[Stages-1];
   assign m10_o       = m10_q;
   assign m01_o       = m01_q;
-  assign full_o      = side_q[SideW*(Stages-1) + 2*CoordW + 1];
-  assign x_o         = side_q[SideW*(Stages-1) +: CoordW];
-  assign y_o         = side_q[SideW*(Stages-1) + CoordW +: CoordW];
+  assign full_o      = side_out_q[2*CoordW + 1];
+  assign x_o         = side_out_q[0 +: CoordW];
+  assign y_o         = side_out_q[CoordW +: CoordW];
 
 `ifndef SYNTHESIS
   a_out_stable: assert property (@(posedge clk_i) disable iff (!rst_ni)

@@ -328,6 +328,22 @@ package eslam_pkg;
     next_level_extent = 11'(prod >> 18);
   endfunction
 
+  // Beats of a burst that starts at 8-byte beat addr[11:3] of a 4 KiB page:
+  // min(16, 512 - beat). Only the last 16 beats of a page (addr[11:7] all ones)
+  // come closer than 16, so there is no 9-bit subtraction (AXI masters).
+  function automatic logic [4:0] beats_to_4k(input logic [8:0] beat);
+    beats_to_4k = (&beat[8:4]) ? 5'd16 - 5'(beat[3:0]) : 5'd16;
+  endfunction
+
+  // Elaboration: the set bits of v below bit b (the adder trees' term
+  // numbering of constant multipliers).
+  function automatic int ones_below(input int v, input int b);
+    int n;
+    n = 0;
+    for (int i = 0; i < 31; i++) if (i < b && ((v >> i) & 1) == 1) n = n + 1;
+    ones_below = n;
+  endfunction
+
   // Register map of the AXI4-Lite slave (eslam_regfile; sw/common/tables.h kReg*):
   // REG_X is the byte offset, REG_X_RESET the reset value, bits [REG_X_BITS-1:0] are
   // implemented (the rest read 0); a field is [REG_X_F_LSB +: REG_X_F_BITS].

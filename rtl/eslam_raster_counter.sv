@@ -5,6 +5,9 @@
 //             block's pixel handshake) moves on by one pixel: x_o + 1, or
 //             (0, y_o + 1) after column width_i - 1; start_i wins over step_i.
 //             row_end_o = x_o is the last column (the next step ends a row).
+//             width_i is sampled at start_i (its last column kept in a
+//             register, so row_end_o is an equality of two registers: issue
+//             16) and may change after it.
 // Latency:    the position is registered: it moves in the cycle after step_i.
 // Throughput: one step per cycle.
 // Stalls:     none; the caller steps only on its handshake.
@@ -23,9 +26,15 @@ module eslam_raster_counter #(
   output logic              row_end_o
 );
 
-  logic [CoordW-1:0] x_q, y_q;
+  logic [CoordW-1:0] x_q, y_q, last_q;
 
-  assign row_end_o = x_q == width_i - CoordW'(1);
+  assign row_end_o = x_q == last_q;
+
+  always_ff @(posedge clk_i) begin
+    if (start_i) begin
+      last_q <= width_i - CoordW'(1);
+    end
+  end
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin

@@ -6,7 +6,8 @@
 // Job:        byte k of a row goes to lane k % 8 of word k / 8 of that row
 //             (little-endian); the last word of a row is padded with zeros;
 //             out_last_o marks the last word of the last row. start_i (one
-//             cycle, idle) starts a frame of width_i x height_i bytes.
+//             cycle, idle) starts a frame of width_i x height_i bytes (both
+//             sampled at start_i).
 // Latency:    1 cycle from the byte that completes a word to the word.
 // Throughput: one byte per cycle.
 // Stalls:     a byte that completes a word is taken only when the output
@@ -31,6 +32,7 @@ module eslam_row_packer #(
 );
 
   logic [CoordW-1:0] x, y;        // position of the next byte
+  logic [CoordW-1:0] last_row_q;  // height_i - 1, from start_i
   logic [55:0]       acc_q;       // lanes 0..6 of the word being filled
   logic              valid_q, last_q;
   logic [63:0]       word_q;
@@ -76,12 +78,15 @@ module eslam_row_packer #(
       end
       if (take && completes) begin
         valid_q <= 1'b1;
-        last_q  <= row_end && (y == height_i - CoordW'(1));
+        last_q  <= row_end && (y == last_row_q);
       end
     end
   end
 
   always_ff @(posedge clk_i) begin
+    if (start_i) begin
+      last_row_q <= height_i - CoordW'(1);
+    end
     if (take) begin
       acc_q <= completes ? 56'd0 : word_d[55:0];
       if (completes) begin

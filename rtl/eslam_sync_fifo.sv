@@ -10,7 +10,8 @@
 // Stalls:     push_ready_o = the memory is not full (a register compare);
 //             pop_valid_o holds, with its data, until pop_ready_i. count_o
 //             counts the words behind the head (memory and stage A), so
-//             pop_valid_o || count_o != 0 is "not empty".
+//             pop_valid_o || count_o != 0 is "not empty"; behind_o is
+//             count_o != 0 without count_o's add (issue 16).
 module eslam_sync_fifo #(
   parameter int Width = 8,
   parameter int Depth = 16   // at least 2 (a power of two or not: the pointers wrap at Depth)
@@ -24,7 +25,8 @@ module eslam_sync_fifo #(
   output logic                     pop_valid_o,
   input  logic                     pop_ready_i,
   output logic [Width-1:0]         pop_data_o,
-  output logic [$clog2(Depth+1):0] count_o      // words behind the head (memory and stage A)
+  output logic [$clog2(Depth+1):0] count_o,     // words behind the head (memory and stage A)
+  output logic                     behind_o      // count_o != 0
 );
 
   localparam int AddrW = $clog2(Depth);
@@ -104,5 +106,6 @@ module eslam_sync_fifo #(
   assign pop_valid_o = b_valid_q;
   assign pop_data_o  = b_q;
   assign count_o     = ($clog2(Depth+1)+1)'(count_q) + ($clog2(Depth+1)+1)'(a_valid_q);
+  assign behind_o    = (count_q != '0) || a_valid_q;
 
 endmodule

@@ -122,6 +122,20 @@ std::string emit_sv(const Tables& t) {
        "    num  = 14'(n) * 14'd5 + 14'd3;\n"
        "    prod = 30'(num) * 30'd43691;\n"
        "    next_level_extent = 11'(prod >> 18);\n"
+       "  endfunction\n"
+       "\n  // Beats of a burst that starts at 8-byte beat addr[11:3] of a 4 KiB page:\n"
+       "  // min(16, 512 - beat). Only the last 16 beats of a page (addr[11:7] all ones)\n"
+       "  // come closer than 16, so there is no 9-bit subtraction (AXI masters).\n"
+       "  function automatic logic [4:0] beats_to_4k(input logic [8:0] beat);\n"
+       "    beats_to_4k = (&beat[8:4]) ? 5'd16 - 5'(beat[3:0]) : 5'd16;\n"
+       "  endfunction\n"
+       "\n  // Elaboration: the set bits of v below bit b (the adder trees' term\n"
+       "  // numbering of constant multipliers).\n"
+       "  function automatic int ones_below(input int v, input int b);\n"
+       "    int n;\n"
+       "    n = 0;\n"
+       "    for (int i = 0; i < 31; i++) if (i < b && ((v >> i) & 1) == 1) n = n + 1;\n"
+       "    ones_below = n;\n"
        "  endfunction\n";
   emit_registers(o, t);
   emit_axi(o, t);

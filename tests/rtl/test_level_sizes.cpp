@@ -49,6 +49,8 @@ void expect_sizes(Sim& sim, int width, int height) {
     const uint32_t bytes = l == 0 ? 0 : eslam::driver::padded_stride(w) * static_cast<uint32_t>(h);
     ASSERT_EQ(field(top.width_o, 11, l), static_cast<uint32_t>(w)) << width << " level " << l;
     ASSERT_EQ(field(top.height_o, 11, l), static_cast<uint32_t>(h)) << height << " level " << l;
+    const uint32_t stride = l == 0 ? 0 : eslam::driver::padded_stride(w);
+    ASSERT_EQ(field(top.stride_o, 11, l), stride) << width << " level " << l;
     ASSERT_EQ(top.bytes_o[l], bytes) << width << "x" << height << " level " << l;
     ASSERT_EQ(top.offset_o[l], off) << width << "x" << height << " level " << l;
     off += bytes;
@@ -58,15 +60,19 @@ void expect_sizes(Sim& sim, int width, int height) {
   ASSERT_EQ(top.need_o, eslam::driver::scratch_bytes(width, height)) << width << "x" << height;
 }
 
-TEST(LevelSizesRtl, EverySizeOfElevenBits) {
+// Each test on a freshly reset module.
+class LevelSizesRtl : public ::testing::Test {
+ protected:
+  LevelSizesRtl() { sim.reset(); }
+
   Sim sim;
-  sim.reset();
+};
+
+TEST_F(LevelSizesRtl, EverySizeOfElevenBits) {
   for (int n = 1; n < 2048; ++n) expect_sizes(sim, n, 2048 - n);
 }
 
-TEST(LevelSizesRtl, CommonSizesAndHolding) {
-  Sim sim;
-  sim.reset();
+TEST_F(LevelSizesRtl, CommonSizesAndHolding) {
   expect_sizes(sim, 640, 480);
   // The outputs hold until the next start.
   for (int i = 0; i < 50; ++i) sim.tick();
@@ -76,9 +82,7 @@ TEST(LevelSizesRtl, CommonSizesAndHolding) {
   expect_sizes(sim, 37, 37);
 }
 
-TEST(LevelSizesRtl, StartDuringAComputationRestarts) {
-  Sim sim;
-  sim.reset();
+TEST_F(LevelSizesRtl, StartDuringAComputationRestarts) {
   start(sim, 1024, 768);
   for (int i = 0; i < 9; ++i) sim.tick();
   EXPECT_FALSE(sim.top().done_o);

@@ -38,6 +38,7 @@ void run(uint32_t seed, double p_push, double p_pop, int words) {
   });
   sim.on_sample([&] {
     max_held = std::max(max_held, static_cast<int>(model.size()));
+    ASSERT_EQ(top.behind_o != 0, top.count_o != 0) << "seed " << seed;
     // The FIFO refuses a push only when it holds Depth words in its memory.
     if (top.push_valid_i && !top.push_ready_o) {
       ASSERT_GE(model.size(), size_t{ESLAM_FIFO_DEPTH}) << "seed " << seed;
