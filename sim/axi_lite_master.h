@@ -19,9 +19,11 @@
 // bready araddr arvalid arready rdata rresp rvalid rready).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <functional>
+#include <iterator>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -34,18 +36,11 @@ namespace eslam::sim {
 // AXI response codes (RRESP / BRESP).
 enum class AxiLiteResp : uint8_t { kOkay = 0, kExOkay = 1, kSlvErr = 2, kDecErr = 3 };
 
+// The name of a response, indexed by its code.
 inline const char* to_string(AxiLiteResp r) {
-  switch (r) {
-    case AxiLiteResp::kOkay:
-      return "OKAY";
-    case AxiLiteResp::kExOkay:
-      return "EXOKAY";
-    case AxiLiteResp::kSlvErr:
-      return "SLVERR";
-    case AxiLiteResp::kDecErr:
-      return "DECERR";
-  }
-  return "?";
+  constexpr const char* kNames[] = {"OKAY", "EXOKAY", "SLVERR", "DECERR"};
+  const auto code = static_cast<size_t>(r);
+  return code < std::size(kNames) ? kNames[code] : "?";
 }
 
 enum class WriteOrder { kTogether, kAddressFirst, kDataFirst };

@@ -102,7 +102,7 @@ AxiResp AxiMem::error_at(uint64_t addr, size_t n, bool read) const {
 void AxiMem::connect(const AxiReadPort& port) {
   rd_ = port;
   has_rd_ = true;
-  *rd_.arready = 0;
+  *rd_.ar.ready = 0;
   *rd_.rvalid = 0;
   *rd_.rid = 0;
   *rd_.rdata = 0;
@@ -113,7 +113,7 @@ void AxiMem::connect(const AxiReadPort& port) {
 void AxiMem::connect(const AxiWritePort& port) {
   wr_ = port;
   has_wr_ = true;
-  *wr_.awready = 0;
+  *wr_.aw.ready = 0;
   *wr_.wready = 0;
   *wr_.bvalid = 0;
   *wr_.bid = 0;
@@ -168,17 +168,24 @@ void AxiMem::check_burst(const char* channel, bool read, uint64_t addr, unsigned
   }
 }
 
+bool AxiMem::take_address(const AxiAddressPort& port, Hold& hold, const char* channel, bool read,
+                          Burst& burst) const {
+  const bool valid = *port.valid != 0, ready = *port.ready != 0;
+  check_hold(hold, channel, valid, ready, {*port.addr, *port.len, *port.size, *port.burst, *port.id});
+  if (!valid || !ready) return false;
+  check_burst(channel, read, *port.addr, *port.len, *port.size, *port.burst);
+  burst = {*port.addr, unsigned{*port.len} + 1u, 0, 0, *port.id, AxiResp::kOkay};
+  return true;
+}
+
 bool AxiMem::stall(double p) { return p > 0.0 && coin_(rng_) < p; }
 
 void AxiMem::sample() {
   if (has_rd_) {
-    const bool arvalid = *rd_.arvalid != 0, arready = *rd_.arready != 0;
-    check_hold(ar_hold_, "AR", arvalid, arready,
-               {*rd_.araddr, *rd_.arlen, *rd_.arsize, *rd_.arburst, *rd_.arid});
-    if (arvalid && arready) {
-      check_burst("AR", true, *rd_.araddr, *rd_.arlen, *rd_.arsize, *rd_.arburst);
-      reads_.push_back({*rd_.araddr, unsigned{*rd_.arlen} + 1u, 0, cycle_ + config_.read_latency, *rd_.arid,
-                        AxiResp::kOkay});
+    Burst ar{};
+    if (take_address(rd_.ar, ar_hold_, "AR", true, ar)) {
+      ar.ready = cycle_ + config_.read_latency;
+      reads_.push_back(ar);
       ++stats_.ar;
     }
     if (*rd_.rvalid && *rd_.rready) {
@@ -189,12 +196,9 @@ void AxiMem::sample() {
     }
   }
   if (has_wr_) {
-    const bool awvalid = *wr_.awvalid != 0, awready = *wr_.awready != 0;
-    check_hold(aw_hold_, "AW", awvalid, awready,
-               {*wr_.awaddr, *wr_.awlen, *wr_.awsize, *wr_.awburst, *wr_.awid});
-    if (awvalid && awready) {
-      check_burst("AW", false, *wr_.awaddr, *wr_.awlen, *wr_.awsize, *wr_.awburst);
-      writes_.push_back({*wr_.awaddr, unsigned{*wr_.awlen} + 1u, 0, 0, *wr_.awid, AxiResp::kOkay});
+    Burst aw{};
+    if (take_address(wr_.aw, aw_hold_, "AW", false, aw)) {
+      writes_.push_back(aw);
       ++stats_.aw;
     }
     const bool wvalid = *wr_.wvalid != 0, wready = *wr_.wready != 0;
@@ -279,7 +283,7 @@ void AxiMem::drive() {
         rvalid_ = true;
       }
     }
-    *rd_.arready = reads_.size() < config_.max_reads && !stall(config_.stalls.ar);
+    *rd_.ar.ready = reads_.size() < config_.max_reads && !stall(config_.stalls.ar);
   }
   if (has_wr_) {
     if (!bvalid_) {
@@ -291,7 +295,7 @@ void AxiMem::drive() {
         bvalid_ = true;
       }
     }
-    *wr_.awready = writes_.size() + bresps_.size() < config_.max_writes && !stall(config_.stalls.aw);
+    *wr_.aw.ready = writes_.size() + bresps_.size() < config_.max_writes && !stall(config_.stalls.aw);
     *wr_.wready = wbeats_.size() < config_.w_buffer && !stall(config_.stalls.w);
   }
   ++cycle_;

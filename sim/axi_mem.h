@@ -49,17 +49,22 @@ enum class AxiResp : uint8_t { kOkay = 0, kExOkay = 1, kSlvErr = 2, kDecErr = 3 
 // Which bursts an injected error range fails.
 enum class AxiErrorOn : uint8_t { kReadsAndWrites, kReads, kWrites };
 
-// Pointers to the master's read channels (Verilator port types: 1..8 bits
-// uint8_t, 32 bits uint32_t, 64 bits uint64_t). The model writes the
-// non-const ones.
+// Pointers to a master's channels (Verilator port types: 1..8 bits uint8_t,
+// 32 bits uint32_t, 64 bits uint64_t). The model writes the non-const ones.
+//
+// An address channel, AR or AW: the two carry the same signals.
+struct AxiAddressPort {
+  const uint8_t* id;
+  const uint32_t* addr;
+  const uint8_t* len;
+  const uint8_t* size;
+  const uint8_t* burst;
+  const uint8_t* valid;
+  uint8_t* ready;
+};
+
 struct AxiReadPort {
-  const uint8_t* arid;
-  const uint32_t* araddr;
-  const uint8_t* arlen;
-  const uint8_t* arsize;
-  const uint8_t* arburst;
-  const uint8_t* arvalid;
-  uint8_t* arready;
+  AxiAddressPort ar;
   uint8_t* rid;
   uint64_t* rdata;
   uint8_t* rresp;
@@ -69,13 +74,7 @@ struct AxiReadPort {
 };
 
 struct AxiWritePort {
-  const uint8_t* awid;
-  const uint32_t* awaddr;
-  const uint8_t* awlen;
-  const uint8_t* awsize;
-  const uint8_t* awburst;
-  const uint8_t* awvalid;
-  uint8_t* awready;
+  AxiAddressPort aw;
   const uint64_t* wdata;
   const uint8_t* wstrb;
   const uint8_t* wlast;
@@ -90,17 +89,18 @@ struct AxiWritePort {
 // Binds the m_axi_* members of a verilated top (or any struct with those names).
 template <typename Top>
 AxiReadPort axi_read_port(Top& t) {
-  return {&t.m_axi_arid,    &t.m_axi_araddr,  &t.m_axi_arlen, &t.m_axi_arsize, &t.m_axi_arburst,
-          &t.m_axi_arvalid, &t.m_axi_arready, &t.m_axi_rid,   &t.m_axi_rdata,  &t.m_axi_rresp,
-          &t.m_axi_rlast,   &t.m_axi_rvalid,  &t.m_axi_rready};
+  return {{&t.m_axi_arid, &t.m_axi_araddr, &t.m_axi_arlen, &t.m_axi_arsize, &t.m_axi_arburst,
+           &t.m_axi_arvalid, &t.m_axi_arready},
+          &t.m_axi_rid, &t.m_axi_rdata, &t.m_axi_rresp, &t.m_axi_rlast, &t.m_axi_rvalid,
+          &t.m_axi_rready};
 }
 
 template <typename Top>
 AxiWritePort axi_write_port(Top& t) {
-  return {&t.m_axi_awid,    &t.m_axi_awaddr,  &t.m_axi_awlen,   &t.m_axi_awsize,
-          &t.m_axi_awburst, &t.m_axi_awvalid, &t.m_axi_awready, &t.m_axi_wdata,
-          &t.m_axi_wstrb,   &t.m_axi_wlast,   &t.m_axi_wvalid,  &t.m_axi_wready,
-          &t.m_axi_bid,     &t.m_axi_bresp,   &t.m_axi_bvalid,  &t.m_axi_bready};
+  return {{&t.m_axi_awid, &t.m_axi_awaddr, &t.m_axi_awlen, &t.m_axi_awsize, &t.m_axi_awburst,
+           &t.m_axi_awvalid, &t.m_axi_awready},
+          &t.m_axi_wdata, &t.m_axi_wstrb, &t.m_axi_wlast, &t.m_axi_wvalid, &t.m_axi_wready,
+          &t.m_axi_bid, &t.m_axi_bresp, &t.m_axi_bvalid, &t.m_axi_bready};
 }
 
 // Probability per cycle that a channel stalls.
@@ -211,6 +211,11 @@ class AxiMem {
   void check_hold(Hold& h, const char* channel, bool valid, bool ready, const Payload& payload) const;
   void check_burst(const char* channel, bool read, uint64_t addr, unsigned len, unsigned size,
                    unsigned burst) const;
+  // The address channel `port` (AR when `read`) this cycle: checks that a
+  // waiting payload held, and on a handshake checks the burst and returns
+  // true with it in `burst` (no beat done, ready 0, resp OKAY).
+  bool take_address(const AxiAddressPort& port, Hold& hold, const char* channel, bool read,
+                    Burst& burst) const;
   Region* find(uint64_t addr, size_t n);
   const Region* find(uint64_t addr, size_t n) const;
   AxiResp error_at(uint64_t addr, size_t n, bool read) const;

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "driver/hex.h"
@@ -30,6 +31,59 @@ constexpr uint32_t kExtractionIrqs = t::kRegIrqEnableDoneMask | t::kRegIrqEnable
 // Following the extractor too: an extraction that fails ends the matching
 // run with MATCH_ERROR_FLAGS.EXTRACTION_FAILED, a MATCH_ERROR event.
 constexpr uint32_t kMatchIrqs = t::kRegIrqEnableMatchDoneMask | t::kRegIrqEnableMatchErrorMask;
+
+// The status register of one engine, as its wait reads it and names it in a
+// timeout.
+struct EngineStatus {
+  uint32_t reg;          // STATUS or MATCH_STATUS
+  const char* reg_name;  // as the message names it
+  uint32_t busy, done, error;
+  const char* engine;    // the subject of "... did not finish"
+  const char* large;     // what takes long: "large images", "large maps"
+};
+
+constexpr EngineStatus kExtractorStatus{t::kRegStatus, "STATUS", t::kRegStatusBusyMask,
+                                        t::kRegStatusDoneMask, t::kRegStatusErrorMask,
+                                        "eSLAM", "large images"};
+constexpr EngineStatus kMatcherStatus{t::kRegMatchStatus, "MATCH_STATUS",
+                                      t::kRegMatchStatusBusyMask, t::kRegMatchStatusDoneMask,
+                                      t::kRegMatchStatusErrorMask, "the eSLAM matcher",
+                                      "large maps"};
+
+// Polls the engine's status until its run finished (DONE, or ERROR with BUSY
+// low); throws when the budget runs out first.
+void wait_finished(Bus& bus, const EngineStatus& e, const WaitBudget& budget) {
+  uint32_t status = 0;
+  const bool finished = bus.wait_until(
+      [&] {
+        status = bus.read32(e.reg);
+        const bool busy = status & e.busy;
+        return (status & e.done) || (!busy && (status & e.error));
+      },
+      budget);
+  if (!finished)
+    throw std::runtime_error(std::string(e.engine) + " did not finish within " +
+                             std::to_string(budget.cycles) + " cycles / " +
+                             std::to_string(budget.time.count()) + " ms (" + e.reg_name + " " +
+                             hex(status) + ", " +
+                             ((status & e.busy) ? "BUSY" : "not BUSY, START lost?") +
+                             "); raise the budget for " + e.large +
+                             " or check the core's clock and reset");
+}
+
+// The sentences of explain_errors() / explain_match_errors(), one per known
+// flag, and one for the bits of `flags` outside `known` (register `reg`),
+// joined with "; ".
+std::string join_explanations(std::vector<std::string> out, const char* reg, uint32_t flags,
+                              uint32_t known) {
+  const uint32_t unknown = flags & ~known;
+  if (unknown != 0)
+    out.push_back(std::string("unknown ") + reg + " bits " + hex(unknown) +
+                  "; the device is newer than this driver: rebuild it from the same tree");
+  std::string all;
+  for (size_t i = 0; i < out.size(); ++i) all += (i ? "; " : "") + out[i];
+  return all;
+}
 
 // The value fits a register (field) of `mask` bits at `lsb`.
 void check_fits(const char* what, const char* reg, uint32_t value, uint32_t mask, int lsb,
@@ -128,20 +182,7 @@ void Accelerator::enable_interrupts(uint32_t sources) {
 
 void Accelerator::wait_done(const WaitBudget& budget) {
   enable_interrupts(kExtractionIrqs);
-  uint32_t status = 0;
-  const bool finished = bus_.wait_until(
-      [&] {
-        status = bus_.read32(t::kRegStatus);
-        const bool busy = status & t::kRegStatusBusyMask;
-        return (status & t::kRegStatusDoneMask) || (!busy && (status & t::kRegStatusErrorMask));
-      },
-      budget);
-  if (!finished)
-    throw std::runtime_error(
-        "eSLAM did not finish within " + std::to_string(budget.cycles) + " cycles / " +
-        std::to_string(budget.time.count()) + " ms (STATUS " + hex(status) + ", " +
-        ((status & t::kRegStatusBusyMask) ? "BUSY" : "not BUSY, START lost?") +
-        "); raise the budget for large images or check the core's clock and reset");
+  wait_finished(bus_, kExtractorStatus, budget);
 }
 
 RunResult Accelerator::result() {
@@ -240,13 +281,7 @@ std::string Accelerator::explain_errors(uint32_t flags) {
     }
     out.push_back(m);
   }
-  const uint32_t unknown = flags & ~t::kRegErrorFlagsMask;
-  if (unknown != 0)
-    out.push_back("unknown ERROR_FLAGS bits " + hex(unknown) +
-                  "; the device is newer than this driver: rebuild it from the same tree");
-  std::string all;
-  for (size_t i = 0; i < out.size(); ++i) all += (i ? "; " : "") + out[i];
-  return all;
+  return join_explanations(std::move(out), "ERROR_FLAGS", flags, t::kRegErrorFlagsMask);
 }
 
 void Accelerator::configure_match(const MatchConfig& c) {
@@ -297,21 +332,7 @@ void Accelerator::start_match() {
 
 void Accelerator::wait_match_done(const WaitBudget& budget) {
   enable_interrupts(kMatchIrqs);
-  uint32_t status = 0;
-  const bool finished = bus_.wait_until(
-      [&] {
-        status = bus_.read32(t::kRegMatchStatus);
-        const bool busy = status & t::kRegMatchStatusBusyMask;
-        return (status & t::kRegMatchStatusDoneMask) ||
-               (!busy && (status & t::kRegMatchStatusErrorMask));
-      },
-      budget);
-  if (!finished)
-    throw std::runtime_error(
-        "the eSLAM matcher did not finish within " + std::to_string(budget.cycles) + " cycles / " +
-        std::to_string(budget.time.count()) + " ms (MATCH_STATUS " + hex(status) + ", " +
-        ((status & t::kRegMatchStatusBusyMask) ? "BUSY" : "not BUSY, START lost?") +
-        "); raise the budget for large maps or check the core's clock and reset");
+  wait_finished(bus_, kMatcherStatus, budget);
 }
 
 MatchRunResult Accelerator::match_result() {
@@ -390,13 +411,8 @@ std::string Accelerator::explain_match_errors(uint32_t flags) {
     }
     out.push_back(m);
   }
-  const uint32_t unknown = flags & ~t::kRegMatchErrorFlagsMask;
-  if (unknown != 0)
-    out.push_back("unknown MATCH_ERROR_FLAGS bits " + hex(unknown) +
-                  "; the device is newer than this driver: rebuild it from the same tree");
-  std::string all;
-  for (size_t i = 0; i < out.size(); ++i) all += (i ? "; " : "") + out[i];
-  return all;
+  return join_explanations(std::move(out), "MATCH_ERROR_FLAGS", flags,
+                           t::kRegMatchErrorFlagsMask);
 }
 
 }  // namespace eslam::driver

@@ -402,16 +402,25 @@ TEST(Generator, ConstantsAreTheSpecsNumbers) {
     EXPECT_EQ(a.constants[i].value, kSpecConstants[i].value) << kSpecConstants[i].name;
   }
   // The checked-in header holds them too (the model compiles against it).
-  EXPECT_EQ(tables::kPyramidLevels, 4);
-  EXPECT_EQ(tables::kFastThresholdDefault, 20);
-  EXPECT_EQ(tables::kFastThresholdLowDefault, 7);
-  EXPECT_EQ(tables::kMaxFeatures, 1024);
-  EXPECT_EQ(tables::kFeatureBorder, 19);
-  EXPECT_EQ(tables::kImageMinWidth, 64);
-  EXPECT_EQ(tables::kImageMaxWidth, 1280);
-  EXPECT_EQ(tables::kImageMinHeight, 64);
-  EXPECT_EQ(tables::kImageMaxHeight, 1024);
-  EXPECT_EQ(tables::kDescriptorBytes, 32);
+  const SpecConstant header[] = {
+      {"PYRAMID_LEVELS", tables::kPyramidLevels},
+      {"FAST_THRESHOLD_DEFAULT", tables::kFastThresholdDefault},
+      {"FAST_THRESHOLD_LOW_DEFAULT", tables::kFastThresholdLowDefault},
+      {"MAX_FEATURES", tables::kMaxFeatures},
+      {"FEATURE_BORDER", tables::kFeatureBorder},
+      {"IMAGE_MIN_WIDTH", tables::kImageMinWidth},
+      {"IMAGE_MAX_WIDTH", tables::kImageMaxWidth},
+      {"IMAGE_MIN_HEIGHT", tables::kImageMinHeight},
+      {"IMAGE_MAX_HEIGHT", tables::kImageMaxHeight},
+      {"DESCRIPTOR_BYTES", tables::kDescriptorBytes},
+  };
+  for (const SpecConstant& h : header) {
+    const auto spec =
+        std::find_if(std::begin(kSpecConstants), std::end(kSpecConstants),
+                     [&](const SpecConstant& c) { return std::string(c.name) == h.name; });
+    ASSERT_NE(spec, std::end(kSpecConstants)) << h.name;
+    EXPECT_EQ(h.value, spec->value) << h.name;
+  }
   EXPECT_EQ(tables::kFeatureRecordBytes, 48);
   EXPECT_EQ(tables::kMatchRecordBytes, 8);
 }

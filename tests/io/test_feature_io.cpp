@@ -12,26 +12,17 @@
 #include <vector>
 
 #include "io/feature_io.h"
+#include "support/features.h"
 #include "support/temp_dir.h"
 
 namespace eslam {
 namespace {
 
+using test::make_feature;
+
 // 64 hex digits: bytes 00 01 02 ... 1f.
 const std::string kHex0to31 = "000102030405060708090a0b0c0d0e0f101112131415161718191a1b1c1d1e1f";
 const std::string kGoodLine = "0 10 20 -5 3 " + kHex0to31;
-
-Feature make_feature(int level, int x, int y, int32_t score, int orientation, uint8_t first_byte) {
-  Feature f;
-  f.level = level;
-  f.x = x;
-  f.y = y;
-  f.score = score;
-  f.orientation = orientation;
-  f.strong = true;  // not in the text format: reading gives the default
-  for (int i = 0; i < 32; ++i) f.descriptor[i] = static_cast<uint8_t>(first_byte + i);
-  return f;
-}
 
 std::string written(const std::vector<Feature>& fs) {
   std::ostringstream out;

@@ -12,6 +12,7 @@
 
 #include "common/tables.h"
 #include "io/records.h"
+#include "support/features.h"
 
 namespace eslam {
 namespace {
@@ -19,15 +20,8 @@ namespace {
 using namespace tables;
 
 Feature chosen_feature() {
-  Feature f;
-  f.x = 0x1234;
-  f.y = 0x5678;
-  f.level = 3;
-  f.orientation = 31;
-  f.strong = true;
-  f.score = static_cast<int32_t>(0x89ABCDEFu);  // negative
-  for (int i = 0; i < 32; ++i) f.descriptor[i] = static_cast<uint8_t>(0xA0 + i);
-  return f;
+  const int32_t negative_score = static_cast<int32_t>(0x89ABCDEFu);
+  return test::make_feature(3, 0x1234, 0x5678, negative_score, 31, 0xA0);
 }
 
 Feature random_feature(std::mt19937_64& rng) {

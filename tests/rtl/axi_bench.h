@@ -57,6 +57,18 @@ inline std::vector<AxiSetting> axi_settings(std::initializer_list<unsigned> late
   return out;
 }
 
+// The sweep of both masters' stream tests: latencies 1 / 20 / 200, stalls
+// 0 / 30 / 70 %, seeds 1..3.
+inline std::vector<AxiSetting> stream_settings() {
+  return axi_settings({1u, 20u, 200u}, {0.0, 0.3, 0.7}, {1u, 2u, 3u});
+}
+
+// The sweep of both masters' error-response tests: latencies 1 / 20 / 200,
+// stalls 0 / 50 %, seeds 1 and 2.
+inline std::vector<AxiSetting> error_settings() {
+  return axi_settings({1u, 20u, 200u}, {0.0, 0.5}, {1u, 2u});
+}
+
 // The sweep of a master test: for every setting a fresh Bench made from the
 // setting's memory configuration (its latency in `latency_of`), the rate of
 // the stream side (1 without stalls, else 1 - stall / 2) and the seed; on it
@@ -96,6 +108,14 @@ class AxiMasterBench {
   Top& top() { return sim_.top(); }
   sim::AxiMem& mem() { return mem_; }
   sim::SimCtrl<Top>& sim() { return sim_; }
+
+  // The job has ended (done_o), with error_o as `with_error`, and the memory
+  // answered every burst it accepted.
+  void expect_ended(bool with_error) {
+    EXPECT_TRUE(sim_.top().done_o);
+    EXPECT_EQ(sim_.top().error_o != 0, with_error) << "error_o";
+    EXPECT_TRUE(mem_.idle()) << "bursts accepted and not answered";
+  }
 
  protected:
   AxiMasterBench(const sim::AxiMemConfig& cfg, uint64_t base, uint64_t size, uint32_t seed)

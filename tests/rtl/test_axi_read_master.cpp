@@ -31,7 +31,6 @@ using Top = eslam::test::FlatAxiMaster<Veslam_axi_read_master>;
 constexpr uint64_t kRegion = 0x10000000;
 constexpr uint64_t kRegionSize = 1 << 20;
 
-using eslam::test::axi_settings;
 using eslam::test::AxiSetting;
 using eslam::test::expect_failure;
 using eslam::test::expect_rule_broken;
@@ -123,16 +122,13 @@ const std::vector<Region> kRegions = {
 
 TEST(AxiReadMasterRtl, RegionsUnderLatenciesAndStalls) {
   eslam::test::sweep_jobs<Bench, Region>(
-      axi_settings({1u, 20u, 200u}, {0.0, 0.3, 0.7}, {1u, 2u, 3u}), "latency",
-      &AxiMemConfig::read_latency, kRegions, describe,
+      eslam::test::stream_settings(), "latency", &AxiMemConfig::read_latency, kRegions, describe,
       [](Bench& bench, const Region& r, const AxiSetting& s) {
         bench.run(r, cycle_bound(r, s.latency));
         const std::vector<uint8_t> want = bench.expected(r);
         ASSERT_EQ(bench.got().size(), want.size());
         ASSERT_EQ(first_mismatch(bench.got(), want), -1);
-        EXPECT_TRUE(bench.top().done_o);
-        EXPECT_FALSE(bench.top().error_o);
-        EXPECT_TRUE(bench.mem().idle());
+        bench.expect_ended(false);
       },
       [](Bench& bench) {
         EXPECT_EQ(bench.mem().stats().unwritten_reads, 0u);
@@ -180,10 +176,8 @@ void run_error_case(const Region& r, uint64_t err_addr, AxiResp resp, size_t del
   bench.mem().inject_error(err_addr, 8, resp);
   bench.run(r, cycle_bound(r, s.latency));
   const std::vector<uint8_t> want = bench.expected(r);
-  EXPECT_TRUE(bench.top().error_o);
-  EXPECT_TRUE(bench.top().done_o);
+  bench.expect_ended(true);  // every burst drained
   EXPECT_FALSE(bench.top().out_valid_o);
-  EXPECT_TRUE(bench.mem().idle());  // every burst drained
   EXPECT_GE(bench.mem().stats().read_errors, 1u);
   ASSERT_EQ(bench.got().size(), delivered);
   EXPECT_EQ(first_mismatch(bench.got(), std::vector<uint8_t>(want.begin(), want.begin() + long(delivered))),
@@ -200,7 +194,7 @@ void run_error_case(const Region& r, uint64_t err_addr, AxiResp resp, size_t del
 
 TEST(AxiReadMasterRtl, ErrorResponseEndsTheFrameCleanly) {
   const Region r{kRegion + 0x9000, 200, 131, 17};
-  for (const AxiSetting& s : axi_settings({1u, 20u, 200u}, {0.0, 0.5}, {1u, 2u})) {
+  for (const AxiSetting& s : eslam::test::error_settings()) {
     // Row 9, beat 5: SLVERR in the middle of the frame.
     run_error_case(r, r.base + 9 * 200 + 40, AxiResp::kSlvErr, 9 * 131 + 40, s);
     // DECERR on the very first beat and on the last one.
@@ -217,9 +211,7 @@ TEST(AxiReadMasterRtl, DecodeErrorPastTheEndOfMemory) {
   Bench bench(cfg, 1.0, 9);
   bench.mem().inject_error(kRegion + kRegionSize, 1 << 16, AxiResp::kDecErr);
   bench.run(r, cycle_bound(r, 20));
-  EXPECT_TRUE(bench.top().error_o);
-  EXPECT_TRUE(bench.top().done_o);
-  EXPECT_TRUE(bench.mem().idle());
+  bench.expect_ended(true);
   EXPECT_EQ(bench.got().size(), size_t(4 * 64));
 }
 

@@ -33,7 +33,6 @@ using Top = eslam::test::FlatAxiMaster<Veslam_axi_write_master>;
 constexpr uint64_t kRegion = 0x20000000;
 constexpr uint64_t kRegionSize = 1 << 18;
 
-using eslam::test::axi_settings;
 using eslam::test::AxiSetting;
 using eslam::test::expect_failure;
 using eslam::test::expect_rule_broken;
@@ -162,17 +161,14 @@ const std::vector<Job> kJobs = {
 
 TEST(AxiWriteMasterRtl, StreamsUnderLatenciesAndStalls) {
   eslam::test::sweep_jobs<Bench, Job>(
-      axi_settings({1u, 20u, 200u}, {0.0, 0.3, 0.7}, {1u, 2u, 3u}), "B latency",
-      &AxiMemConfig::write_latency, kJobs, describe,
+      eslam::test::stream_settings(), "B latency", &AxiMemConfig::write_latency, kJobs, describe,
       [](Bench& bench, const Job& j, const AxiSetting& s) {
         bench.run(j, cycle_bound(j, s.latency));
         const size_t fit = std::min(j.words, size_t(j.size / 8));
         EXPECT_EQ(bench.taken(), j.words);
-        EXPECT_TRUE(bench.top().done_o);
-        EXPECT_FALSE(bench.top().error_o);
+        bench.expect_ended(false);
         EXPECT_EQ(bool(bench.top().overflow_o), j.words > fit);
         EXPECT_EQ(bench.top().words_written_o, fit);
-        EXPECT_TRUE(bench.mem().idle());
         const uint64_t diff =
             first_difference(bench.mem().read(kRegion, kRegionSize), bench.expected(j));
         ASSERT_EQ(diff, 0u) << "first wrong byte at 0x" << std::hex << diff;
@@ -197,7 +193,7 @@ TEST(AxiWriteMasterRtl, Throughput) {
 }
 
 TEST(AxiWriteMasterRtl, BErrorEndsTheJobCleanly) {
-  for (const AxiSetting& s : axi_settings({1u, 20u, 200u}, {0.0, 0.5}, {1u, 2u})) {
+  for (const AxiSetting& s : eslam::test::error_settings()) {
     for (size_t words : {size_t(100), size_t(2000)}) {
       const Job j{kRegion + 0x8000, uint32_t(words * 8), words};
       const std::string what = describe(j) + ", " + s.describe("B latency");
@@ -207,10 +203,8 @@ TEST(AxiWriteMasterRtl, BErrorEndsTheJobCleanly) {
       const uint64_t err_addr = j.base + 40 * 8;  // word 40, in the burst of words 32..47
       bench.mem().inject_error(err_addr, 8, AxiResp::kSlvErr);
       bench.run(j, cycle_bound(j, s.latency));
-      EXPECT_TRUE(bench.top().error_o);
-      EXPECT_TRUE(bench.top().done_o);
+      bench.expect_ended(true);
       EXPECT_EQ(bench.taken(), words);  // the rest of the stream was taken
-      EXPECT_TRUE(bench.mem().idle());
       EXPECT_GE(bench.top().words_written_o, 32u);
       EXPECT_LE(bench.top().words_written_o, words - 16);
       // Outside the buffer nothing changed; inside, each byte is old or its word.
@@ -323,33 +317,34 @@ uint64_t word_at(const AxiMem& mem, uint64_t addr) {
   return v;
 }
 
+// The start of a broken rule: an AW request at kRegion, or a W beat of
+// `data`, the last of its burst when `last` (without an AW).
+void request_aw(FakeWriteMaster& m) {
+  m.m_axi_awaddr = kRegion;
+  m.m_axi_awvalid = 1;
+}
+
+std::function<void(FakeWriteMaster&)> offer_w(uint64_t data, bool last) {
+  return [=](FakeWriteMaster& m) {
+    m.m_axi_wdata = data;
+    m.m_axi_wlast = last;
+    m.m_axi_wvalid = 1;
+  };
+}
+
 TEST(AxiMemWriteChecks, ValidDroppedBeforeReady) {
   AxiMemConfig cfg;
   cfg.stalls.aw = 1.0;
   cfg.stalls.w = 1.0;
   expect_rule_broken<FakeBench, FakeWriteMaster>(
-      cfg,
-      [](FakeWriteMaster& m) {
-        m.m_axi_awaddr = kRegion;
-        m.m_axi_awvalid = 1;
-      },
-      1, [](FakeWriteMaster& m) { m.m_axi_awvalid = 0; },
+      cfg, request_aw, 1, [](FakeWriteMaster& m) { m.m_axi_awvalid = 0; },
       {"cycle 2", "AW", "VALID dropped before READY"});
   expect_rule_broken<FakeBench, FakeWriteMaster>(
-      cfg,
-      [](FakeWriteMaster& m) {
-        m.m_axi_wvalid = 1;
-        m.m_axi_wlast = 1;
-      },
-      2, [](FakeWriteMaster& m) { m.m_axi_wvalid = 0; },
+      cfg, offer_w(0, true), 2, [](FakeWriteMaster& m) { m.m_axi_wvalid = 0; },
       {"cycle 3", "W", "VALID dropped before READY"});
   expect_rule_broken<FakeBench, FakeWriteMaster>(
-      cfg,
-      [](FakeWriteMaster& m) {
-        m.m_axi_wvalid = 1;
-        m.m_axi_wdata = 1;
-      },
-      1, [](FakeWriteMaster& m) { m.m_axi_wdata = 2; }, {"W", "payload changed"});
+      cfg, offer_w(1, false), 1, [](FakeWriteMaster& m) { m.m_axi_wdata = 2; },
+      {"W", "payload changed"});
 }
 
 TEST(AxiMemWriteChecks, BurstAndBeatRules) {
