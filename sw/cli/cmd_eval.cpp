@@ -46,14 +46,12 @@ double get_seconds(const Args& args, const std::string& name, double fallback) {
 
 }  // namespace
 
+const char* eval_help() { return kHelp; }
+
 int run_eval(const std::vector<std::string>& words) {
   const Args args(
       "eval", words,
-      {{"gt", true}, {"est", true}, {"delta", true}, {"max-difference", true}, {"help", false}});
-  if (args.has("help")) {
-    std::cout << kHelp;
-    return 0;
-  }
+      {{"gt", true}, {"est", true}, {"delta", true}, {"max-difference", true}});
   const std::string gt_path = args.require("gt");
   const std::string est_path = args.require("est");
   AteOptions ate_options;

@@ -44,15 +44,13 @@ constexpr const char* kHelp =
 
 }  // namespace
 
+const char* extract_help() { return kHelp; }
+
 int run_extract(const std::vector<std::string>& words) {
   const Args args("extract", words,
                   {{"image", true}, {"features", true}, {"threshold", true}, {"threshold-low", true},
                    {"descriptor", true}, {"trace", true},
-                   {"backend", true}, {"out", true}, {"help", false}});
-  if (args.has("help")) {
-    std::cout << kHelp;
-    return 0;
-  }
+                   {"backend", true}, {"out", true}});
   ExtractorConfig config = extractor_config(args);
   config.descriptor = args.get_choice("descriptor", "rsbrief", {"rsbrief", "orb"}) == "orb"
                           ? DescriptorKind::kSteeredBrief

@@ -33,13 +33,11 @@ long long shown(uint32_t v, uint32_t none) { return v == none ? -1 : static_cast
 
 }  // namespace
 
+const char* match_help() { return kHelp; }
+
 int run_match(const std::vector<std::string>& words) {
   const Args args("match", words,
-                  {{"query", true}, {"map", true}, {"backend", true}, {"out", true}, {"help", false}});
-  if (args.has("help")) {
-    std::cout << kHelp;
-    return 0;
-  }
+                  {{"query", true}, {"map", true}, {"backend", true}, {"out", true}});
   const std::string backend = args.get_choice("backend", "golden", {"golden", "rtl"});
   const std::string query_path = args.require("query");
   const std::string map_path = args.require("map");

@@ -98,6 +98,8 @@ void print_summary(std::ostream& os, const slam::RunResult& run, const std::stri
 
 }  // namespace
 
+const char* run_help() { return kHelp; }
+
 int run_run(const std::vector<std::string>& words) {
   const Args args("run", words,
                   {{"dataset", true},
@@ -107,12 +109,7 @@ int run_run(const std::vector<std::string>& words) {
                    {"out", true},
                    {"settings", true},
                    {"no-pipeline", false},
-                   {"ba-window", true},
-                   {"help", false}});
-  if (args.has("help")) {
-    std::cout << kHelp;
-    return 0;
-  }
+                   {"ba-window", true}});
   const std::string dir = args.require("dataset");
   const std::string backend =
       args.get_choice("backend", "golden", {"golden", "rtl", "fpga", "opencv"});

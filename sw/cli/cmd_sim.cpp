@@ -164,6 +164,8 @@ std::pair<uint64_t, uint64_t> parse_window(const std::string& text) {
 
 }  // namespace
 
+const char* sim_help() { return kHelp; }
+
 int run_sim(const std::vector<std::string>& words) {
   const Args args("sim", words,
                   {{"dataset", true}, {"frames", true}, {"skip", true}, {"shard", true},
@@ -171,11 +173,7 @@ int run_sim(const std::vector<std::string>& words) {
                    {"stall", true}, {"features", true}, {"threshold", true},
                    {"threshold-low", true}, {"trace", true}, {"activity", true},
                    {"activity-frame", true}, {"activity-window", true},
-                   {"activity-instance", true}, {"help", false}});
-  if (args.has("help")) {
-    std::cout << kHelp;
-    return 0;
-  }
+                   {"activity-instance", true}});
   if (const auto list = args.get("merge")) {
     if (args.has("dataset") || args.has("record"))
       throw UsageError("--merge takes no --dataset or --record: it only reads records");

@@ -36,14 +36,12 @@ bool non_empty_dir(const std::string& dir) {
 
 }  // namespace
 
+const char* synth_help() { return kHelp; }
+
 int run_synth(const std::vector<std::string>& words) {
   const Args args(
       "synth", words,
-      {{"out", true}, {"frames", true}, {"seed", true}, {"force", false}, {"help", false}});
-  if (args.has("help")) {
-    std::cout << kHelp;
-    return 0;
-  }
+      {{"out", true}, {"frames", true}, {"seed", true}, {"force", false}});
   const std::string dir = args.require("out");
   synth::SequenceOptions options;
   options.frames = args.get_int("frames", options.frames, 1, 100000);

@@ -1,4 +1,5 @@
 // eslam: the command-line front end. `eslam --help` lists the commands.
+#include <algorithm>
 #include <exception>
 #include <iostream>
 #include <string>
@@ -25,6 +26,28 @@ constexpr const char* kUsage =
     "  run       the SLAM on a TUM RGB-D sequence: trajectory and time per stage\n"
     "  synth     write a synthetic RGB-D sequence (exact depth and poses) in TUM layout\n";
 
+// The commands: name, entry point and help text (`eslam NAME --help`).
+struct Command {
+  const char* name;
+  int (*run)(const std::vector<std::string>&);
+  const char* (*help)();
+};
+
+constexpr Command kCommands[] = {
+    {"extract", eslam::cli::run_extract, eslam::cli::extract_help},
+    {"match", eslam::cli::run_match, eslam::cli::match_help},
+    {"sim", eslam::cli::run_sim, eslam::cli::sim_help},
+    {"eval", eslam::cli::run_eval, eslam::cli::eval_help},
+    {"run", eslam::cli::run_run, eslam::cli::run_help},
+    {"synth", eslam::cli::run_synth, eslam::cli::synth_help},
+};
+
+const Command* find_command(const std::string& name) {
+  for (const Command& c : kCommands)
+    if (name == c.name) return &c;
+  return nullptr;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -35,6 +58,7 @@ int main(int argc, char** argv) {
   }
   const std::string cmd = words[0];
   const std::vector<std::string> rest(words.begin() + 1, words.end());
+  const Command* command = find_command(cmd);
   try {
     if (cmd == "--help" || cmd == "-h" || cmd == "help") {
       std::cout << kUsage;
@@ -44,17 +68,14 @@ int main(int argc, char** argv) {
       std::cout << "eslam " << ESLAM_VERSION << "\n";
       return 0;
     }
-    if (cmd == "extract") return eslam::cli::run_extract(rest);
-    if (cmd == "match") return eslam::cli::run_match(rest);
-    if (cmd == "sim") return eslam::cli::run_sim(rest);
-    if (cmd == "eval") return eslam::cli::run_eval(rest);
-    if (cmd == "run") return eslam::cli::run_run(rest);
-    if (cmd == "synth") return eslam::cli::run_synth(rest);
-    throw eslam::cli::UsageError("unknown command '" + cmd + "'");
+    if (!command) throw eslam::cli::UsageError("unknown command '" + cmd + "'");
+    if (std::find(rest.begin(), rest.end(), "--help") != rest.end()) {
+      std::cout << command->help();
+      return 0;
+    }
+    return command->run(rest);
   } catch (const eslam::cli::UsageError& e) {
-    const bool known = cmd == "extract" || cmd == "match" || cmd == "sim" || cmd == "eval" ||
-                       cmd == "run" || cmd == "synth";
-    std::cerr << "eslam: " << e.what() << "\n(run 'eslam " << (known ? cmd + " " : "")
+    std::cerr << "eslam: " << e.what() << "\n(run 'eslam " << (command ? cmd + " " : "")
               << "--help')\n";
     return 2;
   } catch (const std::exception& e) {
