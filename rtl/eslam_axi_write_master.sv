@@ -103,6 +103,7 @@ module eslam_axi_write_master #(
   logic            start, drop, in_fire, push, flush;
   logic            full_q, full_d;   // accepted_q == capacity_q, kept as a register (issue 16)
   logic            one_left;         // accepted_q + 1 == capacity_q
+  logic            fifo_full;        // FifoDepth words in the FIFO
   logic [4:0]      to_4k, to_4k_d, to_4k_q;  // min(16, beats to the next 4 KiB boundary)
   logic            stale_q;                 // addr_q changed: to_4k_q is not its yet
   logic [CmpW-1:0] max_len;
@@ -120,7 +121,11 @@ module eslam_axi_write_master #(
   // accepted_d and capacity_d, from the test one word ahead.
   assign one_left   = (accepted_q + 29'd1) == capacity_q;
   assign drop       = error_q || full_q;
-  assign in_ready_o = (state_q == StRun) && (drop || (wr_ptr_q - rd_ptr_q) != CntW'(FifoDepth));
+  // FIFO full: the pointers (one wrap bit above the index) differ in the wrap
+  // bit only; an equality, no subtraction in the ready path (issue 16).
+  assign fifo_full  = (wr_ptr_q[PtrW] != rd_ptr_q[PtrW]) &&
+                      (wr_ptr_q[PtrW-1:0] == rd_ptr_q[PtrW-1:0]);
+  assign in_ready_o = (state_q == StRun) && (drop || !fifo_full);
   assign in_fire    = in_valid_i && in_ready_o;
   assign push       = in_fire && !drop;
 
@@ -309,6 +314,8 @@ module eslam_axi_write_master #(
       axi_req_o.aw_valid |-> 33'(axi_req_o.aw.addr) + {22'd0, axi_req_o.aw.len + 8'd1, 3'd0} <= end_q);
   a_fifo_no_overflow: assert property (@(posedge clk_i) disable iff (!rst_ni)
       push |-> (wr_ptr_q - rd_ptr_q) != CntW'(FifoDepth));
+  a_fifo_full: assert property (@(posedge clk_i) disable iff (!rst_ni)
+      fifo_full == ((wr_ptr_q - rd_ptr_q) == CntW'(FifoDepth)));
   a_committed_in_fifo: assert property (@(posedge clk_i) disable iff (!rst_ni)
       uncommitted_q <= (wr_ptr_q - rd_ptr_q));
   a_accepted_in_buffer: assert property (@(posedge clk_i) disable iff (!rst_ni)

@@ -111,6 +111,7 @@ module eslam_brief_matcher #(
   logic [31:0] query_base_q, res_base_q, res_size_q;
   logic [15:0] map_stride_q, query_stride_q;
   logic [23:0] map_left_q;       // map descriptors not yet in a tile, this one included
+  logic        more_q;           // map_left_q > CacheSize: a tile after this one (a register: issue 16)
   logic [31:0] tile_addr_q;      // address of this tile's first descriptor
   logic [31:0] tile_index_q;     // global index of this tile's first descriptor
   logic [QW-1:0] q_count_q;      // queries of this run
@@ -121,8 +122,8 @@ module eslam_brief_matcher #(
 
   logic [TW-1:0] tile_n;
   logic          last_tile;
-  assign tile_n    = (map_left_q > 24'(CacheSize)) ? TW'(CacheSize) : TW'(map_left_q);
-  assign last_tile = map_left_q <= 24'(CacheSize);
+  assign tile_n    = more_q ? TW'(CacheSize) : TW'(map_left_q);
+  assign last_tile = !more_q;
 
   // ------------------------------------------------------------ AXI masters
   // The read master (queries, map tiles) and the write master (records) share
@@ -417,6 +418,7 @@ module eslam_brief_matcher #(
       out_idx_q   <= '0;
       q_count_q   <= '0;
       map_left_q  <= '0;
+      more_q      <= 1'b0;
       tile_index_q <= '0;
     end else begin
       state_q <= state_d;
@@ -450,6 +452,7 @@ module eslam_brief_matcher #(
             qword_q      <= '0;
             q_count_q    <= follow_i ? '0 : QW'(query_count_i);
             map_left_q   <= map_count_i;
+            more_q       <= map_count_i > 24'(CacheSize);
             tile_index_q <= 32'd0;
           end
         end
@@ -467,6 +470,7 @@ module eslam_brief_matcher #(
         StMatch: begin
           if (out_take && out_idx_q == q_count_q - QW'(1) && !last_tile) begin
             map_left_q   <= map_left_q - 24'(CacheSize);
+            more_q       <= map_left_q > 24'(2 * CacheSize);
             tile_index_q <= tile_index_q + 32'(CacheSize);
           end
         end
@@ -508,6 +512,8 @@ module eslam_brief_matcher #(
   assign match_count_o = count_q;
 
 `ifndef SYNTHESIS
+  a_more_register: assert property (@(posedge clk_i) disable iff (!rst_ni)
+      more_q == (map_left_q > 24'(CacheSize)));
   a_out_in_order: assert property (@(posedge clk_i) disable iff (!rst_ni)
       out_take |-> out_idx_q < q_count_q);
 `endif
