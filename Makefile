@@ -20,7 +20,7 @@ RTL_TOPS  := $(basename $(notdir $(filter-out $(RTL_PKG),$(RTL_FILES))))
 RTL_LIST  := rtl/sources.f
 RTL_LISTED = $(shell sed -e 's/\#.*//' $(RTL_LIST))
 
-.PHONY: all configure build setup test demo test-asan fuzz lint gen bench sim-regress synth-estimate timing-estimate bitstream power clean help
+.PHONY: all configure build setup test demo test-asan fuzz lint formal formal-mutants gen bench sim-regress synth-estimate timing-estimate bitstream power clean help
 
 all: build
 
@@ -32,6 +32,8 @@ help:
 	@echo "make fuzz     libFuzzer on every file parser, FUZZ_SECONDS (default $(FUZZ_SECONDS)) each, in $(FUZZ_BUILD)/"
 	@echo "make demo     SLAM with the verilated accelerator: real fr1/rpy frames, else a synthetic sequence; ATE, plots"
 	@echo "make lint     verilator --lint-only -Wall and yosys read on rtl/"
+	@echo "make formal   formal proofs of the AXI masters, arbiter, register file (bounded check + k-induction; FORMAL_BLOCKS=...)"
+	@echo "make formal-mutants  each listed RTL mutant must make make formal fail (FORMAL_MUTANTS=...)"
 	@echo "make gen      regenerate the tables shared by RTL and software"
 	@echo "make bench    golden-model extraction against cv::ORB (docs/performance.md)"
 	@echo "make sim-regress  every real frame through the verilated accelerator, two seeds, JOBS shards (SIM_FRAMES=N)"
@@ -137,6 +139,25 @@ lint:
 	done
 	@yosys -q -e 'is implicitly declared' -p 'read_verilog -sv $(RTL_LISTED); hierarchy -check'
 	@echo "lint: clean ($(words $(RTL_FILES)) files, tops: $(RTL_TOPS))"
+
+# Formal proofs (issue 21; docs/reliability.md, Formal; tests/formal/README.md):
+# per block a property module bound into the RTL, a bounded check from reset
+# and an unbounded proof by k-induction, with yosys and ABC (yosys-abc, in the
+# yosys package). A counterexample's VCD is written with yosys-smtbmc and cvc5
+# when cvc5 is installed. FORMAL_BLOCKS: a subset (tests/formal/formal.py
+# --list); under CI the blocks of FORMAL_CI_BLOCKS (the two read-master proofs,
+# about 8 minutes each, run in make formal only).
+FORMAL_OUT ?= $(BUILD)/formal
+FORMAL_CI_BLOCKS := axi_write_master axi_arbiter axi_grant regfile
+FORMAL_BLOCKS ?= $(if $(UNDER_CI),$(FORMAL_CI_BLOCKS))
+FORMAL_MUTANTS ?=
+formal:
+	@command -v yosys-abc >/dev/null || { echo "yosys-abc not found: run 'make setup' (Debian package yosys)"; exit 1; }
+	/usr/bin/python3 tests/formal/formal.py --out $(FORMAL_OUT) $(FORMAL_BLOCKS)
+
+formal-mutants:
+	@command -v yosys-abc >/dev/null || { echo "yosys-abc not found: run 'make setup' (Debian package yosys)"; exit 1; }
+	/usr/bin/python3 tests/formal/mutants.py $(FORMAL_MUTANTS)
 
 gen: configure
 	cmake --build $(BUILD) --target eslam-gen
