@@ -21,7 +21,9 @@
 //             and their B responses awaited, the rest of the stream is
 //             accepted and dropped up to in_last_i, and the job ends. A
 //             base_i or size_i that is not a multiple of 8 sets error_o at
-//             start_i: the stream is accepted and dropped, with no bus traffic.
+//             start_i, and a buffer past the address space (base_i + size_i
+//             above 2^32) the cycle after: the stream is accepted and
+//             dropped, with no bus traffic.
 //             The stream is always taken up to in_last_i, so the producer
 //             never wedges.
 // Latency:    a full burst: its 16th word to AWVALID 2 cycles, WVALID 1 cycle
@@ -94,7 +96,9 @@ module eslam_axi_write_master #(
 
   // Data.
   logic [31:0]     addr_q, addr_d;               // address of the next burst
-  logic [32:0]     end_q;                        // base + size (for the assertions)
+  logic [32:0]     end_q;                        // base + size
+  logic            started_q;                    // the cycle after start: end_q is new
+  logic            wraps;                        // end_q above 2^32
   logic [63:0]     w_data_q;
   logic            w_last_q;
   logic [63:0]     fifo_q [FifoDepth];
@@ -114,6 +118,10 @@ module eslam_axi_write_master #(
   logic [3:0]      w_len, b_len;
 
   assign start = state_q == StIdle && start_i;
+  // A buffer that does not end below 2^32 would wrap to address 0. The sum is
+  // registered at start (no carry chain in the start path) and tested in the
+  // first cycle of the job, when no AW can be issued yet (stale_q).
+  assign wraps = end_q[32] && (end_q[31:0] != 32'd0);
 
   // Input: words past the buffer, and every word after an error, are dropped.
   // The buffer-full test is a register, so that no 29-bit compare sits in
@@ -187,6 +195,9 @@ module eslam_axi_write_master #(
         end
       end
       StRun: begin
+        if (started_q && wraps) begin
+          error_d = 1'b1;
+        end
         if (in_fire && !error_q && full_q) begin
           overflow_d = 1'b1;
         end
@@ -238,6 +249,7 @@ module eslam_axi_write_master #(
       w_beat_q        <= '0;
       w_valid_q       <= 1'b0;
       words_written_q <= '0;
+      started_q       <= 1'b0;
     end else begin
       state_q         <= state_d;
       error_q         <= error_d;
@@ -255,6 +267,7 @@ module eslam_axi_write_master #(
       w_beat_q        <= w_beat_d;
       w_valid_q       <= w_valid_d;
       words_written_q <= words_written_d;
+      started_q       <= start;
     end
   end
 

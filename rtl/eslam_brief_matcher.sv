@@ -26,7 +26,8 @@
 //             below 32, for a non-empty list), 1 BAD_QUERY_COUNT (memory
 //             queries above MaxQueries), 2 AXI read error, 3 AXI write error,
 //             4 RESULT_TRUNCATED, 5 EXTRACTION_FAILED (ext_error_i at
-//             ext_done_i). A setup error ends the run at once with no bus
+//             ext_done_i), 7 BAD_RANGE (result base + size above 2^32).
+//             A setup error ends the run at once with no bus
 //             traffic; a read error ends it after the read master drained, with
 //             no records written; a write error after the last record. With no
 //             queries the run ends without bus writes (0 records).
@@ -68,7 +69,7 @@ module eslam_brief_matcher #(
 
   output logic        busy_o,
   output logic        done_o,          // one cycle at the end of a run
-  output logic [6:0]  error_o,         // flags of the last run (held until the next start)
+  output logic [7:0]  error_o,         // flags of the last run (held until the next start)
   output logic [31:0] match_count_o,   // records written by the last run
   output logic [31:0] cycles_o,        // clock cycles of the last run, start to done
 
@@ -115,7 +116,7 @@ module eslam_brief_matcher #(
   logic [31:0] tile_addr_q;      // address of this tile's first descriptor
   logic [31:0] tile_index_q;     // global index of this tile's first descriptor
   logic [QW-1:0] q_count_q;      // queries of this run
-  logic [6:0]  err_q;
+  logic [7:0]  err_q;
   logic [31:0] count_q;
   logic        ext_done_q, ext_err_q;
   logic [QW-1:0] tap_count_q;
@@ -137,12 +138,17 @@ module eslam_brief_matcher #(
   );
 
   // ------------------------------------------------------------ read master
-  logic rd_start, rd_busy, rd_done, rd_error, rd_valid, rd_ready;
+  // The request (region and start) is registered: the control below asks for
+  // a read a cycle before the read master sees it, so the block select below
+  // is not in the read master's start checks (issue 16). rd_start_q also
+  // masks the read master's old done level in the cycle it is starting.
+  logic rd_start, rd_start_q, rd_busy, rd_done, rd_error, rd_valid, rd_ready;
   logic [63:0] rd_data;
-  logic [31:0] rd_base, rd_stride;
-  logic [RdW-1:0] rd_width, rd_height;
+  logic [31:0] rd_base, rd_stride, rd_base_q, rd_stride_q;
+  logic [RdW-1:0] rd_width, rd_height, rd_width_q, rd_height_q;
   logic [15:0] blk_stride;
   logic [QW-1:0] blk_count;  // descriptors of the block (<= CacheSize)
+  logic rd_ended;            // the job the control asked for is over
 
   // A block of n descriptors: one long row for a packed list, else a row each.
   always_comb begin
@@ -165,9 +171,26 @@ module eslam_brief_matcher #(
     rd_stride = 32'(blk_stride);
   end
 
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) rd_start_q <= 1'b0;
+    else         rd_start_q <= rd_start;
+  end
+
+  // No reset needed: read only with rd_start_q, a cycle after being written.
+  always_ff @(posedge clk_i) begin
+    if (rd_start) begin
+      rd_base_q   <= rd_base;
+      rd_stride_q <= rd_stride;
+      rd_width_q  <= rd_width;
+      rd_height_q <= rd_height;
+    end
+  end
+
+  assign rd_ended = rd_done && !rd_start_q;
+
   eslam_axi_read_master #(.MaxBursts(8), .FifoDepth(64), .CoordW(RdW), .OutBytes(8)) u_axi_read (
-    .clk_i, .rst_ni, .start_i(rd_start), .base_i(rd_base), .stride_i(rd_stride),
-    .width_i(rd_width), .height_i(rd_height),
+    .clk_i, .rst_ni, .start_i(rd_start_q), .base_i(rd_base_q), .stride_i(rd_stride_q),
+    .width_i(rd_width_q), .height_i(rd_height_q),
     .busy_o(rd_busy), .done_o(rd_done), .error_o(rd_error),
     .out_valid_o(rd_valid), .out_ready_i(rd_ready), .out_data_o(rd_data),
     .axi_req_o(rd_req), .axi_rsp_i(rd_rsp)
@@ -316,7 +339,7 @@ module eslam_brief_matcher #(
   );
 
   // ------------------------------------------------------------ control
-  logic setup_bad_align, setup_bad_count;
+  logic setup_bad_align, setup_bad_count, setup_bad_range;
   logic [QW-1:0] run_queries;   // the queries known when matching starts
 
   assign run_queries = follow_q ? tap_count_q : q_count_q;
@@ -333,6 +356,7 @@ module eslam_brief_matcher #(
       setup_bad_align = 1'b1;
     end
     setup_bad_count = !follow_i && (query_count_i > 12'(MaxQueries));
+    setup_bad_range = eslam_pkg::past_top(result_base_i, result_size_i);
   end
 
   always_comb begin
@@ -343,7 +367,7 @@ module eslam_brief_matcher #(
     unique case (state_q)
       StIdle:  if (start_i) state_d = StCheck;
       StCheck: begin
-        if (err_q != 7'd0) begin
+        if (err_q != 8'd0) begin
           state_d = StDone;
         end else if (follow_q) begin
           state_d = StMapStart;
@@ -355,7 +379,7 @@ module eslam_brief_matcher #(
         end
       end
       StQueries: begin
-        if (rd_done) state_d = rd_error ? StAbort : StMapStart;
+        if (rd_ended) state_d = rd_error ? StAbort : StMapStart;
       end
       StMapStart: begin
         if (core_idle) begin
@@ -370,7 +394,7 @@ module eslam_brief_matcher #(
       end
       StMapLoad: begin
         // An empty tile never started the reader: its done level is old.
-        if (tile_n == '0 || rd_done) begin
+        if (tile_n == '0 || rd_ended) begin
           if (tile_n != '0 && rd_error) begin
             state_d = StMapDrain;
           end else if (core_idle) begin
@@ -407,7 +431,7 @@ module eslam_brief_matcher #(
     if (!rst_ni) begin
       state_q     <= StIdle;
       follow_q    <= 1'b0;
-      err_q       <= 7'd0;
+      err_q       <= 8'd0;
       count_q     <= 32'd0;
       ext_done_q  <= 1'b0;
       ext_err_q   <= 1'b0;
@@ -444,7 +468,7 @@ module eslam_brief_matcher #(
         StIdle: begin
           if (start_i) begin
             follow_q     <= follow_i;
-            err_q        <= {5'd0, setup_bad_count, setup_bad_align};
+            err_q        <= {setup_bad_range, 5'd0, setup_bad_count, setup_bad_align};
             count_q      <= 32'd0;
             ext_done_q   <= 1'b0;
             ext_err_q    <= 1'b0;
@@ -456,8 +480,8 @@ module eslam_brief_matcher #(
             tile_index_q <= 32'd0;
           end
         end
-        StQueries: if (rd_done && rd_error) err_q[2] <= 1'b1;
-        StMapLoad: if (tile_n != '0 && rd_done && rd_error) err_q[2] <= 1'b1;
+        StQueries: if (rd_ended && rd_error) err_q[2] <= 1'b1;
+        StMapLoad: if (tile_n != '0 && rd_ended && rd_error) err_q[2] <= 1'b1;
         StWaitExt: begin
           if (!follow_q || ext_done_q) begin
             if (follow_q && ext_err_q) err_q[5] <= 1'b1;

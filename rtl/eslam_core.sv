@@ -44,7 +44,7 @@ module eslam_core (
   logic [eslam_pkg::REG_IMAGE_HEIGHT_BITS-1:0]  image_height;
   logic [7:0]  thresh_hi, thresh_lo;
   logic [eslam_pkg::REG_MAX_FEATURES_BITS-1:0]  max_features;
-  logic [8:0]  errors;
+  logic [eslam_pkg::REG_ERROR_FLAGS_BITS-1:0] errors;
   logic [31:0] feature_count, cycles;
 
   logic        m_start, m_follow, m_busy, m_done;
@@ -53,7 +53,7 @@ module eslam_core (
   logic [eslam_pkg::REG_MAP_COUNT_BITS-1:0]    map_count;
   logic [eslam_pkg::REG_QUERY_STRIDE_BITS-1:0] query_stride;
   logic [eslam_pkg::REG_QUERY_COUNT_BITS-1:0]  query_count;
-  logic [6:0]  m_errors;
+  logic [eslam_pkg::REG_MATCH_ERROR_FLAGS_BITS-1:0] m_errors;
   logic [31:0] m_count, m_cycles;
 
   logic        desc_valid;
@@ -73,11 +73,11 @@ module eslam_core (
     .query_base_o(query_base), .query_stride_o(query_stride), .query_count_o(query_count),
     .match_result_base_o(m_result_base), .match_result_size_o(m_result_size),
     .busy_i(busy), .done_pulse_i(done),
-    .error_flags_i(eslam_pkg::REG_ERROR_FLAGS_BITS'(done ? errors : 9'd0)),
+    .error_flags_i(done ? errors : '0),
     .feature_count_i(eslam_pkg::REG_FEATURE_COUNT_BITS'(feature_count)),
     .cycles_i(eslam_pkg::REG_CYCLES_BITS'(cycles)),
     .match_busy_i(m_busy), .match_done_pulse_i(m_done),
-    .match_error_flags_i(eslam_pkg::REG_MATCH_ERROR_FLAGS_BITS'(m_done ? m_errors : 7'd0)),
+    .match_error_flags_i(m_done ? m_errors : '0),
     .match_count_i(eslam_pkg::REG_MATCH_COUNT_BITS'(m_count)),
     .match_cycles_i(eslam_pkg::REG_MATCH_CYCLES_BITS'(m_cycles)),
     .irq_o
@@ -112,7 +112,7 @@ module eslam_core (
     .query_count_i(12'(query_count)),
     .result_base_i(m_result_base), .result_size_i(m_result_size),
     .ext_desc_valid_i(desc_valid), .ext_desc_i(desc), .ext_done_i(done),
-    .ext_error_i(errors != 9'd0),
+    .ext_error_i(errors != '0),
     .busy_o(m_busy), .done_o(m_done), .error_o(m_errors), .match_count_o(m_count),
     .cycles_o(m_cycles),
     .axi_req_o(mat_req), .axi_rsp_i(mat_rsp)

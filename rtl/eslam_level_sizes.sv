@@ -161,14 +161,14 @@ module eslam_level_sizes #(
         3'd4: begin
           stride_q <= stride8(w_prev);
           hl_q     <= h_prev;
-          for (int l = 1; l < 4; l++) begin
-            if (level_q == 2'(l)) begin
-              s_q[CoordW*l +: CoordW] <= stride8(w_prev);
-            end
-          end
         end
         3'd5: begin
           prod_q <= 32'(stride_q) * 32'(hl_q);
+          for (int l = 1; l < 4; l++) begin
+            if (level_q == 2'(l)) begin
+              s_q[CoordW*l +: CoordW] <= stride_q;
+            end
+          end
         end
         3'd6: begin
           size_q <= prod_q;

@@ -24,7 +24,8 @@
 //             size not a multiple of 8, or stride < width), 2 BAD_N (not
 //             1..MAX_FEATURES), 3 BAD_THRESHOLD (fallback > main), 4 AXI read
 //             error, 5 AXI write error, 6 RESULT_TRUNCATED (the buffer holds
-//             fewer records than were kept), 8 SCRATCH_TOO_SMALL. A setup error
+//             fewer records than were kept), 8 SCRATCH_TOO_SMALL, 9 BAD_RANGE
+//             (scratch or result base + size above 2^32). A setup error
 //             ends the run at once with no bus traffic; an AXI error ends it
 //             after the masters have drained (the heap's records are dropped).
 // Latency:    about 771,000 + 12,000 (heap flush) + 6 x records cycles for
@@ -51,7 +52,7 @@ module eslam_orb_extractor (
 
   output logic        busy_o,
   output logic        done_o,           // one cycle at the end of a run
-  output logic [8:0]  error_o,          // flags of the last run (held until the next start)
+  output logic [9:0]  error_o,          // flags of the last run (held until the next start)
   output logic [31:0] feature_count_o,  // records written by the last run
   output logic [31:0] cycles_o,         // clock cycles of the last run, start to done
 
@@ -84,7 +85,7 @@ module eslam_orb_extractor (
   logic         sizes_done;
   logic [31:0] need_now;
   logic [1:0]  level_q;
-  logic [8:0]  err_q;
+  logic [9:0]  err_q;
   logic [31:0] count_q;
 
   // --------------------------------------------------------- datapath
@@ -308,7 +309,7 @@ module eslam_orb_extractor (
       StIdle:  if (start_i) state_d = StSize;
       StSize:  if (sizes_done) state_d = StCheck;
       StCheck: begin
-        if (err_q != 9'd0 || need_now > scr_size_q) begin
+        if (err_q != 10'd0 || need_now > scr_size_q) begin
           state_d = StDone;
         end else begin
           hp_start = 1'b1;
@@ -366,7 +367,7 @@ module eslam_orb_extractor (
     if (!rst_ni) begin
       state_q <= StIdle;
       level_q <= 2'd0;
-      err_q   <= 9'd0;
+      err_q   <= 10'd0;
       count_q <= 32'd0;
     end else begin
       state_q <= state_d;
@@ -374,7 +375,7 @@ module eslam_orb_extractor (
       unique case (state_q)
         StIdle: begin
           if (start_i) begin
-            err_q   <= 9'd0;
+            err_q   <= 10'd0;
             count_q <= 32'd0;
             if (image_width_i < 12'd64 || image_width_i > 12'd1280 ||
                 image_height_i < 12'd64 || image_height_i > 12'd1024) begin
@@ -391,6 +392,10 @@ module eslam_orb_extractor (
             end
             if (thresh_lo_i > thresh_hi_i) begin
               err_q[3] <= 1'b1;
+            end
+            if (eslam_pkg::past_top(scratch_base_i, scratch_size_i) ||
+                eslam_pkg::past_top(result_base_i, result_size_i)) begin
+              err_q[9] <= 1'b1;
             end
           end
         end

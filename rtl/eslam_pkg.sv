@@ -335,6 +335,12 @@ package eslam_pkg;
     beats_to_4k = (&beat[8:4]) ? 5'd16 - 5'(beat[3:0]) : 5'd16;
   endfunction
 
+  // A buffer [base, base + size) that does not end at or below 2^32 (it would
+  // wrap to address 0): the BAD_RANGE setup checks.
+  function automatic logic past_top(input logic [31:0] base, input logic [31:0] size);
+    past_top = (33'(base) + 33'(size)) > 33'h1_0000_0000;
+  endfunction
+
   // Elaboration: the set bits of v below bit b (the adder trees' term
   // numbering of constant multipliers).
   function automatic int ones_below(input int v, input int b);
@@ -403,7 +409,7 @@ package eslam_pkg;
   // ERROR_FLAGS (RO): why the last run failed; cleared by START
   localparam logic [REG_ADDR_BITS-1:0] REG_ERROR_FLAGS = 12'h018;
   localparam logic [31:0] REG_ERROR_FLAGS_RESET = 32'h00000000;
-  localparam int REG_ERROR_FLAGS_BITS = 9;
+  localparam int REG_ERROR_FLAGS_BITS = 10;
   localparam int REG_ERROR_FLAGS_BAD_SIZE_LSB = 0;  // IMAGE_WIDTH or IMAGE_HEIGHT outside the supported range
   localparam int REG_ERROR_FLAGS_BAD_SIZE_BITS = 1;
   localparam int REG_ERROR_FLAGS_BAD_ALIGN_LSB = 1;  // a base address or the stride is not a multiple of BUFFER_ALIGN_BYTES
@@ -422,6 +428,8 @@ package eslam_pkg;
   localparam int REG_ERROR_FLAGS_START_WHILE_BUSY_BITS = 1;
   localparam int REG_ERROR_FLAGS_SCRATCH_TOO_SMALL_LSB = 8;  // SCRATCH_SIZE too small for the image
   localparam int REG_ERROR_FLAGS_SCRATCH_TOO_SMALL_BITS = 1;
+  localparam int REG_ERROR_FLAGS_BAD_RANGE_LSB = 9;  // SCRATCH_BASE + SCRATCH_SIZE or RESULT_BASE + RESULT_SIZE above 2^32 (a buffer past the end of the address space)
+  localparam int REG_ERROR_FLAGS_BAD_RANGE_BITS = 1;
   // IMAGE_BASE (RW): byte address of pixel (0, 0)
   localparam logic [REG_ADDR_BITS-1:0] REG_IMAGE_BASE = 12'h020;
   localparam logic [31:0] REG_IMAGE_BASE_RESET = 32'h00000000;
@@ -493,7 +501,7 @@ package eslam_pkg;
   // MATCH_ERROR_FLAGS (RO): why the last matching run failed; cleared by MATCH_CTRL.START
   localparam logic [REG_ADDR_BITS-1:0] REG_MATCH_ERROR_FLAGS = 12'h088;
   localparam logic [31:0] REG_MATCH_ERROR_FLAGS_RESET = 32'h00000000;
-  localparam int REG_MATCH_ERROR_FLAGS_BITS = 7;
+  localparam int REG_MATCH_ERROR_FLAGS_BITS = 8;
   localparam int REG_MATCH_ERROR_FLAGS_BAD_ALIGN_LSB = 0;  // a base, stride or RESULT_SIZE is not a multiple of BUFFER_ALIGN_BYTES, or a stride is below DESCRIPTOR_BYTES
   localparam int REG_MATCH_ERROR_FLAGS_BAD_ALIGN_BITS = 1;
   localparam int REG_MATCH_ERROR_FLAGS_BAD_QUERY_COUNT_LSB = 1;  // QUERY_COUNT above MAX_FEATURES
@@ -508,6 +516,8 @@ package eslam_pkg;
   localparam int REG_MATCH_ERROR_FLAGS_EXTRACTION_FAILED_BITS = 1;
   localparam int REG_MATCH_ERROR_FLAGS_START_WHILE_BUSY_LSB = 6;  // MATCH_CTRL.START written while the matcher (or, for QUERY_SOURCE 0, the extractor) was busy (ignored)
   localparam int REG_MATCH_ERROR_FLAGS_START_WHILE_BUSY_BITS = 1;
+  localparam int REG_MATCH_ERROR_FLAGS_BAD_RANGE_LSB = 7;  // MATCH_RESULT_BASE + MATCH_RESULT_SIZE above 2^32 (the buffer past the end of the address space)
+  localparam int REG_MATCH_ERROR_FLAGS_BAD_RANGE_BITS = 1;
   // QUERY_SOURCE (RW): where the query descriptors come from
   localparam logic [REG_ADDR_BITS-1:0] REG_QUERY_SOURCE = 12'h08c;
   localparam logic [31:0] REG_QUERY_SOURCE_RESET = 32'h00000000;

@@ -17,6 +17,7 @@
 //                                         [3] BAD_THRESHOLD [4] AXI_READ_ERROR
 //                                         [5] AXI_WRITE_ERROR [6] RESULT_TRUNCATED
 //                                         [7] START_WHILE_BUSY [8] SCRATCH_TOO_SMALL
+//                                         [9] BAD_RANGE
 //               0x020 IMAGE_BASE     RW   [31:0]
 //               0x024 IMAGE_STRIDE   RW   [15:0]
 //               0x028 IMAGE_WIDTH    RW   [11:0] (0..4095 reach the core's size check)
@@ -35,7 +36,7 @@
 //               0x088 MATCH_ERROR_FLAGS RO  [0] BAD_ALIGN [1] BAD_QUERY_COUNT
 //                                           [2] AXI_READ_ERROR [3] AXI_WRITE_ERROR
 //                                           [4] RESULT_TRUNCATED [5] EXTRACTION_FAILED
-//                                           [6] START_WHILE_BUSY
+//                                           [6] START_WHILE_BUSY [7] BAD_RANGE
 //               0x08C QUERY_SOURCE      RW  [0] MEMORY (0: the extractor's output)
 //               0x090 MAP_BASE          RW  [31:0]
 //               0x094 MAP_STRIDE        RW  [15:0]

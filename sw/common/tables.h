@@ -1235,7 +1235,7 @@ inline constexpr uint32_t kRegIrqStatusMatchErrorMask = 0x00000008u;
 // ERROR_FLAGS (RO): why the last run failed; cleared by START
 inline constexpr uint32_t kRegErrorFlags = 0x018;
 inline constexpr uint32_t kRegErrorFlagsReset = 0x00000000u;
-inline constexpr uint32_t kRegErrorFlagsMask = 0x000001ffu;
+inline constexpr uint32_t kRegErrorFlagsMask = 0x000003ffu;
 inline constexpr int kRegErrorFlagsBadSizeLsb = 0;  // IMAGE_WIDTH or IMAGE_HEIGHT outside the supported range
 inline constexpr uint32_t kRegErrorFlagsBadSizeMask = 0x00000001u;
 inline constexpr int kRegErrorFlagsBadAlignLsb = 1;  // a base address or the stride is not a multiple of BUFFER_ALIGN_BYTES
@@ -1254,6 +1254,8 @@ inline constexpr int kRegErrorFlagsStartWhileBusyLsb = 7;  // START written duri
 inline constexpr uint32_t kRegErrorFlagsStartWhileBusyMask = 0x00000080u;
 inline constexpr int kRegErrorFlagsScratchTooSmallLsb = 8;  // SCRATCH_SIZE too small for the image
 inline constexpr uint32_t kRegErrorFlagsScratchTooSmallMask = 0x00000100u;
+inline constexpr int kRegErrorFlagsBadRangeLsb = 9;  // SCRATCH_BASE + SCRATCH_SIZE or RESULT_BASE + RESULT_SIZE above 2^32 (a buffer past the end of the address space)
+inline constexpr uint32_t kRegErrorFlagsBadRangeMask = 0x00000200u;
 
 // IMAGE_BASE (RW): byte address of pixel (0, 0)
 inline constexpr uint32_t kRegImageBase = 0x020;
@@ -1340,7 +1342,7 @@ inline constexpr uint32_t kRegMatchStatusErrorMask = 0x00000004u;
 // MATCH_ERROR_FLAGS (RO): why the last matching run failed; cleared by MATCH_CTRL.START
 inline constexpr uint32_t kRegMatchErrorFlags = 0x088;
 inline constexpr uint32_t kRegMatchErrorFlagsReset = 0x00000000u;
-inline constexpr uint32_t kRegMatchErrorFlagsMask = 0x0000007fu;
+inline constexpr uint32_t kRegMatchErrorFlagsMask = 0x000000ffu;
 inline constexpr int kRegMatchErrorFlagsBadAlignLsb = 0;  // a base, stride or RESULT_SIZE is not a multiple of BUFFER_ALIGN_BYTES, or a stride is below DESCRIPTOR_BYTES
 inline constexpr uint32_t kRegMatchErrorFlagsBadAlignMask = 0x00000001u;
 inline constexpr int kRegMatchErrorFlagsBadQueryCountLsb = 1;  // QUERY_COUNT above MAX_FEATURES
@@ -1355,6 +1357,8 @@ inline constexpr int kRegMatchErrorFlagsExtractionFailedLsb = 5;  // the extract
 inline constexpr uint32_t kRegMatchErrorFlagsExtractionFailedMask = 0x00000020u;
 inline constexpr int kRegMatchErrorFlagsStartWhileBusyLsb = 6;  // MATCH_CTRL.START written while the matcher (or, for QUERY_SOURCE 0, the extractor) was busy (ignored)
 inline constexpr uint32_t kRegMatchErrorFlagsStartWhileBusyMask = 0x00000040u;
+inline constexpr int kRegMatchErrorFlagsBadRangeLsb = 7;  // MATCH_RESULT_BASE + MATCH_RESULT_SIZE above 2^32 (the buffer past the end of the address space)
+inline constexpr uint32_t kRegMatchErrorFlagsBadRangeMask = 0x00000080u;
 
 // QUERY_SOURCE (RW): where the query descriptors come from
 inline constexpr uint32_t kRegQuerySource = 0x08c;
@@ -1421,7 +1425,7 @@ inline constexpr RegisterInfo kRegisters[] = {
     {"STATUS", 0x00c, RegAccess::kReadOnly, 0x00000000u, 0x00000007u, "run status"},
     {"IRQ_ENABLE", 0x010, RegAccess::kReadWrite, 0x00000000u, 0x0000000fu, "interrupt enables: irq = |(IRQ_STATUS & IRQ_ENABLE)"},
     {"IRQ_STATUS", 0x014, RegAccess::kWriteOneToClear, 0x00000000u, 0x0000000fu, "interrupt events, write 1 to clear"},
-    {"ERROR_FLAGS", 0x018, RegAccess::kReadOnly, 0x00000000u, 0x000001ffu, "why the last run failed; cleared by START"},
+    {"ERROR_FLAGS", 0x018, RegAccess::kReadOnly, 0x00000000u, 0x000003ffu, "why the last run failed; cleared by START"},
     {"IMAGE_BASE", 0x020, RegAccess::kReadWrite, 0x00000000u, 0xffffffffu, "byte address of pixel (0, 0)"},
     {"IMAGE_STRIDE", 0x024, RegAccess::kReadWrite, 0x00000000u, 0x0000ffffu, "bytes from one image row to the next"},
     {"IMAGE_WIDTH", 0x028, RegAccess::kReadWrite, 0x00000000u, 0x00000fffu, "image width in pixels (the core checks the range)"},
@@ -1436,7 +1440,7 @@ inline constexpr RegisterInfo kRegisters[] = {
     {"CYCLES", 0x04c, RegAccess::kReadOnly, 0x00000000u, 0xffffffffu, "clock cycles of the last run, START to done"},
     {"MATCH_CTRL", 0x080, RegAccess::kWritePulse, 0x00000000u, 0x00000001u, "matcher control: write 1 to START a matching run (ignored while busy)"},
     {"MATCH_STATUS", 0x084, RegAccess::kReadOnly, 0x00000000u, 0x00000007u, "matching run status"},
-    {"MATCH_ERROR_FLAGS", 0x088, RegAccess::kReadOnly, 0x00000000u, 0x0000007fu, "why the last matching run failed; cleared by MATCH_CTRL.START"},
+    {"MATCH_ERROR_FLAGS", 0x088, RegAccess::kReadOnly, 0x00000000u, 0x000000ffu, "why the last matching run failed; cleared by MATCH_CTRL.START"},
     {"QUERY_SOURCE", 0x08c, RegAccess::kReadWrite, 0x00000000u, 0x00000001u, "where the query descriptors come from"},
     {"MAP_BASE", 0x090, RegAccess::kReadWrite, 0x00000000u, 0xffffffffu, "byte address of map descriptor 0"},
     {"MAP_STRIDE", 0x094, RegAccess::kReadWrite, 0x00000000u, 0x0000ffffu, "bytes from one map descriptor to the next (32: a packed list, 48 with MAP_BASE = records + 16: feature records)"},
@@ -1475,6 +1479,7 @@ inline constexpr RegisterField kRegisterFields[] = {
     {"ERROR_FLAGS", "RESULT_TRUNCATED", 6, 0x00000040u, "RESULT_SIZE too small for the records; FEATURE_COUNT were written"},
     {"ERROR_FLAGS", "START_WHILE_BUSY", 7, 0x00000080u, "START written during a run (ignored)"},
     {"ERROR_FLAGS", "SCRATCH_TOO_SMALL", 8, 0x00000100u, "SCRATCH_SIZE too small for the image"},
+    {"ERROR_FLAGS", "BAD_RANGE", 9, 0x00000200u, "SCRATCH_BASE + SCRATCH_SIZE or RESULT_BASE + RESULT_SIZE above 2^32 (a buffer past the end of the address space)"},
     {"FAST_THRESHOLD", "MAIN", 0, 0x000000ffu, "main threshold t_hi (strong corners)"},
     {"FAST_THRESHOLD", "FALLBACK", 8, 0x0000ff00u, "fallback threshold t_lo <= t_hi (weak corners)"},
     {"MATCH_CTRL", "START", 0, 0x00000001u, "pulse: with QUERY_SOURCE.MEMORY 0 also starts an extraction and matches its features (start to done without the CPU); with 1 matches the query list"},
@@ -1488,6 +1493,7 @@ inline constexpr RegisterField kRegisterFields[] = {
     {"MATCH_ERROR_FLAGS", "RESULT_TRUNCATED", 4, 0x00000010u, "MATCH_RESULT_SIZE too small for the records; MATCH_COUNT were written"},
     {"MATCH_ERROR_FLAGS", "EXTRACTION_FAILED", 5, 0x00000020u, "the extraction this run matches ended with an error (see ERROR_FLAGS)"},
     {"MATCH_ERROR_FLAGS", "START_WHILE_BUSY", 6, 0x00000040u, "MATCH_CTRL.START written while the matcher (or, for QUERY_SOURCE 0, the extractor) was busy (ignored)"},
+    {"MATCH_ERROR_FLAGS", "BAD_RANGE", 7, 0x00000080u, "MATCH_RESULT_BASE + MATCH_RESULT_SIZE above 2^32 (the buffer past the end of the address space)"},
     {"QUERY_SOURCE", "MEMORY", 0, 0x00000001u, "0: the extractor's output (MATCH_CTRL.START runs extraction, then matching); 1: QUERY_COUNT descriptors at QUERY_BASE"},
 };
 

@@ -15,8 +15,8 @@ namespace {
 
 // The flags explain_errors() knows; a new flag in the generator must get its
 // message here.
-static_assert(t::kRegErrorFlagsMask == 0x1FFu, "ERROR_FLAGS changed: update explain_errors()");
-static_assert(t::kRegMatchErrorFlagsMask == 0x7Fu,
+static_assert(t::kRegErrorFlagsMask == 0x3FFu, "ERROR_FLAGS changed: update explain_errors()");
+static_assert(t::kRegMatchErrorFlagsMask == 0xFFu,
               "MATCH_ERROR_FLAGS changed: update explain_match_errors()");
 
 uint32_t field(uint32_t reg, uint32_t mask, int lsb) { return (reg & mask) >> lsb; }
@@ -275,6 +275,12 @@ std::string Accelerator::explain_errors(uint32_t flags) {
         m += "SCRATCH_SIZE " + std::to_string(scratch_size) + " bytes is too small for a " + size +
              " image; enlarge the scratch buffer";
         break;
+      case t::kRegErrorFlagsBadRangeMask:
+        m += "SCRATCH_BASE " + hex(scratch_base) + " + SCRATCH_SIZE " +
+             std::to_string(scratch_size) + " and RESULT_BASE " + hex(result_base) +
+             " + RESULT_SIZE " + std::to_string(result_size) +
+             " must end at or below 2^32 (0x100000000); place the buffers lower in memory";
+        break;
       default:
         m += std::string(f.doc) + " (no advice in this driver: update explain_errors)";
         break;
@@ -404,6 +410,11 @@ std::string Accelerator::explain_match_errors(uint32_t flags) {
       case t::kRegMatchErrorFlagsStartWhileBusyMask:
         m += "MATCH_CTRL.START was written while the matcher (or the extractor feeding it) was "
              "busy and ignored; wait for MATCH_STATUS.DONE before starting the next run";
+        break;
+      case t::kRegMatchErrorFlagsBadRangeMask:
+        m += "MATCH_RESULT_BASE " + hex(result_base) + " + MATCH_RESULT_SIZE " +
+             std::to_string(result_size) +
+             " must end at or below 2^32 (0x100000000); place the buffer lower in memory";
         break;
       default:
         m += std::string(f.doc) + " (no advice in this driver: update explain_match_errors)";

@@ -97,7 +97,7 @@ void add_register_map(Tables& t) {
        0x018,
        A::kReadOnly,
        0,
-       9,
+       10,
        "why the last run failed; cleared by START",
        {{"BAD_SIZE", 0, 1, "IMAGE_WIDTH or IMAGE_HEIGHT outside the supported range"},
         {"BAD_ALIGN", 1, 1, "a base address or the stride is not a multiple of BUFFER_ALIGN_BYTES"},
@@ -108,7 +108,10 @@ void add_register_map(Tables& t) {
         {"RESULT_TRUNCATED", 6, 1,
          "RESULT_SIZE too small for the records; FEATURE_COUNT were written"},
         {"START_WHILE_BUSY", 7, 1, "START written during a run (ignored)"},
-        {"SCRATCH_TOO_SMALL", 8, 1, "SCRATCH_SIZE too small for the image"}}},
+        {"SCRATCH_TOO_SMALL", 8, 1, "SCRATCH_SIZE too small for the image"},
+        {"BAD_RANGE", 9, 1,
+         "SCRATCH_BASE + SCRATCH_SIZE or RESULT_BASE + RESULT_SIZE above 2^32 (a buffer past "
+         "the end of the address space)"}}},
       {"IMAGE_BASE", 0x020, A::kReadWrite, 0, 32, "byte address of pixel (0, 0)", {}},
       {"IMAGE_STRIDE", 0x024, A::kReadWrite, 0, 16, "bytes from one image row to the next", {}},
       {"IMAGE_WIDTH",
@@ -169,7 +172,7 @@ void add_register_map(Tables& t) {
        0x088,
        A::kReadOnly,
        0,
-       7,
+       8,
        "why the last matching run failed; cleared by MATCH_CTRL.START",
        {{"BAD_ALIGN", 0, 1,
          "a base, stride or RESULT_SIZE is not a multiple of BUFFER_ALIGN_BYTES, or a stride "
@@ -183,7 +186,10 @@ void add_register_map(Tables& t) {
          "the extraction this run matches ended with an error (see ERROR_FLAGS)"},
         {"START_WHILE_BUSY", 6, 1,
          "MATCH_CTRL.START written while the matcher (or, for QUERY_SOURCE 0, the "
-         "extractor) was busy (ignored)"}}},
+         "extractor) was busy (ignored)"},
+        {"BAD_RANGE", 7, 1,
+         "MATCH_RESULT_BASE + MATCH_RESULT_SIZE above 2^32 (the buffer past the end of the "
+         "address space)"}}},
       {"QUERY_SOURCE",
        0x08C,
        A::kReadWrite,

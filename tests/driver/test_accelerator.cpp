@@ -391,7 +391,7 @@ TEST(Accelerator, EveryErrorFlagHasItsOwnMessage) {
   std::vector<const t::RegisterField*> flags;
   for (const auto& f : t::kRegisterFields)
     if (std::string(f.reg) == "ERROR_FLAGS") flags.push_back(&f);
-  ASSERT_EQ(flags.size(), 9u);
+  ASSERT_EQ(flags.size(), 10u);
   std::vector<std::string> seen;
   for (const auto* f : flags) {
     FakeDevice dev;
@@ -606,6 +606,9 @@ std::map<std::string, std::vector<std::string>> expected_match_messages() {
       {"START_WHILE_BUSY",
        {"MATCH_CTRL.START was written while the matcher (or the extractor feeding it) was busy",
         "wait for MATCH_STATUS.DONE"}},
+      {"BAD_RANGE",
+       {"MATCH_RESULT_BASE 0x22000000 + MATCH_RESULT_SIZE 4000 must end at or below 2^32",
+        "place the buffer lower in memory"}},
   };
 }
 
@@ -640,7 +643,7 @@ std::string match_failure(uint32_t flags) {
 
 TEST(MatchDriver, EveryMatchErrorFlagHasItsOwnMessage) {
   const auto flags = match_error_flags();
-  ASSERT_EQ(flags.size(), 7u);
+  ASSERT_EQ(flags.size(), 8u);
   const auto expected = expected_match_messages();
   ASSERT_EQ(expected.size(), flags.size());
   std::vector<std::string> seen;
@@ -703,8 +706,8 @@ TEST(MatchDriver, AnyCombinationIsTheSingleMessagesJoined) {
     ASSERT_EQ(acc.explain_match_errors(set), want) << "flags " << set;
   }
   // Bits the driver does not know are reported as such, after the known ones.
-  EXPECT_EQ(acc.explain_match_errors(0x80u),
-            "unknown MATCH_ERROR_FLAGS bits 0x00000080; the device is newer than this driver: "
+  EXPECT_EQ(acc.explain_match_errors(0x200u),
+            "unknown MATCH_ERROR_FLAGS bits 0x00000200; the device is newer than this driver: "
             "rebuild it from the same tree");
   const std::string both = acc.explain_match_errors(0x100u | t::kRegMatchErrorFlagsBadAlignMask);
   EXPECT_EQ(both.rfind(single[t::kRegMatchErrorFlagsBadAlignMask] +

@@ -60,14 +60,8 @@ module eslam_axi_arbiter_fv #(
   localparam int QW = $clog2(Outstanding);
 
   // ------------------------------------------------------------------ reset
-  logic f_init = 1'b1;
-  always @(posedge clk_i) f_init <= 1'b0;
-  always @* begin
-    if (f_init) assume (!rst_ni);
-    else assume (rst_ni);
-  end
-  logic f_on;
-  assign f_on = !f_init && rst_ni;
+  logic f_on, f_past_on;   // after the reset cycle; and a cycle ago
+  eslam_fv_reset u_fv_reset (.clk_i, .rst_ni, .on_o(f_on), .past_on_o(f_past_on));
 
   // ------------------------------------------------------------------ handshakes
   // Master k in bit k (Yosys 0.23 misreads a member of an array element).
@@ -158,8 +152,6 @@ module eslam_axi_arbiter_fv #(
   end
 
   // ------------------------------------------------------------------ environment
-  logic f_past_on;
-  always @(posedge clk_i) f_past_on <= f_on;
   always @* begin
     if (f_on && f_past_on) begin
       if (f_ar_stall[0]) assume (slv0_req_i.ar_valid && slv0_req_i.ar == f_req0_prev.ar);

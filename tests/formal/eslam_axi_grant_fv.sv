@@ -24,15 +24,8 @@ module eslam_axi_grant_fv (
   input logic       last_q
 );
 
-  logic f_init = 1'b1;
-  always @(posedge clk_i) f_init <= 1'b0;
-  always @* begin
-    if (f_init) assume (!rst_ni);
-    else assume (rst_ni);
-  end
-  logic f_on, f_past_on;
-  assign f_on = !f_init && rst_ni;
-  always @(posedge clk_i) f_past_on <= f_on;
+  logic f_on, f_past_on;   // after the reset cycle; and a cycle ago
+  eslam_fv_reset u_fv_reset (.clk_i, .rst_ni, .on_o(f_on), .past_on_o(f_past_on));
 
   logic [1:0] f_wait;        // k asked last cycle and was not accepted
   logic [1:0] f_other [2];   // the other's acceptances while k waits

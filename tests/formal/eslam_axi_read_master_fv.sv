@@ -79,14 +79,8 @@ module eslam_axi_read_master_fv #(
   end
 
   // ------------------------------------------------------------------ reset
-  logic f_init = 1'b1;
-  always @(posedge clk_i) f_init <= 1'b0;
-  always @* begin
-    if (f_init) assume (!rst_ni);
-    else assume (rst_ni);
-  end
-  logic f_on;
-  assign f_on = !f_init && rst_ni;
+  logic f_on, f_past_on;   // after the reset cycle; and a cycle ago
+  eslam_fv_reset u_fv_reset (.clk_i, .rst_ni, .on_o(f_on), .past_on_o(f_past_on));
 
   // ------------------------------------------------------------------ handshakes
   eslam_pkg::axi_ar_chan_t ar;
@@ -238,8 +232,6 @@ module eslam_axi_read_master_fv #(
     end
   end
 
-  logic f_past_on;
-  always @(posedge clk_i) f_past_on <= f_on;
   always @* begin
     if (f_on && f_past_on && f_ar_stall) a_ar_stable: assert (ar_valid && ar == f_ar_prev);
   end

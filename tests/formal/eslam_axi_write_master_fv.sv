@@ -13,7 +13,7 @@
 // the buffer [B, B + S) latched at start_i:
 //   a_aw_in_buffer   every byte of every burst, AWADDR .. AWADDR + 8 (AWLEN + 1) - 1,
 //                    is B + i (mod 2^32) with i < S
-//   a_aw_no_wrap     ... and (under `define FV_STRICT_WRAP`) also below 2^32:
+//   a_aw_no_wrap     ... and below 2^32, no wrap to address 0:
 //                    B <= AWADDR and AWADDR + 8 (AWLEN + 1) <= B + S
 //   a_aw_4k          no burst crosses a 4 KiB boundary
 //   a_aw_legal       AWLEN <= 15 (AXI3), AWSIZE 3, AWBURST INCR, AWADDR on a beat, ID 0;
@@ -26,9 +26,10 @@
 //   a_idle_drained   not busy: no AW or W offered, every burst's W beats sent
 //                    and its B back; done_o only then
 //   a_done, a_error  done_o and error_o equal their reference (done at the end of
-//                    every job; error at a misaligned B or S or at a BRESP other
-//                    than OKAY, and never otherwise), both held until the next start
-//   a_bad_job_quiet  a misaligned job makes no bus traffic
+//                    every job; error at a misaligned B or S, a cycle after the
+//                    start at B + S above 2^32, or at a BRESP other than OKAY, and
+//                    never otherwise), both held until the next start
+//   a_bad_job_quiet  a misaligned job, or one past 2^32, makes no bus traffic
 //   a_no_read, a_b_ready   AR idle, BREADY high
 // Internal invariants (a_inv_*): the relations between the design's burst queue,
 // address and counters and the references above that make the properties
@@ -64,6 +65,8 @@ module eslam_axi_write_master_fv #(
   input logic [31:0]                     addr_q,
   input logic [4:0]                      to_4k_q,
   input logic                            stale_q,
+  input logic                            started_q,
+  input logic [32:0]                     end_q,
   input logic [4*MaxBursts-1:0]          bq_len_flat  // bq_len_q[k] at [4k +: 4]
 );
 
@@ -74,14 +77,8 @@ module eslam_axi_write_master_fv #(
   localparam logic [1:0] StIdle = 2'd0;
 
   // ------------------------------------------------------------------ reset
-  logic f_init = 1'b1;
-  always @(posedge clk_i) f_init <= 1'b0;
-  always @* begin
-    if (f_init) assume (!rst_ni);
-    else assume (rst_ni);
-  end
-  logic f_on;   // after the reset cycle
-  assign f_on = !f_init && rst_ni;
+  logic f_on, f_past_on;   // after the reset cycle; and a cycle ago
+  eslam_fv_reset u_fv_reset (.clk_i, .rst_ni, .on_o(f_on), .past_on_o(f_past_on));
 
   // ------------------------------------------------------------------ handshakes
   eslam_pkg::axi_aw_chan_t aw;
@@ -102,7 +99,9 @@ module eslam_axi_write_master_fv #(
 
   // ------------------------------------------------------------------ reference
   logic [31:0] f_base, f_size;
-  logic        f_bad;         // the job's B or S is not a multiple of 8
+  logic        f_bad;         // the job is refused: B or S not a multiple of 8, or B + S above 2^32
+  logic        f_wrap;        // ... B + S above 2^32 (error_o a cycle after the start)
+  logic        f_started;     // the cycle after a start
   logic        f_err, f_done;
   logic        f_aw_stall;    // last cycle: AW offered and not taken
   logic        f_w_stall;
@@ -139,13 +138,18 @@ module eslam_axi_write_master_fv #(
       f_wbeat    <= '0;
       f_aw_out   <= '0;
       f_wl_out   <= '0;
+      f_started  <= 1'b0;
     end else begin
+      f_started  <= start;
       f_aw_stall <= aw_valid && !aw_ready;
       f_w_stall  <= w_valid && !w_ready;
       if (start) begin
-        f_bad  <= (base_i[2:0] != 3'd0) || (size_i[2:0] != 3'd0);
+        f_wrap <= 33'(base_i) + 33'(size_i) > 33'h1_0000_0000;
+        f_bad  <= (base_i[2:0] != 3'd0) || (size_i[2:0] != 3'd0) ||
+                  33'(base_i) + 33'(size_i) > 33'h1_0000_0000;
         f_err  <= (base_i[2:0] != 3'd0) || (size_i[2:0] != 3'd0);
       end
+      if (f_started && f_wrap) f_err <= 1'b1;
       f_done <= f_done_now && !start;
       if (busy_o && b_fire && f_aw_out != '0 && axi_rsp_i.b.resp != 2'b00) f_err <= 1'b1;
       if (aw_first) begin
@@ -190,10 +194,8 @@ module eslam_axi_write_master_fv #(
     if (f_on) begin
       if (aw_valid) begin
         a_aw_in_buffer: assert (off + bytes <= 33'(f_size));
-`ifdef FV_STRICT_WRAP
         a_aw_no_wrap: assert (33'(aw.addr) >= 33'(f_base) &&
                               33'(aw.addr) + bytes <= 33'(f_base) + 33'(f_size));
-`endif
         a_aw_4k: assert (13'(aw.addr[11:0]) + 13'(bytes) <= 13'h1000);
         a_aw_legal: assert (aw.len[7:4] == 4'd0 && aw.size == 3'd3 && aw.burst == 2'b01 &&
                             aw.addr[2:0] == 3'd0 && aw.id == '0);
@@ -217,8 +219,6 @@ module eslam_axi_write_master_fv #(
     end
   end
 
-  logic f_past_on;
-  always @(posedge clk_i) f_past_on <= f_on;
   always @* begin
     if (f_on && f_past_on) begin
       if (f_aw_stall) a_aw_stable: assert (aw_valid && aw == f_aw_prev);
@@ -265,11 +265,17 @@ module eslam_axi_write_master_fv #(
       a_inv_state: assert (busy_o == (state_q != StIdle) && state_q != 2'd3);
       if (busy_o) begin
         a_inv_capacity: assert (capacity_q == f_size[31:3]);
-        a_inv_bad_def: assert (f_bad == (f_base[2:0] != 3'd0 || f_size[2:0] != 3'd0));
+        a_inv_end: assert (end_q == 33'(f_base) + 33'(f_size) &&
+                           f_wrap == (end_q > 33'h1_0000_0000));
+        a_inv_bad_def: assert (f_bad == (f_base[2:0] != 3'd0 || f_size[2:0] != 3'd0 || f_wrap));
         a_inv_accepted: assert (accepted_q <= capacity_q && 29'(uncommitted_q) <= accepted_q);
         a_inv_full: assert (full_q == (accepted_q == capacity_q));
         if (!f_bad) a_inv_addr: assert (addr_q - f_base == {accepted_q - 29'(uncommitted_q), 3'd0});
-        a_inv_bad: assert (!f_bad || (error_o && f_aw_out == '0 && !aw_valid && f_lq_count == '0));
+        a_inv_bad: assert (!f_bad || ((error_o || (started_q && f_wrap)) && f_aw_out == '0 &&
+                                      !aw_valid && f_lq_count == '0));
+        if (started_q) a_inv_started: assert (state_q == 2'd1 && stale_q && accepted_q == '0 &&
+                                              uncommitted_q == '0 && f_aw_out == '0 &&
+                                              f_lq_count == '0 && !aw_valid && f_started);
       end
       if (!stale_q) a_inv_to_4k: assert (to_4k_q == eslam_pkg::beats_to_4k(addr_q[11:3]));
       if (!busy_o) a_inv_idle: assert (bq_wr_q == bq_b_q && bq_w_q == bq_wr_q && !w_valid_q);

@@ -56,12 +56,12 @@ module eslam_regfile_fv (
   input logic [31:0]              match_result_size_o,
   input logic                     busy_i,
   input logic                     done_pulse_i,
-  input logic [8:0]               error_flags_i,
+  input logic [eslam_pkg::REG_ERROR_FLAGS_BITS-1:0] error_flags_i,
   input logic [11:0]              feature_count_i,
   input logic [31:0]              cycles_i,
   input logic                     match_busy_i,
   input logic                     match_done_pulse_i,
-  input logic [6:0]               match_error_flags_i,
+  input logic [eslam_pkg::REG_MATCH_ERROR_FLAGS_BITS-1:0] match_error_flags_i,
   input logic [11:0]              match_count_i,
   input logic [31:0]              match_cycles_i,
   // Internal state.
@@ -76,8 +76,8 @@ module eslam_regfile_fv (
   input logic                     mstart_q,
   input logic                     done_q,
   input logic                     mdone_q,
-  input logic [8:0]               error_q,
-  input logic [6:0]               merror_q,
+  input logic [eslam_pkg::REG_ERROR_FLAGS_BITS-1:0] error_q,
+  input logic [eslam_pkg::REG_MATCH_ERROR_FLAGS_BITS-1:0] merror_q,
   input logic [3:0]               irq_enable_q,
   input logic [3:0]               irq_status_q,
   input logic                     qsrc_mem_q,
@@ -113,15 +113,8 @@ module eslam_regfile_fv (
   endfunction
 
   // ------------------------------------------------------------------ reset
-  logic f_init = 1'b1;
-  always @(posedge clk_i) f_init <= 1'b0;
-  always @* begin
-    if (f_init) assume (!rst_ni);
-    else assume (rst_ni);
-  end
-  logic f_on, f_past_on;
-  assign f_on = !f_init && rst_ni;
-  always @(posedge clk_i) f_past_on <= f_on;
+  logic f_on, f_past_on;   // after the reset cycle; and a cycle ago
+  eslam_fv_reset u_fv_reset (.clk_i, .rst_ni, .on_o(f_on), .past_on_o(f_past_on));
 
   // ------------------------------------------------------------------ handshakes
   logic aw_hs, w_hs, b_hs, ar_hs, r_hs;
@@ -242,8 +235,8 @@ module eslam_regfile_fv (
   logic        p_start_q, p_mstart_q, p_qsrc_mem, p_done, p_mdone, p_done_pulse, p_mdone_pulse;
   logic [11:0] p_aw_addr;
   logic [31:0] p_wbits;
-  logic [8:0]  p_error, p_error_in;
-  logic [6:0]  p_merror, p_merror_in;
+  logic [eslam_pkg::REG_ERROR_FLAGS_BITS-1:0] p_error, p_error_in;
+  logic [eslam_pkg::REG_MATCH_ERROR_FLAGS_BITS-1:0] p_merror, p_merror_in;
   logic [3:0]  p_irq_st, p_irq_enable;
   logic [424:0] p_cfg, cfg;
   assign cfg = {image_base_o, image_stride_o, image_width_o, image_height_o, scratch_base_o,
@@ -330,16 +323,17 @@ module eslam_regfile_fv (
       if (p_irq_wr) a_w1c: assert (irq_status_q == (p_irq_keep | p_irq_set));
       // START while busy: refused.
       if (p_start_refused) begin
-        a_start_busy: assert (!(start_o && !p_mstart_taken) && error_q[7] &&
+        a_start_busy: assert (!(start_o && !p_mstart_taken) && error_q[eslam_pkg::REG_ERROR_FLAGS_START_WHILE_BUSY_LSB] &&
                               (error_q & p_error) == p_error && done_q == (p_done || p_done_pulse));
       end
       if (p_mstart_refused) begin
-        a_mstart_busy: assert (!match_start_o && merror_q[6] && (merror_q & p_merror) == p_merror &&
+        a_mstart_busy: assert (!match_start_o && merror_q[eslam_pkg::REG_MATCH_ERROR_FLAGS_START_WHILE_BUSY_LSB] && (merror_q & p_merror) == p_merror &&
                                mdone_q == (p_mdone || p_mdone_pulse));
       end
       if (p_start_taken) begin
         a_start_ok: assert (start_o && done_q == p_done_pulse &&
-                            error_q == (p_error_in | {1'b0, p_start_refused, 7'd0}));
+                            error_q == (p_error_in | (eslam_pkg::REG_ERROR_FLAGS_BITS'(p_start_refused) <<
+                                          eslam_pkg::REG_ERROR_FLAGS_START_WHILE_BUSY_LSB)));
       end
       if (p_mstart_taken) begin
         a_mstart_ok: assert (match_start_o && match_follow_o == p_follow && mdone_q == p_mdone_pulse &&

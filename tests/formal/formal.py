@@ -37,6 +37,9 @@ FV = os.path.join(ROOT, "tests", "formal")
 
 PKG = "eslam_pkg.sv"
 
+# Property modules every block reads (the reset assumption).
+COMMON = ["eslam_fv_reset.sv"]
+
 # name: top module, design files (rtl/, in order), property files
 # (tests/formal/), parameters of the top, BMC depth, induction depth,
 # seconds allowed for each of the two runs.
@@ -45,7 +48,7 @@ BLOCKS = {
         top="eslam_axi_write_master",
         rtl=[PKG, "eslam_axi_addr_chan.sv", "eslam_axi_write_master.sv"],
         props=["eslam_axi_write_master_fv.sv"],
-        params={}, bmc=8, ind=2, timeout=900),
+        params={}, bmc=8, ind=3, timeout=900),
     "axi_read_master_ext": dict(
         top="eslam_axi_read_master",
         rtl=[PKG, "eslam_axi_addr_chan.sv", "eslam_axi_read_master.sv"],
@@ -87,7 +90,7 @@ def apply_binds(src_dir, rtl_files, prop_files, defines):
     returns the file list in read order."""
     binds = {}
     props_out = []
-    for p in prop_files:
+    for p in COMMON + list(prop_files):
         text = open(os.path.join(FV, p)).read()
         for m in BIND_RE.finditer(text):
             binds.setdefault(m.group(1), []).append(m.group(2).strip() + ";")

@@ -320,7 +320,7 @@ constexpr SpecRegister kSpecRegisters[] = {
     {"STATUS", 0x00C, kRO, 0, 3},
     {"IRQ_ENABLE", 0x010, kRW, 0, 4},
     {"IRQ_STATUS", 0x014, kW1C, 0, 4},
-    {"ERROR_FLAGS", 0x018, kRO, 0, 9},
+    {"ERROR_FLAGS", 0x018, kRO, 0, 10},
     {"IMAGE_BASE", 0x020, kRW, 0, 32},
     {"IMAGE_STRIDE", 0x024, kRW, 0, 16},
     {"IMAGE_WIDTH", 0x028, kRW, 0, 12},
@@ -335,7 +335,7 @@ constexpr SpecRegister kSpecRegisters[] = {
     {"CYCLES", 0x04C, kRO, 0, 32},
     {"MATCH_CTRL", 0x080, kWO, 0, 1},
     {"MATCH_STATUS", 0x084, kRO, 0, 3},
-    {"MATCH_ERROR_FLAGS", 0x088, kRO, 0, 7},
+    {"MATCH_ERROR_FLAGS", 0x088, kRO, 0, 8},
     {"QUERY_SOURCE", 0x08C, kRW, 0, 1},
     {"MAP_BASE", 0x090, kRW, 0, 32},
     {"MAP_STRIDE", 0x094, kRW, 0, 16},
@@ -378,6 +378,7 @@ constexpr SpecField kSpecFields[] = {
     {"ERROR_FLAGS", "RESULT_TRUNCATED", 6, 1},
     {"ERROR_FLAGS", "START_WHILE_BUSY", 7, 1},
     {"ERROR_FLAGS", "SCRATCH_TOO_SMALL", 8, 1},
+    {"ERROR_FLAGS", "BAD_RANGE", 9, 1},
     {"FAST_THRESHOLD", "MAIN", 0, 8},
     {"FAST_THRESHOLD", "FALLBACK", 8, 8},
     {"MATCH_CTRL", "START", 0, 1},
@@ -391,6 +392,7 @@ constexpr SpecField kSpecFields[] = {
     {"MATCH_ERROR_FLAGS", "RESULT_TRUNCATED", 4, 1},
     {"MATCH_ERROR_FLAGS", "EXTRACTION_FAILED", 5, 1},
     {"MATCH_ERROR_FLAGS", "START_WHILE_BUSY", 6, 1},
+    {"MATCH_ERROR_FLAGS", "BAD_RANGE", 7, 1},
     {"QUERY_SOURCE", "MEMORY", 0, 1},
 };
 
@@ -460,8 +462,8 @@ TEST(Generator, RegisterMapIsTheSpecsMap) {
   EXPECT_EQ(tables::kRegMaxFeaturesReset, 1024u);
   EXPECT_EQ(tables::kRegMaxFeaturesMask, 0xFFFu);
   EXPECT_EQ(tables::kRegImageStrideMask, 0xFFFFu);
-  EXPECT_EQ(tables::kRegErrorFlagsMask, 0x1FFu);
-  EXPECT_EQ(tables::kRegMatchErrorFlagsMask, 0x7Fu);
+  EXPECT_EQ(tables::kRegErrorFlagsMask, 0x3FFu);
+  EXPECT_EQ(tables::kRegMatchErrorFlagsMask, 0xFFu);
   EXPECT_EQ(tables::kRegFastThresholdFallbackMask, 0xFF00u);
 }
 

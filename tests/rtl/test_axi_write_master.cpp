@@ -249,6 +249,43 @@ TEST(AxiWriteMasterRtl, BadSetupErrorsWithoutTraffic) {
   }
 }
 
+// A buffer that would run past 2^32 (and wrap to address 0) errors the cycle
+// after start_i, with no bus traffic; one that ends exactly at 2^32 is
+// written.
+TEST(AxiWriteMasterRtl, BufferPastTheAddressSpaceErrorsWithoutTraffic) {
+  constexpr uint64_t kTop = uint64_t{1} << 32;
+  {
+    const Job j{kTop - 8, 16, 4};
+    SCOPED_TRACE(describe(j));
+    Bench bench(AxiMemConfig{}, 0.7, 2);
+    Top& t = bench.top();
+    bench.begin(j);
+    bench.sim().tick();
+    EXPECT_TRUE(t.error_o);
+    bench.finish(cycle_bound(j, 1));
+    EXPECT_TRUE(t.error_o);
+    EXPECT_TRUE(t.done_o);
+    EXPECT_EQ(bench.taken(), j.words);
+    EXPECT_EQ(bench.mem().stats().aw, 0u);
+    EXPECT_EQ(bench.mem().stats().w_beats, 0u);
+  }
+  {
+    const Job j{kTop - 256, 256, 32};
+    SCOPED_TRACE(describe(j));
+    Bench bench(AxiMemConfig{}, 0.7, 3);
+    bench.mem().add_region(kTop - 4096, 4096);
+    Top& t = bench.top();
+    bench.run(j, cycle_bound(j, 1));
+    EXPECT_FALSE(t.error_o);
+    EXPECT_TRUE(t.done_o);
+    EXPECT_EQ(t.words_written_o, 32u);
+    const std::vector<uint8_t> got = bench.mem().read(kTop - 256, 256);
+    for (size_t k = 0; k < 32; ++k)
+      for (int i = 0; i < 8; ++i)
+        ASSERT_EQ(got[8 * k + size_t(i)], uint8_t(bench.words()[k] >> (8 * i))) << "word " << k;
+  }
+}
+
 // --- The model's write-side checks, driven from C++ ------------------------
 
 struct FakeWriteMaster {

@@ -114,7 +114,7 @@ constexpr uint32_t kRegErrorFlagsBadAlignMask = 0x002;
 constexpr uint32_t kRegErrorFlagsBadNMask = 0x004;
 constexpr uint32_t kRegErrorFlagsAxiReadErrorMask = 0x010;
 constexpr uint32_t kRegErrorFlagsStartWhileBusyMask = 0x080;
-constexpr uint32_t kRegErrorFlagsMask = 0x1FF;
+constexpr uint32_t kRegErrorFlagsMask = 0x3FF;
 constexpr uint32_t kRegFastThresholdMainLsb = 0;      // [7:0]
 constexpr uint32_t kRegFastThresholdFallbackLsb = 8;  // [15:8]
 constexpr uint32_t kRegFeatureCountMask = 0xFFF;
@@ -134,7 +134,7 @@ constexpr Reg kMap[] = {
     {"STATUS", kRegStatus, A::kRO, 0, 0x7},
     {"IRQ_ENABLE", kRegIrqEnable, A::kRW, 0, 0xF},
     {"IRQ_STATUS", kRegIrqStatus, A::kW1C, 0, 0xF},
-    {"ERROR_FLAGS", kRegErrorFlags, A::kRO, 0, 0x1FF},
+    {"ERROR_FLAGS", kRegErrorFlags, A::kRO, 0, 0x3FF},
     {"IMAGE_BASE", kRegImageBase, A::kRW, 0, 0xFFFFFFFFu},
     {"IMAGE_STRIDE", kRegImageStride, A::kRW, 0, 0xFFFF},
     {"IMAGE_WIDTH", kRegImageWidth, A::kRW, 0, 0xFFF},
@@ -149,7 +149,7 @@ constexpr Reg kMap[] = {
     {"CYCLES", kRegCycles, A::kRO, 0, 0xFFFFFFFFu},
     {"MATCH_CTRL", kRegMatchCtrl, A::kWO, 0, 0x1},
     {"MATCH_STATUS", kRegMatchStatus, A::kRO, 0, 0x7},
-    {"MATCH_ERROR_FLAGS", kRegMatchErrorFlags, A::kRO, 0, 0x7F},
+    {"MATCH_ERROR_FLAGS", kRegMatchErrorFlags, A::kRO, 0, 0xFF},
     {"QUERY_SOURCE", kRegQuerySource, A::kRW, 0, 0x1},
     {"MAP_BASE", kRegMapBase, A::kRW, 0, 0xFFFFFFFFu},
     {"MAP_STRIDE", kRegMapStride, A::kRW, 0, 0xFFFF},
@@ -193,6 +193,7 @@ constexpr Field kFields[] = {
     {"ERROR_FLAGS", "RESULT_TRUNCATED", 0x040},
     {"ERROR_FLAGS", "START_WHILE_BUSY", 0x080},
     {"ERROR_FLAGS", "SCRATCH_TOO_SMALL", 0x100},
+    {"ERROR_FLAGS", "BAD_RANGE", 0x200},
     {"FAST_THRESHOLD", "MAIN", 0x00FF},
     {"FAST_THRESHOLD", "FALLBACK", 0xFF00},
     {"MATCH_CTRL", "START", 0x1},
@@ -206,6 +207,7 @@ constexpr Field kFields[] = {
     {"MATCH_ERROR_FLAGS", "RESULT_TRUNCATED", 0x10},
     {"MATCH_ERROR_FLAGS", "EXTRACTION_FAILED", 0x20},
     {"MATCH_ERROR_FLAGS", "START_WHILE_BUSY", 0x40},
+    {"MATCH_ERROR_FLAGS", "BAD_RANGE", 0x80},
     {"QUERY_SOURCE", "MEMORY", 0x1},
 };
 
@@ -214,6 +216,7 @@ constexpr Bit kErrorFlagBits[] = {
     {"BAD_SIZE", 0x001},         {"BAD_ALIGN", 0x002},        {"BAD_N", 0x004},
     {"BAD_THRESHOLD", 0x008},    {"AXI_READ_ERROR", 0x010},   {"AXI_WRITE_ERROR", 0x020},
     {"RESULT_TRUNCATED", 0x040}, {"START_WHILE_BUSY", 0x080}, {"SCRATCH_TOO_SMALL", 0x100},
+    {"BAD_RANGE", 0x200},
 };
 
 }  // namespace spec

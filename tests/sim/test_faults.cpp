@@ -462,6 +462,11 @@ struct Outcome {
   }
 };
 
+// A buffer [base, base + size) that does not end at or below 2^32 (BAD_RANGE).
+bool past_top(uint32_t base, uint32_t size) {
+  return uint64_t{base} + size > (uint64_t{1} << 32);
+}
+
 // The outcome rtl/eslam_orb_extractor.sv's header specifies for `c` (values
 // within the register widths): the setup flags (SCRATCH_TOO_SMALL only for a
 // supported size), else an AXI read error when a beat of level 0 lies outside
@@ -481,6 +486,8 @@ Outcome<Feature> expected_extraction(const eslam::sim::AxiMem& m, const RawConfi
     o.flags |= t::kRegErrorFlagsBadAlignMask;
   if (c.n == 0 || c.n > uint32_t{t::kMaxFeatures}) o.flags |= t::kRegErrorFlagsBadNMask;
   if (fallback > main) o.flags |= t::kRegErrorFlagsBadThresholdMask;
+  if (past_top(c.scratch_base, c.scratch_size) || past_top(c.result_base, c.result_size))
+    o.flags |= t::kRegErrorFlagsBadRangeMask;
   if (!bad_size && eslam::driver::scratch_bytes(static_cast<int>(c.width),
                                                 static_cast<int>(c.height)) > c.scratch_size)
     o.flags |= t::kRegErrorFlagsScratchTooSmallMask;
@@ -653,6 +660,10 @@ TEST(Faults, RegisterMisuseRaisesAFlagAndWritesNothingOutside) {
        [](RawConfig& c) { c.result_size = 10 * t::kFeatureRecordBytes; c.result_base += 480; }},
       {"result buffer of 0 bytes", t::kRegErrorFlagsResultTruncatedMask,
        [](RawConfig& c) { c.result_size = 0; }},
+      {"result buffer past 2^32", t::kRegErrorFlagsBadRangeMask,
+       [](RawConfig& c) { c.result_base = 0xFFFF'FF00u; c.result_size = 0x108; }},
+      {"scratch buffer past 2^32", t::kRegErrorFlagsBadRangeMask,
+       [](RawConfig& c) { c.scratch_base = 0xFFFF'F000u; }},
   };
   for (const Case& k : cases) {
     RawConfig c;
@@ -748,6 +759,7 @@ Outcome<MatchResult> expected_match(const eslam::sim::AxiMem& m, const RawMatchC
   if (bad_align) o.flags |= t::kRegMatchErrorFlagsBadAlignMask;
   if (!c.follow && c.query_count > uint32_t{t::kMaxFeatures})
     o.flags |= t::kRegMatchErrorFlagsBadQueryCountMask;
+  if (past_top(c.result_base, c.result_size)) o.flags |= t::kRegMatchErrorFlagsBadRangeMask;
   if (o.flags != 0) return o;
   std::vector<Descriptor> queries = extracted;
   if (!c.follow) {
@@ -894,6 +906,41 @@ TEST(Faults, RandomMatcherRegisterValuesNeverWriteOutsideTheResultBuffer) {
   EXPECT_GT(compared, 10) << "too few random cases wrote records to compare";
   EXPECT_GT(compared_truncated, 0) << "no random case compared the records of a truncated run";
   EXPECT_GT(compared_tiled, 0) << "no random case compared a map of more than one tile";
+}
+
+// MATCH_RESULT_BASE + MATCH_RESULT_SIZE above 2^32 is refused at setup
+// (BAD_RANGE, nothing written anywhere); a buffer that ends exactly at 2^32 is
+// not, and its writes, outside this memory, answer DECERR (AXI_WRITE_ERROR).
+TEST(Faults, MatcherResultBufferPastTheAddressSpaceIsRefused) {
+  RtlAccelerator acc(RtlOptions{});
+  eslam::sim::AxiMem& mem = acc.memory();
+  eslam::driver::Bus& bus = acc.bus();
+  decerr_outside_memory(mem);
+  prime(acc, block_noise_image(160, 120, 10), 160);
+  struct Case {
+    uint32_t size;
+    uint32_t flags;
+  };
+  for (const Case& k : {Case{0x108, t::kRegMatchErrorFlagsBadRangeMask},
+                        Case{0x100, t::kRegMatchErrorFlagsAxiWriteErrorMask}}) {
+    RawMatchConfig c;
+    c.map_count = 100;
+    c.query_count = 10;
+    c.result_base = 0xFFFF'FF00u;
+    c.result_size = k.size;
+    SCOPED_TRACE("result buffer of " + std::to_string(k.size) + " bytes at 0xFFFFFF00");
+    const WriteWatch watch(mem);
+    const uint64_t write_errors = mem.stats().write_errors;
+    write_raw_match(bus, c);
+    start_raw(bus, t::kRegMatchCtrl, t::kRegMatchCtrlStartMask);
+    acc.device().wait_match_done(raw_run_budget());
+    EXPECT_EQ(bus.read32(t::kRegMatchErrorFlags), k.flags);
+    EXPECT_EQ(bus.read32(t::kRegMatchCount), 0u);
+    if (k.flags == t::kRegMatchErrorFlagsBadRangeMask)
+      watch.expect_writes_only_in({}, "anywhere");
+    else
+      EXPECT_GT(mem.stats().write_errors, write_errors) << "the records were not written";
+  }
 }
 
 }  // namespace
