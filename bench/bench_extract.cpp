@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/bench_frames.h"
 #include "feature/extractor.h"
 #include "io/data_root.h"
 #include "io/image_io.h"
@@ -27,13 +28,6 @@ struct Frame {
   eslam::GreyImage grey;
   cv::Mat mat;
 };
-
-std::vector<std::string> frame_paths(const std::string& seq_dir) {
-  std::vector<std::string> out;
-  cv::glob(seq_dir + "/rgb/*.png", out, false);
-  std::sort(out.begin(), out.end());
-  return out;
-}
 
 class RatioReporter : public benchmark::ConsoleReporter {
  public:
@@ -74,27 +68,17 @@ class RatioReporter : public benchmark::ConsoleReporter {
 }  // namespace
 
 int main(int argc, char** argv) {
-  int frames_wanted = 25;
-  std::vector<char*> rest{argv[0]};
-  for (int i = 1; i < argc; ++i) {
-    if (std::string(argv[i]) == "--frames" && i + 1 < argc) {
-      frames_wanted = std::atoi(argv[++i]);
-    } else {
-      rest.push_back(argv[i]);
-    }
-  }
+  std::vector<char*> rest;
+  const int frames_wanted = eslam::bench::take_frames_flag(argc, argv, 25, rest);
   cv::setNumThreads(1);
   const std::string seq = eslam::sequence_dir("rgbd_dataset_freiburg1_rpy");
-  const std::vector<std::string> paths = frame_paths(seq);
+  const std::vector<std::string> paths = eslam::bench::spaced_frames(seq, frames_wanted);
   if (paths.empty()) {
     std::cerr << "eslam_bench: no frames under " << seq << "/rgb (set ESLAM_DATA)\n";
     return 1;
   }
-  // Evenly spaced frames over the sequence.
   static std::vector<Frame> frames;
-  const int n = std::max(1, std::min<int>(frames_wanted, static_cast<int>(paths.size())));
-  for (int i = 0; i < n; ++i) {
-    const std::string& p = paths[static_cast<size_t>(i) * paths.size() / n];
+  for (const std::string& p : paths) {
     Frame f;
     f.name = p.substr(p.find_last_of('/') + 1);
     f.grey = eslam::load_grey_image(p);

@@ -9,12 +9,26 @@
 // tables::kOrbTests[bin], the table pre-rotated by bin * 12 degrees.
 #pragma once
 
+#include <cstdint>
+
 #include "common/image.h"
 #include "feature/feature.h"
 
 namespace eslam {
 
+// The 256 tests of a pattern as pixel offsets dy * width + dx into images of
+// one width: bit i = p[first[i]] > p[second[i]] around the centre pixel p.
+// Computed once per pyramid level instead of once per feature.
+struct TestOffsets {
+  int32_t first[256];
+  int32_t second[256];
+};
+TestOffsets test_offsets(const int8_t (&tests)[256][4], int width);
+Descriptor apply_test_offsets(const uint8_t* centre, const TestOffsets& offsets);
+
 Descriptor rsbrief_raw(const GreyImage& smoothed, int x, int y);
+// The same with the offsets of tables::kRsBriefTests for smoothed.width.
+Descriptor rsbrief_raw(const GreyImage& smoothed, int x, int y, const TestOffsets& offsets);
 Descriptor rotate_descriptor(const Descriptor& raw, int bin);
 
 // The same descriptor computed the slow way, with the test table itself

@@ -7,8 +7,10 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "common/image.h"
+#include "feature/fast.h"  // Pixel
 
 namespace eslam {
 
@@ -16,5 +18,10 @@ uint8_t smooth_pixel(const GreyImage& img, int x, int y);
 
 // The whole level; pixels closer than 3 to an edge are 0.
 GreyImage smooth_image(const GreyImage& img);
+
+// S only where it is needed: at every pixel within `radius` in x and in y of
+// one of `points` (and, per row, between the first and last such pixel; where
+// S is defined), 0 elsewhere. Equal to smooth_image at all those pixels.
+GreyImage smooth_image_near(const GreyImage& img, const std::vector<Pixel>& points, int radius);
 
 }  // namespace eslam

@@ -14,11 +14,13 @@ bool ranks_before(const Candidate& a, const Candidate& b) {
 
 std::vector<Candidate> select_top_n(std::vector<Candidate> candidates, int n) {
   if (n < 0) n = 0;
+  // A lambda rather than the function pointer, so that the comparison is inlined.
+  auto before = [](const Candidate& a, const Candidate& b) { return ranks_before(a, b); };
   if (static_cast<size_t>(n) < candidates.size()) {
-    std::nth_element(candidates.begin(), candidates.begin() + n, candidates.end(), ranks_before);
+    std::nth_element(candidates.begin(), candidates.begin() + n, candidates.end(), before);
     candidates.resize(n);
   }
-  std::sort(candidates.begin(), candidates.end(), ranks_before);
+  std::sort(candidates.begin(), candidates.end(), before);
   return candidates;
 }
 
