@@ -25,7 +25,12 @@
 //             sets error_o and stops issuing ARs; that beat and every later
 //             one are dropped, the outstanding bursts drain (RREADY stays
 //             high), the bytes before the failed beat are still delivered, and
-//             the job ends (done_o) with a short stream.
+//             the job ends (done_o) with a short stream. A region past the
+//             address space (a burst that would start at or above 2^32, i.e.
+//             wrap to address 0) sets error_o and range_o when that burst is
+//             next: no AR at or above 2^32 is issued (a burst never crosses a
+//             4 KiB boundary, so never 2^32), and the beats still to come for
+//             the bursts before it are dropped, as after an error response.
 // Latency:    start_i to ARVALID 2 cycles; an R beat to its first byte on
 //             out_* 2 cycles.
 // Throughput: one transfer per cycle (a beat every 8 / OutBytes cycles)
@@ -54,6 +59,7 @@ module eslam_axi_read_master #(
   output logic              busy_o,
   output logic              done_o,
   output logic              error_o,
+  output logic              range_o,    // with error_o: the region ran past 2^32
 
   output logic              out_valid_o,
   input  logic              out_ready_i,
@@ -110,8 +116,9 @@ module eslam_axi_read_master #(
   logic [CoordW-1:0] col_q, col_d;                 // column of the next output byte
 
   // Data.
-  logic [31:0]       addr_q, addr_d;               // address of the next burst
-  logic [31:0]       row_addr_q, row_addr_d;       // start of the current row
+  logic [32:0]       addr_q, addr_d;               // address of the next burst; [32]: past 2^32
+  logic [32:0]       row_addr_q, row_addr_d;       // start of the current row (likewise)
+  logic              range_q, range_d;             // the job ran past 2^32
   logic [31:0]       stride_q;
   logic [CoordW-1:0] width_q;
   logic [8*OutBytes-1:0] out_data_q;
@@ -162,6 +169,7 @@ module eslam_axi_read_master #(
   always_comb begin
     state_d      = state_q;
     error_d      = error_q;
+    range_d      = range_q;
     done_d       = done_q;
     beats_left_d = beats_left_q;
     rows_left_d  = rows_left_q;
@@ -174,13 +182,14 @@ module eslam_axi_read_master #(
         if (start_i) begin
           done_d  = 1'b0;
           error_d = 1'b0;
+          range_d = 1'b0;
           if (bad_job) begin
             error_d = 1'b1;
             done_d  = 1'b1;
           end else begin
             state_d      = StRun;
-            addr_d       = base_i;
-            row_addr_d   = base_i;
+            addr_d       = 33'(base_i);
+            row_addr_d   = 33'(base_i);
             beats_left_d = beats_of(width_i);
             rows_left_d  = height_i;
           end
@@ -189,6 +198,11 @@ module eslam_axi_read_master #(
       StRun: begin
         if (error_q) begin
           state_d = StDrain;
+        end else if (addr_q[32]) begin
+          // The next burst would wrap to address 0: stop, as at an error.
+          error_d = 1'b1;
+          range_d = 1'b1;
+          state_d = StDrain;
         end else if (can_issue) begin
           ar_load = 1'b1;
           if (CmpW'(beats_left_q) == burst_len) begin
@@ -196,13 +210,13 @@ module eslam_axi_read_master #(
             if (rows_left_q == CoordW'(1)) begin
               state_d = StDrain;
             end else begin
-              row_addr_d   = row_addr_q + stride_q;
-              addr_d       = row_addr_q + stride_q;
+              row_addr_d   = row_addr_q + 33'(stride_q);
+              addr_d       = row_addr_q + 33'(stride_q);
               beats_left_d = beats_of(width_q);
               rows_left_d  = rows_left_q - CoordW'(1);
             end
           end else begin
-            addr_d       = addr_q + {24'd0, burst_beats, 3'd0};
+            addr_d       = addr_q + {25'd0, burst_beats, 3'd0};
             beats_left_d = beats_left_q - BeatW'(burst_beats);
           end
         end
@@ -244,6 +258,7 @@ module eslam_axi_read_master #(
     if (!rst_ni) begin
       state_q       <= StIdle;
       error_q       <= 1'b0;
+      range_q       <= 1'b0;
       done_q        <= 1'b0;
       beats_left_q  <= '0;
       rows_left_q   <= '0;
@@ -256,6 +271,7 @@ module eslam_axi_read_master #(
     end else begin
       state_q       <= state_d;
       error_q       <= error_d;
+      range_q       <= range_d;
       done_q        <= done_d;
       beats_left_q  <= beats_left_d;
       rows_left_q   <= rows_left_d;
@@ -288,6 +304,7 @@ module eslam_axi_read_master #(
   assign busy_o      = state_q != StIdle;
   assign done_o      = done_q;
   assign error_o     = error_q;
+  assign range_o     = range_q;
   assign out_valid_o = out_valid_q;
   assign out_data_o  = out_data_q;
 
@@ -296,7 +313,7 @@ module eslam_axi_read_master #(
 
   eslam_axi_addr_chan u_ar (
     .clk_i, .rst_ni,
-    .load_i(ar_load), .addr_i(addr_q), .len_i(4'(burst_beats - 5'd1)), .free_o(ar_free),
+    .load_i(ar_load), .addr_i(addr_q[31:0]), .len_i(4'(burst_beats - 5'd1)), .free_o(ar_free),
     .valid_o(ar_valid), .ready_i(axi_rsp_i.ar_ready), .chan_o(ar_chan)
   );
 

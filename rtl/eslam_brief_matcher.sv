@@ -26,7 +26,8 @@
 //             below 32, for a non-empty list), 1 BAD_QUERY_COUNT (memory
 //             queries above MaxQueries), 2 AXI read error, 3 AXI write error,
 //             4 RESULT_TRUNCATED, 5 EXTRACTION_FAILED (ext_error_i at
-//             ext_done_i), 7 BAD_RANGE (result base + size above 2^32).
+//             ext_done_i), 7 BAD_RANGE (result base + size above 2^32 at
+//             setup, or the query or map list reaching past 2^32 when read).
 //             A setup error ends the run at once with no bus
 //             traffic; a read error ends it after the read master drained, with
 //             no records written; a write error after the last record. With no
@@ -142,7 +143,7 @@ module eslam_brief_matcher #(
   // a read a cycle before the read master sees it, so the block select below
   // is not in the read master's start checks (issue 16). rd_start_q also
   // masks the read master's old done level in the cycle it is starting.
-  logic rd_start, rd_start_q, rd_busy, rd_done, rd_error, rd_valid, rd_ready;
+  logic rd_start, rd_start_q, rd_busy, rd_done, rd_error, rd_range, rd_valid, rd_ready;
   logic [63:0] rd_data;
   logic [31:0] rd_base, rd_stride, rd_base_q, rd_stride_q;
   logic [RdW-1:0] rd_width, rd_height, rd_width_q, rd_height_q;
@@ -191,7 +192,7 @@ module eslam_brief_matcher #(
   eslam_axi_read_master #(.MaxBursts(8), .FifoDepth(64), .CoordW(RdW), .OutBytes(8)) u_axi_read (
     .clk_i, .rst_ni, .start_i(rd_start_q), .base_i(rd_base_q), .stride_i(rd_stride_q),
     .width_i(rd_width_q), .height_i(rd_height_q),
-    .busy_o(rd_busy), .done_o(rd_done), .error_o(rd_error),
+    .busy_o(rd_busy), .done_o(rd_done), .error_o(rd_error), .range_o(rd_range),
     .out_valid_o(rd_valid), .out_ready_i(rd_ready), .out_data_o(rd_data),
     .axi_req_o(rd_req), .axi_rsp_i(rd_rsp)
   );
@@ -480,8 +481,18 @@ module eslam_brief_matcher #(
             tile_index_q <= 32'd0;
           end
         end
-        StQueries: if (rd_ended && rd_error) err_q[2] <= 1'b1;
-        StMapLoad: if (tile_n != '0 && rd_ended && rd_error) err_q[2] <= 1'b1;
+        StQueries: begin
+          if (rd_ended && rd_error) begin
+            if (rd_range) err_q[7] <= 1'b1;
+            else          err_q[2] <= 1'b1;
+          end
+        end
+        StMapLoad: begin
+          if (tile_n != '0 && rd_ended && rd_error) begin
+            if (rd_range) err_q[7] <= 1'b1;
+            else          err_q[2] <= 1'b1;
+          end
+        end
         StWaitExt: begin
           if (!follow_q || ext_done_q) begin
             if (follow_q && ext_err_q) err_q[5] <= 1'b1;

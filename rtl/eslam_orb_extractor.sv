@@ -25,7 +25,8 @@
 //             1..MAX_FEATURES), 3 BAD_THRESHOLD (fallback > main), 4 AXI read
 //             error, 5 AXI write error, 6 RESULT_TRUNCATED (the buffer holds
 //             fewer records than were kept), 8 SCRATCH_TOO_SMALL, 9 BAD_RANGE
-//             (scratch or result base + size above 2^32). A setup error
+//             (scratch or result base + size above 2^32 at setup, or the
+//             image rows reaching past 2^32 when read). A setup error
 //             ends the run at once with no bus traffic; an AXI error ends it
 //             after the masters have drained (the heap's records are dropped).
 // Latency:    about 771,000 + 12,000 (heap flush) + 6 x records cycles for
@@ -89,7 +90,7 @@ module eslam_orb_extractor (
   logic [31:0] count_q;
 
   // --------------------------------------------------------- datapath
-  logic rd_start, rd_busy, rd_done, rd_error, rd_valid, rd_ready;
+  logic rd_start, rd_busy, rd_done, rd_error, rd_range, rd_valid, rd_ready;
   logic [7:0] rd_data;
   logic [31:0] rd_base, rd_stride;
 
@@ -147,7 +148,7 @@ module eslam_orb_extractor (
   eslam_axi_read_master #(.CoordW(CoordW)) u_axi_read (
     .clk_i, .rst_ni, .start_i(rd_start), .base_i(rd_base), .stride_i(rd_stride),
     .width_i(cur_w), .height_i(cur_h),
-    .busy_o(rd_busy), .done_o(rd_done), .error_o(rd_error),
+    .busy_o(rd_busy), .done_o(rd_done), .error_o(rd_error), .range_o(rd_range),
     .out_valid_o(rd_valid), .out_ready_i(rd_ready), .out_data_o(rd_data),
     .axi_req_o(rd_req), .axi_rsp_i(rd_rsp)
   );
@@ -406,7 +407,8 @@ module eslam_orb_extractor (
           end
         end
         StLevelRun: begin
-          if (rd_error) err_q[4] <= 1'b1;
+          if (rd_error && !rd_range) err_q[4] <= 1'b1;
+          if (rd_error && rd_range) err_q[9] <= 1'b1;
           if (wr_error) err_q[5] <= 1'b1;
         end
         StResults: begin
@@ -417,7 +419,8 @@ module eslam_orb_extractor (
           end
         end
         StAbort: begin
-          if (rd_error) err_q[4] <= 1'b1;
+          if (rd_error && !rd_range) err_q[4] <= 1'b1;
+          if (rd_error && rd_range) err_q[9] <= 1'b1;
           if (wr_error) err_q[5] <= 1'b1;
         end
         default: begin

@@ -428,7 +428,7 @@ package eslam_pkg;
   localparam int REG_ERROR_FLAGS_START_WHILE_BUSY_BITS = 1;
   localparam int REG_ERROR_FLAGS_SCRATCH_TOO_SMALL_LSB = 8;  // SCRATCH_SIZE too small for the image
   localparam int REG_ERROR_FLAGS_SCRATCH_TOO_SMALL_BITS = 1;
-  localparam int REG_ERROR_FLAGS_BAD_RANGE_LSB = 9;  // SCRATCH_BASE + SCRATCH_SIZE or RESULT_BASE + RESULT_SIZE above 2^32 (a buffer past the end of the address space)
+  localparam int REG_ERROR_FLAGS_BAD_RANGE_LSB = 9;  // SCRATCH_BASE + SCRATCH_SIZE or RESULT_BASE + RESULT_SIZE above 2^32, or image rows reaching past 2^32 (a buffer past the end of the address space)
   localparam int REG_ERROR_FLAGS_BAD_RANGE_BITS = 1;
   // IMAGE_BASE (RW): byte address of pixel (0, 0)
   localparam logic [REG_ADDR_BITS-1:0] REG_IMAGE_BASE = 12'h020;
@@ -516,7 +516,7 @@ package eslam_pkg;
   localparam int REG_MATCH_ERROR_FLAGS_EXTRACTION_FAILED_BITS = 1;
   localparam int REG_MATCH_ERROR_FLAGS_START_WHILE_BUSY_LSB = 6;  // MATCH_CTRL.START written while the matcher (or, for QUERY_SOURCE 0, the extractor) was busy (ignored)
   localparam int REG_MATCH_ERROR_FLAGS_START_WHILE_BUSY_BITS = 1;
-  localparam int REG_MATCH_ERROR_FLAGS_BAD_RANGE_LSB = 7;  // MATCH_RESULT_BASE + MATCH_RESULT_SIZE above 2^32 (the buffer past the end of the address space)
+  localparam int REG_MATCH_ERROR_FLAGS_BAD_RANGE_LSB = 7;  // MATCH_RESULT_BASE + MATCH_RESULT_SIZE above 2^32, or the map or query list reaching past 2^32 (a buffer past the end of the address space)
   localparam int REG_MATCH_ERROR_FLAGS_BAD_RANGE_BITS = 1;
   // QUERY_SOURCE (RW): where the query descriptors come from
   localparam logic [REG_ADDR_BITS-1:0] REG_QUERY_SOURCE = 12'h08c;

@@ -1254,7 +1254,7 @@ inline constexpr int kRegErrorFlagsStartWhileBusyLsb = 7;  // START written duri
 inline constexpr uint32_t kRegErrorFlagsStartWhileBusyMask = 0x00000080u;
 inline constexpr int kRegErrorFlagsScratchTooSmallLsb = 8;  // SCRATCH_SIZE too small for the image
 inline constexpr uint32_t kRegErrorFlagsScratchTooSmallMask = 0x00000100u;
-inline constexpr int kRegErrorFlagsBadRangeLsb = 9;  // SCRATCH_BASE + SCRATCH_SIZE or RESULT_BASE + RESULT_SIZE above 2^32 (a buffer past the end of the address space)
+inline constexpr int kRegErrorFlagsBadRangeLsb = 9;  // SCRATCH_BASE + SCRATCH_SIZE or RESULT_BASE + RESULT_SIZE above 2^32, or image rows reaching past 2^32 (a buffer past the end of the address space)
 inline constexpr uint32_t kRegErrorFlagsBadRangeMask = 0x00000200u;
 
 // IMAGE_BASE (RW): byte address of pixel (0, 0)
@@ -1357,7 +1357,7 @@ inline constexpr int kRegMatchErrorFlagsExtractionFailedLsb = 5;  // the extract
 inline constexpr uint32_t kRegMatchErrorFlagsExtractionFailedMask = 0x00000020u;
 inline constexpr int kRegMatchErrorFlagsStartWhileBusyLsb = 6;  // MATCH_CTRL.START written while the matcher (or, for QUERY_SOURCE 0, the extractor) was busy (ignored)
 inline constexpr uint32_t kRegMatchErrorFlagsStartWhileBusyMask = 0x00000040u;
-inline constexpr int kRegMatchErrorFlagsBadRangeLsb = 7;  // MATCH_RESULT_BASE + MATCH_RESULT_SIZE above 2^32 (the buffer past the end of the address space)
+inline constexpr int kRegMatchErrorFlagsBadRangeLsb = 7;  // MATCH_RESULT_BASE + MATCH_RESULT_SIZE above 2^32, or the map or query list reaching past 2^32 (a buffer past the end of the address space)
 inline constexpr uint32_t kRegMatchErrorFlagsBadRangeMask = 0x00000080u;
 
 // QUERY_SOURCE (RW): where the query descriptors come from
@@ -1479,7 +1479,7 @@ inline constexpr RegisterField kRegisterFields[] = {
     {"ERROR_FLAGS", "RESULT_TRUNCATED", 6, 0x00000040u, "RESULT_SIZE too small for the records; FEATURE_COUNT were written"},
     {"ERROR_FLAGS", "START_WHILE_BUSY", 7, 0x00000080u, "START written during a run (ignored)"},
     {"ERROR_FLAGS", "SCRATCH_TOO_SMALL", 8, 0x00000100u, "SCRATCH_SIZE too small for the image"},
-    {"ERROR_FLAGS", "BAD_RANGE", 9, 0x00000200u, "SCRATCH_BASE + SCRATCH_SIZE or RESULT_BASE + RESULT_SIZE above 2^32 (a buffer past the end of the address space)"},
+    {"ERROR_FLAGS", "BAD_RANGE", 9, 0x00000200u, "SCRATCH_BASE + SCRATCH_SIZE or RESULT_BASE + RESULT_SIZE above 2^32, or image rows reaching past 2^32 (a buffer past the end of the address space)"},
     {"FAST_THRESHOLD", "MAIN", 0, 0x000000ffu, "main threshold t_hi (strong corners)"},
     {"FAST_THRESHOLD", "FALLBACK", 8, 0x0000ff00u, "fallback threshold t_lo <= t_hi (weak corners)"},
     {"MATCH_CTRL", "START", 0, 0x00000001u, "pulse: with QUERY_SOURCE.MEMORY 0 also starts an extraction and matches its features (start to done without the CPU); with 1 matches the query list"},
@@ -1493,7 +1493,7 @@ inline constexpr RegisterField kRegisterFields[] = {
     {"MATCH_ERROR_FLAGS", "RESULT_TRUNCATED", 4, 0x00000010u, "MATCH_RESULT_SIZE too small for the records; MATCH_COUNT were written"},
     {"MATCH_ERROR_FLAGS", "EXTRACTION_FAILED", 5, 0x00000020u, "the extraction this run matches ended with an error (see ERROR_FLAGS)"},
     {"MATCH_ERROR_FLAGS", "START_WHILE_BUSY", 6, 0x00000040u, "MATCH_CTRL.START written while the matcher (or, for QUERY_SOURCE 0, the extractor) was busy (ignored)"},
-    {"MATCH_ERROR_FLAGS", "BAD_RANGE", 7, 0x00000080u, "MATCH_RESULT_BASE + MATCH_RESULT_SIZE above 2^32 (the buffer past the end of the address space)"},
+    {"MATCH_ERROR_FLAGS", "BAD_RANGE", 7, 0x00000080u, "MATCH_RESULT_BASE + MATCH_RESULT_SIZE above 2^32, or the map or query list reaching past 2^32 (a buffer past the end of the address space)"},
     {"QUERY_SOURCE", "MEMORY", 0, 0x00000001u, "0: the extractor's output (MATCH_CTRL.START runs extraction, then matching); 1: QUERY_COUNT descriptors at QUERY_BASE"},
 };
 

@@ -279,7 +279,9 @@ std::string Accelerator::explain_errors(uint32_t flags) {
         m += "SCRATCH_BASE " + hex(scratch_base) + " + SCRATCH_SIZE " +
              std::to_string(scratch_size) + " and RESULT_BASE " + hex(result_base) +
              " + RESULT_SIZE " + std::to_string(result_size) +
-             " must end at or below 2^32 (0x100000000); place the buffers lower in memory";
+             " must end at or below 2^32 (0x100000000), and so must the image's " +
+             std::to_string(height) + " rows of IMAGE_STRIDE " + std::to_string(stride) +
+             " bytes from IMAGE_BASE " + hex(image_base) + "; place the buffers lower in memory";
         break;
       default:
         m += std::string(f.doc) + " (no advice in this driver: update explain_errors)";
@@ -414,7 +416,11 @@ std::string Accelerator::explain_match_errors(uint32_t flags) {
       case t::kRegMatchErrorFlagsBadRangeMask:
         m += "MATCH_RESULT_BASE " + hex(result_base) + " + MATCH_RESULT_SIZE " +
              std::to_string(result_size) +
-             " must end at or below 2^32 (0x100000000); place the buffer lower in memory";
+             " must end at or below 2^32 (0x100000000), and so must the lists read (MAP_BASE " +
+             hex(map_base) + ", MAP_COUNT " + std::to_string(map_count) + ", MAP_STRIDE " +
+             std::to_string(map_stride) + "; QUERY_BASE " + hex(query_base) + ", QUERY_COUNT " +
+             std::to_string(query_count) + ", QUERY_STRIDE " + std::to_string(query_stride) +
+             "); place the buffers lower in memory";
         break;
       default:
         m += std::string(f.doc) + " (no advice in this driver: update explain_match_errors)";

@@ -110,8 +110,8 @@ void add_register_map(Tables& t) {
         {"START_WHILE_BUSY", 7, 1, "START written during a run (ignored)"},
         {"SCRATCH_TOO_SMALL", 8, 1, "SCRATCH_SIZE too small for the image"},
         {"BAD_RANGE", 9, 1,
-         "SCRATCH_BASE + SCRATCH_SIZE or RESULT_BASE + RESULT_SIZE above 2^32 (a buffer past "
-         "the end of the address space)"}}},
+         "SCRATCH_BASE + SCRATCH_SIZE or RESULT_BASE + RESULT_SIZE above 2^32, or image rows "
+         "reaching past 2^32 (a buffer past the end of the address space)"}}},
       {"IMAGE_BASE", 0x020, A::kReadWrite, 0, 32, "byte address of pixel (0, 0)", {}},
       {"IMAGE_STRIDE", 0x024, A::kReadWrite, 0, 16, "bytes from one image row to the next", {}},
       {"IMAGE_WIDTH",
@@ -188,8 +188,8 @@ void add_register_map(Tables& t) {
          "MATCH_CTRL.START written while the matcher (or, for QUERY_SOURCE 0, the "
          "extractor) was busy (ignored)"},
         {"BAD_RANGE", 7, 1,
-         "MATCH_RESULT_BASE + MATCH_RESULT_SIZE above 2^32 (the buffer past the end of the "
-         "address space)"}}},
+         "MATCH_RESULT_BASE + MATCH_RESULT_SIZE above 2^32, or the map or query list reaching "
+         "past 2^32 (a buffer past the end of the address space)"}}},
       {"QUERY_SOURCE",
        0x08C,
        A::kReadWrite,

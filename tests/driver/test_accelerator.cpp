@@ -608,7 +608,7 @@ std::map<std::string, std::vector<std::string>> expected_match_messages() {
         "wait for MATCH_STATUS.DONE"}},
       {"BAD_RANGE",
        {"MATCH_RESULT_BASE 0x22000000 + MATCH_RESULT_SIZE 4000 must end at or below 2^32",
-        "place the buffer lower in memory"}},
+        "place the buffers lower in memory"}},
   };
 }
 

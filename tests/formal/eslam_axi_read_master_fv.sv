@@ -14,7 +14,8 @@
 //                    of row y < H, [B + y S (mod 2^32), + 8 ceil(W / 8)), in
 //                    raster order, and stays inside it: every byte of every
 //                    burst is a byte of the region
-//   a_ar_no_wrap     (`define FV_STRICT_WRAP) and B + y S + 8 ceil(W / 8) <= 2^32
+//   a_ar_no_wrap     ... and below 2^32: B + y S + 8 ceil(W / 8) <= 2^32 for
+//                    every burst of row y (no wrap to address 0)
 //   a_ar_4k          no burst crosses a 4 KiB boundary
 //   a_ar_legal       ARLEN <= 15 (AXI3), ARSIZE 3, ARBURST INCR, ARADDR on a beat, ID 0
 //   a_ar_stable      ARVALID held until ARREADY, the payload stable
@@ -26,7 +27,9 @@
 //   a_done, a_error  done_o and error_o equal their reference: done at the end of
 //                    every job (at once for a bad one); error for a misaligned
 //                    base or stride, a zero or misfitting width, a zero height,
-//                    or an RRESP other than OKAY, and never otherwise
+//                    an RRESP other than OKAY, or the next piece of the region at
+//                    or above 2^32, and never otherwise
+//   a_range          range_o exactly for the last of these
 //   a_bad_job_quiet  a bad job makes no bus traffic
 //   a_no_write       AW and W idle
 // Internal invariants (a_inv_*): the design's next burst, credits and counters
@@ -47,6 +50,7 @@ module eslam_axi_read_master_fv #(
   input logic                busy_o,
   input logic                done_o,
   input logic                error_o,
+  input logic                range_o,
   input logic                out_valid_o,
   input eslam_pkg::axi_req_t axi_req_o,
   input eslam_pkg::axi_rsp_t axi_rsp_i,
@@ -59,8 +63,8 @@ module eslam_axi_read_master_fv #(
   input logic [$clog2(FifoDepth):0]         reserved_q,
   input logic [$clog2(FifoDepth):0]         wr_ptr_q,
   input logic [$clog2(FifoDepth):0]         rd_ptr_q,
-  input logic [31:0]                        addr_q,
-  input logic [31:0]                        row_addr_q,
+  input logic [32:0]                        addr_q,
+  input logic [32:0]                        row_addr_q,
   input logic [31:0]                        stride_q,
   input logic [CoordW-1:0]                  width_q,
   input logic [4:0]                         burst_beats,
@@ -112,16 +116,16 @@ module eslam_axi_read_master_fv #(
   logic [CoordW-1:0] f_width, f_height, f_row;
   logic [BeatW-1:0]  f_rb, f_off;
   logic [31:0]       f_row_addr;
-  logic              f_err, f_done;
+  logic              f_err, f_done, f_range;
   logic              f_ar_stall;
   eslam_pkg::axi_ar_chan_t f_ar_prev;
   // Accepted ARs whose RLAST has not come: their ARLEN; beats of the head received.
   logic [3:0]        f_rq [MaxBursts];
   logic [QW:0]       f_rq_wr, f_rq_rd, f_rq_count;
   logic [3:0]        f_rbeat, f_rq_head;
-`ifdef FV_STRICT_WRAP
-  logic [32+CoordW:0] f_row_wide;       // B + y S without the wrap
-`endif
+  localparam int WideW = 33 + CoordW;
+  localparam logic [WideW-1:0] Top = WideW'(1) << 32;   // 2^32
+  logic [WideW-1:0]  f_row_wide;        // B + y S without the wrap
 
   assign f_rq_count = f_rq_wr - f_rq_rd;
   assign f_rq_head  = f_rq[f_rq_rd[QW-1:0]];
@@ -130,17 +134,34 @@ module eslam_axi_read_master_fv #(
   logic [CoordW-1:0] n_row;
   logic [BeatW-1:0]  n_off, off_sum;
   logic [31:0]       n_row_addr;
+  logic [WideW-1:0]  n_row_wide;
   assign off_sum = f_off + BeatW'(ar_beats);
   always @* begin
     n_row      = f_row;
     n_off      = off_sum;
     n_row_addr = f_row_addr;
+    n_row_wide = f_row_wide;
     if (off_sum == f_rb) begin
       n_row      = f_row + 1'b1;
       n_off      = '0;
       n_row_addr = f_row_addr + f_stride;
+      n_row_wide = f_row_wide + WideW'(f_stride);
     end
   end
+
+  // The design's next burst is the reference's, one burst on while an AR is
+  // offered; the job stops (error, range) when it would start at or above 2^32.
+  logic [CoordW-1:0] d_row;
+  logic [BeatW-1:0]  d_off;
+  logic [31:0]       d_row_addr;
+  logic [WideW-1:0]  d_row_wide, d_next_wide;
+  logic              f_past;
+  assign d_row       = ar_valid ? n_row : f_row;
+  assign d_off       = ar_valid ? n_off : f_off;
+  assign d_row_addr  = ar_valid ? n_row_addr : f_row_addr;
+  assign d_row_wide  = ar_valid ? n_row_wide : f_row_wide;
+  assign d_next_wide = d_row_wide + WideW'({d_off, 3'd0});
+  assign f_past      = busy_o && !f_err && d_row < f_height && d_next_wide >= Top;
 
   logic f_busy_prev, f_done_now;
   assign f_done_now = f_done || (f_busy_prev && !busy_o);
@@ -150,6 +171,7 @@ module eslam_axi_read_master_fv #(
     f_ar_prev   <= ar;
     if (!rst_ni) begin
       f_err      <= 1'b0;
+      f_range    <= 1'b0;
       f_done     <= 1'b0;
       f_ar_stall <= 1'b0;
       f_rq_wr    <= '0;
@@ -160,6 +182,7 @@ module eslam_axi_read_master_fv #(
       f_done     <= start ? bad_start : f_done_now;
       if (start) begin
         f_err      <= bad_start;
+        f_range    <= 1'b0;
         f_base     <= base_i;
         f_stride   <= stride_i;
         f_width    <= width_i;
@@ -168,20 +191,20 @@ module eslam_axi_read_master_fv #(
         f_row      <= '0;
         f_off      <= '0;
         f_row_addr <= base_i;
-`ifdef FV_STRICT_WRAP
-        f_row_wide <= (33+CoordW)'(base_i);
-`endif
+        f_row_wide <= WideW'(base_i);
       end
       if (r_fire && f_rq_count != '0 && !r_ok) f_err <= 1'b1;
+      if (f_past) begin
+        f_err   <= 1'b1;
+        f_range <= 1'b1;
+      end
       if (ar_fire) begin
         f_rq[f_rq_wr[QW-1:0]] <= ar.len[3:0];
         f_rq_wr    <= f_rq_wr + 1'b1;
         f_row      <= n_row;
         f_off      <= n_off;
         f_row_addr <= n_row_addr;
-`ifdef FV_STRICT_WRAP
-        if (off_sum == f_rb) f_row_wide <= f_row_wide + (33+CoordW)'(f_stride);
-`endif
+        f_row_wide <= n_row_wide;
       end
       if (r_fire && f_rq_count != '0) begin
         if (r_last) begin
@@ -209,10 +232,7 @@ module eslam_axi_read_master_fv #(
         a_ar_in_region: assert (ar.addr == f_row_addr + 32'({f_off, 3'd0}) &&
                                 f_row < f_height && BeatW'(ar_beats) <= f_rb - f_off &&
                                 ar.len[7:4] == 4'd0);
-`ifdef FV_STRICT_WRAP
-        a_ar_no_wrap: assert (f_row_wide + (33+CoordW)'({f_off, 3'd0}) + (33+CoordW)'({ar_beats, 3'd0})
-                              <= (33+CoordW)'(1) << 32);
-`endif
+        a_ar_no_wrap: assert (f_row_wide + WideW'({f_off, 3'd0}) + WideW'({ar_beats, 3'd0}) <= Top);
         a_ar_4k: assert (13'(ar.addr[11:0]) + 13'({ar_beats, 3'd0}) <= 13'h1000);
         a_ar_legal: assert (ar.len[7:4] == 4'd0 && ar.size == 3'd3 && ar.burst == 2'b01 &&
                             ar.addr[2:0] == 3'd0 && ar.id == '0);
@@ -228,6 +248,7 @@ module eslam_axi_read_master_fv #(
       end
       a_done: assert (done_o == f_done_now);
       a_error: assert (error_o == f_err);
+      a_range: assert (range_o == f_range);
       a_no_write: assert (!axi_req_o.aw_valid && !axi_req_o.w_valid);
     end
   end
@@ -237,13 +258,6 @@ module eslam_axi_read_master_fv #(
   end
 
   // ------------------------------------------------------------------ invariants
-  // The design's next burst is the reference's, one burst on while an AR is offered.
-  logic [CoordW-1:0] d_row;
-  logic [BeatW-1:0]  d_off;
-  logic [31:0]       d_row_addr;
-  assign d_row      = ar_valid ? n_row : f_row;
-  assign d_off      = ar_valid ? n_off : f_off;
-  assign d_row_addr = ar_valid ? n_row_addr : f_row_addr;
 
   // Beats promised to the issued bursts and not yet received.
   logic [CntW+1:0] f_inflight [MaxBursts+1];
@@ -279,11 +293,15 @@ module eslam_axi_read_master_fv #(
                              (f_width & CoordW'(OutBytes - 1)) == '0);
         a_inv_pos: assert (f_row <= f_height && f_off < f_rb && (f_row < f_height || f_off == '0) &&
                            f_row_addr[2:0] == 3'd0);
+        a_inv_wide: assert (f_row_wide[31:0] == f_row_addr && f_row_wide < (Top << 1) &&
+                            (!f_range || f_err));
       end
       if (state_q == StRun) begin
-        a_inv_next: assert (d_row < f_height && addr_q == d_row_addr + 32'({d_off, 3'd0}) &&
-                            row_addr_q == d_row_addr && beats_left_q == f_rb - d_off &&
+        a_inv_next: assert (d_row < f_height && addr_q[31:0] == d_row_addr + 32'({d_off, 3'd0}) &&
+                            row_addr_q[31:0] == d_row_addr && beats_left_q == f_rb - d_off &&
                             rows_left_q == f_height - d_row);
+        a_inv_next_wide: assert (addr_q == 33'(d_next_wide) && row_addr_q == 33'(d_row_wide) &&
+                                 d_row_wide < (Top << 1) && (d_off == '0 || d_next_wide <= Top));
         if (!stale_q) a_inv_len: assert (32'(burst_beats) ==
             ((32'(beats_left_q) < 32'(to_4k)) ? 32'(beats_left_q) : 32'(to_4k)));
       end

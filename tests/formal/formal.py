@@ -22,7 +22,7 @@ with the reason). Exit status 0 only when no block failed or stayed unproved.
   --engine E     abc (default) or smtbmc (yosys-smtbmc, -i for the induction)
   --solver S     yosys-smtbmc's solver: cvc5 (default), z3, boolector
   --bmc-only     only the bounded checks
-  -D NAME        an extra `define for the property files (e.g. FV_STRICT_WRAP)
+  -D NAME        an extra `define for the property files (none is used today)
 """
 import argparse
 import os

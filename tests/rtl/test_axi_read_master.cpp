@@ -34,6 +34,7 @@ constexpr uint64_t kRegionSize = 1 << 20;
 using eslam::test::AxiSetting;
 using eslam::test::expect_failure;
 using eslam::test::expect_rule_broken;
+using eslam::test::random_bytes;
 
 struct Region {
   uint64_t base;
@@ -213,6 +214,34 @@ TEST(AxiReadMasterRtl, DecodeErrorPastTheEndOfMemory) {
   bench.run(r, cycle_bound(r, 20));
   bench.expect_ended(true);
   EXPECT_EQ(bench.got().size(), size_t(4 * 64));
+}
+
+// A region whose rows reach past 2^32 ends with error_o and range_o when its
+// next burst would start at 2^32 (no AR wraps to address 0: the memory model
+// fails the run on an address outside its regions), having delivered a prefix
+// of the rows below; one whose last row ends exactly at 2^32 is read whole.
+TEST(AxiReadMasterRtl, RegionPastTheAddressSpaceStopsAtTheTop) {
+  constexpr uint64_t kTop = uint64_t{1} << 32;
+  for (const int height : {2, 4}) {
+    const Region r{kTop - 2 * 2048, 2048, 100, height};
+    SCOPED_TRACE(describe(r));
+    Bench bench(AxiMemConfig{}, 0.8, 4);
+    bench.mem().add_region(kTop - 8192, 8192);
+    bench.mem().write(kTop - 8192, random_bytes(8192, 5));
+    bench.run(r, cycle_bound(r, 1));
+    bench.expect_ended(height > 2);
+    EXPECT_EQ(bench.top().range_o != 0, height > 2);
+    const Region below{r.base, r.stride, r.width, 2};  // the rows below 2^32
+    std::vector<uint8_t> want = bench.expected(below);
+    if (height > 2) {
+      ASSERT_LE(bench.got().size(), want.size());  // beats after the stop are dropped
+      want.resize(bench.got().size());
+    }
+    ASSERT_EQ(bench.got().size(), want.size());
+    EXPECT_EQ(first_mismatch(bench.got(), want), -1);
+    EXPECT_EQ(bench.mem().stats().ar, 2u);  // a burst of 13 beats a row, none at 2^32
+    EXPECT_EQ(bench.mem().stats().read_errors, 0u);  // nothing was asked of address 0 on
+  }
 }
 
 TEST(AxiReadMasterRtl, BadSetupErrorsWithoutTraffic) {

@@ -908,6 +908,48 @@ TEST(Faults, RandomMatcherRegisterValuesNeverWriteOutsideTheResultBuffer) {
   EXPECT_GT(compared_tiled, 0) << "no random case compared a map of more than one tile";
 }
 
+// Image rows that reach past 2^32 end the run with BAD_RANGE when the read
+// master gets there (no read wraps to address 0, nothing is written outside
+// the buffers); an image whose last row ends exactly at 2^32 is extracted as
+// the same rows anywhere else.
+TEST(Faults, ImageRowsPastTheAddressSpaceAreRefused) {
+  constexpr uint64_t kTop = uint64_t{1} << 32;
+  const GreyImage img = block_noise_image(160, 120, 8);
+  RtlAccelerator acc(RtlOptions{});
+  eslam::sim::AxiMem& m = acc.memory();
+  prime(acc, img, 160);
+  m.add_region(kTop - 0x8000, 0x8000);
+  const uint32_t top_base = static_cast<uint32_t>(kTop - 100 * 160);
+  for (int y = 0; y < 100; ++y)
+    m.write(top_base + static_cast<uint32_t>(y) * 160, img.row(y), 160);
+  RawConfig low;  // the first 100 rows at the usual base: the golden records
+  low.height = 100;
+  ASSERT_EQ(run_raw(acc, low, "the first 100 rows"), 0u);
+  const uint32_t n = acc.bus().read32(t::kRegFeatureCount);
+  const std::vector<Feature> want = features_at(m, low.result_base, n);
+  for (const uint32_t height : {100u, 120u}) {
+    RawConfig c;
+    c.image_base = top_base;
+    c.height = height;
+    SCOPED_TRACE(std::to_string(height) + " rows from 0xFFFFC180");
+    const WriteWatch watch(m);
+    write_raw(acc.bus(), c);
+    start_raw(acc.bus(), t::kRegCtrl, t::kRegCtrlStartMask);
+    acc.device().wait_done(raw_run_budget());
+    const uint32_t flags = acc.bus().read32(t::kRegErrorFlags);
+    if (height == 100) {
+      EXPECT_EQ(flags, 0u);
+      EXPECT_EQ(acc.bus().read32(t::kRegFeatureCount), n);
+      EXPECT_TRUE(features_at(m, c.result_base, n) == want);
+    } else {
+      EXPECT_EQ(flags, t::kRegErrorFlagsBadRangeMask);
+      EXPECT_EQ(acc.bus().read32(t::kRegFeatureCount), 0u);
+    }
+    watch.expect_writes_only_in({{c.scratch_base, c.scratch_size}, {c.result_base, c.result_size}},
+                                "the scratch and result buffers");
+  }
+}
+
 // MATCH_RESULT_BASE + MATCH_RESULT_SIZE above 2^32 is refused at setup
 // (BAD_RANGE, nothing written anywhere); a buffer that ends exactly at 2^32 is
 // not, and its writes, outside this memory, answer DECERR (AXI_WRITE_ERROR).
@@ -941,6 +983,30 @@ TEST(Faults, MatcherResultBufferPastTheAddressSpaceIsRefused) {
     else
       EXPECT_GT(mem.stats().write_errors, write_errors) << "the records were not written";
   }
+}
+
+// A map list whose descriptors 50..99 lie past 2^32: the read stops at the
+// top with BAD_RANGE, no records, and no read wraps to address 0 (the memory
+// model fails the run on a read outside its regions).
+TEST(Faults, MatcherMapPastTheAddressSpaceStopsAtTheTop) {
+  RtlAccelerator acc(RtlOptions{});
+  eslam::sim::AxiMem& mem = acc.memory();
+  eslam::driver::Bus& bus = acc.bus();
+  prime(acc, block_noise_image(160, 120, 10), 160);
+  constexpr uint64_t kTop = uint64_t{1} << 32;
+  mem.add_region(kTop - 0x1000, 0x1000);
+  mem.write(kTop - 0x1000, eslam::test::random_bytes(0x1000, 14));
+  RawMatchConfig c;
+  c.map_base = static_cast<uint32_t>(kTop - 50 * t::kDescriptorBytes);
+  c.map_count = 100;
+  c.query_count = 10;
+  const WriteWatch watch(mem);
+  write_raw_match(bus, c);
+  start_raw(bus, t::kRegMatchCtrl, t::kRegMatchCtrlStartMask);
+  acc.device().wait_match_done(raw_run_budget());
+  EXPECT_EQ(bus.read32(t::kRegMatchErrorFlags), t::kRegMatchErrorFlagsBadRangeMask);
+  EXPECT_EQ(bus.read32(t::kRegMatchCount), 0u);
+  watch.expect_writes_only_in({}, "anywhere");
 }
 
 }  // namespace
