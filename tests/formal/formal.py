@@ -248,10 +248,12 @@ def check_block(n, b, args):
         if st == "FAILED" and eng == "abc":
             # Depth of the counterexample: ABC names the frame; smtbmc writes the VCD.
             d = int(step) + 1 if step is not None else bmc_depth
-            failed = trace(work, args.solver, d, False, b["timeout"], "bmc") or failed
+            if not args.no_trace:
+                failed = trace(work, args.solver, d, False, b["timeout"], "bmc") or failed
         return False, "%-20s %-10s bounded check depth %d (%s, %.0f s): %s; trace %s" % (
             n, "FAILED" if st == "FAILED" else "TIMEOUT", bmc_depth, what, t_bmc,
-            ", ".join(failed) or "assertion failed", os.path.join(work, "bmc.vcd"))
+            ", ".join(failed) or "assertion failed",
+            "not written (--no-trace)" if args.no_trace else os.path.join(work, "bmc.vcd"))
     if args.bmc_only:
         return True, "%-20s bounded    depth %d passed (%s, %.0f s)" % (n, bmc_depth, what, t_bmc)
     if b.get("bounded_only") and not args.force_induction:
@@ -280,6 +282,8 @@ def main():
     ap.add_argument("--bmc-depth", type=int, default=0)
     ap.add_argument("--force-induction", action="store_true",
                     help="also the induction of a block marked bounded only")
+    ap.add_argument("--no-trace", action="store_true",
+                    help="no counterexample VCD for a failed bounded check (make formal-mutants)")
     ap.add_argument("--trace-induction", action="store_true",
                     help="on a failed induction step, write its trace with yosys-smtbmc -i (slow)")
     ap.add_argument("-D", dest="defines", action="append", default=[])

@@ -60,8 +60,8 @@ MUTANTS = {
         "end else if (1'b0) begin",
         "a region past 2^32 is read from address 0 on"),
     "rm_stride_off": ("axi_read_master_ext", "eslam_axi_read_master.sv",
-        "row_addr_d   = row_addr_q + stride_q;",
-        "row_addr_d   = row_addr_q + stride_q + 32'd8;",
+        "row_addr_d   = row_addr_q + 33'(stride_q);",
+        "row_addr_d   = row_addr_q + 33'(stride_q) + 33'd8;",
         "the next row one beat off"),
     "rm_outstanding_unbounded": ("axi_read_master_ext", "eslam_axi_read_master.sv",
         "(outstanding_q < OutW'(MaxBursts)) && (CmpW'(credit) >= burst_len);",
@@ -129,7 +129,8 @@ def main():
             open(path, "w").write(text.replace(old, new))
             t0 = time.time()
             rc = subprocess.call([sys.executable, os.path.join(ROOT, "tests", "formal", "formal.py"),
-                                  block, "--rtl", rtl, "--out", os.path.join(tmp, "out")],
+                                  block, "--rtl", rtl, "--out", os.path.join(tmp, "out"),
+                                  "--no-trace"],
                                  stdout=open(os.path.join(tmp, "formal.log"), "w"),
                                  stderr=subprocess.STDOUT)
             secs = time.time() - t0
