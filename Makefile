@@ -10,7 +10,7 @@ APT_PACKAGES := build-essential cmake pkg-config git curl python3 python3-matplo
   libopencv-dev libeigen3-dev libceres-dev \
   libgtest-dev libgmock-dev libbenchmark-dev \
   clang libclang-rt-14-dev llvm \
-  device-tree-compiler tcl
+  device-tree-compiler tcl cvc5
 
 RTL_PKG   := rtl/eslam_pkg.sv
 RTL_FILES := $(RTL_PKG) $(filter-out $(RTL_PKG),$(sort $(wildcard rtl/*.sv rtl/*.v)))
@@ -144,7 +144,7 @@ lint:
 # per block a property module bound into the RTL, a bounded check from reset
 # and an unbounded proof by k-induction, with yosys and ABC (yosys-abc, in the
 # yosys package). A counterexample's VCD is written with yosys-smtbmc and cvc5
-# when cvc5 is installed. FORMAL_BLOCKS: a subset (tests/formal/formal.py
+# (cvc5 is a setup package). FORMAL_BLOCKS: a subset (tests/formal/formal.py
 # --list); under CI the blocks of FORMAL_CI_BLOCKS (the two read-master proofs,
 # about 8 minutes each, run in make formal only).
 FORMAL_OUT ?= $(BUILD)/formal
