@@ -43,6 +43,13 @@ COMMON = ["eslam_fv_reset.sv"]
 # name: top module, design files (rtl/, in order), property files
 # (tests/formal/), parameters of the top, BMC depth, induction depth,
 # seconds allowed for each of the two runs.
+# The read master, proved at the extractor's and checked at the matcher's parameters.
+READ_MASTER = dict(
+    top="eslam_axi_read_master",
+    rtl=[PKG, "eslam_axi_addr_chan.sv", "eslam_axi_read_master.sv"],
+    props=["eslam_axi_read_master_fv.sv"],
+    bmc=6, ind=4, timeout=1500)
+
 BLOCKS = {
     "axi_write_master": dict(
         top="eslam_axi_write_master",
@@ -50,17 +57,9 @@ BLOCKS = {
         props=["eslam_axi_write_master_fv.sv"],
         params={}, bmc=8, ind=3, timeout=900),
     "axi_read_master_ext": dict(
-        top="eslam_axi_read_master",
-        rtl=[PKG, "eslam_axi_addr_chan.sv", "eslam_axi_read_master.sv"],
-        props=["eslam_axi_read_master_fv.sv"],
-        params=dict(MaxBursts=4, FifoDepth=64, CoordW=11, OutBytes=1),
-        bmc=6, ind=4, timeout=1500),
+        READ_MASTER, params=dict(MaxBursts=4, FifoDepth=64, CoordW=11, OutBytes=1)),
     "axi_read_master_mat": dict(
-        top="eslam_axi_read_master",
-        rtl=[PKG, "eslam_axi_addr_chan.sv", "eslam_axi_read_master.sv"],
-        props=["eslam_axi_read_master_fv.sv"],
-        params=dict(MaxBursts=8, FifoDepth=64, CoordW=16, OutBytes=8),
-        bmc=6, ind=4, timeout=1500,
+        READ_MASTER, params=dict(MaxBursts=8, FifoDepth=64, CoordW=16, OutBytes=8),
         # 4-induction did not finish in 900 s on 2 cores (the extractor's
         # parameters take 8 min): bounded only, the same RTL is proved there.
         bounded_only="4-induction does not finish within 15 min here; the same RTL is "
