@@ -481,14 +481,9 @@ module eslam_brief_matcher #(
             tile_index_q <= 32'd0;
           end
         end
-        StQueries: begin
-          if (rd_ended && rd_error) begin
-            if (rd_range) err_q[7] <= 1'b1;
-            else          err_q[2] <= 1'b1;
-          end
-        end
-        StMapLoad: begin
-          if (tile_n != '0 && rd_ended && rd_error) begin
+        StQueries, StMapLoad: begin
+          // The read of the queries or of a map tile (one with entries) failed.
+          if (rd_ended && rd_error && (state_q == StQueries || tile_n != '0)) begin
             if (rd_range) err_q[7] <= 1'b1;
             else          err_q[2] <= 1'b1;
           end
@@ -516,8 +511,7 @@ module eslam_brief_matcher #(
             if (wr_overflow) err_q[4] <= 1'b1;
           end
         end
-        default: begin
-        end
+        default: ;
       endcase
     end
   end

@@ -184,8 +184,7 @@ module eslam_level_sizes #(
             need_q <= cur_off_q + size_q;
           end
         end
-        default: begin
-        end
+        default: ;
       endcase
     end
   end

@@ -264,8 +264,7 @@ module eslam_orb_extractor (
         wr_valid = wr_busy;
         wr_last  = 1'b1;
       end
-      default: begin
-      end
+      default: ;
     endcase
   end
 
@@ -406,7 +405,7 @@ module eslam_orb_extractor (
             err_q[8] <= 1'b1;
           end
         end
-        StLevelRun: begin
+        StLevelRun, StAbort: begin
           if (rd_error && !rd_range) err_q[4] <= 1'b1;
           if (rd_error && rd_range) err_q[9] <= 1'b1;
           if (wr_error) err_q[5] <= 1'b1;
@@ -418,13 +417,7 @@ module eslam_orb_extractor (
             if (wr_overflow) err_q[6] <= 1'b1;
           end
         end
-        StAbort: begin
-          if (rd_error && !rd_range) err_q[4] <= 1'b1;
-          if (rd_error && rd_range) err_q[9] <= 1'b1;
-          if (wr_error) err_q[5] <= 1'b1;
-        end
-        default: begin
-        end
+        default: ;
       endcase
     end
   end
@@ -495,8 +488,7 @@ module eslam_orb_extractor (
           t_lo_q       <= thresh_lo_i;
         end
       end
-      default: begin
-      end
+      default: ;
     endcase
   end
 

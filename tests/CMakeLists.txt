@@ -1,7 +1,7 @@
 # One ctest per test file; the tree mirrors sw/.
 add_library(eslam_test_support STATIC support/tum_data.cpp support/images.cpp support/shell.cpp support/temp_dir.cpp)
 target_include_directories(eslam_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/sw)
-target_link_libraries(eslam_test_support PUBLIC eslam_io eslam_model GTest::gtest)
+target_link_libraries(eslam_test_support PUBLIC eslam_io eslam_model GTest::gtest GTest::gmock)
 
 # Every ctest: a time limit (a hang guard, with room for a loaded machine:
 # the simulations of real frames take minutes), and a binary in which something skipped

@@ -32,27 +32,39 @@ constexpr uint32_t kExtractionIrqs = t::kRegIrqEnableDoneMask | t::kRegIrqEnable
 // run with MATCH_ERROR_FLAGS.EXTRACTION_FAILED, a MATCH_ERROR event.
 constexpr uint32_t kMatchIrqs = t::kRegIrqEnableMatchDoneMask | t::kRegIrqEnableMatchErrorMask;
 
-// The status register of one engine, as its wait reads it and names it in a
-// timeout.
-struct EngineStatus {
+}  // namespace
+
+// One engine's registers, as its wait and its result read them and name them
+// in messages.
+struct Engine {
   uint32_t reg;          // STATUS or MATCH_STATUS
   const char* reg_name;  // as the message names it
   uint32_t busy, done, error;
   const char* engine;    // the subject of "... did not finish"
   const char* large;     // what takes long: "large images", "large maps"
+  uint32_t irqs;         // IRQ_ENABLE while waiting
+  uint32_t error_flags, count, cycles;  // the finished run's registers
+  const char* failed;    // the start of the message of a failed run
 };
 
-constexpr EngineStatus kExtractorStatus{t::kRegStatus, "STATUS", t::kRegStatusBusyMask,
-                                        t::kRegStatusDoneMask, t::kRegStatusErrorMask,
-                                        "eSLAM", "large images"};
-constexpr EngineStatus kMatcherStatus{t::kRegMatchStatus, "MATCH_STATUS",
-                                      t::kRegMatchStatusBusyMask, t::kRegMatchStatusDoneMask,
-                                      t::kRegMatchStatusErrorMask, "the eSLAM matcher",
-                                      "large maps"};
+namespace {
+
+constexpr Engine kExtractor{t::kRegStatus,         "STATUS",
+                            t::kRegStatusBusyMask, t::kRegStatusDoneMask,
+                            t::kRegStatusErrorMask, "eSLAM",
+                            "large images",        kExtractionIrqs,
+                            t::kRegErrorFlags,     t::kRegFeatureCount,
+                            t::kRegCycles,         "eSLAM run failed: "};
+constexpr Engine kMatcher{t::kRegMatchStatus,         "MATCH_STATUS",
+                          t::kRegMatchStatusBusyMask, t::kRegMatchStatusDoneMask,
+                          t::kRegMatchStatusErrorMask, "the eSLAM matcher",
+                          "large maps",               kMatchIrqs,
+                          t::kRegMatchErrorFlags,     t::kRegMatchCount,
+                          t::kRegMatchCycles,         "eSLAM matching failed: "};
 
 // Polls the engine's status until its run finished (DONE, or ERROR with BUSY
 // low); throws when the budget runs out first.
-void wait_finished(Bus& bus, const EngineStatus& e, const WaitBudget& budget) {
+void wait_finished(Bus& bus, const Engine& e, const WaitBudget& budget) {
   uint32_t status = 0;
   const bool finished = bus.wait_until(
       [&] {
@@ -180,18 +192,24 @@ void Accelerator::enable_interrupts(uint32_t sources) {
   if (bus_.read32(t::kRegIrqEnable) != sources) bus_.write32(t::kRegIrqEnable, sources);
 }
 
-void Accelerator::wait_done(const WaitBudget& budget) {
-  enable_interrupts(kExtractionIrqs);
-  wait_finished(bus_, kExtractorStatus, budget);
+void Accelerator::wait_for(const Engine& e, const WaitBudget& budget) {
+  enable_interrupts(e.irqs);
+  wait_finished(bus_, e, budget);
 }
 
+std::pair<uint32_t, uint32_t> Accelerator::count_and_cycles(
+    const Engine& e, std::string (Accelerator::*explain)(uint32_t)) {
+  const uint32_t flags = bus_.read32(e.error_flags);
+  if (flags != 0) throw std::runtime_error(e.failed + (this->*explain)(flags));
+  const uint32_t count = bus_.read32(e.count);
+  return {count, bus_.read32(e.cycles)};
+}
+
+void Accelerator::wait_done(const WaitBudget& budget) { wait_for(kExtractor, budget); }
+
 RunResult Accelerator::result() {
-  const uint32_t flags = bus_.read32(t::kRegErrorFlags);
-  if (flags != 0) throw std::runtime_error("eSLAM run failed: " + explain_errors(flags));
-  RunResult r;
-  r.feature_count = bus_.read32(t::kRegFeatureCount);
-  r.cycles = bus_.read32(t::kRegCycles);
-  return r;
+  const auto [count, cycles] = count_and_cycles(kExtractor, &Accelerator::explain_errors);
+  return RunResult{count, cycles};
 }
 
 RunResult Accelerator::run(const ExtractionConfig& config, const WaitBudget& budget) {
@@ -338,18 +356,11 @@ void Accelerator::start_match() {
   bus_.write32(t::kRegMatchCtrl, t::kRegMatchCtrlStartMask);
 }
 
-void Accelerator::wait_match_done(const WaitBudget& budget) {
-  enable_interrupts(kMatchIrqs);
-  wait_finished(bus_, kMatcherStatus, budget);
-}
+void Accelerator::wait_match_done(const WaitBudget& budget) { wait_for(kMatcher, budget); }
 
 MatchRunResult Accelerator::match_result() {
-  const uint32_t flags = bus_.read32(t::kRegMatchErrorFlags);
-  if (flags != 0) throw std::runtime_error("eSLAM matching failed: " + explain_match_errors(flags));
-  MatchRunResult r;
-  r.match_count = bus_.read32(t::kRegMatchCount);
-  r.cycles = bus_.read32(t::kRegMatchCycles);
-  return r;
+  const auto [count, cycles] = count_and_cycles(kMatcher, &Accelerator::explain_match_errors);
+  return MatchRunResult{count, cycles};
 }
 
 MatchRunResult Accelerator::run_match(const MatchConfig& config, const WaitBudget& budget) {

@@ -26,11 +26,14 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 
 #include "common/tables.h"
 #include "driver/bus.h"
 
 namespace eslam::driver {
+
+struct Engine;  // one engine's registers (accelerator.cpp)
 
 // One extraction (docs/spec.md, section 0). Addresses are bus addresses as the
 // accelerator's AXI masters see them.
@@ -111,10 +114,6 @@ class Accelerator {
   // configure(), start(), wait_done(), result().
   RunResult run(const ExtractionConfig& config, const WaitBudget& budget);
 
-  // One sentence per set ERROR_FLAGS bit: the flag, the values of the
-  // registers it concerns, and the fix. Empty when flags is 0.
-  std::string explain_errors(uint32_t flags);
-
   // Writes the matcher's registers and reads them back; a value that does not
   // fit throws before any write (QUERY_COUNT above kMaxFeatures included).
   void configure_match(const MatchConfig& config);
@@ -136,10 +135,20 @@ class Accelerator {
   // configure_match(), start_match(), wait_match_done(), match_result().
   MatchRunResult run_match(const MatchConfig& config, const WaitBudget& budget);
 
+  // The messages of result() and match_result(): one sentence per set
+  // ERROR_FLAGS (MATCH_ERROR_FLAGS) bit: the flag, the values of the registers
+  // it concerns, and the fix. Empty when flags is 0.
+  std::string explain_errors(uint32_t flags);
   std::string explain_match_errors(uint32_t flags);
 
  private:
   void write_checked(uint32_t offset, const char* name, uint32_t value);
+  // The engine's interrupts enabled, then its status polled until it finished.
+  void wait_for(const Engine& e, const WaitBudget& budget);
+  // The engine's count and cycles registers; throws with `explain`'s sentences
+  // when its error flags are not zero.
+  std::pair<uint32_t, uint32_t> count_and_cycles(const Engine& e,
+                                                 std::string (Accelerator::*explain)(uint32_t));
   // IRQ_ENABLE = sources, written only when it holds something else.
   void enable_interrupts(uint32_t sources);
 

@@ -24,11 +24,7 @@
 namespace {
 
 namespace t = eslam::tables;
-using eslam::driver::Accelerator;
-using eslam::driver::ExtractionConfig;
-using eslam::driver::MatchConfig;
-using eslam::driver::QuerySource;
-using eslam::driver::WaitBudget;
+using namespace eslam::driver;  // Accelerator, ExtractionConfig, MatchConfig, QuerySource
 
 // What a fake engine does after its START: the extractor after CTRL.START,
 // the matcher after MATCH_CTRL.START (following the extractor: once the

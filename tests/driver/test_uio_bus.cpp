@@ -26,11 +26,7 @@ namespace {
 
 namespace fs = std::filesystem;
 namespace t = eslam::tables;
-using eslam::driver::DmaBuffer;
-using eslam::driver::DmaBufferOptions;
-using eslam::driver::UioBus;
-using eslam::driver::UioBusOptions;
-using eslam::driver::WaitBudget;
+using namespace eslam::driver;  // DmaBuffer, DmaBufferOptions, UioBus, UioBusOptions
 
 constexpr size_t kWindow = size_t{1} << t::kRegAddrBits;
 

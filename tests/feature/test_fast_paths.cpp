@@ -45,17 +45,6 @@ void expect_same_image(const GreyImage& got, const GreyImage& want, const std::s
       ASSERT_EQ(int{got.at(x, y)}, int{want.at(x, y)}) << what << " at (" << x << ", " << y << ")";
 }
 
-void expect_same_fast(const std::vector<FastCorner>& got, const std::vector<FastCorner>& want,
-                      const std::string& what) {
-  ASSERT_EQ(got.size(), want.size()) << what;
-  for (size_t i = 0; i < want.size(); ++i) {
-    ASSERT_EQ(got[i].x, want[i].x) << what << ", corner " << i;
-    ASSERT_EQ(got[i].y, want[i].y) << what << ", corner " << i;
-    ASSERT_EQ(got[i].strong, want[i].strong)
-        << what << " at (" << want[i].x << ", " << want[i].y << ")";
-  }
-}
-
 void expect_same_corners(const std::vector<Corner>& got, const std::vector<Corner>& want,
                          const std::string& what) {
   ASSERT_EQ(got.size(), want.size()) << what;
@@ -72,6 +61,12 @@ std::vector<Corner> as_corners(const std::vector<FastCorner>& fast) {
   std::vector<Corner> out;
   for (const FastCorner& p : fast) out.push_back({p.x, p.y, 0, p.strong});
   return out;
+}
+
+// FAST's corners: position and strong flag (score 0), as Harris's corners.
+void expect_same_fast(const std::vector<FastCorner>& got, const std::vector<FastCorner>& want,
+                      const std::string& what) {
+  expect_same_corners(as_corners(got), as_corners(want), what);
 }
 
 // Every stage of one level image against the reference, with the thresholds

@@ -40,45 +40,35 @@ PKG = "eslam_pkg.sv"
 # Property modules every block reads (the reset assumption).
 COMMON = ["eslam_fv_reset.sv"]
 
-# name: top module, design files (rtl/, in order), property files
-# (tests/formal/), parameters of the top, BMC depth, induction depth,
-# seconds allowed for each of the two runs.
+def block(name, deps=(), bmc=12, ind=2, timeout=900, params=None, **extra):
+    """A proof of rtl/eslam_<name>.sv against tests/formal/eslam_<name>_fv.sv:
+    the design files in read order (the package, then deps, then the block),
+    the parameters of the top, BMC depth, induction depth and the seconds
+    allowed for each of the two runs."""
+    top = "eslam_" + name
+    return dict(top=top, rtl=[PKG] + ["eslam_%s.sv" % d for d in deps] + [top + ".sv"],
+                props=[top + "_fv.sv"], params=params or {}, bmc=bmc, ind=ind,
+                timeout=timeout, **extra)
+
+
 # The read master, proved at the extractor's and checked at the matcher's parameters.
-READ_MASTER = dict(
-    top="eslam_axi_read_master",
-    rtl=[PKG, "eslam_axi_addr_chan.sv", "eslam_axi_read_master.sv"],
-    props=["eslam_axi_read_master_fv.sv"],
-    bmc=6, ind=4, timeout=1500)
+def read_master(**kw):
+    return block("axi_read_master", ["axi_addr_chan"], bmc=6, ind=4, timeout=1500, **kw)
+
 
 BLOCKS = {
-    "axi_write_master": dict(
-        top="eslam_axi_write_master",
-        rtl=[PKG, "eslam_axi_addr_chan.sv", "eslam_axi_write_master.sv"],
-        props=["eslam_axi_write_master_fv.sv"],
-        params={}, bmc=8, ind=3, timeout=900),
-    "axi_read_master_ext": dict(
-        READ_MASTER, params=dict(MaxBursts=4, FifoDepth=64, CoordW=11, OutBytes=1)),
-    "axi_read_master_mat": dict(
-        READ_MASTER, params=dict(MaxBursts=8, FifoDepth=64, CoordW=16, OutBytes=8),
+    "axi_write_master": block("axi_write_master", ["axi_addr_chan"], bmc=8, ind=3),
+    "axi_read_master_ext": read_master(
+        params=dict(MaxBursts=4, FifoDepth=64, CoordW=11, OutBytes=1)),
+    "axi_read_master_mat": read_master(
+        params=dict(MaxBursts=8, FifoDepth=64, CoordW=16, OutBytes=8),
         # 4-induction did not finish in 900 s on 2 cores (the extractor's
         # parameters take 8 min): bounded only, the same RTL is proved there.
         bounded_only="4-induction does not finish within 15 min here; the same RTL is "
                      "proved at the extractor's parameters (axi_read_master_ext)"),
-    "axi_arbiter": dict(
-        top="eslam_axi_arbiter",
-        rtl=[PKG, "eslam_axi_grant.sv", "eslam_axi_arbiter.sv"],
-        props=["eslam_axi_arbiter_fv.sv"],
-        params={}, bmc=12, ind=2, timeout=900),
-    "axi_grant": dict(
-        top="eslam_axi_grant",
-        rtl=[PKG, "eslam_axi_grant.sv"],
-        props=["eslam_axi_grant_fv.sv"],
-        params={}, bmc=12, ind=2, timeout=900),
-    "regfile": dict(
-        top="eslam_regfile",
-        rtl=[PKG, "eslam_regfile.sv"],
-        props=["eslam_regfile_fv.sv"],
-        params={}, bmc=12, ind=2, timeout=900),
+    "axi_arbiter": block("axi_arbiter", ["axi_grant"]),
+    "axi_grant": block("axi_grant"),
+    "regfile": block("regfile"),
 }
 
 BIND_RE = re.compile(r"^\s*bind\s+(\w+)\s+(.*?);\s*$", re.S | re.M)

@@ -5,6 +5,7 @@
 // the figure is the one sta computed (CARRY4 arcs included), that the bar
 // decides the exit status (3 over the bar, 0 within), that the pipelined
 // adder is faster, and that bad input stops with a message.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -15,6 +16,8 @@
 #include "support/temp_dir.h"
 
 namespace {
+
+using ::testing::HasSubstr;
 
 using eslam::test::run_shell;
 using eslam::test::ScriptRun;
@@ -106,15 +109,14 @@ TEST_F(TimingEstimate, ReportsTheAddersPathAndItsCells) {
   EXPECT_TRUE(std::regex_search(e.run.out, std::regex(R"(\nstart: u_add\.[ab]_q \[[0-9]+\])")))
       << "the start point is an input register, launched by the clock (not the reset)\n"
       << e.run.out;
-  EXPECT_NE(e.run.out.find("(FDCE.C->Q)"), std::string::npos) << e.run.out;
+  EXPECT_THAT(e.run.out, HasSubstr("(FDCE.C->Q)"));
   EXPECT_EQ(e.run.out.find("module input"), std::string::npos) << e.run.out;
   EXPECT_TRUE(std::regex_search(e.run.out, std::regex(R"(\nend: +\S+ \[[0-9]+\] \(FDRE\.D\))")))
       << "the end point is a flip-flop's D\n"
       << e.run.out;
-  EXPECT_NE(e.run.out.find("8 CARRY4"), std::string::npos) << "CARRY4 arcs counted\n" << e.run.out;
-  EXPECT_NE(e.run.out.find("adder_one: every path within 5.0 ns of cell delay"), std::string::npos)
-      << e.run.out;
-  EXPECT_NE(e.run.out.find("Arrival histogram"), std::string::npos) << e.run.out;
+  EXPECT_THAT(e.run.out, HasSubstr("8 CARRY4")) << "CARRY4 arcs counted\n";
+  EXPECT_THAT(e.run.out, HasSubstr("adder_one: every path within 5.0 ns of cell delay"));
+  EXPECT_THAT(e.run.out, HasSubstr("Arrival histogram"));
 }
 
 // A report as sta writes it (TIMING_STA_REPORT: no synthesis) with the shape
@@ -147,16 +149,13 @@ Arrival histogram:
                                 " ESLAM_SYNTH_DIR=" + dir_.file("out") +
                                 " fpga/yosys/timing.sh top_t");
   EXPECT_EQ(r.status, 0) << r.out;
-  EXPECT_NE(r.out.find("|     4.120 ns |"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("start: u_m.sum_q [5] (DSP48E1.CLK->P)\n       launched by rtl/m.sv:113 ($mul)"),
-            std::string::npos)
-      << r.out;
-  EXPECT_NE(r.out.find("end:   $auto$alumacc.cc:485:replace_alu$7.Y [20] (DSP48E1.C)"),
-            std::string::npos)
-      << r.out;
-  EXPECT_NE(r.out.find("cells on the path: "), std::string::npos) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("|     4.120 ns |"));
+  EXPECT_THAT(r.out, HasSubstr("start: u_m.sum_q [5] (DSP48E1.CLK->P)\n"
+                               "       launched by rtl/m.sv:113 ($mul)"));
+  EXPECT_THAT(r.out, HasSubstr("end:   $auto$alumacc.cc:485:replace_alu$7.Y [20] (DSP48E1.C)"));
+  EXPECT_THAT(r.out, HasSubstr("cells on the path: "));
   for (const char* cells : {"2 DSP48E1", "1 LUT2", "1 CARRY4"})
-    EXPECT_NE(r.out.find(cells), std::string::npos) << cells << "\n" << r.out;
+    EXPECT_THAT(r.out, HasSubstr(cells)) << cells;
   EXPECT_EQ(r.out.find("BUFG"), std::string::npos) << "the clock buffers are not on the path\n"
                                                    << r.out;
 }
@@ -164,7 +163,7 @@ Arrival histogram:
 TEST_F(TimingEstimate, TheBarDecidesTheStatus) {
   const Estimate e = estimate("adder_one", "1.0");
   EXPECT_EQ(e.run.status, 3) << e.run.out;
-  EXPECT_NE(e.run.out.find("is over the bar of 1.0 ns"), std::string::npos) << e.run.out;
+  EXPECT_THAT(e.run.out, HasSubstr("is over the bar of 1.0 ns"));
   const Estimate pipelined = estimate("adder_two", "1.0");
   ASSERT_GT(pipelined.ns, 0) << pipelined.run.out;
   EXPECT_LT(pipelined.ns, e.ns) << "a register in the middle shortens the path";
@@ -174,19 +173,18 @@ TEST_F(TimingEstimate, BadInputStops) {
   ScriptRun r = run_shell("cd " + kRoot + " && TIMING_BAR_NS=fast fpga/yosys/timing.sh adder_one " +
                           dir_.file("adder.f"));
   EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.out.find("TIMING_BAR_NS must be a number of ns, not 'fast'"), std::string::npos)
-      << r.out;
+  EXPECT_THAT(r.out, HasSubstr("TIMING_BAR_NS must be a number of ns, not 'fast'"));
   r = run_shell("cd " + kRoot + " && fpga/yosys/timing.sh adder_one " + dir_.file("none.f"));
   EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.out.find("none.f not found"), std::string::npos) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("none.f not found"));
   r = run_shell("cd " + kRoot + " && ESLAM_SYNTH_DIR=" + dir_.file("out") +
                 " fpga/yosys/timing.sh no_such_top " + dir_.file("adder.f"));
   EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.out.find("yosys failed on no_such_top"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("Module `no_such_top' not found"), std::string::npos) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("yosys failed on no_such_top"));
+  EXPECT_THAT(r.out, HasSubstr("Module `no_such_top' not found"));
   r = run_shell("cd " + kRoot + " && fpga/yosys/timing.sh");
   EXPECT_NE(r.status, 0);
-  EXPECT_NE(r.out.find("usage: fpga/yosys/timing.sh TOP [LIST]"), std::string::npos) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("usage: fpga/yosys/timing.sh TOP [LIST]"));
 }
 
 }  // namespace

@@ -22,19 +22,14 @@
 
 namespace {
 
-using eslam::sim::AxiMem;
-using eslam::sim::AxiMemConfig;
-using eslam::sim::AxiResp;
+using namespace eslam::sim;  // AxiMem, AxiMemConfig, AxiResp
 // The module with the m_axi_* names of its axi_req_o / axi_rsp_i (sim/axi_mem.h binds them).
 using Top = eslam::test::FlatAxiMaster<Veslam_axi_read_master>;
 
 constexpr uint64_t kRegion = 0x10000000;
 constexpr uint64_t kRegionSize = 1 << 20;
 
-using eslam::test::AxiSetting;
-using eslam::test::expect_failure;
-using eslam::test::expect_rule_broken;
-using eslam::test::random_bytes;
+using namespace eslam::test;  // AxiSetting, expect_failure, expect_rule_broken, random_bytes
 
 struct Region {
   uint64_t base;

@@ -24,19 +24,14 @@
 
 namespace {
 
-using eslam::sim::AxiMem;
-using eslam::sim::AxiMemConfig;
-using eslam::sim::AxiResp;
+using namespace eslam::sim;  // AxiMem, AxiMemConfig, AxiResp
 // The module with the m_axi_* names of its axi_req_o / axi_rsp_i (sim/axi_mem.h binds them).
 using Top = eslam::test::FlatAxiMaster<Veslam_axi_write_master>;
 
 constexpr uint64_t kRegion = 0x20000000;
 constexpr uint64_t kRegionSize = 1 << 18;
 
-using eslam::test::AxiSetting;
-using eslam::test::expect_failure;
-using eslam::test::expect_rule_broken;
-using eslam::test::random_bytes;
+using namespace eslam::test;  // AxiSetting, expect_failure, expect_rule_broken, random_bytes
 
 std::vector<uint64_t> random_words(size_t n, uint64_t seed) {
   const std::vector<uint8_t> b = random_bytes(8 * n, seed ^ 0xabcdef);

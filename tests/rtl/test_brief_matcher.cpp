@@ -31,10 +31,7 @@ namespace {
 
 using eslam::Descriptor;
 using eslam::MatchResult;
-using eslam::sim::AxiMem;
-using eslam::sim::AxiMemConfig;
-using eslam::sim::AxiResp;
-using eslam::sim::AxiStalls;
+using namespace eslam::sim;  // AxiMem, AxiMemConfig, AxiResp, AxiStalls
 // The module with the m_axi_* names of its axi_req_o / axi_rsp_i (sim/axi_mem.h binds them).
 using Top = eslam::test::FlatAxiMaster<Veslam_brief_matcher>;
 

@@ -45,10 +45,7 @@ using eslam::ExtractorConfig;
 using eslam::Feature;
 using eslam::GreyImage;
 using eslam::MatchResult;
-using eslam::sim::AxiErrorOn;
-using eslam::sim::AxiResp;
-using eslam::sim::RtlAccelerator;
-using eslam::sim::RtlOptions;
+using namespace eslam::sim;  // AxiErrorOn, AxiResp, RtlAccelerator, RtlOptions
 using eslam::test::block_noise_image;
 
 std::vector<Descriptor> descriptors(const std::vector<Feature>& f) {

@@ -2,6 +2,7 @@
 // the destination for every accepted spelling and rejects malformed names; a
 // local archive served through file:// goes through the whole download, check
 // and unpack path (TUM_BASE_URL replaces the server).
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -14,6 +15,8 @@
 #include "support/temp_dir.h"
 
 namespace {
+
+using ::testing::HasSubstr;
 
 namespace fs = std::filesystem;
 
@@ -31,30 +34,25 @@ TEST(GetTum, DryRunNamesTheOfficialUrlAndDestination) {
     const ScriptRun r =
         run("env -u ESLAM_DATA -u TUM_BASE_URL bash " + kScript + " --dry-run " + spelling);
     EXPECT_EQ(r.status, 0) << spelling << ": " << r.out;
-    EXPECT_NE(r.out.find(url), std::string::npos) << spelling << ": " << r.out;
-    EXPECT_NE(r.out.find("destination: ./data/tum/rgbd_dataset_freiburg1_xyz\n"), std::string::npos)
-        << spelling << ": " << r.out;
+    EXPECT_THAT(r.out, HasSubstr(url)) << spelling;
+    EXPECT_THAT(r.out, HasSubstr("destination: ./data/tum/rgbd_dataset_freiburg1_xyz\n"))
+        << spelling;
   }
   const ScriptRun fr3 = run("bash " + kScript + " --dry-run fr3/long_office_household /srv/tum");
   EXPECT_EQ(fr3.status, 0) << fr3.out;
-  EXPECT_NE(fr3.out.find("/freiburg3/rgbd_dataset_freiburg3_long_office_household.tgz\n"),
-            std::string::npos)
-      << fr3.out;
-  EXPECT_NE(fr3.out.find("destination: /srv/tum/rgbd_dataset_freiburg3_long_office_household\n"),
-            std::string::npos)
-      << fr3.out;
+  EXPECT_THAT(fr3.out, HasSubstr("/freiburg3/rgbd_dataset_freiburg3_long_office_household.tgz\n"));
+  EXPECT_THAT(fr3.out,
+              HasSubstr("destination: /srv/tum/rgbd_dataset_freiburg3_long_office_household\n"));
   const ScriptRun env = run("ESLAM_DATA=/data/x bash " + kScript + " --dry-run fr2/rpy");
-  EXPECT_NE(env.out.find("/freiburg2/rgbd_dataset_freiburg2_rpy.tgz\n"), std::string::npos)
-      << env.out;
-  EXPECT_NE(env.out.find("destination: /data/x/rgbd_dataset_freiburg2_rpy\n"), std::string::npos)
-      << env.out;
+  EXPECT_THAT(env.out, HasSubstr("/freiburg2/rgbd_dataset_freiburg2_rpy.tgz\n"));
+  EXPECT_THAT(env.out, HasSubstr("destination: /data/x/rgbd_dataset_freiburg2_rpy\n"));
 }
 
 TEST(GetTum, RejectsMalformedNamesAndOptions) {
   for (const char* bad : {"fr4/xyz", "xyz", "fr1/../etc", "rgbd_dataset_freiburg1_", "fr1/XYZ"}) {
     const ScriptRun r = run("bash " + kScript + " --dry-run '" + std::string(bad) + "'");
     EXPECT_EQ(r.status, 1) << bad << ": " << r.out;
-    EXPECT_NE(r.out.find("unknown sequence"), std::string::npos) << bad << ": " << r.out;
+    EXPECT_THAT(r.out, HasSubstr("unknown sequence")) << bad << ": ";
   }
   EXPECT_EQ(run("bash " + kScript).status, 2);
   EXPECT_EQ(run("bash " + kScript + " --frobnicate fr1/xyz").status, 2);
@@ -84,16 +82,16 @@ TEST(GetTum, DownloadsChecksAndUnpacksALocalArchive) {
   const ScriptRun ok = run(base + " fr1/tiny " + (root / "dest").string());
   EXPECT_EQ(ok.status, 0) << ok.out;
   EXPECT_TRUE(fs::is_regular_file(root / "dest/rgbd_dataset_freiburg1_tiny/groundtruth.txt"));
-  EXPECT_NE(ok.out.find("next: build/eslam run --dataset"), std::string::npos) << ok.out;
+  EXPECT_THAT(ok.out, HasSubstr("next: build/eslam run --dataset"));
   const ScriptRun again = run(base + " fr1/tiny " + (root / "dest").string());
   EXPECT_EQ(again.status, 1);
-  EXPECT_NE(again.out.find("already holds a sequence"), std::string::npos) << again.out;
+  EXPECT_THAT(again.out, HasSubstr("already holds a sequence"));
   const ScriptRun html = run(base + " fr1/html " + (root / "dest").string());
   EXPECT_EQ(html.status, 1);
-  EXPECT_NE(html.out.find("did not give a gzip archive"), std::string::npos) << html.out;
+  EXPECT_THAT(html.out, HasSubstr("did not give a gzip archive"));
   const ScriptRun missing = run(base + " fr1/missing " + (root / "dest").string());
   EXPECT_EQ(missing.status, 1);
-  EXPECT_NE(missing.out.find("failed"), std::string::npos) << missing.out;
+  EXPECT_THAT(missing.out, HasSubstr("failed"));
   EXPECT_FALSE(fs::exists(root / "dest/.rgbd_dataset_freiburg1_missing.tgz.part"));
 }
 
