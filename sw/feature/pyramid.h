@@ -16,6 +16,13 @@ namespace eslam {
 inline int next_level_extent(int n) { return (5 * n + 3) / 6; }
 inline int level_source_index(int i) { return i + i / 5; }
 
+// The level-0 column (row) that level `level`'s column (row) i was sampled
+// from: level_source_index applied `level` times (docs/spec.md 9.1, X = up^l(x)).
+inline int level0_index(int i, int level) {
+  for (int l = 0; l < level; ++l) i = level_source_index(i);
+  return i;
+}
+
 GreyImage downscale_level(const GreyImage& src);
 
 // levels >= 1; element 0 is a copy of the input.

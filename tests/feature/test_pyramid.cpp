@@ -204,4 +204,66 @@ TEST(Pyramid, OneLevelIsACopyAndZeroLevelsThrow) {
   EXPECT_THROW(eslam::build_pyramid(img, -1), std::runtime_error);
 }
 
+
+// level0_index(i, l) = up^l(i), up = level_source_index; written out by hand.
+TEST(Pyramid, Level0IndexHandValues) {
+  for (int i = 0; i < 2000; ++i) ASSERT_EQ(eslam::level0_index(i, 0), i) << i;
+  EXPECT_EQ(eslam::level0_index(100, 1), 120);  // 100 + 20
+  EXPECT_EQ(eslam::level0_index(100, 2), 144);  // 120 + 24
+  EXPECT_EQ(eslam::level0_index(100, 3), 172);  // 144 + 28
+  EXPECT_EQ(eslam::level0_index(4, 3), 4);      // columns 0..4 are kept at every level
+  EXPECT_EQ(eslam::level0_index(5, 1), 6);
+  EXPECT_EQ(eslam::level0_index(5, 3), 8);      // 5 -> 6 -> 7 -> 8
+  for (int i = 0; i < 2000; ++i)
+    ASSERT_EQ(eslam::level0_index(i, 3), ref_source(ref_source(ref_source(i)))) << i;
+}
+
+// Level l pixel (x, y) of a real pyramid is level-0 pixel
+// (level0_index(x, l), level0_index(y, l)): images whose value is their own
+// column (row) decode the sampled level-0 coordinate of every pixel.
+TEST(Pyramid, Level0IndexIsTheSampledPixel) {
+  const int w = 256, h = 240;
+  GreyImage xs(w, h), ys(w, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      xs.at(x, y) = static_cast<uint8_t>(x);
+      ys.at(x, y) = static_cast<uint8_t>(y);
+    }
+  const std::vector<GreyImage> px = eslam::build_pyramid(xs, eslam::tables::kPyramidLevels);
+  const std::vector<GreyImage> py = eslam::build_pyramid(ys, eslam::tables::kPyramidLevels);
+  for (int l = 0; l < eslam::tables::kPyramidLevels; ++l) {
+    SCOPED_TRACE(::testing::Message() << "level " << l);
+    for (int y = 0; y < px[l].height; ++y)
+      for (int x = 0; x < px[l].width; ++x) {
+        ASSERT_EQ(px[l].at(x, y), eslam::level0_index(x, l)) << x << "," << y;
+        ASSERT_EQ(py[l].at(x, y), eslam::level0_index(y, l)) << x << "," << y;
+      }
+  }
+}
+
+// The same over the largest image, coordinates above 255 split into a low and
+// a high byte image.
+TEST(Pyramid, Level0IndexIsTheSampledPixelAtMaxSize) {
+  const int w = eslam::kMaxImageWidth, h = eslam::kMaxImageHeight;
+  GreyImage x_lo(w, h), x_hi(w, h), y_lo(w, h), y_hi(w, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      x_lo.at(x, y) = static_cast<uint8_t>(x & 0xFF);
+      x_hi.at(x, y) = static_cast<uint8_t>(x >> 8);
+      y_lo.at(x, y) = static_cast<uint8_t>(y & 0xFF);
+      y_hi.at(x, y) = static_cast<uint8_t>(y >> 8);
+    }
+  const int levels = eslam::tables::kPyramidLevels;
+  const auto pxl = eslam::build_pyramid(x_lo, levels), pxh = eslam::build_pyramid(x_hi, levels);
+  const auto pyl = eslam::build_pyramid(y_lo, levels), pyh = eslam::build_pyramid(y_hi, levels);
+  for (int l = 0; l < levels; ++l) {
+    SCOPED_TRACE(::testing::Message() << "level " << l);
+    for (int y = 0; y < pxl[l].height; ++y)
+      for (int x = 0; x < pxl[l].width; ++x) {
+        ASSERT_EQ(pxl[l].at(x, y) | (pxh[l].at(x, y) << 8), eslam::level0_index(x, l)) << x << "," << y;
+        ASSERT_EQ(pyl[l].at(x, y) | (pyh[l].at(x, y) << 8), eslam::level0_index(y, l)) << x << "," << y;
+      }
+  }
+}
+
 }  // namespace
