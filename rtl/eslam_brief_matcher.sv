@@ -286,12 +286,16 @@ module eslam_brief_matcher #(
   logic [255:0]  q_desc;
   eslam_pkg::match_rec_t q_prev, out_rec;
 
+  logic core_map_bad;   // guided mode: not used yet
   eslam_match_core #(.CacheSize(CacheSize), .Lanes(Lanes)) u_core (
     .clk_i, .rst_ni,
     .load_i(core_load), .map_count_i(tile_n),
     .map_valid_i(map_valid), .map_ready_o(map_ready), .map_desc_i(map_desc),
+    .map_geom_i('0), .guided_i(1'b0), .cell_shift_i(3'd0), .cells_x_i(8'd0), .cells_y_i(8'd0),
+    .map_bad_o(core_map_bad),
     .q_valid_i(q_valid), .q_ready_o(q_ready), .q_desc_i(q_desc),
     .q_base_i(tile_index_q), .q_merge_i(tile_index_q != 32'd0), .q_prev_i(q_prev),
+    .q_x0_i('0), .q_y0_i('0), .q_level_i('0), .q_radius_i('0),
     .out_valid_o(out_valid), .out_ready_i(out_ready), .out_rec_o(out_rec),
     .idle_o(core_idle)
   );
@@ -546,5 +550,8 @@ module eslam_brief_matcher #(
   a_out_in_order: assert property (@(posedge clk_i) disable iff (!rst_ni)
       out_take |-> out_idx_q < q_count_q);
 `endif
+
+  logic unused_guided;
+  assign unused_guided = core_map_bad;
 
 endmodule

@@ -73,6 +73,13 @@ module eslam_match_core #(
   input  logic                         map_valid_i,
   output logic                         map_ready_o,
   input  logic [255:0]                 map_desc_i,
+  input  logic [47:0]                  map_geom_i,   // guided: {level_hi, level_lo, v, u}
+  // Guided mode (docs/spec.md 9.1), latched at load_i; the grid is the caller's to check.
+  input  logic                         guided_i,
+  input  logic [2:0]                   cell_shift_i,
+  input  logic [7:0]                   cells_x_i,
+  input  logic [7:0]                   cells_y_i,
+  output logic                         map_bad_o,    // guided: the loaded map is refused
 
   // Phase 2: queries.
   input  logic                         q_valid_i,
@@ -81,6 +88,10 @@ module eslam_match_core #(
   input  logic [31:0]                  q_base_i,     // global index of map entry 0
   input  logic                         q_merge_i,    // merge with q_prev_i
   input  eslam_pkg::match_rec_t        q_prev_i,     // record of the earlier tiles
+  input  logic [16:0]                  q_x0_i,       // guided: level-0 position,
+  input  logic [16:0]                  q_y0_i,
+  input  logic [1:0]                   q_level_i,    // level
+  input  logic [7:0]                   q_radius_i,   // and window radius of the query
 
   output logic                         out_valid_o,
   input  logic                         out_ready_i,
@@ -98,6 +109,8 @@ module eslam_match_core #(
   localparam logic [DW-1:0] NONE = 9'h1FF;
   localparam int ResW  = 2 * DW + 32;             // {best, second, index}
   localparam int TileW = 32 + 1 + 64;             // {base, merge, prev}
+  localparam int QgW   = 2 + 8 + 17 + 17;         // {level, radius, y0, x0}
+  localparam int GW    = 2 + 2 + 16 + 16;         // an entry's {level_hi, level_lo, v, u}
 
   if (Lanes < 2 || Lanes > 64 || (1 << LW) != Lanes) begin : gen_lanes_check
     $error("eslam_match_core: Lanes must be a power of two in 2..64");
@@ -135,8 +148,12 @@ module eslam_match_core #(
   logic [AW-1:0]   word_d, word_q;         // next word to issue
   logic [255:0]    q_q;                    // the issuing query
   logic [TileW-1:0] tile_q;                // ... its tile inputs
+  logic [QgW-1:0]  qg_q;                   // ... its guided position, level and radius
+  logic            guided_q;               // the loaded map is a guided one
   logic            adv;                    // the pipeline moves
-  logic            issue, issue_last, q_take, map_take;
+  logic            issuing, issue, issue_last, q_take, map_take;
+  logic            first_q;                // guided: no word of the query issued yet
+  logic            fl_first, fl_last;      // the issuing word is the query's first / last
 
   // Pipeline stage valids and flags: R (read data), X (XOR), P1, P2 (popcount),
   // M (lanes half merged), C (lanes merged). Flags: {first, last} word of a
@@ -150,15 +167,32 @@ module eslam_match_core #(
   logic [255:0]    r_query_q;
   logic            out_valid_q;
 
+  // Guided mode: the Cell Index gives each query's segments (entries a..b-1
+  // of one cell row of its window); a segment is latched and its words
+  // issued, lanes outside a..b-1 masked. An empty segment issues nothing,
+  // except the query's last, which issues one masked word to end the query.
+  logic            ci_ent_ready, ci_q_ready, ci_idle;
+  logic            seg_valid, seg_ready, seg_last;
+  logic [CW-1:0]   seg_a, seg_b;
+  logic            seg_have_q, seg_last_q, seg_empty_q;
+  logic [CW-1:0]   seg_a_q, seg_b_q;
+  logic [AW-1:0]   seg_wend_q;             // the segment's last word
+
   assign adv         = !out_valid_q || out_ready_i;
-  assign issue       = busy_q && adv;
-  assign issue_last  = issue && (word_q == last_word_q);
-  assign q_ready_o   = (state_q == StMatch) && !load_i && adv && (!busy_q || issue_last);
+  assign issuing     = guided_q ? (seg_have_q && (!seg_empty_q || seg_last_q)) : busy_q;
+  assign issue       = issuing && adv;
+  assign fl_first    = guided_q ? first_q : (word_q == '0);
+  assign fl_last     = guided_q ? (seg_last_q && (seg_empty_q || word_q == seg_wend_q))
+                                : (word_q == last_word_q);
+  assign issue_last  = issue && fl_last;
+  assign q_ready_o   = (state_q == StMatch) && !load_i &&
+                       (guided_q ? (!busy_q && ci_q_ready) : (adv && (!busy_q || issue_last)));
   assign q_take      = q_valid_i && q_ready_o;
-  assign map_ready_o = (state_q == StLoad) && (wr_cnt_q != count_q);
+  assign map_ready_o = (state_q == StLoad) && (wr_cnt_q != count_q) && (!guided_q || ci_ent_ready);
   assign map_take    = map_valid_i && map_ready_o;
+  assign seg_ready   = guided_q && busy_q && !seg_have_q;
   assign idle_o      = (state_q == StMatch) && !busy_q && !r_valid_q && !x_valid_q && !p1_valid_q &&
-                       !p2_valid_q && !m_valid_q && !c_valid_q && !out_valid_q;
+                       !p2_valid_q && !m_valid_q && !c_valid_q && !out_valid_q && ci_idle;
 
   always_comb begin
     state_d     = state_q;
@@ -182,7 +216,11 @@ module eslam_match_core #(
       default: state_d = StMatch;
     endcase
     last_word_d = (count_d == '0) ? '0 : AW'((count_d - CW'(1)) >> LW);
-    if (issue) begin
+    if (guided_q) begin
+      if (issue) word_d = word_q + AW'(1);
+      if (seg_valid && seg_ready) word_d = AW'(seg_a >> LW);
+      if (issue_last) busy_d = 1'b0;
+    end else if (issue) begin
       word_d = word_q + AW'(1);
       if (issue_last) begin
         busy_d = 1'b0;
@@ -203,6 +241,9 @@ module eslam_match_core #(
       last_word_q <= '0;
       busy_q      <= 1'b0;
       word_q      <= '0;
+      guided_q    <= 1'b0;
+      seg_have_q  <= 1'b0;
+      first_q     <= 1'b0;
     end else begin
       state_q     <= state_d;
       count_q     <= count_d;
@@ -210,6 +251,15 @@ module eslam_match_core #(
       last_word_q <= last_word_d;
       busy_q      <= busy_d;
       word_q      <= word_d;
+      if (state_q == StMatch && load_i) guided_q <= guided_i;
+      if (q_take) first_q <= 1'b1;
+      if (issue) first_q <= 1'b0;
+      if (seg_valid && seg_ready) begin
+        seg_have_q <= 1'b1;
+      end else if ((issue && (seg_empty_q || word_q == seg_wend_q)) ||
+                   (seg_have_q && seg_empty_q && !seg_last_q)) begin
+        seg_have_q <= 1'b0;
+      end
     end
   end
 
@@ -217,16 +267,46 @@ module eslam_match_core #(
     if (q_take) begin
       q_q    <= q_desc_i;
       tile_q <= {q_base_i, q_merge_i, q_prev_i};
+      qg_q   <= {q_level_i, q_radius_i, q_y0_i, q_x0_i};
+    end
+    if (seg_valid && seg_ready) begin
+      seg_a_q     <= seg_a;
+      seg_b_q     <= seg_b;
+      seg_last_q  <= seg_last;
+      seg_empty_q <= (seg_a == seg_b);
+      seg_wend_q  <= (seg_a == seg_b) ? AW'(seg_a >> LW) : AW'((seg_b - CW'(1)) >> LW);
     end
   end
 
-  // Lanes of the issuing word inside the map.
+  // Lanes of the issuing word inside the map (guided: inside the segment).
   logic [Lanes-1:0] mask_d;
   always_comb begin
     for (int l = 0; l < Lanes; l++) begin
-      mask_d[l] = (CW'({word_q, LW'(l)}) < count_q);
+      if (guided_q) begin
+        mask_d[l] = !seg_empty_q && (CW'({word_q, LW'(l)}) >= seg_a_q) &&
+                    (CW'({word_q, LW'(l)}) < seg_b_q);
+      end else begin
+        mask_d[l] = (CW'({word_q, LW'(l)}) < count_q);
+      end
     end
   end
+
+  eslam_cell_index #(.CacheSize(CacheSize)) u_cell_index (
+    .clk_i, .rst_ni,
+    .load_i(state_q == StMatch && load_i && guided_i),
+    .count_i((map_count_i > CW'(CacheSize)) ? CW'(CacheSize) : map_count_i),
+    .cell_shift_i, .cells_x_i, .cells_y_i,
+    .ent_valid_i(guided_q && state_q == StLoad && map_valid_i && wr_cnt_q != count_q),
+    .ent_ready_o(ci_ent_ready),
+    .ent_u_i(map_geom_i[15:0]), .ent_v_i(map_geom_i[31:16]),
+    .ent_lo_i(map_geom_i[39:32]), .ent_hi_i(map_geom_i[47:40]),
+    .bad_o(map_bad_o),
+    .q_valid_i(guided_q && q_valid_i && q_ready_o), .q_ready_o(ci_q_ready),
+    .q_x_i(q_x0_i), .q_y_i(q_y0_i), .q_r_i(q_radius_i),
+    .seg_valid_o(seg_valid), .seg_ready_i(seg_ready),
+    .seg_a_o(seg_a), .seg_b_o(seg_b), .seg_last_o(seg_last),
+    .idle_o(ci_idle)
+  );
 
   // --------------------------------------------------------------------
   // Descriptor Cache: Lanes block RAMs, one write and one registered read.
@@ -236,11 +316,42 @@ module eslam_match_core #(
   assign wr_word = wr_cnt_q[LW +: AW];
   assign wr_lane = wr_cnt_q[LW-1:0];
 
+  logic [Lanes*GW-1:0]   rd_geom;           // lane l at [GW*l +: GW]
+  logic [GW-1:0]         wr_geom;
+  assign wr_geom = {map_geom_i[41:40], map_geom_i[33:32], map_geom_i[31:0]};
+
   for (genvar l = 0; l < Lanes; l++) begin : gen_cache
     eslam_ram_1r1w #(.Width(256), .Depth(Words)) u_lane (
       .clk_i, .we_i(map_take && wr_lane == LW'(l)), .waddr_i(wr_word), .wdata_i(map_desc_i),
       .re_i(issue), .raddr_i(word_q), .rdata_o(rd_data[256*l +: 256])
     );
+    // Guided mode: the entries' positions and level ranges beside them.
+    eslam_ram_1r1w #(.Width(GW), .Depth(Words)) u_geom (
+      .clk_i, .we_i(map_take && wr_lane == LW'(l)), .waddr_i(wr_word), .wdata_i(wr_geom),
+      .re_i(issue), .raddr_i(word_q), .rdata_o(rd_geom[GW*l +: GW])
+    );
+  end
+
+  // Guided candidate test (docs/spec.md 9.1) of each lane's entry against the
+  // query at stage R: level_lo <= level <= level_hi, |X - u| <= R, |Y - v| <= R,
+  // as sums (no signed difference).
+  logic [QgW-1:0]   r_qg_q;
+  logic [Lanes-1:0] geom_ok;
+  always_comb begin
+    logic [17:0] qx, qy, qr, gu, gv;
+    logic [1:0]  ql, glo, ghi;
+    qx = 18'(r_qg_q[16:0]);
+    qy = 18'(r_qg_q[33:17]);
+    qr = 18'(r_qg_q[41:34]);
+    ql = r_qg_q[43:42];
+    for (int l = 0; l < Lanes; l++) begin
+      gu  = 18'(rd_geom[GW*l +: 16]);
+      gv  = 18'(rd_geom[GW*l + 16 +: 16]);
+      glo = rd_geom[GW*l + 32 +: 2];
+      ghi = rd_geom[GW*l + 34 +: 2];
+      geom_ok[l] = !guided_q || ((glo <= ql) && (ql <= ghi) && (gu + qr >= qx) &&
+                                 (qx + qr >= gu) && (gv + qr >= qy) && (qy + qr >= gv));
+    end
   end
 
   // --------------------------------------------------------------------
@@ -274,7 +385,8 @@ module eslam_match_core #(
   always_ff @(posedge clk_i) begin
     if (adv) begin
       r_query_q <= q_q;
-      r_fl_q    <= {word_q == '0, word_q == last_word_q};
+      r_fl_q    <= {fl_first, fl_last};
+      r_qg_q    <= qg_q;
       r_word_q  <= word_q;
       r_mask_q  <= mask_d;
       r_tile_q  <= tile_q;
@@ -285,7 +397,7 @@ module eslam_match_core #(
       end
       x_fl_q    <= r_fl_q;
       x_word_q  <= r_word_q;
-      x_mask_q  <= r_mask_q;
+      x_mask_q  <= r_mask_q & geom_ok;
       x_tile_q  <= r_tile_q;
       p1_fl_q   <= x_fl_q;
       p1_word_q <= x_word_q;
@@ -382,7 +494,7 @@ module eslam_match_core #(
       c_valid_q   <= 1'b0;
       out_valid_q <= 1'b0;
     end else if (adv) begin
-      r_valid_q   <= busy_q;
+      r_valid_q   <= issuing;
       x_valid_q   <= r_valid_q;
       p1_valid_q  <= x_valid_q;
       p2_valid_q  <= p1_valid_q;
