@@ -61,16 +61,19 @@ module eslam_brief_matcher #(
   input  logic [11:0] query_count_i,
   input  logic [31:0] result_base_i,
   input  logic [31:0] result_size_i,
+  input  logic [eslam_pkg::REG_MATCH_GUIDE_BITS-1:0] guide_i,   // MATCH_GUIDE
+  input  logic [31:0] window_i,        // MATCH_WINDOW: radius of level l at [8l +: 8]
 
   // The extractor's kept descriptors (follow_i) and the end of its run.
   input  logic        ext_desc_valid_i,
   input  logic [255:0] ext_desc_i,
+  input  logic [39:0] ext_pos_i,       // its record's {level, y, x}
   input  logic        ext_done_i,      // one cycle
   input  logic        ext_error_i,     // with ext_done_i: the extraction failed
 
   output logic        busy_o,
   output logic        done_o,          // one cycle at the end of a run
-  output logic [7:0]  error_o,         // flags of the last run (held until the next start)
+  output logic [eslam_pkg::REG_MATCH_ERROR_FLAGS_BITS-1:0] error_o,  // flags of the last run (held until the next start)
   output logic [31:0] match_count_o,   // records written by the last run
   output logic [31:0] cycles_o,        // clock cycles of the last run, start to done
 
@@ -117,9 +120,16 @@ module eslam_brief_matcher #(
   logic [31:0] tile_addr_q;      // address of this tile's first descriptor
   logic [31:0] tile_index_q;     // global index of this tile's first descriptor
   logic [QW-1:0] q_count_q;      // queries of this run
-  logic [7:0]  err_q;
+  localparam int EW = eslam_pkg::REG_MATCH_ERROR_FLAGS_BITS;
+  logic [EW-1:0] err_q;
   logic [31:0] count_q;
   logic        ext_done_q, ext_err_q;
+  // Guided mode (docs/spec.md 9.1): MATCH_GUIDE and MATCH_WINDOW at start.
+  logic        guided_q;
+  logic [2:0]  cell_shift_q;
+  logic [7:0]  cells_x_q, cells_y_q;
+  logic [31:0] window_q;
+  logic        qlevel_bad_q;     // a query record in memory with a level above 3
   logic [QW-1:0] tap_count_q;
 
   logic [TW-1:0] tile_n;
@@ -151,22 +161,35 @@ module eslam_brief_matcher #(
   logic [QW-1:0] blk_count;  // descriptors of the block (<= CacheSize)
   logic rd_ended;            // the job the control asked for is over
 
-  // A block of n descriptors: one long row for a packed list, else a row each.
+  // A block of n elements (descriptors; guided: 48-byte query records, 40-byte
+  // map entries): one long row for a packed list, else a row each.
+  logic [5:0] blk_bytes;
+  logic       blk_queries;
   always_comb begin
-    if (state_q == StQueries || state_q == StCheck) begin
+    blk_queries = (state_q == StQueries || state_q == StCheck);
+    if (blk_queries) begin
       rd_base    = query_base_q;
       blk_stride = query_stride_q;
       blk_count  = q_count_q;
+      blk_bytes  = guided_q ? 6'(eslam_pkg::FEATURE_RECORD_BYTES) : 6'(DescBytes);
     end else begin
       rd_base    = tile_addr_q;
       blk_stride = map_stride_q;
       blk_count  = QW'(tile_n);
+      blk_bytes  = guided_q ? 6'(eslam_pkg::GUIDED_ENTRY_BYTES) : 6'(DescBytes);
     end
-    if (blk_stride == 16'(DescBytes)) begin
-      rd_width  = RdW'(blk_count) << 5;
+    if (blk_stride == 16'(blk_bytes)) begin
+      // n x 32, 40 or 48 as shifts and one add.
+      if (!guided_q) begin
+        rd_width = RdW'(blk_count) << 5;
+      end else if (blk_queries) begin
+        rd_width = (RdW'(blk_count) << 5) + (RdW'(blk_count) << 4);
+      end else begin
+        rd_width = (RdW'(blk_count) << 5) + (RdW'(blk_count) << 3);
+      end
       rd_height = RdW'(1);
     end else begin
-      rd_width  = RdW'(DescBytes);
+      rd_width  = RdW'(blk_bytes);
       rd_height = RdW'(blk_count);
     end
     rd_stride = 32'(blk_stride);
@@ -208,18 +231,44 @@ module eslam_brief_matcher #(
   logic [QA-1:0] qc_waddr;
   logic [255:0]  qc_wdata;
   logic [QW+1:0] qword_q;        // words of query descriptors received from memory
+  logic [QW-1:0] qrec_q;         // guided: query records received from memory ...
+  logic [2:0]    qsub_q;         // ... and the words of the current one (0..5)
   logic          rd_take;
+  logic          pos_valid;      // a query's position (x, y, level) for the query geometry
+  logic [39:0]   pos;
+  logic [QA-1:0] pos_idx;
 
   assign rd_take = rd_valid && rd_ready;
 
   always_comb begin
-    qc_we    = 4'b0000;
-    qc_waddr = '0;
-    qc_wdata = ext_desc_i;
+    qc_we     = 4'b0000;
+    qc_waddr  = '0;
+    qc_wdata  = ext_desc_i;
+    pos_valid = 1'b0;
+    pos       = ext_pos_i;
+    pos_idx   = QA'(tap_count_q);
     if (follow_q) begin
       qc_waddr = QA'(tap_count_q);
       if (ext_desc_valid_i && !ext_done_q && busy_o && tap_count_q != QW'(MaxQueries)) begin
-        qc_we = 4'b1111;
+        qc_we     = 4'b1111;
+        pos_valid = guided_q;
+      end
+    end else if (guided_q) begin
+      // A feature record: word 0 {.., level, y, x}, word 1 the score, words
+      // 2..5 the descriptor.
+      qc_waddr  = QA'(qrec_q);
+      qc_wdata  = {4{rd_data}};
+      pos       = rd_data[39:0];
+      pos_idx   = QA'(qrec_q);
+      if (state_q == StQueries && rd_take) begin
+        pos_valid = (qsub_q == 3'd0);
+        unique case (qsub_q)
+          3'd2:    qc_we = 4'b0001;
+          3'd3:    qc_we = 4'b0010;
+          3'd4:    qc_we = 4'b0100;
+          3'd5:    qc_we = 4'b1000;
+          default: qc_we = 4'b0000;
+        endcase
       end
     end else begin
       qc_waddr = QA'(qword_q >> 2);
@@ -230,6 +279,29 @@ module eslam_brief_matcher #(
     end
   end
 
+  // Query geometry (guided): the level-0 position and level of every query,
+  // written 7 cycles after its position arrives.
+  logic          l0_valid, l0_busy;
+  logic [16:0]   l0_x, l0_y;
+  logic [1:0]    l0_level;
+  logic [QA-1:0] l0_idx;
+  logic [35:0]   qg_q [MaxQueries];   // {level, y0, x0}
+
+  eslam_level0_pos #(.TagW(QA)) u_level0 (
+    .clk_i, .rst_ni,
+    .in_valid_i(pos_valid), .x_i(pos[15:0]), .y_i(pos[31:16]), .level_i(pos[33:32]),
+    .tag_i(pos_idx),
+    .out_valid_o(l0_valid), .x0_o(l0_x), .y0_o(l0_y), .level_o(l0_level), .tag_o(l0_idx),
+    .busy_o(l0_busy)
+  );
+
+  always_ff @(posedge clk_i) begin
+    if (l0_valid) qg_q[l0_idx] <= {l0_level, l0_y, l0_x};
+  end
+
+  logic unused_pos;
+  assign unused_pos = ^pos[39:34];   // a level above 3 is refused (qlevel_bad_q), not converted
+
   always_ff @(posedge clk_i) begin
     if (qc_we[0]) qc0_q[qc_waddr] <= qc_wdata[63:0];
     if (qc_we[1]) qc1_q[qc_waddr] <= qc_wdata[127:64];
@@ -239,7 +311,8 @@ module eslam_brief_matcher #(
 
   // ------------------------------------------------------------ map assembly
   logic [255:0] asm_q;
-  logic [1:0]   asm_cnt_q;
+  logic [47:0]  asm_geom_q;    // guided: the entry's word 4, {level_hi, level_lo, v, u}
+  logic [2:0]   asm_cnt_q;
   logic         asm_full_q;
   logic         core_load, map_valid, map_ready, map_take;
   logic [255:0] map_desc;
@@ -257,16 +330,20 @@ module eslam_brief_matcher #(
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      asm_cnt_q  <= 2'd0;
+      asm_cnt_q  <= 3'd0;
       asm_full_q <= 1'b0;
     end else if (state_q == StMapStart) begin
-      asm_cnt_q  <= 2'd0;
+      asm_cnt_q  <= 3'd0;
       asm_full_q <= 1'b0;
     end else begin
       if (map_take) asm_full_q <= 1'b0;
       if (state_q == StMapLoad && rd_take) begin
-        asm_cnt_q <= asm_cnt_q + 2'd1;
-        if (asm_cnt_q == 2'd3) asm_full_q <= 1'b1;
+        if (asm_cnt_q == (guided_q ? 3'd4 : 3'd3)) begin
+          asm_cnt_q  <= 3'd0;
+          asm_full_q <= 1'b1;
+        end else begin
+          asm_cnt_q <= asm_cnt_q + 3'd1;
+        end
       end
     end
   end
@@ -275,9 +352,12 @@ module eslam_brief_matcher #(
     // Word by word with constant selects (an index computed from the count
     // made a shifter in front of the register: issue 16).
     for (int k = 0; k < 4; k++) begin
-      if (state_q == StMapLoad && rd_take && asm_cnt_q == 2'(k)) begin
+      if (state_q == StMapLoad && rd_take && asm_cnt_q == 3'(k)) begin
         asm_q[64*k +: 64] <= rd_data;
       end
+    end
+    if (state_q == StMapLoad && rd_take && asm_cnt_q == 3'd4) begin
+      asm_geom_q <= rd_data[47:0];
     end
   end
 
@@ -286,16 +366,19 @@ module eslam_brief_matcher #(
   logic [255:0]  q_desc;
   eslam_pkg::match_rec_t q_prev, out_rec;
 
-  logic core_map_bad;   // guided mode: not used yet
+  logic core_map_bad;   // guided: the loaded map was refused
+  logic [35:0] qg_rd_q;  // the fetched query's geometry
   eslam_match_core #(.CacheSize(CacheSize), .Lanes(Lanes)) u_core (
     .clk_i, .rst_ni,
     .load_i(core_load), .map_count_i(tile_n),
     .map_valid_i(map_valid), .map_ready_o(map_ready), .map_desc_i(map_desc),
-    .map_geom_i('0), .guided_i(1'b0), .cell_shift_i(3'd0), .cells_x_i(8'd0), .cells_y_i(8'd0),
+    .map_geom_i(asm_geom_q), .guided_i(guided_q), .cell_shift_i(cell_shift_q),
+    .cells_x_i(cells_x_q), .cells_y_i(cells_y_q),
     .map_bad_o(core_map_bad),
     .q_valid_i(q_valid), .q_ready_o(q_ready), .q_desc_i(q_desc),
     .q_base_i(tile_index_q), .q_merge_i(tile_index_q != 32'd0), .q_prev_i(q_prev),
-    .q_x0_i('0), .q_y0_i('0), .q_level_i('0), .q_radius_i('0),
+    .q_x0_i(qg_rd_q[16:0]), .q_y0_i(qg_rd_q[33:17]), .q_level_i(qg_rd_q[35:34]),
+    .q_radius_i(window_q[8*qg_rd_q[35:34] +: 8]),
     .out_valid_o(out_valid), .out_ready_i(out_ready), .out_rec_o(out_rec),
     .idle_o(core_idle)
   );
@@ -320,6 +403,7 @@ module eslam_brief_matcher #(
       qd2_q  <= qc2_q[QA'(fetch_idx_q)];
       qd3_q  <= qc3_q[QA'(fetch_idx_q)];
       prev_q <= rc_q[QA'(fetch_idx_q)];
+      qg_rd_q <= qg_q[QA'(fetch_idx_q)];
     end
     if (out_take && !last_tile) begin
       rc_q[QA'(out_idx_q)] <= out_rec;
@@ -344,7 +428,17 @@ module eslam_brief_matcher #(
   );
 
   // ------------------------------------------------------------ control
-  logic setup_bad_align, setup_bad_count, setup_bad_range;
+  logic setup_bad_align, setup_bad_count, setup_bad_range, setup_bad_grid, setup_bad_map;
+  logic        setup_guided;
+  logic [2:0]  setup_shift;
+  logic [7:0]  setup_cx, setup_cy;
+  logic [15:0] map_elem, query_elem;   // bytes of a map entry and of a query in memory
+  assign setup_guided = guide_i[eslam_pkg::REG_MATCH_GUIDE_GUIDED_LSB];
+  assign setup_shift  = guide_i[eslam_pkg::REG_MATCH_GUIDE_CELL_SHIFT_LSB +: 3];
+  assign setup_cx     = guide_i[eslam_pkg::REG_MATCH_GUIDE_CELLS_X_LSB +: 8];
+  assign setup_cy     = guide_i[eslam_pkg::REG_MATCH_GUIDE_CELLS_Y_LSB +: 8];
+  assign map_elem     = setup_guided ? 16'(eslam_pkg::GUIDED_ENTRY_BYTES) : 16'(DescBytes);
+  assign query_elem   = setup_guided ? 16'(eslam_pkg::FEATURE_RECORD_BYTES) : 16'(DescBytes);
   logic [QW-1:0] run_queries;   // the queries known when matching starts
 
   assign run_queries = follow_q ? tap_count_q : q_count_q;
@@ -352,16 +446,21 @@ module eslam_brief_matcher #(
   always_comb begin
     setup_bad_align = (result_base_i[2:0] != 3'd0) || (result_size_i[2:0] != 3'd0);
     if (map_count_i != 24'd0 &&
-        (map_base_i[2:0] != 3'd0 || map_stride_i[2:0] != 3'd0 || map_stride_i < 16'(DescBytes))) begin
+        (map_base_i[2:0] != 3'd0 || map_stride_i[2:0] != 3'd0 || map_stride_i < map_elem)) begin
       setup_bad_align = 1'b1;
     end
     if (!follow_i && query_count_i != 12'd0 &&
         (query_base_i[2:0] != 3'd0 || query_stride_i[2:0] != 3'd0 ||
-         query_stride_i < 16'(DescBytes))) begin
+         query_stride_i < query_elem)) begin
       setup_bad_align = 1'b1;
     end
     setup_bad_count = !follow_i && (query_count_i > 12'(MaxQueries));
     setup_bad_range = eslam_pkg::past_top(result_base_i, result_size_i);
+    // Guided: the grid (checked here, the core trusts it) and one tile.
+    setup_bad_grid  = setup_guided &&
+                      (setup_shift < 3'd3 || setup_cx == 8'd0 || setup_cy == 8'd0 ||
+                       16'(setup_cx) * 16'(setup_cy) > 16'(eslam_pkg::MATCH_MAX_CELLS));
+    setup_bad_map   = setup_guided && (map_count_i > 24'(CacheSize));
   end
 
   always_comb begin
@@ -372,7 +471,7 @@ module eslam_brief_matcher #(
     unique case (state_q)
       StIdle:  if (start_i) state_d = StCheck;
       StCheck: begin
-        if (err_q != 8'd0) begin
+        if (err_q != '0) begin
           state_d = StDone;
         end else if (follow_q) begin
           state_d = StMapStart;
@@ -384,7 +483,7 @@ module eslam_brief_matcher #(
         end
       end
       StQueries: begin
-        if (rd_ended) state_d = rd_error ? StAbort : StMapStart;
+        if (rd_ended) state_d = rd_error ? StAbort : (qlevel_bad_q ? StDone : StMapStart);
       end
       StMapStart: begin
         if (core_idle) begin
@@ -409,8 +508,9 @@ module eslam_brief_matcher #(
       end
       StMapDrain: if (core_idle) state_d = StAbort;
       StWaitExt: begin
-        if (!follow_q || ext_done_q) begin
-          if (follow_q && ext_err_q) begin
+        // Guided: the last query's geometry written first.
+        if ((!follow_q || ext_done_q) && !l0_busy) begin
+          if ((follow_q && ext_err_q) || (guided_q && core_map_bad)) begin
             state_d = StDone;
           end else if (run_queries == '0) begin
             state_d = StDone;
@@ -436,7 +536,11 @@ module eslam_brief_matcher #(
     if (!rst_ni) begin
       state_q     <= StIdle;
       follow_q    <= 1'b0;
-      err_q       <= 8'd0;
+      err_q       <= '0;
+      guided_q    <= 1'b0;
+      qlevel_bad_q <= 1'b0;
+      qrec_q      <= '0;
+      qsub_q      <= '0;
       count_q     <= 32'd0;
       ext_done_q  <= 1'b0;
       ext_err_q   <= 1'b0;
@@ -458,7 +562,20 @@ module eslam_brief_matcher #(
         ext_done_q <= 1'b1;
         ext_err_q  <= ext_error_i;
       end
-      if (state_q == StQueries && rd_take) qword_q <= qword_q + (QW+2)'(1);
+      if (state_q == StQueries && rd_take) begin
+        qword_q <= qword_q + (QW+2)'(1);
+        if (qsub_q == 3'd5) begin
+          qsub_q <= 3'd0;
+          qrec_q <= qrec_q + QW'(1);
+        end else begin
+          qsub_q <= qsub_q + 3'd1;
+        end
+        // A record's level byte above 3 (guided: no records).
+        if (guided_q && qsub_q == 3'd0 && rd_data[39:32] > 8'd3) begin
+          qlevel_bad_q <= 1'b1;
+          err_q[eslam_pkg::REG_MATCH_ERROR_FLAGS_BAD_QUERY_LEVEL_LSB] <= 1'b1;
+        end
+      end
 
       // Query issue and record count.
       if (fetch) begin
@@ -473,7 +590,16 @@ module eslam_brief_matcher #(
         StIdle: begin
           if (start_i) begin
             follow_q     <= follow_i;
-            err_q        <= {setup_bad_range, 5'd0, setup_bad_count, setup_bad_align};
+            guided_q     <= setup_guided;
+            qlevel_bad_q <= 1'b0;
+            qrec_q       <= '0;
+            qsub_q       <= '0;
+            err_q        <= '0;
+            err_q[eslam_pkg::REG_MATCH_ERROR_FLAGS_BAD_ALIGN_LSB]       <= setup_bad_align;
+            err_q[eslam_pkg::REG_MATCH_ERROR_FLAGS_BAD_QUERY_COUNT_LSB] <= setup_bad_count;
+            err_q[eslam_pkg::REG_MATCH_ERROR_FLAGS_BAD_RANGE_LSB]       <= setup_bad_range;
+            err_q[eslam_pkg::REG_MATCH_ERROR_FLAGS_BAD_GRID_LSB]        <= setup_bad_grid;
+            err_q[eslam_pkg::REG_MATCH_ERROR_FLAGS_BAD_MAP_LSB]         <= setup_bad_map;
             count_q      <= 32'd0;
             ext_done_q   <= 1'b0;
             ext_err_q    <= 1'b0;
@@ -493,8 +619,9 @@ module eslam_brief_matcher #(
           end
         end
         StWaitExt: begin
-          if (!follow_q || ext_done_q) begin
+          if ((!follow_q || ext_done_q) && !l0_busy) begin
             if (follow_q && ext_err_q) err_q[5] <= 1'b1;
+            if (guided_q && core_map_bad) err_q[eslam_pkg::REG_MATCH_ERROR_FLAGS_BAD_MAP_LSB] <= 1'b1;
             q_count_q   <= run_queries;
             fetch_idx_q <= '0;
             out_idx_q   <= '0;
@@ -529,6 +656,10 @@ module eslam_brief_matcher #(
       res_base_q     <= result_base_i;
       res_size_q     <= result_size_i;
       tile_addr_q    <= map_base_i;
+      cell_shift_q   <= setup_shift;
+      cells_x_q      <= setup_cx;
+      cells_y_q      <= setup_cy;
+      window_q       <= window_i;
     end else if (state_q == StMatch && out_take && out_idx_q == q_count_q - QW'(1) && !last_tile) begin
       tile_addr_q <= tile_addr_q + 32'(map_stride_q) * 32'(CacheSize);
     end
@@ -550,8 +681,5 @@ module eslam_brief_matcher #(
   a_out_in_order: assert property (@(posedge clk_i) disable iff (!rst_ni)
       out_take |-> out_idx_q < q_count_q);
 `endif
-
-  logic unused_guided;
-  assign unused_guided = core_map_bad;
 
 endmodule

@@ -33,7 +33,7 @@
 //             seg_ready_i.
 module eslam_cell_index #(
   parameter int CacheSize = eslam_pkg::MATCH_CACHE_SIZE,  // entries at most
-  parameter int MaxCells  = 2048  // cells_x * cells_y at most (docs/spec.md 9.1 MATCH_MAX_CELLS)
+  parameter int MaxCells  = eslam_pkg::MATCH_MAX_CELLS      // cells_x * cells_y at most
 ) (
   input  logic                           clk_i,
   input  logic                           rst_ni,

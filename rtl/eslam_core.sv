@@ -58,6 +58,9 @@ module eslam_core (
 
   logic        desc_valid;
   logic [255:0] desc;
+  logic [39:0]  desc_pos;
+  logic [eslam_pkg::REG_MATCH_GUIDE_BITS-1:0] m_guide;
+  logic [31:0]  m_window;
 
   eslam_regfile u_regs (
     .clk_i, .rst_ni,
@@ -72,6 +75,7 @@ module eslam_core (
     .map_base_o(map_base), .map_stride_o(map_stride), .map_count_o(map_count),
     .query_base_o(query_base), .query_stride_o(query_stride), .query_count_o(query_count),
     .match_result_base_o(m_result_base), .match_result_size_o(m_result_size),
+    .match_guide_o(m_guide), .match_window_o(m_window),
     .busy_i(busy), .done_pulse_i(done),
     .error_flags_i(done ? errors : '0),
     .feature_count_i(eslam_pkg::REG_FEATURE_COUNT_BITS'(feature_count)),
@@ -101,7 +105,7 @@ module eslam_core (
     .thresh_hi_i(thresh_hi), .thresh_lo_i(thresh_lo), .max_features_i(12'(max_features)),
     .busy_o(busy), .done_o(done), .error_o(errors), .feature_count_o(feature_count),
     .cycles_o(cycles),
-    .desc_valid_o(desc_valid), .desc_o(desc),
+    .desc_valid_o(desc_valid), .desc_o(desc), .desc_pos_o(desc_pos),
     .axi_req_o(ext_req), .axi_rsp_i(ext_rsp)
   );
 
@@ -111,7 +115,8 @@ module eslam_core (
     .query_base_i(query_base), .query_stride_i(16'(query_stride)),
     .query_count_i(12'(query_count)),
     .result_base_i(m_result_base), .result_size_i(m_result_size),
-    .ext_desc_valid_i(desc_valid), .ext_desc_i(desc), .ext_done_i(done),
+    .guide_i(m_guide), .window_i(m_window),
+    .ext_desc_valid_i(desc_valid), .ext_desc_i(desc), .ext_pos_i(desc_pos), .ext_done_i(done),
     .ext_error_i(errors != '0),
     .busy_o(m_busy), .done_o(m_done), .error_o(m_errors), .match_count_o(m_count),
     .cycles_o(m_cycles),

@@ -60,6 +60,7 @@ module eslam_orb_extractor (
   // The kept features' descriptors, to the BRIEF Matcher (no back-pressure).
   output logic        desc_valid_o,
   output logic [255:0] desc_o,
+  output logic [39:0] desc_pos_o,       // ... and their records' {level, y, x}
 
   // AXI4 master (64-bit data); the read and write channels are independent.
   output eslam_pkg::axi_req_t axi_req_o,
@@ -230,6 +231,7 @@ module eslam_orb_extractor (
   assign hp_out_ready   = (state_q == StResults) && wr_ready && (word_q == 3'd5);
   assign desc_valid_o   = hp_out_valid && hp_out_ready;
   assign desc_o         = rec_bits[128 +: 256];
+  assign desc_pos_o     = rec_bits[39:0];
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin

@@ -24,6 +24,7 @@ package eslam_pkg;
   localparam int DESCRIPTOR_BYTES = 32;  // bytes of a descriptor in memory
   localparam int MATCH_CACHE_SIZE = 1024;  // map descriptors the matcher's Descriptor Cache holds (one tile)
   localparam int MATCH_LANES = 8;  // map descriptors the matcher compares per cycle
+  localparam int MATCH_MAX_CELLS = 1024;  // guided mode: cells of the grid at most (cells_x * cells_y)
 
   // RS-BRIEF, seed 20190602: test i = 8k + j is seed pair j rotated by k * 11.25 degrees.
   // Test i sits in bits [20*i +: 20] as {dy, dx, sy, sx}, 5-bit two's complement each;
@@ -318,6 +319,17 @@ package eslam_pkg;
     logic [31:0] best_index;  // index of the nearest map descriptor, 0xFFFFFFFF for an empty map
   } match_rec_t;
 
+  localparam int GUIDED_ENTRY_BYTES = 40;
+  // 40 bytes, little-endian: the first field below is the highest.
+  typedef struct packed {
+    logic [15:0] reserved;  // ignored
+    logic [7:0] level_hi;  // highest pyramid level it may match, level_lo..3
+    logic [7:0] level_lo;  // lowest pyramid level it may match, 0..3
+    logic [15:0] v;  // predicted row, level-0 pixels
+    logic [15:0] u;  // predicted column, level-0 pixels
+    logic [255:0] descriptor;  // the map point's descriptor, as in the feature record
+  } guided_entry_t;
+
   // Pyramid level extent (docs/spec.md, 1): (5 n + 3) / 6, the division by 6 as a
   // multiplication by 43691 / 2^18, exact for n < 2^11 (tests/rtl/test_image_resizer.cpp).
   function automatic logic [10:0] next_level_extent(input logic [10:0] n);
@@ -360,7 +372,7 @@ package eslam_pkg;
   localparam int REG_ID_BITS = 32;
   // VERSION (RO): register-map version: a driver needs the same MAJOR
   localparam logic [REG_ADDR_BITS-1:0] REG_VERSION = 12'h004;
-  localparam logic [31:0] REG_VERSION_RESET = 32'h00010001;
+  localparam logic [31:0] REG_VERSION_RESET = 32'h00010002;
   localparam int REG_VERSION_BITS = 32;
   localparam int REG_VERSION_MINOR_LSB = 0;  // compatible additions
   localparam int REG_VERSION_MINOR_BITS = 16;
@@ -501,7 +513,7 @@ package eslam_pkg;
   // MATCH_ERROR_FLAGS (RO): why the last matching run failed; cleared by MATCH_CTRL.START
   localparam logic [REG_ADDR_BITS-1:0] REG_MATCH_ERROR_FLAGS = 12'h088;
   localparam logic [31:0] REG_MATCH_ERROR_FLAGS_RESET = 32'h00000000;
-  localparam int REG_MATCH_ERROR_FLAGS_BITS = 8;
+  localparam int REG_MATCH_ERROR_FLAGS_BITS = 11;
   localparam int REG_MATCH_ERROR_FLAGS_BAD_ALIGN_LSB = 0;  // a base, stride or RESULT_SIZE is not a multiple of BUFFER_ALIGN_BYTES, or a stride is below DESCRIPTOR_BYTES
   localparam int REG_MATCH_ERROR_FLAGS_BAD_ALIGN_BITS = 1;
   localparam int REG_MATCH_ERROR_FLAGS_BAD_QUERY_COUNT_LSB = 1;  // QUERY_COUNT above MAX_FEATURES
@@ -518,6 +530,12 @@ package eslam_pkg;
   localparam int REG_MATCH_ERROR_FLAGS_START_WHILE_BUSY_BITS = 1;
   localparam int REG_MATCH_ERROR_FLAGS_BAD_RANGE_LSB = 7;  // MATCH_RESULT_BASE + MATCH_RESULT_SIZE above 2^32, or the map or query list reaching past 2^32 (a buffer past the end of the address space)
   localparam int REG_MATCH_ERROR_FLAGS_BAD_RANGE_BITS = 1;
+  localparam int REG_MATCH_ERROR_FLAGS_BAD_GRID_LSB = 8;  // guided mode: MATCH_GUIDE's CELL_SHIFT outside 3..7, CELLS_X or CELLS_Y 0, or CELLS_X * CELLS_Y above MATCH_MAX_CELLS
+  localparam int REG_MATCH_ERROR_FLAGS_BAD_GRID_BITS = 1;
+  localparam int REG_MATCH_ERROR_FLAGS_BAD_MAP_LSB = 9;  // guided mode: MAP_COUNT above MATCH_CACHE_SIZE, or a map entry outside the grid, with level_lo > level_hi or level_hi > 3, or out of cell order (no records)
+  localparam int REG_MATCH_ERROR_FLAGS_BAD_MAP_BITS = 1;
+  localparam int REG_MATCH_ERROR_FLAGS_BAD_QUERY_LEVEL_LSB = 10;  // guided mode: a query record in memory with a level above 3 (no records)
+  localparam int REG_MATCH_ERROR_FLAGS_BAD_QUERY_LEVEL_BITS = 1;
   // QUERY_SOURCE (RW): where the query descriptors come from
   localparam logic [REG_ADDR_BITS-1:0] REG_QUERY_SOURCE = 12'h08c;
   localparam logic [31:0] REG_QUERY_SOURCE_RESET = 32'h00000000;
@@ -564,6 +582,30 @@ package eslam_pkg;
   localparam logic [REG_ADDR_BITS-1:0] REG_MATCH_CYCLES = 12'h0bc;
   localparam logic [31:0] REG_MATCH_CYCLES_RESET = 32'h00000000;
   localparam int REG_MATCH_CYCLES_BITS = 32;
+  // MATCH_GUIDE (RW): guided mode (docs/spec.md 9.1): map entries of GUIDED_ENTRY_BYTES at MAP_BASE, queries are feature records (MAP_STRIDE, QUERY_STRIDE in bytes as before)
+  localparam logic [REG_ADDR_BITS-1:0] REG_MATCH_GUIDE = 12'h0c0;
+  localparam logic [31:0] REG_MATCH_GUIDE_RESET = 32'h00000000;
+  localparam int REG_MATCH_GUIDE_BITS = 24;
+  localparam int REG_MATCH_GUIDE_GUIDED_LSB = 0;  // 1: the guided mode; 0: every query against the whole map
+  localparam int REG_MATCH_GUIDE_GUIDED_BITS = 1;
+  localparam int REG_MATCH_GUIDE_CELL_SHIFT_LSB = 4;  // cells of 2^CELL_SHIFT level-0 pixels, 3..7
+  localparam int REG_MATCH_GUIDE_CELL_SHIFT_BITS = 3;
+  localparam int REG_MATCH_GUIDE_CELLS_X_LSB = 8;  // cells a grid row, 1..255
+  localparam int REG_MATCH_GUIDE_CELLS_X_BITS = 8;
+  localparam int REG_MATCH_GUIDE_CELLS_Y_LSB = 16;  // grid rows, 1..255; CELLS_X * CELLS_Y <= MATCH_MAX_CELLS
+  localparam int REG_MATCH_GUIDE_CELLS_Y_BITS = 8;
+  // MATCH_WINDOW (RW): guided mode: the window radius of a query of each level, level-0 pixels
+  localparam logic [REG_ADDR_BITS-1:0] REG_MATCH_WINDOW = 12'h0c4;
+  localparam logic [31:0] REG_MATCH_WINDOW_RESET = 32'h00000000;
+  localparam int REG_MATCH_WINDOW_BITS = 32;
+  localparam int REG_MATCH_WINDOW_R0_LSB = 0;  // level 0
+  localparam int REG_MATCH_WINDOW_R0_BITS = 8;
+  localparam int REG_MATCH_WINDOW_R1_LSB = 8;  // level 1
+  localparam int REG_MATCH_WINDOW_R1_BITS = 8;
+  localparam int REG_MATCH_WINDOW_R2_LSB = 16;  // level 2
+  localparam int REG_MATCH_WINDOW_R2_BITS = 8;
+  localparam int REG_MATCH_WINDOW_R3_LSB = 24;  // level 3
+  localparam int REG_MATCH_WINDOW_R3_BITS = 8;
 
   // The AXI ports as packed structs (pulp-platform/axi typedef.svh): a payload
   // struct per channel; per port a request (what the master drives) and a

@@ -37,6 +37,8 @@
 //                                           [2] AXI_READ_ERROR [3] AXI_WRITE_ERROR
 //                                           [4] RESULT_TRUNCATED [5] EXTRACTION_FAILED
 //                                           [6] START_WHILE_BUSY [7] BAD_RANGE
+//                                           [8] BAD_GRID [9] BAD_MAP
+//                                           [10] BAD_QUERY_LEVEL
 //               0x08C QUERY_SOURCE      RW  [0] MEMORY (0: the extractor's output)
 //               0x090 MAP_BASE          RW  [31:0]
 //               0x094 MAP_STRIDE        RW  [15:0]
@@ -48,6 +50,9 @@
 //               0x0B4 MATCH_RESULT_SIZE RW  [31:0]
 //               0x0B8 MATCH_COUNT       RO  [11:0] = match_count_i
 //               0x0BC MATCH_CYCLES      RO  [31:0] = match_cycles_i
+//               0x0C0 MATCH_GUIDE       RW  [0] GUIDED [6:4] CELL_SHIFT [15:8] CELLS_X
+//                                           [23:16] CELLS_Y
+//               0x0C4 MATCH_WINDOW      RW  [7:0] R0 .. [31:24] R3
 // Access:     RO: writes are ignored (OKAY). RW: the written bytes (WSTRB) are
 //             replaced, the others kept. W1C: a written 1 (in a strobed byte)
 //             clears the bit. WO: a written 1 acts, nothing is stored. Reads
@@ -111,6 +116,8 @@ module eslam_regfile (
   output logic [eslam_pkg::REG_QUERY_COUNT_BITS-1:0]  query_count_o,
   output logic [eslam_pkg::REG_MATCH_RESULT_BASE_BITS-1:0] match_result_base_o,
   output logic [eslam_pkg::REG_MATCH_RESULT_SIZE_BITS-1:0] match_result_size_o,
+  output logic [eslam_pkg::REG_MATCH_GUIDE_BITS-1:0]  match_guide_o,
+  output logic [eslam_pkg::REG_MATCH_WINDOW_BITS-1:0] match_window_o,
 
   input  logic                                        busy_i,
   input  logic                                        done_pulse_i,
@@ -196,6 +203,8 @@ module eslam_regfile (
   logic [QCntW-1:0]  query_count_q, query_count_d;
   logic [31:0]       mres_base_q, mres_base_d;
   logic [31:0]       mres_size_q, mres_size_d;
+  logic [eslam_pkg::REG_MATCH_GUIDE_BITS-1:0] guide_q, guide_d;
+  logic [31:0]       window_q, window_d;
 
   // ---------------------------------------------------------------- AXI handshakes
   logic aw_ready, w_ready, ar_ready, aw_hs, w_hs, ar_hs, wr_en;
@@ -287,6 +296,8 @@ module eslam_regfile (
     query_count_d  = query_count_q;
     mres_base_d    = mres_base_q;
     mres_size_d    = mres_size_q;
+    guide_d        = guide_q;
+    window_d       = window_q;
     irq_clear      = '0;
     start_req      = 1'b0;
     mstart_req     = 1'b0;
@@ -336,6 +347,9 @@ module eslam_regfile (
             query_count_d = QCntW'(merge(32'(query_count_q), w_data_q, wmask));
           eslam_pkg::REG_MATCH_RESULT_BASE: mres_base_d = merge(mres_base_q, w_data_q, wmask);
           eslam_pkg::REG_MATCH_RESULT_SIZE: mres_size_d = merge(mres_size_q, w_data_q, wmask);
+          eslam_pkg::REG_MATCH_GUIDE:
+            guide_d = eslam_pkg::REG_MATCH_GUIDE_BITS'(merge(32'(guide_q), w_data_q, wmask));
+          eslam_pkg::REG_MATCH_WINDOW:  window_d = merge(window_q, w_data_q, wmask);
           default: wr_err = 1'b1;
         endcase
       end
@@ -418,6 +432,8 @@ module eslam_regfile (
           eslam_pkg::REG_QUERY_COUNT:    rdata_d = 32'(query_count_q);
           eslam_pkg::REG_MATCH_RESULT_BASE: rdata_d = mres_base_q;
           eslam_pkg::REG_MATCH_RESULT_SIZE: rdata_d = mres_size_q;
+          eslam_pkg::REG_MATCH_GUIDE:       rdata_d = 32'(guide_q);
+          eslam_pkg::REG_MATCH_WINDOW:      rdata_d = window_q;
           eslam_pkg::REG_MATCH_COUNT:    rdata_d = 32'(match_count_i);
           eslam_pkg::REG_MATCH_CYCLES:   rdata_d = match_cycles_i;
           default:                       rresp_d = RespSlvErr;
@@ -470,6 +486,8 @@ module eslam_regfile (
       query_count_q  <= QCntW'(eslam_pkg::REG_QUERY_COUNT_RESET);
       mres_base_q    <= eslam_pkg::REG_MATCH_RESULT_BASE_RESET;
       mres_size_q    <= eslam_pkg::REG_MATCH_RESULT_SIZE_RESET;
+      guide_q        <= eslam_pkg::REG_MATCH_GUIDE_BITS'(eslam_pkg::REG_MATCH_GUIDE_RESET);
+      window_q       <= eslam_pkg::REG_MATCH_WINDOW_RESET;
     end else begin
       aw_have_q      <= aw_have_d;
       aw_addr_q      <= aw_addr_d;
@@ -511,6 +529,8 @@ module eslam_regfile (
       query_count_q  <= query_count_d;
       mres_base_q    <= mres_base_d;
       mres_size_q    <= mres_size_d;
+      guide_q        <= guide_d;
+      window_q       <= window_d;
     end
   end
 
@@ -549,6 +569,8 @@ module eslam_regfile (
   assign query_count_o        = query_count_q;
   assign match_result_base_o  = mres_base_q;
   assign match_result_size_o  = mres_size_q;
+  assign match_guide_o        = guide_q;
+  assign match_window_o       = window_q;
 
 `ifndef SYNTHESIS
   a_start_one_cycle: assert property (@(posedge clk_i) disable iff (!rst_ni)

@@ -47,6 +47,7 @@ rtl/eslam_heap.sv
 rtl/eslam_orb_extractor.sv
 
 # BRIEF Matcher (paper Fig. 6): the compute core, then the block with its caches and AXI.
+rtl/eslam_level0_pos.sv
 rtl/eslam_cell_index.sv
 rtl/eslam_match_core.sv
 rtl/eslam_brief_matcher.sv

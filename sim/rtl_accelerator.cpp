@@ -196,6 +196,19 @@ RtlFrameRun RtlAccelerator::extract_and_match(const GreyImage& image, const Extr
   return impl_->session.extract_and_match(image, config, map);
 }
 
+RtlMatchRun RtlAccelerator::match_guided(const std::vector<Feature>& queries,
+                                         const std::vector<GuidedEntry>& map,
+                                         const GuidedConfig& config) {
+  return impl_->session.match_guided(queries, map, config);
+}
+
+RtlFrameRun RtlAccelerator::extract_and_match_guided(const GreyImage& image,
+                                                     const ExtractorConfig& config,
+                                                     const std::vector<GuidedEntry>& map,
+                                                     const GuidedConfig& guided) {
+  return impl_->session.extract_and_match_guided(image, config, map, guided);
+}
+
 RtlRun RtlAccelerator::extract(const GreyImage& image, const ExtractorConfig& config) {
   return impl_->session.extract(image, config);
 }

@@ -69,6 +69,13 @@ class RtlAccelerator {
   RtlFrameRun extract_and_match(const GreyImage& image, const ExtractorConfig& config,
                                 const std::vector<Descriptor>& map);
 
+  // The guided mode (driver::FrameSession::match_guided, extract_and_match_guided).
+  RtlMatchRun match_guided(const std::vector<Feature>& queries, const std::vector<GuidedEntry>& map,
+                           const GuidedConfig& config);
+  RtlFrameRun extract_and_match_guided(const GreyImage& image, const ExtractorConfig& config,
+                                       const std::vector<GuidedEntry>& map,
+                                       const GuidedConfig& guided);
+
   // Fault injection and register-level tests: the simulated memory (regions at
   // the bases above; inject_error), the driver on the simulated bus, a system
   // reset (rst_ni and the bus, as a PL reset on the board), and clock cycles

@@ -19,6 +19,8 @@
 #include "io/image_io.h"
 #include "io/tum_list.h"
 #include "match/brief_matcher.h"
+#include "match/guided_map.h"
+#include "match/guided_matcher.h"
 #include "sim/activity.h"
 #include "sim/rtl_accelerator.h"
 
@@ -38,7 +40,10 @@ constexpr const char* kHelp =
     "register-level driver) and through the golden model, and compares every\n"
     "feature record. Each frame runs start to done: extraction, then the BRIEF\n"
     "Matcher matches its features against the previous frame's (the map; empty\n"
-    "for the first frame), and every match record is compared too. Prints one\n"
+    "for the first frame), and every match record is compared too; then a guided\n"
+    "matching run (docs/spec.md 9.1) of its features, from memory, against the\n"
+    "previous frame's where they were (windows of 15 pixels, 1.2x a level), and\n"
+    "those records are compared as well. Prints one\n"
     "line per frame with its cycles, the first differing record of a failing\n"
     "frame, and last\n"
     "  frames: N, mismatching: M, match-mismatching: K, cycles/frame median: C,\n"
@@ -233,14 +238,15 @@ int run_sim(const std::vector<std::string>& words) {
   const std::string activity_fst = activity_path + ".fst.tmp";
   sim::RtlAccelerator accelerator(options);
   std::vector<Descriptor> want_map, got_map;  // the previous frame's descriptors
+  std::vector<Feature> want_prev, got_prev;   // ... and features (the guided map)
   if (begin > 0 && begin < end) {
     // A later shard: the frame before its first is not simulated here; its
     // map is the model's features of that frame (the RTL's, when it matches).
-    for (const Feature& f :
-         extract_features(load_grey_image(listed[static_cast<size_t>(skip + begin - 1)].path),
-                          config))
-      want_map.push_back(f.descriptor);
+    want_prev = extract_features(
+        load_grey_image(listed[static_cast<size_t>(skip + begin - 1)].path), config);
+    for (const Feature& f : want_prev) want_map.push_back(f.descriptor);
     got_map = want_map;
+    got_prev = want_prev;
   }
   const auto t0 = std::chrono::steady_clock::now();
   for (int i = begin; i < end; ++i) {
@@ -296,14 +302,31 @@ int run_sim(const std::vector<std::string>& words) {
     const size_t map_size = got_map.size();
     want_map = want_desc;
     got_map = got_desc;
+    // The guided mode too (docs/spec.md 9.1): the frame's features, from
+    // memory, against the previous frame's where they were, the tracker's
+    // window of 15 pixels.
+    GuidedConfig gcfg;
+    gcfg.grid = guided_grid(image.width, image.height);
+    gcfg.radius = guided_radii(15.0);
+    const GuidedMap want_gmap = guided_map(predictions_at(want_prev), gcfg.grid);
+    const GuidedMap got_gmap = guided_map(predictions_at(got_prev), gcfg.grid);
+    const sim::RtlMatchRun got_guided = accelerator.match_guided(got.features, got_gmap.entries, gcfg);
+    std::vector<GuidedQuery> want_queries;
+    for (const Feature& f : want) want_queries.push_back(guided_query(f));
+    const std::vector<MatchResult> want_guided = match_guided(want_queries, want_gmap.entries, gcfg);
+    const size_t first_guided_diff = first_difference(want_guided, got_guided.matches);
+    const bool guided_ok = want_guided.size() == got_guided.matches.size() &&
+                           first_guided_diff == want_guided.size();
+    want_prev = want;
+    got_prev = got.features;
     const size_t first_diff = first_difference(want, got.features);
 
     SimFrameResult result;
     result.index = i + 1;
     result.timestamp = entry.timestamp_text;
     result.features_ok = want.size() == got.features.size() && first_diff == want.size();
-    result.matches_ok =
-        want_matches.size() == got_matches.size() && first_match_diff == want_matches.size();
+    result.matches_ok = want_matches.size() == got_matches.size() &&
+                        first_match_diff == want_matches.size() && guided_ok;
     result.cycles = got.cycles;
     result.match_cycles = frame.matching.cycles - got.cycles;
     record.frames.push_back(result);
@@ -315,7 +338,9 @@ int run_sim(const std::vector<std::string>& words) {
               << got.features.size() << " records, " << got.cycles << " cycles, "
               << (result.features_ok ? "match" : "MISMATCH") << "; " << got_matches.size()
               << " x " << map_size << " matches (previous frame), " << result.match_cycles
-              << " cycles, " << (result.matches_ok ? "match" : "MISMATCH") << "  ("
+              << " cycles, " << (result.matches_ok ? "match" : "MISMATCH") << "; guided "
+              << got_guided.matches.size() << " x " << got_gmap.entries.size() << ", "
+              << got_guided.cycles << " cycles, " << (guided_ok ? "match" : "MISMATCH") << "  ("
               << std::fixed << std::setprecision(0)
               << accelerator.cycles_simulated() / std::max(secs, 1e-9) << " cycles/s, ETA "
               << std::setprecision(0) << secs / done * left << " s)\n";
@@ -341,6 +366,19 @@ int run_sim(const std::vector<std::string>& words) {
       } else {
         std::cout << "  match record counts differ: rtl " << got_matches.size() << ", model "
                   << want_matches.size() << "\n";
+      }
+      if (!guided_ok) {
+        if (first_guided_diff < std::min(want_guided.size(), got_guided.matches.size())) {
+          const MatchResult& a = got_guided.matches[first_guided_diff];
+          const MatchResult& b = want_guided[first_guided_diff];
+          std::cout << "  first differing guided match record " << first_guided_diff << ": rtl ("
+                    << a.best_index << ", " << a.best_distance << ", " << a.second_distance
+                    << "), model (" << b.best_index << ", " << b.best_distance << ", "
+                    << b.second_distance << ")\n";
+        } else {
+          std::cout << "  guided match record counts differ: rtl " << got_guided.matches.size()
+                    << ", model " << want_guided.size() << "\n";
+        }
       }
     }
     std::cout.flush();

@@ -27,6 +27,7 @@ inline constexpr int kBufferAlignBytes = 8;  // image/scratch/result bases and t
 inline constexpr int kDescriptorBytes = 32;  // bytes of a descriptor in memory
 inline constexpr int kMatchCacheSize = 1024;  // map descriptors the matcher's Descriptor Cache holds (one tile)
 inline constexpr int kMatchLanes = 8;  // map descriptors the matcher compares per cycle
+inline constexpr int kMatchMaxCells = 1024;  // guided mode: cells of the grid at most (cells_x * cells_y)
 
 // RS-BRIEF, seed 20190602. Test 8k + j = seed pair j rotated by k * 11.25 degrees:
 // {sx, sy, dx, dy}; bit = S(p + (sx, sy)) > S(p + (dx, dy)) on the smoothed image.
@@ -1150,6 +1151,15 @@ inline constexpr int kMatchRecordBestDistanceOffset = 4;  // 2 bytes: its Hammin
 inline constexpr int kMatchRecordSecondDistanceOffset = 6;  // 2 bytes: second-best distance, 0xFFFF with fewer than two map entries
 inline constexpr int kMatchRecordBytes = 8;
 
+// Guided map entry (little-endian; byte offsets; docs/spec.md 9.1).
+inline constexpr int kGuidedEntryDescriptorOffset = 0;  // 32 bytes: the map point's descriptor, as in the feature record
+inline constexpr int kGuidedEntryUOffset = 32;  // 2 bytes: predicted column, level-0 pixels
+inline constexpr int kGuidedEntryVOffset = 34;  // 2 bytes: predicted row, level-0 pixels
+inline constexpr int kGuidedEntryLevelLoOffset = 36;  // 1 bytes: lowest pyramid level it may match, 0..3
+inline constexpr int kGuidedEntryLevelHiOffset = 37;  // 1 bytes: highest pyramid level it may match, level_lo..3
+inline constexpr int kGuidedEntryReservedOffset = 38;  // 2 bytes: ignored
+inline constexpr int kGuidedEntryBytes = 40;
+
 // Register map of the AXI4-Lite slave (rtl/eslam_regfile.sv; driver: sw/driver/).
 // 32-bit registers at byte offsets; bits outside kReg<Name>Mask read 0.
 // RO: writes ignored. RW: byte strobes apply. W1C: a written 1 clears the bit.
@@ -1181,7 +1191,7 @@ inline constexpr uint32_t kRegIdMask = 0xffffffffu;
 
 // VERSION (RO): register-map version: a driver needs the same MAJOR
 inline constexpr uint32_t kRegVersion = 0x004;
-inline constexpr uint32_t kRegVersionReset = 0x00010001u;
+inline constexpr uint32_t kRegVersionReset = 0x00010002u;
 inline constexpr uint32_t kRegVersionMask = 0xffffffffu;
 inline constexpr int kRegVersionMinorLsb = 0;  // compatible additions
 inline constexpr uint32_t kRegVersionMinorMask = 0x0000ffffu;
@@ -1342,7 +1352,7 @@ inline constexpr uint32_t kRegMatchStatusErrorMask = 0x00000004u;
 // MATCH_ERROR_FLAGS (RO): why the last matching run failed; cleared by MATCH_CTRL.START
 inline constexpr uint32_t kRegMatchErrorFlags = 0x088;
 inline constexpr uint32_t kRegMatchErrorFlagsReset = 0x00000000u;
-inline constexpr uint32_t kRegMatchErrorFlagsMask = 0x000000ffu;
+inline constexpr uint32_t kRegMatchErrorFlagsMask = 0x000007ffu;
 inline constexpr int kRegMatchErrorFlagsBadAlignLsb = 0;  // a base, stride or RESULT_SIZE is not a multiple of BUFFER_ALIGN_BYTES, or a stride is below DESCRIPTOR_BYTES
 inline constexpr uint32_t kRegMatchErrorFlagsBadAlignMask = 0x00000001u;
 inline constexpr int kRegMatchErrorFlagsBadQueryCountLsb = 1;  // QUERY_COUNT above MAX_FEATURES
@@ -1359,6 +1369,12 @@ inline constexpr int kRegMatchErrorFlagsStartWhileBusyLsb = 6;  // MATCH_CTRL.ST
 inline constexpr uint32_t kRegMatchErrorFlagsStartWhileBusyMask = 0x00000040u;
 inline constexpr int kRegMatchErrorFlagsBadRangeLsb = 7;  // MATCH_RESULT_BASE + MATCH_RESULT_SIZE above 2^32, or the map or query list reaching past 2^32 (a buffer past the end of the address space)
 inline constexpr uint32_t kRegMatchErrorFlagsBadRangeMask = 0x00000080u;
+inline constexpr int kRegMatchErrorFlagsBadGridLsb = 8;  // guided mode: MATCH_GUIDE's CELL_SHIFT outside 3..7, CELLS_X or CELLS_Y 0, or CELLS_X * CELLS_Y above MATCH_MAX_CELLS
+inline constexpr uint32_t kRegMatchErrorFlagsBadGridMask = 0x00000100u;
+inline constexpr int kRegMatchErrorFlagsBadMapLsb = 9;  // guided mode: MAP_COUNT above MATCH_CACHE_SIZE, or a map entry outside the grid, with level_lo > level_hi or level_hi > 3, or out of cell order (no records)
+inline constexpr uint32_t kRegMatchErrorFlagsBadMapMask = 0x00000200u;
+inline constexpr int kRegMatchErrorFlagsBadQueryLevelLsb = 10;  // guided mode: a query record in memory with a level above 3 (no records)
+inline constexpr uint32_t kRegMatchErrorFlagsBadQueryLevelMask = 0x00000400u;
 
 // QUERY_SOURCE (RW): where the query descriptors come from
 inline constexpr uint32_t kRegQuerySource = 0x08c;
@@ -1417,10 +1433,36 @@ inline constexpr uint32_t kRegMatchCycles = 0x0bc;
 inline constexpr uint32_t kRegMatchCyclesReset = 0x00000000u;
 inline constexpr uint32_t kRegMatchCyclesMask = 0xffffffffu;
 
+// MATCH_GUIDE (RW): guided mode (docs/spec.md 9.1): map entries of GUIDED_ENTRY_BYTES at MAP_BASE, queries are feature records (MAP_STRIDE, QUERY_STRIDE in bytes as before)
+inline constexpr uint32_t kRegMatchGuide = 0x0c0;
+inline constexpr uint32_t kRegMatchGuideReset = 0x00000000u;
+inline constexpr uint32_t kRegMatchGuideMask = 0x00ffffffu;
+inline constexpr int kRegMatchGuideGuidedLsb = 0;  // 1: the guided mode; 0: every query against the whole map
+inline constexpr uint32_t kRegMatchGuideGuidedMask = 0x00000001u;
+inline constexpr int kRegMatchGuideCellShiftLsb = 4;  // cells of 2^CELL_SHIFT level-0 pixels, 3..7
+inline constexpr uint32_t kRegMatchGuideCellShiftMask = 0x00000070u;
+inline constexpr int kRegMatchGuideCellsXLsb = 8;  // cells a grid row, 1..255
+inline constexpr uint32_t kRegMatchGuideCellsXMask = 0x0000ff00u;
+inline constexpr int kRegMatchGuideCellsYLsb = 16;  // grid rows, 1..255; CELLS_X * CELLS_Y <= MATCH_MAX_CELLS
+inline constexpr uint32_t kRegMatchGuideCellsYMask = 0x00ff0000u;
+
+// MATCH_WINDOW (RW): guided mode: the window radius of a query of each level, level-0 pixels
+inline constexpr uint32_t kRegMatchWindow = 0x0c4;
+inline constexpr uint32_t kRegMatchWindowReset = 0x00000000u;
+inline constexpr uint32_t kRegMatchWindowMask = 0xffffffffu;
+inline constexpr int kRegMatchWindowR0Lsb = 0;  // level 0
+inline constexpr uint32_t kRegMatchWindowR0Mask = 0x000000ffu;
+inline constexpr int kRegMatchWindowR1Lsb = 8;  // level 1
+inline constexpr uint32_t kRegMatchWindowR1Mask = 0x0000ff00u;
+inline constexpr int kRegMatchWindowR2Lsb = 16;  // level 2
+inline constexpr uint32_t kRegMatchWindowR2Mask = 0x00ff0000u;
+inline constexpr int kRegMatchWindowR3Lsb = 24;  // level 3
+inline constexpr uint32_t kRegMatchWindowR3Mask = 0xff000000u;
+
 // Every register, in offset order.
 inline constexpr RegisterInfo kRegisters[] = {
     {"ID", 0x000, RegAccess::kReadOnly, 0x45534c4du, 0xffffffffu, "device identifier, \"ESLM\" in ASCII"},
-    {"VERSION", 0x004, RegAccess::kReadOnly, 0x00010001u, 0xffffffffu, "register-map version: a driver needs the same MAJOR"},
+    {"VERSION", 0x004, RegAccess::kReadOnly, 0x00010002u, 0xffffffffu, "register-map version: a driver needs the same MAJOR"},
     {"CTRL", 0x008, RegAccess::kWritePulse, 0x00000000u, 0x00000001u, "control: write 1 to START an extraction (ignored while the extractor is busy)"},
     {"STATUS", 0x00c, RegAccess::kReadOnly, 0x00000000u, 0x00000007u, "run status"},
     {"IRQ_ENABLE", 0x010, RegAccess::kReadWrite, 0x00000000u, 0x0000000fu, "interrupt enables: irq = |(IRQ_STATUS & IRQ_ENABLE)"},
@@ -1440,7 +1482,7 @@ inline constexpr RegisterInfo kRegisters[] = {
     {"CYCLES", 0x04c, RegAccess::kReadOnly, 0x00000000u, 0xffffffffu, "clock cycles of the last run, START to done"},
     {"MATCH_CTRL", 0x080, RegAccess::kWritePulse, 0x00000000u, 0x00000001u, "matcher control: write 1 to START a matching run (ignored while busy)"},
     {"MATCH_STATUS", 0x084, RegAccess::kReadOnly, 0x00000000u, 0x00000007u, "matching run status"},
-    {"MATCH_ERROR_FLAGS", 0x088, RegAccess::kReadOnly, 0x00000000u, 0x000000ffu, "why the last matching run failed; cleared by MATCH_CTRL.START"},
+    {"MATCH_ERROR_FLAGS", 0x088, RegAccess::kReadOnly, 0x00000000u, 0x000007ffu, "why the last matching run failed; cleared by MATCH_CTRL.START"},
     {"QUERY_SOURCE", 0x08c, RegAccess::kReadWrite, 0x00000000u, 0x00000001u, "where the query descriptors come from"},
     {"MAP_BASE", 0x090, RegAccess::kReadWrite, 0x00000000u, 0xffffffffu, "byte address of map descriptor 0"},
     {"MAP_STRIDE", 0x094, RegAccess::kReadWrite, 0x00000000u, 0x0000ffffu, "bytes from one map descriptor to the next (32: a packed list, 48 with MAP_BASE = records + 16: feature records)"},
@@ -1452,6 +1494,8 @@ inline constexpr RegisterInfo kRegisters[] = {
     {"MATCH_RESULT_SIZE", 0x0b4, RegAccess::kReadWrite, 0x00000000u, 0xffffffffu, "bytes of match result buffer"},
     {"MATCH_COUNT", 0x0b8, RegAccess::kReadOnly, 0x00000000u, 0x00000fffu, "match records the last run wrote"},
     {"MATCH_CYCLES", 0x0bc, RegAccess::kReadOnly, 0x00000000u, 0xffffffffu, "clock cycles of the last matching run, MATCH_CTRL.START to done"},
+    {"MATCH_GUIDE", 0x0c0, RegAccess::kReadWrite, 0x00000000u, 0x00ffffffu, "guided mode (docs/spec.md 9.1): map entries of GUIDED_ENTRY_BYTES at MAP_BASE, queries are feature records (MAP_STRIDE, QUERY_STRIDE in bytes as before)"},
+    {"MATCH_WINDOW", 0x0c4, RegAccess::kReadWrite, 0x00000000u, 0xffffffffu, "guided mode: the window radius of a query of each level, level-0 pixels"},
 };
 
 // Every named bit range, by register.
@@ -1494,7 +1538,18 @@ inline constexpr RegisterField kRegisterFields[] = {
     {"MATCH_ERROR_FLAGS", "EXTRACTION_FAILED", 5, 0x00000020u, "the extraction this run matches ended with an error (see ERROR_FLAGS)"},
     {"MATCH_ERROR_FLAGS", "START_WHILE_BUSY", 6, 0x00000040u, "MATCH_CTRL.START written while the matcher (or, for QUERY_SOURCE 0, the extractor) was busy (ignored)"},
     {"MATCH_ERROR_FLAGS", "BAD_RANGE", 7, 0x00000080u, "MATCH_RESULT_BASE + MATCH_RESULT_SIZE above 2^32, or the map or query list reaching past 2^32 (a buffer past the end of the address space)"},
+    {"MATCH_ERROR_FLAGS", "BAD_GRID", 8, 0x00000100u, "guided mode: MATCH_GUIDE's CELL_SHIFT outside 3..7, CELLS_X or CELLS_Y 0, or CELLS_X * CELLS_Y above MATCH_MAX_CELLS"},
+    {"MATCH_ERROR_FLAGS", "BAD_MAP", 9, 0x00000200u, "guided mode: MAP_COUNT above MATCH_CACHE_SIZE, or a map entry outside the grid, with level_lo > level_hi or level_hi > 3, or out of cell order (no records)"},
+    {"MATCH_ERROR_FLAGS", "BAD_QUERY_LEVEL", 10, 0x00000400u, "guided mode: a query record in memory with a level above 3 (no records)"},
     {"QUERY_SOURCE", "MEMORY", 0, 0x00000001u, "0: the extractor's output (MATCH_CTRL.START runs extraction, then matching); 1: QUERY_COUNT descriptors at QUERY_BASE"},
+    {"MATCH_GUIDE", "GUIDED", 0, 0x00000001u, "1: the guided mode; 0: every query against the whole map"},
+    {"MATCH_GUIDE", "CELL_SHIFT", 4, 0x00000070u, "cells of 2^CELL_SHIFT level-0 pixels, 3..7"},
+    {"MATCH_GUIDE", "CELLS_X", 8, 0x0000ff00u, "cells a grid row, 1..255"},
+    {"MATCH_GUIDE", "CELLS_Y", 16, 0x00ff0000u, "grid rows, 1..255; CELLS_X * CELLS_Y <= MATCH_MAX_CELLS"},
+    {"MATCH_WINDOW", "R0", 0, 0x000000ffu, "level 0"},
+    {"MATCH_WINDOW", "R1", 8, 0x0000ff00u, "level 1"},
+    {"MATCH_WINDOW", "R2", 16, 0x00ff0000u, "level 2"},
+    {"MATCH_WINDOW", "R3", 24, 0xff000000u, "level 3"},
 };
 
 }  // namespace eslam::tables

@@ -16,7 +16,7 @@ namespace {
 // The flags explain_errors() knows; a new flag in the generator must get its
 // message here.
 static_assert(t::kRegErrorFlagsMask == 0x3FFu, "ERROR_FLAGS changed: update explain_errors()");
-static_assert(t::kRegMatchErrorFlagsMask == 0xFFu,
+static_assert(t::kRegMatchErrorFlagsMask == 0x7FFu,
               "MATCH_ERROR_FLAGS changed: update explain_match_errors()");
 
 uint32_t field(uint32_t reg, uint32_t mask, int lsb) { return (reg & mask) >> lsb; }
@@ -323,8 +323,22 @@ void Accelerator::configure_match(const MatchConfig& c) {
                              " is above the device's query cache of " +
                              std::to_string(t::kMaxFeatures) +
                              " descriptors; match the queries in parts");
+  check_fits("cell_shift", "MATCH_GUIDE.CELL_SHIFT", c.cell_shift, t::kRegMatchGuideCellShiftMask,
+             t::kRegMatchGuideCellShiftLsb, "3..7", cfg);
+  check_fits("cells_x", "MATCH_GUIDE.CELLS_X", c.cells_x, t::kRegMatchGuideCellsXMask,
+             t::kRegMatchGuideCellsXLsb, "1..255", cfg);
+  check_fits("cells_y", "MATCH_GUIDE.CELLS_Y", c.cells_y, t::kRegMatchGuideCellsYMask,
+             t::kRegMatchGuideCellsYLsb, "1..255", cfg);
   const uint32_t source = c.source == QuerySource::kMemory ? t::kRegQuerySourceMemoryMask : 0u;
   write_checked(t::kRegQuerySource, "QUERY_SOURCE", source);
+  const uint32_t guide =
+      c.guided ? t::kRegMatchGuideGuidedMask | c.cell_shift << t::kRegMatchGuideCellShiftLsb |
+                     c.cells_x << t::kRegMatchGuideCellsXLsb | c.cells_y << t::kRegMatchGuideCellsYLsb
+               : 0u;
+  write_checked(t::kRegMatchGuide, "MATCH_GUIDE", guide);
+  uint32_t window = 0;
+  for (int l = 0; l < 4; ++l) window |= uint32_t{c.radius[static_cast<size_t>(l)]} << (8 * l);
+  write_checked(t::kRegMatchWindow, "MATCH_WINDOW", window);
   write_checked(t::kRegMapBase, "MAP_BASE", c.map_base);
   write_checked(t::kRegMapStride, "MAP_STRIDE", c.map_stride);
   write_checked(t::kRegMapCount, "MAP_COUNT", c.map_count);
@@ -381,6 +395,7 @@ std::string Accelerator::explain_match_errors(uint32_t flags) {
   const uint32_t result_base = bus_.read32(t::kRegMatchResultBase);
   const uint32_t result_size = bus_.read32(t::kRegMatchResultSize);
   const uint32_t count = bus_.read32(t::kRegMatchCount);
+  const uint32_t guide = bus_.read32(t::kRegMatchGuide);
   const std::string align = std::to_string(t::kBufferAlignBytes);
 
   std::vector<std::string> out;
@@ -432,6 +447,28 @@ std::string Accelerator::explain_match_errors(uint32_t flags) {
              std::to_string(map_stride) + "; QUERY_BASE " + hex(query_base) + ", QUERY_COUNT " +
              std::to_string(query_count) + ", QUERY_STRIDE " + std::to_string(query_stride) +
              "); place the buffers lower in memory";
+        break;
+      case t::kRegMatchErrorFlagsBadGridMask:
+        m += "MATCH_GUIDE " + hex(guide) + " gives CELL_SHIFT " +
+             std::to_string(field(guide, t::kRegMatchGuideCellShiftMask,
+                                  t::kRegMatchGuideCellShiftLsb)) +
+             ", CELLS_X " +
+             std::to_string(field(guide, t::kRegMatchGuideCellsXMask, t::kRegMatchGuideCellsXLsb)) +
+             ", CELLS_Y " +
+             std::to_string(field(guide, t::kRegMatchGuideCellsYMask, t::kRegMatchGuideCellsYLsb)) +
+             "; the cells are 2^3..2^7 pixels, 1..255 a side and at most " +
+             std::to_string(t::kMatchMaxCells) + " in all: use larger cells";
+        break;
+      case t::kRegMatchErrorFlagsBadMapMask:
+        m += "the guided map (MAP_COUNT " + std::to_string(map_count) + ", at most " +
+             std::to_string(t::kMatchCacheSize) +
+             ") was refused: an entry outside the grid, with level_lo > level_hi or level_hi > 3, "
+             "or out of cell order; build it with eslam::sort_guided_map and check it with "
+             "guided_map_error";
+        break;
+      case t::kRegMatchErrorFlagsBadQueryLevelMask:
+        m += "a query record at QUERY_BASE " + hex(query_base) +
+             " has a level above 3; the queries must be feature records";
         break;
       default:
         m += std::string(f.doc) + " (no advice in this driver: update explain_match_errors)";

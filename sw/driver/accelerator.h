@@ -24,6 +24,7 @@
 // through the wait (on the board a storm of UIO interrupts, uio_bus.h).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -71,6 +72,17 @@ struct MatchConfig {
   uint32_t query_count = 0;  // kMemory: 0..kMaxFeatures
   uint32_t result_base = 0;  // match records, kMatchRecordBytes each, in query order
   uint32_t result_size = 0;  // bytes
+  // Guided mode (docs/spec.md 9.1; eslam::match_guided): the map is
+  // map_count <= kMatchCacheSize entries of kGuidedEntryBytes in cell order
+  // (map_stride >= 40), the queries feature records (kMemory: query_base = the
+  // records, query_stride >= kFeatureRecordBytes); each query is compared only
+  // with the entries in the window radius[level] of its level-0 position whose
+  // level range admits it. The grid: cells of 2^cell_shift pixels (3..7),
+  // cells_x by cells_y (1..255 each, at most kMatchMaxCells).
+  bool guided = false;
+  uint32_t cell_shift = 5;
+  uint32_t cells_x = 20, cells_y = 15;
+  std::array<uint8_t, 4> radius{};
 };
 
 struct MatchRunResult {

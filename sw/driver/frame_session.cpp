@@ -131,11 +131,84 @@ FrameRun FrameSession::extract_and_match(const GreyImage& image, const Extractor
                                          const std::vector<Descriptor>& map) {
   write_image(image, config);
   write_map(map);
+  return run_frame(image, config, match_config(map.size(), QuerySource::kExtractor, 0), map.size());
+}
+
+namespace {
+
+// The guided registers of a MatchConfig (map entries, feature-record queries).
+void set_guided(MatchConfig& m, const GuidedConfig& g) {
+  m.guided = true;
+  m.map_stride = t::kGuidedEntryBytes;
+  m.query_stride = t::kFeatureRecordBytes;
+  m.cell_shift = static_cast<uint32_t>(g.grid.cell_shift);
+  m.cells_x = static_cast<uint32_t>(g.grid.cells_x);
+  m.cells_y = static_cast<uint32_t>(g.grid.cells_y);
+  m.radius = g.radius;
+}
+
+}  // namespace
+
+void FrameSession::write_guided_map(const std::vector<GuidedEntry>& map) {
+  if (map.size() > static_cast<size_t>(t::kMatchCacheSize))
+    throw std::runtime_error("a guided map of " + std::to_string(map.size()) +
+                             " entries exceeds the matcher's cache of " +
+                             std::to_string(t::kMatchCacheSize) + "; keep the nearest points");
+  // The map buffer holds check_map's descriptors of 32 bytes: as many bytes.
+  buffers_.check_map((map.size() * t::kGuidedEntryBytes + t::kDescriptorBytes - 1) /
+                     t::kDescriptorBytes);
+  for (size_t j = 0; j < map.size(); ++j) {
+    const GuidedEntryRecord rec = pack_guided_entry(map[j]);
+    memory_.write(buffers_.map + static_cast<uint32_t>(j * t::kGuidedEntryBytes), rec.data(),
+                  rec.size());
+  }
+  memory_.to_device(buffers_.map, map.size() * t::kGuidedEntryBytes);
+}
+
+Matching FrameSession::match_guided(const std::vector<Feature>& queries,
+                                    const std::vector<GuidedEntry>& map,
+                                    const GuidedConfig& config) {
+  if (queries.size() > static_cast<size_t>(t::kMaxFeatures))
+    throw std::runtime_error("guided matching takes at most " + std::to_string(t::kMaxFeatures) +
+                             " queries a run, not " + std::to_string(queries.size()));
+  write_guided_map(map);
+  for (size_t k = 0; k < queries.size(); ++k) {
+    const FeatureRecord rec = pack_feature(queries[k]);
+    memory_.write(buffers_.result + static_cast<uint32_t>(k * t::kFeatureRecordBytes), rec.data(),
+                  rec.size());
+  }
+  memory_.to_device(buffers_.result, queries.size() * t::kFeatureRecordBytes);
+  MatchConfig m = match_config(map.size(), QuerySource::kMemory, queries.size());
+  set_guided(m, config);
+  m.query_base = buffers_.result;
+  const MatchRunResult r = device_.run_match(m, budgets_.match(queries.size(), map.size()));
+  if (r.match_count != queries.size())
+    throw std::runtime_error("the matcher wrote " + std::to_string(r.match_count) +
+                             " records for " + std::to_string(queries.size()) + " queries");
+  Matching out;
+  out.matches = read_matches(r.match_count);
+  out.cycles = r.cycles;
+  return out;
+}
+
+FrameRun FrameSession::extract_and_match_guided(const GreyImage& image,
+                                                const ExtractorConfig& config,
+                                                const std::vector<GuidedEntry>& map,
+                                                const GuidedConfig& config_guided) {
+  write_image(image, config);
+  write_guided_map(map);
+  MatchConfig m = match_config(map.size(), QuerySource::kExtractor, 0);
+  set_guided(m, config_guided);
+  return run_frame(image, config, m, map.size());
+}
+
+FrameRun FrameSession::run_frame(const GreyImage& image, const ExtractorConfig& config,
+                                 const MatchConfig& match, size_t map_size) {
   device_.configure(extraction_config(buffers_, image, config));
-  device_.configure_match(match_config(map.size(), QuerySource::kExtractor, 0));
+  device_.configure_match(match);
   device_.start_match();
   // One run: the extraction, then the matching of its features.
-  WaitBudget budget = budgets_.match(t::kMaxFeatures, map.size());
+  WaitBudget budget = budgets_.match(t::kMaxFeatures, map_size);
   budget.cycles += budgets_.extraction.cycles;
   budget.time += budgets_.extraction.time;
   device_.wait_match_done(budget);

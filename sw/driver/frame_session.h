@@ -23,6 +23,7 @@
 #include "feature/extractor.h"
 #include "feature/feature.h"
 #include "match/brief_matcher.h"
+#include "match/guided_matcher.h"
 
 namespace eslam::driver {
 
@@ -81,7 +82,22 @@ class FrameSession {
   FrameRun extract_and_match(const GreyImage& image, const ExtractorConfig& config,
                              const std::vector<Descriptor>& map);
 
+  // The guided mode (docs/spec.md 9.1; eslam::match_guided): `map` in cell
+  // order (sort_guided_map, match/guided_map.h), at most kMatchCacheSize
+  // entries. match_guided: the queries from memory, as feature records in the
+  // result buffer (at most kMaxFeatures); extract_and_match_guided: the
+  // extraction's features, in one device run (QUERY_SOURCE 0), as
+  // extract_and_match.
+  Matching match_guided(const std::vector<Feature>& queries, const std::vector<GuidedEntry>& map,
+                        const GuidedConfig& config);
+  FrameRun extract_and_match_guided(const GreyImage& image, const ExtractorConfig& config,
+                                    const std::vector<GuidedEntry>& map,
+                                    const GuidedConfig& config_guided);
+
  private:
+  void write_guided_map(const std::vector<GuidedEntry>& map);
+  FrameRun run_frame(const GreyImage& image, const ExtractorConfig& config,
+                     const MatchConfig& match, size_t map_size);
   void write_image(const GreyImage& image, const ExtractorConfig& config);
   void write_map(const std::vector<Descriptor>& map);
   MatchConfig match_config(size_t map_size, QuerySource source, size_t queries) const;

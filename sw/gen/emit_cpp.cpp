@@ -141,6 +141,8 @@ std::string emit_cpp(const Tables& t) {
   emit_record(o, "FeatureRecord", t.feature_record);
   o << "\n// Match record (little-endian; byte offsets).\n";
   emit_record(o, "MatchRecord", t.match_record);
+  o << "\n// Guided map entry (little-endian; byte offsets; docs/spec.md 9.1).\n";
+  emit_record(o, "GuidedEntry", t.guided_entry);
   o << "\n";
   emit_registers(o, t);
   o << "\n}  // namespace eslam::tables\n";

@@ -114,6 +114,10 @@ std::string emit_sv(const Tables& t) {
   emit_struct(o, "feature_rec", t.feature_record);
   o << "\n  localparam int MATCH_RECORD_BYTES = " << match_bits / 8 << ";\n";
   emit_struct(o, "match_rec", t.match_record);
+  int guided_bits = 0;
+  for (const Field& f : t.guided_entry) guided_bits += f.bits;
+  o << "\n  localparam int GUIDED_ENTRY_BYTES = " << guided_bits / 8 << ";\n";
+  emit_struct(o, "guided_entry", t.guided_entry);
   o << "\n  // Pyramid level extent (docs/spec.md, 1): (5 n + 3) / 6, the division by 6 as a\n"
        "  // multiplication by 43691 / 2^18, exact for n < 2^11 (tests/rtl/test_image_resizer.cpp).\n"
        "  function automatic logic [10:0] next_level_extent(input logic [10:0] n);\n"

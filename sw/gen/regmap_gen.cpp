@@ -53,7 +53,7 @@ void add_register_map(Tables& t) {
       {"VERSION",
        0x004,
        A::kReadOnly,
-       0x00010001u,
+       0x00010002u,
        32,
        "register-map version: a driver needs the same MAJOR",
        {{"MINOR", 0, 16, "compatible additions"}, {"MAJOR", 16, 16, "incompatible changes"}}},
@@ -172,7 +172,7 @@ void add_register_map(Tables& t) {
        0x088,
        A::kReadOnly,
        0,
-       8,
+       11,
        "why the last matching run failed; cleared by MATCH_CTRL.START",
        {{"BAD_ALIGN", 0, 1,
          "a base, stride or RESULT_SIZE is not a multiple of BUFFER_ALIGN_BYTES, or a stride "
@@ -189,7 +189,15 @@ void add_register_map(Tables& t) {
          "extractor) was busy (ignored)"},
         {"BAD_RANGE", 7, 1,
          "MATCH_RESULT_BASE + MATCH_RESULT_SIZE above 2^32, or the map or query list reaching "
-         "past 2^32 (a buffer past the end of the address space)"}}},
+         "past 2^32 (a buffer past the end of the address space)"},
+        {"BAD_GRID", 8, 1,
+         "guided mode: MATCH_GUIDE's CELL_SHIFT outside 3..7, CELLS_X or CELLS_Y 0, or "
+         "CELLS_X * CELLS_Y above MATCH_MAX_CELLS"},
+        {"BAD_MAP", 9, 1,
+         "guided mode: MAP_COUNT above MATCH_CACHE_SIZE, or a map entry outside the grid, with "
+         "level_lo > level_hi or level_hi > 3, or out of cell order (no records)"},
+        {"BAD_QUERY_LEVEL", 10, 1,
+         "guided mode: a query record in memory with a level above 3 (no records)"}}},
       {"QUERY_SOURCE",
        0x08C,
        A::kReadWrite,
@@ -234,6 +242,27 @@ void add_register_map(Tables& t) {
        32,
        "clock cycles of the last matching run, MATCH_CTRL.START to done",
        {}},
+      {"MATCH_GUIDE",
+       0x0C0,
+       A::kReadWrite,
+       0,
+       24,
+       "guided mode (docs/spec.md 9.1): map entries of GUIDED_ENTRY_BYTES at MAP_BASE, "
+       "queries are feature records (MAP_STRIDE, QUERY_STRIDE in bytes as before)",
+       {{"GUIDED", 0, 1, "1: the guided mode; 0: every query against the whole map"},
+        {"CELL_SHIFT", 4, 3, "cells of 2^CELL_SHIFT level-0 pixels, 3..7"},
+        {"CELLS_X", 8, 8, "cells a grid row, 1..255"},
+        {"CELLS_Y", 16, 8, "grid rows, 1..255; CELLS_X * CELLS_Y <= MATCH_MAX_CELLS"}}},
+      {"MATCH_WINDOW",
+       0x0C4,
+       A::kReadWrite,
+       0,
+       32,
+       "guided mode: the window radius of a query of each level, level-0 pixels",
+       {{"R0", 0, 8, "level 0"},
+        {"R1", 8, 8, "level 1"},
+        {"R2", 16, 8, "level 2"},
+        {"R3", 24, 8, "level 3"}}},
   };
   check(t.registers);
 }

@@ -184,6 +184,7 @@ Tables generate_tables() {
       {"DESCRIPTOR_BYTES", kDescriptorBits / 8, "bytes of a descriptor in memory"},
       {"MATCH_CACHE_SIZE", 1024, "map descriptors the matcher's Descriptor Cache holds (one tile)"},
       {"MATCH_LANES", 8, "map descriptors the matcher compares per cycle"},
+      {"MATCH_MAX_CELLS", 1024, "guided mode: cells of the grid at most (cells_x * cells_y)"},
   };
   SplitMix64 rs_rng(kRsBriefSeed);
   t.rsbrief_seed = kRsBriefSeed;
@@ -220,7 +221,15 @@ Tables generate_tables() {
       {"best_distance", 16, "its Hamming distance, 0xFFFF for an empty map"},
       {"second_distance", 16, "second-best distance, 0xFFFF with fewer than two map entries"},
   };
-  for (const auto* rec : {&t.feature_record, &t.match_record})
+  t.guided_entry = {
+      {"descriptor", 256, "the map point's descriptor, as in the feature record"},
+      {"u", 16, "predicted column, level-0 pixels"},
+      {"v", 16, "predicted row, level-0 pixels"},
+      {"level_lo", 8, "lowest pyramid level it may match, 0..3"},
+      {"level_hi", 8, "highest pyramid level it may match, level_lo..3"},
+      {"reserved", 16, "ignored"},
+  };
+  for (const auto* rec : {&t.feature_record, &t.match_record, &t.guided_entry})
     for (const Field& f : *rec)
       if (f.bits % 8 != 0) throw std::logic_error("record field " + f.name + " is not whole bytes");
   add_register_map(t);

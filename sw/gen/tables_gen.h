@@ -96,6 +96,7 @@ struct Tables {
 
   std::vector<Field> feature_record;
   std::vector<Field> match_record;
+  std::vector<Field> guided_entry;  // a map entry of the guided mode (docs/spec.md 9.1)
 
   int reg_addr_bits = 0;            // AXI4-Lite address width of the register file
   std::vector<Register> registers;  // in offset order

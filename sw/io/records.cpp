@@ -1,5 +1,6 @@
 #include "io/records.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -59,6 +60,17 @@ MatchRecord pack_match(const MatchResult& m) {
   put(r, kMatchRecordBestIndexOffset, m.best_index, 4);
   put(r, kMatchRecordBestDistanceOffset, m.best_distance, 2);
   put(r, kMatchRecordSecondDistanceOffset, m.second_distance, 2);
+  return r;
+}
+
+GuidedEntryRecord pack_guided_entry(const GuidedEntry& e) {
+  using namespace tables;
+  GuidedEntryRecord r{};
+  std::copy(e.descriptor.begin(), e.descriptor.end(), r.begin() + kGuidedEntryDescriptorOffset);
+  put(r, kGuidedEntryUOffset, e.u, 2);
+  put(r, kGuidedEntryVOffset, e.v, 2);
+  put(r, kGuidedEntryLevelLoOffset, e.level_lo, 1);
+  put(r, kGuidedEntryLevelHiOffset, e.level_hi, 1);
   return r;
 }
 

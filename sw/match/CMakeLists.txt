@@ -1,1 +1,1 @@
-target_sources(eslam_model PRIVATE brief_matcher.cpp guided_matcher.cpp)
+target_sources(eslam_model PRIVATE brief_matcher.cpp guided_map.cpp guided_matcher.cpp)

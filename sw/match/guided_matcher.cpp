@@ -13,8 +13,7 @@ namespace eslam {
 
 namespace {
 
-// MATCH_MAX_CELLS of docs/spec.md 9.1: tables::kMatchMaxCells once the generator has it.
-constexpr int kMaxCells = 2048;
+constexpr int kMaxCells = tables::kMatchMaxCells;
 constexpr int kMinCellShift = 3, kMaxCellShift = 7;
 constexpr int kMaxCellsPerAxis = 255;
 constexpr int kTopLevel = 3;  // levels 0..3 (tables::kPyramidLevels - 1)

@@ -43,7 +43,7 @@ struct GuidedQuery {
 GuidedQuery guided_query(const Feature& f);
 
 // The cell grid over level 0: cells of 2^cell_shift pixels (3..7), cells_x by
-// cells_y of them (each 1..255, product <= 2048).
+// cells_y of them (each 1..255, product <= tables::kMatchMaxCells, 1024).
 struct GuidedGrid {
   int cell_shift = 5;
   int cells_x = 20, cells_y = 15;

@@ -605,6 +605,12 @@ std::map<std::string, std::vector<std::string>> expected_match_messages() {
       {"BAD_RANGE",
        {"MATCH_RESULT_BASE 0x22000000 + MATCH_RESULT_SIZE 4000 must end at or below 2^32",
         "place the buffers lower in memory"}},
+      {"BAD_GRID", {"MATCH_GUIDE 0x00000000 gives CELL_SHIFT 0, CELLS_X 0, CELLS_Y 0",
+                    "use larger cells"}},
+      {"BAD_MAP", {"the guided map (MAP_COUNT 700, at most 1024) was refused",
+                   "eslam::sort_guided_map"}},
+      {"BAD_QUERY_LEVEL", {"a query record at QUERY_BASE 0x21000010 has a level above 3",
+                           "feature records"}},
   };
 }
 
@@ -639,7 +645,7 @@ std::string match_failure(uint32_t flags) {
 
 TEST(MatchDriver, EveryMatchErrorFlagHasItsOwnMessage) {
   const auto flags = match_error_flags();
-  ASSERT_EQ(flags.size(), 8u);
+  ASSERT_EQ(flags.size(), 11u);
   const auto expected = expected_match_messages();
   ASSERT_EQ(expected.size(), flags.size());
   std::vector<std::string> seen;
@@ -702,12 +708,12 @@ TEST(MatchDriver, AnyCombinationIsTheSingleMessagesJoined) {
     ASSERT_EQ(acc.explain_match_errors(set), want) << "flags " << set;
   }
   // Bits the driver does not know are reported as such, after the known ones.
-  EXPECT_EQ(acc.explain_match_errors(0x200u),
-            "unknown MATCH_ERROR_FLAGS bits 0x00000200; the device is newer than this driver: "
+  EXPECT_EQ(acc.explain_match_errors(0x1000u),
+            "unknown MATCH_ERROR_FLAGS bits 0x00001000; the device is newer than this driver: "
             "rebuild it from the same tree");
-  const std::string both = acc.explain_match_errors(0x100u | t::kRegMatchErrorFlagsBadAlignMask);
+  const std::string both = acc.explain_match_errors(0x800u | t::kRegMatchErrorFlagsBadAlignMask);
   EXPECT_EQ(both.rfind(single[t::kRegMatchErrorFlagsBadAlignMask] +
-                           "; unknown MATCH_ERROR_FLAGS bits 0x00000100",
+                           "; unknown MATCH_ERROR_FLAGS bits 0x00000800",
                        0),
             0u)
       << both;

@@ -54,6 +54,8 @@ module eslam_regfile_fv (
   input logic [11:0]              query_count_o,
   input logic [31:0]              match_result_base_o,
   input logic [31:0]              match_result_size_o,
+  input logic [eslam_pkg::REG_MATCH_GUIDE_BITS-1:0] match_guide_o,
+  input logic [31:0]              match_window_o,
   input logic                     busy_i,
   input logic                     done_pulse_i,
   input logic [eslam_pkg::REG_ERROR_FLAGS_BITS-1:0] error_flags_i,
@@ -102,7 +104,8 @@ module eslam_regfile_fv (
              a == eslam_pkg::REG_MAP_STRIDE || a == eslam_pkg::REG_MAP_COUNT ||
              a == eslam_pkg::REG_QUERY_BASE || a == eslam_pkg::REG_QUERY_STRIDE ||
              a == eslam_pkg::REG_QUERY_COUNT || a == eslam_pkg::REG_MATCH_RESULT_BASE ||
-             a == eslam_pkg::REG_MATCH_RESULT_SIZE;
+             a == eslam_pkg::REG_MATCH_RESULT_SIZE || a == eslam_pkg::REG_MATCH_GUIDE ||
+             a == eslam_pkg::REG_MATCH_WINDOW;
   endfunction
   function automatic logic is_mapped(input logic [11:0] a);
     is_mapped = is_ro(a) || is_cfg(a) || a == eslam_pkg::REG_CTRL || a == eslam_pkg::REG_MATCH_CTRL ||
@@ -173,6 +176,8 @@ module eslam_regfile_fv (
       eslam_pkg::REG_MATCH_RESULT_SIZE: view = match_result_size_o;
       eslam_pkg::REG_MATCH_COUNT:       view = 32'(match_count_i);
       eslam_pkg::REG_MATCH_CYCLES:      view = match_cycles_i;
+      eslam_pkg::REG_MATCH_GUIDE:       view = 32'(match_guide_o);
+      eslam_pkg::REG_MATCH_WINDOW:      view = match_window_o;
       default:                          view = 32'd0;   // CTRL, MATCH_CTRL (WO), unmapped
     endcase
   endfunction
@@ -238,11 +243,12 @@ module eslam_regfile_fv (
   logic [eslam_pkg::REG_ERROR_FLAGS_BITS-1:0] p_error, p_error_in;
   logic [eslam_pkg::REG_MATCH_ERROR_FLAGS_BITS-1:0] p_merror, p_merror_in;
   logic [3:0]  p_irq_st, p_irq_enable;
-  logic [424:0] p_cfg, cfg;
+  logic [424+eslam_pkg::REG_MATCH_GUIDE_BITS+32:0] p_cfg, cfg;
   assign cfg = {image_base_o, image_stride_o, image_width_o, image_height_o, scratch_base_o,
                 scratch_size_o, result_base_o, result_size_o, fast_threshold_o, fast_threshold_low_o,
                 max_features_o, map_base_o, map_stride_o, map_count_o, query_base_o, query_stride_o,
-                query_count_o, match_result_base_o, match_result_size_o, qsrc_mem_q};
+                query_count_o, match_result_base_o, match_result_size_o, match_guide_o,
+                match_window_o, qsrc_mem_q};
   always @(posedge clk_i) begin
     p_wr_ro       <= wr_ro;
     p_ctrl_start  <= wr_ctrl_start;

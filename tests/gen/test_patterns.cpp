@@ -302,6 +302,7 @@ constexpr SpecConstant kSpecConstants[] = {
     {"DESCRIPTOR_BYTES", 32},
     {"MATCH_CACHE_SIZE", 1024},
     {"MATCH_LANES", 8},
+    {"MATCH_MAX_CELLS", 1024},
 };
 
 struct SpecRegister {
@@ -315,7 +316,7 @@ constexpr gen::Access kRO = gen::Access::kReadOnly, kRW = gen::Access::kReadWrit
                       kW1C = gen::Access::kWriteOneToClear, kWO = gen::Access::kWritePulse;
 constexpr SpecRegister kSpecRegisters[] = {
     {"ID", 0x000, kRO, 0x45534C4Du, 32},
-    {"VERSION", 0x004, kRO, 0x00010001u, 32},
+    {"VERSION", 0x004, kRO, 0x00010002u, 32},
     {"CTRL", 0x008, kWO, 0, 1},
     {"STATUS", 0x00C, kRO, 0, 3},
     {"IRQ_ENABLE", 0x010, kRW, 0, 4},
@@ -335,7 +336,7 @@ constexpr SpecRegister kSpecRegisters[] = {
     {"CYCLES", 0x04C, kRO, 0, 32},
     {"MATCH_CTRL", 0x080, kWO, 0, 1},
     {"MATCH_STATUS", 0x084, kRO, 0, 3},
-    {"MATCH_ERROR_FLAGS", 0x088, kRO, 0, 8},
+    {"MATCH_ERROR_FLAGS", 0x088, kRO, 0, 11},
     {"QUERY_SOURCE", 0x08C, kRW, 0, 1},
     {"MAP_BASE", 0x090, kRW, 0, 32},
     {"MAP_STRIDE", 0x094, kRW, 0, 16},
@@ -347,6 +348,8 @@ constexpr SpecRegister kSpecRegisters[] = {
     {"MATCH_RESULT_SIZE", 0x0B4, kRW, 0, 32},
     {"MATCH_COUNT", 0x0B8, kRO, 0, 12},
     {"MATCH_CYCLES", 0x0BC, kRO, 0, 32},
+    {"MATCH_GUIDE", 0x0C0, kRW, 0, 24},
+    {"MATCH_WINDOW", 0x0C4, kRW, 0, 32},
 };
 
 struct SpecField {
@@ -393,7 +396,18 @@ constexpr SpecField kSpecFields[] = {
     {"MATCH_ERROR_FLAGS", "EXTRACTION_FAILED", 5, 1},
     {"MATCH_ERROR_FLAGS", "START_WHILE_BUSY", 6, 1},
     {"MATCH_ERROR_FLAGS", "BAD_RANGE", 7, 1},
+    {"MATCH_ERROR_FLAGS", "BAD_GRID", 8, 1},
+    {"MATCH_ERROR_FLAGS", "BAD_MAP", 9, 1},
+    {"MATCH_ERROR_FLAGS", "BAD_QUERY_LEVEL", 10, 1},
     {"QUERY_SOURCE", "MEMORY", 0, 1},
+    {"MATCH_GUIDE", "GUIDED", 0, 1},
+    {"MATCH_GUIDE", "CELL_SHIFT", 4, 3},
+    {"MATCH_GUIDE", "CELLS_X", 8, 8},
+    {"MATCH_GUIDE", "CELLS_Y", 16, 8},
+    {"MATCH_WINDOW", "R0", 0, 8},
+    {"MATCH_WINDOW", "R1", 8, 8},
+    {"MATCH_WINDOW", "R2", 16, 8},
+    {"MATCH_WINDOW", "R3", 24, 8},
 };
 
 TEST(Generator, ConstantsAreTheSpecsNumbers) {
@@ -425,6 +439,9 @@ TEST(Generator, ConstantsAreTheSpecsNumbers) {
   }
   EXPECT_EQ(tables::kFeatureRecordBytes, 48);
   EXPECT_EQ(tables::kMatchRecordBytes, 8);
+  EXPECT_EQ(tables::kGuidedEntryBytes, 40);
+  EXPECT_EQ(tables::kGuidedEntryUOffset, 32);
+  EXPECT_EQ(tables::kGuidedEntryLevelHiOffset, 37);
 }
 
 TEST(Generator, RegisterMapIsTheSpecsMap) {
@@ -456,14 +473,14 @@ TEST(Generator, RegisterMapIsTheSpecsMap) {
   }
   // The checked-in header: the same offsets, values and masks (a few by name).
   EXPECT_EQ(tables::kRegVersion, 0x004u);
-  EXPECT_EQ(tables::kRegVersionReset, 0x00010001u);
+  EXPECT_EQ(tables::kRegVersionReset, 0x00010002u);
   EXPECT_EQ(tables::kRegIdReset, 0x45534C4Du);
   EXPECT_EQ(tables::kRegFastThresholdReset, 0x0714u);
   EXPECT_EQ(tables::kRegMaxFeaturesReset, 1024u);
   EXPECT_EQ(tables::kRegMaxFeaturesMask, 0xFFFu);
   EXPECT_EQ(tables::kRegImageStrideMask, 0xFFFFu);
   EXPECT_EQ(tables::kRegErrorFlagsMask, 0x3FFu);
-  EXPECT_EQ(tables::kRegMatchErrorFlagsMask, 0xFFu);
+  EXPECT_EQ(tables::kRegMatchErrorFlagsMask, 0x7FFu);
   EXPECT_EQ(tables::kRegFastThresholdFallbackMask, 0xFF00u);
 }
 

@@ -505,7 +505,7 @@ TEST(GuidedMatch, ResultsDoNotDependOnTheGrid) {
                             static_cast<int>(rng() % 4), flip_random(centres[rng() % 3], static_cast<int>(rng() % 4), rng)));
   const std::array<uint8_t, 4> radius = {6, 9, 12, 20};
   const std::vector<MatchResult> want = match_guided(queries, map, config(radius, GuidedGrid{5, 20, 15}));
-  for (const GuidedGrid& g : {GuidedGrid{3, 1, 60}, GuidedGrid{3, 30, 60}, GuidedGrid{4, 40, 30},
+  for (const GuidedGrid& g : {GuidedGrid{3, 1, 60}, GuidedGrid{3, 16, 60}, GuidedGrid{4, 34, 30},
                               GuidedGrid{6, 10, 8}, GuidedGrid{7, 255, 4}, GuidedGrid{7, 1, 4}}) {
     SCOPED_TRACE(::testing::Message() << "cell_shift " << g.cell_shift << ", " << g.cells_x << " x " << g.cells_y);
     ASSERT_EQ(guided_map_error(map, g), "");
@@ -561,17 +561,17 @@ TEST(GuidedMap, GridLimitsRefused) {
   EXPECT_THAT(err({8, 20, 15}), HasSubstr("cell_shift 8"));
   EXPECT_THAT(err({5, 0, 15}), HasSubstr("cells_x 0"));
   EXPECT_THAT(err({5, 256, 1}), HasSubstr("cells_x 256"));
-  EXPECT_EQ(err({5, 255, 8}), "");
+  EXPECT_EQ(err({5, 255, 4}), "");
   EXPECT_THAT(err({5, 20, 0}), HasSubstr("cells_y 0"));
   EXPECT_THAT(err({5, 1, 256}), HasSubstr("cells_y 256"));
-  EXPECT_EQ(err({5, 8, 255}), "");
+  EXPECT_EQ(err({5, 4, 255}), "");
   EXPECT_EQ(err({5, 1, 1}), "");
-  EXPECT_EQ(err({5, 64, 32}), "");  // 2048 cells
-  EXPECT_THAT(err({5, 64, 33}), HasSubstr("2112 cells exceeds MATCH_MAX_CELLS = 2048"));
-  EXPECT_THAT(err({5, 255, 9}), HasSubstr("MATCH_MAX_CELLS"));
+  EXPECT_EQ(err({5, 32, 32}), "");  // 1024 cells, MATCH_MAX_CELLS
+  EXPECT_THAT(err({5, 32, 33}), HasSubstr("1056 cells exceeds MATCH_MAX_CELLS = 1024"));
+  EXPECT_THAT(err({5, 255, 5}), HasSubstr("MATCH_MAX_CELLS"));
   // match_guided and sort_guided_map refuse them too, even for an empty map.
   EXPECT_THAT(error_of([&] { match_guided({}, {}, same_radius(1, {8, 20, 15})); }), HasSubstr("cell_shift 8"));
-  EXPECT_THAT(error_of([&] { sort_guided_map({}, {5, 64, 33}); }), HasSubstr("MATCH_MAX_CELLS"));
+  EXPECT_THAT(error_of([&] { sort_guided_map({}, {5, 32, 33}); }), HasSubstr("MATCH_MAX_CELLS"));
 }
 
 TEST(GuidedMap, EntryOutsideTheGridRefused) {
@@ -629,7 +629,7 @@ TEST(GuidedSort, SortThenMatchEqualsTheBruteForceInAnyOrder) {
   ASSERT_NE(guided_map_error(in, GuidedGrid{}), "");
   const std::vector<GuidedQuery> queries = random_queries(600, centres, rng);
   const GuidedConfig c = config({20, 24, 28, 34});
-  for (const GuidedGrid& g : {GuidedGrid{}, GuidedGrid{4, 40, 30}, GuidedGrid{7, 5, 4}}) {
+  for (const GuidedGrid& g : {GuidedGrid{}, GuidedGrid{6, 10, 8}, GuidedGrid{7, 5, 4}}) {
     SCOPED_TRACE(::testing::Message() << "cell_shift " << g.cell_shift);
     const GuidedMap m = sort_guided_map(in, g);
     ASSERT_EQ(guided_map_error(m.entries, g), "");

@@ -22,6 +22,7 @@
 #include "common/tables.h"
 #include "io/records.h"
 #include "match/brief_matcher.h"
+#include "match/guided_matcher.h"
 #include "sim/axi_mem.h"
 #include "sim/sim_ctrl.h"
 #include "support/images.h"
@@ -79,7 +80,20 @@ struct Job {
   bool ext_error = false;       // the extraction fails (follow)
   uint32_t result_size = kResultBytes;
   void (*tweak)(Top&) = nullptr;  // a last change of the inputs before start_i
+  // Guided mode (docs/spec.md 9.1): gmap and gqueries instead of map and
+  // queries; map_stride >= 40, query_stride >= 48 (feature records).
+  bool guided = false;
+  eslam::GuidedConfig gcfg;
+  std::vector<eslam::GuidedEntry> gmap;
+  std::vector<eslam::GuidedQuery> gqueries;
+  size_t query_n() const { return guided ? gqueries.size() : queries.size(); }
 };
+
+void set_desc(VlWide<8>& port, const Descriptor& d) {
+  for (int w = 0; w < 8; ++w)
+    port[w] = uint32_t(d[4 * w]) | uint32_t(d[4 * w + 1]) << 8 | uint32_t(d[4 * w + 2]) << 16 |
+              uint32_t(d[4 * w + 3]) << 24;
+}
 
 class Bench {
  public:
@@ -104,13 +118,16 @@ class Bench {
         --tap_wait_;
         return;
       }
-      if (tapped_ < job_.queries.size()) {
+      if (tapped_ < job_.query_n()) {
         t.ext_desc_valid_i = 1;
-        const Descriptor& d = job_.queries[tapped_];
-        for (int w = 0; w < 8; ++w)
-          t.ext_desc_i[w] = uint32_t(d[4 * w]) | uint32_t(d[4 * w + 1]) << 8 |
-                            uint32_t(d[4 * w + 2]) << 16 | uint32_t(d[4 * w + 3]) << 24;
-        tap_wait_ = rng_() % 9;
+        if (job_.guided) {
+          const eslam::GuidedQuery& q = job_.gqueries[tapped_];
+          set_desc(t.ext_desc_i, q.descriptor);
+          t.ext_pos_i = uint64_t{q.x} | uint64_t{q.y} << 16 | uint64_t{q.level} << 32;
+        } else {
+          set_desc(t.ext_desc_i, job_.queries[tapped_]);
+        }
+        tap_wait_ = 5 + rng_() % 9;  // a record is 6 words: at most one each 6 cycles
       } else {
         t.ext_done_i = 1;
         t.ext_error_i = job_.ext_error;
@@ -128,21 +145,56 @@ class Bench {
   uint64_t run(const Job& j, uint64_t max_cycles) {
     job_ = j;
     mem_.fill(kResultBase, kResultBytes, 0xA5);
-    const uint32_t map_off = j.map_stride == 48 ? 16 : 0;
-    for (size_t k = 0; k < j.map.size(); ++k)
-      mem_.write(kMapBase + map_off + k * j.map_stride, j.map[k].data(), 32);
-    const uint32_t q_off = j.query_stride == 48 ? 16 : 0;
-    if (!j.follow)
-      for (size_t k = 0; k < j.queries.size(); ++k)
-        mem_.write(kQueryBase + q_off + k * j.query_stride, j.queries[k].data(), 32);
+    const uint32_t map_off = (!j.guided && j.map_stride == 48) ? 16 : 0;
+    const uint32_t q_off = (!j.guided && j.query_stride == 48) ? 16 : 0;
+    if (j.guided) {
+      for (size_t k = 0; k < j.gmap.size(); ++k) {
+        const eslam::GuidedEntry& e = j.gmap[k];
+        uint8_t b[40] = {};
+        std::copy(e.descriptor.begin(), e.descriptor.end(), b);
+        b[32] = static_cast<uint8_t>(e.u);
+        b[33] = static_cast<uint8_t>(e.u >> 8);
+        b[34] = static_cast<uint8_t>(e.v);
+        b[35] = static_cast<uint8_t>(e.v >> 8);
+        b[36] = e.level_lo;
+        b[37] = e.level_hi;
+        b[38] = static_cast<uint8_t>(rng_());  // reserved: ignored
+        mem_.write(kMapBase + k * j.map_stride, b, 40);
+      }
+      if (!j.follow) {
+        for (size_t k = 0; k < j.gqueries.size(); ++k) {
+          const eslam::GuidedQuery& q = j.gqueries[k];
+          uint8_t r[48];
+          for (auto& x : r) x = static_cast<uint8_t>(rng_());  // orientation, score: unused
+          r[0] = static_cast<uint8_t>(q.x);
+          r[1] = static_cast<uint8_t>(q.x >> 8);
+          r[2] = static_cast<uint8_t>(q.y);
+          r[3] = static_cast<uint8_t>(q.y >> 8);
+          r[4] = q.level;
+          std::copy(q.descriptor.begin(), q.descriptor.end(), r + 16);
+          mem_.write(kQueryBase + k * j.query_stride, r, 48);
+        }
+      }
+    } else {
+      for (size_t k = 0; k < j.map.size(); ++k)
+        mem_.write(kMapBase + map_off + k * j.map_stride, j.map[k].data(), 32);
+      if (!j.follow)
+        for (size_t k = 0; k < j.queries.size(); ++k)
+          mem_.write(kQueryBase + q_off + k * j.query_stride, j.queries[k].data(), 32);
+    }
     Top& t = sim_.top();
+    t.guide_i = j.guided ? (1u | uint32_t(j.gcfg.grid.cell_shift) << 4 |
+                            uint32_t(j.gcfg.grid.cells_x) << 8 | uint32_t(j.gcfg.grid.cells_y) << 16)
+                         : 0u;
+    t.window_i = uint32_t{j.gcfg.radius[0]} | uint32_t{j.gcfg.radius[1]} << 8 |
+                 uint32_t{j.gcfg.radius[2]} << 16 | uint32_t{j.gcfg.radius[3]} << 24;
     t.follow_i = j.follow;
     t.map_base_i = static_cast<uint32_t>(kMapBase + map_off);
     t.map_stride_i = j.map_stride;
-    t.map_count_i = static_cast<uint32_t>(j.map.size());
+    t.map_count_i = static_cast<uint32_t>(j.guided ? j.gmap.size() : j.map.size());
     t.query_base_i = static_cast<uint32_t>(kQueryBase + q_off);
     t.query_stride_i = j.query_stride;
-    t.query_count_i = j.follow ? 0u : static_cast<uint32_t>(j.queries.size());
+    t.query_count_i = j.follow ? 0u : static_cast<uint32_t>(j.query_n());
     t.result_base_i = static_cast<uint32_t>(kResultBase);
     t.result_size_i = j.result_size;
     if (j.tweak) j.tweak(t);
@@ -185,9 +237,9 @@ class Bench {
 };
 
 uint64_t bound(const Job& j) {
-  const uint64_t tiles = j.map.size() / kCache + 1;
-  return 20000 + tiles * (j.queries.size() + 8) * (kCache / kLanes + 40) + 40 * j.map.size() +
-         40 * j.queries.size();
+  const size_t m = j.guided ? j.gmap.size() : j.map.size();
+  const uint64_t tiles = m / kCache + 1;
+  return 20000 + tiles * (j.query_n() + 8) * (kCache / kLanes + 40) + 40 * m + 60 * j.query_n();
 }
 
 // Runs the job and checks every record against the golden model.
@@ -379,6 +431,139 @@ TEST(BriefMatcherRtl, CyclesFor1024x1024) {
   EXPECT_LE(cycles, 150000u) << "the issue's bar";
   const std::vector<MatchResult> want = eslam::match_descriptors(j.queries, j.map);
   EXPECT_EQ(b.records(1024), want);
+}
+#endif
+
+// ---------------------------------------------------------------- guided mode
+
+// A guided job: n map entries spread over a 640 x 480 grid of 32-pixel cells
+// in cell order, q feature queries near them (some far), radii per level.
+Job make_guided(size_t q, size_t n, uint64_t seed) {
+  std::mt19937 rng(static_cast<uint32_t>(seed));
+  Job j;
+  j.guided = true;
+  j.map_stride = 40;
+  j.query_stride = 48;
+  j.gcfg.grid = {5, 20, 15};
+  j.gcfg.radius = {12, 15, 18, 22};
+  const auto descs = random_descriptors(std::max<size_t>(n, 1), seed * 2 + 1);
+  std::vector<eslam::GuidedEntry> e(n);
+  for (size_t k = 0; k < n; ++k) {
+    e[k].u = static_cast<uint16_t>(rng() % 640);
+    e[k].v = static_cast<uint16_t>(rng() % 480);
+    e[k].level_lo = static_cast<uint8_t>(rng() % 2);
+    e[k].level_hi = static_cast<uint8_t>(2 + rng() % 2);
+    e[k].descriptor = descs[k];
+  }
+  j.gmap = eslam::sort_guided_map(e, j.gcfg.grid).entries;
+  for (size_t i = 0; i < q; ++i) {
+    eslam::GuidedQuery g;
+    g.level = static_cast<uint8_t>(rng() % 4);
+    const int wl = 640 * 5 / (5 + g.level), hl = 480 * 5 / (5 + g.level);
+    g.x = static_cast<uint16_t>(rng() % wl);
+    g.y = static_cast<uint16_t>(rng() % hl);
+    g.descriptor = n > 0 && i % 2 == 0 ? near(descs[rng() % n], static_cast<int>(rng() % 30), rng)
+                                       : random_descriptors(1, seed * 977 + i)[0];
+    j.gqueries.push_back(g);
+  }
+  return j;
+}
+
+void expect_guided(Bench& b, const Job& j, const std::string& what) {
+  SCOPED_TRACE(what);
+  b.run(j, bound(j));
+  const std::vector<MatchResult> want = eslam::match_guided(j.gqueries, j.gmap, j.gcfg);
+  EXPECT_EQ(b.top().error_o, 0u);
+  ASSERT_EQ(b.top().match_count_o, j.gqueries.size());
+  const std::vector<MatchResult> got = b.records(j.gqueries.size());
+  int candidates = 0;
+  for (size_t i = 0; i < want.size(); ++i) {
+    if (want[i].best_index != eslam::kNoIndex) ++candidates;
+    ASSERT_EQ(got[i], want[i]) << "query " << i << ": got (" << got[i].best_index << ", "
+                               << got[i].best_distance << ", " << got[i].second_distance
+                               << "), want (" << want[i].best_index << ", " << want[i].best_distance
+                               << ", " << want[i].second_distance << ")";
+  }
+  EXPECT_TRUE(b.untouched_after(j.gqueries.size())) << "a write past the records";
+  EXPECT_TRUE(b.mem().idle());
+  if (j.gqueries.size() >= 20 && j.gmap.size() >= 20)
+    EXPECT_GT(candidates, 0) << "a test with no candidate at all";
+}
+
+TEST(BriefMatcherRtl, GuidedFromMemoryAndFromTheExtractor) {
+  for (uint32_t seed : {1u, 2u}) {
+    Bench b(memory(seed == 1 ? 1 : 40, seed == 1 ? 0.0 : 0.1, seed), seed);
+    for (size_t n : {size_t{0}, size_t{1}, size_t{300}, static_cast<size_t>(kCache)}) {
+      if (n > static_cast<size_t>(kCache)) continue;  // one tile at most
+      Job j = make_guided(std::min<size_t>(200, kMaxQueries), n, seed * 100 + n);
+      expect_guided(b, j, "memory, map " + std::to_string(n));
+      j.follow = true;
+      expect_guided(b, j, "extractor, map " + std::to_string(n));
+      // Strides past the element (a gap between entries and between records).
+      j.follow = false;
+      j.map_stride = 48;
+      j.query_stride = 64;
+      expect_guided(b, j, "strides, map " + std::to_string(n));
+    }
+    // Then the brute-force mode on the same matcher.
+    expect_matches(b, make_job(50, 100, seed), "brute force after guided");
+  }
+}
+
+TEST(BriefMatcherRtl, GuidedErrorsGiveNoRecords) {
+  Bench b(memory(20, 0.0, 7), 7);
+  struct Case {
+    const char* what;
+    int flag;
+    void (*change)(Job&);
+  };
+  const Case cases[] = {
+      {"cell shift 2", eslam::tables::kRegMatchErrorFlagsBadGridLsb,
+       [](Job& j) { j.gcfg.grid.cell_shift = 2; }},
+      {"no columns", eslam::tables::kRegMatchErrorFlagsBadGridLsb,
+       [](Job& j) { j.gcfg.grid.cells_x = 0; }},
+      {"too many cells", eslam::tables::kRegMatchErrorFlagsBadGridLsb,
+       [](Job& j) { j.gcfg.grid = {3, 33, 32}; }},
+      {"out of cell order", eslam::tables::kRegMatchErrorFlagsBadMapLsb,
+       [](Job& j) { std::swap(j.gmap.front(), j.gmap.back()); }},
+      {"outside the grid", eslam::tables::kRegMatchErrorFlagsBadMapLsb,
+       [](Job& j) { j.gmap.back().v = 480; }},
+      {"level range", eslam::tables::kRegMatchErrorFlagsBadMapLsb,
+       [](Job& j) { j.gmap[3].level_lo = 3, j.gmap[3].level_hi = 1; }},
+      {"map larger than the cache", eslam::tables::kRegMatchErrorFlagsBadMapLsb,
+       [](Job& j) { j.gmap.resize(static_cast<size_t>(kCache) + 1, j.gmap.back()); }},
+      {"query level 4", eslam::tables::kRegMatchErrorFlagsBadQueryLevelLsb,
+       [](Job& j) { j.gqueries[5].level = 4; }},
+      {"map stride 32", eslam::tables::kRegMatchErrorFlagsBadAlignLsb,
+       [](Job& j) { j.map_stride = 32; }},
+      {"query stride 40", eslam::tables::kRegMatchErrorFlagsBadAlignLsb,
+       [](Job& j) { j.query_stride = 40; }},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.what);
+    Job j = make_guided(30, 40, 11);
+    c.change(j);
+    b.run(j, bound(j) + 100000);
+    EXPECT_EQ(b.top().error_o, 1u << c.flag);
+    EXPECT_EQ(b.top().match_count_o, 0u);
+    EXPECT_TRUE(b.untouched_after(0)) << "records written";
+    EXPECT_TRUE(b.mem().idle());
+  }
+  // And a good run after them.
+  expect_guided(b, make_guided(30, 40, 12), "after the errors");
+}
+
+#if ESLAM_TEST_CACHE >= 1024
+TEST(BriefMatcherRtl, GuidedCyclesOfAFrame) {
+  Bench b(memory(40, 0.0, 3), 3);
+  Job j = make_guided(1000, 1000, 5);
+  j.follow = true;
+  const uint64_t cycles = b.run(j, bound(j));
+  const std::vector<MatchResult> want = eslam::match_guided(j.gqueries, j.gmap, j.gcfg);
+  ASSERT_EQ(b.records(want.size()), want);
+  std::printf("guided, 1000 features x 1000 map entries following the extractor: %llu cycles "
+              "from start (the map read during the extraction)\n",
+              static_cast<unsigned long long>(cycles));
 }
 #endif
 

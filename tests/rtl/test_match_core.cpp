@@ -509,7 +509,7 @@ void check_guided(Harness& h, const std::vector<GuidedQuery>& queries,
 
 TEST(BriefMatcherRtl, GuidedRandomFramesUnderStalls) {
   const std::vector<std::pair<double, double>> stalls = {{1.0, 1.0}, {0.6, 0.7}, {0.9, 0.3}};
-  const std::vector<GuidedGrid> grids = {{5, 20, 15}, {3, 80, 25}, {7, 5, 4}, {4, 3, 255}};
+  const std::vector<GuidedGrid> grids = {{5, 20, 15}, {3, 40, 25}, {7, 5, 4}, {4, 3, 255}};
   for (uint32_t seed : {61u, 62u, 63u}) {
     std::printf("seed %u\n", seed);
     Harness h(seed);

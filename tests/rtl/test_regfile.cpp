@@ -61,7 +61,7 @@ constexpr int kFastThresholdDefault = 20;        // t_hi after reset
 constexpr int kFastThresholdLowDefault = 7;      // t_lo after reset
 constexpr int kMaxFeatures = 1024;               // N after reset, and its largest value
 constexpr uint32_t kIdValue = 0x45534C4Du;       // "ESLM"
-constexpr uint32_t kVersionValue = 0x00010001u;  // MAJOR 1, MINOR 1
+constexpr uint32_t kVersionValue = 0x00010002u;  // MAJOR 1, MINOR 2 (the guided mode)
 
 constexpr uint32_t kRegId = 0x000;
 constexpr uint32_t kRegVersion = 0x004;
@@ -96,6 +96,8 @@ constexpr uint32_t kRegMatchResultBase = 0x0B0;
 constexpr uint32_t kRegMatchResultSize = 0x0B4;
 constexpr uint32_t kRegMatchCount = 0x0B8;
 constexpr uint32_t kRegMatchCycles = 0x0BC;
+constexpr uint32_t kRegMatchGuide = 0x0C0;
+constexpr uint32_t kRegMatchWindow = 0x0C4;
 
 // Fields (bit masks in place).
 constexpr uint32_t kRegCtrlStartMask = 0x1;
@@ -149,7 +151,7 @@ constexpr Reg kMap[] = {
     {"CYCLES", kRegCycles, A::kRO, 0, 0xFFFFFFFFu},
     {"MATCH_CTRL", kRegMatchCtrl, A::kWO, 0, 0x1},
     {"MATCH_STATUS", kRegMatchStatus, A::kRO, 0, 0x7},
-    {"MATCH_ERROR_FLAGS", kRegMatchErrorFlags, A::kRO, 0, 0xFF},
+    {"MATCH_ERROR_FLAGS", kRegMatchErrorFlags, A::kRO, 0, 0x7FF},
     {"QUERY_SOURCE", kRegQuerySource, A::kRW, 0, 0x1},
     {"MAP_BASE", kRegMapBase, A::kRW, 0, 0xFFFFFFFFu},
     {"MAP_STRIDE", kRegMapStride, A::kRW, 0, 0xFFFF},
@@ -161,6 +163,8 @@ constexpr Reg kMap[] = {
     {"MATCH_RESULT_SIZE", kRegMatchResultSize, A::kRW, 0, 0xFFFFFFFFu},
     {"MATCH_COUNT", kRegMatchCount, A::kRO, 0, 0xFFF},
     {"MATCH_CYCLES", kRegMatchCycles, A::kRO, 0, 0xFFFFFFFFu},
+    {"MATCH_GUIDE", kRegMatchGuide, A::kRW, 0, 0xFFFFFF},
+    {"MATCH_WINDOW", kRegMatchWindow, A::kRW, 0, 0xFFFFFFFFu},
 };
 
 // Every named field: {register, field, mask in place}.
@@ -208,7 +212,18 @@ constexpr Field kFields[] = {
     {"MATCH_ERROR_FLAGS", "EXTRACTION_FAILED", 0x20},
     {"MATCH_ERROR_FLAGS", "START_WHILE_BUSY", 0x40},
     {"MATCH_ERROR_FLAGS", "BAD_RANGE", 0x80},
+    {"MATCH_ERROR_FLAGS", "BAD_GRID", 0x100},
+    {"MATCH_ERROR_FLAGS", "BAD_MAP", 0x200},
+    {"MATCH_ERROR_FLAGS", "BAD_QUERY_LEVEL", 0x400},
     {"QUERY_SOURCE", "MEMORY", 0x1},
+    {"MATCH_GUIDE", "GUIDED", 0x1},
+    {"MATCH_GUIDE", "CELL_SHIFT", 0x70},
+    {"MATCH_GUIDE", "CELLS_X", 0xFF00},
+    {"MATCH_GUIDE", "CELLS_Y", 0xFF0000},
+    {"MATCH_WINDOW", "R0", 0xFF},
+    {"MATCH_WINDOW", "R1", 0xFF00},
+    {"MATCH_WINDOW", "R2", 0xFF0000},
+    {"MATCH_WINDOW", "R3", 0xFF000000u},
 };
 
 // The bits of ERROR_FLAGS that error_flags_i may raise.
@@ -327,6 +342,12 @@ class Bench {
       case spec::kRegMatchResultSize:
         v = m.match_result_size_o;
         return true;
+      case spec::kRegMatchGuide:
+        v = m.match_guide_o;
+        return true;
+      case spec::kRegMatchWindow:
+        v = m.match_window_o;
+        return true;
       default:
         return false;
     }
@@ -408,7 +429,7 @@ TEST(RegfileRtl, ResetValues) {
   Bench b;
   for (const auto& r : spec::kMap) EXPECT_EQ(b.rd(r.offset), r.reset & r.mask) << r.name;
   EXPECT_EQ(b.rd(spec::kRegId), 0x45534C4Du);
-  EXPECT_EQ(b.rd(spec::kRegVersion), 0x00010001u);
+  EXPECT_EQ(b.rd(spec::kRegVersion), 0x00010002u);
   EXPECT_EQ(b.rd(spec::kRegMaxFeatures), 1024u);
   EXPECT_EQ(b.rd(spec::kRegFastThreshold), (uint32_t{spec::kFastThresholdLowDefault} << 8) |
                                                uint32_t{spec::kFastThresholdDefault});
@@ -708,7 +729,7 @@ TEST(RegfileRtl, UnmappedAndMisalignedAnswerSlverrAndChangeNothing) {
   b.pulse_done();
   const auto before = b.snapshot();
   std::vector<uint32_t> bad = {0x01C, 0x050, 0x054, 0x07C, 0x09C, 0x0AC,
-                               0x0C0, 0x0FC, 0x100, 0x800, 0xFFC};
+                               0x0C8, 0x0FC, 0x100, 0x800, 0xFFC};
   for (const auto& r : spec::kMap)
     for (uint32_t lo = 1; lo < 4; ++lo) bad.push_back(r.offset + lo);
   for (uint32_t a : bad) {
