@@ -146,7 +146,7 @@ module eslam_regfile_fv (
                                        input logic [31:0] mst);
     unique case (a)
       eslam_pkg::REG_ID:                view = 32'h45534c4d;
-      eslam_pkg::REG_VERSION:           view = 32'h00010001;
+      eslam_pkg::REG_VERSION:           view = eslam_pkg::REG_VERSION_RESET;
       eslam_pkg::REG_STATUS:            view = st;
       eslam_pkg::REG_IRQ_ENABLE:        view = 32'(irq_enable_q);
       eslam_pkg::REG_IRQ_STATUS:        view = 32'(irq_status_q);
