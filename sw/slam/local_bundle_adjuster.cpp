@@ -1,6 +1,7 @@
 #include "slam/local_bundle_adjuster.h"
 
 #include <algorithm>
+#include <memory>
 #include <unordered_map>
 
 #include "slam/reprojection_error.h"
@@ -131,31 +132,43 @@ LocalBundleStats adjust_local_map(Map& map, const Camera& camera,
     return e2 > (depth ? config.chi2_threshold_depth : config.chi2_threshold);
   };
 
+  // Each observation's residuals are made once and shared by both rounds'
+  // problems (a round's problem holds the inliers, in entry order).
+  std::vector<std::unique_ptr<ceres::CostFunction>> reprojection(entries.size()),
+      depth(entries.size());
+  for (size_t i = 0; i < entries.size(); ++i) {
+    const Observation& o = kfs[entries[i].kf].observations[entries[i].obs];
+    reprojection[i].reset(PointReprojectionError::Create(o.uv, o.sigma_px, K));
+    if (fx_b > 0 && o.depth_m > 0)
+      depth[i].reset(PointDepthError::Create(o.depth_m, o.sigma_px, fx_b));
+  }
+  ceres::HuberLoss huber(config.huber_delta);
+  ceres::EigenQuaternionManifold quaternion;
+  ceres::Problem::Options problem_options;
+  problem_options.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  problem_options.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  const ceres::Solver::Options options = lm_options(config.iterations, ceres::DENSE_SCHUR);
+
   bool changed = true;  // inlier set differs from the last solve's (or none yet)
   for (int round = 0; round < config.rounds && changed; ++round) {
-    ceres::Problem::Options problem_options;
-    problem_options.loss_function_ownership = ceres::TAKE_OWNERSHIP;
     ceres::Problem problem(problem_options);
     std::vector<char> pose_added(kfs.size(), 0);
-    for (const Entry& e : entries) {
+    for (size_t i = 0; i < entries.size(); ++i) {
+      const Entry& e = entries[i];
       if (!e.inlier) continue;
-      const Observation& o = kfs[e.kf].observations[e.obs];
       double* pose = &pose_params[e.kf * kPoseSize];
       double* point = &point_params[e.point * 3];
-      problem.AddResidualBlock(PointReprojectionError::Create(o.uv, o.sigma_px, K),
-                               new ceres::HuberLoss(config.huber_delta), pose, pose + 4, point);
-      if (fx_b > 0 && o.depth_m > 0)
-        problem.AddResidualBlock(PointDepthError::Create(o.depth_m, o.sigma_px, fx_b),
-                                 new ceres::HuberLoss(config.huber_delta), pose, pose + 4, point);
+      problem.AddResidualBlock(reprojection[i].get(), &huber, pose, pose + 4, point);
+      if (depth[i]) problem.AddResidualBlock(depth[i].get(), &huber, pose, pose + 4, point);
       if (pose_added[e.kf]) continue;
       pose_added[e.kf] = 1;
-      problem.SetManifold(pose, new ceres::EigenQuaternionManifold);
+      problem.SetManifold(pose, &quaternion);
       if (!moving[e.kf]) {
         problem.SetParameterBlockConstant(pose);
         problem.SetParameterBlockConstant(pose + 4);
       }
     }
-    const ceres::Solver::Options options = lm_options(config.iterations, ceres::DENSE_SCHUR);
     ceres::Solver::Summary summary;
     ceres::Solve(options, &problem, &summary);
     changed = false;

@@ -1,7 +1,9 @@
 #include "slam/pose_optimizer.h"
 
+#include <memory>
 #include <stdexcept>
 
+#include "slam/analytic_pose_costs.h"
 #include "slam/reprojection_error.h"
 
 namespace eslam::slam {
@@ -47,29 +49,43 @@ OptimizerResult optimize_pose(const Pose& T_c_w_initial, const std::vector<Eigen
     return has_depth(i) ? config.chi2_threshold_depth : config.chi2_threshold;
   };
 
+  // The residuals are made once and shared by every round's problem (each
+  // round's problem holds the inliers only, in match order, as if built anew).
+  std::vector<std::unique_ptr<ceres::CostFunction>> reprojection(n), depth(n);
+  for (size_t i = 0; i < n; ++i) {
+    reprojection[i] = std::make_unique<AnalyticReprojectionError>(uv[i], p_w[i], sigma_px[i], K);
+    if (has_depth(i))
+      depth[i] = std::make_unique<AnalyticDepthError>(depth_m[i], p_w[i], sigma_px[i], fx_b);
+  }
+  ceres::HuberLoss huber(config.huber_delta);
+  ceres::EigenQuaternionManifold quaternion;
+  ceres::Problem::Options problem_options;
+  problem_options.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  problem_options.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  const ceres::Solver::Options options = lm_options(config.iterations, ceres::DENSE_QR);
+
   for (int round = 0; round < config.rounds; ++round) {
-    ceres::Problem::Options problem_options;
-    problem_options.loss_function_ownership = ceres::TAKE_OWNERSHIP;
     ceres::Problem problem(problem_options);
     int used = 0;
     for (size_t i = 0; i < n; ++i) {
       if (!out.inlier[i]) continue;
-      problem.AddResidualBlock(ReprojectionError::Create(uv[i], p_w[i], sigma_px[i], K),
-                               new ceres::HuberLoss(config.huber_delta), q.coeffs().data(),
-                               t.data());
-      if (has_depth(i))
-        problem.AddResidualBlock(DepthError::Create(depth_m[i], p_w[i], sigma_px[i], fx_b),
-                                 new ceres::HuberLoss(config.huber_delta), q.coeffs().data(),
-                                 t.data());
+      problem.AddResidualBlock(reprojection[i].get(), &huber, q.coeffs().data(), t.data());
+      if (depth[i]) problem.AddResidualBlock(depth[i].get(), &huber, q.coeffs().data(), t.data());
       ++used;
     }
     if (used < 3) break;
-    problem.SetManifold(q.coeffs().data(), new ceres::EigenQuaternionManifold);
-    const ceres::Solver::Options options = lm_options(config.iterations, ceres::DENSE_QR);
+    problem.SetManifold(q.coeffs().data(), &quaternion);
     ceres::Solver::Summary summary;
     ceres::Solve(options, &problem, &summary);
     q.normalize();
-    for (size_t i = 0; i < n; ++i) out.inlier[i] = whitened_sq(i) < threshold(i);
+    bool changed = false;
+    for (size_t i = 0; i < n; ++i) {
+      const bool inlier = whitened_sq(i) < threshold(i);
+      changed |= inlier != out.inlier[i];
+      out.inlier[i] = inlier;
+    }
+    if (!changed) break;  // the next round would solve this one again
   }
   out.inliers = 0;
   for (bool b : out.inlier) out.inliers += b ? 1 : 0;

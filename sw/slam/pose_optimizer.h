@@ -1,9 +1,12 @@
 // PO: Levenberg-Marquardt on the reprojection error (reprojection_error.h)
 // with a Huber loss, in rounds: after each round every match is classified by
 // its whitened squared error against chi2_threshold (5.991: 95 % for 2 degrees
-// of freedom), and the next round uses the inliers only. Features with a depth
+// of freedom), and the next round uses the inliers only; a round that leaves
+// the inlier set as it was ends PO (the next would solve the same problem from
+// its own solution, which moved poses by less than 1e-7). Features with a depth
 // reading also get a DepthError term when depth_baseline_m > 0 (then the test
-// is against chi2_threshold_depth, 3 degrees of freedom).
+// is against chi2_threshold_depth, 3 degrees of freedom). The residuals'
+// Jacobians are hand-written (analytic_pose_costs.h).
 #pragma once
 
 #include <vector>

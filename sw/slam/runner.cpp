@@ -8,20 +8,19 @@
 
 #include <opencv2/core.hpp>
 
+#include "slam/frame_prefetcher.h"
 #include "slam/stopwatch.h"
 
 namespace eslam::slam {
 namespace {
 
-// One frame read from its files (PNG decoding is a good part of a frame's
-// time, so the pipeline does it on the other thread than FE).
-struct Loaded {
-  SlamInput in;
-  double load_ms = 0;
-};
+// Decoded frames the prefetcher may hold (about 1.5 MB each at 640 x 480):
+// enough to run ahead through a key frame's MU, when FE/FM wait.
+constexpr size_t kPrefetchDepth = 4;
 
-Loaded load_frame(FrameSource& source, size_t index) {
-  Loaded l;
+// One frame read from its files on this thread (the sequential order).
+LoadedFrame load_frame(FrameSource& source, size_t index) {
+  LoadedFrame l;
   Stopwatch load;
   l.in = source.load(index);
   l.load_ms = load.ms();
@@ -36,10 +35,10 @@ struct Prepared {
   std::string input_warning;  // something wrong with the frame's files
 };
 
-Prepared prepare(Loaded loaded, size_t index, FrontEnd& front_end, const Camera& camera,
-                 const TrackerConfig& config) {
+Prepared prepare(const LoadedFrame& loaded, size_t index, FrontEnd& front_end,
+                 const Camera& camera, const TrackerConfig& config) {
   Prepared p;
-  SlamInput& in = loaded.in;
+  const SlamInput& in = loaded.in;
   p.load_ms = loaded.load_ms;
   if (in.depth_m.empty() || cv::countNonZero(in.depth_m) == 0)
     p.input_warning = "no depth reading in the whole depth image: the frame adds no map points";
@@ -173,32 +172,36 @@ RunResult run_slam(FrameSource& source, FrontEnd& front_end, const Camera& camer
   }
 
   if (n == 0) return out;
-  Prepared current = prepare(load_frame(source, 0), 0, front_end, camera, config);
-  Loaded next_input;  // frame k + 1, loaded on this thread while the worker ran
-  if (n > 1) next_input = load_frame(source, 1);
+  // Frames decoded on a thread of their own, a few ahead (frame_prefetcher.h).
+  FramePrefetcher frames(source, kPrefetchDepth);
+  // FE of the next frame, its images then handed back to the prefetcher.
+  const auto prepare_next = [&](size_t index) {
+    LoadedFrame loaded = frames.next();
+    Prepared p = prepare(loaded, index, front_end, camera, config);
+    frames.recycle(std::move(loaded.in));
+    return p;
+  };
+  Prepared current = prepare_next(0);
   Matched current_fm = feature_matching(current.frame, tracker.map(), tracker.fm_prediction(0),
                                         camera, config, front_end);
   for (size_t k = 0; k < n; ++k) {
-    // FE + FM of frame k + 1 beside PE + PO of frame k (and the loading of
-    // frame k + 2). The worker reads the map's point list, which only MU
-    // changes, and MU waits for the worker.
+    // FE + FM of frame k + 1 beside PE + PO of frame k. The worker reads the
+    // map's point list, which only MU changes, and MU waits for the worker.
+    // Only one worker at a time takes frames from the prefetcher.
     std::future<std::pair<Prepared, Matched>> next;
     if (k + 1 < n) {
       const std::optional<Pose> prior = tracker.speculative_fm_prediction(static_cast<int>(k + 1));
       const Map& map = tracker.map();
-      next = std::async(std::launch::async,
-                        [&, prior, k, input = std::move(next_input)]() mutable {
-                          Prepared p = prepare(std::move(input), k + 1, front_end, camera, config);
-                          Matched m = feature_matching(p.frame, map, prior, camera, config,
-                                                       front_end);
-                          return std::make_pair(std::move(p), std::move(m));
-                        });
+      next = std::async(std::launch::async, [&, prior, k]() {
+        Prepared p = prepare_next(k + 1);
+        Matched m = feature_matching(p.frame, map, prior, camera, config, front_end);
+        return std::make_pair(std::move(p), std::move(m));
+      });
     }
     Tracked t;
     std::optional<std::pair<Prepared, Matched>> got;
     try {
       t = track_frame(tracker, current, current_fm, last_stamp, last_dt);
-      if (k + 2 < n) next_input = load_frame(source, k + 2);
     } catch (...) {
       if (next.valid()) next.wait();  // never leave the worker on a dying tracker
       throw;

@@ -1,11 +1,13 @@
 // The runner: feeds frames through FE -> FM -> PE -> PO (-> MU on key frames)
 // and times every stage. With `pipeline` it follows the paper's Fig. 7: while
-// this thread does PE and PO of frame k (then loads frame k + 2), a second
-// thread runs FE and FM of frame k + 1 against the map as it is (the prior of
+// this thread does PE and PO of frame k, a second thread runs FE and FM of
+// frame k + 1 against the map as it is (the prior of
 // Tracker::speculative_fm_prediction). If frame k turns out a key frame, FM of
 // k + 1 is run again after MU on this thread (FE is kept), which is what
 // "FM waits for MU" means, and is exactly what the sequential order computes;
 // so both orders give identical trajectories (tracker.h has the argument).
+// The frames' files are decoded on a third thread, a few frames ahead
+// (frame_prefetcher.h); without the pipeline everything runs on this thread.
 #pragma once
 
 #include <cstddef>
@@ -17,28 +19,12 @@
 #include "camera/camera.h"
 #include "common/image.h"
 #include "eval/trajectory.h"
+#include "slam/frame_source.h"
 #include "slam/front_end.h"
 #include "slam/tracker.h"
 #include "slam/tracker_config.h"
 
 namespace eslam::slam {
-
-struct SlamInput {
-  double timestamp = 0;
-  std::string timestamp_text;
-  GreyImage grey;
-  cv::Mat depth_m;  // CV_32F metres, 0 = none; empty: no depth
-};
-
-// Where frames come from (a TUM sequence, synthetic frames in tests). load()
-// runs on the calling thread, one call at a time (with the pipeline, while
-// the second thread does FE and FM of the frame before).
-class FrameSource {
- public:
-  virtual ~FrameSource() = default;
-  virtual size_t size() const = 0;
-  virtual SlamInput load(size_t index) = 0;
-};
 
 enum Stage { kFe = 0, kFm, kPe, kPo, kMu, kStages };
 const char* stage_name(int stage);

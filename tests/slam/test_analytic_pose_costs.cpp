@@ -1,0 +1,108 @@
+// PO's hand-written Jacobians against the autodiff ones of the same functors
+// (which test_reprojection_error checks against central differences), and
+// the residuals against autodiff's, at seeded random poses and points. The
+// residuals may differ in the last bit: ceres::Jet divides as a * (1 / b).
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <random>
+
+#include "slam/analytic_pose_costs.h"
+
+namespace eslam::slam {
+namespace {
+
+const Intrinsics kK{517.3, 516.5, 318.6, 255.3};
+
+struct Case {
+  Eigen::Vector4d q;  // x, y, z, w
+  Eigen::Vector3d t, g_w;
+  Eigen::Vector2d c;
+  double sigma, depth;
+};
+
+// Poses of any rotation, points 0.3-4 m in front of the camera; every fifth
+// quaternion off the unit sphere by up to 1 % (Ceres evaluates on it, but
+// the formula holds off it too).
+std::vector<Case> cases() {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  std::vector<Case> out;
+  for (int i = 0; i < 200; ++i) {
+    Case k;
+    const Eigen::Vector3d axis = Eigen::Vector3d(unit(rng), unit(rng), unit(rng)).normalized();
+    const Eigen::Quaterniond q(Eigen::AngleAxisd(3.1 * unit(rng), axis));
+    k.q = q.coeffs() * (i % 5 == 0 ? 1 + 0.01 * unit(rng) : 1.0);
+    k.t = Eigen::Vector3d(unit(rng), unit(rng), unit(rng));
+    const Eigen::Vector3d p_c(unit(rng), unit(rng), 2.15 + 1.85 * unit(rng));
+    k.g_w = q.inverse() * (p_c - k.t);
+    k.c = Eigen::Vector2d(320 + 300 * unit(rng), 240 + 220 * unit(rng));
+    k.sigma = std::pow(1.2, i % 8);
+    k.depth = p_c.z() * (1 + 0.05 * unit(rng));
+    out.push_back(k);
+  }
+  return out;
+}
+
+// Residuals and both Jacobian blocks of `cost` (R residuals) at case k.
+template <int R>
+struct Evaluated {
+  double r[R], jq[R * 4], jt[R * 3];
+};
+template <int R>
+Evaluated<R> evaluate(const ceres::CostFunction& cost, const Case& k) {
+  Evaluated<R> e;
+  const double* params[2] = {k.q.data(), k.t.data()};
+  double* jac[2] = {e.jq, e.jt};
+  EXPECT_TRUE(cost.Evaluate(params, e.r, jac));
+  return e;
+}
+
+template <int R>
+void expect_same(const Evaluated<R>& got, const Evaluated<R>& want, int i) {
+  const auto near = [&](double a, double b) { return std::abs(a - b) <= 1e-9 * (1 + std::abs(b)); };
+  for (int j = 0; j < R; ++j)
+    EXPECT_NEAR(got.r[j], want.r[j], 1e-13 * (1 + std::abs(want.r[j]))) << "case " << i;
+  for (int j = 0; j < R * 4; ++j)
+    EXPECT_PRED2(near, got.jq[j], want.jq[j]) << "case " << i << ", d/dq entry " << j;
+  for (int j = 0; j < R * 3; ++j)
+    EXPECT_PRED2(near, got.jt[j], want.jt[j]) << "case " << i << ", d/dt entry " << j;
+}
+
+TEST(AnalyticPoseCosts, ReprojectionMatchesAutodiff) {
+  const std::vector<Case> all = cases();
+  for (size_t i = 0; i < all.size(); ++i) {
+    const Case& k = all[i];
+    const AnalyticReprojectionError analytic(k.c, k.g_w, k.sigma, kK);
+    const std::unique_ptr<ceres::CostFunction> autodiff(
+        ReprojectionError::Create(k.c, k.g_w, k.sigma, kK));
+    expect_same(evaluate<2>(analytic, k), evaluate<2>(*autodiff, k), static_cast<int>(i));
+  }
+}
+
+TEST(AnalyticPoseCosts, DepthMatchesAutodiff) {
+  const std::vector<Case> all = cases();
+  const double fx_b = kK.fx * 0.08;
+  for (size_t i = 0; i < all.size(); ++i) {
+    const Case& k = all[i];
+    const AnalyticDepthError analytic(k.depth, k.g_w, k.sigma, fx_b);
+    const std::unique_ptr<ceres::CostFunction> autodiff(
+        DepthError::Create(k.depth, k.g_w, k.sigma, fx_b));
+    expect_same(evaluate<1>(analytic, k), evaluate<1>(*autodiff, k), static_cast<int>(i));
+  }
+}
+
+TEST(AnalyticPoseCosts, ResidualsWithoutJacobians) {
+  const Case k = cases().front();
+  const AnalyticReprojectionError analytic(k.c, k.g_w, k.sigma, kK);
+  const double* params[2] = {k.q.data(), k.t.data()};
+  double r[2], jt[6];
+  double* only_t[2] = {nullptr, jt};
+  EXPECT_TRUE(analytic.Evaluate(params, r, nullptr));
+  EXPECT_TRUE(analytic.Evaluate(params, r, only_t));
+  EXPECT_EQ(jt[0], evaluate<2>(analytic, k).jt[0]);
+}
+
+}  // namespace
+}  // namespace eslam::slam
