@@ -97,6 +97,7 @@ module eslam_brief_matcher #(
 
   typedef enum logic [3:0] {
     StIdle,      // waiting for start_i
+    StGrid,      // the guided grid's cell count (a registered product)
     StCheck,     // setup checks
     StQueries,   // query descriptors from memory into the query cache
     StMapStart,  // start a tile: map descriptors into the core
@@ -440,6 +441,14 @@ module eslam_brief_matcher #(
   assign map_elem     = setup_guided ? 16'(eslam_pkg::GUIDED_ENTRY_BYTES) : 16'(DescBytes);
   assign query_elem   = setup_guided ? 16'(eslam_pkg::FEATURE_RECORD_BYTES) : 16'(DescBytes);
   logic [QW-1:0] run_queries;   // the queries known when matching starts
+  // The grid's cells: a product of registers into a register (a DSP with its
+  // input and output registers), ready in StCheck, a cycle after StGrid.
+  logic [15:0]   grid_cells_q;
+  logic          grid_too_big;
+  always_ff @(posedge clk_i) begin
+    grid_cells_q <= 16'(cells_x_q) * 16'(cells_y_q);
+  end
+  assign grid_too_big = guided_q && (grid_cells_q > 16'(eslam_pkg::MATCH_MAX_CELLS));
 
   assign run_queries = follow_q ? tap_count_q : q_count_q;
 
@@ -457,9 +466,9 @@ module eslam_brief_matcher #(
     setup_bad_count = !follow_i && (query_count_i > 12'(MaxQueries));
     setup_bad_range = eslam_pkg::past_top(result_base_i, result_size_i);
     // Guided: the grid (checked here, the core trusts it) and one tile.
+    // (CELLS_X * CELLS_Y above MATCH_MAX_CELLS: in StCheck, from grid_cells_q.)
     setup_bad_grid  = setup_guided &&
-                      (setup_shift < 3'd3 || setup_cx == 8'd0 || setup_cy == 8'd0 ||
-                       16'(setup_cx) * 16'(setup_cy) > 16'(eslam_pkg::MATCH_MAX_CELLS));
+                      (setup_shift < 3'd3 || setup_cx == 8'd0 || setup_cy == 8'd0);
     setup_bad_map   = setup_guided && (map_count_i > 24'(CacheSize));
   end
 
@@ -469,9 +478,10 @@ module eslam_brief_matcher #(
     wr_start  = 1'b0;
     core_load = 1'b0;
     unique case (state_q)
-      StIdle:  if (start_i) state_d = StCheck;
+      StIdle:  if (start_i) state_d = StGrid;
+      StGrid:  state_d = StCheck;
       StCheck: begin
-        if (err_q != '0) begin
+        if (err_q != '0 || grid_too_big) begin
           state_d = StDone;
         end else if (follow_q) begin
           state_d = StMapStart;
@@ -610,6 +620,9 @@ module eslam_brief_matcher #(
             more_q       <= map_count_i > 24'(CacheSize);
             tile_index_q <= 32'd0;
           end
+        end
+        StCheck: begin
+          if (grid_too_big) err_q[eslam_pkg::REG_MATCH_ERROR_FLAGS_BAD_GRID_LSB] <= 1'b1;
         end
         StQueries, StMapLoad: begin
           // The read of the queries or of a map tile (one with entries) failed.

@@ -24,11 +24,12 @@
 //             index order.
 // Latency:    an entry is taken 3 cycles after it is offered, plus one
 //             cycle for each cell it skips over; after the last entry, one
-//             cycle per remaining cell. A query's first segment is offered 4
-//             cycles after the query is taken, each further one 2 cycles
-//             after the previous is accepted.
-// Throughput: one query at a time: q_ready_o is high only when no segment of
-//             the previous query is pending.
+//             cycle per remaining cell. A query's first segment is offered 5
+//             cycles after the query is taken (window, first row's
+//             addresses, read, output register).
+// Throughput: one segment a cycle while they are taken; one query at a time:
+//             q_ready_o is high once the previous query's last segment is
+//             taken.
 // Stalls:     ent_ready_o and q_ready_o wait; seg_valid_o holds until
 //             seg_ready_i.
 module eslam_cell_index #(
@@ -179,24 +180,36 @@ module eslam_cell_index #(
   assign bad_o = bad_q;
 
   // ------------------------------------------------------------ queries
+  // The window's rows: WRange computes its cells, WBase the first row's
+  // index, then WRows reads start[] of one row a cycle (two copies of the
+  // table: the row's first cell and its one-past-last) while earlier rows'
+  // segments wait: a read's data stays in the RAM's output register
+  // (pend_q) until the output register (out_*) takes it. The next query is
+  // taken once the last row is read: its segments follow in order.
   typedef enum logic [2:0] {
     WIdle,
     WRange,  // the window's cells
-    WBase,   // the first row's first cell index
-    WRow,    // read start[] of the row's first and one-past-last cell
-    WSeg,    // offer the row's segment
-    WEmpty   // offer the empty last segment
+    WBase,   // the first row's table addresses (registered: the read is the cycle)
+    WRows,   // a row's reads each cycle the data has room
+    WEmpty   // the window misses the grid: one empty last segment
   } wstate_e;
 
   wstate_e         wstate_d, wstate_q;
   logic [16:0]     qx_q, qy_q;
   logic [7:0]      qr_q;
-  logic [7:0]      cx0_q, cx1_q, cy0_q, cy1_q, row_q;
+  logic [7:0]      cx0_q, cy0_q, cy1_q, row_q;
   logic            empty_q;
-  logic [NW-1:0]   base_q;             // row_q * cells_x
-  logic [NW-1:0]   cb_q;               // the row's one-past-last cell
+  logic [8:0]      cx1p_q;             // one past the window's last cell column
+  logic [NW-1:0]   ra_q, rb_q;         // the row's first and one-past-last cell
   logic [CW-1:0]   rd_a, rd_b;
   logic            tab_re;
+  logic            pend_q, pend_last_q;  // a row read, its data in rd_a / rd_b
+  logic            pend_end_q;           // ... and its end cell is past the grid
+  logic            pend_empty_q;         // ... or the empty segment of a window off the grid
+  logic            pend_load;            // a row read or the empty segment enters pend
+  logic            out_v_q, out_last_q;  // the offered segment
+  logic [CW-1:0]   out_a_q, out_b_q;
+  logic            move;                 // pend -> out this cycle
 
   // The window's cell range on one axis: [lo, hi] = [p - r, p + r] clipped to
   // 0 .. n - 1; none when lo is past the grid.
@@ -212,23 +225,24 @@ module eslam_cell_index #(
   assign cxhi = xhi >> shift_q;
   assign cyhi = yhi >> shift_q;
 
+  assign move        = pend_q && (!out_v_q || seg_ready_i);
+  assign tab_re      = (wstate_q == WRows) && (!pend_q || move);
+  assign pend_load   = tab_re || ((wstate_q == WEmpty) && (!pend_q || move));
   assign q_ready_o   = (wstate_q == WIdle) && (lstate_q == LIdle) && !load_i;
-  assign seg_valid_o = (wstate_q == WSeg) || (wstate_q == WEmpty);
-  assign seg_last_o  = (wstate_q == WEmpty) || (row_q == cy1_q);
-  assign seg_a_o     = (wstate_q == WEmpty) ? '0 : rd_a;
-  assign seg_b_o     = (wstate_q == WEmpty) ? '0 : ((cb_q >= cells_q) ? count_q : rd_b);
-  assign tab_re      = (wstate_q == WRow);
-  assign idle_o      = (lstate_q == LIdle) && (wstate_q == WIdle);
+  assign seg_valid_o = out_v_q;
+  assign seg_last_o  = out_last_q;
+  assign seg_a_o     = out_a_q;
+  assign seg_b_o     = out_b_q;
+  assign idle_o      = (lstate_q == LIdle) && (wstate_q == WIdle) && !pend_q && !out_v_q;
 
   always_comb begin
     wstate_d = wstate_q;
     unique case (wstate_q)
       WIdle:  if (q_valid_i && q_ready_o) wstate_d = WRange;
       WRange: wstate_d = WBase;
-      WBase:  wstate_d = empty_q ? WEmpty : WRow;
-      WRow:   wstate_d = WSeg;
-      WSeg:   if (seg_ready_i) wstate_d = (row_q == cy1_q) ? WIdle : WRow;
-      WEmpty: if (seg_ready_i) wstate_d = WIdle;
+      WBase:  wstate_d = empty_q ? WEmpty : WRows;
+      WRows:  if (tab_re && row_q == cy1_q) wstate_d = WIdle;
+      WEmpty: if (pend_load) wstate_d = WIdle;
       default: wstate_d = WIdle;
     endcase
   end
@@ -236,8 +250,20 @@ module eslam_cell_index #(
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       wstate_q <= WIdle;
+      pend_q   <= 1'b0;
+      out_v_q  <= 1'b0;
     end else begin
       wstate_q <= wstate_d;
+      if (pend_load) begin
+        pend_q <= 1'b1;
+      end else if (move) begin
+        pend_q <= 1'b0;
+      end
+      if (move) begin
+        out_v_q <= 1'b1;
+      end else if (seg_ready_i) begin
+        out_v_q <= 1'b0;
+      end
     end
   end
 
@@ -251,40 +277,57 @@ module eslam_cell_index #(
       empty_q <= (cxlo >= 18'(cx_q)) || (cylo >= 18'(cy_q));
       cx0_q   <= 8'(cxlo);
       cy0_q   <= 8'(cylo);
-      cx1_q   <= (cxhi >= 18'(cx_q)) ? cx_q - 8'd1 : 8'(cxhi);
+      cx1p_q  <= (cxhi >= 18'(cx_q)) ? 9'(cx_q) : 9'(cxhi) + 9'd1;
       cy1_q   <= (cyhi >= 18'(cy_q)) ? cy_q - 8'd1 : 8'(cyhi);
     end
+    // A product and one add, registered (a DSP's multiplier and post-adder).
     if (wstate_q == WBase) begin
-      row_q  <= cy0_q;
-      base_q <= NW'(16'(cy0_q) * 16'(cx_q));
+      row_q <= cy0_q;
+      ra_q  <= NW'(16'(cy0_q) * 16'(cx_q) + 16'(cx0_q));
+      rb_q  <= NW'(16'(cy0_q) * 16'(cx_q) + 16'(cx1p_q));
     end
-    if (wstate_q == WRow) begin
-      cb_q <= base_q + NW'(cx1_q) + NW'(1);
+    if (tab_re) begin
+      row_q <= row_q + 8'd1;
+      ra_q  <= ra_q + NW'(cx_q);
+      rb_q  <= rb_q + NW'(cx_q);
     end
-    if (wstate_q == WSeg && seg_ready_i) begin
-      row_q  <= row_q + 8'd1;
-      base_q <= base_q + NW'(cx_q);
+    if (pend_load) begin
+      pend_last_q  <= tab_re ? (row_q == cy1_q) : 1'b1;
+      pend_end_q   <= (rb_q >= cells_q);
+      pend_empty_q <= !tab_re;
+    end
+    if (move) begin
+      out_a_q    <= pend_empty_q ? '0 : rd_a;
+      out_b_q    <= pend_empty_q ? '0 : (pend_end_q ? count_q : rd_b);
+      out_last_q <= pend_last_q;
     end
   end
 
-  // start[]: two copies, one read for a row's first cell, one for its end.
+  // start[]: two copies, one read for a row's first cell, one for its end
+  // (rb_q = cells reads the sentinel: pend_end_q).
   logic [AW-1:0] ra_addr, rb_addr;
-  logic [NW-1:0] rb_full;
-  assign ra_addr = AW'(base_q + NW'(cx0_q));
-  assign rb_full = base_q + NW'(cx1_q) + NW'(1);
-  assign rb_addr = AW'(rb_full);
+  assign ra_addr = AW'(ra_q);
+  assign rb_addr = AW'(rb_q);
 
-  eslam_ram_1r1w #(.Width(CW), .Depth(MaxCells)) u_start_a (
-    .clk_i, .we_i(tab_we), .waddr_i(AW'(next_c_q)), .wdata_i(tab_wdata),
-    .re_i(tab_re), .raddr_i(ra_addr), .rdata_o(rd_a)
-  );
-  eslam_ram_1r1w #(.Width(CW), .Depth(MaxCells)) u_start_b (
-    .clk_i, .we_i(tab_we), .waddr_i(AW'(next_c_q)), .wdata_i(tab_wdata),
-    .re_i(tab_re), .raddr_i(rb_addr), .rdata_o(rd_b)
-  );
+  // In LUT RAM (2 x 1,024 x 11 bits): block RAM is the scarce resource here.
+  (* ram_style = "distributed" *) logic [CW-1:0] start_a_mem [MaxCells];
+  (* ram_style = "distributed" *) logic [CW-1:0] start_b_mem [MaxCells];
+  logic [CW-1:0] rd_a_q, rd_b_q;
+  always_ff @(posedge clk_i) begin
+    if (tab_we) begin
+      start_a_mem[AW'(next_c_q)] <= tab_wdata;
+      start_b_mem[AW'(next_c_q)] <= tab_wdata;
+    end
+    if (tab_re) begin
+      rd_a_q <= start_a_mem[ra_addr];
+      rd_b_q <= start_b_mem[rb_addr];
+    end
+  end
+  assign rd_a = rd_a_q;
+  assign rd_b = rd_b_q;
 
   logic unused;
-  assign unused = ^{eu_q[15:8], ev_q[15:8], rb_full[AW]};  // rb_full = cells reads the sentinel
+  assign unused = ^{eu_q[15:8], ev_q[15:8], ra_q[AW], rb_q[AW]};
 
 `ifndef SYNTHESIS
   a_seg_stable: assert property (@(posedge clk_i) disable iff (!rst_ni)

@@ -177,6 +177,15 @@ module eslam_match_core #(
   logic            seg_have_q, seg_last_q, seg_empty_q;
   logic [CW-1:0]   seg_a_q, seg_b_q;
   logic [AW-1:0]   seg_wend_q;             // the segment's last word
+  logic            seg_done;               // the latched segment's words all issue now
+  logic            seg_first;              // a segment of the next query is taken
+  // The query the Cell Index works on, while the issuer may still issue the
+  // previous one's last segment; it moves into q_q / tile_q / qg_q with its
+  // first segment.
+  logic [255:0]    nxt_q_q;
+  logic [TileW-1:0] nxt_tile_q;
+  logic [QgW-1:0]  nxt_qg_q;
+  logic            nxt_full_q;             // nxt_* hold a query its first segment has not taken
 
   assign adv         = !out_valid_q || out_ready_i;
   assign issuing     = guided_q ? (seg_have_q && (!seg_empty_q || seg_last_q)) : busy_q;
@@ -186,11 +195,15 @@ module eslam_match_core #(
                                 : (word_q == last_word_q);
   assign issue_last  = issue && fl_last;
   assign q_ready_o   = (state_q == StMatch) && !load_i &&
-                       (guided_q ? (!busy_q && ci_q_ready) : (adv && (!busy_q || issue_last)));
+                       (guided_q ? (ci_q_ready && (!nxt_full_q || seg_first))
+                                 : (adv && (!busy_q || issue_last)));
   assign q_take      = q_valid_i && q_ready_o;
   assign map_ready_o = (state_q == StLoad) && (wr_cnt_q != count_q) && (!guided_q || ci_ent_ready);
   assign map_take    = map_valid_i && map_ready_o;
-  assign seg_ready   = guided_q && busy_q && !seg_have_q;
+  assign seg_done    = (issue && (seg_empty_q || word_q == seg_wend_q)) ||
+                       (seg_have_q && seg_empty_q && !seg_last_q);
+  assign seg_ready   = guided_q && (!seg_have_q || seg_done);
+  assign seg_first   = seg_valid && seg_ready && (!busy_q || (seg_done && seg_last_q));
   assign idle_o      = (state_q == StMatch) && !busy_q && !r_valid_q && !x_valid_q && !p1_valid_q &&
                        !p2_valid_q && !m_valid_q && !c_valid_q && !out_valid_q && ci_idle;
 
@@ -220,16 +233,19 @@ module eslam_match_core #(
       if (issue) word_d = word_q + AW'(1);
       if (seg_valid && seg_ready) word_d = AW'(seg_a >> LW);
       if (issue_last) busy_d = 1'b0;
-    end else if (issue) begin
-      word_d = word_q + AW'(1);
-      if (issue_last) begin
-        busy_d = 1'b0;
+      if (seg_first) busy_d = 1'b1;
+    end else begin
+      if (issue) begin
+        word_d = word_q + AW'(1);
+        if (issue_last) begin
+          busy_d = 1'b0;
+          word_d = '0;
+        end
+      end
+      if (q_take) begin
+        busy_d = 1'b1;
         word_d = '0;
       end
-    end
-    if (q_take) begin
-      busy_d = 1'b1;
-      word_d = '0;
     end
   end
 
@@ -244,6 +260,7 @@ module eslam_match_core #(
       guided_q    <= 1'b0;
       seg_have_q  <= 1'b0;
       first_q     <= 1'b0;
+      nxt_full_q  <= 1'b0;
     end else begin
       state_q     <= state_d;
       count_q     <= count_d;
@@ -252,22 +269,38 @@ module eslam_match_core #(
       busy_q      <= busy_d;
       word_q      <= word_d;
       if (state_q == StMatch && load_i) guided_q <= guided_i;
-      if (q_take) first_q <= 1'b1;
-      if (issue) first_q <= 1'b0;
+      if (q_take && guided_q) begin
+        nxt_full_q <= 1'b1;
+      end else if (seg_first) begin
+        nxt_full_q <= 1'b0;
+      end
+      if (seg_first) begin
+        first_q <= 1'b1;
+      end else if (issue) begin
+        first_q <= 1'b0;
+      end
       if (seg_valid && seg_ready) begin
         seg_have_q <= 1'b1;
-      end else if ((issue && (seg_empty_q || word_q == seg_wend_q)) ||
-                   (seg_have_q && seg_empty_q && !seg_last_q)) begin
+      end else if (seg_done) begin
         seg_have_q <= 1'b0;
       end
     end
   end
 
   always_ff @(posedge clk_i) begin
-    if (q_take) begin
+    if (q_take && !guided_q) begin
       q_q    <= q_desc_i;
       tile_q <= {q_base_i, q_merge_i, q_prev_i};
-      qg_q   <= {q_level_i, q_radius_i, q_y0_i, q_x0_i};
+    end
+    if (q_take && guided_q) begin
+      nxt_q_q    <= q_desc_i;
+      nxt_tile_q <= {q_base_i, q_merge_i, q_prev_i};
+      nxt_qg_q   <= {q_level_i, q_radius_i, q_y0_i, q_x0_i};
+    end
+    if (seg_first) begin
+      q_q    <= nxt_q_q;
+      tile_q <= nxt_tile_q;
+      qg_q   <= nxt_qg_q;
     end
     if (seg_valid && seg_ready) begin
       seg_a_q     <= seg_a;
@@ -317,6 +350,7 @@ module eslam_match_core #(
   assign wr_lane = wr_cnt_q[LW-1:0];
 
   logic [Lanes*GW-1:0]   rd_geom;           // lane l at [GW*l +: GW]
+  logic [Lanes*GW-1:0]   x_geom_q;          // ... registered at stage X (off the RAM's clock-to-out)
   logic [GW-1:0]         wr_geom;
   assign wr_geom = {map_geom_i[41:40], map_geom_i[33:32], map_geom_i[31:0]};
 
@@ -325,30 +359,35 @@ module eslam_match_core #(
       .clk_i, .we_i(map_take && wr_lane == LW'(l)), .waddr_i(wr_word), .wdata_i(map_desc_i),
       .re_i(issue), .raddr_i(word_q), .rdata_o(rd_data[256*l +: 256])
     );
-    // Guided mode: the entries' positions and level ranges beside them.
-    eslam_ram_1r1w #(.Width(GW), .Depth(Words)) u_geom (
-      .clk_i, .we_i(map_take && wr_lane == LW'(l)), .waddr_i(wr_word), .wdata_i(wr_geom),
-      .re_i(issue), .raddr_i(word_q), .rdata_o(rd_geom[GW*l +: GW])
-    );
+    // Guided mode: the entries' positions and level ranges beside them, in
+    // LUT RAM (36 bits x Words a lane: a block RAM each would cost 4 BRAM36).
+    (* ram_style = "distributed" *) logic [GW-1:0] geom_mem [Words];
+    logic [GW-1:0] geom_rd_q;
+    always_ff @(posedge clk_i) begin
+      if (map_take && wr_lane == LW'(l)) geom_mem[wr_word] <= wr_geom;
+      if (issue) geom_rd_q <= geom_mem[word_q];
+    end
+    assign rd_geom[GW*l +: GW] = geom_rd_q;
   end
 
   // Guided candidate test (docs/spec.md 9.1) of each lane's entry against the
-  // query at stage R: level_lo <= level <= level_hi, |X - u| <= R, |Y - v| <= R,
-  // as sums (no signed difference).
-  logic [QgW-1:0]   r_qg_q;
+  // query at stage X (both registered there): level_lo <= level <= level_hi,
+  // |X - u| <= R, |Y - v| <= R, as sums (no signed difference); it masks the
+  // lanes at stage P1.
+  logic [QgW-1:0]   r_qg_q, x_qg_q;
   logic [Lanes-1:0] geom_ok;
   always_comb begin
     logic [17:0] qx, qy, qr, gu, gv;
     logic [1:0]  ql, glo, ghi;
-    qx = 18'(r_qg_q[16:0]);
-    qy = 18'(r_qg_q[33:17]);
-    qr = 18'(r_qg_q[41:34]);
-    ql = r_qg_q[43:42];
+    qx = 18'(x_qg_q[16:0]);
+    qy = 18'(x_qg_q[33:17]);
+    qr = 18'(x_qg_q[41:34]);
+    ql = x_qg_q[43:42];
     for (int l = 0; l < Lanes; l++) begin
-      gu  = 18'(rd_geom[GW*l +: 16]);
-      gv  = 18'(rd_geom[GW*l + 16 +: 16]);
-      glo = rd_geom[GW*l + 32 +: 2];
-      ghi = rd_geom[GW*l + 34 +: 2];
+      gu  = 18'(x_geom_q[GW*l +: 16]);
+      gv  = 18'(x_geom_q[GW*l + 16 +: 16]);
+      glo = x_geom_q[GW*l + 32 +: 2];
+      ghi = x_geom_q[GW*l + 34 +: 2];
       geom_ok[l] = !guided_q || ((glo <= ql) && (ql <= ghi) && (gu + qr >= qx) &&
                                  (qx + qr >= gu) && (gv + qr >= qy) && (qy + qr >= gv));
     end
@@ -397,11 +436,13 @@ module eslam_match_core #(
       end
       x_fl_q    <= r_fl_q;
       x_word_q  <= r_word_q;
-      x_mask_q  <= r_mask_q & geom_ok;
+      x_mask_q  <= r_mask_q;
+      x_geom_q  <= rd_geom;
+      x_qg_q    <= r_qg_q;
       x_tile_q  <= r_tile_q;
       p1_fl_q   <= x_fl_q;
       p1_word_q <= x_word_q;
-      p1_mask_q <= x_mask_q;
+      p1_mask_q <= x_mask_q & geom_ok;
       p1_tile_q <= x_tile_q;
       p2_dist_q <= p2_dist_d;
       p2_fl_q   <= p1_fl_q;
