@@ -68,6 +68,15 @@ std::vector<cv::Point2f> Camera::undistort(const std::vector<cv::Point2f>& pixel
   return out;
 }
 
+cv::Point2d Camera::distort(double u, double v) const {
+  const double x = (u - cx) / fx, y = (v - cy) / fy;
+  const double r2 = x * x + y * y;
+  const double radial = 1 + r2 * (k1 + r2 * (k2 + r2 * k3));
+  const double xd = x * radial + 2 * p1 * x * y + p2 * (r2 + 2 * x * x);
+  const double yd = y * radial + p1 * (r2 + 2 * y * y) + 2 * p2 * x * y;
+  return {xd * fx + cx, yd * fy + cy};
+}
+
 Camera camera_preset(const std::string& name) {
   // TUM RGB-D's published calibration of each Kinect (Sturm et al., IROS 2012;
   // the dataset's "file formats" page), as in ORB-SLAM's TUM1/TUM2/TUM3.yaml.

@@ -26,6 +26,9 @@ struct Camera {
   // K (cv::undistortPoints with P = K, iterated to 1e-6 px). Returns the input
   // unchanged when the camera is not distorted.
   std::vector<cv::Point2f> undistort(const std::vector<cv::Point2f>& pixels) const;
+  // The inverse: an undistorted pixel (a projection through K) to where the
+  // raw image shows it (the Brown model of distortion()).
+  cv::Point2d distort(double u, double v) const;
 };
 
 // "freiburg1" | "freiburg2" | "freiburg3" (TUM's published calibration, depth

@@ -1,5 +1,6 @@
 // eslam run: the whole SLAM on a TUM RGB-D sequence (paper Fig. 1 and 7):
 // FE and FM through a front end, PE, PO and, on key frames, MU on the host.
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
@@ -25,7 +26,7 @@ namespace {
 constexpr const char* kHelp =
     "usage: eslam run --dataset DIR [--backend golden|rtl|fpga|opencv] [--descriptor rsbrief|orb]\n"
     "                 [--frames N] [--out FILE] [--settings FILE.yaml] [--no-pipeline]\n"
-    "                 [--ba-window K]\n"
+    "                 [--ba-window K] [--guided-fm]\n"
     "\n"
     "Tracks the camera through the TUM RGB-D sequence in DIR (rgb.txt, depth.txt):\n"
     "feature extraction (FE) and matching (FM) by the front end, pose estimation\n"
@@ -51,12 +52,17 @@ constexpr const char* kHelp =
     "  --no-pipeline       run the stages one after the other\n"
     "  --ba-window K       key frames whose poses local BA refines (default 5;\n"
     "                      0: no local BA)\n"
+    "  --guided-fm         FM as one guided matching run a frame (docs/spec.md 9.1:\n"
+    "                      each feature against the map points predicted in its\n"
+    "                      window, at most 1024 of them) instead of one run per\n"
+    "                      80-pixel tile and level; not with opencv\n"
     "\n"
     "Output: the trajectory in TUM format, one line per frame (T_w_c, each frame\n"
     "held to its reference key frame as local BA left it, as ORB-SLAM writes it:\n"
     "'timestamp tx ty tz qx qy qz qw'); progress, warnings and a table of mean\n"
     "milliseconds per stage for normal and key frames on standard error; with\n"
-    "the rtl and fpga back ends also the accelerator's cycles per frame.\n";
+    "the rtl and fpga back ends also the accelerator's cycles, runs and register\n"
+    "accesses per frame.\n";
 
 void print_trajectory(std::ostream& os, const std::vector<StampedPose>& poses) {
   os << "# timestamp tx ty tz qx qy qz qw (T_w_c), eslam run\n";
@@ -96,6 +102,13 @@ void print_summary(std::ostream& os, const slam::RunResult& run, const std::stri
      << " s, loading included)\n";
 }
 
+// The median of the calls' cycles (the upper one of an even count); 0 for none.
+uint64_t median_of(std::vector<uint32_t> v) {
+  if (v.empty()) return 0;
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
 }  // namespace
 
 const char* run_help() { return kHelp; }
@@ -109,7 +122,8 @@ int run_run(const std::vector<std::string>& words) {
                    {"out", true},
                    {"settings", true},
                    {"no-pipeline", false},
-                   {"ba-window", true}});
+                   {"ba-window", true},
+                   {"guided-fm", false}});
   const std::string dir = args.require("dataset");
   const std::string backend =
       args.get_choice("backend", "golden", {"golden", "rtl", "fpga", "opencv"});
@@ -122,6 +136,10 @@ int run_run(const std::vector<std::string>& words) {
   const bool pipeline = !args.has("no-pipeline");
   slam::TrackerConfig tracker;
   tracker.bundle.window = args.get_int("ba-window", tracker.bundle.window, 0, 1000);
+  tracker.matcher.guided = args.has("guided-fm");
+  tracker.refine_matcher.guided = tracker.matcher.guided;
+  if (tracker.matcher.guided && backend == "opencv")
+    throw UsageError("--guided-fm needs the accelerator's pyramid: use the golden, rtl or fpga back end");
 
   const TumSequence sequence(dir);
   const std::string own_settings = dir + "/settings.yaml";
@@ -182,7 +200,13 @@ int run_run(const std::vector<std::string>& words) {
               << fm / 1e5 << " ms), " << std::setprecision(0) << per_frame << " cycles a frame ("
               << std::setprecision(2) << per_frame / 1e5 << " ms at 100 MHz: "
               << std::setprecision(1) << (per_frame > 0 ? 1e8 / per_frame : 0)
-              << " frames/s for FE+FM)\n";
+              << " frames/s for FE+FM)\n"
+              << std::setprecision(1) << "accelerator runs a frame: FE " << cycles.fe_calls / frames
+              << ", FM " << cycles.fm_calls / frames << "; FM " << std::setprecision(0)
+              << cycles.fm_cycles / frames << " cycles a frame (a call's median "
+              << median_of(cycles.fm_call_cycles) << "); " << cycles.register_accesses / frames
+              << " register accesses a frame (and " << cycles.status_polls / frames
+              << " status polls while waiting)\n";
   }
   return 0;
 }

@@ -31,6 +31,7 @@
 
 #include "common/tables.h"
 #include "driver/bus.h"
+#include "driver/counting_bus.h"
 
 namespace eslam::driver {
 
@@ -153,6 +154,10 @@ class Accelerator {
   std::string explain_errors(uint32_t flags);
   std::string explain_match_errors(uint32_t flags);
 
+  // Register reads and writes so far, the waits' status polls apart.
+  uint64_t register_accesses() const { return bus_.reads() + bus_.writes(); }
+  uint64_t status_polls() const { return bus_.polls(); }
+
  private:
   void write_checked(uint32_t offset, const char* name, uint32_t value);
   // The engine's interrupts enabled, then its status polled until it finished.
@@ -164,7 +169,7 @@ class Accelerator {
   // IRQ_ENABLE = sources, written only when it holds something else.
   void enable_interrupts(uint32_t sources);
 
-  Bus& bus_;
+  CountingBus bus_;
 };
 
 }  // namespace eslam::driver

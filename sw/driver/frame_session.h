@@ -94,6 +94,10 @@ class FrameSession {
                                     const std::vector<GuidedEntry>& map,
                                     const GuidedConfig& config_guided);
 
+  // The device's register accesses so far (Accelerator::register_accesses).
+  uint64_t register_accesses() const { return device_.register_accesses(); }
+  uint64_t status_polls() const { return device_.status_polls(); }
+
  private:
   void write_guided_map(const std::vector<GuidedEntry>& map);
   FrameRun run_frame(const GreyImage& image, const ExtractorConfig& config,

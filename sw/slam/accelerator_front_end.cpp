@@ -8,6 +8,8 @@ std::vector<Feature> AcceleratorFrontEnd::extract(const GreyImage& image) {
   const std::lock_guard<std::mutex> lock(mutex_);
   driver::Extraction run = session().extract(image, config_);
   count(run.cycles, totals_.fe_cycles, totals_.fe_calls);
+  totals_.register_accesses = session().register_accesses();
+  totals_.status_polls = session().status_polls();
   return std::move(run.features);
 }
 
@@ -16,6 +18,21 @@ std::vector<MatchResult> AcceleratorFrontEnd::match(const std::vector<Descriptor
   const std::lock_guard<std::mutex> lock(mutex_);
   driver::Matching run = session().match(queries, map);
   count(run.cycles, totals_.fm_cycles, totals_.fm_calls);
+  totals_.fm_call_cycles.push_back(run.cycles);
+  totals_.register_accesses = session().register_accesses();
+  totals_.status_polls = session().status_polls();
+  return std::move(run.matches);
+}
+
+std::vector<MatchResult> AcceleratorFrontEnd::match_guided(const std::vector<Feature>& features,
+                                                           const std::vector<GuidedEntry>& map,
+                                                           const GuidedConfig& config) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  driver::Matching run = session().match_guided(features, map, config);
+  count(run.cycles, totals_.fm_cycles, totals_.fm_calls);
+  totals_.fm_call_cycles.push_back(run.cycles);
+  totals_.register_accesses = session().register_accesses();
+  totals_.status_polls = session().status_polls();
   return std::move(run.matches);
 }
 

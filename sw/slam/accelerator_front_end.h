@@ -23,6 +23,9 @@ class AcceleratorFrontEnd : public FrontEnd {
   std::vector<Feature> extract(const GreyImage& image) override;
   std::vector<MatchResult> match(const std::vector<Descriptor>& queries,
                                  const std::vector<Descriptor>& map) override;
+  std::vector<MatchResult> match_guided(const std::vector<Feature>& features,
+                                        const std::vector<GuidedEntry>& map,
+                                        const GuidedConfig& config) override;
   uint64_t last_cycles() const override;
   CycleTotals cycle_totals() const override;
 

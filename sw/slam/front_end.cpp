@@ -18,6 +18,15 @@ Pixel FrontEnd::to_level0(const Feature& f) const {
   return {static_cast<double>(x), static_cast<double>(y)};
 }
 
+std::vector<MatchResult> FrontEnd::match_guided(const std::vector<Feature>& features,
+                                                const std::vector<GuidedEntry>& map,
+                                                const GuidedConfig& config) {
+  std::vector<GuidedQuery> queries;
+  queries.reserve(features.size());
+  for (const Feature& f : features) queries.push_back(guided_query(f));
+  return eslam::match_guided(queries, map, config);
+}
+
 std::unique_ptr<FrontEnd> make_front_end(const std::string& backend,
                                          const ExtractorConfig& config) {
   if (backend == "golden") return std::make_unique<GoldenFrontEnd>(config);

@@ -14,6 +14,7 @@
 #include "feature/extractor.h"
 #include "feature/feature.h"
 #include "match/brief_matcher.h"
+#include "match/guided_matcher.h"
 
 namespace eslam::slam {
 
@@ -27,6 +28,9 @@ struct Pixel {
 struct CycleTotals {
   uint64_t fe_cycles = 0, fm_cycles = 0;
   uint64_t fe_calls = 0, fm_calls = 0;
+  uint64_t register_accesses = 0;  // reads and writes of the device's registers
+  uint64_t status_polls = 0;       // ... and the waits' polls of its status
+  std::vector<uint32_t> fm_call_cycles;  // each FM call's cycles, in order
 };
 
 class FrontEnd {
@@ -39,6 +43,17 @@ class FrontEnd {
   // lowest index at the minimum, second distance over every other entry).
   virtual std::vector<MatchResult> match(const std::vector<Descriptor>& queries,
                                          const std::vector<Descriptor>& map) = 0;
+  // FM as the tracker's search by projection (docs/spec.md 9.1): each feature
+  // only against the map entries predicted in its window (match_guided). The
+  // default is the golden model in software; the accelerator back ends make it
+  // one device run.
+  virtual std::vector<MatchResult> match_guided(const std::vector<Feature>& features,
+                                                const std::vector<GuidedEntry>& map,
+                                                const GuidedConfig& config);
+  // Whether match_guided's level-0 positions (the accelerator's pyramid) are
+  // where this front end's features lie; OpenCV's pyramid is another, so its
+  // FM stays on tiles (local_map_matcher.h).
+  virtual bool guided() const { return true; }
   virtual std::string name() const = 0;
   // Accelerator cycles of the last extract() or match() call; 0 in software.
   virtual uint64_t last_cycles() const { return 0; }

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/tables.h"
+#include "match/guided_map.h"
 
 namespace eslam::slam {
 namespace {
@@ -56,6 +57,78 @@ std::vector<FeatureMatch> match_all(const Frame& frame, const std::vector<MapPoi
   return one_to_one(raw);
 }
 
+// The search by projection as one guided matching run (docs/spec.md 9.1):
+// the visible points (the first kMatchCacheSize of them) at their predicted
+// raw-image positions, every level admitted, the window radius_l =
+// window_px * 1.2^level; then the same acceptance as the tiles.
+MatchSet guided_search(const Frame& frame, const Map& map, const Pose& T_c_w, const Camera& camera,
+                       const MatcherConfig& config, FrontEnd& front_end) {
+  MatchSet out;
+  out.map_version = map.version();
+  const std::vector<MapPoint>& points = map.points();
+  GuidedConfig g;
+  g.grid = guided_grid(frame.width, frame.height);
+  g.radius = guided_radii(config.window_px);
+  std::vector<Eigen::Vector2d> proj(points.size());
+  for (size_t j = 0; j < points.size(); ++j) {
+    const Eigen::Vector3d p_c = T_c_w * points[j].p_w;
+    if (p_c.z() <= 0.05) continue;
+    const double u = camera.fx * p_c.x() / p_c.z() + camera.cx;
+    const double v = camera.fy * p_c.y() / p_c.z() + camera.cy;
+    if (u < 0 || v < 0 || u >= frame.width || v >= frame.height) continue;
+    proj[j] = {u, v};
+    out.visible_points.push_back(static_cast<int>(j));
+  }
+  // The matcher holds MATCH_CACHE_SIZE entries: when more points are visible,
+  // the most reliable are searched, by ORB-SLAM's found ratio (inlier frames /
+  // frames searched in) with a prior of 2 in 4, then the most recently
+  // matched, the most matched, the newest. (On the 250 fr1/rpy frames the
+  // prior-less ratio, the match count alone and recency alone scored worse:
+  // docs/accuracy.md, guided FM.)
+  std::vector<int> searched = out.visible_points;
+  const size_t cap = static_cast<size_t>(tables::kMatchCacheSize);
+  if (searched.size() > cap) {
+    const auto found = [&](int j) {
+      const MapPoint& p = points[static_cast<size_t>(j)];
+      return (p.matched_count + 2.0) / (p.visible_count + 4.0);
+    };
+    std::stable_sort(searched.begin(), searched.end(), [&](int a, int b) {
+      const MapPoint& pa = points[static_cast<size_t>(a)];
+      const MapPoint& pb = points[static_cast<size_t>(b)];
+      if (found(a) != found(b)) return found(a) > found(b);
+      if (pa.last_matched_frame != pb.last_matched_frame)
+        return pa.last_matched_frame > pb.last_matched_frame;
+      if (pa.matched_count != pb.matched_count) return pa.matched_count > pb.matched_count;
+      return pa.created_frame > pb.created_frame;
+    });
+    searched.resize(cap);
+  }
+  std::vector<Prediction> predictions;
+  std::vector<int> point_of;  // the point of each prediction
+  for (int j : searched) {
+    const Eigen::Vector2d& uv = proj[static_cast<size_t>(j)];
+    const cv::Point2d raw = camera.distort(uv.x(), uv.y());
+    Prediction p;
+    p.descriptor = points[static_cast<size_t>(j)].descriptor;
+    p.u = raw.x;
+    p.v = raw.y;
+    predictions.push_back(p);
+    point_of.push_back(j);
+  }
+  const GuidedMap guided = guided_map(predictions, g.grid);
+  const std::vector<MatchResult> results = front_end.match_guided(frame.features, guided.entries, g);
+  std::vector<FeatureMatch> raw;
+  for (size_t i = 0; i < results.size(); ++i) {
+    if (!accepted(results[i], config)) continue;
+    const int j = point_of[static_cast<size_t>(guided.source[results[i].best_index])];
+    const double window = config.window_px * std::pow(1.2, frame.features[i].level);
+    if ((proj[static_cast<size_t>(j)] - frame.uv[i]).norm() > window) continue;
+    raw.push_back({static_cast<int>(i), j, results[i].best_distance});
+  }
+  out.matches = one_to_one(raw);
+  return out;
+}
+
 }  // namespace
 
 MatchSet match_local_map(const Frame& frame, const Map& map, const std::optional<Pose>& T_c_w_pred,
@@ -71,6 +144,8 @@ MatchSet match_local_map(const Frame& frame, const Map& map, const std::optional
   }
 
   const Pose& T_c_w = *T_c_w_pred;
+  if (config.guided && front_end.guided())
+    return guided_search(frame, map, T_c_w, camera, config, front_end);
   const int tile = config.tile_px;
   const int tiles_x = (frame.width + tile - 1) / tile;
   const int tiles_y = (frame.height + tile - 1) / tile;

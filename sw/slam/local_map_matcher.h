@@ -1,6 +1,12 @@
 // FM: matches a frame's features to map points with the front end's matcher.
 //
-// With a predicted pose the map points are projected into the predicted view
+// With a predicted pose, MatcherConfig::guided and a front end whose features
+// lie on the accelerator's pyramid (FrontEnd::guided), FM is one guided
+// matching run
+// (docs/spec.md 9.1): each feature against the visible points (the first
+// MATCH_CACHE_SIZE) predicted within window_px * 1.2^level of it, at their
+// distorted projections, then the acceptance below. Otherwise (OpenCV's ORB)
+// the map points are projected into the predicted view
 // and the image is cut into square tiles; the features of one tile and one
 // pyramid level are matched (one FrontEnd::match call) against the points
 // projecting within that level's window (window_px * 1.2^level) of the tile,
@@ -32,6 +38,10 @@ struct MatcherConfig {
   double ratio = 0.8;     // best < ratio * second
   double window_px = 40;  // search radius around the prediction, level-0 pixels
   int tile_px = 80;       // tile side
+  // One guided matching run instead of the tiles (docs/spec.md 9.1): `eslam
+  // run --guided-fm`. Off by default: with MATCH_CACHE_SIZE points searched it
+  // tracks worse on the variants of fr1/rpy (docs/accuracy.md, guided FM).
+  bool guided = false;
 };
 
 struct FeatureMatch {

@@ -21,6 +21,7 @@ class OpenCvFrontEnd : public FrontEnd {
   std::string name() const override { return "opencv/orb"; }
   // cv::ORB levels are round(extent / 1.2^n) wide, so level coordinates scale.
   Pixel to_level0(const Feature& f) const override;
+  bool guided() const override { return false; }  // cv::ORB's pyramid is not the accelerator's
 
  private:
   ExtractorConfig config_;

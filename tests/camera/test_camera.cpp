@@ -162,6 +162,28 @@ TEST(CameraUndistort, InverseOfProjectPoints) {
   EXPECT_TRUE(camera_preset("freiburg1").undistort({}).empty());
 }
 
+// distort() is cv::projectPoints of the ray through the undistorted pixel.
+TEST(CameraDistort, EqualsProjectPoints) {
+  for (const char* preset : {"freiburg1", "freiburg2", "freiburg3"}) {
+    const Camera cam = camera_preset(preset);
+    std::vector<cv::Point3d> rays;
+    std::vector<cv::Point2d> pixels;
+    for (double v = -40; v <= 520; v += 56)
+      for (double u = -40; u <= 680; u += 72) {
+        rays.emplace_back((u - cam.cx) / cam.fx, (v - cam.cy) / cam.fy, 1.0);
+        pixels.emplace_back(u, v);
+      }
+    std::vector<cv::Point2d> want;
+    cv::projectPoints(rays, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), cam.K(), cam.distortion(),
+                      want);
+    for (size_t k = 0; k < pixels.size(); ++k) {
+      const cv::Point2d got = cam.distort(pixels[k].x, pixels[k].y);
+      EXPECT_NEAR(got.x, want[k].x, 1e-9) << preset << " at " << pixels[k];
+      EXPECT_NEAR(got.y, want[k].y, 1e-9) << preset << " at " << pixels[k];
+    }
+  }
+}
+
 TEST_F(CameraFiles, CameraOfSequenceFromFolderName) {
   for (const std::string name : {"rgbd_dataset_freiburg3_walk", "recording"}) {
     write(name + "/rgb.txt", "1.0 rgb/a.png\n");

@@ -2,9 +2,13 @@
 // --backend rtl`) gives exactly the golden back end's trajectory on the first
 // 30 real fr1/rpy frames, pipelined, and reports the accelerator's cycles.
 // $ESLAM_RTL_SLAM_FRAMES sets another count (the sanitizer pass in CI uses
-// fewer; docs/reliability.md).
+// fewer; docs/reliability.md). The same with guided FM (`--guided-fm`) on 10
+// frames: one matcher run a frame (a second one in the refine search when it
+// finds a window), the register accesses counted.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 
@@ -52,6 +56,45 @@ TEST(RtlSlam, TrajectoryEqualsTheGoldenBackEndOnRealFrames) {
   EXPECT_GT(cycles.fm_calls, 0u);
   EXPECT_GT(cycles.fe_cycles / cycles.fe_calls, 700'000u);
   EXPECT_LT(cycles.fe_cycles / cycles.fe_calls, 900'000u);
+}
+
+TEST(RtlSlam, GuidedFmTrajectoryEqualsTheGoldenBackEnd) {
+  ESLAM_REQUIRE_SEQUENCE(seq, test::kRpy);
+  const size_t n = std::min<size_t>(frame_count(), 10);
+  const Camera cam = camera_for_sequence(*seq);
+  const ExtractorConfig extractor;
+  TrackerConfig config;
+  config.matcher.guided = true;
+  config.refine_matcher.guided = true;
+  TumFrameSource golden_source(*seq, cam, n);
+  const std::unique_ptr<FrontEnd> golden = make_front_end("golden", extractor);
+  const RunResult want = run_slam(golden_source, *golden, cam, config, RunOptions{});
+
+  sim::RtlFrontEnd rtl(extractor, sim::RtlOptions{});
+  TumFrameSource rtl_source(*seq, cam, n);
+  const RunResult got = run_slam(rtl_source, rtl, cam, config, RunOptions{});
+  ASSERT_EQ(got.frames.size(), n);
+  ASSERT_EQ(want.frames.size(), n);
+  for (size_t i = 0; i < n; ++i) {
+    EXPECT_EQ(got.frames[i].inliers, want.frames[i].inliers) << "frame " << i;
+    EXPECT_TRUE(got.frames[i].T_w_c.matrix() == want.frames[i].T_w_c.matrix())
+        << "frame " << i << ": poses differ";
+  }
+  const CycleTotals cycles = rtl.cycle_totals();
+  EXPECT_EQ(cycles.fe_calls, n);
+  // The first frame has no map: FM from the second on, one run each, and
+  // again for a frame matched beside a key frame's map update (the pipeline
+  // redoes FM on the new map).
+  EXPECT_GE(cycles.fm_calls, n - 1);
+  EXPECT_LE(cycles.fm_calls, 2 * (n - 1));
+  EXPECT_GT(cycles.register_accesses, 0u);
+  EXPECT_LT(cycles.register_accesses / n, 200u) << "a frame's runs take tens of register accesses";
+  std::printf("guided FM: %llu runs for %zu frames, %llu cycles a run, %llu register accesses "
+              "and %llu status polls a frame\n",
+              static_cast<unsigned long long>(cycles.fm_calls), n,
+              static_cast<unsigned long long>(cycles.fm_cycles / std::max<uint64_t>(1, cycles.fm_calls)),
+              static_cast<unsigned long long>(cycles.register_accesses / n),
+              static_cast<unsigned long long>(cycles.status_polls / n));
 }
 
 }  // namespace
