@@ -97,6 +97,23 @@ size_t first_difference(const std::vector<T>& a, const std::vector<T>& b) {
   return n;
 }
 
+// The first differing record of two match lists (or their counts), when they differ.
+void print_match_difference(const char* what, const std::vector<MatchResult>& want,
+                            const std::vector<MatchResult>& got) {
+  const size_t k = first_difference(want, got);
+  if (want.size() == got.size() && k == want.size()) return;
+  if (k < std::min(want.size(), got.size())) {
+    const MatchResult& a = got[k];
+    const MatchResult& b = want[k];
+    std::cout << "  first differing " << what << " record " << k << ": rtl (" << a.best_index
+              << ", " << a.best_distance << ", " << a.second_distance << "), model ("
+              << b.best_index << ", " << b.best_distance << ", " << b.second_distance << ")\n";
+  } else {
+    std::cout << "  " << what << " record counts differ: rtl " << got.size() << ", model "
+              << want.size() << "\n";
+  }
+}
+
 // "I/N" with 0 <= I < N.
 std::pair<int, int> parse_shard(const std::string& text) {
   const size_t slash = text.find('/');
@@ -355,32 +372,8 @@ int run_sim(const std::vector<std::string>& words) {
                   << want.size() << "\n";
       }
     }
-    if (!result.matches_ok) {
-      if (first_match_diff < std::min(want_matches.size(), got_matches.size())) {
-        const MatchResult& a = got_matches[first_match_diff];
-        const MatchResult& b = want_matches[first_match_diff];
-        std::cout << "  first differing match record " << first_match_diff << ": rtl ("
-                  << a.best_index << ", " << a.best_distance << ", " << a.second_distance
-                  << "), model (" << b.best_index << ", " << b.best_distance << ", "
-                  << b.second_distance << ")\n";
-      } else {
-        std::cout << "  match record counts differ: rtl " << got_matches.size() << ", model "
-                  << want_matches.size() << "\n";
-      }
-      if (!guided_ok) {
-        if (first_guided_diff < std::min(want_guided.size(), got_guided.matches.size())) {
-          const MatchResult& a = got_guided.matches[first_guided_diff];
-          const MatchResult& b = want_guided[first_guided_diff];
-          std::cout << "  first differing guided match record " << first_guided_diff << ": rtl ("
-                    << a.best_index << ", " << a.best_distance << ", " << a.second_distance
-                    << "), model (" << b.best_index << ", " << b.best_distance << ", "
-                    << b.second_distance << ")\n";
-        } else {
-          std::cout << "  guided match record counts differ: rtl " << got_guided.matches.size()
-                    << ", model " << want_guided.size() << "\n";
-        }
-      }
-    }
+    print_match_difference("match", want_matches, got_matches);
+    print_match_difference("guided match", want_guided, got_guided.matches);
     std::cout.flush();
   }
   if (const auto path = args.get("record")) write_sim_record(*path, record);

@@ -144,10 +144,7 @@ LocalBundleStats adjust_local_map(Map& map, const Camera& camera,
   }
   ceres::HuberLoss huber(config.huber_delta);
   ceres::EigenQuaternionManifold quaternion;
-  ceres::Problem::Options problem_options;
-  problem_options.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-  problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-  problem_options.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  const ceres::Problem::Options problem_options = borrowing_problem_options();
   const ceres::Solver::Options options = lm_options(config.iterations, ceres::DENSE_SCHUR);
 
   bool changed = true;  // inlier set differs from the last solve's (or none yet)

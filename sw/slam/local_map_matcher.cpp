@@ -57,8 +57,26 @@ std::vector<FeatureMatch> match_all(const Frame& frame, const std::vector<MapPoi
   return one_to_one(raw);
 }
 
+// The projections (undistorted pixels) of the points in front of the camera
+// and inside the image; their indices in `visible`, in map order.
+std::vector<Eigen::Vector2d> project_points(const std::vector<MapPoint>& points, const Pose& T_c_w,
+                                            const Camera& camera, const Frame& frame,
+                                            std::vector<int>& visible) {
+  std::vector<Eigen::Vector2d> proj(points.size());
+  for (size_t j = 0; j < points.size(); ++j) {
+    const Eigen::Vector3d p_c = T_c_w * points[j].p_w;
+    if (p_c.z() <= 0.05) continue;
+    const double u = camera.fx * p_c.x() / p_c.z() + camera.cx;
+    const double v = camera.fy * p_c.y() / p_c.z() + camera.cy;
+    if (u < 0 || v < 0 || u >= frame.width || v >= frame.height) continue;
+    proj[j] = {u, v};
+    visible.push_back(static_cast<int>(j));
+  }
+  return proj;
+}
+
 // The search by projection as one guided matching run (docs/spec.md 9.1):
-// the visible points (the first kMatchCacheSize of them) at their predicted
+// the visible points (the kMatchCacheSize nearest) at their predicted
 // raw-image positions, every level admitted, the window radius_l =
 // window_px * 1.2^level; then the same acceptance as the tiles.
 MatchSet guided_search(const Frame& frame, const Map& map, const Pose& T_c_w, const Camera& camera,
@@ -69,37 +87,20 @@ MatchSet guided_search(const Frame& frame, const Map& map, const Pose& T_c_w, co
   GuidedConfig g;
   g.grid = guided_grid(frame.width, frame.height);
   g.radius = guided_radii(config.window_px);
-  std::vector<Eigen::Vector2d> proj(points.size());
-  for (size_t j = 0; j < points.size(); ++j) {
-    const Eigen::Vector3d p_c = T_c_w * points[j].p_w;
-    if (p_c.z() <= 0.05) continue;
-    const double u = camera.fx * p_c.x() / p_c.z() + camera.cx;
-    const double v = camera.fy * p_c.y() / p_c.z() + camera.cy;
-    if (u < 0 || v < 0 || u >= frame.width || v >= frame.height) continue;
-    proj[j] = {u, v};
-    out.visible_points.push_back(static_cast<int>(j));
-  }
+  const std::vector<Eigen::Vector2d> proj =
+      project_points(points, T_c_w, camera, frame, out.visible_points);
   // The matcher holds MATCH_CACHE_SIZE entries: when more points are visible,
-  // the most reliable are searched, by ORB-SLAM's found ratio (inlier frames /
-  // frames searched in) with a prior of 2 in 4, then the most recently
-  // matched, the most matched, the newest. (On the 250 fr1/rpy frames the
-  // prior-less ratio, the match count alone and recency alone scored worse:
-  // docs/accuracy.md, guided FM.)
+  // the nearest are searched (then the lower index). Only what FM may read
+  // beside the tracker decides: the points' counters change while PO of the
+  // previous frame runs (the pipeline), so a rule on them would not repeat.
   std::vector<int> searched = out.visible_points;
   const size_t cap = static_cast<size_t>(tables::kMatchCacheSize);
   if (searched.size() > cap) {
-    const auto found = [&](int j) {
-      const MapPoint& p = points[static_cast<size_t>(j)];
-      return (p.matched_count + 2.0) / (p.visible_count + 4.0);
-    };
+    std::vector<double> depth(points.size(), 0.0);
+    for (int j : searched)
+      depth[static_cast<size_t>(j)] = (T_c_w * points[static_cast<size_t>(j)].p_w).z();
     std::stable_sort(searched.begin(), searched.end(), [&](int a, int b) {
-      const MapPoint& pa = points[static_cast<size_t>(a)];
-      const MapPoint& pb = points[static_cast<size_t>(b)];
-      if (found(a) != found(b)) return found(a) > found(b);
-      if (pa.last_matched_frame != pb.last_matched_frame)
-        return pa.last_matched_frame > pb.last_matched_frame;
-      if (pa.matched_count != pb.matched_count) return pa.matched_count > pb.matched_count;
-      return pa.created_frame > pb.created_frame;
+      return depth[static_cast<size_t>(a)] < depth[static_cast<size_t>(b)];
     });
     searched.resize(cap);
   }
@@ -151,17 +152,13 @@ MatchSet match_local_map(const Frame& frame, const Map& map, const std::optional
   const int tiles_y = (frame.height + tile - 1) / tile;
   const double max_window = config.window_px * std::pow(1.2, kLevels - 1);
 
-  // Projections of the points in front of the camera and inside the image.
-  std::vector<Eigen::Vector2d> proj(points.size());
+  // Projections of the points in front of the camera and inside the image,
+  // and the tiles whose windows they reach.
+  const std::vector<Eigen::Vector2d> proj =
+      project_points(points, T_c_w, camera, frame, out.visible_points);
   std::vector<std::vector<int>> tile_points(static_cast<size_t>(tiles_x * tiles_y));
-  for (size_t j = 0; j < points.size(); ++j) {
-    const Eigen::Vector3d p_c = T_c_w * points[j].p_w;
-    if (p_c.z() <= 0.05) continue;
-    const double u = camera.fx * p_c.x() / p_c.z() + camera.cx;
-    const double v = camera.fy * p_c.y() / p_c.z() + camera.cy;
-    if (u < 0 || v < 0 || u >= frame.width || v >= frame.height) continue;
-    proj[j] = {u, v};
-    out.visible_points.push_back(static_cast<int>(j));
+  for (int j : out.visible_points) {
+    const double u = proj[static_cast<size_t>(j)].x(), v = proj[static_cast<size_t>(j)].y();
     const int x0 = std::max(0, static_cast<int>((u - max_window) / tile));
     const int x1 = std::min(tiles_x - 1, static_cast<int>((u + max_window) / tile));
     const int y0 = std::max(0, static_cast<int>((v - max_window) / tile));

@@ -2,10 +2,9 @@
 //
 // With a predicted pose, MatcherConfig::guided and a front end whose features
 // lie on the accelerator's pyramid (FrontEnd::guided), FM is one guided
-// matching run
-// (docs/spec.md 9.1): each feature against the visible points (the first
-// MATCH_CACHE_SIZE) predicted within window_px * 1.2^level of it, at their
-// distorted projections, then the acceptance below. Otherwise (OpenCV's ORB)
+// matching run (docs/spec.md 9.1): each feature against the visible points
+// (the MATCH_CACHE_SIZE nearest) predicted within window_px * 1.2^level of
+// it, at their distorted projections, then the acceptance below. Otherwise (OpenCV's ORB)
 // the map points are projected into the predicted view
 // and the image is cut into square tiles; the features of one tile and one
 // pyramid level are matched (one FrontEnd::match call) against the points
@@ -39,8 +38,8 @@ struct MatcherConfig {
   double window_px = 40;  // search radius around the prediction, level-0 pixels
   int tile_px = 80;       // tile side
   // One guided matching run instead of the tiles (docs/spec.md 9.1): `eslam
-  // run --guided-fm`. Off by default: with MATCH_CACHE_SIZE points searched it
-  // tracks worse on the variants of fr1/rpy (docs/accuracy.md, guided FM).
+  // run --guided-fm`. Off by default: with MATCH_CACHE_SIZE points searched
+  // (the nearest) it tracks worse on fr1/rpy (docs/accuracy.md, guided FM).
   bool guided = false;
 };
 

@@ -59,10 +59,7 @@ OptimizerResult optimize_pose(const Pose& T_c_w_initial, const std::vector<Eigen
   }
   ceres::HuberLoss huber(config.huber_delta);
   ceres::EigenQuaternionManifold quaternion;
-  ceres::Problem::Options problem_options;
-  problem_options.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-  problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-  problem_options.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  const ceres::Problem::Options problem_options = borrowing_problem_options();
   const ceres::Solver::Options options = lm_options(config.iterations, ceres::DENSE_QR);
 
   for (int round = 0; round < config.rounds; ++round) {

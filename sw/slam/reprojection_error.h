@@ -155,4 +155,14 @@ inline ceres::Solver::Options lm_options(int iterations, ceres::LinearSolverType
   return options;
 }
 
+// The problem settings PO and local BA share: the caller owns the residuals,
+// losses and manifolds (made once a call, used by every round's problem).
+inline ceres::Problem::Options borrowing_problem_options() {
+  ceres::Problem::Options o;
+  o.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  o.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  o.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  return o;
+}
+
 }  // namespace eslam::slam
