@@ -328,9 +328,8 @@ int run_sim(const std::vector<std::string>& words) {
     const GuidedMap want_gmap = guided_map(predictions_at(want_prev), gcfg.grid);
     const GuidedMap got_gmap = guided_map(predictions_at(got_prev), gcfg.grid);
     const sim::RtlMatchRun got_guided = accelerator.match_guided(got.features, got_gmap.entries, gcfg);
-    std::vector<GuidedQuery> want_queries;
-    for (const Feature& f : want) want_queries.push_back(guided_query(f));
-    const std::vector<MatchResult> want_guided = match_guided(want_queries, want_gmap.entries, gcfg);
+    const std::vector<MatchResult> want_guided =
+        match_guided(guided_queries(want), want_gmap.entries, gcfg);
     const size_t first_guided_diff = first_difference(want_guided, got_guided.matches);
     const bool guided_ok = want_guided.size() == got_guided.matches.size() &&
                            first_guided_diff == want_guided.size();

@@ -67,6 +67,13 @@ GuidedQuery guided_query(const Feature& f) {
   return q;
 }
 
+std::vector<GuidedQuery> guided_queries(const std::vector<Feature>& features) {
+  std::vector<GuidedQuery> out;
+  out.reserve(features.size());
+  for (const Feature& f : features) out.push_back(guided_query(f));
+  return out;
+}
+
 int guided_cell(const GuidedEntry& e, const GuidedGrid& grid) {
   return (e.v >> grid.cell_shift) * grid.cells_x + (e.u >> grid.cell_shift);
 }

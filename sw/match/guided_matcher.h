@@ -41,6 +41,8 @@ struct GuidedQuery {
 // The query of a feature record; throws std::runtime_error when x, y do not fit
 // 16 bits or the level is not 0..3.
 GuidedQuery guided_query(const Feature& f);
+// The queries of a frame's features, in order (guided_query each).
+std::vector<GuidedQuery> guided_queries(const std::vector<Feature>& features);
 
 // The cell grid over level 0: cells of 2^cell_shift pixels (3..7), cells_x by
 // cells_y of them (each 1..255, product <= tables::kMatchMaxCells, 1024).

@@ -8,8 +8,6 @@ std::vector<Feature> AcceleratorFrontEnd::extract(const GreyImage& image) {
   const std::lock_guard<std::mutex> lock(mutex_);
   driver::Extraction run = session().extract(image, config_);
   count(run.cycles, totals_.fe_cycles, totals_.fe_calls);
-  totals_.register_accesses = session().register_accesses();
-  totals_.status_polls = session().status_polls();
   return std::move(run.features);
 }
 
@@ -19,8 +17,6 @@ std::vector<MatchResult> AcceleratorFrontEnd::match(const std::vector<Descriptor
   driver::Matching run = session().match(queries, map);
   count(run.cycles, totals_.fm_cycles, totals_.fm_calls);
   totals_.fm_call_cycles.push_back(run.cycles);
-  totals_.register_accesses = session().register_accesses();
-  totals_.status_polls = session().status_polls();
   return std::move(run.matches);
 }
 
@@ -31,8 +27,6 @@ std::vector<MatchResult> AcceleratorFrontEnd::match_guided(const std::vector<Fea
   driver::Matching run = session().match_guided(features, map, config);
   count(run.cycles, totals_.fm_cycles, totals_.fm_calls);
   totals_.fm_call_cycles.push_back(run.cycles);
-  totals_.register_accesses = session().register_accesses();
-  totals_.status_polls = session().status_polls();
   return std::move(run.matches);
 }
 
@@ -40,6 +34,8 @@ void AcceleratorFrontEnd::count(uint32_t cycles, uint64_t& total, uint64_t& call
   last_cycles_ = cycles;
   total += cycles;
   ++calls;
+  totals_.register_accesses = session().register_accesses();
+  totals_.status_polls = session().status_polls();
 }
 
 uint64_t AcceleratorFrontEnd::last_cycles() const {

@@ -34,7 +34,8 @@ class AcceleratorFrontEnd : public FrontEnd {
   virtual driver::FrameSession& session() = 0;
 
  private:
-  // One device run of `cycles` into the last call's count and a total.
+  // One device run of `cycles` into the last call's count and a total, and the
+  // register counters as the session has them after it.
   void count(uint32_t cycles, uint64_t& total, uint64_t& calls);
 
   ExtractorConfig config_;

@@ -9,22 +9,14 @@
 namespace eslam::slam {
 
 Pixel FrontEnd::to_level0(const Feature& f) const {
-  int x = f.x;
-  int y = f.y;
-  for (int l = f.level; l > 0; --l) {
-    x = level_source_index(x);
-    y = level_source_index(y);
-  }
-  return {static_cast<double>(x), static_cast<double>(y)};
+  return {static_cast<double>(level0_index(f.x, f.level)),
+          static_cast<double>(level0_index(f.y, f.level))};
 }
 
 std::vector<MatchResult> FrontEnd::match_guided(const std::vector<Feature>& features,
                                                 const std::vector<GuidedEntry>& map,
                                                 const GuidedConfig& config) {
-  std::vector<GuidedQuery> queries;
-  queries.reserve(features.size());
-  for (const Feature& f : features) queries.push_back(guided_query(f));
-  return eslam::match_guided(queries, map, config);
+  return eslam::match_guided(guided_queries(features), map, config);
 }
 
 std::unique_ptr<FrontEnd> make_front_end(const std::string& backend,

@@ -486,8 +486,9 @@ void expect_guided(Bench& b, const Job& j, const std::string& what) {
   }
   EXPECT_TRUE(b.untouched_after(j.gqueries.size())) << "a write past the records";
   EXPECT_TRUE(b.mem().idle());
-  if (j.gqueries.size() >= 20 && j.gmap.size() >= 20)
+  if (j.gqueries.size() >= 20 && j.gmap.size() >= 20) {
     EXPECT_GT(candidates, 0) << "a test with no candidate at all";
+  }
 }
 
 TEST(BriefMatcherRtl, GuidedFromMemoryAndFromTheExtractor) {

@@ -30,14 +30,7 @@ using eslam::Feature;
 using eslam::GreyImage;
 using eslam::GuidedConfig;
 using eslam::GuidedMap;
-using eslam::GuidedQuery;
 using eslam::MatchResult;
-
-std::vector<GuidedQuery> queries_of(const std::vector<Feature>& features) {
-  std::vector<GuidedQuery> q;
-  for (const Feature& f : features) q.push_back(eslam::guided_query(f));
-  return q;
-}
 
 TEST(GuidedFrames, FollowingTheExtractorEqualsTheModel) {
   ESLAM_REQUIRE_FRAMES(frames, "rgbd_dataset_freiburg1_desk");
@@ -60,7 +53,7 @@ TEST(GuidedFrames, FollowingTheExtractorEqualsTheModel) {
     for (size_t k = 0; k < want.size(); ++k)
       ASSERT_TRUE(got.extraction.features[k] == want[k]) << "record " << k;
     const std::vector<MatchResult> want_matches =
-        eslam::match_guided(queries_of(want), map.entries, g);
+        eslam::match_guided(eslam::guided_queries(want), map.entries, g);
     ASSERT_EQ(got.matching.matches.size(), want_matches.size());
     int found = 0;
     for (size_t k = 0; k < want_matches.size(); ++k) {
@@ -95,7 +88,7 @@ TEST(GuidedFrames, AMapOutOfCellOrderIsRefusedAndTheNextFrameIsCorrect) {
   EXPECT_NE(err.find("BAD_MAP"), std::string::npos) << err;
   const eslam::sim::RtlFrameRun got = acc.extract_and_match_guided(img, cfg, map.entries, g);
   EXPECT_EQ(got.matching.matches,
-            eslam::match_guided(queries_of(eslam::extract_features(img, cfg)), map.entries, g));
+            eslam::match_guided(eslam::guided_queries(eslam::extract_features(img, cfg)), map.entries, g));
 }
 
 }  // namespace
