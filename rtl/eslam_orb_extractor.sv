@@ -506,13 +506,11 @@ module eslam_orb_extractor (
     .need_o(need_now)
   );
 
-  eslam_run_cycles u_cycles (
-    .clk_i, .rst_ni, .start_i(state_q == StIdle && start_i),
-    .run_i(state_q != StIdle && state_q != StDone), .cycles_o
+  eslam_run_cycles u_run (
+    .clk_i, .rst_ni, .start_i, .idle_i(state_q == StIdle), .done_i(state_q == StDone),
+    .busy_o, .done_o, .cycles_o
   );
 
-  assign busy_o          = state_q != StIdle;
-  assign done_o          = state_q == StDone;
   assign error_o         = err_q;
   assign feature_count_o = count_q;
 

@@ -1,13 +1,15 @@
-// eslam_run_cycles: the cycle count of an engine's run (the CYCLES and
-// MATCH_CYCLES registers of eslam_regfile), shared by the ORB Extractor and
-// the BRIEF Matcher.
+// eslam_run_cycles: an engine's run as the register file sees it (STATUS
+// busy / done and the CYCLES or MATCH_CYCLES count of eslam_regfile), shared
+// by the ORB Extractor and the BRIEF Matcher.
 //
-// Job:        start_i (the cycle the run starts, idle) sets the count to 1;
-//             every later cycle with run_i (the run is on: busy and not in
-//             its done cycle) adds 1. The count of the last run holds until
-//             the next start_i, so cycles_o = the clock cycles from start to
-//             done.
-// Latency:    registered: cycles_o counts the cycle after it.
+// Job:        from the engine's state: idle_i (waiting for a start) and
+//             done_i (its one done cycle). busy_o = !idle_i, done_o = done_i.
+//             start_i while idle_i (the cycle the run starts) sets the count
+//             to 1; every later cycle that is neither idle nor done adds 1.
+//             The count of the last run holds until the next start, so
+//             cycles_o = the clock cycles from start to done.
+// Latency:    busy_o and done_o combinational; cycles_o registered (it
+//             counts the cycle after it).
 // Throughput: one count per cycle.
 // Stalls:     none.
 module eslam_run_cycles (
@@ -15,7 +17,10 @@ module eslam_run_cycles (
   input  logic        rst_ni,
 
   input  logic        start_i,
-  input  logic        run_i,
+  input  logic        idle_i,
+  input  logic        done_i,
+  output logic        busy_o,
+  output logic        done_o,
   output logic [31:0] cycles_o
 );
 
@@ -24,13 +29,15 @@ module eslam_run_cycles (
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       cycles_q <= 32'd0;
-    end else if (start_i) begin
+    end else if (idle_i && start_i) begin
       cycles_q <= 32'd1;
-    end else if (run_i) begin
+    end else if (!idle_i && !done_i) begin
       cycles_q <= cycles_q + 32'd1;
     end
   end
 
+  assign busy_o   = !idle_i;
+  assign done_o   = done_i;
   assign cycles_o = cycles_q;
 
 endmodule

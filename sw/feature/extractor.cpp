@@ -49,12 +49,7 @@ void level_candidates(const GreyImage& img, int level, int t_lo, int t_hi,
 // rsbrief: the RS-BRIEF test offsets for smoothed.width.
 Feature describe(const GreyImage& smoothed, const TestOffsets& rsbrief, const Candidate& c,
                  DescriptorKind kind) {
-  Feature f;
-  f.level = c.level;
-  f.x = c.x;
-  f.y = c.y;
-  f.score = c.score;
-  f.strong = c.strong;
+  Feature f{c.level, c.x, c.y, c.score, c.strong, 0, {}};
   const Moments m = centroid_moments(smoothed, c.x, c.y);
   if (kind == DescriptorKind::kRsBrief) {
     f.orientation = rsbrief_orientation_bin(m);

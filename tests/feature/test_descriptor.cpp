@@ -16,6 +16,7 @@
 #include "feature/orientation.h"
 #include "feature/smooth.h"
 #include "io/image_io.h"
+#include "support/matching.h"
 #include "support/images.h"
 #include "support/tum_data.h"
 
@@ -50,11 +51,7 @@ Descriptor by_hand(const GreyImage& s, int x, int y, const Tests& tests, Row row
   return d;
 }
 
-Descriptor random_descriptor(std::mt19937_64& rng) {
-  Descriptor d{};
-  for (auto& b : d) b = static_cast<uint8_t>(rng());
-  return d;
-}
+using test::random_descriptor;
 
 std::vector<std::pair<int, int>> grid(const GreyImage& img, int step) {
   std::vector<std::pair<int, int>> pts;

@@ -13,11 +13,13 @@
 #include <vector>
 
 #include "support/slurp.h"
+#include "support/verilog_ports.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using eslam::test::slurp;
+namespace vp = eslam::test;  // verilog_ports.h
 const fs::path kRoot = ESLAM_SOURCE_DIR;
 
 // A design file: SystemVerilog, or plain Verilog (the top Vivado packages).
@@ -123,25 +125,18 @@ TEST(FileList, VivadoTopIsTheRtlTop) {
 TEST(FileList, VivadoTopIsPlainVerilog) {
   const std::string v = slurp(kRoot / "rtl/eslam_top.v");
   ASSERT_FALSE(v.empty());
-  std::string code;  // without // comments
-  std::istringstream in(v);
-  for (std::string line; std::getline(in, line);) code += line.substr(0, line.find("//")) + "\n";
+  const std::string code = vp::without_line_comments(v);
   for (const char* sv : {"logic", "eslam_pkg", "::", "typedef", "import", "always_comb", "always_ff"})
     EXPECT_EQ(code.find(sv), std::string::npos) << "rtl/eslam_top.v uses " << sv;
-  const std::regex port(R"((input|output)\s+wire\s*(\[([^\]]*)\])?\s*(\w+))");
-  std::map<std::string, int> ports;
-  for (auto it = std::sregex_iterator(code.begin(), code.end(), port); it != std::sregex_iterator();
-       ++it) {
-    const std::string range = (*it)[3];
-    ++ports[(*it)[4]];
-    if (!range.empty()) {
-      EXPECT_TRUE(std::regex_match(range, std::regex(R"(\s*\d+\s*:\s*0\s*)")))
-          << (*it)[4] << ": range [" << range << "] is not literal";
-    }
+  const std::map<std::string, vp::VerilogPort> ports = vp::verilog_ports(v);
+  for (const auto& [name, port] : ports) {
+    EXPECT_EQ(port.count, 1) << "rtl/eslam_top.v declares " << name << " " << port.count << " times";
+    EXPECT_NE(vp::literal_width(port.range), "") << name << ": range [" << port.range << "] is not literal";
   }
+  EXPECT_EQ(ports.size(), 55u) << "rtl/eslam_top.v: clock, reset, 17 AXI4-Lite, 35 AXI4, irq";
   for (const char* p : {"clk_i", "rst_ni", "irq_o", "s_axi_awaddr", "s_axi_rdata", "m_axi_araddr",
                         "m_axi_wdata", "m_axi_bready"})
-    EXPECT_EQ(ports[p], 1) << "rtl/eslam_top.v: no port " << p;
+    EXPECT_EQ(ports.count(p), 1u) << "rtl/eslam_top.v: no port " << p;
 }
 
 }  // namespace

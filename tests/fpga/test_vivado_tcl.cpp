@@ -18,6 +18,7 @@
 
 #include "support/shell.h"
 #include "support/slurp.h"
+#include "support/verilog_ports.h"
 
 namespace {
 
@@ -32,19 +33,8 @@ const fs::path kRoot = ESLAM_SOURCE_DIR;
 // width in bits ("" when the range is not a number).
 std::map<std::string, std::string> top_ports() {
   std::map<std::string, std::string> ports;
-  const std::string sv = slurp(kRoot / "rtl/eslam_top.v");
-  const std::regex port(R"((input|output)\s+wire\s*(\[([^\]]*)\])?\s*(\w+))");
-  for (auto it = std::sregex_iterator(sv.begin(), sv.end(), port); it != std::sregex_iterator();
-       ++it) {
-    const std::string range = (*it)[3];
-    std::smatch m;
-    std::string width = "1";
-    if (!range.empty())
-      width = std::regex_match(range, m, std::regex(R"(\s*(\d+)\s*:\s*0\s*)"))
-                  ? std::to_string(std::stoi(m[1]) + 1)
-                  : "";
-    ports[(*it)[4]] = width;
-  }
+  for (const auto& [name, port] : eslam::test::verilog_ports(slurp(kRoot / "rtl/eslam_top.v")))
+    ports[name] = eslam::test::literal_width(port.range);
   return ports;
 }
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "match/brief_matcher.h"
+#include "support/matching.h"
 
 namespace eslam {
 namespace {
@@ -20,28 +21,12 @@ Descriptor filled(uint8_t v) {
   return d;
 }
 
-Descriptor random_descriptor(std::mt19937_64& rng) {
-  Descriptor d;
-  for (auto& b : d) b = static_cast<uint8_t>(rng() & 0xFF);
-  return d;
-}
+using test::flip_distinct_bits;
+using test::random_descriptor;
+using test::same;
 
-// n descriptors, one random_descriptor after another from a generator seeded with `seed`.
 std::vector<Descriptor> random_descriptors(size_t n, uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::vector<Descriptor> out;
-  for (size_t k = 0; k < n; ++k) out.push_back(random_descriptor(rng));
-  return out;
-}
-
-// `base` with `flips` distinct random bits inverted: distance exactly `flips`.
-Descriptor flip_bits(const Descriptor& base, int flips, std::mt19937_64& rng) {
-  std::vector<int> bits(256);
-  for (int i = 0; i < 256; ++i) bits[i] = i;
-  std::shuffle(bits.begin(), bits.end(), rng);
-  Descriptor d = base;
-  for (int k = 0; k < flips; ++k) d[bits[k] / 8] ^= static_cast<uint8_t>(1u << (bits[k] % 8));
-  return d;
+  return test::random_descriptors<std::mt19937_64>(n, seed);
 }
 
 // Bit i is bit (i % 8) of byte i / 8; count differing bits one at a time.
@@ -72,14 +57,6 @@ MatchResult naive_match(const Descriptor& q, const std::vector<Descriptor>& map)
   }
   if (all.size() >= 2) r.second_distance = static_cast<uint16_t>(all[1].first);
   return r;
-}
-
-::testing::AssertionResult same(const MatchResult& got, const MatchResult& want) {
-  if (got == want) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure()
-         << "got {" << got.best_index << ", " << got.best_distance << ", " << got.second_distance
-         << "}, want {" << want.best_index << ", " << want.best_distance << ", "
-         << want.second_distance << "}";
 }
 
 // ---------------------------------------------------------------- hamming
@@ -125,7 +102,7 @@ TEST(HammingDistance, RandomPairsMatchNaiveCount) {
   for (int k = 0; k < 2000; ++k) {
     const Descriptor a = random_descriptor(rng);
     const Descriptor b =
-        (k % 2 == 0) ? random_descriptor(rng) : flip_bits(a, static_cast<int>(rng() % 257), rng);
+        (k % 2 == 0) ? random_descriptor(rng) : flip_distinct_bits(a, static_cast<int>(rng() % 257), rng);
     const int want = naive_distance(a, b);
     ASSERT_EQ(hamming_distance(a, b), want) << "pair " << k;
     ASSERT_EQ(hamming_distance(b, a), want) << "pair " << k;
@@ -136,7 +113,7 @@ TEST(HammingDistance, FlipCountIsDistance) {
   std::mt19937_64 rng(4);
   const Descriptor a = random_descriptor(rng);
   for (int flips = 0; flips <= 256; ++flips)
-    EXPECT_EQ(hamming_distance(a, flip_bits(a, flips, rng)), flips);
+    EXPECT_EQ(hamming_distance(a, flip_distinct_bits(a, flips, rng)), flips);
 }
 
 // ---------------------------------------------------------------- match_one
@@ -153,7 +130,7 @@ TEST(MatchOne, EmptyMap) {
 TEST(MatchOne, OneEntryMapHasNoSecond) {
   std::mt19937_64 rng(5);
   const Descriptor q = random_descriptor(rng);
-  const Descriptor m = flip_bits(q, 17, rng);
+  const Descriptor m = flip_distinct_bits(q, 17, rng);
   const MatchResult r = match_one(q, {m});
   EXPECT_EQ(r.best_index, 0u);
   EXPECT_EQ(r.best_distance, 17);
@@ -170,7 +147,7 @@ TEST(MatchOne, OneEntryMapAtDistance256) {
 TEST(MatchOne, AllEqualMapTiesGoToIndexZero) {
   std::mt19937_64 rng(6);
   const Descriptor q = random_descriptor(rng);
-  const Descriptor m = flip_bits(q, 40, rng);
+  const Descriptor m = flip_distinct_bits(q, 40, rng);
   for (size_t n : {2u, 3u, 10u}) {
     const MatchResult r = match_one(q, std::vector<Descriptor>(n, m));
     EXPECT_EQ(r.best_index, 0u) << n;
@@ -183,9 +160,9 @@ TEST(MatchOne, LowestIndexWinsWhenMinimumAtFiveAndTwo) {
   std::mt19937_64 rng(7);
   const Descriptor q = random_descriptor(rng);
   std::vector<Descriptor> map;
-  for (int j = 0; j < 8; ++j) map.push_back(flip_bits(q, 100 + j, rng));  // 100..107
-  map[5] = flip_bits(q, 9, rng);
-  map[2] = flip_bits(q, 9, rng);
+  for (int j = 0; j < 8; ++j) map.push_back(flip_distinct_bits(q, 100 + j, rng));  // 100..107
+  map[5] = flip_distinct_bits(q, 9, rng);
+  map[2] = flip_distinct_bits(q, 9, rng);
   ASSERT_NE(map[5], map[2]);
   const MatchResult r = match_one(q, map);
   EXPECT_EQ(r.best_index, 2u);
@@ -198,8 +175,8 @@ TEST(MatchOne, SecondIsSmallestOverOtherIndices) {
   std::mt19937_64 rng(8);
   const Descriptor q = random_descriptor(rng);
   // The best comes last, the second first: order must not matter.
-  const std::vector<Descriptor> map = {flip_bits(q, 12, rng), flip_bits(q, 50, rng),
-                                       flip_bits(q, 30, rng), flip_bits(q, 3, rng)};
+  const std::vector<Descriptor> map = {flip_distinct_bits(q, 12, rng), flip_distinct_bits(q, 50, rng),
+                                       flip_distinct_bits(q, 30, rng), flip_distinct_bits(q, 3, rng)};
   const MatchResult r = match_one(q, map);
   EXPECT_EQ(r.best_index, 3u);
   EXPECT_EQ(r.best_distance, 3);
@@ -238,8 +215,8 @@ std::vector<Descriptor> random_map(const Descriptor& q, size_t n, std::mt19937_6
   for (size_t j = 0; j < n; ++j) {
     switch (rng() % 3) {
       case 0: map.push_back(random_descriptor(rng)); break;
-      case 1: map.push_back(flip_bits(q, static_cast<int>(rng() % 257), rng)); break;
-      default: map.push_back(flip_bits(q, static_cast<int>(rng() % 6), rng)); break;
+      case 1: map.push_back(flip_distinct_bits(q, static_cast<int>(rng() % 257), rng)); break;
+      default: map.push_back(flip_distinct_bits(q, static_cast<int>(rng() % 6), rng)); break;
     }
   }
   return map;
@@ -284,10 +261,10 @@ TEST(MatchDescriptors, OneEntryMap) {
 TEST(MatchDescriptors, TiesAndLowestIndex) {
   std::mt19937_64 rng(11);
   const Descriptor q = random_descriptor(rng);
-  std::vector<Descriptor> map(8, flip_bits(q, 200, rng));
-  map[5] = flip_bits(q, 1, rng);
-  map[2] = flip_bits(q, 1, rng);
-  const std::vector<Descriptor> all_equal(6, flip_bits(q, 77, rng));
+  std::vector<Descriptor> map(8, flip_distinct_bits(q, 200, rng));
+  map[5] = flip_distinct_bits(q, 1, rng);
+  map[2] = flip_distinct_bits(q, 1, rng);
+  const std::vector<Descriptor> all_equal(6, flip_distinct_bits(q, 77, rng));
 
   const std::vector<MatchResult> r = match_descriptors({q, q}, map);
   ASSERT_EQ(r.size(), 2u);
@@ -304,7 +281,7 @@ TEST(MatchDescriptors, RandomMapsMatchNaiveReferenceInQueryOrder) {
   for (size_t n : {1u, 7u, 63u, 1000u}) {
     std::vector<Descriptor> queries;
     const Descriptor centre = random_descriptor(rng);
-    for (int i = 0; i < 25; ++i) queries.push_back(flip_bits(centre, static_cast<int>(rng() % 8), rng));
+    for (int i = 0; i < 25; ++i) queries.push_back(flip_distinct_bits(centre, static_cast<int>(rng() % 8), rng));
     queries.push_back(random_descriptor(rng));
     const std::vector<Descriptor> map = random_map(centre, n, rng);
     const std::vector<MatchResult> r = match_descriptors(queries, map);

@@ -20,6 +20,7 @@
 #include "feature/pyramid.h"
 #include "match/brief_matcher.h"
 #include "match/guided_matcher.h"
+#include "support/matching.h"
 #include "support/errors.h"
 
 namespace eslam {
@@ -30,26 +31,14 @@ using test::error_of;
 
 // ------------------------------------------------------------------ helpers
 
-Descriptor random_descriptor(std::mt19937_64& rng) {
-  Descriptor d;
-  for (auto& b : d) b = static_cast<uint8_t>(rng() & 0xFF);
-  return d;
-}
+using test::flip_distinct_bits;
+using test::random_descriptor;
+using test::same;
 
 // `base` with its first `bits` bits inverted: at distance exactly `bits`.
 Descriptor at_distance(const Descriptor& base, int bits) {
   Descriptor d = base;
   for (int i = 0; i < bits; ++i) d[i / 8] ^= static_cast<uint8_t>(1u << (i % 8));
-  return d;
-}
-
-// `base` with `bits` distinct random bits inverted.
-Descriptor flip_random(const Descriptor& base, int bits, std::mt19937_64& rng) {
-  std::vector<int> order(256);
-  for (int i = 0; i < 256; ++i) order[i] = i;
-  std::shuffle(order.begin(), order.end(), rng);
-  Descriptor d = base;
-  for (int k = 0; k < bits; ++k) d[order[k] / 8] ^= static_cast<uint8_t>(1u << (order[k] % 8));
   return d;
 }
 
@@ -91,14 +80,6 @@ MatchResult one(const GuidedQuery& q, const std::vector<GuidedEntry>& map, const
   const std::vector<MatchResult> r = match_guided({q}, map, c);
   EXPECT_EQ(r.size(), 1u);
   return r.empty() ? MatchResult{} : r[0];
-}
-
-::testing::AssertionResult same(const MatchResult& got, const MatchResult& want) {
-  if (got == want) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure()
-         << "got {" << got.best_index << ", " << got.best_distance << ", " << got.second_distance
-         << "}, want {" << want.best_index << ", " << want.best_distance << ", "
-         << want.second_distance << "}";
 }
 
 const MatchResult kNone{kNoIndex, kNoDistance, kNoDistance};
@@ -163,7 +144,7 @@ std::vector<GuidedEntry> random_entries(size_t n, const std::vector<Descriptor>&
     const int hi = lo + static_cast<int>(rng() % (4 - lo));
     const Descriptor& c = centres[rng() % centres.size()];
     out.push_back(entry(static_cast<int>(rng() % 640), static_cast<int>(rng() % 480),
-                        flip_random(c, static_cast<int>(rng() % 5), rng), lo, hi));
+                        flip_distinct_bits(c, static_cast<int>(rng() % 5), rng), lo, hi));
   }
   return out;
 }
@@ -178,7 +159,7 @@ std::vector<GuidedQuery> random_queries(size_t n, const std::vector<Descriptor>&
     for (int l = 0; l < level; ++l) w = next_level_extent(w), h = next_level_extent(h);
     const Descriptor& c = centres[rng() % centres.size()];
     out.push_back(query(static_cast<int>(rng() % w), static_cast<int>(rng() % h), level,
-                        flip_random(c, static_cast<int>(rng() % 5), rng)));
+                        flip_distinct_bits(c, static_cast<int>(rng() % 5), rng)));
   }
   return out;
 }
@@ -398,13 +379,13 @@ TEST(GuidedMatch, PermutingInsideCellsKeepsDistancesAndPicksLowestTiedIndex) {
     for (int cx = 4; cx < 8; ++cx)
       for (int k = 0; k < 8; ++k)
         map.push_back(entry(cx * 32 + static_cast<int>(rng() % 32), cy * 32 + static_cast<int>(rng() % 32),
-                            flip_random(centres[rng() % 2], static_cast<int>(rng() % 3), rng),
+                            flip_distinct_bits(centres[rng() % 2], static_cast<int>(rng() % 3), rng),
                             0, static_cast<int>(rng() % 4)));
   std::vector<GuidedQuery> queries;
   for (int k = 0; k < 200; ++k)
     queries.push_back(query(110 + static_cast<int>(rng() % 150), 80 + static_cast<int>(rng() % 120),
                             static_cast<int>(rng() % 2),
-                            flip_random(centres[rng() % 2], static_cast<int>(rng() % 3), rng)));
+                            flip_distinct_bits(centres[rng() % 2], static_cast<int>(rng() % 3), rng)));
   const GuidedConfig c = config({20, 30, 40, 50});
   ASSERT_EQ(guided_map_error(map, c.grid), "");
   const std::vector<MatchResult> base = match_guided(queries, map, c);
@@ -476,7 +457,7 @@ TEST(GuidedMatch, AllAdmittingEqualsTheBruteForceMode) {
   std::vector<Descriptor> qd, md;
   ASSERT_LE(level0_index(147, 3), 255);
   for (int k = 0; k < 300; ++k) {
-    Descriptor d = k % 3 == 0 ? flip_random(entries[rng() % entries.size()].descriptor, static_cast<int>(rng() % 20), rng)
+    Descriptor d = k % 3 == 0 ? flip_distinct_bits(entries[rng() % entries.size()].descriptor, static_cast<int>(rng() % 20), rng)
                               : random_descriptor(rng);
     queries.push_back(query(static_cast<int>(rng() % 148), static_cast<int>(rng() % 148),
                             static_cast<int>(rng() % 4), d));
@@ -497,12 +478,12 @@ TEST(GuidedMatch, ResultsDoNotDependOnTheGrid) {
   std::vector<GuidedEntry> map;
   for (int k = 0; k < 300; ++k)
     map.push_back(entry(static_cast<int>(rng() % 8), static_cast<int>(rng() % 480),
-                        flip_random(centres[rng() % 3], static_cast<int>(rng() % 4), rng)));
+                        flip_distinct_bits(centres[rng() % 3], static_cast<int>(rng() % 4), rng)));
   std::stable_sort(map.begin(), map.end(), [](const GuidedEntry& a, const GuidedEntry& b) { return a.v < b.v; });
   std::vector<GuidedQuery> queries;
   for (int k = 0; k < 200; ++k)
     queries.push_back(query(static_cast<int>(rng() % 30), static_cast<int>(rng() % 300),
-                            static_cast<int>(rng() % 4), flip_random(centres[rng() % 3], static_cast<int>(rng() % 4), rng)));
+                            static_cast<int>(rng() % 4), flip_distinct_bits(centres[rng() % 3], static_cast<int>(rng() % 4), rng)));
   const std::array<uint8_t, 4> radius = {6, 9, 12, 20};
   const std::vector<MatchResult> want = match_guided(queries, map, config(radius, GuidedGrid{5, 20, 15}));
   for (const GuidedGrid& g : {GuidedGrid{3, 1, 60}, GuidedGrid{3, 16, 60}, GuidedGrid{4, 34, 30},

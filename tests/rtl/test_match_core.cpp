@@ -21,6 +21,7 @@
 #include "match/brief_matcher.h"
 #include "match/guided_matcher.h"
 #include "sim/sim_ctrl.h"
+#include "support/matching.h"
 
 // The verilated parameters (test_match_core__*.cpp override them).
 #ifndef ESLAM_MATCHER_LANES
@@ -37,11 +38,7 @@ using eslam::MatchResult;
 
 constexpr size_t kCacheSize = ESLAM_MATCHER_CACHE_SIZE;
 
-Descriptor random_descriptor(std::mt19937& rng) {
-  Descriptor d;
-  for (auto& b : d) b = static_cast<uint8_t>(rng());
-  return d;
-}
+using eslam::test::random_descriptor;
 
 Descriptor flip_bits(Descriptor d, int n, std::mt19937& rng) {
   for (int i = 0; i < n; ++i) {
