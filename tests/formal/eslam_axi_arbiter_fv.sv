@@ -33,28 +33,13 @@
 module eslam_axi_arbiter_fv #(
   parameter int Outstanding = 16
 ) (
-  input logic                clk_i,
-  input logic                rst_ni,
-  input eslam_pkg::axi_req_t slv0_req_i,
-  input eslam_pkg::axi_rsp_t slv0_rsp_o,
-  input eslam_pkg::axi_req_t slv1_req_i,
-  input eslam_pkg::axi_rsp_t slv1_rsp_o,
-  input eslam_pkg::axi_req_t mst_req_o,
-  input eslam_pkg::axi_rsp_t mst_rsp_i,
+  input logic                clk_i, rst_ni,
+  input eslam_pkg::axi_req_t slv0_req_i, slv1_req_i, mst_req_o,
+  input eslam_pkg::axi_rsp_t slv0_rsp_o, slv1_rsp_o, mst_rsp_i,
   // Internal state (invariants only) and the grants' wiring.
-  input logic [Outstanding-1:0]        rq_q,
-  input logic [Outstanding-1:0]        wq_q,
-  input logic [Outstanding-1:0]        bq_q,
-  input logic [$clog2(Outstanding):0]  rq_wr_q,
-  input logic [$clog2(Outstanding):0]  rq_rd_q,
-  input logic [$clog2(Outstanding):0]  wq_wr_q,
-  input logic [$clog2(Outstanding):0]  wq_rd_q,
-  input logic [$clog2(Outstanding):0]  bq_wr_q,
-  input logic [$clog2(Outstanding):0]  bq_rd_q,
-  input logic                          ar_sel,
-  input logic                          aw_sel,
-  input logic                          ar_fire,
-  input logic                          aw_fire
+  input logic [Outstanding-1:0]       rq_q, wq_q, bq_q,
+  input logic [$clog2(Outstanding):0] rq_wr_q, rq_rd_q, wq_wr_q, wq_rd_q, bq_wr_q, bq_rd_q,
+  input logic                         ar_sel, aw_sel, ar_fire, aw_fire
 );
 
   localparam int QW = $clog2(Outstanding);

@@ -13,15 +13,10 @@
 //                   waits at most two bursts of the other
 //   a_hold          a held grant stays with the same master
 module eslam_axi_grant_fv (
-  input logic       clk_i,
-  input logic       rst_ni,
+  input logic       clk_i, rst_ni,
   input logic [1:0] req_i,
-  input logic       hold_i,
-  input logic       fire_i,
-  input logic       sel_o,
-  input logic       lock_q,
-  input logic       sel_q,
-  input logic       last_q
+  input logic       hold_i, fire_i, sel_o,
+  input logic       lock_q, sel_q, last_q  // internal state
 );
 
   logic f_on, f_past_on;   // after the reset cycle; and a cycle ago

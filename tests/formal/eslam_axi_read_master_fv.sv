@@ -40,36 +40,22 @@ module eslam_axi_read_master_fv #(
   parameter int CoordW    = 11,
   parameter int OutBytes  = 1
 ) (
-  input logic                clk_i,
-  input logic                rst_ni,
-  input logic                start_i,
-  input logic [31:0]         base_i,
-  input logic [31:0]         stride_i,
-  input logic [CoordW-1:0]   width_i,
-  input logic [CoordW-1:0]   height_i,
-  input logic                busy_o,
-  input logic                done_o,
-  input logic                error_o,
-  input logic                range_o,
-  input logic                out_valid_o,
+  // The design's ports.
+  input logic                clk_i, rst_ni, start_i, busy_o, done_o, error_o, range_o, out_valid_o,
+  input logic [31:0]         base_i, stride_i,
+  input logic [CoordW-1:0]   width_i, height_i,
   input eslam_pkg::axi_req_t axi_req_o,
   input eslam_pkg::axi_rsp_t axi_rsp_i,
   // Internal state (invariants only).
-  input logic [1:0]                         state_q,
-  input logic                               error_q,
-  input logic [CoordW-3:0]                  beats_left_q,
-  input logic [CoordW-1:0]                  rows_left_q,
-  input logic [$clog2(MaxBursts+1)-1:0]     outstanding_q,
-  input logic [$clog2(FifoDepth):0]         reserved_q,
-  input logic [$clog2(FifoDepth):0]         wr_ptr_q,
-  input logic [$clog2(FifoDepth):0]         rd_ptr_q,
-  input logic [32:0]                        addr_q,
-  input logic [32:0]                        row_addr_q,
-  input logic [31:0]                        stride_q,
-  input logic [CoordW-1:0]                  width_q,
-  input logic [4:0]                         burst_beats,
-  input logic                               stale_q,
-  input logic                               push
+  input logic                           error_q, stale_q, push,
+  input logic [1:0]                     state_q,
+  input logic [4:0]                     burst_beats,
+  input logic [CoordW-3:0]              beats_left_q,
+  input logic [CoordW-1:0]              rows_left_q, width_q,
+  input logic [31:0]                    stride_q,
+  input logic [32:0]                    addr_q, row_addr_q,
+  input logic [$clog2(MaxBursts+1)-1:0] outstanding_q,
+  input logic [$clog2(FifoDepth):0]     reserved_q, wr_ptr_q, rd_ptr_q
 );
 
   localparam int BeatW = CoordW - 2;

@@ -38,36 +38,22 @@ module eslam_axi_write_master_fv #(
   parameter int MaxBursts = 4,
   parameter int FifoDepth = 32
 ) (
-  input logic                clk_i,
-  input logic                rst_ni,
-  input logic                start_i,
-  input logic [31:0]         base_i,
-  input logic [31:0]         size_i,
-  input logic                busy_o,
-  input logic                done_o,
-  input logic                error_o,
+  // The design's ports.
+  input logic                clk_i, rst_ni, start_i, busy_o, done_o, error_o,
+  input logic [31:0]         base_i, size_i,
   input eslam_pkg::axi_req_t axi_req_o,
   input eslam_pkg::axi_rsp_t axi_rsp_i,
   // Internal state (invariants only).
-  input logic [1:0]                      state_q,
-  input logic [28:0]                     capacity_q,
-  input logic [28:0]                     accepted_q,
-  input logic                            full_q,
-  input logic [$clog2(FifoDepth):0]      uncommitted_q,
-  input logic [$clog2(MaxBursts):0]      bq_wr_q,
-  input logic [$clog2(MaxBursts):0]      bq_w_q,
-  input logic [$clog2(MaxBursts):0]      bq_b_q,
-  input logic [3:0]                      w_beat_q,
-  input logic [$clog2(FifoDepth):0]      wr_ptr_q,
-  input logic [$clog2(FifoDepth):0]      rd_ptr_q,
-  input logic                            w_valid_q,
-  input logic                            w_last_q,
-  input logic [31:0]                     addr_q,
-  input logic [4:0]                      to_4k_q,
-  input logic                            stale_q,
-  input logic                            started_q,
-  input logic [32:0]                     end_q,
-  input logic [4*MaxBursts-1:0]          bq_len_flat  // bq_len_q[k] at [4k +: 4]
+  input logic                       full_q, w_valid_q, w_last_q, stale_q, started_q,
+  input logic [1:0]                 state_q,
+  input logic [3:0]                 w_beat_q,
+  input logic [4:0]                 to_4k_q,
+  input logic [28:0]                capacity_q, accepted_q,
+  input logic [31:0]                addr_q,
+  input logic [32:0]                end_q,
+  input logic [$clog2(FifoDepth):0] uncommitted_q, wr_ptr_q, rd_ptr_q,
+  input logic [$clog2(MaxBursts):0] bq_wr_q, bq_w_q, bq_b_q,
+  input logic [4*MaxBursts-1:0]     bq_len_flat  // bq_len_q[k] at [4k +: 4]
 );
 
   localparam int QW = $clog2(MaxBursts);
