@@ -35,6 +35,7 @@ rtl/eslam_image_resizer.sv
 rtl/eslam_row_packer.sv
 rtl/eslam_window_buffer.sv
 rtl/eslam_wide_window_buffer.sv
+rtl/eslam_detect_lanes.sv
 rtl/eslam_image_smoother.sv
 rtl/eslam_fast_detector.sv
 rtl/eslam_harris_score.sv
