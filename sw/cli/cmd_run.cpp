@@ -26,7 +26,7 @@ namespace {
 constexpr const char* kHelp =
     "usage: eslam run --dataset DIR [--backend golden|rtl|fpga|opencv] [--descriptor rsbrief|orb]\n"
     "                 [--frames N] [--out FILE] [--settings FILE.yaml] [--no-pipeline]\n"
-    "                 [--ba-window K] [--guided-fm]\n"
+    "                 [--ba-window K] [--guided-fm] [--strict]\n"
     "\n"
     "Tracks the camera through the TUM RGB-D sequence in DIR (rgb.txt, depth.txt):\n"
     "feature extraction (FE) and matching (FM) by the front end, pose estimation\n"
@@ -56,13 +56,23 @@ constexpr const char* kHelp =
     "                      each feature against the map points predicted in its\n"
     "                      window, at most 1024 of them) instead of one run per\n"
     "                      80-pixel tile and level; not with opencv\n"
+    "  --strict            stop at the first frame whose files are bad (see below),\n"
+    "                      after writing the trajectory of the frames before it,\n"
+    "                      and exit 1\n"
+    "\n"
+    "A frame whose files are bad (an RGB or depth image missing, corrupt or\n"
+    "truncated, an 8-bit depth map, an RGB image of another size than the\n"
+    "camera's, a depth image of another size than its RGB image) is skipped with\n"
+    "a warning naming the file: it has no pose, and the summary lists it. Errors\n"
+    "that are not about one frame (no DIR, no rgb.txt, no frames, a bad camera,\n"
+    "every frame bad) stop the run.\n"
     "\n"
     "Output: the trajectory in TUM format, one line per frame (T_w_c, each frame\n"
     "held to its reference key frame as local BA left it, as ORB-SLAM writes it:\n"
-    "'timestamp tx ty tz qx qy qz qw'); progress, warnings and a table of mean\n"
-    "milliseconds per stage for normal and key frames on standard error; with\n"
-    "the rtl and fpga back ends also the accelerator's cycles, runs and register\n"
-    "accesses per frame.\n";
+    "'timestamp tx ty tz qx qy qz qw'; a skipped frame has none); progress,\n"
+    "warnings, the skipped frames and a table of mean milliseconds per stage\n"
+    "for normal and key frames on standard error; with the rtl and fpga back\n"
+    "ends also the accelerator's cycles, runs and register accesses per frame.\n";
 
 void print_trajectory(std::ostream& os, const std::vector<StampedPose>& poses) {
   os << "# timestamp tx ty tz qx qy qz qw (T_w_c), eslam run\n";
@@ -83,10 +93,14 @@ void print_summary(std::ostream& os, const slam::RunResult& run, const std::stri
     relocalised += f.state == slam::TrackState::kRelocalised ? 1 : 0;
     lost += f.state == slam::TrackState::kLost ? 1 : 0;
   }
+  const size_t handled = run.frames.size() + run.skipped.size();
   os << std::fixed << std::setprecision(2);
   os << "\nfront end " << front_end << ", pipeline " << (pipeline ? "on" : "off") << ": "
-     << run.frames.size() << " frames (" << tracked << " tracked, " << relocalised
-     << " relocalised, " << lost << " lost), map " << run.frames.back().map_points << " points\n";
+     << handled << " frames (" << tracked << " tracked, " << relocalised << " relocalised, "
+     << lost << " lost";
+  if (!run.skipped.empty()) os << ", " << run.skipped.size() << " skipped: bad files, no pose";
+  os << "), map " << (run.frames.empty() ? 0 : run.frames.back().map_points) << " points\n";
+  for (const slam::FrameResult& f : run.skipped) os << "  " << f.warning << '\n';
   os << "stage           N-frame ms   K-frame ms\n";
   const auto row = [&](const std::string& name, double n, double k) {
     os << std::left << std::setw(14) << name << std::right << std::setw(12) << n << std::setw(13)
@@ -97,8 +111,8 @@ void print_summary(std::ostream& os, const slam::RunResult& run, const std::stri
       key.ms[slam::kPe] + key.ms[slam::kPo] + key.ms[slam::kMu]);
   os << std::left << std::setw(14) << "frames" << std::right << std::setw(12) << normal.frames
      << std::setw(13) << key.frames << '\n';
-  const double fps = run.wall_s > 0 ? run.frames.size() / run.wall_s : 0;
-  os << "frame rate: " << fps << " fps (" << run.frames.size() << " frames in " << run.wall_s
+  const double fps = run.wall_s > 0 ? handled / run.wall_s : 0;
+  os << "frame rate: " << fps << " fps (" << handled << " frames in " << run.wall_s
      << " s, loading included)\n";
 }
 
@@ -123,7 +137,8 @@ int run_run(const std::vector<std::string>& words) {
                    {"settings", true},
                    {"no-pipeline", false},
                    {"ba-window", true},
-                   {"guided-fm", false}});
+                   {"guided-fm", false},
+                   {"strict", false}});
   const std::string dir = args.require("dataset");
   const std::string backend =
       args.get_choice("backend", "golden", {"golden", "rtl", "fpga", "opencv"});
@@ -163,6 +178,7 @@ int run_run(const std::vector<std::string>& words) {
 
   slam::RunOptions options;
   options.pipeline = pipeline;
+  options.strict = args.has("strict");
   slam::Stopwatch clock;
   double shown_s = 0;  // when progress was last shown
   options.on_frame = [&](const slam::FrameResult& f, size_t done, size_t total) {
@@ -173,13 +189,20 @@ int run_run(const std::vector<std::string>& words) {
     shown_s = s;
     const double fps = s > 0 ? done / s : 0;
     const double eta = fps > 0 ? (total - done) / fps : 0;
-    std::cerr << "\rframe " << done << "/" << total << "  " << std::fixed << std::setprecision(1)
-              << fps << " fps  ETA " << eta << " s   " << std::flush;
+    std::ostringstream line;
+    line << "\rframe " << done << "/" << total << "  " << std::fixed << std::setprecision(1) << fps
+         << " fps  ETA " << eta << " s   ";
+    std::cerr << line.str() << std::flush;
   };
   const slam::RunResult run =
       slam::run_slam(source, *front_end, camera, tracker, options);
   std::cerr << "\n";
+  if (run.frames.empty() && run.stopped.empty())
+    throw std::runtime_error("none of the " + std::to_string(run.skipped.size()) + " frames of " +
+                             dir + " could be used (each was skipped, see the warnings): " +
+                             "nothing to track");
 
+  // The trajectory so far is written also when --strict stopped the run.
   const std::vector<StampedPose> poses = slam::trajectory_of(run);
   if (args.get("out")) {
     write_trajectory(*args.get("out"), poses);
@@ -208,6 +231,10 @@ int run_run(const std::vector<std::string>& words) {
               << " register accesses a frame (and " << cycles.status_polls / frames
               << " status polls while waiting)\n";
   }
+  if (!run.stopped.empty())
+    throw std::runtime_error(run.stopped + " (--strict: stopped there; the trajectory of the " +
+                             std::to_string(run.frames.size()) + " frames before it was written" +
+                             (args.get("out") ? " to " + *args.get("out") : "") + ")");
   return 0;
 }
 

@@ -1,10 +1,11 @@
 #include "dataset/tum_sequence.h"
 
 #include <filesystem>
-#include <opencv2/imgcodecs.hpp>
+#include <opencv2/core.hpp>
 #include <stdexcept>
 
 #include "eval/associate.h"
+#include "io/image_file.h"
 #include "io/image_io.h"
 #include "io/tum_list.h"
 
@@ -51,26 +52,38 @@ RgbdFrame load_rgbd_frame(const RgbdFrameInfo& info, double depth_factor) {
   if (!(depth_factor > 0))
     throw std::runtime_error("depth factor must be > 0 (TUM: 5000 per metre), got " +
                              std::to_string(depth_factor));
+  // Everything below is about this frame's two files.
+  const auto bad = [&](const std::string& message) {
+    return BadFrameError(message, info.timestamp_text);
+  };
   RgbdFrame f;
   f.timestamp = info.timestamp;
   f.timestamp_text = info.timestamp_text;
-  f.grey = load_grey_image(info.rgb_path);
+  try {
+    f.grey = load_grey_image(info.rgb_path);
+  } catch (const std::runtime_error& e) {  // names the file: missing, corrupt, wrong kind
+    throw bad(e.what());
+  }
   if (!fs::exists(info.depth_path))
-    throw std::runtime_error("cannot open depth image " + info.depth_path + ": no such file");
-  const cv::Mat raw = cv::imread(info.depth_path, cv::IMREAD_UNCHANGED);
+    throw bad("cannot open depth image " + info.depth_path + ": no such file");
+  cv::Mat raw;
+  try {
+    raw = read_image_file(info.depth_path);
+  } catch (const std::runtime_error& e) {  // there but unreadable
+    throw bad(e.what());
+  }
   if (raw.empty())
-    throw std::runtime_error("cannot decode depth image " + info.depth_path +
-                             ": the file is corrupt or not in a format OpenCV reads");
+    throw bad("cannot decode depth image " + info.depth_path +
+              ": the file is corrupt or not in a format OpenCV reads");
   if (raw.type() != CV_16UC1)
-    throw std::runtime_error("depth image " + info.depth_path + " has " +
-                             std::to_string(raw.channels()) + " channel(s) of " +
-                             std::to_string(8 * raw.elemSize1()) +
-                             " bits; a TUM depth map is a 16-bit single-channel PNG");
+    throw bad("depth image " + info.depth_path + " has " + std::to_string(raw.channels()) +
+              " channel(s) of " + std::to_string(8 * raw.elemSize1()) +
+              " bits; a TUM depth map is a 16-bit single-channel PNG");
   if (raw.cols != f.grey.width || raw.rows != f.grey.height)
-    throw std::runtime_error("depth image " + info.depth_path + " is " + std::to_string(raw.cols) +
-                             "x" + std::to_string(raw.rows) + " but its RGB image " +
-                             info.rgb_path + " is " + std::to_string(f.grey.width) + "x" +
-                             std::to_string(f.grey.height) + "; they must be the same size");
+    throw bad("depth image " + info.depth_path + " is " + std::to_string(raw.cols) + "x" +
+              std::to_string(raw.rows) + " but its RGB image " + info.rgb_path + " is " +
+              std::to_string(f.grey.width) + "x" + std::to_string(f.grey.height) +
+              "; they must be the same size");
   raw.convertTo(f.depth_m, CV_32F, 1.0 / depth_factor);
   return f;
 }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "common/image.h"
+#include "dataset/bad_frame.h"
 #include "eval/trajectory.h"
 
 namespace eslam {
@@ -57,9 +58,11 @@ struct RgbdFrame {
 };
 
 // Grey through eslam::load_grey_image (io/image_io.h); depth = PNG value /
-// depth_factor. Throws std::runtime_error naming the file when the depth
-// image is missing, not 16-bit single channel, or of another size than the
-// RGB image, and for depth_factor <= 0.
+// depth_factor. Throws BadFrameError (dataset/bad_frame.h: the frame's own
+// files) naming the file when the RGB image is missing, undecodable or not an
+// 8-bit image, or the depth image is missing, undecodable, not 16-bit single
+// channel, or of another size than the RGB image; std::runtime_error for
+// depth_factor <= 0 (the camera's, not the frame's).
 RgbdFrame load_rgbd_frame(const RgbdFrameInfo& info, double depth_factor);
 
 }  // namespace eslam

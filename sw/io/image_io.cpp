@@ -1,8 +1,5 @@
 #include "io/image_io.h"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -11,45 +8,12 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
+#include "io/image_file.h"
+
 namespace eslam {
-namespace {
-
-// While alive, file descriptor 2 goes to /dev/null: libpng prints its own
-// "libpng error: ..." line for a corrupt file before OpenCV returns an empty
-// image, and errors are reported once, by main. Restored on destruction.
-class QuietStderr {
- public:
-  QuietStderr() {
-    std::fflush(stderr);
-    saved_ = ::dup(2);
-    const int null_fd = ::open("/dev/null", O_WRONLY);
-    if (saved_ >= 0 && null_fd >= 0) ::dup2(null_fd, 2);
-    if (null_fd >= 0) ::close(null_fd);
-  }
-  ~QuietStderr() {
-    std::fflush(stderr);
-    if (saved_ >= 0) {
-      ::dup2(saved_, 2);
-      ::close(saved_);
-    }
-  }
-  QuietStderr(const QuietStderr&) = delete;
-  QuietStderr& operator=(const QuietStderr&) = delete;
-
- private:
-  int saved_ = -1;
-};
-
-}  // namespace
 
 GreyImage load_grey_image(const std::string& path) {
-  if (!std::ifstream(path, std::ios::binary))
-    throw std::runtime_error("cannot open image " + path + ": " + std::strerror(errno));
-  cv::Mat raw;
-  {
-    const QuietStderr quiet;
-    raw = cv::imread(path, cv::IMREAD_UNCHANGED);
-  }
+  const cv::Mat raw = read_image_file(path);
   if (raw.empty())
     throw std::runtime_error("cannot decode image " + path +
                              ": the file is corrupt or not in a format OpenCV reads");

@@ -8,6 +8,21 @@
 
 namespace eslam::slam {
 
+LoadedFrame load_frame(FrameSource& source, size_t index) {
+  LoadedFrame frame;
+  const Stopwatch load;
+  try {
+    frame.in = source.load(index);
+  } catch (const BadFrameError& e) {
+    frame.in = SlamInput{};
+    frame.in.timestamp_text = e.timestamp_text();
+    frame.bad = e.what();
+    if (frame.bad.empty()) frame.bad = "the frame's files cannot be used";
+  }
+  frame.load_ms = load.ms();
+  return frame;
+}
+
 FramePrefetcher::FramePrefetcher(FrameSource& source, size_t depth)
     : source_(source), size_(source.size()), depth_(depth) {
   if (depth_ == 0)
@@ -40,9 +55,7 @@ void FramePrefetcher::load_all() {
     }
     LoadedFrame frame;
     try {
-      const Stopwatch load;
-      frame.in = source_.load(index);
-      frame.load_ms = load.ms();
+      frame = load_frame(source_, index);
     } catch (...) {
       const std::lock_guard<std::mutex> lock(mutex_);
       error_ = std::current_exception();

@@ -4,9 +4,11 @@
 // the pipeline lets it fill whatever time the tracker and the FE/FM thread
 // leave on the two cores instead of running it on one of them.
 //
-// next() hands the frames out in order, waiting for the one it needs; if
-// loading frame i threw, the i-th next() rethrows that exception (and nothing
-// after it is loaded). The destructor stops the thread, also mid-run.
+// next() hands the frames out in order, waiting for the one it needs. A frame
+// whose files are bad (load() threw BadFrameError) is handed out in its place
+// with `bad` set, and loading goes on; if loading frame i threw anything
+// else, the i-th next() rethrows that exception (and nothing after it is
+// loaded). The destructor stops the thread, also mid-run.
 #pragma once
 
 #include <condition_variable>
@@ -14,6 +16,7 @@
 #include <deque>
 #include <exception>
 #include <mutex>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -24,7 +27,16 @@ namespace eslam::slam {
 struct LoadedFrame {
   SlamInput in;
   double load_ms = 0;  // time source.load() took, on the loading thread
+  // The BadFrameError's message when the frame's files could not be used
+  // ("" when they could); `in` is empty then but for in.timestamp_text (the
+  // error's, "" if it had none).
+  std::string bad;
 };
+
+// source.load(index), timed, with a BadFrameError turned into `bad`; any
+// other exception passes. The one way a frame is loaded, with the prefetcher
+// or without it, so both skip the same frames.
+LoadedFrame load_frame(FrameSource& source, size_t index);
 
 class FramePrefetcher {
  public:

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "common/image.h"
+#include "dataset/bad_frame.h"
 
 namespace eslam::slam {
 
@@ -21,6 +22,10 @@ struct SlamInput {
 // called run_slam: with the pipeline a prefetching thread of its own loads
 // the frames in order (frame_prefetcher.h). So load() may touch only the
 // source's own state.
+//
+// load() throws eslam::BadFrameError (dataset/bad_frame.h) when the frame's
+// own files cannot be used: the runner skips that frame (or, strict, stops
+// there) and goes on with the next. Any other exception stops the run.
 class FrameSource {
  public:
   virtual ~FrameSource() = default;

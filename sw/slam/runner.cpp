@@ -18,34 +18,29 @@ namespace {
 // enough to run ahead through a key frame's MU, when FE/FM wait.
 constexpr size_t kPrefetchDepth = 4;
 
-// One frame read from its files on this thread (the sequential order).
-LoadedFrame load_frame(FrameSource& source, size_t index) {
-  LoadedFrame l;
-  Stopwatch load;
-  l.in = source.load(index);
-  l.load_ms = load.ms();
-  return l;
-}
-
-// FE of one frame (its loading timed apart).
+// FE of one frame (its loading timed apart). frame.index counts the frames
+// the tracker has seen; `index` is the frame's in the source (more once bad
+// frames were skipped).
 struct Prepared {
   Frame frame;
+  int index = 0;
   double load_ms = 0;
   double fe_ms = 0;
   std::string input_warning;  // something wrong with the frame's files
 };
 
-Prepared prepare(const LoadedFrame& loaded, size_t index, FrontEnd& front_end,
+Prepared prepare(const LoadedFrame& loaded, size_t index, int tracker_index, FrontEnd& front_end,
                  const Camera& camera, const TrackerConfig& config) {
   Prepared p;
   const SlamInput& in = loaded.in;
+  p.index = static_cast<int>(index);
   p.load_ms = loaded.load_ms;
   if (in.depth_m.empty() || cv::countNonZero(in.depth_m) == 0)
     p.input_warning = "no depth reading in the whole depth image: the frame adds no map points";
   Stopwatch fe;
   std::vector<Feature> features = front_end.extract(in.grey);
   p.frame =
-      make_frame(static_cast<int>(index), in.timestamp, in.timestamp_text, std::move(features),
+      make_frame(tracker_index, in.timestamp, in.timestamp_text, std::move(features),
                  front_end, camera, in.depth_m, config.min_depth_m, config.max_depth_m);
   p.fe_ms = fe.ms();
   return p;
@@ -80,7 +75,7 @@ Tracked track_frame(Tracker& tracker, const Prepared& p, const Matched& m,
   const Estimate& e = t.estimate;
   FrameResult& r = t.result;
   r.keyframe = tracker.commit(p.frame, e);
-  r.index = p.frame.index;
+  r.index = p.index;
   r.timestamp = p.frame.timestamp;
   r.timestamp_text = p.frame.timestamp_text;
   r.T_w_c = e.T_c_w.inverse();
@@ -117,9 +112,18 @@ Tracked track_frame(Tracker& tracker, const Prepared& p, const Matched& m,
   if (last_stamp && p.frame.timestamp > *last_stamp) last_dt = p.frame.timestamp - *last_stamp;
   if (!last_stamp || p.frame.timestamp > *last_stamp) last_stamp = p.frame.timestamp;
   if (!p.input_warning.empty()) warnings.push_back(p.input_warning);
-  for (std::string& w : warnings)
-    w = "frame " + std::to_string(p.frame.index) + " (" + p.frame.timestamp_text + "): " + w;
-  if (!e.warning.empty()) warnings.push_back(e.warning);
+  const std::string prefix =
+      "frame " + std::to_string(p.index) + " (" + p.frame.timestamp_text + "): ";
+  for (std::string& w : warnings) w = prefix + w;
+  if (!e.warning.empty()) {
+    // The tracker names the frame by its own count (frames skipped before it
+    // not counted); the user knows it by the source's, as the warnings above.
+    const std::string own =
+        "frame " + std::to_string(p.frame.index) + " (" + p.frame.timestamp_text + "): ";
+    warnings.push_back(e.warning.compare(0, own.size(), own) == 0
+                           ? prefix + e.warning.substr(own.size())
+                           : e.warning);
+  }
   for (size_t i = 0; i < warnings.size(); ++i) r.warning += (i ? "; " : "") + warnings[i];
   return t;
 }
@@ -130,9 +134,22 @@ void map_update(Tracker& tracker, const Prepared& p, Tracked& t) {
   t.result.map_points = static_cast<int>(tracker.map().points().size());
 }
 
-// Every frame's pose from its reference key frame as local BA left it.
+// Every frame's pose from its reference key frame as local BA left it (the
+// tracker's frame i is out.frames[i]).
 void finish(const Tracker& tracker, RunResult& out) {
-  for (FrameResult& f : out.frames) f.T_w_c = tracker.refined_pose(f.index);
+  for (size_t i = 0; i < out.frames.size(); ++i)
+    out.frames[i].T_w_c = tracker.refined_pose(static_cast<int>(i));
+}
+
+// A frame loaded with bad files, and its index in the source.
+struct BadFrame {
+  size_t index = 0;
+  LoadedFrame loaded;
+};
+
+// "frame N (stamp): " or "frame N: " when the stamp is not known.
+std::string frame_prefix(size_t index, const std::string& stamp) {
+  return "frame " + std::to_string(index) + (stamp.empty() ? "" : " (" + stamp + ")") + ": ";
 }
 
 }  // namespace
@@ -151,20 +168,51 @@ RunResult run_slam(FrameSource& source, FrontEnd& front_end, const Camera& camer
   Stopwatch wall;
   std::optional<double> last_stamp;
   double last_dt = 0;
+  size_t done = 0;  // frames reported, skipped ones included
   const auto report = [&](FrameResult r) {
     out.frames.push_back(std::move(r));
-    if (options.on_frame) options.on_frame(out.frames.back(), out.frames.size(), n);
+    ++done;
+    if (options.on_frame) options.on_frame(out.frames.back(), done, n);
+  };
+  // Bad frames, in order: each skipped, or with `strict` the end of the run
+  // (then false).
+  const auto skip = [&](std::vector<BadFrame>& bad) {
+    for (BadFrame& b : bad) {
+      const std::string prefix = frame_prefix(b.index, b.loaded.in.timestamp_text);
+      if (options.strict) {
+        out.stopped = prefix + b.loaded.bad;
+        return false;
+      }
+      FrameResult r;
+      r.index = static_cast<int>(b.index);
+      r.timestamp_text = b.loaded.in.timestamp_text;
+      r.load_ms = b.loaded.load_ms;
+      r.skipped = true;
+      r.warning = prefix + "skipped, no pose: " + b.loaded.bad;
+      out.skipped.push_back(std::move(r));
+      ++done;
+      if (options.on_frame) options.on_frame(out.skipped.back(), done, n);
+    }
+    bad.clear();
+    return true;
   };
 
   if (!options.pipeline) {
+    std::vector<BadFrame> bad;
     for (size_t k = 0; k < n; ++k) {
-      const Prepared p = prepare(load_frame(source, k), k, front_end, camera, config);
-      const Matched m =
-          feature_matching(p.frame, tracker.map(), tracker.fm_prediction(static_cast<int>(k)),
-                           camera, config, front_end);
-      Tracked t = track_frame(tracker, p, m, last_stamp, last_dt);
-      map_update(tracker, p, t);
-      report(std::move(t.result));
+      LoadedFrame loaded = load_frame(source, k);
+      if (!loaded.bad.empty()) {
+        bad.push_back({k, std::move(loaded)});
+        if (!skip(bad)) break;
+        continue;
+      }
+      const int t = tracker.frames();
+      const Prepared p = prepare(loaded, k, t, front_end, camera, config);
+      const Matched m = feature_matching(p.frame, tracker.map(), tracker.fm_prediction(t), camera,
+                                         config, front_end);
+      Tracked tracked = track_frame(tracker, p, m, last_stamp, last_dt);
+      map_update(tracker, p, tracked);
+      report(std::move(tracked.result));
     }
     finish(tracker, out);
     out.wall_s = wall.ms() / 1000.0;
@@ -174,51 +222,77 @@ RunResult run_slam(FrameSource& source, FrontEnd& front_end, const Camera& camer
   if (n == 0) return out;
   // Frames decoded on a thread of their own, a few ahead (frame_prefetcher.h).
   FramePrefetcher frames(source, kPrefetchDepth);
-  // FE of the next frame, its images then handed back to the prefetcher.
-  const auto prepare_next = [&](size_t index) {
-    LoadedFrame loaded = frames.next();
-    Prepared p = prepare(loaded, index, front_end, camera, config);
-    frames.recycle(std::move(loaded.in));
+  // FE of the next frame with usable files, its images then handed back to
+  // the prefetcher; the bad frames before it go to `bad` (and with `strict`
+  // the first of them ends the search). None when no such frame is left.
+  const auto prepare_next = [&](int tracker_index, std::vector<BadFrame>& bad) {
+    std::optional<Prepared> p;
+    while (frames.taken() < n) {
+      const size_t index = frames.taken();
+      LoadedFrame loaded = frames.next();
+      if (!loaded.bad.empty()) {
+        bad.push_back({index, std::move(loaded)});
+        if (options.strict) break;
+        continue;
+      }
+      p = prepare(loaded, index, tracker_index, front_end, camera, config);
+      frames.recycle(std::move(loaded.in));
+      break;
+    }
     return p;
   };
-  Prepared current = prepare_next(0);
+  struct Next {
+    std::optional<Prepared> prepared;
+    Matched matched;
+    std::vector<BadFrame> bad;  // skipped on the way to it
+  };
+  Next first;
+  first.prepared = prepare_next(0, first.bad);
+  if (!skip(first.bad) || !first.prepared) {
+    finish(tracker, out);
+    out.wall_s = wall.ms() / 1000.0;
+    return out;
+  }
+  Prepared current = std::move(*first.prepared);
   Matched current_fm = feature_matching(current.frame, tracker.map(), tracker.fm_prediction(0),
                                         camera, config, front_end);
-  for (size_t k = 0; k < n; ++k) {
-    // FE + FM of frame k + 1 beside PE + PO of frame k. The worker reads the
-    // map's point list, which only MU changes, and MU waits for the worker.
-    // Only one worker at a time takes frames from the prefetcher.
-    std::future<std::pair<Prepared, Matched>> next;
-    if (k + 1 < n) {
-      const std::optional<Pose> prior = tracker.speculative_fm_prediction(static_cast<int>(k + 1));
+  while (true) {
+    const int t = tracker.frames();  // current's
+    // FE + FM of the next frame beside PE + PO of this one. The worker reads
+    // the map's point list, which only MU changes, and MU waits for the
+    // worker. Only one worker at a time takes frames from the prefetcher.
+    std::future<Next> next;
+    if (frames.taken() < n) {
+      const std::optional<Pose> prior = tracker.speculative_fm_prediction(t + 1);
       const Map& map = tracker.map();
-      next = std::async(std::launch::async, [&, prior, k]() {
-        Prepared p = prepare_next(k + 1);
-        Matched m = feature_matching(p.frame, map, prior, camera, config, front_end);
-        return std::make_pair(std::move(p), std::move(m));
+      next = std::async(std::launch::async, [&, prior, t]() {
+        Next x;
+        x.prepared = prepare_next(t + 1, x.bad);
+        if (x.prepared)
+          x.matched = feature_matching(x.prepared->frame, map, prior, camera, config, front_end);
+        return x;
       });
     }
-    Tracked t;
-    std::optional<std::pair<Prepared, Matched>> got;
+    Tracked tracked;
+    std::optional<Next> got;
     try {
-      t = track_frame(tracker, current, current_fm, last_stamp, last_dt);
+      tracked = track_frame(tracker, current, current_fm, last_stamp, last_dt);
     } catch (...) {
       if (next.valid()) next.wait();  // never leave the worker on a dying tracker
       throw;
     }
     if (next.valid()) got = next.get();
     // MU only after the worker's FM is done with the old point list.
-    map_update(tracker, current, t);
-    const bool key = t.result.keyframe;
-    report(std::move(t.result));
-    if (!got) break;
-    current = std::move(got->first);
+    map_update(tracker, current, tracked);
+    const bool key = tracked.result.keyframe;
+    report(std::move(tracked.result));
+    if (!got || !skip(got->bad) || !got->prepared) break;
+    current = std::move(*got->prepared);
     if (key) {
-      current_fm = feature_matching(current.frame, tracker.map(),
-                                    tracker.fm_prediction(static_cast<int>(k + 1)), camera, config,
-                                    front_end);
+      current_fm = feature_matching(current.frame, tracker.map(), tracker.fm_prediction(t + 1),
+                                    camera, config, front_end);
     } else {
-      current_fm = std::move(got->second);
+      current_fm = std::move(got->matched);
     }
   }
   finish(tracker, out);

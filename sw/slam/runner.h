@@ -8,6 +8,13 @@
 // so both orders give identical trajectories (tracker.h has the argument).
 // The frames' files are decoded on a third thread, a few frames ahead
 // (frame_prefetcher.h); without the pipeline everything runs on this thread.
+//
+// A frame whose files are bad (FrameSource::load threw BadFrameError) is
+// skipped in either order: it gets no pose, and the tracker sees the next
+// frame as the one after the last tracked, as if the frame were not in the
+// sequence (a FrameResult with `skipped`, in RunResult::skipped). With
+// RunOptions::strict the run ends before it instead (RunResult::stopped).
+// Any other exception stops the run and passes to the caller.
 #pragma once
 
 #include <cstddef>
@@ -30,7 +37,7 @@ enum Stage { kFe = 0, kFm, kPe, kPo, kMu, kStages };
 const char* stage_name(int stage);
 
 struct FrameResult {
-  int index = 0;
+  int index = 0;  // in the source (FrameSource::load), skipped frames counted
   double timestamp = 0;
   std::string timestamp_text;
   // In RunOptions::on_frame, the pose as tracked; in RunResult, the pose
@@ -45,23 +52,35 @@ struct FrameResult {
   double ms[kStages] = {0, 0, 0, 0, 0};
   double load_ms = 0;
   std::string warning;
+  // Its files could not be used (the warning says why, naming the file): no
+  // pose, and only index, timestamp_text, load_ms and warning are set.
+  bool skipped = false;
 };
 
 struct RunOptions {
   bool pipeline = true;
-  // Called on the calling thread after every frame (progress, warnings).
+  // Stop at the first bad frame (RunResult::stopped) instead of skipping it.
+  bool strict = false;
+  // Called on the calling thread after every frame, skipped ones included,
+  // in the source's order (progress, warnings); `done` counts both.
   std::function<void(const FrameResult&, size_t done, size_t total)> on_frame;
 };
 
 struct RunResult {
-  std::vector<FrameResult> frames;
+  std::vector<FrameResult> frames;   // the frames with a pose, in order
+  std::vector<FrameResult> skipped;  // the bad frames skipped, in order
+  // With RunOptions::strict, the bad frame the run stopped at ("frame N
+  // (stamp): " and why, naming the file); `frames` are those before it.
+  // Empty when the run went through.
+  std::string stopped;
   double wall_s = 0;
 };
 
 RunResult run_slam(FrameSource& source, FrontEnd& front_end, const Camera& camera,
                    const TrackerConfig& config, const RunOptions& options);
 
-// The run's trajectory as TUM poses (T_w_c, one per frame, in order).
+// The run's trajectory as TUM poses (T_w_c, one per frame with a pose, in
+// order: skipped frames have none).
 std::vector<StampedPose> trajectory_of(const RunResult& run);
 
 // Mean milliseconds per stage and the frame count, for normal or key frames.

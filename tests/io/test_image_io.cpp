@@ -1,9 +1,12 @@
 // Loading frames (io/image_io.h): PNGs written here with OpenCV, loaded back
 // as grey exactly as cvtColor(BGR2GRAY) gives; bad files and sizes rejected
 // with the path (or the size) in the message.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdint>
+#include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <memory>
@@ -15,6 +18,7 @@
 #include <utility>
 #include <vector>
 
+#include "io/image_file.h"
 #include "io/image_io.h"
 #include "support/temp_dir.h"
 
@@ -162,6 +166,38 @@ TEST_F(ImageIo, TruncatedPngRejectedWithPath) {
   // Signature and IHDR intact, image data cut short.
   expect_rejected_with_path(write_bytes("truncated.png", bytes.substr(0, bytes.size() / 2)),
                             "truncated PNG accepted");
+}
+
+// read_image_file (io/image_file.h): what imread gives, any depth; a PNG cut
+// short is refused before the decoder, whose messages would reach stderr
+// (here captured in a file for the call).
+TEST_F(ImageIo, ReadImageFileIsImreadUnchanged) {
+  const cv::Mat depth = noise(64, 48, CV_16UC1, 8);
+  const std::string p = write_png("depth16.png", depth);
+  const cv::Mat got = read_image_file(p);
+  ASSERT_EQ(got.type(), CV_16UC1);
+  EXPECT_EQ(cv::norm(got, cv::imread(p, cv::IMREAD_UNCHANGED), cv::NORM_INF), 0.0);
+  EXPECT_THROW(read_image_file(path("missing.png")), std::runtime_error);
+  EXPECT_TRUE(read_image_file(write_bytes("empty2.png", "")).empty());
+}
+
+TEST_F(ImageIo, TruncatedPngRefusedWithoutDecoderMessages) {
+  const std::string bytes = slurp(write_png("full16.png", noise(200, 150, CV_16UC1, 9)));
+  const std::string cut = write_bytes("cut16.png", bytes.substr(0, bytes.size() - 1));
+  const std::string log = path("stderr.txt");
+  std::fflush(stderr);
+  const int saved = ::dup(2);
+  const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  ASSERT_GE(saved, 0);
+  ASSERT_GE(fd, 0);
+  ::dup2(fd, 2);
+  ::close(fd);
+  const cv::Mat got = read_image_file(cut);
+  std::fflush(stderr);
+  ::dup2(saved, 2);
+  ::close(saved);
+  EXPECT_TRUE(got.empty());
+  EXPECT_EQ(slurp(log), "");
 }
 
 TEST_F(ImageIo, PngSignatureOnlyRejected) {

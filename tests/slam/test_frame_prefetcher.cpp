@@ -1,10 +1,11 @@
 // The frame prefetcher: every frame once, in order, never more than `depth`
-// ahead of the consumer, a loading error at the frame that caused it, and a
-// clean stop mid-run.
+// ahead of the consumer, a bad frame handed out as one and loading going on,
+// another loading error at the frame that caused it, and a clean stop mid-run.
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <chrono>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -17,13 +18,17 @@ namespace {
 // Frame i has time stamp i; loads are counted (on the prefetching thread).
 class CountingSource : public FrameSource {
  public:
-  explicit CountingSource(size_t frames, size_t failing = static_cast<size_t>(-1))
-      : frames_(frames), failing_(failing) {}
+  explicit CountingSource(size_t frames, size_t failing = static_cast<size_t>(-1),
+                          std::set<size_t> bad = {})
+      : frames_(frames), failing_(failing), bad_(std::move(bad)) {}
   size_t size() const override { return frames_; }
   SlamInput load(size_t index) override {
     loads_.fetch_add(1);
     if (index == failing_)
       throw std::runtime_error("frame " + std::to_string(index) + ": corrupt PNG");
+    if (bad_.count(index))
+      throw BadFrameError("cannot decode image " + std::to_string(index) + ".png",
+                          "t" + std::to_string(index));
     SlamInput in;
     in.timestamp = static_cast<double>(index);
     in.timestamp_text = std::to_string(index);
@@ -35,6 +40,7 @@ class CountingSource : public FrameSource {
 
  private:
   size_t frames_, failing_;
+  std::set<size_t> bad_;
   std::atomic<size_t> loads_{0};
 };
 
@@ -85,6 +91,47 @@ TEST(FramePrefetcher, AFailedLoadThrowsAtItsFrame) {
     EXPECT_STREQ(e.what(), "frame 4: corrupt PNG");
   }
   EXPECT_EQ(source.loads(), 5u);  // nothing after the failed frame
+}
+
+TEST(FramePrefetcher, ABadFrameIsHandedOutAndLoadingGoesOn) {
+  CountingSource source(10, static_cast<size_t>(-1), {0, 4, 5, 9});
+  FramePrefetcher frames(source, 2);
+  for (size_t i = 0; i < 10; ++i) {
+    const LoadedFrame f = frames.next();
+    if (i == 0 || i == 4 || i == 5 || i == 9) {
+      EXPECT_EQ(f.bad, "cannot decode image " + std::to_string(i) + ".png");
+      EXPECT_EQ(f.in.timestamp_text, "t" + std::to_string(i));
+      EXPECT_EQ(f.in.grey.width, 0);
+    } else {
+      EXPECT_EQ(f.bad, "") << i;
+      EXPECT_EQ(f.in.timestamp_text, std::to_string(i));
+    }
+  }
+  EXPECT_EQ(source.loads(), 10u);
+}
+
+// Stopping right after a bad frame (as a strict run does) neither hangs nor
+// loads the rest.
+TEST(FramePrefetcher, StopsAfterABadFrame) {
+  CountingSource source(1000, static_cast<size_t>(-1), {1});
+  {
+    FramePrefetcher frames(source, 2);
+    frames.next();
+    EXPECT_NE(frames.next().bad, "");
+  }
+  EXPECT_LE(source.loads(), 5u);
+}
+
+// The loader of both orders: a BadFrameError becomes `bad`, anything else passes.
+TEST(FramePrefetcher, LoadFrameTurnsOnlyBadFrameErrorsIntoBadFrames) {
+  CountingSource source(3, 2, {1});
+  EXPECT_EQ(load_frame(source, 0).bad, "");
+  EXPECT_EQ(load_frame(source, 0).in.grey.width, 8);
+  const LoadedFrame bad = load_frame(source, 1);
+  EXPECT_EQ(bad.bad, "cannot decode image 1.png");
+  EXPECT_EQ(bad.in.timestamp_text, "t1");
+  EXPECT_GE(bad.load_ms, 0.0);
+  EXPECT_THROW(load_frame(source, 2), std::runtime_error);
 }
 
 TEST(FramePrefetcher, StopsMidRun) {

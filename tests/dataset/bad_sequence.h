@@ -1,0 +1,168 @@
+// A TUM sequence with bad frames for the tests of skipping them (slam/runner.h,
+// `eslam run`): the first frames of a real sequence, in a folder of the test's
+// own, the good frames' PNGs as symbolic links to the real ones (nothing is
+// copied), each bad frame's file written bad from its real one with OpenCV.
+#pragma once
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "dataset/tum_sequence.h"
+
+namespace eslam::test {
+
+enum class BadKind {
+  kMissingRgb,     // listed in rgb.txt, no file
+  kMissingDepth,   // listed in depth.txt, no file
+  kGarbageRgb,     // not a PNG at all
+  kTruncatedRgb,   // the real PNG's first half
+  kGarbageDepth,   // not a PNG at all
+  kTruncatedDepth, // the real PNG's first half
+  kRgbSize,        // RGB and depth both 320x240 (the camera: 640x480)
+  kRgbSizeOnly,    // RGB 320x240, its depth 640x480
+  kDepthSize,      // depth 320x240, its RGB 640x480
+  kDepth8Bit,      // depth as an 8-bit PNG
+};
+
+// Every kind, for tests that try them all.
+inline const std::vector<BadKind> kAllBadKinds = {
+    BadKind::kMissingRgb,    BadKind::kMissingDepth,    BadKind::kGarbageRgb,
+    BadKind::kTruncatedRgb,  BadKind::kGarbageDepth,    BadKind::kTruncatedDepth,
+    BadKind::kRgbSize,       BadKind::kRgbSizeOnly,     BadKind::kDepthSize,
+    BadKind::kDepth8Bit};
+
+struct BadSequence {
+  std::string dir;
+  std::vector<std::string> stamps;  // per frame written: its RGB time stamp text
+  // Per frame written: the file a bad frame's message must name ("" for good ones).
+  std::vector<std::string> bad_file;
+};
+
+namespace bad_sequence_detail {
+
+inline std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("bad_sequence: cannot read " + path);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+inline void put(const std::string& path, const std::string& bytes) {
+  std::ofstream out(path, std::ios::binary);
+  out << bytes;
+  if (!out) throw std::runtime_error("bad_sequence: cannot write " + path);
+}
+
+inline void write_png(const std::string& path, const cv::Mat& m) {
+  if (!cv::imwrite(path, m)) throw std::runtime_error("bad_sequence: cannot write " + path);
+}
+
+inline cv::Mat read(const std::string& path) {
+  const cv::Mat m = cv::imread(path, cv::IMREAD_UNCHANGED);
+  if (m.empty()) throw std::runtime_error("bad_sequence: cannot decode " + path);
+  return m;
+}
+
+inline cv::Mat half(const cv::Mat& m) {
+  cv::Mat out;
+  cv::resize(m, out, cv::Size(m.cols / 2, m.rows / 2), 0, 0, cv::INTER_NEAREST);
+  return out;
+}
+
+}  // namespace bad_sequence_detail
+
+// Frames 0 .. n - 1 of `real` written to `dir` (created; named like the real
+// folder by the caller so that the camera preset is found) with rgb.txt and
+// depth.txt listing exactly those pairs, frame k made bad as `bad` says, and
+// the frames in `omit` left out of the lists altogether.
+inline BadSequence write_bad_sequence(const TumSequence& real, const std::string& dir, size_t n,
+                                      const std::map<size_t, BadKind>& bad,
+                                      const std::set<size_t>& omit = {}) {
+  namespace fs = std::filesystem;
+  namespace d = bad_sequence_detail;
+  if (n > real.frames().size()) throw std::runtime_error("bad_sequence: too few frames");
+  fs::create_directories(fs::path(dir) / "rgb");
+  fs::create_directories(fs::path(dir) / "depth");
+  std::ofstream rgb_list(dir + "/rgb.txt"), depth_list(dir + "/depth.txt");
+  rgb_list << "# color images\n# file: 'bad_sequence'\n# timestamp filename\n";
+  depth_list << "# depth maps\n# file: 'bad_sequence'\n# timestamp filename\n";
+  BadSequence out;
+  out.dir = dir;
+  for (size_t k = 0; k < n; ++k) {
+    if (omit.count(k)) continue;
+    const RgbdFrameInfo& f = real.frames()[k];
+    char depth_stamp[64];
+    std::snprintf(depth_stamp, sizeof depth_stamp, "%.6f", f.depth_timestamp);
+    const std::string rgb_name = "rgb/" + f.timestamp_text + ".png";
+    const std::string depth_name = "depth/" + std::string(depth_stamp) + ".png";
+    const std::string rgb = dir + "/" + rgb_name, depth = dir + "/" + depth_name;
+    rgb_list << f.timestamp_text << ' ' << rgb_name << '\n';
+    depth_list << depth_stamp << ' ' << depth_name << '\n';
+    out.stamps.push_back(f.timestamp_text);
+    std::string named;
+    bool rgb_done = false, depth_done = false;
+    const auto it = bad.find(k);
+    if (it != bad.end()) {
+      switch (it->second) {
+        case BadKind::kMissingRgb: named = rgb; rgb_done = true; break;
+        case BadKind::kMissingDepth: named = depth; depth_done = true; break;
+        case BadKind::kGarbageRgb:
+          d::put(rgb, "this is not a PNG file\n");
+          named = rgb, rgb_done = true;
+          break;
+        case BadKind::kTruncatedRgb: {
+          const std::string bytes = d::slurp(f.rgb_path);
+          d::put(rgb, bytes.substr(0, bytes.size() / 2));
+          named = rgb, rgb_done = true;
+          break;
+        }
+        case BadKind::kGarbageDepth:
+          d::put(depth, std::string(1000, '\x42'));
+          named = depth, depth_done = true;
+          break;
+        case BadKind::kTruncatedDepth: {
+          const std::string bytes = d::slurp(f.depth_path);
+          d::put(depth, bytes.substr(0, bytes.size() / 2));
+          named = depth, depth_done = true;
+          break;
+        }
+        case BadKind::kRgbSize:
+          d::write_png(rgb, d::half(d::read(f.rgb_path)));
+          d::write_png(depth, d::half(d::read(f.depth_path)));
+          named = rgb, rgb_done = depth_done = true;
+          break;
+        case BadKind::kRgbSizeOnly:
+          d::write_png(rgb, d::half(d::read(f.rgb_path)));
+          named = rgb, rgb_done = true;
+          break;
+        case BadKind::kDepthSize:
+          d::write_png(depth, d::half(d::read(f.depth_path)));
+          named = depth, depth_done = true;
+          break;
+        case BadKind::kDepth8Bit: {
+          cv::Mat eight;
+          d::read(f.depth_path).convertTo(eight, CV_8U, 1.0 / 256);
+          d::write_png(depth, eight);
+          named = depth, depth_done = true;
+          break;
+        }
+      }
+    }
+    if (!rgb_done) fs::create_symlink(fs::absolute(f.rgb_path), rgb);
+    if (!depth_done) fs::create_symlink(fs::absolute(f.depth_path), depth);
+    out.bad_file.push_back(named);
+  }
+  if (!rgb_list || !depth_list) throw std::runtime_error("bad_sequence: cannot write the lists");
+  return out;
+}
+
+}  // namespace eslam::test
