@@ -40,6 +40,7 @@ rtl/eslam_image_smoother.sv
 rtl/eslam_fast_detector.sv
 rtl/eslam_harris_score.sv
 rtl/eslam_nms.sv
+rtl/eslam_nms_lanes.sv
 rtl/eslam_orientation_moments.sv
 rtl/eslam_orientation_bin.sv
 rtl/eslam_brief_computing.sv

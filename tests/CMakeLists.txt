@@ -1,7 +1,10 @@
 # One ctest per test file; the tree mirrors sw/.
-add_library(eslam_test_support STATIC support/tum_data.cpp support/images.cpp support/shell.cpp support/temp_dir.cpp)
+add_library(eslam_test_support STATIC support/tum_data.cpp support/images.cpp support/shell.cpp support/temp_dir.cpp
+  support/eslam_cli.cpp)
 target_include_directories(eslam_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/sw)
 target_link_libraries(eslam_test_support PUBLIC eslam_io eslam_model GTest::gtest GTest::gmock)
+# support/eslam_cli.cpp runs the eslam binary of this build.
+target_compile_definitions(eslam_test_support PRIVATE ESLAM_BINARY_DIR="${CMAKE_BINARY_DIR}")
 
 # Every ctest: a time limit (a hang guard, with room for a loaded machine:
 # the simulations of real frames take minutes), and a binary in which something skipped

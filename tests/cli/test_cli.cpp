@@ -2,14 +2,10 @@
 // stderr, and the text of `extract` and `match` on a synthetic image.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
 #include <algorithm>
 #include <cstdint>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <memory>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -18,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "support/eslam_cli.h"
+#include "support/slurp.h"
 #include "support/temp_dir.h"
 #include "support/tum_data.h"
 
@@ -25,38 +23,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kEslam = std::string(ESLAM_BINARY_DIR) + "/eslam";
 const char* kHeader = "# level x y score orientation descriptor";
 const char* kMatchHeader = "# query best_index best_distance second_distance";
 
-struct Result {
-  int status = -1;  // exit status, or -1 when the process did not exit normally
-  std::string out, err;
-};
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) {
-    if (c == '\'')
-      q += "'\\''";
-    else
-      q += c;
-  }
-  return q + "'";
-}
-
-std::string slurp(const std::string& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream ss(text);
-  std::string line;
-  while (std::getline(ss, line)) out.push_back(line);
-  return out;
-}
+using Result = eslam::test::CliRun;
+using eslam::test::lines_of;
+using eslam::test::slurp;
 
 // Splits on single spaces, keeping empty fields (so "a  b" has three).
 std::vector<std::string> fields_of(const std::string& line) {
@@ -118,20 +90,7 @@ class Cli : public ::testing::Test {
   static std::string path(const std::string& name) { return dir_->file(name); }
 
   static Result run(const std::vector<std::string>& args) {
-    static int counter = 0;
-    const std::string out = path("stdout_" + std::to_string(counter));
-    const std::string err = path("stderr_" + std::to_string(counter++));
-    std::string cmd = quote(kEslam);
-    for (const auto& a : args) cmd += " " + quote(a);
-    cmd += " >" + quote(out) + " 2>" + quote(err) + " </dev/null";
-    const int raw = std::system(cmd.c_str());
-    Result r;
-    r.status = (raw != -1 && WIFEXITED(raw)) ? WEXITSTATUS(raw) : -1;
-    r.out = slurp(out);
-    r.err = slurp(err);
-    fs::remove(out);
-    fs::remove(err);
-    return r;
+    return eslam::test::run_eslam(args, *dir_);
   }
 
   static std::string write_bytes(const std::string& name, const std::string& bytes) {

@@ -5,12 +5,9 @@
 // the pipeline; --strict stops at the first with exit 1 after writing the
 // trajectory so far; errors not about one frame stop the run at once.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -18,6 +15,7 @@
 
 #include "bad_sequence.h"
 #include "dataset/tum_sequence.h"
+#include "support/eslam_cli.h"
 #include "support/slurp.h"
 #include "support/temp_dir.h"
 #include "support/tum_data.h"
@@ -29,21 +27,10 @@ namespace fs = std::filesystem;
 using test::BadKind;
 using test::slurp;
 
-const std::string kEslam = std::string(ESLAM_BINARY_DIR) + "/eslam";
 const char* const kRpy = "rgbd_dataset_freiburg1_rpy";
 
-struct Result {
-  int status = -1;
-  std::string out, err;
-};
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream ss(text);
-  std::string line;
-  while (std::getline(ss, line)) out.push_back(line);
-  return out;
-}
+using Result = test::CliRun;
+using test::lines_of;
 
 // The time stamps of a TUM trajectory file's poses.
 std::vector<std::string> stamps_of(const std::string& trajectory) {
@@ -55,18 +42,7 @@ std::vector<std::string> stamps_of(const std::string& trajectory) {
 
 class RunBadFramesCli : public ::testing::Test {
  protected:
-  // Runs eslam with the arguments (single-quoted; no quote in them).
-  Result run(const std::vector<std::string>& args) {
-    std::string cmd = "'" + kEslam + "'";
-    for (const std::string& a : args) cmd += " '" + a + "'";
-    cmd += " >'" + dir_.file("out") + "' 2>'" + dir_.file("err") + "' </dev/null";
-    Result r;
-    const int raw = std::system(cmd.c_str());
-    if (raw != -1 && WIFEXITED(raw)) r.status = WEXITSTATUS(raw);
-    r.out = slurp(dir_.file("out"));
-    r.err = slurp(dir_.file("err"));
-    return r;
-  }
+  Result run(const std::vector<std::string>& args) { return test::run_eslam(args, dir_); }
   // A sequence folder of its own, named as the real one (the camera preset).
   std::string folder(const std::string& name) { return (dir_.path() / name / kRpy).string(); }
   test::TempDir dir_{"run_bad_frames_cli"};

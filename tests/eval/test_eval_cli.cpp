@@ -2,15 +2,14 @@
 // hand-made trajectory, the last line `ate_rmse_m: X`, exit 2 for bad usage
 // and 1 for a bad file, and the standing-still baseline of docs/accuracy.md.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "support/eslam_cli.h"
 #include "support/temp_dir.h"
 #include "support/tum_data.h"
 
@@ -19,17 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kEslam = std::string(ESLAM_BINARY_DIR) + "/eslam";
-
-struct Result {
-  int status = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
+using Result = test::CliRun;
 
 std::string last_line(const std::string& text) {
   std::istringstream ss(text);
@@ -43,18 +32,7 @@ class EvalCli : public ::testing::Test {
   std::string write(const std::string& name, const std::string& text) {
     return dir_.write(name, text);
   }
-  // Runs eslam with the arguments (single-quoted; no quote in them).
-  Result run(const std::vector<std::string>& args) {
-    std::string cmd = "'" + kEslam + "'";
-    for (const std::string& a : args) cmd += " '" + a + "'";
-    cmd += " >'" + dir_.file("out") + "' 2>'" + dir_.file("err") + "'";
-    Result r;
-    const int raw = std::system(cmd.c_str());
-    if (raw != -1 && WIFEXITED(raw)) r.status = WEXITSTATUS(raw);
-    r.out = slurp(dir_.file("out"));
-    r.err = slurp(dir_.file("err"));
-    return r;
-  }
+  Result run(const std::vector<std::string>& args) { return test::run_eslam(args, dir_); }
   test::TempDir dir_{"eval_cli"};
 };
 

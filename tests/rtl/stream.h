@@ -184,4 +184,27 @@ void reset_idle(sim::SimCtrl<Model>& sim) {
   sim.reset();
 }
 
+// A frame of a model with the raster ports start_i / width_i (the window
+// buffers): start_i for one cycle with width_i = width, then the stream runs
+// (its feed and take set by the caller: `beats` inputs in all) until
+// `outputs` outputs are taken, then at full rate until every input is in (the
+// last rows complete no output), then idles a few cycles. Fails at 50 cycles
+// an input (+1000, a hang) or on a count other than `outputs`.
+template <typename Model>
+void run_raster_frame(sim::SimCtrl<Model>& sim, Stream<Model>& stream, int width, size_t beats,
+                      size_t outputs) {
+  auto& top = sim.top();
+  top.width_i = static_cast<uint16_t>(width);
+  top.start_i = 1;
+  sim.tick();
+  top.start_i = 0;
+  const uint64_t limit = sim.cycle() + 50 * static_cast<uint64_t>(beats) + 1000;
+  ASSERT_TRUE(stream.run(outputs, limit));
+  stream.set_rates(1.0, 1.0);
+  ASSERT_TRUE(stream.run_until([&] { return stream.sent() == beats; }, limit));
+  top.in_valid_i = 0;
+  for (int i = 0; i < 4; ++i) sim.tick();
+  EXPECT_EQ(stream.taken(), outputs);
+}
+
 }  // namespace eslam::test

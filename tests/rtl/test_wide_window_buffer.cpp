@@ -65,11 +65,6 @@ void run_frame(eslam::sim::SimCtrl<Model>& sim, const eslam::GreyImage& img, uin
   int mismatches = 0;
 
   eslam::test::Stream stream(sim, {p_valid, p_ready, seed});
-  top.width_i = static_cast<uint16_t>(img.width);
-  top.start_i = 1;
-  sim.tick();
-  top.start_i = 0;
-
   stream.feed(static_cast<size_t>(beats) * img.height, [&](size_t i) {
     top.in_data_i = in_word(img, static_cast<int>(i % beats), static_cast<int>(i / beats));
   });
@@ -93,15 +88,9 @@ void run_frame(eslam::sim::SimCtrl<Model>& sim, const eslam::GreyImage& img, uin
                     << ", y " << top.y_o << ", full 0x" << std::hex << int{top.full_o} << std::dec
                     << ", width " << img.width << ", seed " << seed;
   });
-  const uint64_t limit = sim.cycle() + 50 * static_cast<uint64_t>(beats) * img.height + 1000;
-  ASSERT_TRUE(stream.run(total, limit));
-  stream.set_rates(1.0, 1.0);  // the last rows' beats
-  ASSERT_TRUE(stream.run_until(
-      [&] { return stream.sent() == static_cast<size_t>(beats) * img.height; }, limit));
-  top.in_valid_i = 0;
-  for (int i = 0; i < 4; ++i) sim.tick();
+  eslam::test::run_raster_frame(sim, stream, img.width, static_cast<size_t>(beats) * img.height,
+                                total);
   EXPECT_EQ(mismatches, 0);
-  EXPECT_EQ(stream.taken(), total);
   // Every full window of the image, once.
   EXPECT_EQ(windows, static_cast<size_t>(img.width - 2 * kR) * (img.height - 2 * kR));
 }

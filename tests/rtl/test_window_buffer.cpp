@@ -28,11 +28,6 @@ void run_frames(eslam::sim::SimCtrl<Veslam_window_buffer>& sim, const eslam::Gre
   int mismatches = 0;
 
   eslam::test::Stream stream(sim, {p_valid, p_ready, seed});
-  top.width_i = static_cast<uint16_t>(img.width);
-  top.start_i = 1;
-  sim.tick();
-  top.start_i = 0;
-
   stream.feed(img.pixels.size(), [&](size_t i) { top.in_data_i = img.pixels[i]; });
   stream.take([&](size_t) {
     ASSERT_FALSE(expected.empty()) << "extra window";
@@ -50,15 +45,8 @@ void run_frames(eslam::sim::SimCtrl<Veslam_window_buffer>& sim, const eslam::Gre
       ADD_FAILURE() << "window for (" << c.x << ", " << c.y << ") wrong: got centre (" << top.x_o
                     << ", " << top.y_o << "), seed " << seed;
   });
-  const uint64_t limit = sim.cycle() + 50 * static_cast<uint64_t>(img.width) * img.height + 1000;
-  ASSERT_TRUE(stream.run(total, limit));
-  // Drain the rest of the frame (pixels of the last rows make no windows).
-  stream.set_rates(1.0, 1.0);
-  ASSERT_TRUE(stream.run_until([&] { return stream.sent() == img.pixels.size(); }, limit));
-  top.in_valid_i = 0;
-  for (int i = 0; i < 4; ++i) sim.tick();
+  eslam::test::run_raster_frame(sim, stream, img.width, img.pixels.size(), total);
   EXPECT_EQ(mismatches, 0);
-  EXPECT_EQ(stream.taken(), total);
 }
 
 TEST(WindowBufferRtl, FullRate) {
