@@ -50,7 +50,7 @@ constexpr const char* kHelp =
     "                      when there is one, as `eslam synth` writes, else the TUM\n"
     "                      preset the folder name tells, e.g. freiburg1)\n"
     "  --no-pipeline       run the stages one after the other\n"
-    "  --ba-window K       key frames whose poses local BA refines (default 5;\n"
+    "  --ba-window K       key frames whose poses local BA refines (default 10;\n"
     "                      0: no local BA)\n"
     "  --guided-fm         FM as one guided matching run a frame (docs/spec.md 9.1:\n"
     "                      each feature against the map points predicted in its\n"

@@ -4,6 +4,7 @@
 #include <memory>
 #include <unordered_map>
 
+#include "slam/covisibility.h"
 #include "slam/reprojection_error.h"
 
 namespace eslam::slam {
@@ -44,12 +45,22 @@ LocalBundleStats adjust_local_map(Map& map, const Camera& camera,
     return it == index_of.end() ? -1 : static_cast<long>(it->second);
   };
 
-  // The window: the `window` most recent key frames.
+  // The window: the `window` most recent key frames, or the newest and its
+  // covisible key frames.
   const size_t newest = kfs.size() - 1;
   std::vector<char> moving(kfs.size(), 0);
-  for (size_t k = kfs.size() - std::min(kfs.size(), static_cast<size_t>(config.window));
-       k < kfs.size(); ++k)
-    moving[k] = 1;
+  if (config.covisible) {
+    moving[newest] = 1;
+    const Covisibility graph = build_covisibility(map);
+    if (config.window > 1)
+      for (int k : covisible_keyframes(graph, static_cast<int>(newest), config.min_shared,
+                                       static_cast<size_t>(config.window - 1)))
+        moving[static_cast<size_t>(k)] = 1;
+  } else {
+    for (size_t k = kfs.size() - std::min(kfs.size(), static_cast<size_t>(config.window));
+         k < kfs.size(); ++k)
+      moving[k] = 1;
+  }
 
   // The points the window observes, then how many key frames of the problem
   // (the window and any other) observe each.

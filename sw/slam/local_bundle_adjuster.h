@@ -1,6 +1,7 @@
 // Local bundle adjustment, the last step of MU (ORB-SLAM's local BA, with the
 // RGB-D depth term of PO): right after a key frame joins the map, the poses of
-// the `window` most recent key frames and the map points they observe are
+// the `window` most recent key frames (or, with `covisible`, the new key frame
+// and those covisible with it) and the map points they observe are
 // refined together by Levenberg-Marquardt on the reprojection error of every
 // key-frame observation (map.h: Observation) plus, where the key frame had a
 // depth reading, the virtual-disparity term of DepthError, under a Huber
@@ -24,7 +25,13 @@
 namespace eslam::slam {
 
 struct LocalBundleConfig {
-  int window = 5;  // key frames whose poses move; 0 turns local BA off
+  int window = 10;  // key frames whose poses move; 0 turns local BA off
+  // ORB-SLAM's window instead of the most recent: the new key frame and the
+  // key frames sharing at least min_shared points with it (covisibility.h; the
+  // best one when none does), at most `window` in all; every other key frame
+  // observing their points is held, so the map holds the gauge.
+  bool covisible = false;
+  int min_shared = 15;
   int rounds = 2;  // solves; each after the first leaves the last one's outliers out
   int iterations = 10;  // LM iterations per round
   int min_observations = 2;

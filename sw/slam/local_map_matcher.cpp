@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
 
 #include "common/tables.h"
 #include "match/guided_map.h"
@@ -58,12 +61,17 @@ std::vector<FeatureMatch> match_all(const Frame& frame, const std::vector<MapPoi
 }
 
 // The projections (undistorted pixels) of the points in front of the camera
-// and inside the image; their indices in `visible`, in map order.
-std::vector<Eigen::Vector2d> project_points(const std::vector<MapPoint>& points, const Pose& T_c_w,
+// and inside the image; their indices in `visible`, in map order. Only the
+// map's local points when it has them (Map::local_points).
+std::vector<Eigen::Vector2d> project_points(const Map& map, const Pose& T_c_w,
                                             const Camera& camera, const Frame& frame,
                                             std::vector<int>& visible) {
+  const std::vector<MapPoint>& points = map.points();
   std::vector<Eigen::Vector2d> proj(points.size());
-  for (size_t j = 0; j < points.size(); ++j) {
+  const std::vector<int>* local = map.local_points();
+  const size_t n = local ? local->size() : points.size();
+  for (size_t k = 0; k < n; ++k) {
+    const size_t j = local ? static_cast<size_t>((*local)[k]) : k;
     const Eigen::Vector3d p_c = T_c_w * points[j].p_w;
     if (p_c.z() <= 0.05) continue;
     const double u = camera.fx * p_c.x() / p_c.z() + camera.cx;
@@ -88,7 +96,7 @@ MatchSet guided_search(const Frame& frame, const Map& map, const Pose& T_c_w, co
   g.grid = guided_grid(frame.width, frame.height);
   g.radius = guided_radii(config.window_px);
   const std::vector<Eigen::Vector2d> proj =
-      project_points(points, T_c_w, camera, frame, out.visible_points);
+      project_points(map, T_c_w, camera, frame, out.visible_points);
   // The matcher holds MATCH_CACHE_SIZE entries: when more points are visible,
   // the nearest are searched (then the lower index). Only what FM may read
   // beside the tracker decides: the points' counters change while PO of the
@@ -155,7 +163,7 @@ MatchSet match_local_map(const Frame& frame, const Map& map, const std::optional
   // Projections of the points in front of the camera and inside the image,
   // and the tiles whose windows they reach.
   const std::vector<Eigen::Vector2d> proj =
-      project_points(points, T_c_w, camera, frame, out.visible_points);
+      project_points(map, T_c_w, camera, frame, out.visible_points);
   std::vector<std::vector<int>> tile_points(static_cast<size_t>(tiles_x * tiles_y));
   for (int j : out.visible_points) {
     const double u = proj[static_cast<size_t>(j)].x(), v = proj[static_cast<size_t>(j)].y();
@@ -215,6 +223,80 @@ MatchSet match_local_map(const Frame& frame, const Map& map, const std::optional
     }
   }
   out.matches = one_to_one(raw);
+  return out;
+}
+
+MatchSet match_points(const Frame& frame, const Map& map, const std::vector<int>& candidates,
+                      const MatcherConfig& config, bool cross_check) {
+  MatchSet out;
+  out.map_version = map.version();
+  const std::vector<MapPoint>& points = map.points();
+  if (candidates.empty() || frame.size() == 0) return out;
+  std::vector<MapPoint> chosen;
+  chosen.reserve(candidates.size());
+  for (int j : candidates) {
+    if (j < 0 || static_cast<size_t>(j) >= points.size())
+      throw std::runtime_error("match_points: candidate " + std::to_string(j) + " of " +
+                               std::to_string(points.size()) + " map points");
+    chosen.push_back(points[static_cast<size_t>(j)]);
+  }
+  out.matches = match_all(frame, chosen, config,
+                          [](const auto& q, const auto& m) { return match_descriptors(q, m); });
+  if (cross_check) {
+    // Mutual nearest neighbours only: each kept point's nearest feature is
+    // the one matched to it.
+    std::vector<Descriptor> feats, descs;
+    for (const Feature& f : frame.features) feats.push_back(f.descriptor);
+    for (const FeatureMatch& m : out.matches)
+      descs.push_back(chosen[static_cast<size_t>(m.point)].descriptor);
+    const std::vector<MatchResult> back = match_descriptors(descs, feats);
+    std::vector<FeatureMatch> kept;
+    for (size_t k = 0; k < out.matches.size(); ++k)
+      if (back[k].best_index == static_cast<uint32_t>(out.matches[k].feature))
+        kept.push_back(out.matches[k]);
+    out.matches.swap(kept);
+  }
+  for (FeatureMatch& m : out.matches) m.point = candidates[static_cast<size_t>(m.point)];
+  std::sort(out.matches.begin(), out.matches.end(),
+            [](const FeatureMatch& a, const FeatureMatch& b) { return a.feature < b.feature; });
+  return out;
+}
+
+MatchSet match_keyframe(const Frame& frame, const Map& map, size_t keyframe,
+                        const MatcherConfig& config) {
+  if (keyframe >= map.keyframes().size())
+    throw std::runtime_error("match_keyframe: key frame " + std::to_string(keyframe) + " of " +
+                             std::to_string(map.keyframes().size()));
+  MatchSet out;
+  out.map_version = map.version();
+  const std::vector<MapPoint>& points = map.points();
+  std::unordered_map<uint64_t, int> index_of;
+  index_of.reserve(points.size());
+  for (size_t j = 0; j < points.size(); ++j) index_of.emplace(points[j].id, static_cast<int>(j));
+  std::vector<MapPoint> looks;  // the key frame's look of each point
+  std::vector<int> point_of;
+  for (const Observation& o : map.keyframes()[keyframe].observations) {
+    const auto it = index_of.find(o.point_id);
+    if (it == index_of.end()) continue;
+    MapPoint p;
+    p.descriptor = o.descriptor;
+    looks.push_back(p);
+    point_of.push_back(it->second);
+  }
+  if (looks.empty() || frame.size() == 0) return out;
+  std::vector<FeatureMatch> matches = match_all(
+      frame, looks, config, [](const auto& q, const auto& m) { return match_descriptors(q, m); });
+  std::vector<Descriptor> feats, descs;
+  for (const Feature& f : frame.features) feats.push_back(f.descriptor);
+  for (const FeatureMatch& m : matches)
+    descs.push_back(looks[static_cast<size_t>(m.point)].descriptor);
+  const std::vector<MatchResult> back = match_descriptors(descs, feats);
+  for (size_t k = 0; k < matches.size(); ++k) {
+    if (back[k].best_index != static_cast<uint32_t>(matches[k].feature)) continue;
+    FeatureMatch m = matches[k];
+    m.point = point_of[static_cast<size_t>(m.point)];
+    out.matches.push_back(m);
+  }
   return out;
 }
 

@@ -16,7 +16,9 @@
 //   the point's projection lies within window_px * 1.2^level of the feature,
 // and, when two features claim one point, only the closer (then the lower
 // feature index) keeps it. Without a prediction every feature is matched
-// against the whole map in one call (relocalisation).
+// against the whole map in one call (relocalisation). With a prediction, only
+// the map's local points are projected when MU has set them
+// (Map::local_points: the points of the key frames covisible with the last).
 //
 // A pure function of (frame, map, prediction): it writes nothing, so it may
 // run beside pose estimation of the previous frame.
@@ -62,5 +64,19 @@ MatchSet match_local_map(const Frame& frame, const Map& map, const std::optional
 // (match_descriptors, the hardware's semantics): relocalisation runs on the
 // tracker thread, where the front end's matcher may be busy with the next frame.
 MatchSet match_whole_map(const Frame& frame, const Map& map, const MatcherConfig& config);
+
+// The same against the points `candidates` (indices into map.points()) only:
+// relocalisation against the local map of the last key frame. With
+// cross_check, a match stays only when the feature is also the nearest of
+// the frame's features to its point (mutual nearest neighbours).
+MatchSet match_points(const Frame& frame, const Map& map, const std::vector<int>& candidates,
+                      const MatcherConfig& config, bool cross_check = false);
+
+// Every feature against the looks key frame `keyframe` had of its points
+// (Observation::descriptor; points no longer in the map left out), the same
+// acceptance, mutual nearest neighbours only: relocalisation against one key
+// frame, as ORB-SLAM's (with brute force instead of its vocabulary).
+MatchSet match_keyframe(const Frame& frame, const Map& map, size_t keyframe,
+                        const MatcherConfig& config);
 
 }  // namespace eslam::slam

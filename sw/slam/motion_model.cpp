@@ -21,6 +21,14 @@ Pose MotionModel::velocity(size_t known_frames) const {
   return poses_[known_frames - 1] * poses_[known_frames - 2].inverse();
 }
 
+std::optional<Pose> MotionModel::last(size_t known_frames) const {
+  if (known_frames > poses_.size())
+    throw std::runtime_error("motion model: asked about " + std::to_string(known_frames) +
+                             " known poses but has " + std::to_string(poses_.size()));
+  if (known_frames == 0) return std::nullopt;
+  return poses_[known_frames - 1];
+}
+
 std::optional<Pose> MotionModel::predict(size_t frame, size_t known_frames) const {
   if (known_frames == 0) return std::nullopt;
   if (frame < known_frames)

@@ -23,6 +23,9 @@ class MotionModel {
   // (known_frames <= known()); nullopt when no pose is known. One known pose
   // predicts standing still.
   std::optional<Pose> predict(size_t frame, size_t known_frames) const;
+  // The pose of frame known_frames - 1 (the constant-pose prediction);
+  // nullopt when no pose is known.
+  std::optional<Pose> last(size_t known_frames) const;
   // Velocity V between frames known_frames - 2 and known_frames - 1.
   Pose velocity(size_t known_frames) const;
 

@@ -1,9 +1,14 @@
 #include "slam/tracker.h"
 
+#include <algorithm>
 #include <stdexcept>
 
+#include "slam/covisibility.h"
 #include "slam/local_bundle_adjuster.h"
+#include "slam/local_map.h"
+#include "slam/map_point_fusion.h"
 #include "slam/map_updater.h"
+#include "slam/point_descriptors.h"
 #include "slam/pose_estimator.h"
 #include "slam/pose_optimizer.h"
 #include "slam/stopwatch.h"
@@ -66,7 +71,8 @@ bool Tracker::optimize_on(const Frame& frame, const MatchSet& matches, const Pos
   return true;
 }
 
-bool Tracker::track_with(const Frame& frame, const MatchSet& matches, Estimate& out) const {
+bool Tracker::track_with(const Frame& frame, const MatchSet& matches, Estimate& out,
+                         const PnpConfig& pnp_config) const {
   const std::vector<MapPoint>& points = map_.points();
   std::vector<Eigen::Vector2d> uv;
   std::vector<Eigen::Vector3d> p_w;
@@ -75,7 +81,7 @@ bool Tracker::track_with(const Frame& frame, const MatchSet& matches, Estimate& 
     p_w.push_back(points[static_cast<size_t>(m.point)].p_w);
   }
   Stopwatch pe;
-  const std::optional<PnpResult> pnp = estimate_pose_pnp(uv, p_w, camera_, config_.pnp);
+  const std::optional<PnpResult> pnp = estimate_pose_pnp(uv, p_w, camera_, pnp_config);
   out.pe_ms += pe.ms();
   if (!pnp) return false;
   Stopwatch po;
@@ -98,6 +104,40 @@ bool Tracker::track_with(const Frame& frame, const MatchSet& matches, Estimate& 
   return ok;
 }
 
+bool Tracker::retry(const Frame& frame, Estimate& out) const {
+  if (frames() == 0) return false;
+  const size_t known = static_cast<size_t>(frames());
+  return search_from(
+      frame, {motion_.predict(static_cast<size_t>(frame.index), known), motion_.last(known)}, out);
+}
+
+bool Tracker::search_from(const Frame& frame, const std::vector<std::optional<Pose>>& priors,
+                          Estimate& out) const {
+  if (config_.retry_matcher.window_px <= 0) return false;
+  Estimate best;
+  bool found = false;
+  for (const std::optional<Pose>& prior : priors) {
+    if (!prior) continue;
+    Stopwatch fm;
+    const MatchSet wide =
+        match_local_map(frame, map_, prior, camera_, config_.retry_matcher, software_matcher_);
+    out.pe_ms += fm.ms();
+    Estimate e;
+    const bool ok = track_with(frame, wide, e, config_.retry_pnp);
+    out.pe_ms += e.pe_ms;
+    out.po_ms += e.po_ms;
+    if (ok && (!found || e.inliers > best.inliers)) {
+      best = std::move(e);
+      found = true;
+    }
+  }
+  if (!found) return false;
+  best.pe_ms = out.pe_ms;
+  best.po_ms = out.po_ms;
+  out = std::move(best);
+  return true;
+}
+
 Estimate Tracker::estimate(const Frame& frame, const MatchSet& fm) const {
   if (frame.index != frames())
     throw std::runtime_error("estimate: frame " + std::to_string(frame.index) +
@@ -113,15 +153,61 @@ Estimate Tracker::estimate(const Frame& frame, const MatchSet& fm) const {
   if (fm.map_version != map_.version())
     throw std::runtime_error("estimate: FM ran on map version " + std::to_string(fm.map_version) +
                              ", the map is at " + std::to_string(map_.version()));
-  if (track_with(frame, fm, out)) {
+  if (track_with(frame, fm, out, config_.pnp)) {
     out.state = TrackState::kTracked;
     return out;
   }
-  const MatchSet all = match_whole_map(frame, map_, config_.matcher);
-  if (track_with(frame, all, out)) {
+  if (retry(frame, out)) {
+    out.state = TrackState::kTracked;
+    return out;
+  }
+  std::vector<std::optional<Pose>> keyframe_priors;
+  for (size_t n = 0; n < relocalisation_keyframes_.size() &&
+                     n < static_cast<size_t>(config_.relocalisation_keyframes);
+       ++n)
+    keyframe_priors.push_back(
+        map_.keyframes()[static_cast<size_t>(relocalisation_keyframes_[n])].T_w_c.inverse());
+  if (search_from(frame, keyframe_priors, out)) {
     out.state = TrackState::kRelocalised;
     return out;
   }
+  // Against what each of those key frames saw (their observations' looks).
+  {
+    Estimate best;
+    bool found = false;
+    for (int k : relocalisation_keyframes_) {
+      const MatchSet seen = match_keyframe(frame, map_, static_cast<size_t>(k), config_.matcher);
+      Estimate e;
+      const bool ok = track_with(frame, seen, e, config_.retry_pnp);
+      out.pe_ms += e.pe_ms;
+      out.po_ms += e.po_ms;
+      if (ok && (!found || e.inliers > best.inliers)) {
+        best = std::move(e);
+        found = true;
+      }
+    }
+    if (found) {
+      best.pe_ms = out.pe_ms;
+      best.po_ms = out.po_ms;
+      out = std::move(best);
+      out.state = TrackState::kRelocalised;
+      return out;
+    }
+  }
+  const std::vector<int>* local = map_.local_points();
+  const MatchSet all = local ? match_points(frame, map_, *local, config_.matcher,
+                                            config_.relocalisation_cross_check)
+                             : match_whole_map(frame, map_, config_.matcher);
+  Estimate reloc;
+  if (track_with(frame, all, reloc, config_.retry_pnp)) {
+    reloc.pe_ms += out.pe_ms;
+    reloc.po_ms += out.po_ms;
+    out = std::move(reloc);
+    out.state = TrackState::kRelocalised;
+    return out;
+  }
+  out.pe_ms += reloc.pe_ms;
+  out.po_ms += reloc.po_ms;
   out.state = TrackState::kLost;
   out.T_c_w = prior.value_or(Pose::Identity());
   out.matches = MatchSet{};
@@ -184,6 +270,7 @@ double Tracker::update_map(const Frame& frame, const Estimate& e) {
   Stopwatch mu;
   if (e.state == TrackState::kInitialised) {
     map_.clear();
+    relocalisation_keyframes_.clear();
     restart_map_ = false;
     map_keyframes_offset_ = keyframe_poses_.size() - 1;  // this frame's is the map's first
   }
@@ -191,8 +278,35 @@ double Tracker::update_map(const Frame& frame, const Estimate& e) {
   for (size_t m = 0; m < e.matches.matches.size(); ++m)
     if (e.inlier[m])
       point_of[static_cast<size_t>(e.matches.matches[m].feature)] = e.matches.matches[m].point;
-  eslam::slam::update_map(map_, frame, e.T_c_w.inverse(), point_of, camera_, config_.map);
+  const Pose T_w_c = e.T_c_w.inverse();
+  if (config_.fusion.enabled && !map_.keyframes().empty()) {
+    const Covisibility graph = build_covisibility(map_);
+    std::vector<int> seeds;
+    for (int j : point_of)
+      if (j >= 0) seeds.push_back(j);
+    const std::vector<int> candidates =
+        points_of(graph, local_keyframes(graph, seeds, config_.local_map));
+    fuse_map_points(map_, frame, T_w_c, point_of, candidates, camera_, config_.fusion);
+  }
+  eslam::slam::update_map(map_, frame, T_w_c, point_of, camera_, config_.map);
   const LocalBundleStats ba = adjust_local_map(map_, camera_, config_.bundle);
+  if (config_.map.distinctive_descriptors) {
+    std::vector<uint64_t> ids;
+    for (const Observation& o : map_.keyframes().back().observations) ids.push_back(o.point_id);
+    std::sort(ids.begin(), ids.end());
+    update_descriptors(map_, ids);
+  }
+  // FM's local map and relocalisation's key frames, from the new key frame.
+  const Covisibility graph = build_covisibility(map_);
+  const int newest = static_cast<int>(map_.keyframes().size()) - 1;
+  if (config_.local_map.enabled) {
+    const std::vector<int>& seen = graph.points[static_cast<size_t>(newest)];
+    map_.set_local_points(points_of(graph, local_keyframes(graph, seen, config_.local_map)));
+  }
+  relocalisation_keyframes_ =
+      relocalisation_order(graph, newest, config_.relocalisation_keyframes,
+                           std::max(config_.relocalisation_keyframes,
+                                    config_.relocalisation_max_keyframes));
   if (ba.keyframes == 0) return mu.ms();
   const std::vector<KeyFrame>& kfs = map_.keyframes();
   if (map_keyframes_offset_ + kfs.size() != keyframe_poses_.size())

@@ -13,6 +13,18 @@
 //     between frames;
 //   * estimate() reads; commit() is the only writer of counters and poses.
 //
+// A frame FM does not track is searched again before it counts as lost
+// (retry: config.retry_matcher's wider window, from the constant-velocity and
+// the constant-pose predictions), then relocalised: the same search from the
+// poses of the last key frame and its most covisible ones, then against what
+// each key frame saw (match_keyframe), then against the local map's points;
+// the map restarts only after config.reinit_after_lost lost frames in a row.
+// All of it runs in estimate() on the tracker thread with the software
+// matcher, reading the map only. MU (update_map) fuses the key frame's
+// unmatched features with the points of its covisible key frames
+// (map_point_fusion.h) before it creates points, and sets the local map FM
+// searches next (Map::local_points), so FM reads only what MU writes.
+//
 // estimate() is PE then PO, and PO is refined once: the map points are
 // projected with the optimised pose and searched again in a small window
 // (config.refine_matcher) with a software matcher (the accelerator's is busy
@@ -86,7 +98,16 @@ class Tracker {
   Pose refined_pose(int index) const;
 
  private:
-  bool track_with(const Frame& frame, const MatchSet& matches, Estimate& out) const;
+  // PE (PnP + RANSAC with `pnp`) then PO.
+  bool track_with(const Frame& frame, const MatchSet& matches, Estimate& out,
+                  const PnpConfig& pnp) const;
+  // The frame FM could not track, searched again with config.retry_matcher
+  // from the constant-velocity and the constant-pose predictions; the better
+  // (more inliers) is kept. Its search is timed as PE.
+  bool retry(const Frame& frame, Estimate& out) const;
+  // The search of retry() from each of `priors`; the most inliers kept.
+  bool search_from(const Frame& frame, const std::vector<std::optional<Pose>>& priors,
+                   Estimate& out) const;
   // PO on `matches` from T_c_w; false when fewer than min_tracked inliers.
   bool optimize_on(const Frame& frame, const MatchSet& matches, const Pose& T_c_w,
                    const OptimizerConfig& optimizer, Estimate& out) const;
@@ -106,6 +127,9 @@ class Tracker {
   // map_keyframes_offset_ + j.
   std::vector<Pose> keyframe_poses_;
   size_t map_keyframes_offset_ = 0;
+  // The last key frame and those most covisible with it (indices into
+  // map_.keyframes()), set by MU: where relocalisation searches first.
+  std::vector<int> relocalisation_keyframes_;
   // Per committed frame: its reference key frame (index into keyframe_poses_,
   // -1 before the first) and its pose relative to it, T_kf_c.
   std::vector<int> reference_keyframe_;

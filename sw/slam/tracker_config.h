@@ -4,7 +4,9 @@
 
 #include "slam/keyframe_policy.h"
 #include "slam/local_bundle_adjuster.h"
+#include "slam/local_map.h"
 #include "slam/local_map_matcher.h"
+#include "slam/map_point_fusion.h"
 #include "slam/map_updater.h"
 #include "slam/pose_estimator.h"
 #include "slam/pose_optimizer.h"
@@ -22,11 +24,30 @@ struct TrackerConfig {
   OptimizerConfig coarse_optimizer{2, 6};
   KeyFrameConfig keyframe;
   MapUpdateConfig map;
+  FusionConfig fusion;       // MU: unmatched features searched against the local map first
   LocalBundleConfig bundle;  // local BA at the end of MU
+  // The key frames whose points FM, fusion and relocalisation search.
+  LocalMapConfig local_map;
+  // A frame FM does not track is searched again (software matcher) with this
+  // wider window, from the constant-velocity prediction and from the last
+  // pose, before relocalisation; window_px 0 turns the retry off.
+  MatcherConfig retry_matcher{64, 0.8, 80, 80};
+  // PnP of the retry and of relocalisation (more RANSAC iterations: their
+  // matches hold more outliers than FM's).
+  PnpConfig retry_pnp{1000, 4.0, 0.99, 15};
+  // Relocalisation (local_map.h, relocalisation_order): first the search of
+  // the retry from the poses of the last key frame and its most covisible
+  // ones, this many in all (0: none); then the frame's features against what
+  // each key frame saw (match_keyframe): those, then the other key frames of
+  // the map, the newest first, relocalisation_max_keyframes in all; the most
+  // inliers win. Last, every point of the local map (mutual nearest only).
+  int relocalisation_keyframes = 5;
+  int relocalisation_max_keyframes = 100;
+  bool relocalisation_cross_check = true;  // mutual nearest neighbours only
   double min_depth_m = 0.1;  // depth readings outside [min, max] are ignored
   double max_depth_m = 4.0;
   int min_tracked = 20;       // PO inliers for a frame to count as tracked
-  int reinit_after_lost = 5;  // consecutive lost frames before the map restarts
+  int reinit_after_lost = 30;  // consecutive lost frames before the map restarts
 };
 
 }  // namespace eslam::slam

@@ -114,9 +114,10 @@ TEST_P(EndToEnd, First60FramesOfFr1Rpy) {
 
 // Measured with this code (60 frames, 29 RPE pairs); standing still
 // scores ATE 0.0436 m, RPE translation 0.0830 m, RPE rotation 58.09 deg:
-//   golden/rsbrief  ATE 0.0252 m = 0.578, RPE t 0.0453 m = 0.545, RPE r 2.35 deg = 0.0405
-//   golden/orb      ATE 0.0293 m = 0.672, RPE t 0.0495 m = 0.597, RPE r 2.23 deg = 0.0383
-//   opencv/rsbrief  ATE 0.0287 m = 0.658, RPE t 0.0533 m = 0.642, RPE r 2.21 deg = 0.0381
+//   golden/rsbrief  ATE 0.0257 m = 0.589, RPE t 0.0462 m = 0.557, RPE r 2.40 deg = 0.0414
+//   golden/orb      ATE 0.0293 m = 0.672, RPE t 0.0514 m = 0.619, RPE r 2.50 deg = 0.0431
+//   opencv/rsbrief  ATE 0.0262 m = 0.600, RPE t 0.0474 m = 0.571, RPE r 2.12 deg = 0.0365
+// (issue 19's map: fusion, covisible local map, recent-point culling, local BA over 10).
 // The bounds leave about 10 % on the ATE and the translational RPE, and 25 %
 // on the rotational RPE (0.05 of standing still = 2.9 deg).
 INSTANTIATE_TEST_SUITE_P(

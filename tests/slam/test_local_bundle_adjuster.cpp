@@ -62,7 +62,8 @@ double position_error(const Pose& a, const Pose& b) {
 
 TEST(LocalBundleAdjuster, RecoversTheWindowAndHoldsTheRest) {
   World w = make_world(8, 300, 1);
-  const LocalBundleConfig config;  // window 5: key frames 3..7 move
+  LocalBundleConfig config;
+  config.window = 5;  // key frames 3..7 move
   std::mt19937 rng(2);
   std::normal_distribution<double> noise(0, 0.01);
   std::vector<KeyFrame>& kfs = w.map.keyframes();
@@ -102,7 +103,9 @@ TEST(LocalBundleAdjuster, HeldKeyFramesDoNotMove) {
   const Pose held = w.map.keyframes()[2].T_w_c;
   w.map.keyframes()[2].T_w_c = test::make_pose(0, {0, 0, 1}, {0.05, 0, 0}) * held;
   const Pose disturbed = w.map.keyframes()[2].T_w_c;
-  adjust_local_map(w.map, w.camera, LocalBundleConfig{});
+  LocalBundleConfig config;
+  config.window = 5;  // key frames 3..7 move, 2 sees their points
+  adjust_local_map(w.map, w.camera, config);
   EXPECT_TRUE(w.map.keyframes()[2].T_w_c.isApprox(disturbed));
 }
 
@@ -119,6 +122,44 @@ TEST(LocalBundleAdjuster, AWindowAsLargeAsTheMapHoldsTheFirstKeyFrame) {
   const Pose shift = first * w.T_w_c[0].inverse();
   for (size_t k = 1; k < 3; ++k)
     EXPECT_LT(position_error(w.map.keyframes()[k].T_w_c, shift * w.T_w_c[k]), 1e-6) << k;
+}
+
+TEST(LocalBundleAdjuster, TheCovisibleWindowMovesWhatSharesPointsWithTheNewest) {
+  // Key frames 0..7 along x: the newest (7) shares more points with its
+  // neighbours than with the first key frames.
+  World w = make_world(8, 300, 6);
+  LocalBundleConfig config;
+  config.covisible = true;
+  config.window = 10;
+  std::vector<int> shared(8, 0);
+  std::vector<char> newest_sees(w.points.size() + 1, 0);
+  for (const Observation& o : w.map.keyframes()[7].observations) newest_sees.at(o.point_id) = 1;
+  for (size_t k = 0; k < 8; ++k)
+    for (const Observation& o : w.map.keyframes()[k].observations)
+      shared[k] += newest_sees[o.point_id];
+  // The threshold between the farthest key frame's share and the nearest's.
+  ASSERT_LT(shared[0], shared[6]);
+  config.min_shared = (shared[0] + shared[6]) / 2 + 1;
+  int expected_moving = 1;
+  for (size_t k = 0; k < 7; ++k) expected_moving += shared[k] >= config.min_shared;
+  ASSERT_GT(expected_moving, 1);
+  ASSERT_LT(expected_moving, 8);
+  std::vector<Pose> before;
+  for (KeyFrame& kf : w.map.keyframes()) {
+    kf.T_w_c = test::make_pose(0.004, {0, 1, 0}, {0.01, 0, 0}) * kf.T_w_c;
+    before.push_back(kf.T_w_c);
+  }
+  const LocalBundleStats stats = adjust_local_map(w.map, w.camera, config);
+  EXPECT_EQ(stats.keyframes, expected_moving);
+  EXPECT_GT(stats.fixed_keyframes, 0);
+  for (size_t k = 0; k < 7; ++k) {
+    const bool moved = !w.map.keyframes()[k].T_w_c.isApprox(before[k]);
+    EXPECT_EQ(moved, shared[k] >= config.min_shared) << "key frame " << k;
+  }
+  // With the threshold above every edge, the best covisible key frame alone.
+  World v = make_world(8, 300, 6);
+  config.min_shared = 100000;
+  EXPECT_EQ(adjust_local_map(v.map, v.camera, config).keyframes, 2);
 }
 
 TEST(LocalBundleAdjuster, ObservationsThatDoNotFitAreDropped) {

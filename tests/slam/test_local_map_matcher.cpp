@@ -94,5 +94,69 @@ TEST_F(LocalMapMatcher, WithoutPredictionTheWholeMapIsSearched) {
   EXPECT_TRUE(match_local_map(f, map, Pose::Identity(), cam_, config_, fe_).matches.empty());
 }
 
+TEST_F(LocalMapMatcher, FmSearchesTheLocalPointsWhileTheyAreCurrent) {
+  const Descriptor a = descriptor_with_bits(0, 100), b = descriptor_with_bits(100, 100);
+  Map map;
+  map.add_point(point_at(cam_, 100, 100, 2, a));
+  map.add_point(point_at(cam_, 400, 300, 2, b));
+  const Frame f = frame_at({{100, 100}, {400, 300}}, {a, b});
+  map.set_local_points({1});
+  MatchSet m = match_local_map(f, map, Pose::Identity(), cam_, config_, fe_);
+  ASSERT_EQ(m.matches.size(), 1u);
+  EXPECT_EQ(m.matches[0].point, 1);
+  EXPECT_EQ(m.visible_points, (std::vector<int>{1}));
+  // A change of the point list makes the local set stale: every point again.
+  map.add_point(point_at(cam_, 300, 300, 2, descriptor_with_bits(50, 100)));
+  EXPECT_EQ(map.local_points(), nullptr);
+  EXPECT_EQ(match_local_map(f, map, Pose::Identity(), cam_, config_, fe_).matches.size(), 2u);
+  EXPECT_THROW(map.set_local_points({2, 1}), std::runtime_error);
+  EXPECT_THROW(map.set_local_points({3}), std::runtime_error);
+}
+
+TEST_F(LocalMapMatcher, RelocalisationKeepsMutualNearestNeighboursOnly) {
+  Map map;
+  map.add_point(point_at(cam_, 100, 100, 2, descriptor_with_bits(0, 100)));  // P0
+  map.add_point(point_at(cam_, 200, 100, 2, descriptor_with_bits(0, 109)));  // P1, 9 from P0
+  // F0: 4 from P0, 5 from P1 (the ratio test rejects it); F1: 20 from P0,
+  // 29 from P1 (accepted). P0's nearest feature is F0, not F1.
+  const Frame f =
+      frame_at({{10, 10}, {20, 20}}, {descriptor_with_bits(0, 104), descriptor_with_bits(0, 80)});
+  const MatchSet one_way = match_points(f, map, {0, 1}, config_);
+  ASSERT_EQ(one_way.matches.size(), 1u);
+  EXPECT_EQ(one_way.matches[0].feature, 1);
+  EXPECT_EQ(one_way.matches[0].point, 0);
+  EXPECT_TRUE(match_points(f, map, {0, 1}, config_, true).matches.empty());
+  // Indices are the map's, not the candidates' positions.
+  const MatchSet second = match_points(frame_at({{5, 5}}, {descriptor_with_bits(0, 109)}), map,
+                                       {1}, config_, true);
+  ASSERT_EQ(second.matches.size(), 1u);
+  EXPECT_EQ(second.matches[0].point, 1);
+  EXPECT_THROW(match_points(f, map, {5}, config_), std::runtime_error);
+}
+
+TEST_F(LocalMapMatcher, KeyFrameMatchingUsesTheKeyFramesLooks) {
+  const Descriptor look = descriptor_with_bits(0, 100);
+  Map map;
+  // The point's own descriptor is far from the feature; the key frame's look
+  // of it is exact.
+  map.add_point(point_at(cam_, 100, 100, 2, descriptor_with_bits(150, 100)));
+  map.add_point(point_at(cam_, 200, 100, 2, descriptor_with_bits(40, 100)));
+  KeyFrame kf;
+  Observation o;
+  o.point_id = map.points()[0].id;
+  o.descriptor = look;
+  kf.observations.push_back(o);
+  o.point_id = 99;  // a point no longer in the map
+  kf.observations.push_back(o);
+  map.add_keyframe(kf);
+  const Frame f = frame_at({{10, 10}}, {look});
+  const MatchSet m = match_keyframe(f, map, 0, config_);
+  ASSERT_EQ(m.matches.size(), 1u);
+  EXPECT_EQ(m.matches[0].point, 0);
+  EXPECT_EQ(m.map_version, map.version());
+  EXPECT_TRUE(match_points(f, map, {0}, config_).matches.empty());
+  EXPECT_THROW(match_keyframe(f, map, 1, config_), std::runtime_error);
+}
+
 }  // namespace
 }  // namespace eslam::slam

@@ -25,7 +25,8 @@ Frame frame_with(int index, const std::vector<Eigen::Vector2d>& uv, const std::v
 }
 
 TEST(MapUpdater, CullingRules) {
-  const MapUpdateConfig config;
+  MapUpdateConfig config;
+  config.cull_after_frames = 60;
   MapPoint p;
   p.last_matched_frame = 100;
   EXPECT_FALSE(should_cull(p, 100 + config.cull_after_frames, config));
@@ -38,6 +39,59 @@ TEST(MapUpdater, CullingRules) {
   EXPECT_TRUE(should_cull(p, 100, config));
   p.visible_count = config.min_visible - 1;  // too early to judge
   EXPECT_FALSE(should_cull(p, 100, config));
+  // 0: no culling by age (the default: points stay while they are found).
+  p.visible_count = 0;
+  EXPECT_FALSE(should_cull(p, 100000, MapUpdateConfig{}));
+}
+
+TEST(MapUpdater, RecentPointsAreCulledWhenRarelyFoundOrObservedOnce) {
+  const MapUpdateConfig config;  // found ratio 0.25, 2 observers after 2 key frames, 3 recent
+  MapPoint p;
+  p.created_keyframe = 10;
+  p.visible_count = 7;
+  p.matched_count = 1;  // (1 + 1) / (7 + 1) = 0.25: kept
+  EXPECT_FALSE(should_cull_recent(p, 2, 11, config));
+  p.visible_count = 8;  // 2 / 9 < 0.25
+  EXPECT_TRUE(should_cull_recent(p, 2, 11, config));
+  p.visible_count = 0;
+  EXPECT_FALSE(should_cull_recent(p, 1, 11, config));  // one observer, too early to judge
+  EXPECT_TRUE(should_cull_recent(p, 1, 12, config));
+  EXPECT_FALSE(should_cull_recent(p, 2, 12, config));
+  // No longer recent: neither rule applies.
+  p.visible_count = 100;
+  EXPECT_FALSE(should_cull_recent(p, 1, 13, config));
+}
+
+TEST(MapUpdater, KeyFrameCullingCountsObservers) {
+  const Camera cam = test::pinhole_camera();
+  MapUpdateConfig config;
+  config.fuse_observations = false;
+  Map map;
+  // Key frame 0 creates two points; key frame 1 observes the first.
+  update_map(map, frame_with(0, {{100, 100}, {200, 200}}, {1.0, 1.5}), Pose::Identity(), {-1, -1},
+             cam, config);
+  update_map(map, frame_with(1, {{100, 100}}, {1.0}), Pose::Identity(), {0}, cam, config);
+  ASSERT_EQ(map.points().size(), 2u);
+  // Key frame 2: the second point, observed by one key frame, goes.
+  const MapUpdateStats stats =
+      update_map(map, frame_with(2, {}, {}), Pose::Identity(), {}, cam, config);
+  EXPECT_EQ(stats.culled, 1);
+  ASSERT_EQ(map.points().size(), 1u);
+  EXPECT_EQ(map.points()[0].id, 0u);
+  // Observed by the new key frame: two observers, kept.
+  Map seen;
+  update_map(seen, frame_with(0, {{100, 100}, {200, 200}}, {1.0, 1.5}), Pose::Identity(), {-1, -1},
+             cam, config);
+  update_map(seen, frame_with(1, {{100, 100}}, {1.0}), Pose::Identity(), {0}, cam, config);
+  EXPECT_EQ(update_map(seen, frame_with(2, {{200, 200}}, {1.5}), Pose::Identity(), {1}, cam, config)
+                .culled,
+            0);
+  config.keyframe_culling = false;
+  Map kept;
+  update_map(kept, frame_with(0, {{100, 100}}, {1.0}), Pose::Identity(), {-1}, cam, config);
+  update_map(kept, frame_with(1, {}, {}), Pose::Identity(), {}, cam, config);
+  update_map(kept, frame_with(2, {}, {}), Pose::Identity(), {}, cam, config);
+  EXPECT_EQ(kept.points().size(), 1u);
 }
 
 TEST(MapUpdater, NewPointsFromDepthOnlyForUnmatchedFeatures) {
@@ -63,6 +117,8 @@ TEST(MapUpdater, NewPointsFromDepthOnlyForUnmatchedFeatures) {
   EXPECT_EQ(p.descriptor[0], 0);
   EXPECT_EQ(p.created_frame, 5);
   EXPECT_EQ(p.last_matched_frame, 5);
+  EXPECT_EQ(p.created_keyframe, 0);
+  EXPECT_NEAR(p.max_distance_m, 2.0, 1e-12);  // level 0: its distance
   ASSERT_EQ(map.keyframes().size(), 1u);
   EXPECT_EQ(map.keyframes()[0].frame_index, 5);
   // The key frame observes the matched point and the new one, not feature 2.
@@ -74,6 +130,8 @@ TEST(MapUpdater, NewPointsFromDepthOnlyForUnmatchedFeatures) {
   EXPECT_EQ(obs[1].point_id, map.points()[1].id);
   EXPECT_EQ(obs[1].uv, f.uv[0]);
   EXPECT_EQ(obs[1].depth_m, 2.0);
+  EXPECT_EQ(obs[1].descriptor, f.features[0].descriptor);  // the look, for relocalisation
+  EXPECT_EQ(obs[0].descriptor, f.features[1].descriptor);
 }
 
 TEST(MapUpdater, MatchedPointsMoveToTheMeanOfTheirDepthObservations) {
@@ -93,7 +151,9 @@ TEST(MapUpdater, MatchedPointsMoveToTheMeanOfTheirDepthObservations) {
 
 TEST(MapUpdater, StalePointsAreCulledAtTheNextKeyFrame) {
   const Camera cam = test::pinhole_camera();
-  const MapUpdateConfig config;
+  MapUpdateConfig config;
+  config.cull_after_frames = 60;
+  config.keyframe_culling = false;
   Map map;
   update_map(map, frame_with(0, {{100, 100}, {200, 200}}, {1.0, 1.5}), Pose::Identity(), {-1, -1},
              cam, config);

@@ -12,6 +12,18 @@ TEST(MotionModel, NothingKnownNoPrediction) {
   EXPECT_FALSE(m.predict(0, 0).has_value());
 }
 
+TEST(MotionModel, LastIsTheConstantPosePrediction) {
+  MotionModel m;
+  EXPECT_FALSE(m.last(0).has_value());
+  const Pose A = test::make_pose(0.3, {1, 1, 0}, {1, 2, 3});
+  const Pose B = test::make_pose(0.1, {0, 1, 0}, {0, 2, 3});
+  m.push(A);
+  m.push(B);
+  EXPECT_TRUE(m.last(2)->isApprox(B));
+  EXPECT_TRUE(m.last(1)->isApprox(A));
+  EXPECT_THROW(m.last(3), std::runtime_error);
+}
+
 TEST(MotionModel, OnePoseStandsStill) {
   MotionModel m;
   const Pose T = test::make_pose(0.3, {1, 1, 0}, {1, 2, 3});
