@@ -47,6 +47,7 @@ set(ESLAM_DEFAULT_DATA "${CMAKE_SOURCE_DIR}/../shared/data/tum")
 set(ESLAM_VERILATOR_OPT "-O2" CACHE STRING "Verilator optimisation flags of the verilated models")
 separate_arguments(ESLAM_VERILATOR_OPT_LIST UNIX_COMMAND "${ESLAM_VERILATOR_OPT}")
 
+include(cmake/verilate_fresh.cmake)
 add_subdirectory(sw)
 add_subdirectory(sim)
 add_subdirectory(tests)

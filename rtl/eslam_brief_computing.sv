@@ -6,7 +6,7 @@
 //             eslam_pkg::RSBRIEF_TESTS (fixed taps: 512 window pixels wired
 //             to 256 comparators; the rotation by the orientation bin is the
 //             BRIEF Rotator's job). Window pixel (dx, dy) at
-//             [8 * ((dy + 15) * 31 + dx + 15) +: 8], as eslam_window_buffer
+//             [8 * ((dy + 15) * 31 + dx + 15) +: 8], as eslam_wide_window_buffer
 //             #(.Size(31)) delivers it.
 // Latency:    Latency cycles (parameter, >= 2), so that it runs in lockstep
 //             with eslam_orientation_moments (3): the comparisons go into an

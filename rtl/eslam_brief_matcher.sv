@@ -441,14 +441,20 @@ module eslam_brief_matcher #(
   assign map_elem     = setup_guided ? 16'(eslam_pkg::GUIDED_ENTRY_BYTES) : 16'(DescBytes);
   assign query_elem   = setup_guided ? 16'(eslam_pkg::FEATURE_RECORD_BYTES) : 16'(DescBytes);
   logic [QW-1:0] run_queries;   // the queries known when matching starts
-  // The grid's cells: a product of registers into a register (a DSP with its
-  // input and output registers), ready in StCheck, a cycle after StGrid.
+  // The grid's cells: a product of the register file's MATCH_GUIDE fields
+  // (registers) into a register every cycle, so in StGrid it is the product
+  // of the job's grid (the value at the start); its comparison with
+  // MATCH_MAX_CELLS is registered there and ready in StCheck. (The product
+  // and the comparison in one cycle, into the state, was the design's
+  // longest path.)
   logic [15:0]   grid_cells_q;
-  logic          grid_too_big;
+  logic          grid_too_big_q;
   always_ff @(posedge clk_i) begin
-    grid_cells_q <= 16'(cells_x_q) * 16'(cells_y_q);
+    grid_cells_q <= 16'(setup_cx) * 16'(setup_cy);
+    if (state_q == StGrid) begin
+      grid_too_big_q <= guided_q && (grid_cells_q > 16'(eslam_pkg::MATCH_MAX_CELLS));
+    end
   end
-  assign grid_too_big = guided_q && (grid_cells_q > 16'(eslam_pkg::MATCH_MAX_CELLS));
 
   assign run_queries = follow_q ? tap_count_q : q_count_q;
 
@@ -466,7 +472,7 @@ module eslam_brief_matcher #(
     setup_bad_count = !follow_i && (query_count_i > 12'(MaxQueries));
     setup_bad_range = eslam_pkg::past_top(result_base_i, result_size_i);
     // Guided: the grid (checked here, the core trusts it) and one tile.
-    // (CELLS_X * CELLS_Y above MATCH_MAX_CELLS: in StCheck, from grid_cells_q.)
+    // (CELLS_X * CELLS_Y above MATCH_MAX_CELLS: grid_too_big_q, in StCheck.)
     setup_bad_grid  = setup_guided &&
                       (setup_shift < 3'd3 || setup_cx == 8'd0 || setup_cy == 8'd0);
     setup_bad_map   = setup_guided && (map_count_i > 24'(CacheSize));
@@ -481,7 +487,7 @@ module eslam_brief_matcher #(
       StIdle:  if (start_i) state_d = StGrid;
       StGrid:  state_d = StCheck;
       StCheck: begin
-        if (err_q != '0 || grid_too_big) begin
+        if (err_q != '0 || grid_too_big_q) begin
           state_d = StDone;
         end else if (follow_q) begin
           state_d = StMapStart;
@@ -622,7 +628,7 @@ module eslam_brief_matcher #(
           end
         end
         StCheck: begin
-          if (grid_too_big) err_q[eslam_pkg::REG_MATCH_ERROR_FLAGS_BAD_GRID_LSB] <= 1'b1;
+          if (grid_too_big_q) err_q[eslam_pkg::REG_MATCH_ERROR_FLAGS_BAD_GRID_LSB] <= 1'b1;
         end
         StQueries, StMapLoad: begin
           // The read of the queries or of a map tile (one with entries) failed.

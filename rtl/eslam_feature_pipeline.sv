@@ -93,8 +93,8 @@ module eslam_feature_pipeline #(
   logic [647:0]      w9_win;
   logic [CoordW-1:0] w9_x, w9_y, w9_col;
 
-  eslam_window_buffer #(
-    .Size(9), .DataW(8), .MaxWidth(MaxWidth), .CoordW(CoordW)
+  eslam_wide_window_buffer #(
+    .Size(9), .DataW(8), .Lanes(1), .MaxWidth(MaxWidth), .CoordW(CoordW)
   ) u_image_cache (
     .clk_i, .rst_ni, .start_i, .width_i,
     .in_valid_i, .in_ready_o, .in_data_i,
@@ -174,8 +174,8 @@ module eslam_feature_pipeline #(
   logic [305:0]      w3_win;
   logic [CoordW-1:0] w3_x, w3_y, w3_col;
 
-  eslam_window_buffer #(
-    .Size(3), .DataW(34), .MaxWidth(MaxWidth), .CoordW(CoordW)
+  eslam_wide_window_buffer #(
+    .Size(3), .DataW(34), .Lanes(1), .MaxWidth(MaxWidth), .CoordW(CoordW)
   ) u_score_cache (
     .clk_i, .rst_ni, .start_i, .width_i(sub_w),
     .in_valid_i(detect_valid && sm_ready), .in_ready_o(key_ready), .in_data_i(key),
@@ -222,8 +222,8 @@ module eslam_feature_pipeline #(
   logic [7687:0]     w31_win;
   logic [CoordW-1:0] w31_x, w31_y, w31_col;
 
-  eslam_window_buffer #(
-    .Size(31), .DataW(8), .MaxWidth(MaxWidth), .CoordW(CoordW), .EmitPartial(1)
+  eslam_wide_window_buffer #(
+    .Size(31), .DataW(8), .Lanes(1), .MaxWidth(MaxWidth), .CoordW(CoordW), .EmitPartial(1)
   ) u_smooth_cache (
     .clk_i, .rst_ni, .start_i, .width_i(sub_w),
     .in_valid_i(detect_valid && key_ready), .in_ready_o(sm_ready), .in_data_i(smooth_pixel),

@@ -49,6 +49,8 @@ module eslam_nms_lanes #(
   logic [3*Cols*34-1:0]   region;
   logic [CoordW-1:0]      w_x, w_y;
   logic [Lanes-1:0]       w_full;
+  logic                   unused_row_start;
+  logic [CoordW-1:0]      unused_col;
 
   eslam_wide_window_buffer #(
     .Size(3), .DataW(34), .Lanes(Lanes), .MaxWidth(MaxWidth), .CoordW(CoordW)
@@ -56,7 +58,7 @@ module eslam_nms_lanes #(
     .clk_i, .rst_ni, .start_i, .width_i,
     .in_valid_i, .in_ready_o, .in_data_i(in_keys_i),
     .out_valid_o(w_valid), .out_ready_i(w_ready), .win_o(region),
-    .x_o(w_x), .y_o(w_y), .full_o(w_full)
+    .x_o(w_x), .y_o(w_y), .row_start_o(unused_row_start), .col_o(unused_col), .full_o(w_full)
   );
 
   logic [Lanes-1:0] nms_ready, nms_valid;

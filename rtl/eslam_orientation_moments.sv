@@ -3,7 +3,7 @@
 // patch dx^2 + dy^2 <= 15^2 of the smoothed image (docs/spec.md, 6), for every
 // pixel, at one window per clock.
 //
-// Job:        takes the 31x31 windows of eslam_window_buffer #(.Size(31),
+// Job:        takes the 31x31 windows of eslam_wide_window_buffer #(.Size(31),
 //             .EmitPartial(1)): every column of every full row, in order, with
 //             row_start_i on column 0 and full_i when the window is inside.
 //             The patch slides one column a window: in row r (dy = r - 15,

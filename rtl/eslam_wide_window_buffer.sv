@@ -21,9 +21,17 @@
 //             least one of its lanes' windows reaches no column left of 0
 //             (b * Lanes + Lanes - 1 >= 2R); with 2R a multiple of Lanes the
 //             emitted beats are the raster beats of the (W - 2R) x (H - 2R)
-//             image of window centres, lane 0 its first column.
-//             The same job as eslam_window_buffer (Lanes = 1, EmitPartial 0
-//             gives its windows), Lanes times the rate.
+//             image of window centres, lane 0 its first column. With
+//             EmitPartial = 1 every beat of the rows y >= 2R is emitted, also
+//             those whose windows' left columns still hold the previous row:
+//             consumers that keep running sums along a row need every column
+//             (col_o says which column group came in, full_o which windows are
+//             inside). row_start_o marks the first emitted beat of a row.
+//             With Lanes = 1 this is a plain line buffer of one window a
+//             pixel: the Image Cache, Score Cache and Smoothened Image Cache
+//             of the 1-pixel pipeline (the paper's three ping-pong cache lines
+//             of 8 columns: same job, one read and one write a pixel, any
+//             width).
 // Latency:    2 cycles from a beat to the windows it completes.
 // Throughput: one beat (Lanes pixels) per cycle.
 // Stalls:     the pipeline holds while out_valid_o && !out_ready_i;
@@ -35,7 +43,8 @@ module eslam_wide_window_buffer #(
   parameter int DataW    = 8,     // bits per element
   parameter int Lanes    = 4,     // pixels a beat, a power of two
   parameter int MaxWidth = 1280,  // longest row
-  parameter int CoordW   = 11     // bits of x and y
+  parameter int CoordW   = 11,    // bits of x and y
+  parameter int EmitPartial = 0   // 1: also emit the beats whose windows reach left of column 0
 ) (
   input  logic                                   clk_i,
   input  logic                                   rst_ni,
@@ -52,6 +61,8 @@ module eslam_wide_window_buffer #(
   output logic [Size*(Size-1+Lanes)*DataW-1:0]   win_o,
   output logic [CoordW-1:0]                      x_o,         // centre of lane 0 (mod 2^CoordW)
   output logic [CoordW-1:0]                      y_o,
+  output logic                                   row_start_o, // first emitted beat of its row
+  output logic [CoordW-1:0]                      col_o,       // the beat's first column (x_o + R)
   output logic [Lanes-1:0]                       full_o       // lane k's window inside the image
 );
 
@@ -61,6 +72,8 @@ module eslam_wide_window_buffer #(
   localparam int LineW  = Lanes * (Size - 1) * DataW;     // one column group of the stored rows
   localparam int Depth  = (MaxWidth + Lanes - 1) / Lanes;  // column groups of the longest row
   localparam int AddrW  = (Depth > 1) ? $clog2(Depth) : 1;
+  // The first beat of a row with a window reaching no column left of 0.
+  localparam int FirstBeat = (2 * R - Lanes + 1 > 0) ? (2 * R) / Lanes : 0;
 
   if (Size < 3 || Size % 2 != 1) begin : gen_size_check
     $error("eslam_wide_window_buffer: Size must be odd and at least 3");
@@ -81,8 +94,8 @@ module eslam_wide_window_buffer #(
   logic [Lanes*DataW-1:0] s1_data_q;
   logic [LineW-1:0]  s1_group_q;               // the stored column group read for s1
   logic [Size*Cols*DataW-1:0] win_q;
-  logic [CoordW-1:0] s2_x_q, s2_y_q;
-  logic              s2_emit_q;
+  logic [CoordW-1:0] s2_x_q, s2_y_q, s2_col_q;
+  logic              s2_emit_q, s2_row_start_q;
   logic [Lanes-1:0]  s2_full_q;
   logic [CoordW-1:0] width_q;                  // W, sampled at start_i
 
@@ -151,11 +164,15 @@ module eslam_wide_window_buffer #(
       end
       s2_x_q    <= s1_col - CoordW'(R);
       s2_y_q    <= s1_y_q - CoordW'(R);
-      s2_emit_q <= (s1_y_q >= CoordW'(2*R)) && (32'(s1_col) + 32'(Lanes - 1) >= 32'(2*R));
+      s2_col_q  <= s1_col;
+      s2_emit_q <= (s1_y_q >= CoordW'(2*R)) &&
+                   ((EmitPartial != 0) || (32'(s1_col) + 32'(Lanes - 1) >= 32'(2*R)));
+      s2_row_start_q <= (EmitPartial != 0) ? (s1_b_q == '0) : (s1_b_q == CoordW'(FirstBeat));
       for (int j = 0; j < Lanes; j++) begin
-        // Lane j's window spans columns s1_col + j - 2R .. s1_col + j.
+        // Lane j's window spans columns s1_col + j - 2R .. s1_col + j (with
+        // one lane always a real column: no comparison with the width).
         s2_full_q[j] <= (s1_y_q >= CoordW'(2*R)) && (32'(s1_col) + 32'(j) >= 32'(2*R)) &&
-                        (32'(s1_col) + 32'(j) < 32'(width_q));
+                        ((Lanes == 1) || (32'(s1_col) + 32'(j) < 32'(width_q)));
       end
     end
   end
@@ -164,11 +181,13 @@ module eslam_wide_window_buffer #(
   assign win_o       = win_q;
   assign x_o         = s2_x_q;
   assign y_o         = s2_y_q;
+  assign col_o       = s2_col_q;
+  assign row_start_o = s2_row_start_q;
   assign full_o      = s2_full_q;
 
 `ifndef SYNTHESIS
   a_out_stable: assert property (@(posedge clk_i) disable iff (!rst_ni)
-      out_valid_o && !out_ready_i && !start_i |=> out_valid_o && $stable({win_o, x_o, y_o, full_o}));
+      out_valid_o && !out_ready_i && !start_i |=> out_valid_o && $stable({win_o, x_o, y_o, col_o, full_o}));
 `endif
 
 endmodule

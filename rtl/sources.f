@@ -33,7 +33,6 @@ rtl/eslam_axi_arbiter.sv
 rtl/eslam_level_sizes.sv
 rtl/eslam_image_resizer.sv
 rtl/eslam_row_packer.sv
-rtl/eslam_window_buffer.sv
 rtl/eslam_wide_window_buffer.sv
 rtl/eslam_detect_lanes.sv
 rtl/eslam_image_smoother.sv

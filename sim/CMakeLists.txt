@@ -32,6 +32,7 @@ foreach(line ${ESLAM_RTL_LIST})
   endif()
 endforeach()
 # ESLAM_VERILATOR_OPT_LIST: the top-level CMakeLists.txt (ESLAM_VERILATOR_OPT).
+eslam_verilate_fresh(eslam_rtl Veslam_top)
 verilate(eslam_rtl
   SOURCES ${ESLAM_RTL_SOURCES}
   TOP_MODULE eslam_top PREFIX Veslam_top TRACE_FST

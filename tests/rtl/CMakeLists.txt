@@ -38,6 +38,7 @@ foreach(f ${ESLAM_RTL_TESTS})
   add_executable(${name} ${f})
   target_link_libraries(${name} PRIVATE eslam_test_support eslam_gtest_main eslam_sim)
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR})
+  eslam_verilate_fresh(${name} V${module})
   verilate(${name}
     SOURCES ${CMAKE_SOURCE_DIR}/rtl/eslam_pkg.sv ${CMAKE_SOURCE_DIR}/rtl/${module}.sv
     TOP_MODULE ${module} PREFIX V${module}

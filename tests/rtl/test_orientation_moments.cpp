@@ -1,5 +1,5 @@
 // eslam_orientation_moments against centroid_moments (docs/spec.md, 6): the
-// windows of every column of every full row, as eslam_window_buffer
+// windows of every column of every full row, as eslam_wide_window_buffer
 // #(31, EmitPartial) delivers them (columns left of the row start hold
 // garbage), of noise, saturated and real smoothed images, under stalls.
 #include <gtest/gtest.h>

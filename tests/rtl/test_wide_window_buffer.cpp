@@ -1,6 +1,7 @@
 // eslam_wide_window_buffer (Size 9, Lanes 4; test_wide_window_buffer__*.cpp
 // other parameters): for every beat it emits, the centre and the full mask of
-// each lane and every pixel of each full lane's window, against the image;
+// each lane, the beat's column and row start, and every pixel of each full
+// lane's window, against the image;
 // the emitted beats exactly the raster beats with a window reaching column 0
 // or right of it, so every full window of the image is shown once. Widths
 // that are and are not multiples of the lane count, several frames in a row,
@@ -33,7 +34,8 @@ constexpr int kCols = kSize - 1 + kLanes;
 constexpr uint32_t kCoordMask = (1u << 11) - 1;
 
 struct ExpectedBeat {
-  int b, y;  // beat and input row
+  int b, y;        // beat and input row
+  bool row_start;  // the row's first emitted beat
 };
 
 // Element (r, c) of the window region (8-bit elements).
@@ -58,9 +60,14 @@ void run_frame(eslam::sim::SimCtrl<Model>& sim, const eslam::GreyImage& img, uin
   const int beats = (img.width + kLanes - 1) / kLanes;
   std::deque<ExpectedBeat> expected;
   size_t windows = 0;
-  for (int y = 2 * kR; y < img.height; ++y)
+  for (int y = 2 * kR; y < img.height; ++y) {
+    bool first = true;
     for (int b = 0; b < beats; ++b)
-      if (b * kLanes + kLanes - 1 >= 2 * kR) expected.push_back({b, y});
+      if (b * kLanes + kLanes - 1 >= 2 * kR) {
+        expected.push_back({b, y, first});
+        first = false;
+      }
+  }
   const size_t total = expected.size();
   int mismatches = 0;
 
@@ -73,7 +80,8 @@ void run_frame(eslam::sim::SimCtrl<Model>& sim, const eslam::GreyImage& img, uin
     const ExpectedBeat e = expected.front();
     expected.pop_front();
     const int x0 = e.b * kLanes - kR, cy = e.y - kR;
-    bool ok = top.x_o == (static_cast<uint32_t>(x0) & kCoordMask) && top.y_o == cy;
+    bool ok = top.x_o == (static_cast<uint32_t>(x0) & kCoordMask) && top.y_o == cy &&
+              top.col_o == e.b * kLanes && (top.row_start_o != 0) == e.row_start;
     for (int k = 0; k < kLanes && ok; ++k) {
       const int right = e.b * kLanes + k;  // the window's right column
       const bool full = right >= 2 * kR && right < img.width;

@@ -1,12 +1,12 @@
-// verilator-params: -GSize=31 -GEmitPartial=1
-// eslam_window_buffer as the Smoothened Image Cache: 31x31 windows, emitting
+// verilator-params: -GSize=31 -GEmitPartial=1 -GLanes=1
+// eslam_wide_window_buffer (Lanes 1) as the Smoothened Image Cache: 31x31 windows, emitting
 // every column of every full row (EmitPartial), as the running sums of
 // eslam_orientation_moments need; under random gaps and stalls.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 
-#include "Veslam_window_buffer.h"
+#include "Veslam_wide_window_buffer.h"
 #include "sim/sim_ctrl.h"
 #include "stream.h"
 #include "support/images.h"
@@ -15,7 +15,7 @@ namespace {
 
 constexpr int kSize = 31, kR = 15;
 
-void run_frame(eslam::sim::SimCtrl<Veslam_window_buffer>& sim, const eslam::GreyImage& img,
+void run_frame(eslam::sim::SimCtrl<Veslam_wide_window_buffer>& sim, const eslam::GreyImage& img,
                uint32_t seed, double p_valid, double p_ready) {
   auto& top = sim.top();
   eslam::test::Stream stream(sim, {p_valid, p_ready, seed});
@@ -48,7 +48,7 @@ void run_frame(eslam::sim::SimCtrl<Veslam_window_buffer>& sim, const eslam::Grey
 }
 
 TEST(WindowBufferPartial31Rtl, EveryColumnOfFullRows) {
-  eslam::sim::SimCtrl<Veslam_window_buffer> sim;
+  eslam::sim::SimCtrl<Veslam_wide_window_buffer> sim;
   eslam::test::reset_idle(sim);
   run_frame(sim, eslam::test::noise_image(70, 40, 1), 1, 1.0, 1.0);
   run_frame(sim, eslam::test::noise_image(45, 35, 2), 2, 0.7, 0.6);

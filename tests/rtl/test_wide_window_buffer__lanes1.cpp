@@ -1,11 +1,13 @@
-// eslam_window_buffer (Size 9): every full 9x9 window of an image, in raster
+// verilator-params: -GLanes=1
+// eslam_wide_window_buffer at one pixel a clock (Size 9, Lanes 1: the
+// 1-pixel pipeline's Image Cache): every full 9x9 window of an image, in raster
 // order, with the right centre, for several widths and frames in a row, under
 // random input gaps and output stalls.
 #include <gtest/gtest.h>
 
 #include <deque>
 
-#include "Veslam_window_buffer.h"
+#include "Veslam_wide_window_buffer.h"
 #include "sim/sim_ctrl.h"
 #include "stream.h"
 #include "support/images.h"
@@ -18,7 +20,7 @@ struct Centre {
   int x, y;
 };
 
-void run_frames(eslam::sim::SimCtrl<Veslam_window_buffer>& sim, const eslam::GreyImage& img,
+void run_frames(eslam::sim::SimCtrl<Veslam_wide_window_buffer>& sim, const eslam::GreyImage& img,
                 uint32_t seed, double p_valid, double p_ready) {
   auto& top = sim.top();
   std::deque<Centre> expected;
@@ -50,13 +52,13 @@ void run_frames(eslam::sim::SimCtrl<Veslam_window_buffer>& sim, const eslam::Gre
 }
 
 TEST(WindowBufferRtl, FullRate) {
-  eslam::sim::SimCtrl<Veslam_window_buffer> sim;
+  eslam::sim::SimCtrl<Veslam_wide_window_buffer> sim;
   eslam::test::reset_idle(sim);
   run_frames(sim, eslam::test::noise_image(64, 20, 1), 1, 1.0, 1.0);
 }
 
 TEST(WindowBufferRtl, StallsAndSeveralFramesOfDifferentWidths) {
-  eslam::sim::SimCtrl<Veslam_window_buffer> sim;
+  eslam::sim::SimCtrl<Veslam_wide_window_buffer> sim;
   eslam::test::reset_idle(sim);
   uint32_t seed = 2;
   for (int w : {37, 64, 101, 1280}) {
