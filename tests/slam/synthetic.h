@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "camera/camera.h"
+#include "slam/map.h"
 #include "slam/pose.h"
 
 namespace eslam::slam::test {
@@ -59,6 +60,14 @@ inline Pose make_pose(double angle, const Eigen::Vector3d& axis, const Eigen::Ve
   T.linear() = Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix();
   T.translation() = t;
   return T;
+}
+
+// A map point that projects to pixel (u, v) at depth z for the identity pose.
+inline MapPoint point_at(const Camera& cam, double u, double v, double z, const Descriptor& d) {
+  MapPoint p;
+  p.p_w = {(u - cam.cx) / cam.fx * z, (v - cam.cy) / cam.fy * z, z};
+  p.descriptor = d;
+  return p;
 }
 
 }  // namespace eslam::slam::test

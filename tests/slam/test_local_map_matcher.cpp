@@ -30,13 +30,7 @@ Frame frame_at(const std::vector<Eigen::Vector2d>& uv, const std::vector<Descrip
   return f;
 }
 
-// A map point that projects to pixel (u, v) at depth z for the identity pose.
-MapPoint point_at(const Camera& cam, double u, double v, double z, const Descriptor& d) {
-  MapPoint p;
-  p.p_w = {(u - cam.cx) / cam.fx * z, (v - cam.cy) / cam.fy * z, z};
-  p.descriptor = d;
-  return p;
-}
+using test::point_at;
 
 class LocalMapMatcher : public ::testing::Test {
  protected:

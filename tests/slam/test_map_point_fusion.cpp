@@ -7,16 +7,13 @@
 #include <cmath>
 
 #include "slam/map_point_fusion.h"
+#include "support/matching.h"
 #include "synthetic.h"
 
 namespace eslam::slam {
 namespace {
 
-Descriptor bits(int first, int count) {
-  Descriptor d{};
-  for (int b = first; b < first + count; ++b) d[b / 8] |= static_cast<uint8_t>(1u << (b % 8));
-  return d;
-}
+using eslam::test::bits;
 
 struct Scene {
   Camera cam = test::pinhole_camera();
@@ -24,13 +21,7 @@ struct Scene {
   Frame frame;
 };
 
-// A point at pixel (u, v), depth z, seen from the identity pose.
-MapPoint point_at(const Camera& cam, double u, double v, double z, const Descriptor& d) {
-  MapPoint p;
-  p.p_w = {(u - cam.cx) / cam.fx * z, (v - cam.cy) / cam.fy * z, z};
-  p.descriptor = d;
-  return p;
-}
+using test::point_at;
 
 void add_feature(Frame& f, double u, double v, double z, const Descriptor& d, int level = 0) {
   Feature feat;

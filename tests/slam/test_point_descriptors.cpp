@@ -3,19 +3,15 @@
 #include <gtest/gtest.h>
 
 #include "slam/point_descriptors.h"
+#include "support/matching.h"
 
 namespace eslam::slam {
 namespace {
 
-Descriptor bits(int first, int count) {
-  Descriptor d{};
-  for (int b = first; b < first + count; ++b) d[b / 8] |= static_cast<uint8_t>(1u << (b % 8));
-  return d;
-}
+using eslam::test::bits;
 
-Descriptor flip(Descriptor d, int first, int count) {
-  for (int b = first; b < first + count; ++b) d[b / 8] ^= static_cast<uint8_t>(1u << (b % 8));
-  return d;
+Descriptor flip(const Descriptor& d, int first, int count) {
+  return eslam::test::flip_range(d, first, count);
 }
 
 // A centre look and four others, each 4 bits from it on bits of its own (8

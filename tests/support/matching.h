@@ -45,6 +45,13 @@ Descriptor flip_distinct_bits(const Descriptor& base, int flips, Rng& rng) {
   return d;
 }
 
+// Bits first .. first + count - 1 of `d` inverted (of 0: a known pattern).
+inline Descriptor flip_range(Descriptor d, int first, int count) {
+  for (int b = first; b < first + count; ++b) d[b / 8] ^= static_cast<uint8_t>(1u << (b % 8));
+  return d;
+}
+inline Descriptor bits(int first, int count) { return flip_range(Descriptor{}, first, count); }
+
 // EXPECT_TRUE(same(got, want)): equal, or both printed.
 inline ::testing::AssertionResult same(const MatchResult& got, const MatchResult& want) {
   if (got == want) return ::testing::AssertionSuccess();
