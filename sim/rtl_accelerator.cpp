@@ -186,31 +186,4 @@ void RtlAccelerator::run_cycles(uint64_t n) {
   for (uint64_t i = 0; i < n; ++i) impl_->sim.tick();
 }
 
-RtlMatchRun RtlAccelerator::match(const std::vector<Descriptor>& queries,
-                                  const std::vector<Descriptor>& map) {
-  return impl_->session.match(queries, map);
-}
-
-RtlFrameRun RtlAccelerator::extract_and_match(const GreyImage& image, const ExtractorConfig& config,
-                                              const std::vector<Descriptor>& map) {
-  return impl_->session.extract_and_match(image, config, map);
-}
-
-RtlMatchRun RtlAccelerator::match_guided(const std::vector<Feature>& queries,
-                                         const std::vector<GuidedEntry>& map,
-                                         const GuidedConfig& config) {
-  return impl_->session.match_guided(queries, map, config);
-}
-
-RtlFrameRun RtlAccelerator::extract_and_match_guided(const GreyImage& image,
-                                                     const ExtractorConfig& config,
-                                                     const std::vector<GuidedEntry>& map,
-                                                     const GuidedConfig& guided) {
-  return impl_->session.extract_and_match_guided(image, config, map, guided);
-}
-
-RtlRun RtlAccelerator::extract(const GreyImage& image, const ExtractorConfig& config) {
-  return impl_->session.extract(image, config);
-}
-
 }  // namespace eslam::sim

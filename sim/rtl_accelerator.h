@@ -53,36 +53,15 @@ class RtlAccelerator {
   RtlAccelerator(const RtlAccelerator&) = delete;
   RtlAccelerator& operator=(const RtlAccelerator&) = delete;
 
-  // One extraction of `image` (RS-BRIEF; the accelerator has no steered
-  // BRIEF). Throws std::runtime_error with the driver's message on any device
-  // error, or when the descriptor kind is not RS-BRIEF.
-  RtlRun extract(const GreyImage& image, const ExtractorConfig& config);
-
-  // The nearest map descriptor of every query (the BRIEF Matcher alone, queries
-  // from memory); more than kMaxFeatures queries run as several device runs.
-  // Throws with the driver's message on any device error, or when the map has
-  // more than kMaxMapDescriptors entries.
-  RtlMatchRun match(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& map);
-
-  // extract(), then matching of the extracted features against `map`, in one
-  // device run (MATCH_CTRL.START with QUERY_SOURCE 0).
-  RtlFrameRun extract_and_match(const GreyImage& image, const ExtractorConfig& config,
-                                const std::vector<Descriptor>& map);
-
-  // The guided mode (driver::FrameSession::match_guided, extract_and_match_guided).
-  RtlMatchRun match_guided(const std::vector<Feature>& queries, const std::vector<GuidedEntry>& map,
-                           const GuidedConfig& config);
-  RtlFrameRun extract_and_match_guided(const GreyImage& image, const ExtractorConfig& config,
-                                       const std::vector<GuidedEntry>& map,
-                                       const GuidedConfig& guided);
-
   // Fault injection and register-level tests: the simulated memory (regions at
   // the bases above; inject_error), the driver on the simulated bus, a system
   // reset (rst_ni and the bus, as a PL reset on the board), and clock cycles
   // without the driver.
   AxiMem& memory();
   driver::Accelerator& device();
-  driver::FrameSession& session();  // what extract(), match() and extract_and_match() use
+  // The runs: extract, match, extract_and_match and their guided forms
+  // (driver/frame_session.h), as the board front end runs them.
+  driver::FrameSession& session();
   driver::Bus& bus();
   void system_reset();
   void run_cycles(uint64_t n);

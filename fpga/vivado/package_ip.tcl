@@ -46,10 +46,14 @@ proc eslam::add_signal_interface {core name kind mode logical port params} {
   return $bi
 }
 
-proc eslam::set_bus_parameter {bi key value} {
-  set p [ipx::get_bus_parameters $key -of_objects $bi]
-  if {$p eq ""} { set p [ipx::add_bus_parameter $key $bi] }
-  set_property value $value $p
+# Sets each parameter of a key-value list on bus interface bi, adding the ones
+# inference did not create.
+proc eslam::set_bus_parameters {bi params} {
+  foreach {key value} $params {
+    set p [ipx::get_bus_parameters $key -of_objects $bi]
+    if {$p eq ""} { set p [ipx::add_bus_parameter $key $bi] }
+    set_property value $value $p
+  }
 }
 
 # Packages the IP into ip_dir; work_dir holds the throw-away packaging project.
@@ -115,39 +119,20 @@ proc eslam::package_ip {part ip_dir work_dir} {
   # widths are those of the top module's ports (tests/fpga/test_vivado_tcl.cpp
   # compares them).
   # s_axi: AXI4-Lite, 32-bit data, REG_ADDR_BITS address, no ID, no PROT.
-  eslam::set_bus_parameter $s_bi PROTOCOL AXI4LITE
-  eslam::set_bus_parameter $s_bi DATA_WIDTH 32
-  eslam::set_bus_parameter $s_bi ADDR_WIDTH $addr_bits
-  eslam::set_bus_parameter $s_bi ID_WIDTH 0
-  eslam::set_bus_parameter $s_bi READ_WRITE_MODE READ_WRITE
-  eslam::set_bus_parameter $s_bi HAS_PROT 0
-  eslam::set_bus_parameter $s_bi HAS_WSTRB 1
-  eslam::set_bus_parameter $s_bi HAS_BRESP 1
-  eslam::set_bus_parameter $s_bi HAS_RRESP 1
+  eslam::set_bus_parameters $s_bi [list \
+    PROTOCOL AXI4LITE  READ_WRITE_MODE READ_WRITE \
+    DATA_WIDTH 32  ADDR_WIDTH $addr_bits  ID_WIDTH 0 \
+    HAS_PROT 0  HAS_WSTRB 1  HAS_BRESP 1  HAS_RRESP 1]
   # m_axi: AXI4, 64-bit data, 32-bit address, 1-bit ID; LOCK, CACHE and PROT
   # driven, no QOS, REGION or USER; INCR bursts of at most 16 beats, never
   # narrow, so the AXI4-to-AXI3 conversion in front of S_AXI_HP0 splits none.
-  eslam::set_bus_parameter $m_bi PROTOCOL AXI4
-  eslam::set_bus_parameter $m_bi DATA_WIDTH 64
-  eslam::set_bus_parameter $m_bi ADDR_WIDTH 32
-  eslam::set_bus_parameter $m_bi ID_WIDTH 1
-  eslam::set_bus_parameter $m_bi READ_WRITE_MODE READ_WRITE
-  eslam::set_bus_parameter $m_bi HAS_BURST 1
-  eslam::set_bus_parameter $m_bi HAS_LOCK 1
-  eslam::set_bus_parameter $m_bi HAS_CACHE 1
-  eslam::set_bus_parameter $m_bi HAS_PROT 1
-  eslam::set_bus_parameter $m_bi HAS_QOS 0
-  eslam::set_bus_parameter $m_bi HAS_REGION 0
-  eslam::set_bus_parameter $m_bi HAS_WSTRB 1
-  eslam::set_bus_parameter $m_bi HAS_BRESP 1
-  eslam::set_bus_parameter $m_bi HAS_RRESP 1
-  eslam::set_bus_parameter $m_bi AWUSER_WIDTH 0
-  eslam::set_bus_parameter $m_bi ARUSER_WIDTH 0
-  eslam::set_bus_parameter $m_bi WUSER_WIDTH 0
-  eslam::set_bus_parameter $m_bi RUSER_WIDTH 0
-  eslam::set_bus_parameter $m_bi BUSER_WIDTH 0
-  eslam::set_bus_parameter $m_bi MAX_BURST_LENGTH 16
-  eslam::set_bus_parameter $m_bi SUPPORTS_NARROW_BURST 0
+  eslam::set_bus_parameters $m_bi [list \
+    PROTOCOL AXI4  READ_WRITE_MODE READ_WRITE \
+    DATA_WIDTH 64  ADDR_WIDTH 32  ID_WIDTH 1 \
+    HAS_BURST 1  HAS_LOCK 1  HAS_CACHE 1  HAS_PROT 1  HAS_QOS 0  HAS_REGION 0 \
+    HAS_WSTRB 1  HAS_BRESP 1  HAS_RRESP 1 \
+    AWUSER_WIDTH 0  ARUSER_WIDTH 0  WUSER_WIDTH 0  RUSER_WIDTH 0  BUSER_WIDTH 0 \
+    MAX_BURST_LENGTH 16  SUPPORTS_NARROW_BURST 0]
 
   # Clock, reset and interrupt, declared rather than guessed.
   eslam::drop_interfaces_on $core {clk_i rst_ni irq_o}

@@ -64,7 +64,7 @@ int run_extract(const std::vector<std::string>& words) {
     sim::RtlOptions options;
     options.trace_path = args.get("trace").value_or("");
     sim::RtlAccelerator accelerator(options);
-    write_features(out.stream(), accelerator.extract(image, config).features);
+    write_features(out.stream(), accelerator.session().extract(image, config).features);
   } else {
     write_features(out.stream(), extract_features(image, config));
   }

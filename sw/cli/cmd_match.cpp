@@ -49,7 +49,7 @@ int run_match(const std::vector<std::string>& words) {
   std::vector<MatchResult> results;
   if (backend == "rtl") {
     sim::RtlAccelerator accelerator(sim::RtlOptions{});
-    const sim::RtlMatchRun run = accelerator.match(queries, map);
+    const sim::RtlMatchRun run = accelerator.session().match(queries, map);
     results = run.matches;
     std::cerr << "eslam match: rtl: " << queries.size() << " x " << map.size() << " in "
               << run.cycles << " cycles (" << run.cycles / 100.0 / 1000.0 << " ms at 100 MHz)\n";

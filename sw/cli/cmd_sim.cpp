@@ -277,7 +277,7 @@ int run_sim(const std::vector<std::string>& words) {
       accelerator.activity_begin(activity_fst, activity_window.first, activity_window.second);
     const auto activity_t0 = std::chrono::steady_clock::now();
     const uint64_t frame_start = accelerator.cycles_simulated();
-    const sim::RtlFrameRun frame = accelerator.extract_and_match(image, config, got_map);
+    const sim::RtlFrameRun frame = accelerator.session().extract_and_match(image, config, got_map);
     if (i + 1 == activity_frame) {
       const uint64_t frame_span = accelerator.cycles_simulated() - frame_start;
       const uint64_t covered = accelerator.activity_end();
@@ -327,7 +327,7 @@ int run_sim(const std::vector<std::string>& words) {
     gcfg.radius = guided_radii(15.0);
     const GuidedMap want_gmap = guided_map(predictions_at(want_prev), gcfg.grid);
     const GuidedMap got_gmap = guided_map(predictions_at(got_prev), gcfg.grid);
-    const sim::RtlMatchRun got_guided = accelerator.match_guided(got.features, got_gmap.entries, gcfg);
+    const sim::RtlMatchRun got_guided = accelerator.session().match_guided(got.features, got_gmap.entries, gcfg);
     const std::vector<MatchResult> want_guided =
         match_guided(guided_queries(want), want_gmap.entries, gcfg);
     const size_t first_guided_diff = first_difference(want_guided, got_guided.matches);

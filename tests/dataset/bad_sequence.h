@@ -78,6 +78,9 @@ inline cv::Mat half(const cv::Mat& m) {
   return out;
 }
 
+// A file's bytes cut in the middle: a PNG without its end.
+inline std::string first_half(const std::string& bytes) { return bytes.substr(0, bytes.size() / 2); }
+
 }  // namespace bad_sequence_detail
 
 // Frames 0 .. n - 1 of `real` written to `dir` (created; named like the real
@@ -119,22 +122,18 @@ inline BadSequence write_bad_sequence(const TumSequence& real, const std::string
           d::put(rgb, "this is not a PNG file\n");
           named = rgb, rgb_done = true;
           break;
-        case BadKind::kTruncatedRgb: {
-          const std::string bytes = d::slurp(f.rgb_path);
-          d::put(rgb, bytes.substr(0, bytes.size() / 2));
+        case BadKind::kTruncatedRgb:
+          d::put(rgb, d::first_half(d::slurp(f.rgb_path)));
           named = rgb, rgb_done = true;
           break;
-        }
         case BadKind::kGarbageDepth:
           d::put(depth, std::string(1000, '\x42'));
           named = depth, depth_done = true;
           break;
-        case BadKind::kTruncatedDepth: {
-          const std::string bytes = d::slurp(f.depth_path);
-          d::put(depth, bytes.substr(0, bytes.size() / 2));
+        case BadKind::kTruncatedDepth:
+          d::put(depth, d::first_half(d::slurp(f.depth_path)));
           named = depth, depth_done = true;
           break;
-        }
         case BadKind::kRgbSize:
           d::write_png(rgb, d::half(d::read(f.rgb_path)));
           d::write_png(depth, d::half(d::read(f.depth_path)));

@@ -28,11 +28,13 @@ int ref_source(int i) { return (6 * i) / 5; }
 
 uint8_t coord_value(int x, int y) { return static_cast<uint8_t>((x * 7 + y * 13) % 256); }
 
-GreyImage coord_image(int w, int h) {
-  GreyImage img(w, h);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) img.at(x, y) = coord_value(x, y);
-  return img;
+GreyImage coord_image(int w, int h) { return eslam::test::image_of(w, h, coord_value); }
+// Images holding each pixel's own column (row) number, for w, h <= 256.
+GreyImage column_image(int w, int h) {
+  return eslam::test::image_of(w, h, [](int x, int) { return x; });
+}
+GreyImage row_image(int w, int h) {
+  return eslam::test::image_of(w, h, [](int, int y) { return y; });
 }
 
 // Every output pixel of `dst` is src(floor(6x/5), floor(6y/5)).
@@ -118,12 +120,7 @@ TEST(Pyramid, DownscaleDecodesSourceCoordinates) {
   // Images holding their own column (resp. row) number, which is < 256 so the
   // value decodes the exact source coordinate each output pixel came from.
   const int w = 250, h = 200;
-  GreyImage xs(w, h), ys(w, h);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      xs.at(x, y) = static_cast<uint8_t>(x);
-      ys.at(x, y) = static_cast<uint8_t>(y);
-    }
+  const GreyImage xs = column_image(w, h), ys = row_image(w, h);
   const GreyImage dx = eslam::downscale_level(xs);
   const GreyImage dy = eslam::downscale_level(ys);
   ASSERT_EQ(dx.width, 208);  // 250 / 1.2 = 208.3
@@ -223,12 +220,7 @@ TEST(Pyramid, Level0IndexHandValues) {
 // column (row) decode the sampled level-0 coordinate of every pixel.
 TEST(Pyramid, Level0IndexIsTheSampledPixel) {
   const int w = 256, h = 240;
-  GreyImage xs(w, h), ys(w, h);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      xs.at(x, y) = static_cast<uint8_t>(x);
-      ys.at(x, y) = static_cast<uint8_t>(y);
-    }
+  const GreyImage xs = column_image(w, h), ys = row_image(w, h);
   const std::vector<GreyImage> px = eslam::build_pyramid(xs, eslam::tables::kPyramidLevels);
   const std::vector<GreyImage> py = eslam::build_pyramid(ys, eslam::tables::kPyramidLevels);
   for (int l = 0; l < eslam::tables::kPyramidLevels; ++l) {

@@ -14,6 +14,7 @@
 #include <fstream>
 #include <map>
 #include <regex>
+#include <sstream>
 #include <string>
 
 #include "support/shell.h"
@@ -38,15 +39,23 @@ std::map<std::string, std::string> top_ports() {
   return ports;
 }
 
-// The eslam::set_bus_parameter calls of package_ip.tcl on one interface
-// variable (s_bi or m_bi): parameter -> value as written.
+// The eslam::set_bus_parameters call of package_ip.tcl on one interface
+// variable (s_bi or m_bi): its key-value list, parameter -> value as written.
 std::map<std::string, std::string> bus_parameters(const std::string& tcl, const std::string& bi) {
   std::map<std::string, std::string> params;
-  const std::regex call("eslam::set_bus_parameter \\$" + bi + R"(\s+(\w+)\s+(\S+))");
-  for (auto it = std::sregex_iterator(tcl.begin(), tcl.end(), call); it != std::sregex_iterator();
-       ++it) {
-    EXPECT_EQ(params.count((*it)[1]), 0u) << bi << " sets " << (*it)[1] << " twice";
-    params[(*it)[1]] = (*it)[2];
+  const std::string call = "eslam::set_bus_parameters $" + bi + " [list";
+  const size_t at = tcl.find(call);
+  EXPECT_NE(at, std::string::npos) << "no `" << call << "` in package_ip.tcl";
+  EXPECT_EQ(tcl.find(call, at + 1), std::string::npos) << bi << "'s parameters are set twice";
+  if (at == std::string::npos) return params;
+  const size_t end = tcl.find(']', at);
+  std::istringstream list(tcl.substr(at + call.size(), end - at - call.size()));
+  std::string key, value;
+  while (list >> key) {
+    if (key == "\\") continue;  // a line continuation
+    list >> value;
+    EXPECT_EQ(params.count(key), 0u) << bi << " sets " << key << " twice";
+    params[key] = value;
   }
   return params;
 }
@@ -109,8 +118,8 @@ TEST(VivadoTcl, PackageIpDeclaresTheMemoryMaster) {
 TEST(VivadoTcl, BusParametersAreSetOnTheFoundInterfacesBeforeSaving) {
   const std::string tcl = slurp(kRoot / "fpga/vivado/package_ip.tcl");
   const size_t found = tcl.find("set m_bi [eslam::find_bus_interface $core master]");
-  const size_t first = tcl.find("eslam::set_bus_parameter $s_bi PROTOCOL");
-  const size_t last = tcl.rfind("eslam::set_bus_parameter $m_bi");
+  const size_t first = tcl.find("eslam::set_bus_parameters $s_bi");
+  const size_t last = tcl.rfind("eslam::set_bus_parameters $m_bi");
   const size_t save = tcl.find("ipx::save_core $core");
   ASSERT_NE(found, std::string::npos);
   ASSERT_NE(first, std::string::npos);

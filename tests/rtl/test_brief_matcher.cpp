@@ -26,6 +26,7 @@
 #include "sim/axi_mem.h"
 #include "sim/sim_ctrl.h"
 #include "support/images.h"
+#include "support/matching.h"
 #include "tests/rtl/flat_axi.h"
 
 namespace {
@@ -252,10 +253,7 @@ void expect_matches(Bench& b, const Job& j, const std::string& what) {
   ASSERT_EQ(b.top().match_count_o, j.queries.size());
   const std::vector<MatchResult> got = b.records(j.queries.size());
   for (size_t i = 0; i < want.size(); ++i) {
-    ASSERT_EQ(got[i], want[i]) << "query " << i << ": got (" << got[i].best_index << ", "
-                               << got[i].best_distance << ", " << got[i].second_distance
-                               << "), want (" << want[i].best_index << ", " << want[i].best_distance
-                               << ", " << want[i].second_distance << ")";
+    ASSERT_TRUE(eslam::test::same(got[i], want[i])) << "query " << i;
   }
   EXPECT_TRUE(b.untouched_after(j.queries.size())) << "a write past the records";
   EXPECT_TRUE(b.mem().idle());
@@ -479,10 +477,7 @@ void expect_guided(Bench& b, const Job& j, const std::string& what) {
   int candidates = 0;
   for (size_t i = 0; i < want.size(); ++i) {
     if (want[i].best_index != eslam::kNoIndex) ++candidates;
-    ASSERT_EQ(got[i], want[i]) << "query " << i << ": got (" << got[i].best_index << ", "
-                               << got[i].best_distance << ", " << got[i].second_distance
-                               << "), want (" << want[i].best_index << ", " << want[i].best_distance
-                               << ", " << want[i].second_distance << ")";
+    ASSERT_TRUE(eslam::test::same(got[i], want[i])) << "query " << i;
   }
   EXPECT_TRUE(b.untouched_after(j.gqueries.size())) << "a write past the records";
   EXPECT_TRUE(b.mem().idle());

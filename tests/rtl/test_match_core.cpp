@@ -136,20 +136,8 @@ class Harness {
     t.map_count_i = static_cast<uint32_t>(map.size());
     sim_.tick();
     t.load_i = 0;
-    std::bernoulli_distribution valid(p_valid_);
-    map_taken_ = 0;
-    const uint64_t limit = sim_.cycle() + 100 * map.size() + 1000;
-    bool have = false;
-    while (map_taken_ < std::min(map.size(), kCacheSize)) {
-      if (!have && valid(rng_)) have = true;
-      t.map_valid_i = have;
-      if (have) set_desc(t.map_desc_i, map[map_taken_]);
-      const size_t before = map_taken_;
-      sim_.tick();
-      if (map_taken_ != before) have = false;
-      ASSERT_LT(sim_.cycle(), limit) << "load hang, seed " << seed_;
-    }
-    t.map_valid_i = 0;
+    stream_map(map.size(), 100 * map.size() + 1000, "load",
+               [&](size_t i) { set_desc(t.map_desc_i, map[i]); });
     // The load ends one cycle after the last descriptor (or at once for 0).
     sim_.tick();
     EXPECT_EQ(t.map_ready_o, 0);
@@ -168,26 +156,35 @@ class Harness {
     sim_.tick();
     t.load_i = 0;
     t.guided_i = 0;
+    stream_map(map.size(), 200 * map.size() + 4000, "guided load", [&](size_t i) {
+      const eslam::GuidedEntry& e = map[i];
+      set_desc(t.map_desc_i, e.descriptor);
+      t.map_geom_i = uint64_t{e.u} | uint64_t{e.v} << 16 | uint64_t{e.level_lo} << 32 |
+                     uint64_t{e.level_hi} << 40;
+    });
+    wait_idle();  // the Cell Index fills the cells after the last entry
+  }
+
+  // The map stream of load() and load_guided(): entry i on map_desc_i (and
+  // map_geom_i) by put(i) while map_valid_i is high, with random gaps, until
+  // the core took min(n, CacheSize); fails after `budget` cycles.
+  template <typename Put>
+  void stream_map(size_t n, uint64_t budget, const char* what, Put put) {
+    auto& t = sim_.top();
     std::bernoulli_distribution valid(p_valid_);
     map_taken_ = 0;
-    const uint64_t limit = sim_.cycle() + 200 * map.size() + 4000;
+    const uint64_t limit = sim_.cycle() + budget;
     bool have = false;
-    while (map_taken_ < std::min(map.size(), kCacheSize)) {
+    while (map_taken_ < std::min(n, kCacheSize)) {
       if (!have && valid(rng_)) have = true;
       t.map_valid_i = have;
-      if (have) {
-        const eslam::GuidedEntry& e = map[map_taken_];
-        set_desc(t.map_desc_i, e.descriptor);
-        t.map_geom_i = uint64_t{e.u} | uint64_t{e.v} << 16 | uint64_t{e.level_lo} << 32 |
-                       uint64_t{e.level_hi} << 40;
-      }
+      if (have) put(map_taken_);
       const size_t before = map_taken_;
       sim_.tick();
       if (map_taken_ != before) have = false;
-      ASSERT_LT(sim_.cycle(), limit) << "guided load hang, seed " << seed_;
+      ASSERT_LT(sim_.cycle(), limit) << what << " hang, seed " << seed_;
     }
     t.map_valid_i = 0;
-    wait_idle();  // the Cell Index fills the cells after the last entry
   }
 
   bool map_bad() { return sim_.top().map_bad_o != 0; }

@@ -90,7 +90,7 @@ Window run_window(const eslam::test::TempDir& dir, uint64_t from, uint64_t to) {
   cfg.max_features = 200;
   const std::string fst = dir.file("w.fst"), saif = dir.file("w.saif");
   acc.activity_begin(fst, from, to);
-  acc.extract(block_noise_image(128, 96, 3), cfg);
+  acc.session().extract(block_noise_image(128, 96, 3), cfg);
   Window w;
   w.covered = acc.activity_end();
   w.summary = eslam::sim::write_saif_from_fst(fst, saif);

@@ -166,7 +166,7 @@ void expect_frame_correct(RtlAccelerator& acc, const GreyImage& img, const Extra
                           const std::vector<Descriptor>& map, const std::string& what) {
   SCOPED_TRACE(what);
   const std::vector<Feature> want = eslam::extract_features(img, cfg);
-  const eslam::sim::RtlFrameRun got = acc.extract_and_match(img, cfg, map);
+  const eslam::sim::RtlFrameRun got = acc.session().extract_and_match(img, cfg, map);
   ASSERT_EQ(got.extraction.features.size(), want.size());
   for (size_t k = 0; k < want.size(); ++k)
     ASSERT_TRUE(got.extraction.features[k] == want[k]) << "record " << k;
@@ -236,7 +236,7 @@ TEST(Faults, BusErrorsEndTheRunAndTheNextFrameIsCorrect) {
       SCOPED_TRACE(std::string(c.what) + (resp == AxiResp::kSlvErr ? ", SLVERR" : ", DECERR"));
       acc.memory().inject_error(c.base, c.size, resp, c.on);
       const eslam::sim::AxiMemStats before = acc.memory().stats();
-      const std::string m = error_of([&] { acc.extract_and_match(img, cfg, map); });
+      const std::string m = error_of([&] { acc.session().extract_and_match(img, cfg, map); });
       const eslam::sim::AxiMemStats& after = acc.memory().stats();
       const bool read = c.on == AxiErrorOn::kReads || c.on == AxiErrorOn::kReadsAndWrites;
       // The fault hit the direction it names, and only that one.
@@ -263,12 +263,12 @@ TEST(Faults, BusErrorsEndTheRunAndTheNextFrameIsCorrect) {
     // Matching alone: a failing query read.
     acc.memory().inject_error(RtlAccelerator::kQueryBase + 32, 8, resp, AxiErrorOn::kReads);
     const std::vector<Descriptor> q = map;
-    const std::string m = error_of([&] { acc.match(q, map); });
+    const std::string m = error_of([&] { acc.session().match(q, map); });
     EXPECT_EQ(bus.read32(t::kRegMatchErrorFlags), t::kRegMatchErrorFlagsAxiReadErrorMask);
     EXPECT_EQ(flags_explained(m), std::vector<std::string>{"MATCH_ERROR_FLAGS.AXI_READ_ERROR"})
         << m;
     acc.memory().clear_errors();
-    EXPECT_EQ(acc.match(q, map).matches, eslam::match_descriptors(q, map));
+    EXPECT_EQ(acc.session().match(q, map).matches, eslam::match_descriptors(q, map));
   }
 }
 
@@ -283,7 +283,7 @@ TEST(Faults, ResetInTheMiddleOfAFrame) {
   RtlOptions o;
   o.stall = 0.1;
   RtlAccelerator acc(o);
-  const eslam::sim::RtlFrameRun first = acc.extract_and_match(img, cfg, map);
+  const eslam::sim::RtlFrameRun first = acc.session().extract_and_match(img, cfg, map);
   const uint64_t frame = first.matching.cycles;
   const uint64_t extraction = first.extraction.cycles;
   eslam::driver::Bus& bus = acc.bus();
@@ -345,7 +345,7 @@ TEST(Faults, StartWhileBusyIsIgnoredAndFlagged) {
   eslam::driver::WaitBudget budget;
   budget.cycles = 5'000'000;
 
-  const uint32_t run = acc.extract(img, cfg).cycles;  // leaves the device configured for this image
+  const uint32_t run = acc.session().extract(img, cfg).cycles;  // leaves the device configured for this image
   for (uint64_t at : {uint64_t{1000}, uint64_t{run / 2}, uint64_t{run - 300}}) {
     SCOPED_TRACE("START after " + std::to_string(at) + " of " + std::to_string(run) + " cycles");
     d.start();
@@ -362,13 +362,13 @@ TEST(Faults, StartWhileBusyIsIgnoredAndFlagged) {
     EXPECT_TRUE(features_at(mem, RtlAccelerator::kResultBase, bus.read32(t::kRegFeatureCount)) ==
                 want)
         << "the run's records differ from the golden model's";
-    EXPECT_EQ(acc.extract(img, cfg).features, want);  // START cleared the flag
+    EXPECT_EQ(acc.session().extract(img, cfg).features, want);  // START cleared the flag
   }
 
   // The matcher: MATCH_CTRL.START during a matching run from memory.
   const std::vector<Descriptor> q = descriptors(want);
   const std::vector<MatchResult> want_matches = eslam::match_descriptors(q, q);
-  const uint32_t match_run = acc.match(q, q).cycles;  // configured: queries and map in memory
+  const uint32_t match_run = acc.session().match(q, q).cycles;  // configured: queries and map in memory
   for (uint64_t at : {uint64_t{2000}, uint64_t{match_run / 2}, uint64_t{match_run - 100}}) {
     SCOPED_TRACE("MATCH_CTRL.START after " + std::to_string(at) + " of " +
                  std::to_string(match_run) + " cycles");
@@ -386,12 +386,12 @@ TEST(Faults, StartWhileBusyIsIgnoredAndFlagged) {
     EXPECT_TRUE(matches_at(mem, RtlAccelerator::kMatchResultBase, bus.read32(t::kRegMatchCount)) ==
                 want_matches)
         << "the run's records differ from the golden model's";
-    EXPECT_EQ(acc.match(q, q).matches, want_matches);
+    EXPECT_EQ(acc.session().match(q, q).matches, want_matches);
   }
 
   // MATCH_CTRL.START while the run follows the extractor: during the
   // extraction and during the matching after it.
-  const eslam::sim::RtlFrameRun frame = acc.extract_and_match(img, cfg, q);  // QUERY_SOURCE 0
+  const eslam::sim::RtlFrameRun frame = acc.session().extract_and_match(img, cfg, q);  // QUERY_SOURCE 0
   for (uint64_t at : {uint64_t{3000}, uint64_t{frame.matching.cycles - 2000}}) {
     SCOPED_TRACE("MATCH_CTRL.START after " + std::to_string(at) + " of " +
                  std::to_string(frame.matching.cycles) + " cycles of a frame");
@@ -409,7 +409,7 @@ TEST(Faults, StartWhileBusyIsIgnoredAndFlagged) {
     EXPECT_TRUE(matches_at(mem, RtlAccelerator::kMatchResultBase, bus.read32(t::kRegMatchCount)) ==
                 want_matches)
         << "the frame's match records differ from the golden model's";
-    const eslam::sim::RtlFrameRun next = acc.extract_and_match(img, cfg, q);  // flag cleared
+    const eslam::sim::RtlFrameRun next = acc.session().extract_and_match(img, cfg, q);  // flag cleared
     EXPECT_EQ(next.extraction.features, want);
     EXPECT_EQ(next.matching.matches, want_matches);
   }

@@ -48,7 +48,7 @@ TEST(GuidedFrames, FollowingTheExtractorEqualsTheModel) {
     g.grid = eslam::guided_grid(img.width, img.height);
     g.radius = eslam::guided_radii(i == 1 ? 15.0 : 40.0);
     const GuidedMap map = eslam::guided_map(eslam::predictions_at(previous), g.grid);
-    const eslam::sim::RtlFrameRun got = acc.extract_and_match_guided(img, cfg, map.entries, g);
+    const eslam::sim::RtlFrameRun got = acc.session().extract_and_match_guided(img, cfg, map.entries, g);
     ASSERT_EQ(got.extraction.features.size(), want.size());
     for (size_t k = 0; k < want.size(); ++k)
       ASSERT_TRUE(got.extraction.features[k] == want[k]) << "record " << k;
@@ -84,9 +84,9 @@ TEST(GuidedFrames, AMapOutOfCellOrderIsRefusedAndTheNextFrameIsCorrect) {
   std::vector<eslam::GuidedEntry> shuffled = map.entries;
   std::reverse(shuffled.begin(), shuffled.end());
   const std::string err =
-      eslam::test::error_of([&] { acc.extract_and_match_guided(img, cfg, shuffled, g); });
+      eslam::test::error_of([&] { acc.session().extract_and_match_guided(img, cfg, shuffled, g); });
   EXPECT_NE(err.find("BAD_MAP"), std::string::npos) << err;
-  const eslam::sim::RtlFrameRun got = acc.extract_and_match_guided(img, cfg, map.entries, g);
+  const eslam::sim::RtlFrameRun got = acc.session().extract_and_match_guided(img, cfg, map.entries, g);
   EXPECT_EQ(got.matching.matches,
             eslam::match_guided(eslam::guided_queries(eslam::extract_features(img, cfg)), map.entries, g));
 }

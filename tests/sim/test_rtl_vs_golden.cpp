@@ -104,7 +104,7 @@ void check_sequence(const std::string& sequence) {
       }
       const std::vector<eslam::Descriptor> map =
           i == 0 ? std::vector<eslam::Descriptor>{} : tiled_map(previous, extra, seed);
-      const eslam::sim::RtlFrameRun frame = accelerator.extract_and_match(image, cfg, map);
+      const eslam::sim::RtlFrameRun frame = accelerator.session().extract_and_match(image, cfg, map);
       const eslam::sim::RtlRun& got = frame.extraction;
       ASSERT_EQ(got.features.size(), want.size());
       for (size_t k = 0; k < want.size(); ++k)

@@ -11,17 +11,7 @@
 namespace eslam::slam::test {
 
 // The freiburg1 intrinsics without distortion.
-inline Camera pinhole_camera() {
-  Camera c;
-  c.name = "synthetic";
-  c.width = 640;
-  c.height = 480;
-  c.fx = 517.3;
-  c.fy = 516.5;
-  c.cx = 318.6;
-  c.cy = 255.3;
-  return c;
-}
+inline Camera pinhole_camera() { return Camera{"synthetic", 640, 480, 517.3, 516.5, 318.6, 255.3}; }
 
 struct Scene {
   std::vector<Eigen::Vector2d> uv;   // observations in the camera
