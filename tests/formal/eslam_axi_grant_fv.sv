@@ -28,19 +28,19 @@ module eslam_axi_grant_fv (
   always @(posedge clk_i) begin
     f_hold <= hold_i;
     f_sel  <= sel_o;
-    if (!rst_ni || !req_i[0] || (fire_i && !sel_o)) begin
-      f_wait[0]  <= 1'b0;
-      f_other[0] <= 2'd0;
-    end else begin
-      f_wait[0] <= 1'b1;
-      if (fire_i && f_other[0] != 2'd3) f_other[0] <= f_other[0] + 2'd1;
-    end
-    if (!rst_ni || !req_i[1] || (fire_i && sel_o)) begin
-      f_wait[1]  <= 1'b0;
-      f_other[1] <= 2'd0;
-    end else begin
-      f_wait[1] <= 1'b1;
-      if (fire_i && f_other[1] != 2'd3) f_other[1] <= f_other[1] + 2'd1;
+  end
+
+  // Per master k: its wait, and the other's acceptances during it.
+  for (genvar k = 0; k < 2; k++) begin : g_wait
+    localparam logic K = k != 0;
+    always @(posedge clk_i) begin
+      if (!rst_ni || !req_i[k] || (fire_i && sel_o == K)) begin
+        f_wait[k]  <= 1'b0;
+        f_other[k] <= 2'd0;
+      end else begin
+        f_wait[k] <= 1'b1;
+        if (fire_i && f_other[k] != 2'd3) f_other[k] <= f_other[k] + 2'd1;
+      end
     end
   end
 

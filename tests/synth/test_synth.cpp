@@ -13,6 +13,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "camera/camera.h"
@@ -137,14 +138,12 @@ TEST_F(SynthTest, LayoutIsTumAndReadsOneToOne) {
 
 TEST_F(SynthTest, SettingsLoadAsUndistortedFreiburg1) {
   const Camera c = load_camera_settings(seq() + "/settings.yaml");
-  EXPECT_DOUBLE_EQ(c.fx, 517.306408);
-  EXPECT_DOUBLE_EQ(c.fy, 516.469215);
-  EXPECT_DOUBLE_EQ(c.cx, 318.643040);
-  EXPECT_DOUBLE_EQ(c.cy, 255.313989);
+  // The preset's intrinsics, size and depth scale, without its distortion.
+  const Camera want = camera_preset("freiburg1");
+  EXPECT_EQ(std::vector<double>({c.fx, c.fy, c.cx, c.cy, c.depth_factor}),
+            std::vector<double>({want.fx, want.fy, want.cx, want.cy, want.depth_factor}));
   EXPECT_FALSE(c.distorted());
-  EXPECT_DOUBLE_EQ(c.depth_factor, 5000);
-  EXPECT_EQ(c.width, 640);
-  EXPECT_EQ(c.height, 480);
+  EXPECT_EQ(std::make_pair(c.width, c.height), std::make_pair(want.width, want.height));
 }
 
 TEST_F(SynthTest, WrittenDepthIsTheRenderedDepthRounded) {
