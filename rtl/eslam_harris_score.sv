@@ -21,8 +21,9 @@
 //             DSP's M register) and again (its P register, so that no add is
 //             packed behind a product in the same cycle); column sums (an
 //             eslam_sum_tree, 2 stages); box sums over the 7 held columns (2
-//             stages); a, b, c and a + b; their products (M, P); 41 (a + b)^2
-//             by shift-add and ab - c^2; the score.
+//             stages); the response from the box sums (eslam_harris_response,
+//             5 stages: a, b, c and a + b; their products (M, P);
+//             41 (a + b)^2 by shift-add and ab - c^2; the score).
 // Throughput: one window per cycle; 21 11x11 and 3 17x17/18x18 multipliers.
 // Stalls:     the pipeline holds while out_valid_o && !out_ready_i;
 //             in_ready_o = !out_valid_o || out_ready_i.
@@ -58,24 +59,10 @@ module eslam_harris_score (
   logic [174:0]       hxx_d, hyy_d, hxy_d;
   logic [2:0]         count_d, count_q;        // columns seen in this row, saturating at 7
   logic signed [27:0] sxx, syy, sxy;
-  // Stage 9: a, b, c = the box sums >>> HARRIS_SHIFT, and a + b.
-  localparam int SumW = 28 - eslam_pkg::HARRIS_SHIFT;
-  logic signed [SumW-1:0] a_q, b_q, c_q;
-  logic signed [SumW:0]   tr_q;
-  // Stages 10-11: products, twice registered.
-  logic signed [33:0] ab_q, ab2_q, cc_q, cc2_q;
-  logic [37:0]        tr2_q, tr22_q;
-  // Stage 12: 41 (a + b)^2 (38 bits) and ab - c^2.
-  logic [37:0]        ktr2_q;
-  logic signed [38:0] det_q;
-  // Stage 13: the score.
-  logic signed [31:0] score_d, score_q;
+  // Stages 9-13: the score (eslam_harris_response).
+  logic signed [31:0] score;
   logic [6:0]         full_q;                  // full_q[i]: stage i + 7 (counted at the box sums)
   logic               unused_bits;
-
-  if (eslam_pkg::HARRIS_K_Q10 != 41) begin : gen_k_check
-    $error("eslam_harris_score: stage 12 multiplies by 41 = 32 + 8 + 1 (HARRIS_K_Q10)");
-  end
 
   assign advance    = !valid_q[Stages-1] || out_ready_i;
   assign in_ready_o = advance;
@@ -138,15 +125,11 @@ module eslam_harris_score (
     .clk_i, .en_i(advance), .terms_i(hxy_d), .sum_o(sxy)
   );
 
-  // Stage 13: the score (fits 32 bits: docs/spec.md, 3).
-  always_comb begin
-    logic signed [38:0] s;
-    s           = det_q - 39'({1'b0, ktr2_q} >> 10);
-    score_d     = s[31:0];
-    unused_bits = ^{s[38:32], row_start_q[Stages-1:6], hxx_q[174:150], hyy_q[174:150],
-                    hxy_q[174:150], sxx[eslam_pkg::HARRIS_SHIFT-1:0],
-                    syy[eslam_pkg::HARRIS_SHIFT-1:0], sxy[eslam_pkg::HARRIS_SHIFT-1:0]};
-  end
+  eslam_harris_response u_response (
+    .clk_i, .en_i(advance), .sxx_i(sxx), .syy_i(syy), .sxy_i(sxy), .score_o(score)
+  );
+
+  assign unused_bits = ^{row_start_q[Stages-1:6], hxx_q[174:150], hyy_q[174:150], hxy_q[174:150]};
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
@@ -179,27 +162,11 @@ module eslam_harris_score (
         hxy_q <= hxy_d;
       end
       full_q      <= {full_q[5:0], count_d == 3'd7};
-      // Stage 9.
-      a_q         <= sxx[27 -: SumW];
-      b_q         <= syy[27 -: SumW];
-      c_q         <= sxy[27 -: SumW];
-      tr_q        <= (SumW+1)'(sxx[27 -: SumW]) + (SumW+1)'(syy[27 -: SumW]);
-      // Stages 10-11.
-      ab_q        <= 34'(a_q) * 34'(b_q);
-      cc_q        <= 34'(c_q) * 34'(c_q);
-      tr2_q       <= 38'(38'(tr_q) * 38'(tr_q));
-      ab2_q       <= ab_q;
-      cc2_q       <= cc_q;
-      tr22_q      <= tr2_q;
-      // Stage 12: 41 = 32 + 8 + 1.
-      ktr2_q      <= (tr22_q << 5) + (tr22_q << 3) + tr22_q;
-      det_q       <= 39'(ab2_q) - 39'(cc2_q);
-      score_q     <= score_d;
     end
   end
 
   assign out_valid_o = valid_q[Stages-1];
-  assign score_o     = score_q;
+  assign score_o     = score;
   assign full_o      = full_q[6];
 
 `ifndef SYNTHESIS
