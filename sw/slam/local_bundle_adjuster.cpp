@@ -159,16 +159,20 @@ LocalBundleStats adjust_local_map(Map& map, const Camera& camera,
   const ceres::Solver::Options options = lm_options(config.iterations, ceres::DENSE_SCHUR);
 
   bool changed = true;  // inlier set differs from the last solve's (or none yet)
-  for (int round = 0; round < config.rounds && changed; ++round) {
+  for (int round = 0; round < config.rounds; ++round) {
+    // A round is solved again only when its problem differs from the last:
+    // new outliers, or the loss dropped.
+    if (!changed && round != config.robust_rounds) break;
     ceres::Problem problem(problem_options);
+    ceres::LossFunction* loss = round < config.robust_rounds ? &huber : nullptr;
     std::vector<char> pose_added(kfs.size(), 0);
     for (size_t i = 0; i < entries.size(); ++i) {
       const Entry& e = entries[i];
       if (!e.inlier) continue;
       double* pose = &pose_params[e.kf * kPoseSize];
       double* point = &point_params[e.point * 3];
-      problem.AddResidualBlock(reprojection[i].get(), &huber, pose, pose + 4, point);
-      if (depth[i]) problem.AddResidualBlock(depth[i].get(), &huber, pose, pose + 4, point);
+      problem.AddResidualBlock(reprojection[i].get(), loss, pose, pose + 4, point);
+      if (depth[i]) problem.AddResidualBlock(depth[i].get(), loss, pose, pose + 4, point);
       if (pose_added[e.kf]) continue;
       pose_added[e.kf] = 1;
       problem.SetManifold(pose, &quaternion);

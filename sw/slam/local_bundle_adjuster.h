@@ -5,7 +5,8 @@
 // refined together by Levenberg-Marquardt on the reprojection error of every
 // key-frame observation (map.h: Observation) plus, where the key frame had a
 // depth reading, the virtual-disparity term of DepthError, under a Huber
-// loss. Older key frames that observe those points take part with their poses
+// loss in the first round (robust_rounds) and plain least squares after.
+// Older key frames that observe those points take part with their poses
 // held; when none does (the map is no longer than the window), the oldest key
 // frame of the window is held (it fixes the gauge). Points observed by fewer
 // than min_observations key frames of the problem stay as they are. After each
@@ -13,10 +14,11 @@
 // (as PO's) are left out of the next (as ORB-SLAM's two-pass local BA), and in
 // the end removed from their key frames, so later adjustments do not see them.
 //
-// Cost: up to `rounds` Ceres solves (a round is skipped when the last one
-// found no new outlier) of `iterations` at most, each with a Schur complement
-// on the window's poses (DENSE_SCHUR, 6 x window unknowns). On fr1/rpy about
-// 10 ms a key frame (docs/performance.md).
+// Cost: up to `rounds` Ceres solves (a round with the loss of the last one is
+// skipped when that one found no new outlier) of `iterations` at most, each
+// with a Schur complement on the window's poses (DENSE_SCHUR, 6 x window
+// unknowns). On fr1/rpy about 10 ms a key frame over 5 key frames
+// (docs/performance.md); MU about 41 ms over 10 (docs/accuracy.md, issue 19).
 #pragma once
 
 #include "camera/camera.h"
@@ -34,6 +36,11 @@ struct LocalBundleConfig {
   int min_shared = 15;
   int rounds = 2;  // solves; each after the first leaves the last one's outliers out
   int iterations = 10;  // LM iterations per round
+  // Rounds with the Huber loss, the first ones (ORB-SLAM2's
+  // LocalBundleAdjustment: its second pass, on the inliers, has no robust
+  // kernel); a round without it is solved even when the last one found no
+  // new outlier.
+  int robust_rounds = 1;
   int min_observations = 2;
   double huber_delta = 2.4477;  // sqrt(5.991), in sigmas
   double chi2_threshold = 5.991;

@@ -3,6 +3,7 @@
 // observations that do not fit.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "slam/local_bundle_adjuster.h"
@@ -177,6 +178,74 @@ TEST(LocalBundleAdjuster, ObservationsThatDoNotFitAreDropped) {
   EXPECT_EQ(last.observations.size(), before - 5);
   for (size_t k = 0; k < w.T_w_c.size(); ++k)
     EXPECT_LT(position_error(w.map.keyframes()[k].T_w_c, w.T_w_c[k]), 1e-4) << k;
+}
+
+// The largest change of a key frame's position between two maps.
+double largest_move(const Map& a, const Map& b) {
+  double out = 0;
+  for (size_t k = 0; k < a.keyframes().size(); ++k)
+    out = std::max(out, position_error(a.keyframes()[k].T_w_c, b.keyframes()[k].T_w_c));
+  return out;
+}
+
+TEST(LocalBundleAdjuster, TheLastRoundIsPlainLeastSquares) {
+  // Pixel noise of 1 sigma: after the first round's outliers leave, some
+  // inliers still lie where the Huber loss is not quadratic (a reprojection
+  // error above sqrt(5.991) sigma with a small depth error passes the 3-dof
+  // test), so the Huber optimum and the least-squares one differ. The result
+  // must be the least-squares optimum of its inliers: one more solve without
+  // the loss leaves it where it is.
+  World w = make_world(6, 300, 7);
+  std::mt19937 rng(8);
+  std::normal_distribution<double> noise(0, 1.0);
+  for (KeyFrame& kf : w.map.keyframes())
+    for (Observation& o : kf.observations) o.uv += Eigen::Vector2d(noise(rng), noise(rng));
+  Map huber_map = w.map;
+  LocalBundleConfig config;
+  ASSERT_EQ(config.robust_rounds, 1);
+  adjust_local_map(w.map, w.camera, config);
+  LocalBundleConfig plain;
+  plain.robust_rounds = 0;
+  plain.rounds = 1;
+  Map again = w.map;
+  adjust_local_map(again, w.camera, plain);
+  EXPECT_LT(largest_move(w.map, again), 1e-8);
+  // The contrast: with the loss in both rounds the result is another one, and
+  // a plain solve moves it.
+  LocalBundleConfig huber = config;
+  huber.robust_rounds = huber.rounds;
+  adjust_local_map(huber_map, w.camera, huber);
+  Map huber_again = huber_map;
+  adjust_local_map(huber_again, w.camera, plain);
+  EXPECT_GT(largest_move(huber_map, huber_again), 1e-6);
+  EXPECT_GT(largest_move(huber_map, w.map), 1e-6);
+}
+
+TEST(LocalBundleAdjuster, TheLossLeavesEvenWhenTheFirstRoundFindsNoOutlier) {
+  // An exact scene, and 6 observations of key frame 3 moved by 3.2 sigma:
+  // at either optimum they keep an error of about 2.7 sigma, above the Huber
+  // loss's sqrt(5.991) but within the 3-dof test with depth (sqrt(7.815)), so
+  // the first round finds no outlier; the plain round must still be solved.
+  World w = make_world(6, 300, 9);
+  const std::vector<int> all_views = views(w.map);
+  KeyFrame& kf = w.map.keyframes()[3];
+  for (size_t j = 0, moved = 0; moved < 6; ++j)
+    if (all_views[kf.observations.at(j).point_id] == 6) {
+      kf.observations[j].uv.x() += 3.2;
+      ++moved;
+    }
+  const LocalBundleStats stats = adjust_local_map(w.map, w.camera, LocalBundleConfig{});
+  EXPECT_EQ(stats.outliers, 0);
+  LocalBundleConfig plain;
+  plain.robust_rounds = 0;
+  plain.rounds = 1;
+  Map again = w.map;
+  adjust_local_map(again, w.camera, plain);
+  EXPECT_LT(largest_move(w.map, again), 1e-8);
+  double point_move = 0;
+  for (size_t i = 0; i < again.points().size(); ++i)
+    point_move = std::max(point_move, (again.points()[i].p_w - w.map.points()[i].p_w).norm());
+  EXPECT_LT(point_move, 1e-8);
 }
 
 TEST(LocalBundleAdjuster, CulledPointsAndWindowZeroAreHarmless) {
