@@ -9,7 +9,7 @@
 //             [8 * ((dy + 15) * 31 + dx + 15) +: 8], as eslam_wide_window_buffer
 //             #(.Size(31)) delivers it.
 // Latency:    Latency cycles (parameter, >= 2), so that it runs in lockstep
-//             with eslam_orientation_moments (3): the comparisons go into an
+//             with eslam_moments_lanes (8): the comparisons go into an
 //             eslam_pipe_delay of Latency stages.
 // Throughput: one window per cycle.
 // Stalls:     the pipeline holds while out_valid_o && !out_ready_i;

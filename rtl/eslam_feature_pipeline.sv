@@ -239,7 +239,9 @@ module eslam_feature_pipeline #(
 
   assign w31_ready = mom_in_ready && brief_in_ready;
 
-  eslam_orientation_moments #(.CoordW(CoordW)) u_moments (
+  localparam int MomentsLatency = 8;   // eslam_moments_lanes'
+
+  eslam_moments_lanes #(.Lanes(1), .CoordW(CoordW)) u_moments (
     .clk_i, .rst_ni,
     .in_valid_i(w31_valid && w31_ready), .in_ready_o(mom_in_ready), .win_i(w31_win),
     .row_start_i(w31_row_start), .full_i(w31_full), .col_i(w31_col), .y_i(w31_y),
@@ -247,7 +249,7 @@ module eslam_feature_pipeline #(
     .m10_o(m10), .m01_o(m01), .full_o(mom_full), .x_o(mom_x), .y_o(mom_y)
   );
 
-  eslam_brief_computing #(.Latency(6)) u_brief (
+  eslam_brief_computing #(.Latency(MomentsLatency)) u_brief (
     .clk_i, .rst_ni,
     .in_valid_i(w31_valid && w31_ready), .in_ready_o(brief_in_ready), .win_i(w31_win),
     .out_valid_o(brief_valid), .out_ready_i(desc_take), .raw_o(raw)

@@ -42,7 +42,8 @@ rtl/eslam_harris_score.sv
 rtl/eslam_harris_lanes.sv
 rtl/eslam_nms.sv
 rtl/eslam_nms_lanes.sv
-rtl/eslam_orientation_moments.sv
+rtl/eslam_moment_deltas.sv
+rtl/eslam_moments_lanes.sv
 rtl/eslam_orientation_bin.sv
 rtl/eslam_brief_computing.sv
 rtl/eslam_brief_rotator.sv

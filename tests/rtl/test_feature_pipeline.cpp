@@ -197,15 +197,16 @@ TEST(FeaturePipelineRtl, BackToBackSmallestHeights) {
         if (rate == 1.0) {
           // With no stall, frame_done_o waits for the last NMS result (H <= 38:
           // 19 cycles, 12 before the Harris score took 13 stages instead of
-          // 6; it once came after 1), else for the last descriptor window (24
-          // cycles: 14 before the 7 Harris and 3 moments stages were added)
-          // and the records of the last feature row still leaving (up to 9
+          // 6; it once came after 1), else for the last descriptor window (26
+          // cycles: 14 before the 7 Harris and 3 moments stages were added, 24
+          // before the moments took eslam_moments_lanes' 8 stages instead of
+          // 6) and the records of the last feature row still leaving (up to 9
           // more: the record FIFO takes 3 cycles, the orientation bin 5).
           if (h <= 38) {
             EXPECT_EQ(small.drain, 19u);
           } else {
-            EXPECT_GE(small.drain, 24u);
-            EXPECT_LE(small.drain, 33u);
+            EXPECT_GE(small.drain, 26u);
+            EXPECT_LE(small.drain, 35u);
           }
         }
         ++seed;

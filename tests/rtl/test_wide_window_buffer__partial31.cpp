@@ -1,7 +1,7 @@
 // verilator-params: -GSize=31 -GEmitPartial=1 -GLanes=1
 // eslam_wide_window_buffer (Lanes 1) as the Smoothened Image Cache: 31x31 windows, emitting
 // every column of every full row (EmitPartial), as the running sums of
-// eslam_orientation_moments need; under random gaps and stalls.
+// eslam_moments_lanes need; under random gaps and stalls.
 #include <gtest/gtest.h>
 
 #include <algorithm>
