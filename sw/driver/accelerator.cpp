@@ -83,11 +83,15 @@ void wait_finished(Bus& bus, const Engine& e, const WaitBudget& budget) {
                              " or check the core's clock and reset");
 }
 
-// The sentences of explain_errors() / explain_match_errors(), one per known
-// flag, and one for the bits of `flags` outside `known` (register `reg`),
-// joined with "; ".
-std::string join_explanations(std::vector<std::string> out, const char* reg, uint32_t flags,
-                              uint32_t known) {
+// The sentences of explain_errors() / explain_match_errors(): one per set
+// bit of `flags` that register `reg` names, "REG.FIELD: " and advice(field),
+// and one for the bits outside `known`, joined with "; ".
+template <class Advice>
+std::string explain_flags(const char* reg, uint32_t flags, uint32_t known, const Advice& advice) {
+  std::vector<std::string> out;
+  for (const t::RegisterField& f : t::kRegisterFields)
+    if (std::string(f.reg) == reg && (flags & f.mask))
+      out.push_back(std::string(reg) + "." + f.name + ": " + advice(f));
   const uint32_t unknown = flags & ~known;
   if (unknown != 0)
     out.push_back(std::string("unknown ") + reg + " bits " + hex(unknown) +
@@ -237,77 +241,63 @@ std::string Accelerator::explain_errors(uint32_t flags) {
   const std::string align = std::to_string(t::kBufferAlignBytes);
   const uint64_t result_need = uint64_t{n} * t::kFeatureRecordBytes;
 
-  std::vector<std::string> out;
-  for (const t::RegisterField& f : t::kRegisterFields) {
-    if (std::string(f.reg) != "ERROR_FLAGS" || !(flags & f.mask)) continue;
-    std::string m = std::string("ERROR_FLAGS.") + f.name + ": ";
+  const auto advice = [&](const t::RegisterField& f) -> std::string {
     switch (f.mask) {
       case t::kRegErrorFlagsBadSizeMask:
-        m += "image " + size + " is outside " + std::to_string(t::kImageMinWidth) + ".." +
-             std::to_string(t::kImageMaxWidth) + " x " + std::to_string(t::kImageMinHeight) + ".." +
-             std::to_string(t::kImageMaxHeight) + "; scale or crop the frame to fit";
-        break;
+        return "image " + size + " is outside " + std::to_string(t::kImageMinWidth) + ".." +
+               std::to_string(t::kImageMaxWidth) + " x " + std::to_string(t::kImageMinHeight) +
+               ".." + std::to_string(t::kImageMaxHeight) + "; scale or crop the frame to fit";
       case t::kRegErrorFlagsBadAlignMask:
-        m += "IMAGE_BASE " + hex(image_base) + ", IMAGE_STRIDE " + std::to_string(stride) +
-             ", SCRATCH_BASE " + hex(scratch_base) + " and RESULT_BASE " + hex(result_base) +
-             " must be multiples of " + align + "; allocate the buffers " + align +
-             "-byte aligned and pad the rows";
-        break;
+        return "IMAGE_BASE " + hex(image_base) + ", IMAGE_STRIDE " + std::to_string(stride) +
+               ", SCRATCH_BASE " + hex(scratch_base) + " and RESULT_BASE " + hex(result_base) +
+               " must be multiples of " + align + "; allocate the buffers " + align +
+               "-byte aligned and pad the rows";
       case t::kRegErrorFlagsBadNMask:
-        m += "MAX_FEATURES " + std::to_string(n) + " is outside 1.." +
-             std::to_string(t::kMaxFeatures) + "; ask for 1.." + std::to_string(t::kMaxFeatures) +
-             " features";
-        break;
+        return "MAX_FEATURES " + std::to_string(n) + " is outside 1.." +
+               std::to_string(t::kMaxFeatures) + "; ask for 1.." + std::to_string(t::kMaxFeatures) +
+               " features";
       case t::kRegErrorFlagsBadThresholdMask:
-        m += "fallback FAST threshold " +
-             std::to_string(
-                 field(thr, t::kRegFastThresholdFallbackMask, t::kRegFastThresholdFallbackLsb)) +
-             " is above the main one " +
-             std::to_string(field(thr, t::kRegFastThresholdMainMask, t::kRegFastThresholdMainLsb)) +
-             "; set fast_threshold_low <= fast_threshold";
-        break;
+        return "fallback FAST threshold " +
+               std::to_string(
+                   field(thr, t::kRegFastThresholdFallbackMask, t::kRegFastThresholdFallbackLsb)) +
+               " is above the main one " +
+               std::to_string(
+                   field(thr, t::kRegFastThresholdMainMask, t::kRegFastThresholdMainLsb)) +
+               "; set fast_threshold_low <= fast_threshold";
       case t::kRegErrorFlagsAxiReadErrorMask:
-        m += "a memory read answered SLVERR/DECERR; the image (" + hex(image_base) + ", " +
-             std::to_string(uint64_t{stride} * height) + " bytes) and the scratch buffer (" +
-             hex(scratch_base) + ", " + std::to_string(scratch_size) +
-             " bytes) must lie in memory the accelerator's AXI port reaches (physical DDR "
-             "addresses)";
-        break;
+        return "a memory read answered SLVERR/DECERR; the image (" + hex(image_base) + ", " +
+               std::to_string(uint64_t{stride} * height) + " bytes) and the scratch buffer (" +
+               hex(scratch_base) + ", " + std::to_string(scratch_size) +
+               " bytes) must lie in memory the accelerator's AXI port reaches (physical DDR "
+               "addresses)";
       case t::kRegErrorFlagsAxiWriteErrorMask:
-        m += "a memory write answered SLVERR/DECERR; the result buffer (" + hex(result_base) +
-             ", " + std::to_string(result_size) + " bytes) and the scratch buffer (" +
-             hex(scratch_base) + ", " + std::to_string(scratch_size) +
-             " bytes) must lie in writable memory the accelerator's AXI port reaches";
-        break;
+        return "a memory write answered SLVERR/DECERR; the result buffer (" + hex(result_base) +
+               ", " + std::to_string(result_size) + " bytes) and the scratch buffer (" +
+               hex(scratch_base) + ", " + std::to_string(scratch_size) +
+               " bytes) must lie in writable memory the accelerator's AXI port reaches";
       case t::kRegErrorFlagsResultTruncatedMask:
-        m += "RESULT_SIZE " + std::to_string(result_size) + " bytes held only " +
-             std::to_string(count) + " records of " + std::to_string(t::kFeatureRecordBytes) +
-             " bytes; give at least MAX_FEATURES x " + std::to_string(t::kFeatureRecordBytes) +
-             " = " + std::to_string(result_need) + " bytes";
-        break;
+        return "RESULT_SIZE " + std::to_string(result_size) + " bytes held only " +
+               std::to_string(count) + " records of " + std::to_string(t::kFeatureRecordBytes) +
+               " bytes; give at least MAX_FEATURES x " + std::to_string(t::kFeatureRecordBytes) +
+               " = " + std::to_string(result_need) + " bytes";
       case t::kRegErrorFlagsStartWhileBusyMask:
-        m += "START was written during a run and ignored; wait for STATUS.DONE (wait_done) "
-             "before starting the next run";
-        break;
+        return "START was written during a run and ignored; wait for STATUS.DONE (wait_done) "
+               "before starting the next run";
       case t::kRegErrorFlagsScratchTooSmallMask:
-        m += "SCRATCH_SIZE " + std::to_string(scratch_size) + " bytes is too small for a " + size +
-             " image; enlarge the scratch buffer";
-        break;
+        return "SCRATCH_SIZE " + std::to_string(scratch_size) + " bytes is too small for a " +
+               size + " image; enlarge the scratch buffer";
       case t::kRegErrorFlagsBadRangeMask:
-        m += "SCRATCH_BASE " + hex(scratch_base) + " + SCRATCH_SIZE " +
-             std::to_string(scratch_size) + " and RESULT_BASE " + hex(result_base) +
-             " + RESULT_SIZE " + std::to_string(result_size) +
-             " must end at or below 2^32 (0x100000000), and so must the image's " +
-             std::to_string(height) + " rows of IMAGE_STRIDE " + std::to_string(stride) +
-             " bytes from IMAGE_BASE " + hex(image_base) + "; place the buffers lower in memory";
-        break;
+        return "SCRATCH_BASE " + hex(scratch_base) + " + SCRATCH_SIZE " +
+               std::to_string(scratch_size) + " and RESULT_BASE " + hex(result_base) +
+               " + RESULT_SIZE " + std::to_string(result_size) +
+               " must end at or below 2^32 (0x100000000), and so must the image's " +
+               std::to_string(height) + " rows of IMAGE_STRIDE " + std::to_string(stride) +
+               " bytes from IMAGE_BASE " + hex(image_base) + "; place the buffers lower in memory";
       default:
-        m += std::string(f.doc) + " (no advice in this driver: update explain_errors)";
-        break;
+        return std::string(f.doc) + " (no advice in this driver: update explain_errors)";
     }
-    out.push_back(m);
-  }
-  return join_explanations(std::move(out), "ERROR_FLAGS", flags, t::kRegErrorFlagsMask);
+  };
+  return explain_flags("ERROR_FLAGS", flags, t::kRegErrorFlagsMask, advice);
 }
 
 void Accelerator::configure_match(const MatchConfig& c) {
@@ -398,86 +388,73 @@ std::string Accelerator::explain_match_errors(uint32_t flags) {
   const uint32_t guide = bus_.read32(t::kRegMatchGuide);
   const std::string align = std::to_string(t::kBufferAlignBytes);
 
-  std::vector<std::string> out;
-  for (const t::RegisterField& f : t::kRegisterFields) {
-    if (std::string(f.reg) != "MATCH_ERROR_FLAGS" || !(flags & f.mask)) continue;
-    std::string m = std::string("MATCH_ERROR_FLAGS.") + f.name + ": ";
+  const auto advice = [&](const t::RegisterField& f) -> std::string {
     switch (f.mask) {
       case t::kRegMatchErrorFlagsBadAlignMask:
-        m += "MAP_BASE " + hex(map_base) + ", MAP_STRIDE " + std::to_string(map_stride) +
-             ", QUERY_BASE " + hex(query_base) + ", QUERY_STRIDE " + std::to_string(query_stride) +
-             ", MATCH_RESULT_BASE " + hex(result_base) + " and MATCH_RESULT_SIZE " +
-             std::to_string(result_size) + " must be multiples of " + align +
-             ", the strides at least " + std::to_string(t::kDescriptorBytes) +
-             "; store descriptors " + align + "-byte aligned";
-        break;
+        return "MAP_BASE " + hex(map_base) + ", MAP_STRIDE " + std::to_string(map_stride) +
+               ", QUERY_BASE " + hex(query_base) + ", QUERY_STRIDE " +
+               std::to_string(query_stride) + ", MATCH_RESULT_BASE " + hex(result_base) +
+               " and MATCH_RESULT_SIZE " + std::to_string(result_size) + " must be multiples of " +
+               align + ", the strides at least " + std::to_string(t::kDescriptorBytes) +
+               "; store descriptors " + align + "-byte aligned";
       case t::kRegMatchErrorFlagsBadQueryCountMask:
-        m += "QUERY_COUNT " + std::to_string(query_count) + " is above " +
-             std::to_string(t::kMaxFeatures) + "; match the queries in parts";
-        break;
+        return "QUERY_COUNT " + std::to_string(query_count) + " is above " +
+               std::to_string(t::kMaxFeatures) + "; match the queries in parts";
       case t::kRegMatchErrorFlagsAxiReadErrorMask:
-        m += "a descriptor read answered SLVERR/DECERR; the map (" + hex(map_base) + ", " +
-             std::to_string(map_count) + " x " + std::to_string(map_stride) +
-             " bytes) and the queries (" + hex(query_base) +
-             ") must lie in memory the accelerator's AXI port reaches";
-        break;
+        return "a descriptor read answered SLVERR/DECERR; the map (" + hex(map_base) + ", " +
+               std::to_string(map_count) + " x " + std::to_string(map_stride) +
+               " bytes) and the queries (" + hex(query_base) +
+               ") must lie in memory the accelerator's AXI port reaches";
       case t::kRegMatchErrorFlagsAxiWriteErrorMask:
-        m += "a match record write answered SLVERR/DECERR; the result buffer (" + hex(result_base) +
-             ", " + std::to_string(result_size) + " bytes) must be writable memory the "
-             "accelerator's AXI port reaches";
-        break;
+        return "a match record write answered SLVERR/DECERR; the result buffer (" +
+               hex(result_base) + ", " + std::to_string(result_size) +
+               " bytes) must be writable memory the "
+               "accelerator's AXI port reaches";
       case t::kRegMatchErrorFlagsResultTruncatedMask:
-        m += "MATCH_RESULT_SIZE " + std::to_string(result_size) + " bytes held only " +
-             std::to_string(count) + " records of " + std::to_string(t::kMatchRecordBytes) +
-             " bytes; give " + std::to_string(t::kMatchRecordBytes) + " bytes per query";
-        break;
+        return "MATCH_RESULT_SIZE " + std::to_string(result_size) + " bytes held only " +
+               std::to_string(count) + " records of " + std::to_string(t::kMatchRecordBytes) +
+               " bytes; give " + std::to_string(t::kMatchRecordBytes) + " bytes per query";
       case t::kRegMatchErrorFlagsExtractionFailedMask:
-        m += "the extraction whose features were to be matched failed (" +
-             explain_errors(bus_.read32(t::kRegErrorFlags)) + ")";
-        break;
+        return "the extraction whose features were to be matched failed (" +
+               explain_errors(bus_.read32(t::kRegErrorFlags)) + ")";
       case t::kRegMatchErrorFlagsStartWhileBusyMask:
-        m += "MATCH_CTRL.START was written while the matcher (or the extractor feeding it) was "
-             "busy and ignored; wait for MATCH_STATUS.DONE before starting the next run";
-        break;
+        return "MATCH_CTRL.START was written while the matcher (or the extractor feeding it) was "
+               "busy and ignored; wait for MATCH_STATUS.DONE before starting the next run";
       case t::kRegMatchErrorFlagsBadRangeMask:
-        m += "MATCH_RESULT_BASE " + hex(result_base) + " + MATCH_RESULT_SIZE " +
-             std::to_string(result_size) +
-             " must end at or below 2^32 (0x100000000), and so must the lists read (MAP_BASE " +
-             hex(map_base) + ", MAP_COUNT " + std::to_string(map_count) + ", MAP_STRIDE " +
-             std::to_string(map_stride) + "; QUERY_BASE " + hex(query_base) + ", QUERY_COUNT " +
-             std::to_string(query_count) + ", QUERY_STRIDE " + std::to_string(query_stride) +
-             "); place the buffers lower in memory";
-        break;
+        return "MATCH_RESULT_BASE " + hex(result_base) + " + MATCH_RESULT_SIZE " +
+               std::to_string(result_size) +
+               " must end at or below 2^32 (0x100000000), and so must the lists read (MAP_BASE " +
+               hex(map_base) + ", MAP_COUNT " + std::to_string(map_count) + ", MAP_STRIDE " +
+               std::to_string(map_stride) + "; QUERY_BASE " + hex(query_base) + ", QUERY_COUNT " +
+               std::to_string(query_count) + ", QUERY_STRIDE " + std::to_string(query_stride) +
+               "); place the buffers lower in memory";
       case t::kRegMatchErrorFlagsBadGridMask:
-        m += "MATCH_GUIDE " + hex(guide) + " gives CELL_SHIFT " +
-             std::to_string(field(guide, t::kRegMatchGuideCellShiftMask,
-                                  t::kRegMatchGuideCellShiftLsb)) +
-             ", CELLS_X " +
-             std::to_string(field(guide, t::kRegMatchGuideCellsXMask, t::kRegMatchGuideCellsXLsb)) +
-             ", CELLS_Y " +
-             std::to_string(field(guide, t::kRegMatchGuideCellsYMask, t::kRegMatchGuideCellsYLsb)) +
-             "; the cells are 2^3..2^7 pixels, 1..255 a side and at most " +
-             std::to_string(t::kMatchMaxCells) + " in all: use larger cells";
-        break;
+        return "MATCH_GUIDE " + hex(guide) + " gives CELL_SHIFT " +
+               std::to_string(
+                   field(guide, t::kRegMatchGuideCellShiftMask, t::kRegMatchGuideCellShiftLsb)) +
+               ", CELLS_X " +
+               std::to_string(
+                   field(guide, t::kRegMatchGuideCellsXMask, t::kRegMatchGuideCellsXLsb)) +
+               ", CELLS_Y " +
+               std::to_string(
+                   field(guide, t::kRegMatchGuideCellsYMask, t::kRegMatchGuideCellsYLsb)) +
+               "; the cells are 2^3..2^7 pixels, 1..255 a side and at most " +
+               std::to_string(t::kMatchMaxCells) + " in all: use larger cells";
       case t::kRegMatchErrorFlagsBadMapMask:
-        m += "the guided map (MAP_COUNT " + std::to_string(map_count) + ", at most " +
-             std::to_string(t::kMatchCacheSize) +
-             ") was refused: an entry outside the grid, with level_lo > level_hi or level_hi > 3, "
-             "or out of cell order; build it with eslam::sort_guided_map and check it with "
-             "guided_map_error";
-        break;
+        return "the guided map (MAP_COUNT " + std::to_string(map_count) + ", at most " +
+               std::to_string(t::kMatchCacheSize) +
+               ") was refused: an entry outside the grid, with level_lo > level_hi or "
+               "level_hi > 3, "
+               "or out of cell order; build it with eslam::sort_guided_map and check it with "
+               "guided_map_error";
       case t::kRegMatchErrorFlagsBadQueryLevelMask:
-        m += "a query record at QUERY_BASE " + hex(query_base) +
-             " has a level above 3; the queries must be feature records";
-        break;
+        return "a query record at QUERY_BASE " + hex(query_base) +
+               " has a level above 3; the queries must be feature records";
       default:
-        m += std::string(f.doc) + " (no advice in this driver: update explain_match_errors)";
-        break;
+        return std::string(f.doc) + " (no advice in this driver: update explain_match_errors)";
     }
-    out.push_back(m);
-  }
-  return join_explanations(std::move(out), "MATCH_ERROR_FLAGS", flags,
-                           t::kRegMatchErrorFlagsMask);
+  };
+  return explain_flags("MATCH_ERROR_FLAGS", flags, t::kRegMatchErrorFlagsMask, advice);
 }
 
 }  // namespace eslam::driver

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 namespace eslam {
 namespace {
@@ -19,17 +20,48 @@ uint64_t get(const std::array<uint8_t, N>& r, int offset, int bytes) {
   return v;
 }
 
+// A record's integer fields as (member, offset, bytes), one list that pack
+// (visit = putter) and unpack (visit = getter) both walk.
+template <class F, class Visit>  // F: Feature or const Feature
+void feature_fields(F& f, Visit visit) {
+  using namespace tables;
+  visit(f.x, kFeatureRecordXOffset, 2);
+  visit(f.y, kFeatureRecordYOffset, 2);
+  visit(f.level, kFeatureRecordLevelOffset, 1);
+  visit(f.orientation, kFeatureRecordOrientationOffset, 1);
+  visit(f.score, kFeatureRecordScoreOffset, 4);
+}
+
+template <class M, class Visit>  // M: MatchResult or const MatchResult
+void match_fields(M& m, Visit visit) {
+  using namespace tables;
+  visit(m.best_index, kMatchRecordBestIndexOffset, 4);
+  visit(m.best_distance, kMatchRecordBestDistanceOffset, 2);
+  visit(m.second_distance, kMatchRecordSecondDistanceOffset, 2);
+}
+
+// A field's low `bytes` bytes into r; a field from r (two's complement for
+// the signed ones).
+template <size_t N>
+auto putter(std::array<uint8_t, N>& r) {
+  return [&r](auto v, int offset, int bytes) { put(r, offset, static_cast<uint64_t>(v), bytes); };
+}
+
+template <size_t N>
+auto getter(const std::array<uint8_t, N>& r) {
+  return [&r](auto& v, int offset, int bytes) {
+    using T = std::remove_reference_t<decltype(v)>;
+    v = static_cast<T>(static_cast<std::make_unsigned_t<T>>(get(r, offset, bytes)));
+  };
+}
+
 }  // namespace
 
 FeatureRecord pack_feature(const Feature& f) {
   using namespace tables;
   FeatureRecord r{};
-  put(r, kFeatureRecordXOffset, static_cast<uint16_t>(f.x), 2);
-  put(r, kFeatureRecordYOffset, static_cast<uint16_t>(f.y), 2);
-  put(r, kFeatureRecordLevelOffset, static_cast<uint8_t>(f.level), 1);
-  put(r, kFeatureRecordOrientationOffset, static_cast<uint8_t>(f.orientation), 1);
+  feature_fields(f, putter(r));
   put(r, kFeatureRecordFlagsOffset, f.strong ? 1u : 0u, 1);
-  put(r, kFeatureRecordScoreOffset, static_cast<uint32_t>(f.score), 4);
   for (int i = 0; i < 32; ++i) r[kFeatureRecordDescriptorOffset + i] = f.descriptor[i];
   return r;
 }
@@ -40,11 +72,7 @@ Feature unpack_feature(const FeatureRecord& r) {
       (r[kFeatureRecordFlagsOffset] & 0xFE) != 0)
     throw std::runtime_error("feature record has non-zero reserved bytes (corrupt result buffer?)");
   Feature f;
-  f.x = static_cast<int>(get(r, kFeatureRecordXOffset, 2));
-  f.y = static_cast<int>(get(r, kFeatureRecordYOffset, 2));
-  f.level = static_cast<int>(get(r, kFeatureRecordLevelOffset, 1));
-  f.orientation = static_cast<int>(get(r, kFeatureRecordOrientationOffset, 1));
-  f.score = static_cast<int32_t>(static_cast<uint32_t>(get(r, kFeatureRecordScoreOffset, 4)));
+  feature_fields(f, getter(r));
   f.strong = (r[kFeatureRecordFlagsOffset] & 1) != 0;
   if (f.level >= kPyramidLevels || f.orientation >= kRsbriefBins)
     throw std::runtime_error("feature record has level " + std::to_string(f.level) +
@@ -55,11 +83,8 @@ Feature unpack_feature(const FeatureRecord& r) {
 }
 
 MatchRecord pack_match(const MatchResult& m) {
-  using namespace tables;
   MatchRecord r{};
-  put(r, kMatchRecordBestIndexOffset, m.best_index, 4);
-  put(r, kMatchRecordBestDistanceOffset, m.best_distance, 2);
-  put(r, kMatchRecordSecondDistanceOffset, m.second_distance, 2);
+  match_fields(m, putter(r));
   return r;
 }
 
@@ -75,11 +100,8 @@ GuidedEntryRecord pack_guided_entry(const GuidedEntry& e) {
 }
 
 MatchResult unpack_match(const MatchRecord& r) {
-  using namespace tables;
   MatchResult m;
-  m.best_index = static_cast<uint32_t>(get(r, kMatchRecordBestIndexOffset, 4));
-  m.best_distance = static_cast<uint16_t>(get(r, kMatchRecordBestDistanceOffset, 2));
-  m.second_distance = static_cast<uint16_t>(get(r, kMatchRecordSecondDistanceOffset, 2));
+  match_fields(m, getter(r));
   return m;
 }
 

@@ -5,8 +5,6 @@
 namespace eslam::slam {
 namespace {
 
-using RowMajor23 = Eigen::Matrix<double, 2, 3, Eigen::RowMajor>;
-
 // p_c and d p_c / d (x, y, z, w) of the formula in the header.
 struct Transformed {
   Eigen::Vector3d p_c;
@@ -31,45 +29,41 @@ Transformed transform(const double* q_c_w, const double* t_c_w, const Eigen::Vec
 
 }  // namespace
 
-bool AnalyticReprojectionError::Evaluate(double const* const* parameters, double* residuals,
-                                         double** jacobians) const {
+template <class Functor, int R>
+bool AnalyticPoseCost<Functor, R>::Evaluate(double const* const* parameters, double* residuals,
+                                            double** jacobians) const {
   functor_(parameters[0], parameters[1], residuals);
   if (!jacobians) return true;
   const Transformed x = transform(parameters[0], parameters[1], g_w_);
-  const double inv_z = 1.0 / x.p_c.z();
-  // d r / d p_c, r = (c - (fx X / Z + cx, fy Y / Z + cy)) / sigma.
-  RowMajor23 d_p;
-  d_p << -K_.fx * inv_z, 0, K_.fx * x.p_c.x() * inv_z * inv_z,  //
-      0, -K_.fy * inv_z, K_.fy * x.p_c.y() * inv_z * inv_z;
-  d_p *= inv_sigma_;
+  const PointJacobian d_p = d_residual(x.p_c);
   if (jacobians[0]) {
-    Eigen::Map<Eigen::Matrix<double, 2, 4, Eigen::RowMajor>> j_q(jacobians[0]);
+    Eigen::Map<Eigen::Matrix<double, R, 4, Eigen::RowMajor>> j_q(jacobians[0]);
     j_q = d_p * x.d_q;
   }
   if (jacobians[1]) {
-    Eigen::Map<RowMajor23> j_t(jacobians[1]);
+    Eigen::Map<PointJacobian> j_t(jacobians[1]);
     j_t = d_p;
   }
   return true;
 }
 
-bool AnalyticDepthError::Evaluate(double const* const* parameters, double* residuals,
-                                  double** jacobians) const {
-  functor_(parameters[0], parameters[1], residuals);
-  if (!jacobians) return true;
-  const Transformed x = transform(parameters[0], parameters[1], g_w_);
-  // d r / d p_c = (0, 0, scale / Z^2), r = (1 / z - 1 / Z) scale.
-  const double d_z = scale_ / (x.p_c.z() * x.p_c.z());
-  if (jacobians[0]) {
-    Eigen::Map<Eigen::Matrix<double, 1, 4>> j_q(jacobians[0]);
-    j_q = d_z * x.d_q.row(2);
-  }
-  if (jacobians[1]) {
-    jacobians[1][0] = 0;
-    jacobians[1][1] = 0;
-    jacobians[1][2] = d_z;
-  }
-  return true;
+template class AnalyticPoseCost<ReprojectionError, 2>;
+template class AnalyticPoseCost<DepthError, 1>;
+
+AnalyticReprojectionError::PointJacobian AnalyticReprojectionError::d_residual(
+    const Eigen::Vector3d& p_c) const {
+  const double inv_z = 1.0 / p_c.z();
+  // r = (c - (fx X / Z + cx, fy Y / Z + cy)) / sigma.
+  PointJacobian d_p;
+  d_p << -K_.fx * inv_z, 0, K_.fx * p_c.x() * inv_z * inv_z,  //
+      0, -K_.fy * inv_z, K_.fy * p_c.y() * inv_z * inv_z;
+  return d_p * inv_sigma_;
+}
+
+AnalyticDepthError::PointJacobian AnalyticDepthError::d_residual(
+    const Eigen::Vector3d& p_c) const {
+  // r = (1 / z - 1 / Z) scale.
+  return PointJacobian(0, 0, scale_ / (p_c.z() * p_c.z()));
 }
 
 }  // namespace eslam::slam

@@ -20,31 +20,52 @@
 
 namespace eslam::slam {
 
-class AnalyticReprojectionError : public ceres::SizedCostFunction<2, 4, 3> {
+// What both costs share: the residual is the functor's, and each Jacobian
+// block is d r / d p_c (the cost's own, d_residual) times d p_c / d q or
+// d p_c / d t = I.
+template <class Functor, int R>
+class AnalyticPoseCost : public ceres::SizedCostFunction<R, 4, 3> {
+ public:
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const final;
+
+ protected:
+  using PointJacobian = Eigen::Matrix<double, R, 3, Eigen::RowMajor>;
+
+  AnalyticPoseCost(const Functor& functor, const Eigen::Vector3d& g_w)
+      : functor_(functor), g_w_(g_w) {}
+
+ private:
+  // d r / d p_c at the camera point p_c.
+  virtual PointJacobian d_residual(const Eigen::Vector3d& p_c) const = 0;
+
+  Functor functor_;
+  Eigen::Vector3d g_w_;
+};
+
+class AnalyticReprojectionError : public AnalyticPoseCost<ReprojectionError, 2> {
  public:
   AnalyticReprojectionError(const Eigen::Vector2d& c, const Eigen::Vector3d& g_w, double sigma,
                             const Intrinsics& K)
-      : functor_(c, g_w, sigma, K), g_w_(g_w), inv_sigma_(1.0 / sigma), K_(K) {}
-  bool Evaluate(double const* const* parameters, double* residuals,
-                double** jacobians) const override;
+      : AnalyticPoseCost(ReprojectionError(c, g_w, sigma, K), g_w),
+        inv_sigma_(1.0 / sigma),
+        K_(K) {}
 
  private:
-  ReprojectionError functor_;
-  Eigen::Vector3d g_w_;
+  PointJacobian d_residual(const Eigen::Vector3d& p_c) const override;
+
   double inv_sigma_;
   Intrinsics K_;
 };
 
-class AnalyticDepthError : public ceres::SizedCostFunction<1, 4, 3> {
+class AnalyticDepthError : public AnalyticPoseCost<DepthError, 1> {
  public:
   AnalyticDepthError(double z, const Eigen::Vector3d& g_w, double sigma, double fx_b)
-      : functor_(z, g_w, sigma, fx_b), g_w_(g_w), scale_(fx_b / sigma) {}
-  bool Evaluate(double const* const* parameters, double* residuals,
-                double** jacobians) const override;
+      : AnalyticPoseCost(DepthError(z, g_w, sigma, fx_b), g_w), scale_(fx_b / sigma) {}
 
  private:
-  DepthError functor_;
-  Eigen::Vector3d g_w_;
+  PointJacobian d_residual(const Eigen::Vector3d& p_c) const override;
+
   double scale_;
 };
 

@@ -247,29 +247,40 @@ TEST(GuidedMatch, OneCandidateHasNoSecond) {
 }
 
 TEST(GuidedMatch, WindowAtTheImageEdgeDoesNotWrap) {
-  // Query at X = 3 with R = 5: the window is -2..8, entries at u = 0 are in
-  // (an unsigned X - R would wrap to a huge bound and drop them).
-  const GuidedConfig c = same_radius(5);
-  EXPECT_TRUE(is_candidate(query(3, 3), entry(0, 0), c));
-  EXPECT_TRUE(is_candidate(query(0, 0), entry(0, 0), c));
-  EXPECT_TRUE(is_candidate(query(0, 0), entry(5, 5), c));
-  EXPECT_FALSE(is_candidate(query(0, 0), entry(6, 0), c));
-  EXPECT_FALSE(is_candidate(query(0, 0), entry(0, 6), c));
-  EXPECT_TRUE(is_candidate(query(3, 100), entry(0, 100), c));
-  EXPECT_TRUE(is_candidate(query(100, 3), entry(100, 0), c));
-  // R = 255 at the corner: far entries stay out (no modular distance).
-  const GuidedConfig wide = same_radius(255);
-  EXPECT_TRUE(is_candidate(query(0, 0), entry(255, 255), wide));
-  EXPECT_FALSE(is_candidate(query(0, 0), entry(256, 0), wide));
-  EXPECT_FALSE(is_candidate(query(0, 0), entry(639, 479), wide));
-  EXPECT_FALSE(is_candidate(query(639, 479), entry(0, 0), wide));
-  // Entries at the right and bottom edge of the grid.
-  EXPECT_TRUE(is_candidate(query(635, 476), entry(639, 479), c));
-  // Query far beyond the grid (a level-3 position above 640): compared by value.
   ASSERT_EQ(level0_index(400, 3), 691);  // 400 -> 480 -> 576 -> 691
-  EXPECT_TRUE(is_candidate(query(400, 0, 3), entry(639, 0), wide));
-  EXPECT_TRUE(is_candidate(query(400, 0, 3), entry(436, 0), wide));   // 691 - 436 = 255
-  EXPECT_FALSE(is_candidate(query(400, 0, 3), entry(435, 0), wide));  // 256
+  struct Case {
+    GuidedQuery q;
+    GuidedEntry e;
+    int radius;
+    bool candidate;
+  };
+  const Case cases[] = {
+      // Query at X = 3 with R = 5: the window is -2..8, entries at u = 0 are in
+      // (an unsigned X - R would wrap to a huge bound and drop them).
+      {query(3, 3), entry(0, 0), 5, true},
+      {query(0, 0), entry(0, 0), 5, true},
+      {query(0, 0), entry(5, 5), 5, true},
+      {query(0, 0), entry(6, 0), 5, false},
+      {query(0, 0), entry(0, 6), 5, false},
+      {query(3, 100), entry(0, 100), 5, true},
+      {query(100, 3), entry(100, 0), 5, true},
+      // R = 255 at the corner: far entries stay out (no modular distance).
+      {query(0, 0), entry(255, 255), 255, true},
+      {query(0, 0), entry(256, 0), 255, false},
+      {query(0, 0), entry(639, 479), 255, false},
+      {query(639, 479), entry(0, 0), 255, false},
+      // Entries at the right and bottom edge of the grid.
+      {query(635, 476), entry(639, 479), 5, true},
+      // Query far beyond the grid (a level-3 position above 640, see the
+      // ASSERT above): compared by value.
+      {query(400, 0, 3), entry(639, 0), 255, true},
+      {query(400, 0, 3), entry(436, 0), 255, true},   // 691 - 436 = 255
+      {query(400, 0, 3), entry(435, 0), 255, false},  // 256
+  };
+  for (const Case& k : cases)
+    EXPECT_EQ(is_candidate(k.q, k.e, same_radius(k.radius)), k.candidate)
+        << "query (" << k.q.x << ", " << k.q.y << ") at level " << int{k.q.level} << ", entry ("
+        << k.e.u << ", " << k.e.v << "), R " << k.radius;
 }
 
 TEST(GuidedMatch, WindowBoundaryIsInclusiveOnEachAxis) {

@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <memory>
 #include <random>
+#include <tuple>
 
 #include "slam/analytic_pose_costs.h"
 
@@ -70,27 +71,29 @@ void expect_same(const Evaluated<R>& got, const Evaluated<R>& want, int i) {
     EXPECT_PRED2(near, got.jt[j], want.jt[j]) << "case " << i << ", d/dt entry " << j;
 }
 
-TEST(AnalyticPoseCosts, ReprojectionMatchesAutodiff) {
+// The analytic cost against the autodiff one at every case, both built from
+// the same arguments, the tuple args(k).
+template <int R, class Analytic, class Functor, class Args>
+void expect_matches_autodiff(const Args& args) {
   const std::vector<Case> all = cases();
   for (size_t i = 0; i < all.size(); ++i) {
     const Case& k = all[i];
-    const AnalyticReprojectionError analytic(k.c, k.g_w, k.sigma, kK);
-    const std::unique_ptr<ceres::CostFunction> autodiff(
-        ReprojectionError::Create(k.c, k.g_w, k.sigma, kK));
-    expect_same(evaluate<2>(analytic, k), evaluate<2>(*autodiff, k), static_cast<int>(i));
+    const auto a = args(k);
+    const Analytic analytic = std::make_from_tuple<Analytic>(a);
+    const std::unique_ptr<ceres::CostFunction> autodiff(std::apply(Functor::Create, a));
+    expect_same(evaluate<R>(analytic, k), evaluate<R>(*autodiff, k), static_cast<int>(i));
   }
 }
 
+TEST(AnalyticPoseCosts, ReprojectionMatchesAutodiff) {
+  expect_matches_autodiff<2, AnalyticReprojectionError, ReprojectionError>(
+      [](const Case& k) { return std::make_tuple(k.c, k.g_w, k.sigma, kK); });
+}
+
 TEST(AnalyticPoseCosts, DepthMatchesAutodiff) {
-  const std::vector<Case> all = cases();
   const double fx_b = kK.fx * 0.08;
-  for (size_t i = 0; i < all.size(); ++i) {
-    const Case& k = all[i];
-    const AnalyticDepthError analytic(k.depth, k.g_w, k.sigma, fx_b);
-    const std::unique_ptr<ceres::CostFunction> autodiff(
-        DepthError::Create(k.depth, k.g_w, k.sigma, fx_b));
-    expect_same(evaluate<1>(analytic, k), evaluate<1>(*autodiff, k), static_cast<int>(i));
-  }
+  expect_matches_autodiff<1, AnalyticDepthError, DepthError>(
+      [&](const Case& k) { return std::make_tuple(k.depth, k.g_w, k.sigma, fx_b); });
 }
 
 TEST(AnalyticPoseCosts, ResidualsWithoutJacobians) {
