@@ -188,6 +188,16 @@ double largest_move(const Map& a, const Map& b) {
   return out;
 }
 
+// `m` after one more solve without the loss (a round of plain least squares).
+Map after_plain_solve(const Map& m, const Camera& camera) {
+  LocalBundleConfig plain;
+  plain.robust_rounds = 0;
+  plain.rounds = 1;
+  Map again = m;
+  adjust_local_map(again, camera, plain);
+  return again;
+}
+
 TEST(LocalBundleAdjuster, TheLastRoundIsPlainLeastSquares) {
   // Pixel noise of 1 sigma: after the first round's outliers leave, some
   // inliers still lie where the Huber loss is not quadratic (a reprojection
@@ -204,20 +214,13 @@ TEST(LocalBundleAdjuster, TheLastRoundIsPlainLeastSquares) {
   LocalBundleConfig config;
   ASSERT_EQ(config.robust_rounds, 1);
   adjust_local_map(w.map, w.camera, config);
-  LocalBundleConfig plain;
-  plain.robust_rounds = 0;
-  plain.rounds = 1;
-  Map again = w.map;
-  adjust_local_map(again, w.camera, plain);
-  EXPECT_LT(largest_move(w.map, again), 1e-8);
+  EXPECT_LT(largest_move(w.map, after_plain_solve(w.map, w.camera)), 1e-8);
   // The contrast: with the loss in both rounds the result is another one, and
   // a plain solve moves it.
   LocalBundleConfig huber = config;
   huber.robust_rounds = huber.rounds;
   adjust_local_map(huber_map, w.camera, huber);
-  Map huber_again = huber_map;
-  adjust_local_map(huber_again, w.camera, plain);
-  EXPECT_GT(largest_move(huber_map, huber_again), 1e-6);
+  EXPECT_GT(largest_move(huber_map, after_plain_solve(huber_map, w.camera)), 1e-6);
   EXPECT_GT(largest_move(huber_map, w.map), 1e-6);
 }
 
@@ -236,11 +239,7 @@ TEST(LocalBundleAdjuster, TheLossLeavesEvenWhenTheFirstRoundFindsNoOutlier) {
     }
   const LocalBundleStats stats = adjust_local_map(w.map, w.camera, LocalBundleConfig{});
   EXPECT_EQ(stats.outliers, 0);
-  LocalBundleConfig plain;
-  plain.robust_rounds = 0;
-  plain.rounds = 1;
-  Map again = w.map;
-  adjust_local_map(again, w.camera, plain);
+  const Map again = after_plain_solve(w.map, w.camera);
   EXPECT_LT(largest_move(w.map, again), 1e-8);
   double point_move = 0;
   for (size_t i = 0; i < again.points().size(); ++i)
