@@ -114,16 +114,26 @@ bool Tracker::retry(const Frame& frame, Estimate& out) const {
 bool Tracker::search_from(const Frame& frame, const std::vector<std::optional<Pose>>& priors,
                           Estimate& out) const {
   if (config_.retry_matcher.window_px <= 0) return false;
+  return track_best(frame, priors.size(), [&](size_t i) -> std::optional<MatchSet> {
+    if (!priors[i]) return std::nullopt;
+    Stopwatch fm;
+    MatchSet wide =
+        match_local_map(frame, map_, priors[i], camera_, config_.retry_matcher, software_matcher_);
+    out.pe_ms += fm.ms();
+    return wide;
+  }, out);
+}
+
+bool Tracker::track_best(const Frame& frame, size_t n,
+                         const std::function<std::optional<MatchSet>(size_t)>& matches,
+                         Estimate& out) const {
   Estimate best;
   bool found = false;
-  for (const std::optional<Pose>& prior : priors) {
-    if (!prior) continue;
-    Stopwatch fm;
-    const MatchSet wide =
-        match_local_map(frame, map_, prior, camera_, config_.retry_matcher, software_matcher_);
-    out.pe_ms += fm.ms();
+  for (size_t i = 0; i < n; ++i) {
+    const std::optional<MatchSet> m = matches(i);
+    if (!m) continue;
     Estimate e;
-    const bool ok = track_with(frame, wide, e, config_.retry_pnp);
+    const bool ok = track_with(frame, *m, e, config_.retry_pnp);
     out.pe_ms += e.pe_ms;
     out.po_ms += e.po_ms;
     if (ok && (!found || e.inliers > best.inliers)) {
@@ -172,42 +182,23 @@ Estimate Tracker::estimate(const Frame& frame, const MatchSet& fm) const {
     return out;
   }
   // Against what each of those key frames saw (their observations' looks).
-  {
-    Estimate best;
-    bool found = false;
-    for (int k : relocalisation_keyframes_) {
-      const MatchSet seen = match_keyframe(frame, map_, static_cast<size_t>(k), config_.matcher);
-      Estimate e;
-      const bool ok = track_with(frame, seen, e, config_.retry_pnp);
-      out.pe_ms += e.pe_ms;
-      out.po_ms += e.po_ms;
-      if (ok && (!found || e.inliers > best.inliers)) {
-        best = std::move(e);
-        found = true;
-      }
-    }
-    if (found) {
-      best.pe_ms = out.pe_ms;
-      best.po_ms = out.po_ms;
-      out = std::move(best);
-      out.state = TrackState::kRelocalised;
-      return out;
-    }
-  }
-  const std::vector<int>* local = map_.local_points();
-  const MatchSet all = local ? match_points(frame, map_, *local, config_.matcher,
-                                            config_.relocalisation_cross_check)
-                             : match_whole_map(frame, map_, config_.matcher);
-  Estimate reloc;
-  if (track_with(frame, all, reloc, config_.retry_pnp)) {
-    reloc.pe_ms += out.pe_ms;
-    reloc.po_ms += out.po_ms;
-    out = std::move(reloc);
+  if (track_best(frame, relocalisation_keyframes_.size(), [&](size_t i) -> std::optional<MatchSet> {
+        return match_keyframe(frame, map_, static_cast<size_t>(relocalisation_keyframes_[i]),
+                              config_.matcher);
+      }, out)) {
     out.state = TrackState::kRelocalised;
     return out;
   }
-  out.pe_ms += reloc.pe_ms;
-  out.po_ms += reloc.po_ms;
+  // Then against the whole local map (or the whole map).
+  if (track_best(frame, 1, [&](size_t) -> std::optional<MatchSet> {
+        const std::vector<int>* local = map_.local_points();
+        return local ? match_points(frame, map_, *local, config_.matcher,
+                                    config_.relocalisation_cross_check)
+                     : match_whole_map(frame, map_, config_.matcher);
+      }, out)) {
+    out.state = TrackState::kRelocalised;
+    return out;
+  }
   out.state = TrackState::kLost;
   out.T_c_w = prior.value_or(Pose::Identity());
   out.matches = MatchSet{};

@@ -33,6 +33,8 @@
 // as part of PO.
 #pragma once
 
+#include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -108,6 +110,13 @@ class Tracker {
   // The search of retry() from each of `priors`; the most inliers kept.
   bool search_from(const Frame& frame, const std::vector<std::optional<Pose>>& priors,
                    Estimate& out) const;
+  // PE + PO (retry_pnp) on each of n candidate match sets, matches(i) (none:
+  // the candidate is skipped); the estimate with the most inliers goes to
+  // `out`, with every try's PE and PO time added to out's. False, and `out`
+  // kept but for the times, when none tracks.
+  bool track_best(const Frame& frame, size_t n,
+                  const std::function<std::optional<MatchSet>(size_t)>& matches,
+                  Estimate& out) const;
   // PO on `matches` from T_c_w; false when fewer than min_tracked inliers.
   bool optimize_on(const Frame& frame, const MatchSet& matches, const Pose& T_c_w,
                    const OptimizerConfig& optimizer, Estimate& out) const;
