@@ -22,8 +22,9 @@
 //             Every candidate of the query (spec 9.1) lies in its segments,
 //             and the segments ascend, so the matcher visits candidates in
 //             index order.
-// Latency:    an entry is taken 3 cycles after it is offered, plus one
-//             cycle for each cell it skips over; after the last entry, one
+// Latency:    an entry offered while the index waits for one is taken in
+//             that cycle; the next is awaited 3 cycles later, plus one cycle
+//             for each cell the entry skips over; after the last entry, one
 //             cycle per remaining cell. A query's first segment is offered 5
 //             cycles after the query is taken (window, first row's
 //             addresses, read, output register).
@@ -108,10 +109,13 @@ module eslam_cell_index #(
       LIdle:   if (load_i) lstate_d = LPrep;
       LPrep:   lstate_d = LWait;
       LWait: begin
+        // The entry is taken here: what the index needs of it is registered
+        // in this cycle (eu_q, ev_q, eok_q), so ent_ready_o is a state decode.
         if (n_q == count_q) begin
           lstate_d = LTail;
-        end else if (ent_valid_i) begin
-          lstate_d = bad_q ? LFill : LCalc;
+        end else begin
+          ent_ready_o = 1'b1;
+          if (ent_valid_i) lstate_d = bad_q ? LFill : LCalc;
         end
       end
       LCalc: lstate_d = LFill;
@@ -120,8 +124,7 @@ module eslam_cell_index #(
         if (!bad_q && next_c_q <= cell_q) begin
           tab_we = 1'b1;
         end else begin
-          ent_ready_o = 1'b1;
-          lstate_d    = LWait;
+          lstate_d = LWait;
         end
       end
       LTail: begin
@@ -154,7 +157,8 @@ module eslam_cell_index #(
       end
       if (lstate_q == LPrep) cells_q <= NW'(16'(cx_q) * 16'(cy_q));
       if (tab_we) next_c_q <= next_c_q + NW'(1);
-      if (ent_ready_o) n_q <= n_q + CW'(1);
+      // The entry's index counts on once its cells are filled.
+      if (lstate_q == LFill && lstate_d == LWait) n_q <= n_q + CW'(1);
       // An entry outside the grid or with bad levels; one of a cell before the
       // last one filled (the previous entry's).
       if (lstate_q == LCalc && !eok_q) bad_q <= 1'b1;

@@ -131,10 +131,10 @@ module eslam_feature_pipeline #(
     .corner_o(fast_corner), .strong_o(fast_strong)
   );
 
-  eslam_harris_score u_harris (
+  eslam_harris_lanes #(.Lanes(1)) u_harris (
     .clk_i, .rst_ni,
     .in_valid_i(w9_valid && detect_ready), .in_ready_o(harris_in_ready),
-    .win_i(w9_win), .in_row_start_i(w9_row_start),
+    .region_i(w9_win), .in_row_start_i(w9_row_start),
     .out_valid_o(harris_valid), .out_ready_i(detect_take),
     .score_o(harris_score), .full_o(harris_full)
   );

@@ -2,6 +2,8 @@
 // (paper Fig. 4, docs/spec.md 3) for Lanes adjacent window centres a clock
 // (issue 17, docs/rtl-architecture.md "Toward 200,000 cycles a frame", step
 // 4), on the region of eslam_wide_window_buffer, beside eslam_detect_lanes.
+// At Lanes 1 (the region a 9x9 window) it is the level pipeline's Harris
+// block (eslam_feature_pipeline).
 //
 // Job:        region_i is 9 rows by Cols = 8 + Lanes columns (element (r, c)
 //             at [8 * (r * Cols + c) +: 8], as eslam_wide_window_buffer emits
@@ -17,10 +19,9 @@
 //               a = (sum Ix^2) >> 11, b = (sum Iy^2) >> 11, c = (sum Ix Iy) >>> 11
 //               score = a b - c^2 - ((41 (a + b)^2) >> 10)
 //             over the 7x7 window centred on (x + k, y), bit-exact with
-//             eslam_harris_score and harris_score. full_o[k] says the columns
-//             x+k-3..x+k+3 were all seen in this row (for rows starting at
-//             x = 4, as the wide buffer gives them: the centres from 10 on,
-//             the same as eslam_harris_score); otherwise score_o of that lane
+//             harris_score. full_o[k] says the columns x+k-3..x+k+3 were all
+//             seen in this row (for rows starting at x = 4, as the wide buffer
+//             gives them: the centres from 10 on); otherwise score_o of that lane
 //             is not meaningful. Whether a lane lies inside the image is the
 //             buffer's full mask, which travels beside (eslam_detect_lanes'
 //             tag): a padding lane's score is not meaningful either.
@@ -34,12 +35,12 @@
 //             have the parity of Ix + Iy, so the halving is exact): 3 Lanes
 //             x 7 squarers a beat, no DSP; a b, c^2 and (a + b)^2 of each
 //             lane are DSP48E1s (3 a lane), inputs and outputs registered.
-// Latency:    13 cycles (eslam_detect_lanes' and eslam_harris_score's), each
+// Latency:    13 cycles (eslam_detect_lanes'), each
 //             stage registered: gradients (the vertical and horizontal
 //             [1 2 1] sums shared by neighbouring columns); |Ix|, |Iy|, |D|;
 //             the squares; column sums (an eslam_sum_tree, 2 stages); the
-//             column's cross sum; box sums over the 7 columns (2 stages,
-//             partial sums shared by the 4 lanes); a, b, c and a + b; their
+//             column's cross sum; box sums over the 7 columns (2 stages; at
+//             4 lanes from partial sums they share); a, b, c and a + b; their
 //             products (the DSP's M register) and again (its P register);
 //             41 (a + b)^2 by shift-add and ab - c^2; the score.
 // Throughput: one beat (Lanes centres) per cycle.
@@ -66,8 +67,8 @@ module eslam_harris_lanes #(
   localparam int Stages = 13;
   localparam int Hist   = Lanes + 6;       // column sums a beat's lanes reach
 
-  if (Lanes != 4) begin : gen_lanes_check
-    $error("eslam_harris_lanes: the box sums share partial sums laid out for 4 lanes");
+  if (Lanes < 1) begin : gen_lanes_check
+    $error("eslam_harris_lanes: Lanes must be at least 1");
   end
 
   logic               advance;
@@ -199,20 +200,28 @@ module eslam_harris_lanes #(
 
   // -------------------------------------------------- Stages 7-8: box sums
   // The history of a quantity: entry i (0..Hist-1) is the column sum of
-  // column x - 3 + i: entries 6..9 this beat's, 0..5 kept from the beats
-  // before. Lane k sums entries k..k+6, from partial sums shared by the lanes:
+  // column x - 3 + i: entries 6..Hist-1 this beat's, 0..5 kept from the beats
+  // before. Lane k sums entries k..k+6 in two stages: at 4 lanes from partial
+  // sums the lanes share,
   //   m = e3 + e4 + e5 + e6, p = e1 + e2, q = e7 + e8   (stage 7)
   //   lane 0 = m + p + e0, lane 1 = m + p + e7, lane 2 = m + q + e2,
   //   lane 3 = m + q + e9                               (stage 8)
-  logic [1:0]          count_d, count_q;   // beats seen in this row, saturating at 3
+  // otherwise each lane's own lo = e(k) + .. + e(k+3), hi = e(k+4) + .. + e(k+6)
+  // (stage 7) and lo + hi (stage 8): the same depth.
+  // Beats a row needs before every lane's 7 columns are in: ceil(Hist / Lanes).
+  localparam int CountMax = (Hist + Lanes - 1) / Lanes;
+  localparam int CountW   = $clog2(CountMax + 1);
+
+  logic [CountW-1:0]   count_d, count_q;   // beats seen in this row, saturating at CountMax
   logic [Lanes-1:0]    full_d;
   logic [28*3*Lanes-1:0] box;              // quantity g, lane k at [28 * (g * Lanes + k) +: 28]
 
   always_comb begin
-    count_d = row_start_q[5] ? 2'd1 : (count_q == 2'd3 ? 2'd3 : count_q + 2'd1);
+    count_d = row_start_q[5] ? CountW'(1) :
+              (count_q == CountW'(CountMax) ? count_q : count_q + CountW'(1));
     for (int k = 0; k < Lanes; k++) begin
       // Lane k reaches back to entry k: the newest Lanes * count_d entries are this row's.
-      full_d[k] = 4'(Lanes) * 4'(count_d) + 4'(k) >= 4'(Hist);
+      full_d[k] = 8'(Lanes) * 8'(count_d) + 8'(k) >= 8'(Hist);
     end
   end
 
@@ -224,29 +233,50 @@ module eslam_harris_lanes #(
   for (genvar g = 0; g < 3; g++) begin : gen_box
     logic [25*Hist-1:0]         hist_d;            // entry i at [25i +: 25]
     logic [25*(Hist-Lanes)-1:0] hist_q;
-    logic signed [27:0]         m_q, p_q, q_q, e0_q, e2_q, e7_q, e9_q;
     logic [28*Lanes-1:0]        box_q;
 
     assign hist_d = {col_q[25 * g * Lanes +: 25 * Lanes], hist_q};
 
     always_ff @(posedge clk_i) begin
-      if (advance) begin
-        if (valid_q[5]) begin
-          hist_q <= hist_d[25*Lanes +: 25*(Hist-Lanes)];
+      if (advance && valid_q[5]) begin
+        hist_q <= hist_d[25*Lanes +: 25*(Hist-Lanes)];
+      end
+    end
+
+    if (Lanes == 4) begin : gen_shared
+      logic signed [27:0] m_q, p_q, q_q, e0_q, e2_q, e7_q, e9_q;
+
+      always_ff @(posedge clk_i) begin
+        if (advance) begin
+          // Stage 7.
+          m_q  <= ent(hist_d, 3) + ent(hist_d, 4) + ent(hist_d, 5) + ent(hist_d, 6);
+          p_q  <= ent(hist_d, 1) + ent(hist_d, 2);
+          q_q  <= ent(hist_d, 7) + ent(hist_d, 8);
+          e0_q <= ent(hist_d, 0);
+          e2_q <= ent(hist_d, 2);
+          e7_q <= ent(hist_d, 7);
+          e9_q <= ent(hist_d, 9);
+          // Stage 8.
+          box_q[28*0 +: 28] <= m_q + p_q + e0_q;
+          box_q[28*1 +: 28] <= m_q + p_q + e7_q;
+          box_q[28*2 +: 28] <= m_q + q_q + e2_q;
+          box_q[28*3 +: 28] <= m_q + q_q + e9_q;
         end
-        // Stage 7.
-        m_q  <= ent(hist_d, 3) + ent(hist_d, 4) + ent(hist_d, 5) + ent(hist_d, 6);
-        p_q  <= ent(hist_d, 1) + ent(hist_d, 2);
-        q_q  <= ent(hist_d, 7) + ent(hist_d, 8);
-        e0_q <= ent(hist_d, 0);
-        e2_q <= ent(hist_d, 2);
-        e7_q <= ent(hist_d, 7);
-        e9_q <= ent(hist_d, 9);
-        // Stage 8.
-        box_q[28*0 +: 28] <= m_q + p_q + e0_q;
-        box_q[28*1 +: 28] <= m_q + p_q + e7_q;
-        box_q[28*2 +: 28] <= m_q + q_q + e2_q;
-        box_q[28*3 +: 28] <= m_q + q_q + e9_q;
+      end
+    end else begin : gen_own
+      logic [28*Lanes-1:0] lo_q, hi_q;
+
+      always_ff @(posedge clk_i) begin
+        if (advance) begin
+          for (int k = 0; k < Lanes; k++) begin
+            // Stage 7.
+            lo_q[28*k +: 28] <= ent(hist_d, k) + ent(hist_d, k + 1) + ent(hist_d, k + 2) +
+                                ent(hist_d, k + 3);
+            hi_q[28*k +: 28] <= ent(hist_d, k + 4) + ent(hist_d, k + 5) + ent(hist_d, k + 6);
+            // Stage 8.
+            box_q[28*k +: 28] <= lo_q[28*k +: 28] + hi_q[28*k +: 28];
+          end
+        end
       end
     end
 
@@ -272,7 +302,7 @@ module eslam_harris_lanes #(
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       valid_q <= '0;
-      count_q <= 2'd0;
+      count_q <= '0;
     end else if (advance) begin
       valid_q <= {valid_q[Stages-2:0], in_valid_i};
       if (valid_q[5]) begin

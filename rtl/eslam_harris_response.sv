@@ -1,7 +1,6 @@
 // eslam_harris_response: the Harris corner response of the FAST Detection
 // block (paper Fig. 4, docs/spec.md 3) from the 7x7 window sums of the
-// gradient products, the last stages of eslam_harris_score and of each lane
-// of eslam_harris_lanes.
+// gradient products, the last stages of each lane of eslam_harris_lanes.
 //
 // Job:        with sxx_i, syy_i, sxy_i the window sums of Ix^2, Iy^2, Ix Iy:
 //               a = sxx >> 11, b = syy >> 11, c = sxy >>> 11

@@ -38,7 +38,6 @@ rtl/eslam_detect_lanes.sv
 rtl/eslam_image_smoother.sv
 rtl/eslam_fast_detector.sv
 rtl/eslam_harris_response.sv
-rtl/eslam_harris_score.sv
 rtl/eslam_harris_lanes.sv
 rtl/eslam_nms.sv
 rtl/eslam_nms_lanes.sv

@@ -1,10 +1,11 @@
-// eslam_harris_lanes (4 lanes, latency 13): each lane's score and full flag
-// against harris_score (docs/spec.md 3) on every 4-centre beat of an image's
-// rows, as eslam_wide_window_buffer gives them (lane 0 at 4, 8, ...; the last
-// beat of a row reaching past the image with garbage in its padding columns),
-// on a real frame, on saturated extremes (the largest |Ix|, |Iy|, |Ix + Iy|
-// and sums), on every width remainder mod 4, under input gaps and output
-// stalls.
+// eslam_harris_lanes (Lanes centres a beat, latency 13; built at 4 lanes here,
+// at 1 and 2 by the __lanes1 / __lanes2 variants): each lane's score and full
+// flag against harris_score (docs/spec.md 3) on every beat of an image's rows,
+// as eslam_wide_window_buffer gives them (lane 0 at 4, 4 + Lanes, ...; the
+// last beat of a row reaching past the image with garbage in its padding
+// columns), on a real frame, on saturated extremes (the largest |Ix|, |Iy|,
+// |Ix + Iy| and sums), on every width remainder mod 4, under input gaps and
+// output stalls.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -17,12 +18,18 @@
 #include "io/image_io.h"
 #include "pipeline.h"
 #include "support/images.h"
+#include "support/port_bits.h"
 #include "support/tum_data.h"
 
 namespace {
 
+#ifndef ESLAM_HL_LANES
+#define ESLAM_HL_LANES 4
+#endif
+
 using Model = Veslam_harris_lanes;
-constexpr int kLanes = 4, kCols = 8 + kLanes;
+using eslam::test::port_bits;
+constexpr int kLanes = ESLAM_HL_LANES, kCols = 8 + kLanes;
 
 struct Beat {
   int x0, y;  // lane 0's centre
@@ -46,7 +53,7 @@ uint8_t garbage(size_t beat, int r, int c) {
 }
 
 void put_region(Model& top, const eslam::GreyImage& img, const Beat& b, size_t i) {
-  for (int w = 0; w < 9 * kCols / 4; ++w) top.region_i[w] = 0;
+  for (int w = 0; w < (9 * kCols + 3) / 4; ++w) top.region_i[w] = 0;
   for (int r = 0; r < 9; ++r)
     for (int c = 0; c < kCols; ++c) {
       const int x = b.x0 - 4 + c, e = r * kCols + c;
@@ -68,14 +75,14 @@ size_t run(const eslam::GreyImage& img, uint32_t seed, double p_valid, double p_
         for (int k = 0; k < kLanes; ++k) {
           const int x = b.x0 + k;
           const bool full = x >= 10;  // its 7 columns seen since the row's first beat (x0 = 4)
-          const bool got_full = (top.full_o >> k) & 1u;
+          const bool got_full = port_bits(top.full_o, k, 1) != 0;
           if (got_full != full)
             return ::testing::AssertionFailure() << "lane " << k << " at (" << x << ", " << b.y
                                                  << "): full " << got_full << ", want " << full
                                                  << ", seed " << seed;
           if (!full || x > img.width - 5) continue;  // not meaningful, or a padding lane
           ++compared;
-          const int32_t got = static_cast<int32_t>(top.score_o[k]);
+          const int32_t got = static_cast<int32_t>(port_bits(top.score_o, 32 * k, 32));
           const int32_t want = eslam::harris_score(img, x, b.y);
           if (got != want)
             return ::testing::AssertionFailure() << "lane " << k << " at (" << x << ", " << b.y

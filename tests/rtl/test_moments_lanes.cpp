@@ -17,6 +17,7 @@
 #include "io/image_io.h"
 #include "pipeline.h"
 #include "support/images.h"
+#include "support/port_bits.h"
 #include "support/tum_data.h"
 
 #ifndef ESLAM_ML_LANES
@@ -32,18 +33,7 @@ struct Beat {
   int col, yrow;  // lane 0's newest column (its centre + 15) and the newest row
 };
 
-// Bits lsb .. lsb + n - 1 of a verilated port (a wide one is an array of words).
-template <typename T>
-uint32_t bits(const T& port, int lsb, int n) {
-  uint64_t v;
-  if constexpr (std::is_integral_v<T>) {
-    v = static_cast<uint64_t>(port) >> lsb;
-  } else {
-    v = port[lsb / 32] >> (lsb % 32);
-    if (lsb % 32 + n > 32) v |= static_cast<uint64_t>(port[lsb / 32 + 1]) << (32 - lsb % 32);
-  }
-  return static_cast<uint32_t>(v & ((uint64_t{1} << n) - 1));
-}
+using eslam::test::port_bits;
 
 int64_t signed22(uint32_t v) { return static_cast<int32_t>(v << 10) >> 10; }
 
@@ -78,13 +68,13 @@ void put_region(Model& top, const eslam::GreyImage& s, const Beat& b) {
                                          << "), want (" << x0 << ", " << y << ")";
   for (int k = 0; k < kLanes; ++k) {
     const bool full = b.col + k >= 30 && b.col + k < s.width;
-    if (bits(top.full_o, k, 1) != (full ? 1u : 0u))
+    if (port_bits(top.full_o, k, 1) != (full ? 1u : 0u))
       return ::testing::AssertionFailure() << "full flag of lane " << k << " at (" << x0 + k
                                            << ", " << y << ")";
     if (!full) continue;
     const eslam::Moments m = eslam::centroid_moments(s, x0 + k, y);
-    const int64_t m10 = signed22(bits(top.m10_o, 22 * k, 22));
-    const int64_t m01 = signed22(bits(top.m01_o, 22 * k, 22));
+    const int64_t m10 = signed22(port_bits(top.m10_o, 22 * k, 22));
+    const int64_t m01 = signed22(port_bits(top.m01_o, 22 * k, 22));
     if (m10 != m.m10 || m01 != m.m01)
       return ::testing::AssertionFailure()
              << "lane " << k << " at (" << x0 + k << ", " << y << "): rtl (" << m10 << ", " << m01
