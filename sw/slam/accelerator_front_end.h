@@ -18,7 +18,7 @@ namespace eslam::slam {
 
 class AcceleratorFrontEnd : public FrontEnd {
  public:
-  explicit AcceleratorFrontEnd(const ExtractorConfig& config) : config_(config) {}
+  using FrontEnd::FrontEnd;
 
   std::vector<Feature> extract(const GreyImage& image) override;
   std::vector<MatchResult> match(const std::vector<Descriptor>& queries,
@@ -38,7 +38,6 @@ class AcceleratorFrontEnd : public FrontEnd {
   // register counters as the session has them after it.
   void count(uint32_t cycles, uint64_t& total, uint64_t& calls);
 
-  ExtractorConfig config_;
   mutable std::mutex mutex_;
   uint64_t last_cycles_ = 0;
   CycleTotals totals_;

@@ -35,6 +35,7 @@ struct CycleTotals {
 
 class FrontEnd {
  public:
+  explicit FrontEnd(const ExtractorConfig& config) : config_(config) {}
   virtual ~FrontEnd() = default;
 
   // FE: features of one grey frame, coordinates in their level's image.
@@ -64,6 +65,9 @@ class FrontEnd {
   // accelerator's pyramid (feature/pyramid.h): level n + 1 pixel i is level n
   // pixel i + i / 5, exactly.
   virtual Pixel to_level0(const Feature& f) const;
+
+ protected:
+  const ExtractorConfig config_;  // what extract() extracts with
 };
 
 // "golden" or "opencv". Throws std::runtime_error naming the choices otherwise.

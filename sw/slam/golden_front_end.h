@@ -9,15 +9,12 @@ namespace eslam::slam {
 
 class GoldenFrontEnd : public FrontEnd {
  public:
-  explicit GoldenFrontEnd(const ExtractorConfig& config) : config_(config) {}
+  using FrontEnd::FrontEnd;
 
   std::vector<Feature> extract(const GreyImage& image) override;
   std::vector<MatchResult> match(const std::vector<Descriptor>& queries,
                                  const std::vector<Descriptor>& map) override;
   std::string name() const override;
-
- private:
-  ExtractorConfig config_;
 };
 
 }  // namespace eslam::slam

@@ -13,7 +13,7 @@ namespace eslam::slam {
 
 class OpenCvFrontEnd : public FrontEnd {
  public:
-  explicit OpenCvFrontEnd(const ExtractorConfig& config) : config_(config) {}
+  using FrontEnd::FrontEnd;
 
   std::vector<Feature> extract(const GreyImage& image) override;
   std::vector<MatchResult> match(const std::vector<Descriptor>& queries,
@@ -22,9 +22,6 @@ class OpenCvFrontEnd : public FrontEnd {
   // cv::ORB levels are round(extent / 1.2^n) wide, so level coordinates scale.
   Pixel to_level0(const Feature& f) const override;
   bool guided() const override { return false; }  // cv::ORB's pyramid is not the accelerator's
-
- private:
-  ExtractorConfig config_;
 };
 
 }  // namespace eslam::slam

@@ -81,6 +81,57 @@ inline cv::Mat half(const cv::Mat& m) {
 // A file's bytes cut in the middle: a PNG without its end.
 inline std::string first_half(const std::string& bytes) { return bytes.substr(0, bytes.size() / 2); }
 
+// How one of a frame's two files is written.
+enum class FileIs {
+  kLink,       // a symbolic link to the real file: good
+  kMissing,    // not written
+  kGarbage,    // `garbage`, not a PNG at all
+  kTruncated,  // the real PNG's first half
+  kHalfSize,   // the real image at half the width and height
+  kEightBit,   // the real image as an 8-bit PNG
+};
+
+// A frame's RGB and depth file: good, or as a bad kind has them.
+struct BadFiles {
+  FileIs rgb = FileIs::kLink, depth = FileIs::kLink;
+};
+
+inline BadFiles bad_files(BadKind kind) {
+  switch (kind) {
+    case BadKind::kMissingRgb: return {FileIs::kMissing, FileIs::kLink};
+    case BadKind::kMissingDepth: return {FileIs::kLink, FileIs::kMissing};
+    case BadKind::kGarbageRgb: return {FileIs::kGarbage, FileIs::kLink};
+    case BadKind::kTruncatedRgb: return {FileIs::kTruncated, FileIs::kLink};
+    case BadKind::kGarbageDepth: return {FileIs::kLink, FileIs::kGarbage};
+    case BadKind::kTruncatedDepth: return {FileIs::kLink, FileIs::kTruncated};
+    case BadKind::kRgbSize: return {FileIs::kHalfSize, FileIs::kHalfSize};
+    case BadKind::kRgbSizeOnly: return {FileIs::kHalfSize, FileIs::kLink};
+    case BadKind::kDepthSize: return {FileIs::kLink, FileIs::kHalfSize};
+    case BadKind::kDepth8Bit: return {FileIs::kLink, FileIs::kEightBit};
+  }
+  throw std::runtime_error("bad_sequence: unknown BadKind");
+}
+
+// `path` written as `is` says from the real file at `real`.
+inline void write_file(FileIs is, const std::string& path, const std::string& real,
+                       const std::string& garbage) {
+  switch (is) {
+    case FileIs::kLink:
+      std::filesystem::create_symlink(std::filesystem::absolute(real), path);
+      break;
+    case FileIs::kMissing: break;
+    case FileIs::kGarbage: put(path, garbage); break;
+    case FileIs::kTruncated: put(path, first_half(slurp(real))); break;
+    case FileIs::kHalfSize: write_png(path, half(read(real))); break;
+    case FileIs::kEightBit: {
+      cv::Mat eight;
+      read(real).convertTo(eight, CV_8U, 1.0 / 256);
+      write_png(path, eight);
+      break;
+    }
+  }
+}
+
 }  // namespace bad_sequence_detail
 
 // Frames 0 .. n - 1 of `real` written to `dir` (created; named like the real
@@ -111,54 +162,14 @@ inline BadSequence write_bad_sequence(const TumSequence& real, const std::string
     rgb_list << f.timestamp_text << ' ' << rgb_name << '\n';
     depth_list << depth_stamp << ' ' << depth_name << '\n';
     out.stamps.push_back(f.timestamp_text);
-    std::string named;
-    bool rgb_done = false, depth_done = false;
     const auto it = bad.find(k);
-    if (it != bad.end()) {
-      switch (it->second) {
-        case BadKind::kMissingRgb: named = rgb; rgb_done = true; break;
-        case BadKind::kMissingDepth: named = depth; depth_done = true; break;
-        case BadKind::kGarbageRgb:
-          d::put(rgb, "this is not a PNG file\n");
-          named = rgb, rgb_done = true;
-          break;
-        case BadKind::kTruncatedRgb:
-          d::put(rgb, d::first_half(d::slurp(f.rgb_path)));
-          named = rgb, rgb_done = true;
-          break;
-        case BadKind::kGarbageDepth:
-          d::put(depth, std::string(1000, '\x42'));
-          named = depth, depth_done = true;
-          break;
-        case BadKind::kTruncatedDepth:
-          d::put(depth, d::first_half(d::slurp(f.depth_path)));
-          named = depth, depth_done = true;
-          break;
-        case BadKind::kRgbSize:
-          d::write_png(rgb, d::half(d::read(f.rgb_path)));
-          d::write_png(depth, d::half(d::read(f.depth_path)));
-          named = rgb, rgb_done = depth_done = true;
-          break;
-        case BadKind::kRgbSizeOnly:
-          d::write_png(rgb, d::half(d::read(f.rgb_path)));
-          named = rgb, rgb_done = true;
-          break;
-        case BadKind::kDepthSize:
-          d::write_png(depth, d::half(d::read(f.depth_path)));
-          named = depth, depth_done = true;
-          break;
-        case BadKind::kDepth8Bit: {
-          cv::Mat eight;
-          d::read(f.depth_path).convertTo(eight, CV_8U, 1.0 / 256);
-          d::write_png(depth, eight);
-          named = depth, depth_done = true;
-          break;
-        }
-      }
-    }
-    if (!rgb_done) fs::create_symlink(fs::absolute(f.rgb_path), rgb);
-    if (!depth_done) fs::create_symlink(fs::absolute(f.depth_path), depth);
-    out.bad_file.push_back(named);
+    const d::BadFiles how = it != bad.end() ? d::bad_files(it->second) : d::BadFiles{};
+    d::write_file(how.rgb, rgb, f.rgb_path, "this is not a PNG file\n");
+    d::write_file(how.depth, depth, f.depth_path, std::string(1000, '\x42'));
+    // The message names the RGB file when it is bad (with its depth too), else the depth.
+    out.bad_file.push_back(how.rgb != d::FileIs::kLink     ? rgb
+                           : how.depth != d::FileIs::kLink ? depth
+                                                           : "");
   }
   if (!rgb_list || !depth_list) throw std::runtime_error("bad_sequence: cannot write the lists");
   return out;

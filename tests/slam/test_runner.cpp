@@ -157,6 +157,19 @@ TEST(Runner, UnknownBackEndIsAnError) {
   EXPECT_THROW(make_front_end("fpga", ExtractorConfig{}), std::runtime_error);
 }
 
+// Each software back end extracts with the configuration it was made with.
+TEST(Runner, FrontEndsExtractWithTheirConfig) {
+  const GreyImage image = eslam::test::block_noise_image(640, 480, 7);
+  ExtractorConfig few;
+  few.max_features = 20;
+  few.descriptor = DescriptorKind::kSteeredBrief;
+  EXPECT_EQ(make_front_end("golden", few)->name(), "golden/orb");
+  for (const char* backend : {"golden", "opencv"}) {
+    EXPECT_GT(make_front_end(backend, ExtractorConfig{})->extract(image).size(), 20u) << backend;
+    EXPECT_LE(make_front_end(backend, few)->extract(image).size(), 20u) << backend;
+  }
+}
+
 // ------------------------------------------------------------------ bad frames
 
 // Synthetic frames: one textured image seen from a standing camera (a wall
