@@ -1,8 +1,8 @@
-// eslam_detect_lanes (4 lanes, latency 13): each lane's FAST flags at both
-// thresholds and smoothed pixel against is_fast9_corner and smooth_pixel
-// (docs/spec.md 2 and 5), with the tag beside them, for every 4-centre beat of
-// a real frame's region and of noise near the thresholds, under random input
-// gaps and output stalls.
+// eslam_detect_lanes (Lanes centres a beat, latency 13; built at 4 lanes here,
+// at 2 by the __lanes2 variant): each lane's FAST flags at both thresholds and
+// smoothed pixel against is_fast9_corner and smooth_pixel (docs/spec.md 2 and
+// 5), with the tag beside them, for every beat of a real frame's region and of
+// noise near the thresholds, under random input gaps and output stalls.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -18,8 +18,12 @@
 
 namespace {
 
+#ifndef ESLAM_DL_LANES
+#define ESLAM_DL_LANES 4
+#endif
+
 using Model = Veslam_detect_lanes;
-constexpr int kLanes = 4, kCols = 8 + kLanes;
+constexpr int kLanes = ESLAM_DL_LANES, kCols = 8 + kLanes;
 
 struct Beat {
   int x0, y;  // lane 0's centre
@@ -27,7 +31,7 @@ struct Beat {
 };
 
 void put_region(Model& top, const eslam::GreyImage& img, const Beat& b) {
-  for (int w = 0; w < 9 * kCols / 4; ++w) top.region_i[w] = 0;
+  for (int w = 0; w < (9 * kCols + 3) / 4; ++w) top.region_i[w] = 0;
   for (int r = 0; r < 9; ++r)
     for (int c = 0; c < kCols; ++c) {
       const int i = r * kCols + c;

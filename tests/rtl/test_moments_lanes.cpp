@@ -44,7 +44,7 @@ uint8_t garbage(const Beat& b, int r, int c) {
 }
 
 void put_region(Model& top, const eslam::GreyImage& s, const Beat& b) {
-  for (int w = 0; w < 31 * kCols / 4; ++w) top.win_i[w] = 0;
+  for (int w = 0; w < (31 * kCols + 3) / 4; ++w) top.win_i[w] = 0;
   for (int r = 0; r < 31; ++r)
     for (int c = 0; c < kCols; ++c) {
       const int x = b.col - 30 + c, y = b.yrow - 30 + r;

@@ -1,4 +1,4 @@
-// eslam_nms_lanes (4 lanes): every lane of every beat against
+// eslam_nms_lanes (4 lanes here, 2 in the __lanes2 variant): every lane of every beat against
 // suppress_non_maxima (docs/spec.md 4) on key images of widths of every
 // remainder modulo 4, with many ties (scores from a small range, so the
 // raster-order rule decides) and extreme scores, under random input gaps and
@@ -17,11 +17,17 @@
 #include "feature/nms.h"
 #include "sim/sim_ctrl.h"
 #include "stream.h"
+#include "support/port_bits.h"
 
 namespace {
 
+#ifndef ESLAM_NL_LANES
+#define ESLAM_NL_LANES 4
+#endif
+
 using Model = Veslam_nms_lanes;
-constexpr int kLanes = 4;
+using eslam::test::port_bits;
+constexpr int kLanes = ESLAM_NL_LANES;
 constexpr uint32_t kCoordMask = (1u << 11) - 1;
 
 struct Key {
@@ -122,7 +128,7 @@ void run_frame(eslam::sim::SimCtrl<Model>& sim, const KeyImage& img, uint32_t se
       const Key& key = img.at(x, cy);
       ok = (((top.survive_o >> k) & 1u) != 0) == survive &&
            (((top.strong_o >> k) & 1u) != 0) == key.strong &&
-           static_cast<int32_t>(top.score_o[k]) == key.score;
+           static_cast<int32_t>(port_bits(top.score_o, 32 * k, 32)) == key.score;
     }
     if (!ok && ++mismatches <= 5)
       ADD_FAILURE() << "beat " << e.b << " of row " << e.y << " wrong (width " << img.width
