@@ -20,7 +20,9 @@ target_link_libraries(eslam_verilated_runtime PUBLIC Threads::Threads)
 # instantiates are found by name in rtl/ (-y), so no other file is parsed.
 # test_MODULE.cpp tests eslam_MODULE with its default parameters;
 # test_MODULE__VARIANT.cpp tests it with the overrides on the file's line
-# "// verilator-params: -GName=value ...".
+# "// verilator-params: -GName=value ...", each also a C++ define
+# ESLAM_PARAM_Name=value, so the test reads the parameters the model was built
+# with (tests/rtl/lanes.h).
 # Seeds of the random-initial-state runs of every RTL unit test.
 set(ESLAM_RAND_RESET_SEEDS 1 2 CACHE STRING "ESLAM_RAND_RESET seeds the RTL unit tests also run under")
 
@@ -36,6 +38,12 @@ foreach(f ${ESLAM_RTL_TESTS})
     separate_arguments(params)
   endif()
   add_executable(${name} ${f})
+  # Each -GName=value also as ESLAM_PARAM_Name for the test's C++ (tests/rtl/lanes.h).
+  foreach(p ${params})
+    if(p MATCHES "^-G([A-Za-z0-9_]+)=(.+)$")
+      target_compile_definitions(${name} PRIVATE ESLAM_PARAM_${CMAKE_MATCH_1}=${CMAKE_MATCH_2})
+    endif()
+  endforeach()
   target_link_libraries(${name} PRIVATE eslam_test_support eslam_gtest_main eslam_sim)
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR})
   eslam_verilate_fresh(${name} V${module})

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "Veslam_detect_lanes.h"
+#include "tests/rtl/lanes.h"
 #include "feature/fast.h"
 #include "feature/smooth.h"
 #include "io/image_io.h"
@@ -18,12 +19,8 @@
 
 namespace {
 
-#ifndef ESLAM_DL_LANES
-#define ESLAM_DL_LANES 4
-#endif
-
 using Model = Veslam_detect_lanes;
-constexpr int kLanes = ESLAM_DL_LANES, kCols = 8 + kLanes;
+constexpr int kCols = 8 + kLanes;
 
 struct Beat {
   int x0, y;  // lane 0's centre

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "Veslam_harris_lanes.h"
+#include "tests/rtl/lanes.h"
 #include "feature/harris.h"
 #include "io/image_io.h"
 #include "pipeline.h"
@@ -23,13 +24,9 @@
 
 namespace {
 
-#ifndef ESLAM_HL_LANES
-#define ESLAM_HL_LANES 4
-#endif
-
 using Model = Veslam_harris_lanes;
 using eslam::test::port_bits;
-constexpr int kLanes = ESLAM_HL_LANES, kCols = 8 + kLanes;
+constexpr int kCols = 8 + kLanes;
 
 struct Beat {
   int x0, y;  // lane 0's centre

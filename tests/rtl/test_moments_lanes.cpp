@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "Veslam_moments_lanes.h"
+#include "tests/rtl/lanes.h"
 #include "feature/orientation.h"
 #include "feature/smooth.h"
 #include "io/image_io.h"
@@ -20,14 +21,10 @@
 #include "support/port_bits.h"
 #include "support/tum_data.h"
 
-#ifndef ESLAM_ML_LANES
-#define ESLAM_ML_LANES 4
-#endif
-
 namespace {
 
 using Model = Veslam_moments_lanes;
-constexpr int kLanes = ESLAM_ML_LANES, kCols = 30 + kLanes;
+constexpr int kCols = 30 + kLanes;
 
 struct Beat {
   int col, yrow;  // lane 0's newest column (its centre + 15) and the newest row

@@ -2,5 +2,4 @@
 // window: what eslam_orientation_moments computes): the same tests as
 // test_moments_lanes.cpp.
 // verilator-params: -GLanes=1
-#define ESLAM_ML_LANES 1
 #include "tests/rtl/test_moments_lanes.cpp"

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "Veslam_nms_lanes.h"
+#include "tests/rtl/lanes.h"
 #include "feature/nms.h"
 #include "sim/sim_ctrl.h"
 #include "stream.h"
@@ -21,13 +22,8 @@
 
 namespace {
 
-#ifndef ESLAM_NL_LANES
-#define ESLAM_NL_LANES 4
-#endif
-
 using Model = Veslam_nms_lanes;
 using eslam::test::port_bits;
-constexpr int kLanes = ESLAM_NL_LANES;
 constexpr uint32_t kCoordMask = (1u << 11) - 1;
 
 struct Key {

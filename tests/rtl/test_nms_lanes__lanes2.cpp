@@ -1,5 +1,4 @@
 // eslam_nms_lanes at two keys a clock (Lanes 2): the same tests as
 // test_nms_lanes.cpp.
 // verilator-params: -GLanes=2
-#define ESLAM_NL_LANES 2
 #include "tests/rtl/test_nms_lanes.cpp"
