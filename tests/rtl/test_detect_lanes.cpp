@@ -15,6 +15,7 @@
 #include "io/image_io.h"
 #include "pipeline.h"
 #include "support/images.h"
+#include "support/port_bits.h"
 #include "support/tum_data.h"
 
 namespace {
@@ -28,12 +29,9 @@ struct Beat {
 };
 
 void put_region(Model& top, const eslam::GreyImage& img, const Beat& b) {
-  for (int w = 0; w < (9 * kCols + 3) / 4; ++w) top.region_i[w] = 0;
-  for (int r = 0; r < 9; ++r)
-    for (int c = 0; c < kCols; ++c) {
-      const int i = r * kCols + c;
-      top.region_i[i / 4] |= uint32_t{img.at(b.x0 - 4 + c, b.y - 4 + r)} << (8 * (i % 4));
-    }
+  eslam::test::set_port_bytes(top.region_i, 9 * kCols, [&](int i) {
+    return img.at(b.x0 - 4 + i % kCols, b.y - 4 + i / kCols);
+  });
   top.thresh_hi_i = static_cast<uint8_t>(b.t_hi);
   top.thresh_lo_i = static_cast<uint8_t>(b.t_lo);
   top.tag_i = static_cast<uint32_t>(b.y) << 11 | static_cast<uint32_t>(b.x0);

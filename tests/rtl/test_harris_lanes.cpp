@@ -50,13 +50,10 @@ uint8_t garbage(size_t beat, int r, int c) {
 }
 
 void put_region(Model& top, const eslam::GreyImage& img, const Beat& b, size_t i) {
-  for (int w = 0; w < (9 * kCols + 3) / 4; ++w) top.region_i[w] = 0;
-  for (int r = 0; r < 9; ++r)
-    for (int c = 0; c < kCols; ++c) {
-      const int x = b.x0 - 4 + c, e = r * kCols + c;
-      const uint8_t v = x < img.width ? img.at(x, b.y - 4 + r) : garbage(i, r, c);
-      top.region_i[e / 4] |= uint32_t{v} << (8 * (e % 4));
-    }
+  eslam::test::set_port_bytes(top.region_i, 9 * kCols, [&](int e) {
+    const int r = e / kCols, c = e % kCols, x = b.x0 - 4 + c;
+    return x < img.width ? img.at(x, b.y - 4 + r) : garbage(i, r, c);
+  });
   top.in_row_start_i = b.x0 == 4;
 }
 

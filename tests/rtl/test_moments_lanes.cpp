@@ -41,14 +41,10 @@ uint8_t garbage(const Beat& b, int r, int c) {
 }
 
 void put_region(Model& top, const eslam::GreyImage& s, const Beat& b) {
-  for (int w = 0; w < (31 * kCols + 3) / 4; ++w) top.win_i[w] = 0;
-  for (int r = 0; r < 31; ++r)
-    for (int c = 0; c < kCols; ++c) {
-      const int x = b.col - 30 + c, y = b.yrow - 30 + r;
-      const uint8_t v = x >= 0 && x < s.width ? s.at(x, y) : garbage(b, r, c);
-      const int i = r * kCols + c;
-      top.win_i[i / 4] |= uint32_t{v} << (8 * (i % 4));
-    }
+  eslam::test::set_port_bytes(top.win_i, 31 * kCols, [&](int i) {
+    const int r = i / kCols, c = i % kCols, x = b.col - 30 + c, y = b.yrow - 30 + r;
+    return x >= 0 && x < s.width ? s.at(x, y) : garbage(b, r, c);
+  });
   top.row_start_i = b.col == 0;
   uint32_t full = 0;
   for (int k = 0; k < kLanes; ++k)
