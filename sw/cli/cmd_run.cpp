@@ -26,15 +26,15 @@ namespace {
 constexpr const char* kHelp =
     "usage: eslam run --dataset DIR [--backend golden|rtl|fpga|opencv] [--descriptor rsbrief|orb]\n"
     "                 [--frames N] [--out FILE] [--settings FILE.yaml] [--no-pipeline]\n"
-    "                 [--ba-window K] [--guided-fm] [--strict]\n"
+    "                 [--ba-window K] [--tiled-fm] [--strict]\n"
     "\n"
     "Tracks the camera through the TUM RGB-D sequence in DIR (rgb.txt, depth.txt):\n"
     "feature extraction (FE) and matching (FM) by the front end, pose estimation\n"
     "(PE: PnP + RANSAC), pose optimisation (PO: Levenberg-Marquardt, Ceres) and,\n"
     "on key frames, map updating (MU, with a local bundle adjustment of the last\n"
-    "key frames and their points). FE and FM of the next frame run beside PE\n"
-    "and PO of this one (a second thread) unless --no-pipeline; the trajectory is\n"
-    "the same either way.\n"
+    "key frames and their points). FE of the next frame runs beside PE, PO and MU\n"
+    "of this one (a second thread) unless --no-pipeline, and FM follows MU: one\n"
+    "matcher run a frame; the trajectory is the same either way.\n"
     "\n"
     "  --dataset DIR       TUM sequence folder\n"
     "  --backend B         golden (the bit-exact model; default), rtl (the verilated\n"
@@ -52,10 +52,11 @@ constexpr const char* kHelp =
     "  --no-pipeline       run the stages one after the other\n"
     "  --ba-window K       key frames whose poses local BA refines (default 10;\n"
     "                      0: no local BA)\n"
-    "  --guided-fm         FM as one guided matching run a frame (docs/spec.md 9.1:\n"
-    "                      each feature against the map points predicted in its\n"
-    "                      window, at most 1024 of them) instead of one run per\n"
-    "                      80-pixel tile and level; not with opencv\n"
+    "  --tiled-fm          FM as one matcher run per 80-pixel tile and pyramid level\n"
+    "                      (about 190 a frame) instead of the one guided run a\n"
+    "                      frame (docs/spec.md 9.1: each feature against the map\n"
+    "                      points predicted in its window, at most 1024 of them,\n"
+    "                      the most often found first); opencv always uses tiles\n"
     "  --strict            stop at the first frame whose files are bad (see below),\n"
     "                      after writing the trajectory of the frames before it,\n"
     "                      and exit 1\n"
@@ -137,7 +138,7 @@ int run_run(const std::vector<std::string>& words) {
                    {"settings", true},
                    {"no-pipeline", false},
                    {"ba-window", true},
-                   {"guided-fm", false},
+                   {"tiled-fm", false},
                    {"strict", false}});
   const std::string dir = args.require("dataset");
   const std::string backend =
@@ -151,10 +152,8 @@ int run_run(const std::vector<std::string>& words) {
   const bool pipeline = !args.has("no-pipeline");
   slam::TrackerConfig tracker;
   tracker.bundle.window = args.get_int("ba-window", tracker.bundle.window, 0, 1000);
-  tracker.matcher.guided = args.has("guided-fm");
+  tracker.matcher.guided = !args.has("tiled-fm");
   tracker.refine_matcher.guided = tracker.matcher.guided;
-  if (tracker.matcher.guided && backend == "opencv")
-    throw UsageError("--guided-fm needs the accelerator's pyramid: use the golden, rtl or fpga back end");
 
   const TumSequence sequence(dir);
   const std::string own_settings = dir + "/settings.yaml";

@@ -84,9 +84,12 @@ std::vector<Eigen::Vector2d> project_points(const Map& map, const Pose& T_c_w,
 }
 
 // The search by projection as one guided matching run (docs/spec.md 9.1):
-// the visible points (the kMatchCacheSize nearest) at their predicted
-// raw-image positions, every level admitted, the window radius_l =
-// window_px * 1.2^level; then the same acceptance as the tiles.
+// the visible points at their predicted raw-image positions, every level
+// admitted, the window radius_l = window_px * 1.2^level; then the same
+// acceptance as the tiles. When more than kMatchCacheSize are visible, the
+// higher found ratio (matched + 2) / (visible + 4) first (exact, by cross
+// products), then the nearer, then the lower index. The counters are PO's:
+// FM runs after MU, where nothing counts meanwhile (runner.h).
 MatchSet guided_search(const Frame& frame, const Map& map, const Pose& T_c_w, const Camera& camera,
                        const MatcherConfig& config, FrontEnd& front_end) {
   MatchSet out;
@@ -97,18 +100,19 @@ MatchSet guided_search(const Frame& frame, const Map& map, const Pose& T_c_w, co
   g.radius = guided_radii(config.window_px);
   const std::vector<Eigen::Vector2d> proj =
       project_points(map, T_c_w, camera, frame, out.visible_points);
-  // The matcher holds MATCH_CACHE_SIZE entries: when more points are visible,
-  // the nearest are searched (then the lower index). Only what FM may read
-  // beside the tracker decides: the points' counters change while PO of the
-  // previous frame runs (the pipeline), so a rule on them would not repeat.
   std::vector<int> searched = out.visible_points;
   const size_t cap = static_cast<size_t>(tables::kMatchCacheSize);
   if (searched.size() > cap) {
     std::vector<double> depth(points.size(), 0.0);
     for (int j : searched)
       depth[static_cast<size_t>(j)] = (T_c_w * points[static_cast<size_t>(j)].p_w).z();
-    std::stable_sort(searched.begin(), searched.end(), [&](int a, int b) {
-      return depth[static_cast<size_t>(a)] < depth[static_cast<size_t>(b)];
+    std::sort(searched.begin(), searched.end(), [&](int a, int b) {
+      const size_t ia = static_cast<size_t>(a), ib = static_cast<size_t>(b);
+      const int64_t ra = int64_t{points[ia].matched_count + 2} * (points[ib].visible_count + 4);
+      const int64_t rb = int64_t{points[ib].matched_count + 2} * (points[ia].visible_count + 4);
+      if (ra != rb) return ra > rb;
+      if (depth[ia] != depth[ib]) return depth[ia] < depth[ib];
+      return a < b;
     });
     searched.resize(cap);
   }

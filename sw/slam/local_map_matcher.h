@@ -3,10 +3,11 @@
 // With a predicted pose, MatcherConfig::guided and a front end whose features
 // lie on the accelerator's pyramid (FrontEnd::guided), FM is one guided
 // matching run (docs/spec.md 9.1): each feature against the visible points
-// (the MATCH_CACHE_SIZE nearest) predicted within window_px * 1.2^level of
-// it, at their distorted projections, then the acceptance below. Otherwise (OpenCV's ORB)
-// the map points are projected into the predicted view
-// and the image is cut into square tiles; the features of one tile and one
+// (MATCH_CACHE_SIZE of them, the most often found first) predicted within
+// window_px * 1.2^level of it, at their distorted projections, then the
+// acceptance below. Otherwise (OpenCV's ORB, or `eslam run --tiled-fm`) the
+// map points are projected into the predicted view and the image is cut into
+// square tiles; the features of one tile and one
 // pyramid level are matched (one FrontEnd::match call) against the points
 // projecting within that level's window (window_px * 1.2^level) of the tile,
 // so every query only competes with points near it and the
@@ -20,8 +21,9 @@
 // the map's local points are projected when MU has set them
 // (Map::local_points: the points of the key frames covisible with the last).
 //
-// A pure function of (frame, map, prediction): it writes nothing, so it may
-// run beside pose estimation of the previous frame.
+// A pure function of (frame, map, prediction): it writes nothing. Guided FM
+// reads the points' counters too (which PO's commit changes), so the runner
+// calls it only where nothing else runs on the map (runner.h).
 #pragma once
 
 #include <optional>
@@ -39,10 +41,11 @@ struct MatcherConfig {
   double ratio = 0.8;     // best < ratio * second
   double window_px = 40;  // search radius around the prediction, level-0 pixels
   int tile_px = 80;       // tile side
-  // One guided matching run instead of the tiles (docs/spec.md 9.1): `eslam
-  // run --guided-fm`. Off by default: with MATCH_CACHE_SIZE points searched
-  // (the nearest) it tracks worse on fr1/rpy (docs/accuracy.md, guided FM).
-  bool guided = false;
+  // One guided matching run instead of the tiles (docs/spec.md 9.1; `eslam
+  // run --tiled-fm` turns it off): MATCH_CACHE_SIZE points searched, the most
+  // often found first. Front ends without the accelerator's pyramid
+  // (FrontEnd::guided) use the tiles either way.
+  bool guided = true;
 };
 
 struct FeatureMatch {

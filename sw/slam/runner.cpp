@@ -243,7 +243,6 @@ RunResult run_slam(FrameSource& source, FrontEnd& front_end, const Camera& camer
   };
   struct Next {
     std::optional<Prepared> prepared;
-    Matched matched;
     std::vector<BadFrame> bad;  // skipped on the way to it
   };
   Next first;
@@ -254,46 +253,36 @@ RunResult run_slam(FrameSource& source, FrontEnd& front_end, const Camera& camer
     return out;
   }
   Prepared current = std::move(*first.prepared);
-  Matched current_fm = feature_matching(current.frame, tracker.map(), tracker.fm_prediction(0),
-                                        camera, config, front_end);
   while (true) {
     const int t = tracker.frames();  // current's
-    // FE + FM of the next frame beside PE + PO of this one. The worker reads
-    // the map's point list, which only MU changes, and MU waits for the
-    // worker. Only one worker at a time takes frames from the prefetcher.
+    // FM of this frame on the map MU has left, before FE of the next starts:
+    // the front end runs one call at a time.
+    const Matched current_fm = feature_matching(current.frame, tracker.map(),
+                                                tracker.fm_prediction(t), camera, config,
+                                                front_end);
+    // FE of the next frame beside PE, PO and MU of this one. Only one worker
+    // at a time takes frames from the prefetcher.
     std::future<Next> next;
     if (frames.taken() < n) {
-      const std::optional<Pose> prior = tracker.speculative_fm_prediction(t + 1);
-      const Map& map = tracker.map();
-      next = std::async(std::launch::async, [&, prior, t]() {
+      next = std::async(std::launch::async, [&, t]() {
         Next x;
         x.prepared = prepare_next(t + 1, x.bad);
-        if (x.prepared)
-          x.matched = feature_matching(x.prepared->frame, map, prior, camera, config, front_end);
         return x;
       });
     }
     Tracked tracked;
-    std::optional<Next> got;
     try {
       tracked = track_frame(tracker, current, current_fm, last_stamp, last_dt);
+      map_update(tracker, current, tracked);
     } catch (...) {
       if (next.valid()) next.wait();  // never leave the worker on a dying tracker
       throw;
     }
+    std::optional<Next> got;
     if (next.valid()) got = next.get();
-    // MU only after the worker's FM is done with the old point list.
-    map_update(tracker, current, tracked);
-    const bool key = tracked.result.keyframe;
     report(std::move(tracked.result));
     if (!got || !skip(got->bad) || !got->prepared) break;
     current = std::move(*got->prepared);
-    if (key) {
-      current_fm = feature_matching(current.frame, tracker.map(), tracker.fm_prediction(t + 1),
-                                    camera, config, front_end);
-    } else {
-      current_fm = std::move(got->matched);
-    }
   }
   finish(tracker, out);
   out.wall_s = wall.ms() / 1000.0;

@@ -1,11 +1,13 @@
 // The runner: feeds frames through FE -> FM -> PE -> PO (-> MU on key frames)
-// and times every stage. With `pipeline` it follows the paper's Fig. 7: while
-// this thread does PE and PO of frame k, a second thread runs FE and FM of
-// frame k + 1 against the map as it is (the prior of
-// Tracker::speculative_fm_prediction). If frame k turns out a key frame, FM of
-// k + 1 is run again after MU on this thread (FE is kept), which is what
-// "FM waits for MU" means, and is exactly what the sequential order computes;
-// so both orders give identical trajectories (tracker.h has the argument).
+// and times every stage. With `pipeline` it follows the paper's Fig. 7 for
+// key frames, for every frame: while this thread does PE, PO and MU of frame
+// k, a second thread runs FE of frame k + 1; FM of k + 1 waits for MU, with
+// the prior from the poses of frames <= k (Tracker::fm_prediction). So FM is
+// one accelerator run a frame, never redone, and both orders give identical
+// trajectories (tracker.h has the argument). The paper's normal frames run FM
+// beside PE and PO too; here that would match against a prior one frame
+// older and be redone after every key frame (docs/accuracy.md, one FM run a
+// frame).
 // The frames' files are decoded on a third thread, a few frames ahead
 // (frame_prefetcher.h); without the pipeline everything runs on this thread.
 //

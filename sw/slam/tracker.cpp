@@ -37,17 +37,7 @@ std::optional<Pose> Tracker::fm_prediction(int index) const {
     throw std::runtime_error("fm_prediction: asked for frame " + std::to_string(index) +
                              " but the next frame is " + std::to_string(frames()));
   if (index == 0) return std::nullopt;
-  const size_t known = last_was_keyframe_ ? index : index - 1;
-  if (known == 0) return std::nullopt;
-  return motion_.predict(static_cast<size_t>(index), known);
-}
-
-std::optional<Pose> Tracker::speculative_fm_prediction(int index) const {
-  if (index != frames() + 1)
-    throw std::runtime_error("speculative_fm_prediction: frame " + std::to_string(index) +
-                             " is not the one after the next");
-  if (frames() == 0) return std::nullopt;
-  return motion_.predict(static_cast<size_t>(index), static_cast<size_t>(frames()));
+  return motion_.predict(static_cast<size_t>(index), static_cast<size_t>(index));
 }
 
 bool Tracker::optimize_on(const Frame& frame, const MatchSet& matches, const Pose& T_c_w,
@@ -247,7 +237,6 @@ bool Tracker::commit(const Frame& frame, const Estimate& e) {
     in.frames_since_keyframe = frame.index - last_keyframe_;
     key = is_keyframe(in, config_.keyframe);
   }
-  last_was_keyframe_ = key;
   if (key) {
     last_keyframe_ = frame.index;
     keyframe_poses_.push_back(T_w_c);

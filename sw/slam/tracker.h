@@ -3,11 +3,10 @@
 // I/O; the runner (runner.h) schedules the stages, with or without the
 // paper's pipeline, and gets the same result either way because
 //   * FM of frame k + 1 is a pure function of (its features, the map, a
-//     prediction), and the prediction comes from fm_prediction(k + 1):
-//     the motion model over the poses of frames < k when frame k is a normal
-//     frame (so FM(k + 1) can start before PE/PO of frame k end), and over the
-//     poses of frames <= k when frame k is a key frame (FM waits for MU, as in
-//     the paper's Fig. 7);
+//     prediction), and the prediction comes from fm_prediction(k + 1): the
+//     motion model over the poses of frames <= k, so FM waits for PO and MU
+//     of frame k (the paper's Fig. 7 for key frames, here for every frame:
+//     one FM run a frame, docs/accuracy.md);
 //   * the map changes in update_map() only (MU: new points, culling, then
 //     local bundle adjustment of the last key frames and their points), and
 //     between frames;
@@ -81,9 +80,6 @@ class Tracker {
 
   // The pose prior FM of frame `index` (= frames()) must use; see above.
   std::optional<Pose> fm_prediction(int index) const;
-  // The prior FM of frame frames() + 1 may use before the current frame is
-  // committed: valid unless the current frame becomes a key frame.
-  std::optional<Pose> speculative_fm_prediction(int index) const;
 
   // PE + PO (and relocalisation) of frame frames(). Reads only.
   Estimate estimate(const Frame& frame, const MatchSet& fm) const;
@@ -127,7 +123,6 @@ class Tracker {
   mutable GoldenFrontEnd software_matcher_{ExtractorConfig{}};
   Map map_;
   MotionModel motion_;
-  bool last_was_keyframe_ = false;
   int last_keyframe_ = -1;
   int lost_in_a_row_ = 0;
   bool restart_map_ = false;

@@ -30,8 +30,9 @@ struct TrackerConfig {
   LocalMapConfig local_map;
   // A frame FM does not track is searched again (software matcher) with this
   // wider window, from the constant-velocity prediction and from the last
-  // pose, before relocalisation; window_px 0 turns the retry off.
-  MatcherConfig retry_matcher{64, 0.8, 80, 80};
+  // pose, before relocalisation; window_px 0 turns the retry off. Tiles: at
+  // this window a guided run would hold only MATCH_CACHE_SIZE of the points.
+  MatcherConfig retry_matcher{64, 0.8, 80, 80, false};
   // PnP of the retry and of relocalisation (more RANSAC iterations: their
   // matches hold more outliers than FM's).
   PnpConfig retry_pnp{1000, 4.0, 0.99, 15};

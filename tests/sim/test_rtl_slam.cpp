@@ -1,10 +1,10 @@
 // The SLAM with the verilated accelerator as its front end (`eslam run
 // --backend rtl`) gives exactly the golden back end's trajectory on the first
-// 30 real fr1/rpy frames, pipelined, and reports the accelerator's cycles.
+// 30 real fr1/rpy frames, pipelined, with FM as one guided matcher run a
+// frame, and reports the accelerator's cycles and register accesses.
 // $ESLAM_RTL_SLAM_FRAMES sets another count (the sanitizer pass in CI uses
-// fewer; docs/reliability.md). The same with guided FM (`--guided-fm`) on 10
-// frames: one matcher run a frame (a second one in the refine search when it
-// finds a window), the register accesses counted.
+// fewer; docs/reliability.md). The same with the tiles (`--tiled-fm`, one
+// matcher run per tile and level) on 10 frames.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -53,19 +53,29 @@ TEST(RtlSlam, TrajectoryEqualsTheGoldenBackEndOnRealFrames) {
   }
   const CycleTotals cycles = rtl.cycle_totals();
   EXPECT_EQ(cycles.fe_calls, n);
-  EXPECT_GT(cycles.fm_calls, 0u);
   EXPECT_GT(cycles.fe_cycles / cycles.fe_calls, 700'000u);
   EXPECT_LT(cycles.fe_cycles / cycles.fe_calls, 900'000u);
+  // The first frame has no map; from the second on FM is one run a frame,
+  // after MU, never redone (the refine search after PO is software).
+  EXPECT_EQ(cycles.fm_calls, n - 1);
+  EXPECT_GT(cycles.register_accesses, 0u);
+  EXPECT_LT(cycles.register_accesses / n, 200u) << "a frame's runs take tens of register accesses";
+  std::printf("guided FM: %llu runs for %zu frames, %llu cycles a run, %llu register accesses "
+              "and %llu status polls a frame\n",
+              static_cast<unsigned long long>(cycles.fm_calls), n,
+              static_cast<unsigned long long>(cycles.fm_cycles / std::max<uint64_t>(1, cycles.fm_calls)),
+              static_cast<unsigned long long>(cycles.register_accesses / n),
+              static_cast<unsigned long long>(cycles.status_polls / n));
 }
 
-TEST(RtlSlam, GuidedFmTrajectoryEqualsTheGoldenBackEnd) {
+TEST(RtlSlam, TiledFmTrajectoryEqualsTheGoldenBackEnd) {
   ESLAM_REQUIRE_SEQUENCE(seq, test::kRpy);
   const size_t n = std::min<size_t>(frame_count(), 10);
   const Camera cam = camera_for_sequence(*seq);
   const ExtractorConfig extractor;
   TrackerConfig config;
-  config.matcher.guided = true;
-  config.refine_matcher.guided = true;
+  config.matcher.guided = false;
+  config.refine_matcher.guided = false;
   TumFrameSource golden_source(*seq, cam, n);
   const std::unique_ptr<FrontEnd> golden = make_front_end("golden", extractor);
   const RunResult want = run_slam(golden_source, *golden, cam, config, RunOptions{});
@@ -82,19 +92,7 @@ TEST(RtlSlam, GuidedFmTrajectoryEqualsTheGoldenBackEnd) {
   }
   const CycleTotals cycles = rtl.cycle_totals();
   EXPECT_EQ(cycles.fe_calls, n);
-  // The first frame has no map: FM from the second on, one run each, and
-  // again for a frame matched beside a key frame's map update (the pipeline
-  // redoes FM on the new map).
-  EXPECT_GE(cycles.fm_calls, n - 1);
-  EXPECT_LE(cycles.fm_calls, 2 * (n - 1));
-  EXPECT_GT(cycles.register_accesses, 0u);
-  EXPECT_LT(cycles.register_accesses / n, 200u) << "a frame's runs take tens of register accesses";
-  std::printf("guided FM: %llu runs for %zu frames, %llu cycles a run, %llu register accesses "
-              "and %llu status polls a frame\n",
-              static_cast<unsigned long long>(cycles.fm_calls), n,
-              static_cast<unsigned long long>(cycles.fm_cycles / std::max<uint64_t>(1, cycles.fm_calls)),
-              static_cast<unsigned long long>(cycles.register_accesses / n),
-              static_cast<unsigned long long>(cycles.status_polls / n));
+  EXPECT_GT(cycles.fm_calls, 20 * (n - 1)) << "one matcher run per tile and level";
 }
 
 }  // namespace

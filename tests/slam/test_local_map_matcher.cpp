@@ -1,5 +1,11 @@
-// FM: acceptance rules (distance, ratio, search window, one-to-one).
+// FM: acceptance rules (distance, ratio, search window, one-to-one), each
+// with the guided run and with the tiles; which points a guided run searches
+// when more are visible than the matcher holds.
 #include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "common/tables.h"
 
 #include "slam/golden_front_end.h"
 #include "slam/local_map_matcher.h"
@@ -14,13 +20,16 @@ Descriptor descriptor_with_bits(int first, int count) {
   return d;
 }
 
-// A frame with one feature per pixel in `uv`, descriptors given.
+// A frame with one level-0 feature per pixel in `uv`, descriptors given (the
+// camera has no distortion: the record's position is the pixel).
 Frame frame_at(const std::vector<Eigen::Vector2d>& uv, const std::vector<Descriptor>& d) {
   Frame f;
   f.width = 640;
   f.height = 480;
   for (size_t i = 0; i < uv.size(); ++i) {
     Feature feat;
+    feat.x = static_cast<int>(std::lround(uv[i].x()));
+    feat.y = static_cast<int>(std::lround(uv[i].y()));
     feat.descriptor = d[i];
     f.features.push_back(feat);
     f.uv.push_back(uv[i]);
@@ -32,14 +41,16 @@ Frame frame_at(const std::vector<Eigen::Vector2d>& uv, const std::vector<Descrip
 
 using test::point_at;
 
-class LocalMapMatcher : public ::testing::Test {
+// The parameter: MatcherConfig::guided.
+class LocalMapMatcher : public ::testing::TestWithParam<bool> {
  protected:
+  LocalMapMatcher() { config_.guided = GetParam(); }
   Camera cam_ = test::pinhole_camera();
   GoldenFrontEnd fe_{ExtractorConfig{}};
   MatcherConfig config_;
 };
 
-TEST_F(LocalMapMatcher, MatchesInsideTheWindowOnly) {
+TEST_P(LocalMapMatcher, MatchesInsideTheWindowOnly) {
   const Descriptor a = descriptor_with_bits(0, 100), b = descriptor_with_bits(100, 100);
   Map map;
   map.add_point(point_at(cam_, 100, 100, 2, a));                          // near feature 0
@@ -54,7 +65,7 @@ TEST_F(LocalMapMatcher, MatchesInsideTheWindowOnly) {
   EXPECT_EQ(m.map_version, map.version());
 }
 
-TEST_F(LocalMapMatcher, RejectsFarDescriptorsAndAmbiguousOnes) {
+TEST_P(LocalMapMatcher, RejectsFarDescriptorsAndAmbiguousOnes) {
   const Descriptor a = descriptor_with_bits(0, 100);
   Map map;
   // A candidate at distance max_distance + 1: rejected.
@@ -68,7 +79,7 @@ TEST_F(LocalMapMatcher, RejectsFarDescriptorsAndAmbiguousOnes) {
   EXPECT_TRUE(m.matches.empty());
 }
 
-TEST_F(LocalMapMatcher, OnePointKeepsItsClosestFeature) {
+TEST_P(LocalMapMatcher, OnePointKeepsItsClosestFeature) {
   const Descriptor a = descriptor_with_bits(0, 100);
   Map map;
   map.add_point(point_at(cam_, 300, 200, 2, a));
@@ -78,7 +89,7 @@ TEST_F(LocalMapMatcher, OnePointKeepsItsClosestFeature) {
   EXPECT_EQ(m.matches[0].feature, 1);
 }
 
-TEST_F(LocalMapMatcher, WithoutPredictionTheWholeMapIsSearched) {
+TEST_P(LocalMapMatcher, WithoutPredictionTheWholeMapIsSearched) {
   const Descriptor a = descriptor_with_bits(0, 100);
   Map map;
   map.add_point(point_at(cam_, 600, 400, 2, a));
@@ -88,7 +99,7 @@ TEST_F(LocalMapMatcher, WithoutPredictionTheWholeMapIsSearched) {
   EXPECT_TRUE(match_local_map(f, map, Pose::Identity(), cam_, config_, fe_).matches.empty());
 }
 
-TEST_F(LocalMapMatcher, FmSearchesTheLocalPointsWhileTheyAreCurrent) {
+TEST_P(LocalMapMatcher, FmSearchesTheLocalPointsWhileTheyAreCurrent) {
   const Descriptor a = descriptor_with_bits(0, 100), b = descriptor_with_bits(100, 100);
   Map map;
   map.add_point(point_at(cam_, 100, 100, 2, a));
@@ -107,7 +118,7 @@ TEST_F(LocalMapMatcher, FmSearchesTheLocalPointsWhileTheyAreCurrent) {
   EXPECT_THROW(map.set_local_points({3}), std::runtime_error);
 }
 
-TEST_F(LocalMapMatcher, RelocalisationKeepsMutualNearestNeighboursOnly) {
+TEST_P(LocalMapMatcher, RelocalisationKeepsMutualNearestNeighboursOnly) {
   Map map;
   map.add_point(point_at(cam_, 100, 100, 2, descriptor_with_bits(0, 100)));  // P0
   map.add_point(point_at(cam_, 200, 100, 2, descriptor_with_bits(0, 109)));  // P1, 9 from P0
@@ -128,7 +139,7 @@ TEST_F(LocalMapMatcher, RelocalisationKeepsMutualNearestNeighboursOnly) {
   EXPECT_THROW(match_points(f, map, {5}, config_), std::runtime_error);
 }
 
-TEST_F(LocalMapMatcher, KeyFrameMatchingUsesTheKeyFramesLooks) {
+TEST_P(LocalMapMatcher, KeyFrameMatchingUsesTheKeyFramesLooks) {
   const Descriptor look = descriptor_with_bits(0, 100);
   Map map;
   // The point's own descriptor is far from the feature; the key frame's look
@@ -151,6 +162,46 @@ TEST_F(LocalMapMatcher, KeyFrameMatchingUsesTheKeyFramesLooks) {
   EXPECT_TRUE(match_points(f, map, {0}, config_).matches.empty());
   EXPECT_THROW(match_keyframe(f, map, 1, config_), std::runtime_error);
 }
+
+// More points visible than the matcher holds: a guided run searches the
+// higher found ratio (matched + 2) / (visible + 4) first, then the nearer.
+TEST(GuidedFm, SearchesTheMostOftenFoundPointsFirst) {
+  const Camera cam_ = test::pinhole_camera();
+  GoldenFrontEnd fe_{ExtractorConfig{}};
+  MatcherConfig config_;
+  config_.guided = true;
+  const Descriptor a = descriptor_with_bits(0, 100);
+  const int cap = tables::kMatchCacheSize;
+  // `cap` points far from the feature, each found 1 time in 2, and the one
+  // the feature matches, with the counters and depth given.
+  const auto match_with = [&](int matched, int visible, double z) {
+    Map map;
+    for (int k = 0; k < cap; ++k) {
+      MapPoint p = point_at(cam_, 300 + 10 * (k % 32), 150 + 10 * (k / 32), 2,
+                            descriptor_with_bits(100 + k % 50, 100));
+      p.matched_count = 4;
+      p.visible_count = 8;
+      map.add_point(p);
+    }
+    MapPoint p = point_at(cam_, 100, 100, z, a);
+    p.matched_count = matched;
+    p.visible_count = visible;
+    map.add_point(p);
+    const Frame f = frame_at({{100, 100}}, {a});
+    const MatchSet m = match_local_map(f, map, Pose::Identity(), cam_, config_, fe_);
+    EXPECT_EQ(m.visible_points.size(), static_cast<size_t>(cap + 1));
+    return m.matches.size() == 1 && m.matches[0].point == cap;
+  };
+  EXPECT_TRUE(match_with(5, 8, 3)) << "7/12 > 6/12";
+  EXPECT_FALSE(match_with(3, 8, 1)) << "5/12 < 6/12, though nearer";
+  EXPECT_TRUE(match_with(4, 8, 1)) << "the same ratio, nearer than the others";
+  EXPECT_FALSE(match_with(4, 8, 3)) << "the same ratio, farther";
+}
+
+INSTANTIATE_TEST_SUITE_P(FmModes, LocalMapMatcher, ::testing::Values(false, true),
+                         [](const ::testing::TestParamInfo<bool>& info) {
+                           return info.param ? "Guided" : "Tiles";
+                         });
 
 }  // namespace
 }  // namespace eslam::slam
