@@ -39,6 +39,12 @@
 //             the extractor, the map is read during extraction, so matching
 //             adds Q x ceil(M / Lanes) + about 30 cycles after the extractor's
 //             done. Each further tile adds its read (4 x tile beats).
+//             Guided from memory (docs/spec.md 9.1): the map first (5 M
+//             beats), then the query records (6 Q beats), each query matched
+//             once its record and geometry are in, so matching overlaps the
+//             records' read; the records wait in the Result Cache until the
+//             read has ended well (then a drain writes them beside the rest
+//             of the matching), so a bad or failed query read writes none.
 // Throughput: one run at a time; start_i while busy is ignored (the register
 //             file flags it).
 // Stalls:     AXI stalls on reads slow the loading, on writes the last tile's
@@ -100,6 +106,8 @@ module eslam_brief_matcher #(
     StGrid,      // the guided grid's cell count (a registered product)
     StCheck,     // setup checks
     StQueries,   // query descriptors from memory into the query cache
+    StStream,    // guided, from memory: query records read while matching them
+    StStreamStop,  // ... the read failed or a level was bad: the core's last record
     StMapStart,  // start a tile: map descriptors into the core
     StMapLoad,
     StMapDrain,  // after a read error: fill the core's load with dummies
@@ -131,6 +139,7 @@ module eslam_brief_matcher #(
   logic [7:0]  cells_x_q, cells_y_q;
   logic [31:0] window_q;
   logic        qlevel_bad_q;     // a query record in memory with a level above 3
+  logic        stream;           // guided from memory: map first, then queries as they arrive
   logic [QW-1:0] tap_count_q;
 
   logic [TW-1:0] tile_n;
@@ -167,7 +176,8 @@ module eslam_brief_matcher #(
   logic [5:0] blk_bytes;
   logic       blk_queries;
   always_comb begin
-    blk_queries = (state_q == StQueries || state_q == StCheck);
+    // (StWaitExt: the guided queries' read after the map, StStream.)
+    blk_queries = (state_q == StQueries || state_q == StCheck || state_q == StWaitExt);
     if (blk_queries) begin
       rd_base    = query_base_q;
       blk_stride = query_stride_q;
@@ -235,11 +245,14 @@ module eslam_brief_matcher #(
   logic [QW-1:0] qrec_q;         // guided: query records received from memory ...
   logic [2:0]    qsub_q;         // ... and the words of the current one (0..5)
   logic          rd_take;
+  logic          q_rd;           // the read master's words are query words
   logic          pos_valid;      // a query's position (x, y, level) for the query geometry
   logic [39:0]   pos;
   logic [QA-1:0] pos_idx;
 
   assign rd_take = rd_valid && rd_ready;
+  assign q_rd    = (state_q == StQueries || state_q == StStream);
+  assign stream  = guided_q && !follow_q;
 
   always_comb begin
     qc_we     = 4'b0000;
@@ -261,7 +274,7 @@ module eslam_brief_matcher #(
       qc_wdata  = {4{rd_data}};
       pos       = rd_data[39:0];
       pos_idx   = QA'(qrec_q);
-      if (state_q == StQueries && rd_take) begin
+      if (q_rd && rd_take) begin
         pos_valid = (qsub_q == 3'd0);
         unique case (qsub_q)
           3'd2:    qc_we = 4'b0001;
@@ -281,8 +294,9 @@ module eslam_brief_matcher #(
   end
 
   // Query geometry (guided): the level-0 position and level of every query,
-  // written 7 cycles after its position arrives.
+  // written 7 cycles after its position arrives; l0_cnt_q counts them.
   logic          l0_valid, l0_busy;
+  logic [QW-1:0] l0_cnt_q;
   logic [16:0]   l0_x, l0_y;
   logic [1:0]    l0_level;
   logic [QA-1:0] l0_idx;
@@ -324,6 +338,7 @@ module eslam_brief_matcher #(
   always_comb begin
     unique case (state_q)
       StQueries: rd_ready = 1'b1;
+      StStream:  rd_ready = 1'b1;
       StMapLoad: rd_ready = !asm_full_q || map_take;
       default:   rd_ready = 1'b0;
     endcase
@@ -385,17 +400,37 @@ module eslam_brief_matcher #(
   );
 
   // Query fetch: the query cache and the Result Cache are read together; the
-  // registered read ports hold the query until the core takes it.
-  logic          fetch, qv_q;
-  logic [QW-1:0] fetch_idx_q, out_idx_q;
-  logic [63:0]   qd0_q, qd1_q, qd2_q, qd3_q, prev_q;
+  // registered read ports hold the query until the core takes it. Streaming
+  // (guided from memory), a query is fetched once its record is in and its
+  // geometry written (avail_q: the compare for the index after a fetch is
+  // made beside the one without, and a register picks one), and every record
+  // goes to the Result Cache: the drain below writes them out once the
+  // queries' read has ended well, so a bad or failed query read still leaves
+  // no record (docs/spec.md 9.1).
+  logic          fetch, qv_q, avail_q, avail_now, avail_next;
+  logic [QW-1:0] fetch_idx_q, out_idx_q, fetch_idx_inc;
+  logic [63:0]   qd0_q, qd1_q, qd2_q, qd3_q, rc_rd_q;
   logic [63:0]   rc_q [MaxQueries];
+  logic          drain_go, dv_q, rc_re;
+  logic [QW-1:0] drain_idx_q;
+  logic [QA-1:0] rc_raddr;
 
   assign q_take = q_valid && q_ready;
-  assign fetch  = (state_q == StMatch) && (fetch_idx_q != q_count_q) && (!qv_q || q_take);
+  assign fetch  = (state_q == StMatch || (state_q == StStream && !qlevel_bad_q)) &&
+                  (fetch_idx_q != q_count_q) && (!stream || avail_q) && (!qv_q || q_take);
   assign q_valid = qv_q;
   assign q_desc  = {qd3_q, qd2_q, qd1_q, qd0_q};
-  assign q_prev  = prev_q;
+  assign q_prev  = rc_rd_q;
+  assign fetch_idx_inc = fetch_idx_q + QW'(1);
+  assign avail_now  = (fetch_idx_q < qrec_q) && (fetch_idx_q < l0_cnt_q);
+  assign avail_next = (fetch_idx_inc < qrec_q) && (fetch_idx_inc < l0_cnt_q);
+
+  // The drain (streaming): Result Cache record drain_idx_q into dv_q, the
+  // write master's input, while records are there and the last one is taken.
+  assign drain_go = stream && (state_q == StMatch) && (drain_idx_q != out_idx_q) &&
+                    (!dv_q || wr_ready);
+  assign rc_re    = stream ? drain_go : fetch;
+  assign rc_raddr = stream ? QA'(drain_idx_q) : QA'(fetch_idx_q);
 
   always_ff @(posedge clk_i) begin
     if (fetch) begin
@@ -403,10 +438,10 @@ module eslam_brief_matcher #(
       qd1_q  <= qc1_q[QA'(fetch_idx_q)];
       qd2_q  <= qc2_q[QA'(fetch_idx_q)];
       qd3_q  <= qc3_q[QA'(fetch_idx_q)];
-      prev_q <= rc_q[QA'(fetch_idx_q)];
       qg_rd_q <= qg_q[QA'(fetch_idx_q)];
     end
-    if (out_take && !last_tile) begin
+    if (rc_re) rc_rd_q <= rc_q[rc_raddr];
+    if (out_take && (!last_tile || stream)) begin
       rc_q[QA'(out_idx_q)] <= out_rec;
     end
   end
@@ -415,16 +450,20 @@ module eslam_brief_matcher #(
   logic wr_start, wr_busy, wr_done, wr_error, wr_overflow, wr_valid, wr_ready, wr_last;
   logic [31:0] wr_words;
 
-  assign wr_valid  = (state_q == StMatch) && last_tile && out_valid;
-  assign wr_last   = out_idx_q == q_count_q - QW'(1);
-  assign out_ready = (state_q == StMatch) && (!last_tile || wr_ready);
+  logic [63:0] wr_data;
+  assign wr_valid  = stream ? (state_q == StMatch && dv_q) : (state_q == StMatch && last_tile && out_valid);
+  assign wr_data   = stream ? rc_rd_q : out_rec;
+  // Streaming, the record in dv_q is drain_idx_q - 1.
+  assign wr_last   = stream ? (drain_idx_q == q_count_q) : (out_idx_q == q_count_q - QW'(1));
+  assign out_ready = ((state_q == StMatch) && (!last_tile || stream || wr_ready)) ||
+                     state_q == StStream || state_q == StStreamStop;
   assign out_take  = out_valid && out_ready;
 
   eslam_axi_write_master u_axi_write (
     .clk_i, .rst_ni, .start_i(wr_start), .base_i(res_base_q), .size_i(res_size_q),
     .busy_o(wr_busy), .done_o(wr_done), .error_o(wr_error), .overflow_o(wr_overflow),
     .words_written_o(wr_words),
-    .in_valid_i(wr_valid), .in_ready_o(wr_ready), .in_data_i(out_rec), .in_last_i(wr_last),
+    .in_valid_i(wr_valid), .in_ready_o(wr_ready), .in_data_i(wr_data), .in_last_i(wr_last),
     .axi_req_o(wr_req), .axi_rsp_i(wr_rsp)
   );
 
@@ -489,17 +528,17 @@ module eslam_brief_matcher #(
       StCheck: begin
         if (err_q != '0 || grid_too_big_q) begin
           state_d = StDone;
-        end else if (follow_q) begin
-          state_d = StMapStart;
-        end else if (q_count_q == '0) begin
+        end else if (!follow_q && q_count_q == '0) begin
           state_d = StDone;
+        end else if (follow_q || guided_q) begin
+          state_d = StMapStart;   // guided from memory: the map first (StStream)
         end else begin
           rd_start = 1'b1;
           state_d  = StQueries;
         end
       end
       StQueries: begin
-        if (rd_ended) state_d = rd_error ? StAbort : (qlevel_bad_q ? StDone : StMapStart);
+        if (rd_ended) state_d = rd_error ? StAbort : StMapStart;
       end
       StMapStart: begin
         if (core_idle) begin
@@ -530,14 +569,30 @@ module eslam_brief_matcher #(
             state_d = StDone;
           end else if (run_queries == '0) begin
             state_d = StDone;
+          end else if (stream) begin
+            rd_start = 1'b1;
+            state_d  = StStream;
           end else begin
             if (last_tile) wr_start = 1'b1;
             state_d = StMatch;
           end
         end
       end
+      StStream: begin
+        // The records wait in the Result Cache until the read has ended well.
+        if (rd_ended) begin
+          if (rd_error || qlevel_bad_q) begin
+            state_d = StStreamStop;
+          end else begin
+            wr_start = 1'b1;
+            state_d  = StMatch;
+          end
+        end
+      end
+      StStreamStop: if (out_idx_q == fetch_idx_q && !qv_q) state_d = StAbort;
       StMatch: begin
-        if (out_take && out_idx_q == q_count_q - QW'(1)) begin
+        if (stream ? (wr_valid && wr_ready && wr_last)
+                   : (out_take && out_idx_q == q_count_q - QW'(1))) begin
           state_d = last_tile ? StFinish : StMapStart;
         end
       end
@@ -563,8 +618,12 @@ module eslam_brief_matcher #(
       tap_count_q <= '0;
       qword_q     <= '0;
       qv_q        <= 1'b0;
+      avail_q     <= 1'b0;
       fetch_idx_q <= '0;
       out_idx_q   <= '0;
+      dv_q        <= 1'b0;
+      drain_idx_q <= '0;
+      l0_cnt_q    <= '0;
       q_count_q   <= '0;
       map_left_q  <= '0;
       more_q      <= 1'b0;
@@ -578,7 +637,8 @@ module eslam_brief_matcher #(
         ext_done_q <= 1'b1;
         ext_err_q  <= ext_error_i;
       end
-      if (state_q == StQueries && rd_take) begin
+      if (l0_valid) l0_cnt_q <= l0_cnt_q + QW'(1);
+      if (q_rd && rd_take) begin
         qword_q <= qword_q + (QW+2)'(1);
         if (qsub_q == 3'd5) begin
           qsub_q <= 3'd0;
@@ -596,11 +656,18 @@ module eslam_brief_matcher #(
       // Query issue and record count.
       if (fetch) begin
         qv_q        <= 1'b1;
-        fetch_idx_q <= fetch_idx_q + QW'(1);
+        fetch_idx_q <= fetch_idx_inc;
       end else if (q_take) begin
         qv_q <= 1'b0;
       end
+      avail_q <= fetch ? avail_next : avail_now;
       if (out_take) out_idx_q <= out_idx_q + QW'(1);
+      if (drain_go) begin
+        dv_q        <= 1'b1;
+        drain_idx_q <= drain_idx_q + QW'(1);
+      end else if (wr_valid && wr_ready) begin
+        dv_q <= 1'b0;
+      end
 
       unique case (state_q)
         StIdle: begin
@@ -620,6 +687,7 @@ module eslam_brief_matcher #(
             ext_done_q   <= 1'b0;
             ext_err_q    <= 1'b0;
             tap_count_q  <= '0;
+            l0_cnt_q     <= '0;
             qword_q      <= '0;
             q_count_q    <= follow_i ? '0 : QW'(query_count_i);
             map_left_q   <= map_count_i;
@@ -630,9 +698,9 @@ module eslam_brief_matcher #(
         StCheck: begin
           if (grid_too_big_q) err_q[eslam_pkg::REG_MATCH_ERROR_FLAGS_BAD_GRID_LSB] <= 1'b1;
         end
-        StQueries, StMapLoad: begin
+        StQueries, StStream, StMapLoad: begin
           // The read of the queries or of a map tile (one with entries) failed.
-          if (rd_ended && rd_error && (state_q == StQueries || tile_n != '0)) begin
+          if (rd_ended && rd_error && (state_q != StMapLoad || tile_n != '0)) begin
             if (rd_range) err_q[7] <= 1'b1;
             else          err_q[2] <= 1'b1;
           end
@@ -645,6 +713,8 @@ module eslam_brief_matcher #(
             fetch_idx_q <= '0;
             out_idx_q   <= '0;
             qv_q        <= 1'b0;
+            drain_idx_q <= '0;
+            dv_q        <= 1'b0;
           end
         end
         StMatch: begin

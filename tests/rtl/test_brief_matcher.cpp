@@ -530,6 +530,10 @@ TEST(BriefMatcherRtl, GuidedErrorsGiveNoRecords) {
        [](Job& j) { j.gmap.resize(static_cast<size_t>(kCache) + 1, j.gmap.back()); }},
       {"query level 4", eslam::tables::kRegMatchErrorFlagsBadQueryLevelLsb,
        [](Job& j) { j.gqueries[5].level = 4; }},
+      // The queries from memory stream after the map: the first ones are
+      // matched before the last is read, and still no record is written.
+      {"last query level 9", eslam::tables::kRegMatchErrorFlagsBadQueryLevelLsb,
+       [](Job& j) { j.gqueries.back().level = 9; }},
       {"map stride 32", eslam::tables::kRegMatchErrorFlagsBadAlignLsb,
        [](Job& j) { j.map_stride = 32; }},
       {"query stride 40", eslam::tables::kRegMatchErrorFlagsBadAlignLsb,
@@ -549,6 +553,30 @@ TEST(BriefMatcherRtl, GuidedErrorsGiveNoRecords) {
   expect_guided(b, make_guided(30, 40, 12), "after the errors");
 }
 
+// Guided from memory the query records are read after the map and matched as
+// they arrive: a failing read of a late record (queries before it already
+// matched) or of the map still ends the run with no record written.
+TEST(BriefMatcherRtl, GuidedReadErrorsGiveNoRecords) {
+  for (AxiResp resp : {AxiResp::kSlvErr, AxiResp::kDecErr}) {
+    Bench b(memory(10, 0.1, 8), 8);
+    const size_t q = std::min<size_t>(200, kMaxQueries), m = std::min<size_t>(300, kCache);
+    const Job j = make_guided(q, m, 21);
+    b.mem().inject_error(kQueryBase + 48 * (q * 9 / 10), 8, resp);
+    b.run(j, bound(j));
+    EXPECT_EQ(b.top().error_o, 1u << 2) << "AXI_READ_ERROR in the query records";
+    EXPECT_EQ(b.top().match_count_o, 0u);
+    EXPECT_TRUE(b.untouched_after(0)) << "records written after a query read error";
+    EXPECT_TRUE(b.mem().idle());
+    b.mem().clear_errors();
+    b.mem().inject_error(kMapBase + 40 * (m * 5 / 6), 8, resp);
+    b.run(j, bound(j));
+    EXPECT_EQ(b.top().error_o, 1u << 2) << "AXI_READ_ERROR in the map";
+    EXPECT_TRUE(b.untouched_after(0)) << "records written after a map read error";
+    b.mem().clear_errors();
+    expect_guided(b, j, "after the read errors");
+  }
+}
+
 #if ESLAM_TEST_CACHE >= 1024
 TEST(BriefMatcherRtl, GuidedCyclesOfAFrame) {
   Bench b(memory(40, 0.0, 3), 3);
@@ -560,6 +588,13 @@ TEST(BriefMatcherRtl, GuidedCyclesOfAFrame) {
   std::printf("guided, 1000 features x 1000 map entries following the extractor: %llu cycles "
               "from start (the map read during the extraction)\n",
               static_cast<unsigned long long>(cycles));
+  // From memory (the SLAM's FM after MU): the map read first, then the
+  // records read while the first ones are matched.
+  j.follow = false;
+  const uint64_t from_memory = b.run(j, bound(j));
+  ASSERT_EQ(b.records(want.size()), want);
+  std::printf("guided, the same from memory (read latency 40): %llu cycles\n",
+              static_cast<unsigned long long>(from_memory));
 }
 #endif
 
