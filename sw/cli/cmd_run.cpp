@@ -154,6 +154,9 @@ int run_run(const std::vector<std::string>& words) {
   tracker.bundle.window = args.get_int("ba-window", tracker.bundle.window, 0, 1000);
   tracker.matcher.guided = !args.has("tiled-fm");
   tracker.refine_matcher.guided = tracker.matcher.guided;
+  // The tiles' window was chosen at 40 px, the guided run's at 35
+  // (docs/accuracy.md); cv::ORB's features always take the tiles.
+  if (!tracker.matcher.guided || backend == "opencv") tracker.matcher.window_px = 40;
 
   const TumSequence sequence(dir);
   const std::string own_settings = dir + "/settings.yaml";

@@ -39,7 +39,9 @@ namespace eslam::slam {
 struct MatcherConfig {
   int max_distance = 64;  // of 256 bits
   double ratio = 0.8;     // best < ratio * second
-  double window_px = 40;  // search radius around the prediction, level-0 pixels
+  // Search radius around the prediction, level-0 pixels: 35 since FM follows
+  // MU with the newest prior (40 before; docs/accuracy.md).
+  double window_px = 35;
   int tile_px = 80;       // tile side
   // One guided matching run instead of the tiles (docs/spec.md 9.1; `eslam
   // run --tiled-fm` turns it off): MATCH_CACHE_SIZE points searched, the most
