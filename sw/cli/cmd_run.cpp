@@ -152,11 +152,7 @@ int run_run(const std::vector<std::string>& words) {
   const bool pipeline = !args.has("no-pipeline");
   slam::TrackerConfig tracker;
   tracker.bundle.window = args.get_int("ba-window", tracker.bundle.window, 0, 1000);
-  tracker.matcher.guided = !args.has("tiled-fm");
-  tracker.refine_matcher.guided = tracker.matcher.guided;
-  // The tiles' window was chosen at 40 px, the guided run's at 35
-  // (docs/accuracy.md); cv::ORB's features always take the tiles.
-  if (!tracker.matcher.guided || backend == "opencv") tracker.matcher.window_px = 40;
+  if (args.has("tiled-fm") || backend == "opencv") slam::use_tiled_fm(tracker);
 
   const TumSequence sequence(dir);
   const std::string own_settings = dir + "/settings.yaml";

@@ -51,4 +51,13 @@ struct TrackerConfig {
   int reinit_after_lost = 30;  // consecutive lost frames before the map restarts
 };
 
+// FM by tiles instead of the guided run (`eslam run --tiled-fm`; cv::ORB's
+// front end takes the tiles either way): the tiles' window was chosen at
+// 40 px, the guided run's at 35 (docs/accuracy.md).
+inline void use_tiled_fm(TrackerConfig& config) {
+  config.matcher.guided = false;
+  config.refine_matcher.guided = false;
+  config.matcher.window_px = 40;
+}
+
 }  // namespace eslam::slam

@@ -74,8 +74,7 @@ TEST(RtlSlam, TiledFmTrajectoryEqualsTheGoldenBackEnd) {
   const Camera cam = camera_for_sequence(*seq);
   const ExtractorConfig extractor;
   TrackerConfig config;
-  config.matcher.guided = false;
-  config.refine_matcher.guided = false;
+  use_tiled_fm(config);
   TumFrameSource golden_source(*seq, cam, n);
   const std::unique_ptr<FrontEnd> golden = make_front_end("golden", extractor);
   const RunResult want = run_slam(golden_source, *golden, cam, config, RunOptions{});

@@ -166,10 +166,10 @@ TEST_P(LocalMapMatcher, KeyFrameMatchingUsesTheKeyFramesLooks) {
 // More points visible than the matcher holds: a guided run searches the
 // higher found ratio (matched + 2) / (visible + 4) first, then the nearer.
 TEST(GuidedFm, SearchesTheMostOftenFoundPointsFirst) {
-  const Camera cam_ = test::pinhole_camera();
-  GoldenFrontEnd fe_{ExtractorConfig{}};
-  MatcherConfig config_;
-  config_.guided = true;
+  const Camera cam = test::pinhole_camera();
+  GoldenFrontEnd fe{ExtractorConfig{}};
+  MatcherConfig config;
+  config.guided = true;
   const Descriptor a = descriptor_with_bits(0, 100);
   const int cap = tables::kMatchCacheSize;
   // `cap` points far from the feature, each found 1 time in 2, and the one
@@ -177,18 +177,18 @@ TEST(GuidedFm, SearchesTheMostOftenFoundPointsFirst) {
   const auto match_with = [&](int matched, int visible, double z) {
     Map map;
     for (int k = 0; k < cap; ++k) {
-      MapPoint p = point_at(cam_, 300 + 10 * (k % 32), 150 + 10 * (k / 32), 2,
+      MapPoint p = point_at(cam, 300 + 10 * (k % 32), 150 + 10 * (k / 32), 2,
                             descriptor_with_bits(100 + k % 50, 100));
       p.matched_count = 4;
       p.visible_count = 8;
       map.add_point(p);
     }
-    MapPoint p = point_at(cam_, 100, 100, z, a);
+    MapPoint p = point_at(cam, 100, 100, z, a);
     p.matched_count = matched;
     p.visible_count = visible;
     map.add_point(p);
     const Frame f = frame_at({{100, 100}}, {a});
-    const MatchSet m = match_local_map(f, map, Pose::Identity(), cam_, config_, fe_);
+    const MatchSet m = match_local_map(f, map, Pose::Identity(), cam, config, fe);
     EXPECT_EQ(m.visible_points.size(), static_cast<size_t>(cap + 1));
     return m.matches.size() == 1 && m.matches[0].point == cap;
   };
