@@ -3,13 +3,24 @@
 // NMS survivor, in raster order, with orientation and rotated RS-BRIEF
 // descriptor (docs/spec.md 2-7; docs/rtl-architecture.md has the diagram).
 //
-// Job:        Image Cache (9x9 window) -> FAST (two thresholds), Harris score
-//             and Image Smoother in lockstep -> key {candidate, strong, score}
-//             and smoothed pixel per window centre. Keys -> Score Cache (3x3)
-//             -> NMS -> survivor FIFO. Smoothed pixels -> Smoothened Image
-//             Cache (31x31) -> orientation moments and BRIEF Computing in
-//             lockstep -> merged with the survivor FIFO on (x, y) ->
+// Job:        Image Cache (9x9 windows) -> FAST (two thresholds), Harris
+//             score and Image Smoother in lockstep -> key {candidate, strong,
+//             score} and smoothed pixel per window centre. Keys -> Score Cache
+//             (3x3) -> NMS -> survivor FIFO. Smoothed pixels -> Smoothened
+//             Image Cache (31x31) -> orientation moments and BRIEF Computing
+//             in lockstep -> merged with the survivor FIFO on (x, y) ->
 //             orientation bin -> BRIEF Rotator -> eslam_pkg::feature_rec_t.
+//             Lanes (1 or 2) pixels a beat (issue 17): a row of W pixels is
+//             ceil(W / Lanes) beats, lane k of beat b column b * Lanes + k
+//             (lanes past the row's end are padding, never shown in a full
+//             window); every stage to the merge works on Lanes centres a beat
+//             (eslam_wide_window_buffer, eslam_detect_lanes,
+//             eslam_harris_lanes, eslam_nms_lanes, eslam_moments_lanes, one
+//             BRIEF Computing a lane). No two survivors are neighbours, so a
+//             beat of at most 2 adjacent centres holds at most one: one
+//             survivor a beat into the FIFO, one record a beat out of the
+//             merge, and the record path behind it (orientation bin, rotator)
+//             stays one record a clock. Records come out in raster order.
 //             The descriptors are computed for every window; only survivors
 //             are kept (the paper's rescheduling: compute, then filter).
 //             The key and smoothed streams cover the centres 4..W-5 x 4..H-5
@@ -19,56 +30,71 @@
 //             their 8 neighbours, so at most one in a 2x2 block: a quarter of
 //             16 rows of MaxWidth, 5,120 at 1280), so the FIFO can never stall
 //             the stream that empties it (a_survivors_fit).
-//             frame_done_o rises when the frame has drained: every key has
-//             left the NMS ((W-10) x (H-10) Score Cache windows), every
-//             descriptor window has passed (W-8 per row of the rows 30 ..
-//             H-9 of the sub-image, none for H <= 38) and the record
-//             pipeline is empty. Nothing of the frame is left inside, so
-//             start_i (one cycle, idle) may come in the same cycle; it
+//             frame_done_o rises when the frame has drained: every key beat
+//             has left the NMS (the Score Cache's beats of rows 1 .. H-10 of
+//             the sub-image), every descriptor beat has passed (every beat of
+//             the rows 30 .. H-9 of the sub-image, none for H <= 38) and the
+//             record pipeline is empty. Nothing of the frame is left inside,
+//             so start_i (one cycle, idle) may come in the same cycle; it
 //             begins a frame with width_i x height_i (37..1280 x 37..1024),
 //             both sampled at start_i.
 // Latency:    about 19 rows of the level plus ~20 cycles, from a pixel to the
 //             record of the feature 19 rows and columns above-left of it.
-//             frame_done_o, with no stall: high 24 cycles after the cycle of
+//             frame_done_o, with no stall: high 26 cycles after the cycle of
 //             the last pixel's handshake for H >= 39 (the last descriptor
-//             window; up to 33 while the last row's records leave), 19 for
+//             window; up to 35 while the last row's records leave), 19 for
 //             H = 37, 38 (the last NMS result).
-// Throughput: one pixel per cycle.
+// Throughput: one beat (Lanes pixels) per cycle: ceil(W / Lanes) x H cycles a
+//             level plus the drain.
 // Stalls:     out_ready_i low holds the record pipeline; the merge then holds
 //             the descriptor windows, which hold the pixel stream (in_ready_o).
 module eslam_feature_pipeline #(
   parameter int CoordW    = 11,
   parameter int MaxWidth  = 1280,
-  parameter int FifoDepth = 4 * MaxWidth,  // survivors waiting for their window
-  parameter int EmitDepth = 8              // records between the merge and the orientation bin
+  parameter int Lanes     = 1,                // pixels a beat: 1 or 2
+  parameter int FifoDepth = 4 * MaxWidth,     // survivors waiting for their window
+  parameter int EmitDepth = 8                 // records between the merge and the orientation bin
 ) (
-  input  logic              clk_i,
-  input  logic              rst_ni,
+  input  logic                  clk_i,
+  input  logic                  rst_ni,
 
-  input  logic              start_i,
-  input  logic [CoordW-1:0] width_i,
-  input  logic [CoordW-1:0] height_i,
-  input  logic [1:0]        level_i,
-  input  logic [7:0]        thresh_hi_i,
-  input  logic [7:0]        thresh_lo_i,
+  input  logic                  start_i,
+  input  logic [CoordW-1:0]     width_i,
+  input  logic [CoordW-1:0]     height_i,
+  input  logic [1:0]            level_i,
+  input  logic [7:0]            thresh_hi_i,
+  input  logic [7:0]            thresh_lo_i,
 
-  input  logic              in_valid_i,
-  output logic              in_ready_o,
-  input  logic [7:0]        in_data_i,
+  input  logic                  in_valid_i,
+  output logic                  in_ready_o,
+  input  logic [8*Lanes-1:0]    in_data_i,     // lane k at [8k +: 8]: column b * Lanes + k
 
-  output logic              out_valid_o,
-  input  logic              out_ready_i,
-  output logic [383:0]      out_rec_o,     // eslam_pkg::feature_rec_t
-  output logic              frame_done_o
+  output logic                  out_valid_o,
+  input  logic                  out_ready_i,
+  output logic [383:0]          out_rec_o,     // eslam_pkg::feature_rec_t
+  output logic                  frame_done_o
 );
 
   localparam int Border = eslam_pkg::FEATURE_BORDER;   // 19
+  localparam int LaneW  = (Lanes > 1) ? $clog2(Lanes) : 1;
+
+  // Two survivors are never neighbours, so a beat of 1 or 2 adjacent centres
+  // holds at most one: the survivor FIFO takes one a beat and the merge
+  // matches one a beat. 4 lanes need a merge that takes two heads a beat.
+  if (Lanes != 1 && Lanes != 2) begin : gen_lanes_check
+    $error("eslam_feature_pipeline: Lanes must be 1 or 2");
+  end
 
   // Sub-image of window centres (4 .. W-5): the key and smoothed streams
   // (its width goes to the window buffers, which sample it at start_i).
   logic [CoordW-1:0] sub_w, sub_h;
   assign sub_w = width_i - CoordW'(8);
   assign sub_h = height_i - CoordW'(8);
+
+  // Beats in a row of n columns: ceil(n / Lanes).
+  function automatic logic [CoordW-1:0] beats_of(logic [CoordW-1:0] n);
+    beats_of = (n + CoordW'(Lanes - 1)) >> (Lanes > 1 ? LaneW : 0);
+  endfunction
 
   // The frame's limits, registered at start_i, so that no subtraction of the
   // extent sits in a stream's path (issue 16).
@@ -89,12 +115,14 @@ module eslam_feature_pipeline #(
   end
 
   // ---------------------------------------------------------------- Image Cache
-  logic              w9_valid, w9_ready, w9_row_start, w9_full;
-  logic [647:0]      w9_win;
-  logic [CoordW-1:0] w9_x, w9_y, w9_col;
+  localparam int Cols9 = 8 + Lanes;   // region columns
+  logic                  w9_valid, w9_ready, w9_row_start;
+  logic [9*Cols9*8-1:0]  w9_win;
+  logic [Lanes-1:0]      w9_full;
+  logic [CoordW-1:0]     w9_x, w9_y, w9_col;
 
   eslam_wide_window_buffer #(
-    .Size(9), .DataW(8), .Lanes(1), .MaxWidth(MaxWidth), .CoordW(CoordW)
+    .Size(9), .DataW(8), .Lanes(Lanes), .MaxWidth(MaxWidth), .CoordW(CoordW)
   ) u_image_cache (
     .clk_i, .rst_ni, .start_i, .width_i,
     .in_valid_i, .in_ready_o, .in_data_i,
@@ -102,36 +130,27 @@ module eslam_feature_pipeline #(
     .x_o(w9_x), .y_o(w9_y), .row_start_o(w9_row_start), .col_o(w9_col), .full_o(w9_full)
   );
 
-  // The inner 7x7 window for FAST and the smoother.
-  logic [391:0] w7_win;
-  always_comb begin
-    for (int dy = -3; dy <= 3; dy++) begin
-      for (int dx = -3; dx <= 3; dx++) begin
-        w7_win[8 * ((dy + 3) * 7 + dx + 3) +: 8] = w9_win[8 * ((dy + 4) * 9 + dx + 4) +: 8];
-      end
-    end
-  end
-
-  // ------------------------------------ FAST, Harris, smoother: 13-stage lockstep
+  // ------------------------------ FAST, smoother, Harris: 13-stage lockstep
   localparam int DetectLatency = 13;
-  logic fast_in_ready, harris_in_ready, smooth_in_ready, pos_in_ready, detect_ready;
-  logic fast_valid, harris_valid, smooth_valid, pos_valid, detect_valid, detect_take;
-  logic fast_corner, fast_strong, harris_full;
-  logic signed [31:0] harris_score;
-  logic [7:0]         smooth_pixel;
-  logic [2*CoordW-1:0] pos_data;
+  logic detect_in_ready, harris_in_ready, detect_ready;
+  logic det_valid, harris_valid, detect_valid, detect_take;
+  logic [Lanes-1:0]       fast_corner, fast_strong, harris_full;
+  logic [32*Lanes-1:0]    harris_score;
+  logic [8*Lanes-1:0]     smooth_pixels;
+  logic [2*CoordW-1:0]    pos_data;
 
-  assign detect_ready = fast_in_ready && harris_in_ready && smooth_in_ready && pos_in_ready;
+  assign detect_ready = detect_in_ready && harris_in_ready;
   assign w9_ready     = detect_ready;
 
-  eslam_fast_detector #(.Latency(DetectLatency)) u_fast (
+  eslam_detect_lanes #(.Lanes(Lanes), .Latency(DetectLatency), .TagW(2 * CoordW)) u_detect (
     .clk_i, .rst_ni, .thresh_hi_i, .thresh_lo_i,
-    .in_valid_i(w9_valid && detect_ready), .in_ready_o(fast_in_ready), .win_i(w7_win),
-    .out_valid_o(fast_valid), .out_ready_i(detect_take),
-    .corner_o(fast_corner), .strong_o(fast_strong)
+    .in_valid_i(w9_valid && detect_ready), .in_ready_o(detect_in_ready),
+    .region_i(w9_win), .tag_i({w9_y, w9_x}),
+    .out_valid_o(det_valid), .out_ready_i(detect_take),
+    .corner_o(fast_corner), .strong_o(fast_strong), .smooth_o(smooth_pixels), .tag_o(pos_data)
   );
 
-  eslam_harris_lanes #(.Lanes(1)) u_harris (
+  eslam_harris_lanes #(.Lanes(Lanes)) u_harris (
     .clk_i, .rst_ni,
     .in_valid_i(w9_valid && detect_ready), .in_ready_o(harris_in_ready),
     .region_i(w9_win), .in_row_start_i(w9_row_start),
@@ -139,130 +158,151 @@ module eslam_feature_pipeline #(
     .score_o(harris_score), .full_o(harris_full)
   );
 
-  eslam_image_smoother #(.Latency(DetectLatency)) u_smoother (
-    .clk_i, .rst_ni,
-    .in_valid_i(w9_valid && detect_ready), .in_ready_o(smooth_in_ready), .win_i(w7_win),
-    .out_valid_o(smooth_valid), .out_ready_i(detect_take), .pixel_o(smooth_pixel)
-  );
+  // Join: the two move in lockstep; take only when both are valid.
+  logic [CoordW-1:0]   det_x, det_y;
+  logic [34*Lanes-1:0] keys;
+  logic                key_ready, sm_ready, split_ready;
 
-  eslam_pipe_delay #(.Width(2 * CoordW), .Stages(DetectLatency)) u_detect_pos (
-    .clk_i, .rst_ni,
-    .in_valid_i(w9_valid && detect_ready), .in_ready_o(pos_in_ready),
-    .in_data_i({w9_y, w9_x}),
-    .out_valid_o(pos_valid), .out_ready_i(detect_take), .out_data_o(pos_data)
-  );
-
-  // Join: the four move in lockstep; take only when all are valid.
-  logic [CoordW-1:0] det_x, det_y;
-  logic              candidate;
-  logic [33:0]       key;
-  logic              key_ready, sm_ready, split_ready;
-
-  assign detect_valid = fast_valid && harris_valid && smooth_valid && pos_valid;
+  assign detect_valid = det_valid && harris_valid;
   assign split_ready  = key_ready && sm_ready;
   assign detect_take  = detect_valid && split_ready;
   assign det_x        = pos_data[CoordW-1:0];
   assign det_y        = pos_data[2*CoordW-1:CoordW];
-  // Candidates: FAST corners at Border - 1 .. W - Border (docs/spec.md, 2).
-  assign candidate    = fast_corner && harris_full &&
-                        (det_x >= CoordW'(Border - 1)) && (det_x <= x_hi_q) &&
-                        (det_y >= CoordW'(Border - 1)) && (det_y <= y_hi_q);
-  assign key          = {candidate, fast_strong, harris_score};
+
+  for (genvar k = 0; k < Lanes; k++) begin : gen_key
+    // Candidates: FAST corners at Border - 1 .. W - Border (docs/spec.md, 2).
+    logic [CoordW-1:0] x;
+    logic              candidate;
+    assign x         = det_x + CoordW'(k);
+    assign candidate = fast_corner[k] && harris_full[k] &&
+                       (x >= CoordW'(Border - 1)) && (x <= x_hi_q) &&
+                       (det_y >= CoordW'(Border - 1)) && (det_y <= y_hi_q);
+    assign keys[34*k +: 34] = {candidate, fast_strong[k], harris_score[32*k +: 32]};
+  end
 
   // ----------------------------------------------------- Score Cache and NMS
-  logic              w3_valid, w3_ready, w3_row_start, w3_full;
-  logic [305:0]      w3_win;
-  logic [CoordW-1:0] w3_x, w3_y, w3_col;
+  logic                nms_valid, nms_ready;
+  logic [Lanes-1:0]    nms_inside, nms_survive, nms_strong;
+  logic [32*Lanes-1:0] nms_score;
+  logic [CoordW-1:0]   nms_cx, nms_cy;   // lane 0's centre, key-stream coordinates
 
-  eslam_wide_window_buffer #(
-    .Size(3), .DataW(34), .Lanes(1), .MaxWidth(MaxWidth), .CoordW(CoordW)
-  ) u_score_cache (
+  eslam_nms_lanes #(.Lanes(Lanes), .MaxWidth(MaxWidth), .CoordW(CoordW)) u_nms (
     .clk_i, .rst_ni, .start_i, .width_i(sub_w),
-    .in_valid_i(detect_valid && sm_ready), .in_ready_o(key_ready), .in_data_i(key),
-    .out_valid_o(w3_valid), .out_ready_i(w3_ready), .win_o(w3_win),
-    .x_o(w3_x), .y_o(w3_y), .row_start_o(w3_row_start), .col_o(w3_col), .full_o(w3_full)
+    .in_valid_i(detect_valid && sm_ready), .in_ready_o(key_ready), .in_keys_i(keys),
+    .out_valid_o(nms_valid), .out_ready_i(nms_ready),
+    .valid_o(nms_inside), .survive_o(nms_survive), .strong_o(nms_strong), .score_o(nms_score),
+    .x_o(nms_cx), .y_o(nms_cy)
   );
 
-  logic              nms_valid, nms_ready, nms_survive, nms_strong;
-  logic signed [31:0] nms_score;
-  logic [CoordW-1:0] nms_x, nms_y;
-
-  eslam_nms #(.CoordW(CoordW)) u_nms (
-    .clk_i, .rst_ni,
-    .in_valid_i(w3_valid), .in_ready_o(w3_ready), .win_i(w3_win),
-    .x_i(w3_x + CoordW'(4)), .y_i(w3_y + CoordW'(4)),
-    .out_valid_o(nms_valid), .out_ready_i(nms_ready), .survive_o(nms_survive),
-    .strong_o(nms_strong), .score_o(nms_score), .x_o(nms_x), .y_o(nms_y)
-  );
-
-  // Survivors in the feature area wait for their descriptor window.
+  // Survivors in the feature area wait for their descriptor window: at most
+  // one lane of a beat survives (its neighbour would be suppressed).
   localparam int SurvW = 2 * CoordW + 33;
   logic             keep_survivor, fifo_push_ready, fifo_pop_valid, fifo_pop_ready;
-  logic [SurvW-1:0] fifo_pop_data;
+  logic [SurvW-1:0] fifo_push_data, fifo_pop_data;
   logic [$clog2(FifoDepth+1):0] fifo_count;
   logic             fifo_behind;
+  logic [CoordW-1:0] nms_y;
+  logic [Lanes-1:0]  keep_lane;
 
-  assign keep_survivor = nms_survive &&
-                         (nms_x >= CoordW'(Border)) && (nms_x < x_hi_q) &&
-                         (nms_y >= CoordW'(Border)) && (nms_y < y_hi_q);
+  assign nms_y = nms_cy + CoordW'(4);
+  for (genvar k = 0; k < Lanes; k++) begin : gen_keep
+    logic [CoordW-1:0] x;
+    assign x            = nms_cx + CoordW'(4 + k);
+    assign keep_lane[k] = nms_inside[k] && nms_survive[k] &&
+                          (x >= CoordW'(Border)) && (x < x_hi_q) &&
+                          (nms_y >= CoordW'(Border)) && (nms_y < y_hi_q);
+  end
+
+  // The surviving lane's {strong, score, y, x}, x and y in the window
+  // stream's coordinates (the level's minus 4).
+  always_comb begin
+    keep_survivor  = 1'b0;
+    fifo_push_data = '0;
+    for (int k = 0; k < Lanes; k++) begin
+      if (keep_lane[k]) begin
+        keep_survivor  = 1'b1;
+        fifo_push_data = {nms_strong[k], nms_score[32*k +: 32], nms_cy, nms_cx + CoordW'(k)};
+      end
+    end
+  end
+
   // The FIFO is never full (a_survivors_fit): its ready, a register, holds
   // the NMS without the keep test in the path of the key stream (issue 16).
-  assign nms_ready     = fifo_push_ready;
+  assign nms_ready = fifo_push_ready;
 
   eslam_sync_fifo #(.Width(SurvW), .Depth(FifoDepth)) u_survivors (
     .clk_i, .rst_ni, .clear_i(start_i),
     .push_valid_i(nms_valid && keep_survivor), .push_ready_o(fifo_push_ready),
-    .push_data_i({nms_strong, nms_score, nms_y - CoordW'(4), nms_x - CoordW'(4)}),
+    .push_data_i(fifo_push_data),
     .pop_valid_o(fifo_pop_valid), .pop_ready_i(fifo_pop_ready), .pop_data_o(fifo_pop_data),
     .count_o(fifo_count), .behind_o(fifo_behind)
   );
 
   // --------------------------------- Smoothened Image Cache, moments, BRIEF
-  logic              w31_valid, w31_ready, w31_row_start, w31_full;
-  logic [7687:0]     w31_win;
-  logic [CoordW-1:0] w31_x, w31_y, w31_col;
+  localparam int Cols31 = 30 + Lanes;
+  logic                   w31_valid, w31_ready, w31_row_start;
+  logic [31*Cols31*8-1:0] w31_win;
+  logic [Lanes-1:0]       w31_full;
+  logic [CoordW-1:0]      w31_x, w31_y, w31_col;
 
   eslam_wide_window_buffer #(
-    .Size(31), .DataW(8), .Lanes(1), .MaxWidth(MaxWidth), .CoordW(CoordW), .EmitPartial(1)
+    .Size(31), .DataW(8), .Lanes(Lanes), .MaxWidth(MaxWidth), .CoordW(CoordW), .EmitPartial(1)
   ) u_smooth_cache (
     .clk_i, .rst_ni, .start_i, .width_i(sub_w),
-    .in_valid_i(detect_valid && key_ready), .in_ready_o(sm_ready), .in_data_i(smooth_pixel),
+    .in_valid_i(detect_valid && key_ready), .in_ready_o(sm_ready), .in_data_i(smooth_pixels),
     .out_valid_o(w31_valid), .out_ready_i(w31_ready), .win_o(w31_win),
     .x_o(w31_x), .y_o(w31_y), .row_start_o(w31_row_start), .col_o(w31_col), .full_o(w31_full)
   );
 
-  logic mom_in_ready, brief_in_ready, desc_valid, desc_take, mom_valid, brief_valid;
-  logic signed [21:0] m10, m01;
-  logic               mom_full;
-  logic [CoordW-1:0]  mom_x, mom_y;
-  logic [255:0]       raw;
+  logic mom_in_ready, desc_valid, desc_take, mom_valid;
+  logic [Lanes-1:0]    brief_in_ready, brief_valid;
+  logic [22*Lanes-1:0] m10s, m01s;
+  logic [Lanes-1:0]    mom_full;
+  logic [CoordW-1:0]   mom_x, mom_y;
+  logic [256*Lanes-1:0] raws;
 
-  assign w31_ready = mom_in_ready && brief_in_ready;
+  assign w31_ready = mom_in_ready && (&brief_in_ready);
 
   localparam int MomentsLatency = 8;   // eslam_moments_lanes'
 
-  eslam_moments_lanes #(.Lanes(1), .CoordW(CoordW)) u_moments (
+  eslam_moments_lanes #(.Lanes(Lanes), .CoordW(CoordW)) u_moments (
     .clk_i, .rst_ni,
     .in_valid_i(w31_valid && w31_ready), .in_ready_o(mom_in_ready), .win_i(w31_win),
     .row_start_i(w31_row_start), .full_i(w31_full), .col_i(w31_col), .y_i(w31_y),
     .out_valid_o(mom_valid), .out_ready_i(desc_take),
-    .m10_o(m10), .m01_o(m01), .full_o(mom_full), .x_o(mom_x), .y_o(mom_y)
+    .m10_o(m10s), .m01_o(m01s), .full_o(mom_full), .x_o(mom_x), .y_o(mom_y)
   );
 
-  eslam_brief_computing #(.Latency(MomentsLatency)) u_brief (
-    .clk_i, .rst_ni,
-    .in_valid_i(w31_valid && w31_ready), .in_ready_o(brief_in_ready), .win_i(w31_win),
-    .out_valid_o(brief_valid), .out_ready_i(desc_take), .raw_o(raw)
-  );
+  for (genvar k = 0; k < Lanes; k++) begin : gen_brief
+    // Lane k's 31x31 window: pixel (dx, dy) at [8 * ((dy + 15) * 31 + dx + 15) +: 8].
+    logic [7687:0] win31;
+    always_comb begin
+      for (int r = 0; r < 31; r++) begin
+        for (int c = 0; c < 31; c++) begin
+          win31[8 * (r * 31 + c) +: 8] = w31_win[8 * (r * Cols31 + k + c) +: 8];
+        end
+      end
+    end
 
-  assign desc_valid = mom_valid && brief_valid;
+    eslam_brief_computing #(.Latency(MomentsLatency)) u_brief (
+      .clk_i, .rst_ni,
+      .in_valid_i(w31_valid && w31_ready), .in_ready_o(brief_in_ready[k]), .win_i(win31),
+      .out_valid_o(brief_valid[k]), .out_ready_i(desc_take), .raw_o(raws[256*k +: 256])
+    );
+  end
+
+  assign desc_valid = mom_valid && (&brief_valid);
 
   // ------------------------------------------ merge windows with survivors
-  // The window centre in level coordinates, and the FIFO head.
-  logic [CoordW-1:0] wx, wy, hx, hy;   // window and head, in window-stream coordinates (level - 4)
+  // The window beat (lane 0's centre) and the FIFO head, in window-stream
+  // coordinates (level - 4); the head's lane is its column less lane 0's.
+  logic [CoordW-1:0] wx, wy, hx, hy, hd;
+  logic [LaneW-1:0]  hk;
   logic              head_strong;
   logic [31:0]       head_score;
   logic              match, head_after, emit, fetching, rec_fifo_ready;
+  logic signed [21:0] sel_m10, sel_m01;
+  logic [255:0]      sel_raw;
 
   assign wx          = mom_x;
   assign wy          = mom_y;
@@ -270,22 +310,33 @@ module eslam_feature_pipeline #(
   assign hy          = fifo_pop_data[2*CoordW-1:CoordW];
   assign head_score  = fifo_pop_data[2*CoordW +: 32];
   assign head_strong = fifo_pop_data[2*CoordW + 32];
-  assign match       = fifo_pop_valid && (hx == wx) && (hy == wy);
-  assign head_after  = fifo_pop_valid && ((hy > wy) || ((hy == wy) && (hx > wx)));
+  // hd: the head's column less lane 0's, as a signed number (|hd| < 2^(CoordW-1)).
+  assign hd          = hx - wx;
+  assign hk          = (Lanes > 1) ? LaneW'(hd) : '0;
+  assign match       = fifo_pop_valid && (hy == wy) && !hd[CoordW-1] &&
+                       (hd < CoordW'(Lanes)) && mom_full[hk];
+  assign head_after  = fifo_pop_valid &&
+                       ((hy > wy) || ((hy == wy) && !hd[CoordW-1] && (hd >= CoordW'(Lanes))));
 
-  // A window is dropped unless it is full and the survivor at its centre is
-  // the FIFO head, which then goes with it into the record FIFO. Every
-  // window waits while the survivor FIFO fetches its next word or the record
-  // FIFO is full: registers only, so that neither the head comparison nor
-  // the record path's ready reaches the window stream (issue 16). No two
-  // survivors are neighbours, so the next head is in place before the
-  // window that could match it.
+  always_comb begin
+    sel_m10 = m10s[22*hk +: 22];
+    sel_m01 = m01s[22*hk +: 22];
+    sel_raw = raws[256*hk +: 256];
+  end
+
+  // A beat's window is dropped unless it is full and the survivor at its
+  // centre is the FIFO head, which then goes with it into the record FIFO
+  // (at most one survivor a beat). Every beat waits while the survivor FIFO
+  // fetches its next word or the record FIFO is full: registers only, so
+  // that neither the head comparison nor the record path's ready reaches the
+  // window stream (issue 16). No two survivors are neighbours, so the next
+  // head is in place before the beat that could match it.
   assign fetching  = !fifo_pop_valid && fifo_behind;
   assign desc_take = desc_valid && rec_fifo_ready && !fetching;
   // A head behind the windows cannot happen (a_head_not_behind); if it did,
-  // popping it with the window keeps the stream going instead of hanging.
-  assign emit           = desc_take && mom_full && match;
-  assign fifo_pop_ready = desc_take && mom_full && fifo_pop_valid && !head_after;
+  // popping it with the beat keeps the stream going instead of hanging.
+  assign emit           = desc_take && match;
+  assign fifo_pop_ready = desc_take && (|mom_full) && fifo_pop_valid && !head_after;
 
   // ----------------------------- orientation bin and BRIEF Rotator, records
   // The record FIFO decouples the merge from the record path (and the heap
@@ -303,7 +354,8 @@ module eslam_feature_pipeline #(
   eslam_sync_fifo #(.Width(EmitW), .Depth(EmitDepth)) u_emitted (
     .clk_i, .rst_ni, .clear_i(1'b0),
     .push_valid_i(emit), .push_ready_o(rec_fifo_ready),
-    .push_data_i({m10, m01, raw, head_strong, head_score, hy + CoordW'(4), hx + CoordW'(4)}),
+    .push_data_i({sel_m10, sel_m01, sel_raw, head_strong, head_score, hy + CoordW'(4),
+                  hx + CoordW'(4)}),
     .pop_valid_o(em_valid), .pop_ready_i(em_ready), .pop_data_o(em_data),
     .count_o(em_count), .behind_o(em_behind)
   );
@@ -362,9 +414,9 @@ module eslam_feature_pipeline #(
   assign out_rec_o   = rec;
 
   // ------------------------------------------------------------ frame end
-  // Descriptor windows in a frame: every column of the rows 30 .. sub_h - 1.
-  // NMS results in a frame: one per Score Cache window, centres 1 .. sub_w - 2
-  // x 1 .. sub_h - 2; the last one leaves with the last key, so the Image
+  // Descriptor beats in a frame: every beat of the rows 30 .. sub_h - 1.
+  // NMS results in a frame: one beat per Score Cache beat, rows 1 .. sub_h -
+  // 2; the last one leaves with the last key, so the Image
   // Cache, the detect pipeline, the Score Cache and the NMS are then empty.
   // For sub_h > 30 the last descriptor window comes later still (its path is
   // longer, and it is never ahead of the keys); for sub_h <= 30 there is none,
@@ -373,23 +425,29 @@ module eslam_feature_pipeline #(
   // for W x H, issue 16): a stream is done when its row reaches its height.
   logic [7:0]          in_flight_q;   // records between the merge and the output
   logic                started_q;
-  logic [CoordW-1:0]   nms_w;         // Score Cache windows per row
   logic [CoordW-1:0]   pix_row, score_row, win_row;
+  logic [CoordW-1:0]   pix_beats, nms_beats, win_beats;   // beats a row (the counters sample them at start_i)
   logic                pixels_done, scores_done, windows_done, score_step;
   logic [3*CoordW-1:0] unused_cols;
   logic [2:0]          unused_ends;
-  assign nms_w       = sub_w - CoordW'(2);
+
+  // Beats a row: of the image; of the Score Cache's windows (eslam_wide_window_buffer
+  // emits the beats with a lane whose window reaches no column left of 0:
+  // all but the first 2 / Lanes of a row); of the smoothed window stream.
+  assign pix_beats = beats_of(width_i);
+  assign nms_beats = beats_of(sub_w) - CoordW'(2 / Lanes);
+  assign win_beats = beats_of(sub_w);
 
   eslam_raster_counter #(.CoordW(CoordW)) u_pixels_in (
-    .clk_i, .rst_ni, .start_i, .step_i(in_valid_i && in_ready_o), .width_i,
+    .clk_i, .rst_ni, .start_i, .step_i(in_valid_i && in_ready_o), .width_i(pix_beats),
     .x_o(unused_cols[0 +: CoordW]), .y_o(pix_row), .row_end_o(unused_ends[0])
   );
   eslam_raster_counter #(.CoordW(CoordW)) u_scores_out (
-    .clk_i, .rst_ni, .start_i, .step_i(score_step), .width_i(nms_w),
+    .clk_i, .rst_ni, .start_i, .step_i(score_step), .width_i(nms_beats),
     .x_o(unused_cols[CoordW +: CoordW]), .y_o(score_row), .row_end_o(unused_ends[1])
   );
   eslam_raster_counter #(.CoordW(CoordW)) u_windows_out (
-    .clk_i, .rst_ni, .start_i, .step_i(desc_valid && desc_take), .width_i(sub_w),
+    .clk_i, .rst_ni, .start_i, .step_i(desc_valid && desc_take), .width_i(win_beats),
     .x_o(unused_cols[2*CoordW +: CoordW]), .y_o(win_row), .row_end_o(unused_ends[2])
   );
 
@@ -415,14 +473,12 @@ module eslam_feature_pipeline #(
 
   // Unused window-buffer outputs.
   logic unused_outputs;
-  assign unused_outputs = ^{w9_col, w9_full, w3_row_start, w3_col, w3_full, w31_x, unused_cols,
-                            fifo_count,
-                            unused_ends};
+  assign unused_outputs = ^{w9_col, w9_full, w31_x, unused_cols, fifo_count, unused_ends};
 
 `ifndef SYNTHESIS
   // A survivor always finds its window: the head never falls behind the windows.
   a_head_not_behind: assert property (@(posedge clk_i) disable iff (!rst_ni)
-      desc_valid && mom_full && fifo_pop_valid |-> match || head_after);
+      desc_valid && (|mom_full) && fifo_pop_valid |-> match || head_after);
   // The survivor FIFO is never full when a survivor comes (the bound above).
   a_survivors_fit: assert property (@(posedge clk_i) disable iff (!rst_ni)
       nms_valid && keep_survivor |-> fifo_push_ready);

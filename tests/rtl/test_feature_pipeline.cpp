@@ -24,6 +24,14 @@ namespace {
 
 using eslam::Feature;
 
+// Pixels a beat: the model's -GLanes of the variant's "// verilator-params:"
+// line (tests/rtl/CMakeLists.txt), else the pipeline's default, 1.
+#ifdef ESLAM_PARAM_Lanes
+constexpr int kLanes = ESLAM_PARAM_Lanes;
+#else
+constexpr int kLanes = 1;
+#endif
+
 std::string show(const Feature& f) {
   return "level " + std::to_string(f.level) + " (" + std::to_string(f.x) + ", " +
          std::to_string(f.y) + ") score " + std::to_string(f.score) + " strong " +
@@ -60,15 +68,30 @@ FrameResult run_frame(eslam::sim::SimCtrl<Veslam_feature_pipeline>& sim,
   sim.tick();
   top.start_i = 0;
   const uint64_t t0 = sim.cycle();
+  // A row is ceil(W / kLanes) beats; lane k of beat b is column b * kLanes + k,
+  // and the lanes past the row's end carry garbage.
+  const size_t row_beats = static_cast<size_t>((img.width + kLanes - 1) / kLanes);
+  const size_t beats = row_beats * static_cast<size_t>(img.height);
+  std::uniform_int_distribution<int> garbage(0, 255);
   size_t next = 0, got = 0;
   uint64_t last_pixel = t0;
   int mismatches = 0;
   bool have = false;
+  uint32_t data = 0;
   const uint64_t limit = t0 + 40 * img.pixels.size() + 100000;
-  while (!(top.frame_done_o && next == img.pixels.size())) {
-    if (!have && next < img.pixels.size() && valid_coin(rng)) have = true;
+  while (!(top.frame_done_o && next == beats)) {
+    if (!have && next < beats && valid_coin(rng)) {
+      have = true;
+      const int y = static_cast<int>(next / row_beats);
+      const int x0 = static_cast<int>(next % row_beats) * kLanes;
+      data = 0;
+      for (int k = 0; k < kLanes; ++k) {
+        const int v = x0 + k < img.width ? img.at(x0 + k, y) : garbage(rng);
+        data |= static_cast<uint32_t>(v) << (8 * k);
+      }
+    }
     top.in_valid_i = have;
-    if (have) top.in_data_i = img.pixels[next];
+    if (have) top.in_data_i = data;
     top.out_ready_i = ready_coin(rng);
     top.eval();
     if (top.out_valid_o && top.out_ready_i) {
@@ -92,7 +115,7 @@ FrameResult run_frame(eslam::sim::SimCtrl<Veslam_feature_pipeline>& sim,
     }
     sim.tick();
     if (sim.cycle() > limit) {
-      ADD_FAILURE() << "hang: " << next << " of " << img.pixels.size() << " pixels in, " << got
+      ADD_FAILURE() << "hang: " << next << " of " << beats << " beats in, " << got
                     << " records out, seed " << seed;
       break;
     }
