@@ -37,7 +37,7 @@ help:
 	@echo "make gen      regenerate the tables shared by RTL and software"
 	@echo "make bench    golden-model extraction against cv::ORB (docs/performance.md)"
 	@echo "make sim-regress  every real frame through the verilated accelerator, two seeds, JOBS shards (SIM_FRAMES=N)"
-	@echo "make synth-estimate  yosys LUT/FF/DSP/BRAM estimate of the accelerator (SYNTH_TOP=...)"
+	@echo "make synth-estimate  yosys LUT/FF/DSP/BRAM estimate of the accelerator (SYNTH_TOP=..., SYNTH_PARAMS=Name=value)"
 	@echo "make timing-estimate  yosys sta: the longest path in ns of cell delay, against TIMING_BAR_NS (SYNTH_TOP=... or TIMING_TOPS=...)"
 	@echo "make bitstream  Vivado: ZC706 bitstream, .xsa/.hwh and reports in $(BUILD)/fpga (docs/fpga.md)"
 	@echo "make power ACTIVITY=F.saif  Vivado: report_power and energy/frame of the routed design with eslam sim --activity F.saif (docs/fpga.md, Energy)"
@@ -218,6 +218,10 @@ sim-regress: build
 	[ -z "$$failed" ] || { echo "sim-regress: mismatches or errors in$$failed"; exit 1; }
 
 SYNTH_TOP ?= eslam_top
+# SYNTH_PARAMS="Name=value ...": the top's parameters (e.g. SYNTH_TOP=eslam_feature_pipeline
+# SYNTH_PARAMS=Lanes=2), for synth-estimate and timing-estimate.
+SYNTH_PARAMS ?=
+export ESLAM_SYNTH_PARAMS = $(SYNTH_PARAMS)
 synth-estimate:
 	fpga/yosys/estimate.sh $(SYNTH_TOP) $(RTL_LIST)
 

@@ -5,6 +5,8 @@
 #   fpga/yosys/estimate.sh TOP [LIST]   (make synth-estimate; LIST defaults to
 #                                        rtl/sources.f, the one source list)
 # LIST holds one path a line relative to the repository root, '#' comments.
+# ESLAM_SYNTH_PARAMS="Name=value ..." (make synth-estimate SYNTH_PARAMS=...)
+# sets TOP's parameters, e.g. Lanes=2 for eslam_feature_pipeline.
 # Yosys maps to generic 7-series cells without the vendor's optimisations, so
 # the figures are an estimate, not a Vivado utilisation report.
 set -euo pipefail
@@ -17,11 +19,12 @@ files=("${eslam_files[@]}")
 list=${2:-$root/rtl/sources.f}
 out=${ESLAM_SYNTH_DIR:-build/synth}
 mkdir -p "$out"
-log="$out/$top.log"
-echo "synth_xilinx -family xc7 -top $top (${#files[@]} files from $list); log: $log"
-eslam_yosys "$top" "$log" "read_verilog -sv ${files[*]}; synth_xilinx -family xc7 -top $top -flatten; \
-tee -o $out/$top.stat stat" || exit 1
-stat="$out/$top.stat"
+eslam_params "$top" || exit 1
+log="$out/$eslam_tag.log"
+echo "synth_xilinx -family xc7 -top $top ${ESLAM_SYNTH_PARAMS:+with $ESLAM_SYNTH_PARAMS }(${#files[@]} files from $list); log: $log"
+eslam_yosys "$top" "$log" "read_verilog -sv ${files[*]}; $eslam_chparam synth_xilinx -family xc7 -top $top -flatten; \
+tee -o $out/$eslam_tag.stat stat" || exit 1
+stat="$out/$eslam_tag.stat"
 count() { awk -v pat="$1" '$1 ~ pat && $2 ~ /^[0-9]+$/ {s += $2} END {print s + 0}' "$stat"; }
 lut=$(count '^LUT[1-6]$')
 ff=$(count '^FD[RSCP]E$')

@@ -11,7 +11,8 @@
 # TIMING_BAR_NS (default 5.0: half of the 10 ns clock, the other half left
 # for routing) is the bar: a longer path exits with status 3 after the report.
 # TIMING_STA_REPORT=FILE reads an earlier run's sta report (build/synth/TOP.sta)
-# again instead of synthesising.
+# again instead of synthesising. ESLAM_SYNTH_PARAMS="Name=value ..." (make
+# timing-estimate SYNTH_PARAMS=...) sets TOP's parameters, e.g. Lanes=2.
 #
 # What the estimate cannot see: routing (on a 7-series part often half a
 # path's delay or more), flip-flop setup time and clock skew, fan-out (a
@@ -28,15 +29,16 @@ bar=${TIMING_BAR_NS:-5.0}
 [[ $bar =~ ^[0-9]+(\.[0-9]+)?$ ]] || { echo "TIMING_BAR_NS must be a number of ns, not '$bar'" >&2; exit 1; }
 out=${ESLAM_SYNTH_DIR:-build/synth}
 mkdir -p "$out"
-log="$out/$top.timing.log"
-sta="$out/$top.sta"
+# shellcheck source=fpga/yosys/sources.sh
+. "$root/fpga/yosys/sources.sh"
+eslam_params "$top" || exit 1
+log="$out/$eslam_tag.timing.log"
+sta="$out/$eslam_tag.sta"
 if [ -n "${TIMING_STA_REPORT:-}" ]; then
   # Only the report of an earlier run (sta's output, e.g. build/synth/TOP.sta) read again.
   [ -f "$TIMING_STA_REPORT" ] || { echo "TIMING_STA_REPORT $TIMING_STA_REPORT not found" >&2; exit 1; }
   sta=$TIMING_STA_REPORT
 else
-  # shellcheck source=fpga/yosys/sources.sh
-  . "$root/fpga/yosys/sources.sh"
   eslam_read_sources "$root" "${2:-}" || exit 1
   # The cell library with its asynchronous clear/preset arcs (CLR/PRE -> Q)
   # dropped: a reset is not a data path (Vivado times it as recovery/removal),
@@ -44,8 +46,8 @@ else
   cells="$(dirname "$(readlink -f "$(command -v yosys)")")/../share/yosys/xilinx/cells_sim.v"
   [ -f "$cells" ] || { echo "yosys's 7-series cell library not found at $cells" >&2; exit 1; }
   grep -v -E '\((pos|neg)edge (CLR|PRE) =>|\((CLR|PRE) => Q\)' "$cells" > "$out/cells_sim_no_reset_arcs.v"
-  echo "synth_xilinx -family xc7 -top $top, then sta (${#eslam_files[@]} files from ${2:-rtl/sources.f}); log: $log"
-  eslam_yosys "$top" "$log" "read_verilog -sv ${eslam_files[*]}; synth_xilinx -family xc7 -top $top -flatten; \
+  echo "synth_xilinx -family xc7 -top $top ${ESLAM_SYNTH_PARAMS:+with $ESLAM_SYNTH_PARAMS }then sta (${#eslam_files[@]} files from ${2:-rtl/sources.f}); log: $log"
+  eslam_yosys "$top" "$log" "read_verilog -sv ${eslam_files[*]}; $eslam_chparam synth_xilinx -family xc7 -top $top -flatten; \
   read_verilog -lib -specify -overwrite $out/cells_sim_no_reset_arcs.v; tee -q -o $sta sta" || exit 1
 fi
 grep -q "^Latest arrival time" "$sta" || { echo "sta reported no path for $top (see $log)" >&2; exit 1; }
@@ -54,7 +56,7 @@ grep -q "^Latest arrival time" "$sta" || { echo "sta reported no path for $top (
 #   "  ARRIVAL CELL (TYPE.FROM->TO)" then "    NET [BIT]", NET the cell's input.
 # The start point is the first cell launched by a clock (C of a flip-flop,
 # CLK of a DSP, SRL or BRAM); its output is the NET of the line before it.
-awk -v root="$root/" -v top="$top" -v bar="$bar" '
+awk -v root="$root/" -v top="$eslam_tag" -v bar="$bar" '
   # A cell or net name as the RTL reads: the root path dropped, and
   # "$mul$rtl/x.sv:90$1118" (an operator Yosys mapped) as "rtl/x.sv:90 ($mul)".
   function rtl(s,   m) {

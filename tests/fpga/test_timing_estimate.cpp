@@ -85,9 +85,11 @@ class TimingEstimate : public ::testing::Test {
                                         << "\n";
   }
 
-  Estimate estimate(const std::string& top, const std::string& bar = "") {
+  Estimate estimate(const std::string& top, const std::string& bar = "",
+                    const std::string& params = "") {
     Estimate e;
     e.run = run_shell("cd " + kRoot + " && " + (bar.empty() ? "" : "TIMING_BAR_NS=" + bar + " ") +
+                      (params.empty() ? "" : "ESLAM_SYNTH_PARAMS='" + params + "' ") +
                       "ESLAM_SYNTH_DIR=" + dir_.file("out") + " fpga/yosys/timing.sh " + top +
                       " " + dir_.file("adder.f"));
     std::smatch m;
@@ -167,6 +169,22 @@ TEST_F(TimingEstimate, TheBarDecidesTheStatus) {
   const Estimate pipelined = estimate("adder_two", "1.0");
   ASSERT_GT(pipelined.ns, 0) << pipelined.run.out;
   EXPECT_LT(pipelined.ns, e.ns) << "a register in the middle shortens the path";
+}
+
+// ESLAM_SYNTH_PARAMS (make SYNTH_PARAMS=...) sets the top's parameters: the
+// adder itself as top with Stages=2 is the pipelined one, and its report is
+// named after the parameters.
+TEST_F(TimingEstimate, ParametersSetTheTopsParameters) {
+  const Estimate one = estimate("adder_t");
+  const Estimate two = estimate("adder_t", "", "Stages=2");
+  ASSERT_GT(one.ns, 0) << one.run.out;
+  ASSERT_GT(two.ns, 0) << two.run.out;
+  EXPECT_LT(two.ns, one.ns) << two.run.out;
+  EXPECT_THAT(two.run.out, HasSubstr("adder_t-Stages2: every path within 5.0 ns"));
+  EXPECT_TRUE(std::filesystem::exists(dir_.file("out/adder_t-Stages2.sta")));
+  const Estimate bad = estimate("adder_t", "", "Stages=two");
+  EXPECT_EQ(bad.run.status, 1);
+  EXPECT_THAT(bad.run.out, HasSubstr("SYNTH_PARAMS: 'Stages=two' is not Name=integer"));
 }
 
 TEST_F(TimingEstimate, BadInputStops) {
