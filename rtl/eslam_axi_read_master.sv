@@ -12,7 +12,10 @@
 //             dropped, so out_* carries exactly width_i * height_i bytes, byte
 //             i of a beat (little-endian) before byte i + 1, OutBytes bytes a
 //             transfer (byte 0 of a transfer in out_data_o[7:0]); width_i must
-//             be a multiple of OutBytes.
+//             be a multiple of OutBytes, unless PadLast = 1: then a row is
+//             ceil(width_i / OutBytes) transfers, and the last one of a row
+//             also carries the bytes of its beat past width_i (padding: what
+//             memory holds there, inside the row's stride).
 //             Up to MaxBursts bursts are outstanding. An AR is issued only
 //             when the data FIFO (FifoDepth beats) has room for all its beats
 //             (credits), so RREADY is always high and R never stalls.
@@ -20,7 +23,7 @@
 //             are levels: set at the end of the job, cleared by the next
 //             start_i. A misaligned base_i or stride_i (not a multiple of 8),
 //             a zero width_i or height_i, a width_i that is not a multiple of
-//             OutBytes ends the job at once with error_o
+//             OutBytes (PadLast = 0) ends the job at once with error_o
 //             and no bus traffic. An RRESP other than OKAY (SLVERR, DECERR)
 //             sets error_o and stops issuing ARs; that beat and every later
 //             one are dropped, the outstanding bursts drain (RREADY stays
@@ -46,7 +49,8 @@ module eslam_axi_read_master #(
   parameter int MaxBursts = 4,    // outstanding read bursts
   parameter int FifoDepth = 64,   // data FIFO in beats: a power of two, >= 16
   parameter int CoordW    = 11,   // bits of width and height
-  parameter int OutBytes  = 1     // bytes per output transfer: 1, 2, 4 or 8
+  parameter int OutBytes  = 1,    // bytes per output transfer: 1, 2, 4 or 8
+  parameter int PadLast   = 0     // 1: any width, the last transfer of a row padded
 ) (
   input  logic              clk_i,
   input  logic              rst_ni,
@@ -124,7 +128,7 @@ module eslam_axi_read_master #(
   logic [8*OutBytes-1:0] out_data_q;
   logic [63:0]       fifo_q [FifoDepth];
 
-  logic              bad_job;
+  logic              bad_job, pad_overflow;
   logic [4:0]        to_4k;          // min(16, beats to the next 4 KiB boundary)
   logic [CmpW-1:0]   burst_len;      // beats of the next burst, 1..16 (burst_len_q)
   logic [CmpW-1:0]   burst_len_d, burst_len_q;
@@ -138,7 +142,14 @@ module eslam_axi_read_master #(
 
   assign bad_job = (base_i[2:0] != 3'd0) || (stride_i[2:0] != 3'd0) ||
                    (width_i == '0) || (height_i == '0) ||
-                   ((width_i & CoordW'(OutBytes - 1)) != '0);
+                   (PadLast == 0 && (width_i & CoordW'(OutBytes - 1)) != '0) || pad_overflow;
+
+  // PadLast: a row rounded up to whole transfers must fit CoordW bits.
+  if (PadLast != 0 && OutBytes > 1) begin : gen_pad_check
+    assign pad_overflow = width_i > CoordW'((1 << CoordW) - OutBytes);
+  end else begin : gen_no_pad_check
+    assign pad_overflow = 1'b0;
+  end
 
   // Next burst: at most 16 beats, the rest of the row, up to the 4 KiB boundary.
   // min(16, 512 - addr[11:3]) is eslam_pkg::beats_to_4k. It is
@@ -291,7 +302,8 @@ module eslam_axi_read_master #(
     stale_q     <= ar_load || (state_q == StIdle && start_i);
     if (state_q == StIdle && start_i) begin
       stride_q <= stride_i;
-      width_q  <= width_i;
+      // The row in whole transfers (PadLast; otherwise width_i already is).
+      width_q  <= (width_i + CoordW'(OutBytes - 1)) & ~CoordW'(OutBytes - 1);
     end
     if (push) begin
       fifo_q[wr_ptr_q[PtrW-1:0]] <= axi_rsp_i.r.data;

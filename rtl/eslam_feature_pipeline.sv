@@ -228,12 +228,30 @@ module eslam_feature_pipeline #(
 
   // The FIFO is never full (a_survivors_fit): its ready, a register, holds
   // the NMS without the keep test in the path of the key stream (issue 16).
+  // The survivor is pushed from a register, so that the keep test (the lane's
+  // border compares and select) and the FIFO's count do not share a cycle.
+  logic             push_q;
+  logic [SurvW-1:0] push_data_q;
   assign nms_ready = fifo_push_ready;
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      push_q <= 1'b0;
+    end else begin
+      push_q <= !start_i && nms_valid && nms_ready && keep_survivor;
+    end
+  end
+
+  always_ff @(posedge clk_i) begin
+    if (nms_valid && nms_ready && keep_survivor) begin
+      push_data_q <= fifo_push_data;
+    end
+  end
 
   eslam_sync_fifo #(.Width(SurvW), .Depth(FifoDepth)) u_survivors (
     .clk_i, .rst_ni, .clear_i(start_i),
-    .push_valid_i(nms_valid && keep_survivor), .push_ready_o(fifo_push_ready),
-    .push_data_i(fifo_push_data),
+    .push_valid_i(push_q), .push_ready_o(fifo_push_ready),
+    .push_data_i(push_data_q),
     .pop_valid_o(fifo_pop_valid), .pop_ready_i(fifo_pop_ready), .pop_data_o(fifo_pop_data),
     .count_o(fifo_count), .behind_o(fifo_behind)
   );
@@ -481,7 +499,7 @@ module eslam_feature_pipeline #(
       desc_valid && (|mom_full) && fifo_pop_valid |-> match || head_after);
   // The survivor FIFO is never full when a survivor comes (the bound above).
   a_survivors_fit: assert property (@(posedge clk_i) disable iff (!rst_ni)
-      nms_valid && keep_survivor |-> fifo_push_ready);
+      push_q |-> fifo_push_ready);
   // No NMS result beyond the frame's count (frame_done_o would be early).
   a_scores_counted: assert property (@(posedge clk_i) disable iff (!rst_ni)
       nms_valid && nms_ready && !start_i |-> !scores_done);

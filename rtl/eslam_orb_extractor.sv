@@ -29,12 +29,19 @@
 //             image rows reaching past 2^32 when read). A setup error
 //             ends the run at once with no bus traffic; an AXI error ends it
 //             after the masters have drained (the heap's records are dropped).
-// Latency:    about 771,000 + 12,000 (heap flush) + 6 x records cycles for
-//             640x480 (one pixel per clock per level, levels in sequence).
+//             Lanes (1 or 2) pixels a clock: the AXI read master gives beats
+//             of Lanes pixels (PadLast: a row of ceil(W / Lanes) beats, the
+//             last padded with the next byte of its 8-byte beat), which the
+//             level pipeline, the resizer and the row packer take one a clock.
+// Latency:    about 771,000 / Lanes + 17,500 (heap flush) cycles for
+//             640x480 (levels in sequence): 794,800 at Lanes 1, 408,700 at
+//             Lanes 2 (test_orb_extractor, read latency 40).
 // Throughput: one run at a time; start_i while busy is ignored (and reported
 //             by the register file).
 // Stalls:     any AXI stall holds the pixel stream; nothing is dropped.
-module eslam_orb_extractor (
+module eslam_orb_extractor #(
+  parameter int Lanes = 1   // pixels a clock through the level pipeline: 1 or 2 (issue 17)
+) (
   input  logic        clk_i,
   input  logic        rst_ni,
 
@@ -91,8 +98,9 @@ module eslam_orb_extractor (
   logic [31:0] count_q;
 
   // --------------------------------------------------------- datapath
+  localparam int CntW = $clog2(Lanes + 1);
   logic rd_start, rd_busy, rd_done, rd_error, rd_range, rd_valid, rd_ready;
-  logic [7:0] rd_data;
+  logic [8*Lanes-1:0] rd_data;   // a beat of Lanes pixels (the last of a row padded)
   logic [31:0] rd_base, rd_stride;
 
   logic wr_start, wr_busy, wr_done, wr_error, wr_overflow, wr_valid, wr_ready, wr_last;
@@ -103,7 +111,8 @@ module eslam_orb_extractor (
   logic [383:0] fp_rec;
 
   logic rs_start, rs_in_valid, rs_in_ready, rs_out_valid, rs_out_ready;
-  logic [7:0] rs_data;
+  logic [8*Lanes-1:0] rs_data;
+  logic [CntW-1:0]    rs_count;
   logic [CoordW-1:0] rs_next_w, rs_next_h;   // the level the resizer makes
 
   logic pk_start, pk_valid, pk_ready, pk_last;
@@ -146,7 +155,7 @@ module eslam_orb_extractor (
     end
   end
 
-  eslam_axi_read_master #(.CoordW(CoordW)) u_axi_read (
+  eslam_axi_read_master #(.CoordW(CoordW), .OutBytes(Lanes), .PadLast(1)) u_axi_read (
     .clk_i, .rst_ni, .start_i(rd_start), .base_i(rd_base), .stride_i(rd_stride),
     .width_i(cur_w), .height_i(cur_h),
     .busy_o(rd_busy), .done_o(rd_done), .error_o(rd_error), .range_o(rd_range),
@@ -165,7 +174,7 @@ module eslam_orb_extractor (
   // register, so that the pipeline's ready chain ends there and does not
   // reach the read master (issue 16); start clears it (after an abort).
   logic drop_pixels, sk_ready, sk_push;
-  logic [7:0] fp_in_data;
+  logic [8*Lanes-1:0] fp_in_data;
   logic [2:0] sk_count;
   logic       unused_sk_count, sk_behind;
   assign drop_pixels = state_q == StAbort;
@@ -173,7 +182,7 @@ module eslam_orb_extractor (
   assign rs_in_valid = rd_valid && !drop_pixels && resize && sk_ready;
   assign rd_ready    = drop_pixels || (sk_ready && (!resize || rs_in_ready));
 
-  eslam_sync_fifo #(.Width(8), .Depth(2)) u_pixels (
+  eslam_sync_fifo #(.Width(8 * Lanes), .Depth(2)) u_pixels (
     .clk_i, .rst_ni, .clear_i(fp_start),
     .push_valid_i(sk_push), .push_ready_o(sk_ready), .push_data_i(rd_data),
     .pop_valid_o(fp_in_valid), .pop_ready_i(fp_in_ready), .pop_data_o(fp_in_data),
@@ -181,7 +190,7 @@ module eslam_orb_extractor (
   );
   assign unused_sk_count = ^{sk_count, sk_behind};
 
-  eslam_feature_pipeline #(.CoordW(CoordW)) u_pipeline (
+  eslam_feature_pipeline #(.CoordW(CoordW), .Lanes(Lanes)) u_pipeline (
     .clk_i, .rst_ni, .start_i(fp_start),
     .width_i(cur_w), .height_i(cur_h), .level_i(level_q),
     .thresh_hi_i(t_hi_q), .thresh_lo_i(t_lo_q),
@@ -190,16 +199,18 @@ module eslam_orb_extractor (
     .frame_done_o(fp_done)
   );
 
-  eslam_image_resizer #(.CoordW(CoordW)) u_resizer (
+  eslam_image_resizer #(.CoordW(CoordW), .Lanes(Lanes)) u_resizer (
     .clk_i, .rst_ni, .start_i(rs_start), .width_i(cur_w),
     .next_width_i(rs_next_w), .next_height_i(rs_next_h),
     .in_valid_i(rs_in_valid), .in_ready_o(rs_in_ready), .in_data_i(rd_data),
-    .out_valid_o(rs_out_valid), .out_ready_i(rs_out_ready), .out_data_o(rs_data)
+    .out_valid_o(rs_out_valid), .out_ready_i(rs_out_ready), .out_data_o(rs_data),
+    .out_count_o(rs_count)
   );
 
-  eslam_row_packer #(.CoordW(CoordW)) u_packer (
+  eslam_row_packer #(.CoordW(CoordW), .Lanes(Lanes)) u_packer (
     .clk_i, .rst_ni, .start_i(pk_start), .width_i(rs_next_w), .height_i(rs_next_h),
     .in_valid_i(rs_out_valid), .in_ready_o(rs_out_ready), .in_data_i(rs_data),
+    .in_count_i(rs_count),
     .out_valid_o(pk_valid), .out_ready_i(pk_ready), .out_data_o(pk_data), .out_last_o(pk_last)
   );
 

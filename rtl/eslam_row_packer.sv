@@ -7,13 +7,20 @@
 //             (little-endian); the last word of a row is padded with zeros;
 //             out_last_o marks the last word of the last row. start_i (one
 //             cycle, idle) starts a frame of width_i x height_i bytes (both
-//             sampled at start_i).
+//             sampled at start_i). An input carries in_count_i bytes (1 ..
+//             Lanes, Lanes 1 or 2: eslam_image_resizer's outputs), byte i at
+//             [8i +: 8]; its bytes may complete a word and start the next, and
+//             they never run past the row's end.
 // Latency:    1 cycle from the byte that completes a word to the word.
-// Throughput: one byte per cycle.
-// Stalls:     a byte that completes a word is taken only when the output
-//             register is free or being emptied; other bytes are always taken.
+// Throughput: one input (up to Lanes bytes) per cycle; at Lanes 2, an input
+//             whose first byte completes a word and whose second ends the row
+//             (width 8 m + 1) holds the next input one cycle while that
+//             row's last word follows.
+// Stalls:     an input that completes a word is taken only when the output
+//             register is free or being emptied; other inputs are always taken.
 module eslam_row_packer #(
-  parameter int CoordW = 11
+  parameter int CoordW = 11,
+  parameter int Lanes  = 1
 ) (
   input  logic              clk_i,
   input  logic              rst_ni,
@@ -21,9 +28,10 @@ module eslam_row_packer #(
   input  logic [CoordW-1:0] width_i,
   input  logic [CoordW-1:0] height_i,
 
-  input  logic              in_valid_i,
-  output logic              in_ready_o,
-  input  logic [7:0]        in_data_i,
+  input  logic                       in_valid_i,
+  output logic                       in_ready_o,
+  input  logic [8*Lanes-1:0]         in_data_i,
+  input  logic [$clog2(Lanes+1)-1:0] in_count_i,   // bytes in in_data_i (ignored at Lanes 1)
 
   output logic              out_valid_o,
   input  logic              out_ready_i,
@@ -31,36 +39,55 @@ module eslam_row_packer #(
   output logic              out_last_o
 );
 
-  logic [CoordW-1:0] x, y;        // position of the next byte
+  if (Lanes != 1 && Lanes != 2) begin : gen_lanes_check
+    $error("eslam_row_packer: Lanes must be 1 or 2");
+  end
+
+  logic [CoordW-1:0] x_q, y_q;     // position of the next byte
+  logic [CoordW-1:0] end1_q, end2_q;  // width_i - 1, width_i - 2: the input that ends a row starts there
   logic [CoordW-1:0] last_row_q;  // height_i - 1, from start_i
   logic [55:0]       acc_q;       // lanes 0..6 of the word being filled
   logic              valid_q, last_q;
+  logic              flush_q;     // the word in acc_q ends a row and waits for the output
+  logic              flush_last_q;
   logic [63:0]       word_q;
-  logic              row_end, completes, take;
+  logic              two, row_end, spill, completes, take, out_free;
   logic [63:0]       word_d;
+  logic [7:0]        b0, b1;
+  logic [2:0]        lane;
 
-  eslam_raster_counter #(.CoordW(CoordW)) u_pos (
-    .clk_i, .rst_ni, .start_i, .step_i(take), .width_i,
-    .x_o(x), .y_o(y), .row_end_o(row_end)
-  );
-
-  logic unused_x;   // only the lane of x counts; the counter finds the row end
-  assign unused_x   = ^x[CoordW-1:3];
-  assign completes  = (x[2:0] == 3'd7) || row_end;
-  assign in_ready_o = !completes || !valid_q || out_ready_i;
+  assign lane = x_q[2:0];
+  assign b0   = in_data_i[7:0];
+  if (Lanes > 1) begin : gen_two
+    assign two = in_count_i == 2'd2;
+    assign b1  = in_data_i[15:8];
+  end else begin : gen_one
+    logic unused_count;
+    assign unused_count = ^in_count_i;
+    assign two = 1'b0;
+    assign b1  = 8'd0;
+  end
+  // Equalities of registers (issue 16): the row ends with this input.
+  assign row_end   = two ? (x_q == end2_q) : (x_q == end1_q);
+  assign spill     = two && (lane == 3'd7);            // the second byte starts the next word
+  assign completes = (lane == 3'd7) || (two && lane == 3'd6) || row_end;
+  assign out_free  = !valid_q || out_ready_i;
+  assign in_ready_o = !flush_q && (!completes || out_free);
   assign take       = in_valid_i && in_ready_o;
 
-  // The word with this byte in its lane and zeros above it.
+  // The word with this input's bytes in their lanes and zeros above them.
   // (Lane by lane with constant selects: an index computed from x made a
   // shifter with a 32-bit add in front, 5.1 ns in the timing estimate.)
   always_comb begin
-    for (int lane = 0; lane < 8; lane++) begin
-      if (3'(lane) == x[2:0]) begin
-        word_d[8*lane +: 8] = in_data_i;
-      end else if (lane < 7 && 3'(lane) < x[2:0]) begin
-        word_d[8*lane +: 8] = acc_q[8*(lane % 7) +: 8];
+    for (int l = 0; l < 8; l++) begin
+      if (3'(l) == lane) begin
+        word_d[8*l +: 8] = b0;
+      end else if (two && l > 0 && 3'(l - 1) == lane) begin
+        word_d[8*l +: 8] = b1;
+      end else if (l < 7 && 3'(l) < lane) begin
+        word_d[8*l +: 8] = acc_q[8*(l % 7) +: 8];
       end else begin
-        word_d[8*lane +: 8] = 8'd0;
+        word_d[8*l +: 8] = 8'd0;
       end
     end
   end
@@ -69,29 +96,56 @@ module eslam_row_packer #(
     if (!rst_ni) begin
       valid_q <= 1'b0;
       last_q  <= 1'b0;
+      flush_q <= 1'b0;
+      x_q     <= '0;
+      y_q     <= '0;
     end else if (start_i) begin
       valid_q <= 1'b0;
       last_q  <= 1'b0;
+      flush_q <= 1'b0;
+      x_q     <= '0;
+      y_q     <= '0;
     end else begin
       if (valid_q && out_ready_i) begin
         valid_q <= 1'b0;
       end
-      if (take && completes) begin
+      if (flush_q && out_free) begin
         valid_q <= 1'b1;
-        last_q  <= row_end && (y == last_row_q);
+        last_q  <= flush_last_q;
+        flush_q <= 1'b0;
+      end
+      if (take) begin
+        if (completes) begin
+          valid_q <= 1'b1;
+          last_q  <= row_end && !spill && (y_q == last_row_q);
+          flush_q <= row_end && spill;
+        end
+        if (row_end) begin
+          x_q <= '0;
+          y_q <= y_q + CoordW'(1);
+        end else begin
+          x_q <= x_q + (two ? CoordW'(2) : CoordW'(1));
+        end
       end
     end
   end
 
   always_ff @(posedge clk_i) begin
     if (start_i) begin
+      end1_q     <= width_i - CoordW'(1);
+      end2_q     <= width_i - CoordW'(2);
       last_row_q <= height_i - CoordW'(1);
     end
+    if (flush_q && out_free) begin
+      word_q <= {56'd0, acc_q[7:0]};
+      acc_q  <= '0;
+    end
     if (take) begin
-      acc_q <= completes ? 56'd0 : word_d[55:0];
+      acc_q <= completes ? (spill ? {48'd0, b1} : 56'd0) : word_d[55:0];
       if (completes) begin
         word_q <= word_d;
       end
+      flush_last_q <= y_q == last_row_q;
     end
   end
 
@@ -102,6 +156,9 @@ module eslam_row_packer #(
 `ifndef SYNTHESIS
   a_out_stable: assert property (@(posedge clk_i) disable iff (!rst_ni)
       out_valid_o && !out_ready_i && !start_i |=> out_valid_o && $stable({out_data_o, out_last_o}));
+  // An input never runs past its row.
+  a_in_row: assert property (@(posedge clk_i) disable iff (!rst_ni)
+      in_valid_i && in_ready_o && two |-> x_q != end1_q);
 `endif
 
 endmodule

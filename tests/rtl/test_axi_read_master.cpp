@@ -26,6 +26,24 @@ using namespace eslam::sim;  // AxiMem, AxiMemConfig, AxiResp
 // The module with the m_axi_* names of its axi_req_o / axi_rsp_i (sim/axi_mem.h binds them).
 using Top = eslam::test::FlatAxiMaster<Veslam_axi_read_master>;
 
+// The transfer width and row padding the model runs at: its -GOutBytes /
+// -GPadLast of the variant's "// verilator-params:" line, else 1 and 0.
+#ifdef ESLAM_PARAM_OutBytes
+constexpr int kOutBytes = ESLAM_PARAM_OutBytes;
+#else
+constexpr int kOutBytes = 1;
+#endif
+#ifdef ESLAM_PARAM_PadLast
+constexpr bool kPadLast = ESLAM_PARAM_PadLast != 0;
+#else
+constexpr bool kPadLast = false;
+#endif
+
+// Bytes delivered for a row of `width`: with PadLast the row in whole transfers.
+constexpr int row_bytes(int width) {
+  return kPadLast ? (width + kOutBytes - 1) / kOutBytes * kOutBytes : width;
+}
+
 constexpr uint64_t kRegion = 0x10000000;
 constexpr uint64_t kRegionSize = 1 << 20;
 
@@ -52,7 +70,10 @@ class Bench : public eslam::test::AxiMasterBench<Top> {
     mem_.attach(sim_);
     sim_.on_sample([this] {
       Top& t = sim_.top();
-      if (t.out_valid_o && t.out_ready_i) got_.push_back(t.out_data_o);
+      if (t.out_valid_o && t.out_ready_i) {
+        const uint64_t word = t.out_data_o;
+        for (int k = 0; k < kOutBytes; ++k) got_.push_back(static_cast<uint8_t>(word >> (8 * k)));
+      }
     });
     sim_.on_drive([this] { sim_.top().out_ready_i = ready_(rng_); });
     sim_.reset();
@@ -79,7 +100,8 @@ class Bench : public eslam::test::AxiMasterBench<Top> {
   std::vector<uint8_t> expected(const Region& r) const {
     std::vector<uint8_t> want;
     for (int y = 0; y < r.height; ++y) {
-      const std::vector<uint8_t> row = mem_.read(r.base + uint64_t(y) * r.stride, size_t(r.width));
+      const std::vector<uint8_t> row =
+          mem_.read(r.base + uint64_t(y) * r.stride, size_t(row_bytes(r.width)));
       want.insert(want.end(), row.begin(), row.end());
     }
     return want;
@@ -192,10 +214,10 @@ TEST(AxiReadMasterRtl, ErrorResponseEndsTheFrameCleanly) {
   const Region r{kRegion + 0x9000, 200, 131, 17};
   for (const AxiSetting& s : eslam::test::error_settings()) {
     // Row 9, beat 5: SLVERR in the middle of the frame.
-    run_error_case(r, r.base + 9 * 200 + 40, AxiResp::kSlvErr, 9 * 131 + 40, s);
+    run_error_case(r, r.base + 9 * 200 + 40, AxiResp::kSlvErr, 9 * row_bytes(131) + 40, s);
     // DECERR on the very first beat and on the last one.
     run_error_case(r, r.base, AxiResp::kDecErr, 0, s);
-    run_error_case(r, r.base + 16 * 200 + 128, AxiResp::kDecErr, 16 * 131 + 128, s);
+    run_error_case(r, r.base + 16 * 200 + 128, AxiResp::kDecErr, 16 * row_bytes(131) + 128, s);
   }
 }
 
@@ -240,12 +262,14 @@ TEST(AxiReadMasterRtl, RegionPastTheAddressSpaceStopsAtTheTop) {
 }
 
 TEST(AxiReadMasterRtl, BadSetupErrorsWithoutTraffic) {
-  const std::vector<Region> bad = {
+  std::vector<Region> bad = {
       {kRegion + 4, 64, 16, 4},  // base not a multiple of 8
       {kRegion, 68, 16, 4},      // stride not a multiple of 8
       {kRegion, 64, 0, 4},       // no columns
       {kRegion, 64, 16, 0},      // no rows
   };
+  // A row of 2^11 - 1 bytes cannot be rounded up to whole transfers in 11 bits.
+  if (kPadLast && kOutBytes > 1) bad.push_back({kRegion, 2048, 2047, 1});
   for (const Region& r : bad) {
     SCOPED_TRACE(describe(r));
     Bench bench(AxiMemConfig{}, 1.0, 1);

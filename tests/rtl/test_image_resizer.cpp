@@ -13,6 +13,14 @@
 
 namespace {
 
+// Source pixels a beat: the model's -GLanes of the variant's "// verilator-params:"
+// line, else the resizer's default, 1.
+#ifdef ESLAM_PARAM_Lanes
+constexpr int kLanes = ESLAM_PARAM_Lanes;
+#else
+constexpr int kLanes = 1;
+#endif
+
 void run_frame(eslam::sim::SimCtrl<Veslam_image_resizer>& sim, const eslam::GreyImage& img,
                uint32_t seed, double p_valid, double p_ready) {
   auto& top = sim.top();
@@ -25,18 +33,36 @@ void run_frame(eslam::sim::SimCtrl<Veslam_image_resizer>& sim, const eslam::Grey
   top.start_i = 1;
   sim.tick();
   top.start_i = 0;
-  stream.feed(img.pixels.size(), [&top, &img](size_t i) { top.in_data_i = img.pixels[i]; });
-  int mismatches = 0;
-  stream.take([&](size_t k) {
-    ASSERT_LT(k, want.pixels.size()) << "extra output pixel, seed " << seed;
-    if (top.out_data_o != want.pixels[k] && ++mismatches <= 5)
-      ADD_FAILURE() << img.width << "x" << img.height << ": output " << k << " is "
-                    << int(top.out_data_o) << ", want " << int(want.pixels[k]);
+  // A row is ceil(W / kLanes) beats; the lanes past its end carry garbage.
+  const size_t row_beats = static_cast<size_t>((img.width + kLanes - 1) / kLanes);
+  const size_t beats = row_beats * static_cast<size_t>(img.height);
+  stream.feed(beats, [&top, &img, row_beats, seed](size_t i) {
+    const int y = static_cast<int>(i / row_beats);
+    const int x0 = static_cast<int>(i % row_beats) * kLanes;
+    uint32_t data = 0;
+    for (int k = 0; k < kLanes; ++k) {
+      const uint32_t v = x0 + k < img.width ? img.at(x0 + k, y) : (seed * 37 + i * 11 + k) & 0xff;
+      data |= v << (8 * k);
+    }
+    top.in_data_i = data;
   });
-  ASSERT_TRUE(
-      stream.run_until([&] { return stream.sent() == img.pixels.size() && !top.out_valid_o; },
-                       sim.cycle() + 20 * img.pixels.size() + 100));
-  EXPECT_EQ(stream.taken(), want.pixels.size()) << img.width << "x" << img.height;
+  int mismatches = 0;
+  size_t pixels = 0;  // output pixels so far
+  stream.take([&](size_t) {
+    const int count = kLanes == 1 ? 1 : int(top.out_count_o);
+    ASSERT_GE(count, 1) << "an output of no pixel, seed " << seed;
+    ASSERT_LE(count, kLanes);
+    for (int i = 0; i < count; ++i, ++pixels) {
+      ASSERT_LT(pixels, want.pixels.size()) << "extra output pixel, seed " << seed;
+      const int got = int((uint32_t(top.out_data_o) >> (8 * i)) & 0xff);
+      if (got != want.pixels[pixels] && ++mismatches <= 5)
+        ADD_FAILURE() << img.width << "x" << img.height << ": output " << pixels << " is " << got
+                      << ", want " << int(want.pixels[pixels]);
+    }
+  });
+  ASSERT_TRUE(stream.run_until([&] { return stream.sent() == beats && !top.out_valid_o; },
+                               sim.cycle() + 20 * img.pixels.size() + 100));
+  EXPECT_EQ(pixels, want.pixels.size()) << img.width << "x" << img.height;
   EXPECT_EQ(mismatches, 0);
 }
 
@@ -45,7 +71,8 @@ TEST(ImageResizerRtl, LevelsOfManySizesUnderStalls) {
   eslam::test::reset_idle(sim);
   uint32_t seed = 1;
   for (auto [w, h] : std::vector<std::pair<int, int>>{
-           {64, 64}, {53, 53}, {37, 41}, {97, 65}, {640, 12}, {1280, 7}, {66, 36}, {71, 71}}) {
+           {64, 64}, {53, 53}, {37, 41}, {97, 65}, {640, 12}, {1280, 7}, {66, 36}, {71, 71},
+           {533, 9}, {444, 8}, {370, 7}, {41, 13}, {43, 12}}) {
     run_frame(sim, eslam::test::noise_image(w, h, seed), seed, seed % 2 ? 1.0 : 0.7,
               seed % 3 ? 1.0 : 0.5);
     ++seed;
