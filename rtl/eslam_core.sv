@@ -11,7 +11,8 @@
 //             irq_o (level, IRQ_STATUS & IRQ_ENABLE). The extractor hands the
 //             descriptors of its kept features to the matcher as it writes
 //             their records (the paper's FE -> FM path without the CPU).
-// Latency:    a 640x480 frame takes about 790,000 cycles to extract; matching
+// Latency:    a 640x480 frame takes about 795,000 cycles to extract at
+//             ExtractLanes 1, 409,000 at 2; matching
 //             1024 x 1024 about 141,000 from memory, or 131,000 after the
 //             extraction when following it (docs/performance.md).
 // Throughput: one extraction and one matching run at a time (they may overlap
@@ -22,7 +23,9 @@
 //             the AXI4 master as axi_req_t / axi_rsp_t; eslam_top (plain
 //             Verilog, for Vivado's IP packager) spells them out as the flat
 //             s_axi_* / m_axi_* wires.
-module eslam_core (
+module eslam_core #(
+  parameter int ExtractLanes = 1   // pixels a clock through the extractor's level pipeline: 1 or 2
+) (
   input  logic                     clk_i,
   input  logic                     rst_ni,
 
@@ -96,7 +99,7 @@ module eslam_core (
   eslam_pkg::axi_req_t ext_req, mat_req;
   eslam_pkg::axi_rsp_t ext_rsp, mat_rsp;
 
-  eslam_orb_extractor u_extractor (
+  eslam_orb_extractor #(.Lanes(ExtractLanes)) u_extractor (
     .clk_i, .rst_ni, .start_i(start),
     .image_base_i(image_base), .image_stride_i(32'(image_stride)),
     .image_width_i(12'(image_width)), .image_height_i(12'(image_height)),

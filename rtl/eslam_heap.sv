@@ -147,6 +147,14 @@ module eslam_heap #(
   // a node (pair_req, the second only if it exists).
   localparam int ReqW = 2 + 2 * AW;
   logic [ReqW-1:0] rd_req;
+  // A sift step's next read, made in the cycle before the step from the
+  // registers it depends on (the wait state; for the sift from the root,
+  // StSortSwap), so that the step's compare drives only a select into the
+  // block RAM address (the address arithmetic once sat on that path: 5.0 ns).
+  logic [ReqW-1:0] dn_req0_q, dn_req1_q;     // StDn: the children of child 0 / 1
+  logic            dn_kids0_q, dn_kids1_q;   // StDn: child 0 / 1 has children
+  logic [ReqW-1:0] up_req_q;                 // StUp: the grandparent
+  logic            up_odd_q, up_root_q;      // StUp: the parent is odd / the root
   logic            wr_en;
   logic [NW-1:0]   wr_pos;
   logic [RecW-1:0]         wr_data;
@@ -215,8 +223,6 @@ module eslam_heap #(
     logic                    up_go, dn_go;  // the hole moves to up_pos / dn_pos
     logic [NW-1:0]           up_pos, dn_pos, dn_size;
     logic                    pick1, c3_ok, gt01, rec_gt0, rec_gt1, par_gt0, par_gt1;
-    logic                    kids0, kids1, both0, both1;
-    logic [ReqW-1:0]         req_kids0, req_kids1, req_grand;
 
     state_d     = state_q;
     sorting_d   = sorting_q;
@@ -258,16 +264,9 @@ module eslam_heap #(
     pick1      = c3_ok && gt01;                    // child 2k+1 is the worse one
     child0     = {pos_q[NW-2:0], 1'b0};
     child1     = {pos_q[NW-2:0], 1'b1};
-    kids0      = {child0, 1'b0} <= {1'b0, size_q};  // the next level, from either child
-    kids1      = {child1, 1'b0} <= {1'b0, size_q};
-    both0      = {child0, 1'b1} <= {1'b0, size_q};
-    both1      = {child1, 1'b1} <= {1'b0, size_q};
-    req_kids0  = pair_req(child0, both0);
-    req_kids1  = pair_req(child1, both1);
     // Sift up: the parent against the record, for either bank.
     par_gt0    = key_rd0 > key_rec;
     par_gt1    = key_rd1 > key_rec;
-    req_grand  = one_req(parent >> 1);
 
     if (collecting && flush_i) begin
       flush_d = 1'b1;
@@ -315,15 +314,15 @@ module eslam_heap #(
 
       StUp: begin
         wr_en = 1'b1;
-        if (parent[0] ? par_gt1 : par_gt0) begin
+        if (up_odd_q ? par_gt1 : par_gt0) begin
           // The parent ranks before the new record: it moves down, the hole
           // moves up (to the root: place; else read the next parent).
-          wr_data = parent[0] ? rd1_r : rd0_r;
+          wr_data = up_odd_q ? rd1_r : rd0_r;
           pos_d   = parent;
-          if (parent == NW'(1)) begin
+          if (up_root_q) begin
             state_d = StPlace;
           end else begin
-            rd_req  = req_grand;
+            rd_req  = up_req_q;
             state_d = StUpWait;
           end
         end else begin
@@ -346,8 +345,8 @@ module eslam_heap #(
           // moves down (to a leaf: place; else read its children).
           wr_data = pick1 ? rd1_r : rd0_r;
           pos_d   = pick1 ? child1 : child0;
-          if (pick1 ? kids1 : kids0) begin
-            rd_req  = pick1 ? req_kids1 : req_kids0;
+          if (pick1 ? dn_kids1_q : dn_kids0_q) begin
+            rd_req  = pick1 ? dn_req1_q : dn_req0_q;
             state_d = StDnWait;
           end else begin
             state_d = StPlace;
@@ -486,6 +485,29 @@ module eslam_heap #(
       tentative_q <= tentative_d;
       replace_q   <= replace_d;
       kids_q      <= kids_d;
+    end
+  end
+
+  // The next step's reads (see dn_req0_q): StUpWait always precedes StUp,
+  // StDnWait or StSortSwap (the sift from the root, position 1 in a heap of
+  // size_q - 1: child 2 has children when 4 < size_q, both when 5 < size_q)
+  // StDn.
+  always_ff @(posedge clk_i) begin
+    if (state_q == StUpWait) begin
+      up_req_q  <= one_req(pos_q >> 2);
+      up_odd_q  <= pos_q[1];
+      up_root_q <= (pos_q >> 1) == NW'(1);
+    end
+    if (state_q == StDnWait) begin
+      dn_req0_q  <= pair_req({pos_q[NW-2:0], 1'b0}, {pos_q[NW-2:0], 2'b01} <= {1'b0, size_q});
+      dn_req1_q  <= pair_req({pos_q[NW-2:0], 1'b1}, {pos_q[NW-2:0], 2'b11} <= {1'b0, size_q});
+      dn_kids0_q <= {pos_q[NW-2:0], 2'b00} <= {1'b0, size_q};
+      dn_kids1_q <= {pos_q[NW-2:0], 2'b10} <= {1'b0, size_q};
+    end else if (state_q == StSortSwap) begin
+      dn_req0_q  <= pair_req(NW'(2), size_q > NW'(5));
+      dn_req1_q  <= pair_req(NW'(3), size_q > NW'(7));
+      dn_kids0_q <= size_q > NW'(4);
+      dn_kids1_q <= size_q > NW'(6);
     end
   end
 

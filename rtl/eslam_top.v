@@ -18,7 +18,11 @@
 //             are eslam_pkg's: REG_ADDR_BITS 12, AXI_LITE_DATA_BITS 32,
 //             AXI_ADDR_BITS 32, AXI_DATA_BITS 64, AXI_ID_BITS 1 (`make lint`
 //             fails on a concatenation wider or narrower than its struct).
-module eslam_top (
+module eslam_top #(
+  // Pixels a clock through the ORB Extractor's level pipeline: 1 or 2
+  // (docs/rtl-architecture.md, the table of configurations).
+  parameter integer EXTRACT_LANES = 1
+) (
   input  wire        clk_i,
   input  wire        rst_ni,
 
@@ -57,7 +61,7 @@ module eslam_top (
   output wire        irq_o
 );
 
-  eslam_core u_core (
+  eslam_core #(.ExtractLanes(EXTRACT_LANES)) u_core (
     .clk_i          (clk_i),
     .rst_ni         (rst_ni),
     // axi_lite_req_t {aw {addr}, aw_valid, w {data, strb}, w_valid, b_ready,

@@ -32,11 +32,20 @@ foreach(line ${ESLAM_RTL_LIST})
   endif()
 endforeach()
 # ESLAM_VERILATOR_OPT_LIST: the top-level CMakeLists.txt (ESLAM_VERILATOR_OPT).
+# ESLAM_EXTRACT_LANES: the configuration simulated, eslam_top's EXTRACT_LANES
+# (pixels a clock through the extractor's level pipeline, 1 or 2; a build
+# folder of its own per configuration: docs/rtl-architecture.md).
+set(ESLAM_EXTRACT_LANES 1 CACHE STRING "eslam_top's EXTRACT_LANES in the verilated accelerator (1 or 2)")
+if(NOT ESLAM_EXTRACT_LANES MATCHES "^[12]$")
+  message(FATAL_ERROR "ESLAM_EXTRACT_LANES must be 1 or 2, not '${ESLAM_EXTRACT_LANES}'")
+endif()
 eslam_verilate_fresh(eslam_rtl Veslam_top)
 verilate(eslam_rtl
   SOURCES ${ESLAM_RTL_SOURCES}
   TOP_MODULE eslam_top PREFIX Veslam_top TRACE_FST
-  VERILATOR_ARGS --assert ${ESLAM_VERILATOR_OPT_LIST} -y ${CMAKE_SOURCE_DIR}/rtl)
+  VERILATOR_ARGS --assert ${ESLAM_VERILATOR_OPT_LIST} -y ${CMAKE_SOURCE_DIR}/rtl
+                 -GEXTRACT_LANES=${ESLAM_EXTRACT_LANES})
+target_compile_definitions(eslam_rtl PUBLIC ESLAM_EXTRACT_LANES=${ESLAM_EXTRACT_LANES})
 
 # The verilated accelerator as the SLAM's front end (`eslam run --backend rtl`).
 # Header-only (sim/rtl_front_end.h): the shared slam::AcceleratorFrontEnd over RtlAccelerator.

@@ -47,6 +47,8 @@ class RtlAccelerator {
   static constexpr uint32_t kQueryBase = 0x50000000;
   static constexpr uint32_t kMatchResultBase = 0x60000000;
   static constexpr uint32_t kMaxMapDescriptors = 1u << 18;  // simulated map memory: 8 MiB
+  // The configuration verilated: eslam_top's EXTRACT_LANES (sim/CMakeLists.txt).
+  static constexpr int kExtractLanes = ESLAM_EXTRACT_LANES;
 
   explicit RtlAccelerator(const RtlOptions& options);
   ~RtlAccelerator();

@@ -34,7 +34,7 @@ b18=$(count '^RAMB18E1$')
 lutram=$(count '^RAM(32|64|128|256)[MX0-9]*$')
 srl=$(count '^SRL(16E|C32E)$')
 bram=$(awk -v a="$b36" -v b="$b18" 'BEGIN {printf "%.1f", a + b / 2}')
-printf '\n| %-22s | %10s | %10s | %6s | %14s |\n' "$top" LUT FF DSP48E1 "BRAM (36 Kb)"
+printf '\n| %-22s | %10s | %10s | %6s | %14s |\n' "$eslam_tag" LUT FF DSP48E1 "BRAM (36 Kb)"
 printf '|%s|%s|%s|%s|%s|\n' "------------------------" "------------" "------------" "--------" "----------------"
 printf '| %-22s | %10s | %10s | %6s | %14s |\n' "yosys estimate" "$lut" "$ff" "$dsp" "$bram"
 printf '| %-22s | %10s | %10s | %6s | %14s |\n' "paper, Table 1" 56954 67809 111 78

@@ -379,6 +379,9 @@ int run_sim(const std::vector<std::string>& words) {
   if (shards > 1)
     std::cout << "shard " << shard << "/" << shards << ": frames " << begin + 1 << ".." << end
               << " of " << total << "\n";
+  std::cout << "extractor: " << sim::RtlAccelerator::kExtractLanes
+            << (sim::RtlAccelerator::kExtractLanes == 1 ? " pixel" : " pixels")
+            << " a clock (EXTRACT_LANES)\n";
   std::cout << sim_summary(record.frames) << "\n";
   return all_match(record.frames) ? 0 : 1;
 }
