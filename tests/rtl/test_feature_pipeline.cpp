@@ -19,18 +19,13 @@
 #include "sim/sim_ctrl.h"
 #include "support/images.h"
 #include "support/tum_data.h"
+#define ESLAM_LANES_DEFAULT 1  // the pipeline's default
+#include "tests/rtl/lanes.h"
 
 namespace {
 
 using eslam::Feature;
 
-// Pixels a beat: the model's -GLanes of the variant's "// verilator-params:"
-// line (tests/rtl/CMakeLists.txt), else the pipeline's default, 1.
-#ifdef ESLAM_PARAM_Lanes
-constexpr int kLanes = ESLAM_PARAM_Lanes;
-#else
-constexpr int kLanes = 1;
-#endif
 
 std::string show(const Feature& f) {
   return "level " + std::to_string(f.level) + " (" + std::to_string(f.x) + ", " +
@@ -70,8 +65,7 @@ FrameResult run_frame(eslam::sim::SimCtrl<Veslam_feature_pipeline>& sim,
   const uint64_t t0 = sim.cycle();
   // A row is ceil(W / kLanes) beats; lane k of beat b is column b * kLanes + k,
   // and the lanes past the row's end carry garbage.
-  const size_t row_beats = static_cast<size_t>((img.width + kLanes - 1) / kLanes);
-  const size_t beats = row_beats * static_cast<size_t>(img.height);
+  const size_t beats = eslam::test::row_beats(img.width) * static_cast<size_t>(img.height);
   std::uniform_int_distribution<int> garbage(0, 255);
   size_t next = 0, got = 0;
   uint64_t last_pixel = t0;
@@ -82,13 +76,7 @@ FrameResult run_frame(eslam::sim::SimCtrl<Veslam_feature_pipeline>& sim,
   while (!(top.frame_done_o && next == beats)) {
     if (!have && next < beats && valid_coin(rng)) {
       have = true;
-      const int y = static_cast<int>(next / row_beats);
-      const int x0 = static_cast<int>(next % row_beats) * kLanes;
-      data = 0;
-      for (int k = 0; k < kLanes; ++k) {
-        const int v = x0 + k < img.width ? img.at(x0 + k, y) : garbage(rng);
-        data |= static_cast<uint32_t>(v) << (8 * k);
-      }
+      data = eslam::test::image_beat(img, next, [&](size_t, int) { return garbage(rng); });
     }
     top.in_valid_i = have;
     if (have) top.in_data_i = data;

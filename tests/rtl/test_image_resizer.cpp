@@ -10,16 +10,11 @@
 #include "sim/sim_ctrl.h"
 #include "pipeline.h"
 #include "support/images.h"
+#define ESLAM_LANES_DEFAULT 1  // the resizer's default
+#include "tests/rtl/lanes.h"
 
 namespace {
 
-// Source pixels a beat: the model's -GLanes of the variant's "// verilator-params:"
-// line, else the resizer's default, 1.
-#ifdef ESLAM_PARAM_Lanes
-constexpr int kLanes = ESLAM_PARAM_Lanes;
-#else
-constexpr int kLanes = 1;
-#endif
 
 void run_frame(eslam::sim::SimCtrl<Veslam_image_resizer>& sim, const eslam::GreyImage& img,
                uint32_t seed, double p_valid, double p_ready) {
@@ -34,17 +29,9 @@ void run_frame(eslam::sim::SimCtrl<Veslam_image_resizer>& sim, const eslam::Grey
   sim.tick();
   top.start_i = 0;
   // A row is ceil(W / kLanes) beats; the lanes past its end carry garbage.
-  const size_t row_beats = static_cast<size_t>((img.width + kLanes - 1) / kLanes);
-  const size_t beats = row_beats * static_cast<size_t>(img.height);
-  stream.feed(beats, [&top, &img, row_beats, seed](size_t i) {
-    const int y = static_cast<int>(i / row_beats);
-    const int x0 = static_cast<int>(i % row_beats) * kLanes;
-    uint32_t data = 0;
-    for (int k = 0; k < kLanes; ++k) {
-      const uint32_t v = x0 + k < img.width ? img.at(x0 + k, y) : (seed * 37 + i * 11 + k) & 0xff;
-      data |= v << (8 * k);
-    }
-    top.in_data_i = data;
+  const size_t beats = eslam::test::row_beats(img.width) * static_cast<size_t>(img.height);
+  stream.feed(beats, [&top, &img, seed](size_t i) {
+    top.in_data_i = eslam::test::image_beat(img, i, [seed](size_t b, int k) { return seed * 37 + b * 11 + k; });
   });
   int mismatches = 0;
   size_t pixels = 0;  // output pixels so far

@@ -13,16 +13,11 @@
 #include "sim/sim_ctrl.h"
 #include "pipeline.h"
 #include "support/images.h"
+#define ESLAM_LANES_DEFAULT 1  // the packer's default: bytes an input at most
+#include "tests/rtl/lanes.h"
 
 namespace {
 
-// Bytes an input at most: the model's -GLanes of the variant's "// verilator-params:"
-// line, else the packer's default, 1.
-#ifdef ESLAM_PARAM_Lanes
-constexpr int kLanes = ESLAM_PARAM_Lanes;
-#else
-constexpr int kLanes = 1;
-#endif
 
 // The inputs of a frame: {bytes, count}, a row split into pieces of 1 ..
 // kLanes bytes (random; all of kLanes where `full`), never across a row end.
