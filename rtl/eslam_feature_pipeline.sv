@@ -10,17 +10,20 @@
 //             Image Cache (31x31) -> orientation moments and BRIEF Computing
 //             in lockstep -> merged with the survivor FIFO on (x, y) ->
 //             orientation bin -> BRIEF Rotator -> eslam_pkg::feature_rec_t.
-//             Lanes (1 or 2) pixels a beat (issue 17): a row of W pixels is
-//             ceil(W / Lanes) beats, lane k of beat b column b * Lanes + k
+//             Lanes (1, 2 or 4) pixels a beat (issue 17): a row of W pixels
+//             is ceil(W / Lanes) beats, lane k of beat b column b * Lanes + k
 //             (lanes past the row's end are padding, never shown in a full
 //             window); every stage to the merge works on Lanes centres a beat
 //             (eslam_wide_window_buffer, eslam_detect_lanes,
 //             eslam_harris_lanes, eslam_nms_lanes, eslam_moments_lanes, one
 //             BRIEF Computing a lane). No two survivors are neighbours, so a
-//             beat of at most 2 adjacent centres holds at most one: one
-//             survivor a beat into the FIFO, one record a beat out of the
-//             merge, and the record path behind it (orientation bin, rotator)
-//             stays one record a clock. Records come out in raster order.
+//             beat of 1 or 2 adjacent centres holds at most one and a beat of
+//             4 at most two (Heads): the NMS beat's survivors go into Heads
+//             FIFO banks in turn, the merge compares the window beat with the
+//             Heads oldest survivors (the banks' heads) and puts the matched
+//             ones, up to Heads a beat, into Heads record FIFO banks in turn;
+//             the record path behind them (orientation bin, rotator) takes
+//             one record a clock, in raster order.
 //             The descriptors are computed for every window; only survivors
 //             are kept (the paper's rescheduling: compute, then filter).
 //             The key and smoothed streams cover the centres 4..W-5 x 4..H-5
@@ -28,8 +31,9 @@
 //             before its 31x31 window arrives, and waits in the FIFO, which is
 //             deep enough for the worst case (survivors have no survivor among
 //             their 8 neighbours, so at most one in a 2x2 block: a quarter of
-//             16 rows of MaxWidth, 5,120 at 1280), so the FIFO can never stall
-//             the stream that empties it (a_survivors_fit).
+//             16 rows of MaxWidth, 5,120 at 1280, FifoDepth / Heads a bank), so
+//             the FIFO can never stall the stream that empties it
+//             (a_survivors_fit).
 //             frame_done_o rises when the frame has drained: every key beat
 //             has left the NMS (the Score Cache's beats of rows 1 .. H-10 of
 //             the sub-image), every descriptor beat has passed (every beat of
@@ -51,7 +55,7 @@
 module eslam_feature_pipeline #(
   parameter int CoordW    = 11,
   parameter int MaxWidth  = 1280,
-  parameter int Lanes     = 1,                // pixels a beat: 1 or 2
+  parameter int Lanes     = 1,                // pixels a beat: 1, 2 or 4
   parameter int FifoDepth = 4 * MaxWidth,     // survivors waiting for their window
   parameter int EmitDepth = 8                 // records between the merge and the orientation bin
 ) (
@@ -79,10 +83,12 @@ module eslam_feature_pipeline #(
   localparam int LaneW  = (Lanes > 1) ? $clog2(Lanes) : 1;
 
   // Two survivors are never neighbours, so a beat of 1 or 2 adjacent centres
-  // holds at most one: the survivor FIFO takes one a beat and the merge
-  // matches one a beat. 4 lanes need a merge that takes two heads a beat.
-  if (Lanes != 1 && Lanes != 2) begin : gen_lanes_check
-    $error("eslam_feature_pipeline: Lanes must be 1 or 2");
+  // holds at most one survivor and a beat of 4 at most two: the survivors
+  // that one beat can hold, which the survivor FIFO takes and the merge
+  // matches a beat.
+  localparam int Heads = (Lanes > 2) ? 2 : 1;
+  if (Lanes != 1 && Lanes != 2 && Lanes != 4) begin : gen_lanes_check
+    $error("eslam_feature_pipeline: Lanes must be 1, 2 or 4");
   end
 
   // Sub-image of window centres (4 .. W-5): the key and smoothed streams
@@ -194,15 +200,18 @@ module eslam_feature_pipeline #(
     .x_o(nms_cx), .y_o(nms_cy)
   );
 
-  // Survivors in the feature area wait for their descriptor window: at most
-  // one lane of a beat survives (its neighbour would be suppressed).
+  // Survivors in the feature area wait for their descriptor window. No two
+  // survivors are neighbours, so a beat of 1 or 2 adjacent centres holds at
+  // most one and a beat of 4 at most two (Heads): they go in raster order
+  // into Heads FIFO banks in turn (survivor i into bank (i + wt) mod Heads),
+  // so the oldest Heads survivors are the banks' heads, each in a register.
   localparam int SurvW = 2 * CoordW + 33;
-  logic             keep_survivor, fifo_push_ready, fifo_pop_valid, fifo_pop_ready;
-  logic [SurvW-1:0] fifo_push_data, fifo_pop_data;
-  logic [$clog2(FifoDepth+1):0] fifo_count;
-  logic             fifo_behind;
-  logic [CoordW-1:0] nms_y;
-  logic [Lanes-1:0]  keep_lane;
+  localparam int BankDepth = (FifoDepth + Heads - 1) / Heads;
+  logic [Heads-1:0]       keep_sel, bank_push, bank_push_ready, bank_valid, bank_pop, bank_behind;
+  logic [SurvW*Heads-1:0] keep_data, bank_push_data, bank_data;
+  logic [CoordW-1:0]      nms_y;
+  logic [Lanes-1:0]       keep_lane;
+  logic                   keep_extra;   // a third survivor in a beat: impossible (a_keep_fits)
 
   assign nms_y = nms_cy + CoordW'(4);
   for (genvar k = 0; k < Lanes; k++) begin : gen_keep
@@ -213,48 +222,76 @@ module eslam_feature_pipeline #(
                           (nms_y >= CoordW'(Border)) && (nms_y < y_hi_q);
   end
 
-  // The surviving lane's {strong, score, y, x}, x and y in the window
-  // stream's coordinates (the level's minus 4).
+  // The beat's surviving lanes, left to right: survivor h's {strong, score,
+  // y, x}, x and y in the window stream's coordinates (the level's minus 4).
   always_comb begin
-    keep_survivor  = 1'b0;
-    fifo_push_data = '0;
+    keep_sel   = '0;
+    keep_data  = '0;
+    keep_extra = 1'b0;
     for (int k = 0; k < Lanes; k++) begin
       if (keep_lane[k]) begin
-        keep_survivor  = 1'b1;
-        fifo_push_data = {nms_strong[k], nms_score[32*k +: 32], nms_cy, nms_cx + CoordW'(k)};
+        if (!keep_sel[0]) begin
+          keep_sel[0]           = 1'b1;
+          keep_data[0 +: SurvW] = {nms_strong[k], nms_score[32*k +: 32], nms_cy,
+                                   nms_cx + CoordW'(k)};
+        end else if (Heads > 1 && !keep_sel[Heads-1]) begin
+          keep_sel[Heads-1]                 = 1'b1;
+          keep_data[SurvW*(Heads-1) +: SurvW] = {nms_strong[k], nms_score[32*k +: 32], nms_cy,
+                                                 nms_cx + CoordW'(k)};
+        end else begin
+          keep_extra = 1'b1;
+        end
       end
     end
   end
 
-  // The FIFO is never full (a_survivors_fit): its ready, a register, holds
-  // the NMS without the keep test in the path of the key stream (issue 16).
-  // The survivor is pushed from a register, so that the keep test (the lane's
-  // border compares and select) and the FIFO's count do not share a cycle.
-  logic             push_q;
-  logic [SurvW-1:0] push_data_q;
-  assign nms_ready = fifo_push_ready;
+  // The banks are never full (a_survivors_fit): their readies, registers,
+  // hold the NMS without the keep test in the path of the key stream (issue
+  // 16). The survivors are pushed from a register, so that the keep test (the
+  // lanes' border compares and select) and the banks' counts do not share a
+  // cycle; there survivor h goes to bank (h + wt) mod Heads.
+  logic [Heads-1:0]       push_q;
+  logic [SurvW*Heads-1:0] push_data_q;
+  logic                   wt_q;          // the bank of the next survivor (Heads 2)
+  assign nms_ready = &bank_push_ready;
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      push_q <= 1'b0;
+      push_q <= '0;
+      wt_q   <= 1'b0;
     end else begin
-      push_q <= !start_i && nms_valid && nms_ready && keep_survivor;
+      push_q <= (!start_i && nms_valid && nms_ready) ? keep_sel : '0;
+      if (start_i) begin
+        wt_q <= 1'b0;
+      end else if (Heads > 1 && push_q[0] && !push_q[Heads-1]) begin
+        wt_q <= !wt_q;
+      end
     end
   end
 
   always_ff @(posedge clk_i) begin
-    if (nms_valid && nms_ready && keep_survivor) begin
-      push_data_q <= fifo_push_data;
+    if (nms_valid && nms_ready && keep_sel[0]) begin
+      push_data_q <= keep_data;
     end
   end
 
-  eslam_sync_fifo #(.Width(SurvW), .Depth(FifoDepth)) u_survivors (
-    .clk_i, .rst_ni, .clear_i(start_i),
-    .push_valid_i(push_q), .push_ready_o(fifo_push_ready),
-    .push_data_i(push_data_q),
-    .pop_valid_o(fifo_pop_valid), .pop_ready_i(fifo_pop_ready), .pop_data_o(fifo_pop_data),
-    .count_o(fifo_count), .behind_o(fifo_behind)
-  );
+  for (genvar j = 0; j < Heads; j++) begin : gen_bank
+    // Bank j takes survivor (j - wt) mod Heads of the registered beat.
+    logic hsel;
+    assign hsel = (Heads > 1) ? (1'(j) ^ wt_q) : 1'b0;
+    assign bank_push[j]                      = push_q[hsel];
+    assign bank_push_data[SurvW*j +: SurvW]  = push_data_q[SurvW*hsel +: SurvW];
+
+    logic [$clog2(BankDepth+1):0] unused_count;
+    eslam_sync_fifo #(.Width(SurvW), .Depth(BankDepth)) u_survivors (
+      .clk_i, .rst_ni, .clear_i(start_i),
+      .push_valid_i(bank_push[j]), .push_ready_o(bank_push_ready[j]),
+      .push_data_i(bank_push_data[SurvW*j +: SurvW]),
+      .pop_valid_o(bank_valid[j]), .pop_ready_i(bank_pop[j]),
+      .pop_data_o(bank_data[SurvW*j +: SurvW]),
+      .count_o(unused_count), .behind_o(bank_behind[j])
+    );
+  end
 
   // --------------------------------- Smoothened Image Cache, moments, BRIEF
   localparam int Cols31 = 30 + Lanes;
@@ -312,74 +349,134 @@ module eslam_feature_pipeline #(
   assign desc_valid = mom_valid && (&brief_valid);
 
   // ------------------------------------------ merge windows with survivors
-  // The window beat (lane 0's centre) and the FIFO head, in window-stream
-  // coordinates (level - 4); the head's lane is its column less lane 0's.
-  logic [CoordW-1:0] wx, wy, hx, hy, hd;
-  logic [LaneW-1:0]  hk;
-  logic              head_strong;
-  logic [31:0]       head_score;
-  logic              match, head_after, emit, fetching, rec_fifo_ready;
-  logic signed [21:0] sel_m10, sel_m01;
-  logic [255:0]      sel_raw;
+  // The window beat (lane 0's centre) and the oldest Heads survivors (the
+  // heads of banks rt, rt + 1), in window-stream coordinates (level - 4);
+  // a head's lane is its column less lane 0's (hd, signed: |hd| < 2^(CoordW-1)).
+  localparam int SideW = 256 + 2 * CoordW + 33;
+  localparam int EmitW = 44 + SideW;
+  logic [CoordW-1:0]      wx, wy;
+  logic                   rt_q;            // the bank of the oldest survivor (Heads 2)
+  logic [Heads-1:0]       head_valid, in_beat, match, emit, rec_fifo_ready, head_fetching;
+  logic                   after;           // the oldest head lies past this beat
+  logic [EmitW*Heads-1:0] emit_data;
+  logic                   fetching, take_heads;
 
-  assign wx          = mom_x;
-  assign wy          = mom_y;
-  assign hx          = fifo_pop_data[CoordW-1:0];
-  assign hy          = fifo_pop_data[2*CoordW-1:CoordW];
-  assign head_score  = fifo_pop_data[2*CoordW +: 32];
-  assign head_strong = fifo_pop_data[2*CoordW + 32];
-  // hd: the head's column less lane 0's, as a signed number (|hd| < 2^(CoordW-1)).
-  assign hd          = hx - wx;
-  assign hk          = (Lanes > 1) ? LaneW'(hd) : '0;
-  assign match       = fifo_pop_valid && (hy == wy) && !hd[CoordW-1] &&
-                       (hd < CoordW'(Lanes)) && mom_full[hk];
-  assign head_after  = fifo_pop_valid &&
-                       ((hy > wy) || ((hy == wy) && !hd[CoordW-1] && (hd >= CoordW'(Lanes))));
+  assign wx = mom_x;
+  assign wy = mom_y;
 
-  always_comb begin
-    sel_m10 = m10s[22*hk +: 22];
-    sel_m01 = m01s[22*hk +: 22];
-    sel_raw = raws[256*hk +: 256];
+  for (genvar h = 0; h < Heads; h++) begin : gen_head
+    logic              bsel;
+    logic [SurvW-1:0]  head;
+    logic [CoordW-1:0] hx, hy, hd;
+    logic [LaneW-1:0]  hk;
+    assign bsel          = (Heads > 1) ? (1'(h) ^ rt_q) : 1'b0;
+    assign head          = bank_data[SurvW*bsel +: SurvW];
+    assign head_valid[h] = bank_valid[bsel];
+    assign head_fetching[h] = !bank_valid[bsel] && bank_behind[bsel];
+    assign hx = head[CoordW-1:0];
+    assign hy = head[2*CoordW-1:CoordW];
+    assign hd = hx - wx;
+    assign hk = (Lanes > 1) ? LaneW'(hd) : '0;
+    // Head h is at a full window's centre of this beat.
+    assign in_beat[h] = head_valid[h] && (hy == wy) && !hd[CoordW-1] && (hd < CoordW'(Lanes)) &&
+                        mom_full[hk];
+    if (h == 0) begin : gen_oldest
+      assign after = head_valid[h] &&
+                     ((hy > wy) || ((hy == wy) && !hd[CoordW-1] && (hd >= CoordW'(Lanes))));
+    end
+    assign emit[h]  = desc_take && match[h];
+    assign emit_data[EmitW*h +: EmitW] = {m10s[22*hk +: 22], m01s[22*hk +: 22], raws[256*hk +: 256],
+                                          head[2*CoordW +: 33], hy + CoordW'(4), hx + CoordW'(4)};
   end
 
-  // A beat's window is dropped unless it is full and the survivor at its
-  // centre is the FIFO head, which then goes with it into the record FIFO
-  // (at most one survivor a beat). Every beat waits while the survivor FIFO
-  // fetches its next word or the record FIFO is full: registers only, so
-  // that neither the head comparison nor the record path's ready reaches the
-  // window stream (issue 16). No two survivors are neighbours, so the next
-  // head is in place before the beat that could match it.
-  assign fetching  = !fifo_pop_valid && fifo_behind;
-  assign desc_take = desc_valid && rec_fifo_ready && !fetching;
+  // A beat's window is dropped unless it is full and a survivor at its
+  // centre is a head, which then goes with it into the record FIFO (at most
+  // Heads survivors a beat). Every beat waits while a head is being fetched
+  // or the record FIFO is full: registers only, so that neither the head
+  // comparison nor the record path's ready reaches the window stream (issue
+  // 16). No two survivors are neighbours, so the next heads are in place
+  // before the beat that could match them.
+  // A later head is matched only with the heads before it.
+  if (Heads > 1) begin : gen_match2
+    assign match = {in_beat[1] && in_beat[0], in_beat[0]};
+  end else begin : gen_match1
+    assign match = in_beat;
+  end
+
+  assign fetching   = |head_fetching;
+  assign desc_take  = desc_valid && (&rec_fifo_ready) && !fetching;
   // A head behind the windows cannot happen (a_head_not_behind); if it did,
   // popping it with the beat keeps the stream going instead of hanging.
-  assign emit           = desc_take && match;
-  assign fifo_pop_ready = desc_take && (|mom_full) && fifo_pop_valid && !head_after;
+  assign take_heads = desc_take && (|mom_full) && head_valid[0] && !after;
+
+  always_comb begin
+    bank_pop = '0;
+    for (int h = 0; h < Heads; h++) begin
+      // Head 0 goes with the beat (matched, or behind); a later head only matched.
+      if ((h == 0) ? take_heads : emit[h]) begin
+        bank_pop[(Heads > 1) ? (1'(h) ^ rt_q) : 1'b0] = 1'b1;
+      end
+    end
+  end
 
   // ----------------------------- orientation bin and BRIEF Rotator, records
   // The record FIFO decouples the merge from the record path (and the heap
-  // behind it): its ready is a register.
-  localparam int SideW = 256 + 2 * CoordW + 33;
-  localparam int EmitW = 44 + SideW;
-  logic bin_in_ready, side_in_ready, bin_valid, side_valid, bin_take;
-  logic em_valid, em_ready;
+  // behind it): its readies are registers. With Heads 2 it is two banks, the
+  // records of a beat in bank ew, ew + 1, taken out in turn from bank er.
+  logic             ew_q, er_q;
+  logic             bin_in_ready, side_in_ready, bin_valid, side_valid, bin_take;
+  logic             em_valid, em_ready;
   logic [EmitW-1:0] em_data;
+  logic [Heads-1:0] rec_valid;
+  logic [EmitW*Heads-1:0] rec_data;
   logic [4:0]       bin;
   logic [SideW-1:0] side;
-  logic [$clog2(EmitDepth+1):0] em_count;
-  logic             unused_em_count, em_behind;
 
-  eslam_sync_fifo #(.Width(EmitW), .Depth(EmitDepth)) u_emitted (
-    .clk_i, .rst_ni, .clear_i(1'b0),
-    .push_valid_i(emit), .push_ready_o(rec_fifo_ready),
-    .push_data_i({sel_m10, sel_m01, sel_raw, head_strong, head_score, hy + CoordW'(4),
-                  hx + CoordW'(4)}),
-    .pop_valid_o(em_valid), .pop_ready_i(em_ready), .pop_data_o(em_data),
-    .count_o(em_count), .behind_o(em_behind)
-  );
+  for (genvar j = 0; j < Heads; j++) begin : gen_emitted
+    // Bank j takes record (j - ew) mod Heads of the beat.
+    logic esel;
+    assign esel = (Heads > 1) ? (1'(j) ^ ew_q) : 1'b0;
+    logic [$clog2(EmitDepth+1):0] unused_count;
+    logic                         unused_behind;
+    eslam_sync_fifo #(.Width(EmitW), .Depth(EmitDepth)) u_emitted (
+      .clk_i, .rst_ni, .clear_i(1'b0),
+      .push_valid_i(emit[esel]), .push_ready_o(rec_fifo_ready[j]),
+      .push_data_i(emit_data[EmitW*esel +: EmitW]),
+      .pop_valid_o(rec_valid[j]),
+      .pop_ready_i(em_ready && ((Heads > 1) ? (1'(j) == er_q) : 1'b1)),
+      .pop_data_o(rec_data[EmitW*j +: EmitW]),
+      .count_o(unused_count), .behind_o(unused_behind)
+    );
+  end
 
-  assign unused_em_count = ^{em_count, em_behind};
-  assign em_ready        = em_valid && bin_in_ready && side_in_ready;
+  if (Heads > 1) begin : gen_em2
+    assign em_valid = er_q ? rec_valid[1] : rec_valid[0];
+    assign em_data  = er_q ? rec_data[EmitW +: EmitW] : rec_data[0 +: EmitW];
+  end else begin : gen_em1
+    assign em_valid = rec_valid[0];
+    assign em_data  = rec_data;
+  end
+  assign em_ready = em_valid && bin_in_ready && side_in_ready;
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      rt_q <= 1'b0;
+      ew_q <= 1'b0;
+      er_q <= 1'b0;
+    end else begin
+      if (start_i) begin
+        rt_q <= 1'b0;
+      end else if (Heads > 1 && bank_pop[0] != bank_pop[Heads-1]) begin
+        rt_q <= !rt_q;
+      end
+      if (Heads > 1 && emit[0] && !emit[Heads-1]) begin
+        ew_q <= !ew_q;
+      end
+      if (Heads > 1 && em_ready) begin
+        er_q <= !er_q;
+      end
+    end
+  end
 
   eslam_orientation_bin u_bin (
     .clk_i, .rst_ni,
@@ -482,7 +579,8 @@ module eslam_feature_pipeline #(
       in_flight_q    <= '0;
       started_q      <= 1'b1;
     end else begin
-      in_flight_q <= in_flight_q + 8'(emit) - 8'(out_valid_o && out_ready_i);
+      in_flight_q <= in_flight_q + 8'(emit[0]) + 8'(emit[Heads-1] && Heads > 1) -
+                     8'(out_valid_o && out_ready_i);
     end
   end
 
@@ -491,15 +589,19 @@ module eslam_feature_pipeline #(
 
   // Unused window-buffer outputs.
   logic unused_outputs;
-  assign unused_outputs = ^{w9_col, w9_full, w31_x, unused_cols, fifo_count, unused_ends};
+  assign unused_outputs = ^{w9_col, w9_full, w31_x, unused_cols, unused_ends};
 
 `ifndef SYNTHESIS
-  // A survivor always finds its window: the head never falls behind the windows.
+  // A survivor always finds its window: the oldest head never falls behind
+  // the windows.
   a_head_not_behind: assert property (@(posedge clk_i) disable iff (!rst_ni)
-      desc_valid && (|mom_full) && fifo_pop_valid |-> match || head_after);
-  // The survivor FIFO is never full when a survivor comes (the bound above).
+      desc_valid && (|mom_full) && head_valid[0] |-> match[0] || after);
+  // The survivor banks are never full when a survivor comes (the bound above).
   a_survivors_fit: assert property (@(posedge clk_i) disable iff (!rst_ni)
-      push_q |-> fifo_push_ready);
+      |bank_push |-> &(bank_push_ready | ~bank_push));
+  // No beat holds more survivors than the banks take a beat.
+  a_keep_fits: assert property (@(posedge clk_i) disable iff (!rst_ni)
+      nms_valid |-> !keep_extra);
   // No NMS result beyond the frame's count (frame_done_o would be early).
   a_scores_counted: assert property (@(posedge clk_i) disable iff (!rst_ni)
       nms_valid && nms_ready && !start_i |-> !scores_done);
