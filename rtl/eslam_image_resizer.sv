@@ -7,7 +7,7 @@
 //             next_height_i rows, next = (5 n + 3) / 6 (n / 1.2 rounded half
 //             up; eslam_level_sizes computes it once a frame). Output pixel
 //             (i, j) is source pixel (i + i/5, j + j/5). The source comes
-//             as beats of Lanes pixels (1 or 2: the feature pipeline's beats,
+//             as beats of Lanes pixels (1, 2 or 4: the feature pipeline's beats,
 //             a row ceil(width_i / Lanes) beats, lane k of beat b column
 //             b * Lanes + k, lanes past the row's end padding); each beat
 //             gives the pixels it keeps, in order, as one output of
@@ -42,8 +42,8 @@ module eslam_image_resizer #(
 
   localparam int CntW = $clog2(Lanes + 1);
 
-  if (Lanes != 1 && Lanes != 2) begin : gen_lanes_check
-    $error("eslam_image_resizer: Lanes must be 1 or 2");
+  if (Lanes != 1 && Lanes != 2 && Lanes != 4) begin : gen_lanes_check
+    $error("eslam_image_resizer: Lanes must be 1, 2 or 4");
   end
 
   logic [CoordW-1:0] x_q;              // source column of the next beat's lane 0

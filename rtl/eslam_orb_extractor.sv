@@ -29,18 +29,20 @@
 //             image rows reaching past 2^32 when read). A setup error
 //             ends the run at once with no bus traffic; an AXI error ends it
 //             after the masters have drained (the heap's records are dropped).
-//             Lanes (1 or 2) pixels a clock: the AXI read master gives beats
-//             of Lanes pixels (PadLast: a row of ceil(W / Lanes) beats, the
-//             last padded with the next byte of its 8-byte beat), which the
-//             level pipeline, the resizer and the row packer take one a clock.
+//             Lanes (1, 2 or 4) pixels a clock: the AXI read master gives
+//             beats of Lanes pixels (PadLast: a row of ceil(W / Lanes) beats,
+//             the last padded with the next bytes of its 8-byte beat), which
+//             the level pipeline, the resizer and the row packer take one a
+//             clock.
 // Latency:    about 771,000 / Lanes + 17,500 (heap flush) cycles for
-//             640x480 (levels in sequence): 794,800 at Lanes 1, 408,700 at
-//             Lanes 2 (test_orb_extractor, read latency 40).
+//             640x480 (levels in sequence): 794,100 at Lanes 1, 408,700 at
+//             Lanes 2, 218,300 at Lanes 4 (test_orb_extractor, read latency
+//             40, no stalls).
 // Throughput: one run at a time; start_i while busy is ignored (and reported
 //             by the register file).
 // Stalls:     any AXI stall holds the pixel stream; nothing is dropped.
 module eslam_orb_extractor #(
-  parameter int Lanes = 1   // pixels a clock through the level pipeline: 1 or 2 (issue 17)
+  parameter int Lanes = 1   // pixels a clock through the level pipeline: 1, 2 or 4 (issue 17)
 ) (
   input  logic        clk_i,
   input  logic        rst_ni,

@@ -8,14 +8,14 @@
 //             out_last_o marks the last word of the last row. start_i (one
 //             cycle, idle) starts a frame of width_i x height_i bytes (both
 //             sampled at start_i). An input carries in_count_i bytes (1 ..
-//             Lanes, Lanes 1 or 2: eslam_image_resizer's outputs), byte i at
+//             Lanes, Lanes 1, 2 or 4: eslam_image_resizer's outputs), byte i at
 //             [8i +: 8]; its bytes may complete a word and start the next, and
 //             they never run past the row's end.
 // Latency:    1 cycle from the byte that completes a word to the word.
-// Throughput: one input (up to Lanes bytes) per cycle; at Lanes 2, an input
-//             whose first byte completes a word and whose second ends the row
-//             (width 8 m + 1) holds the next input one cycle while that
-//             row's last word follows.
+// Throughput: one input (up to Lanes bytes) per cycle; an input whose first
+//             bytes complete a word and whose last ones end the row (spill
+//             past lane 7 at a row's end) holds the next input one cycle while
+//             that row's last word follows.
 // Stalls:     an input that completes a word is taken only when the output
 //             register is free or being emptied; other inputs are always taken.
 module eslam_row_packer #(
@@ -39,55 +39,68 @@ module eslam_row_packer #(
   output logic              out_last_o
 );
 
-  if (Lanes != 1 && Lanes != 2) begin : gen_lanes_check
-    $error("eslam_row_packer: Lanes must be 1 or 2");
+  if (Lanes != 1 && Lanes != 2 && Lanes != 4) begin : gen_lanes_check
+    $error("eslam_row_packer: Lanes must be 1, 2 or 4");
   end
 
-  logic [CoordW-1:0] x_q, y_q;     // position of the next byte
-  logic [CoordW-1:0] end1_q, end2_q;  // width_i - 1, width_i - 2: the input that ends a row starts there
-  logic [CoordW-1:0] last_row_q;  // height_i - 1, from start_i
-  logic [55:0]       acc_q;       // lanes 0..6 of the word being filled
+  localparam int CntW = $clog2(Lanes + 1);
+
+  logic [CoordW-1:0] x_q, y_q;          // position of the next byte
+  logic [CoordW*Lanes-1:0] end_q;       // n = 1 .. Lanes: width_i - n, where an input of n bytes ends a row
+  logic [CoordW-1:0] last_row_q;        // height_i - 1, from start_i
+  logic [55:0]       acc_q;             // lanes 0..6 of the word being filled
   logic              valid_q, last_q;
-  logic              flush_q;     // the word in acc_q ends a row and waits for the output
+  logic              flush_q;           // the word in acc_q ends a row and waits for the output
   logic              flush_last_q;
   logic [63:0]       word_q;
-  logic              two, row_end, spill, completes, take, out_free;
+  logic              row_end, spill, completes, take, out_free;
   logic [63:0]       word_d;
-  logic [7:0]        b0, b1;
+  logic [55:0]       acc_d;             // the bytes that spill into the next word
+  logic [CntW-1:0]   n;                 // bytes in this input
+  logic [3:0]        fill;              // lane + n: the word's bytes after this input
   logic [2:0]        lane;
 
   assign lane = x_q[2:0];
-  assign b0   = in_data_i[7:0];
-  if (Lanes > 1) begin : gen_two
-    assign two = in_count_i == 2'd2;
-    assign b1  = in_data_i[15:8];
+  if (Lanes > 1) begin : gen_count
+    assign n = in_count_i;
   end else begin : gen_one
     logic unused_count;
     assign unused_count = ^in_count_i;
-    assign two = 1'b0;
-    assign b1  = 8'd0;
+    assign n = 1'b1;
   end
+  assign fill = 4'(lane) + 4'(n);
+
   // Equalities of registers (issue 16): the row ends with this input.
-  assign row_end   = two ? (x_q == end2_q) : (x_q == end1_q);
-  assign spill     = two && (lane == 3'd7);            // the second byte starts the next word
-  assign completes = (lane == 3'd7) || (two && lane == 3'd6) || row_end;
-  assign out_free  = !valid_q || out_ready_i;
+  always_comb begin
+    row_end = 1'b0;
+    for (int c = 1; c <= Lanes; c++) begin
+      if (n == CntW'(c) && x_q == end_q[CoordW*(c-1) +: CoordW]) row_end = 1'b1;
+    end
+  end
+  assign spill      = fill > 4'd8;                      // the last bytes start the next word
+  assign completes  = (fill >= 4'd8) || row_end;
+  assign out_free   = !valid_q || out_ready_i;
   assign in_ready_o = !flush_q && (!completes || out_free);
   assign take       = in_valid_i && in_ready_o;
 
-  // The word with this input's bytes in their lanes and zeros above them.
-  // (Lane by lane with constant selects: an index computed from x made a
-  // shifter with a 32-bit add in front, 5.1 ns in the timing estimate.)
+  // The word with this input's bytes in their lanes and zeros above them,
+  // and the bytes past lane 7 in the low lanes of the next. (Lane by lane with
+  // constant selects: an index computed from x made a shifter with a 32-bit
+  // add in front, 5.1 ns in the timing estimate.)
   always_comb begin
     for (int l = 0; l < 8; l++) begin
-      if (3'(l) == lane) begin
-        word_d[8*l +: 8] = b0;
-      end else if (two && l > 0 && 3'(l - 1) == lane) begin
-        word_d[8*l +: 8] = b1;
-      end else if (l < 7 && 3'(l) < lane) begin
+      word_d[8*l +: 8] = 8'd0;
+      if (l < 7 && 3'(l) < lane) begin
         word_d[8*l +: 8] = acc_q[8*(l % 7) +: 8];
-      end else begin
-        word_d[8*l +: 8] = 8'd0;
+      end
+      for (int i = 0; i < Lanes; i++) begin
+        if (i < 32'(n) && 4'(lane) + 4'(i) == 4'(l)) word_d[8*l +: 8] = in_data_i[8*i +: 8];
+      end
+    end
+    acc_d = '0;
+    for (int l = 0; l < Lanes - 1; l++) begin
+      for (int i = 1; i < Lanes; i++) begin
+        if (i < 32'(n) && 4'(lane) + 4'(i) == 4'(8 + l)) acc_d[8*l +: 8] = in_data_i[8*i +: 8];
       end
     end
   end
@@ -124,7 +137,7 @@ module eslam_row_packer #(
           x_q <= '0;
           y_q <= y_q + CoordW'(1);
         end else begin
-          x_q <= x_q + (two ? CoordW'(2) : CoordW'(1));
+          x_q <= x_q + CoordW'(n);
         end
       end
     end
@@ -132,16 +145,17 @@ module eslam_row_packer #(
 
   always_ff @(posedge clk_i) begin
     if (start_i) begin
-      end1_q     <= width_i - CoordW'(1);
-      end2_q     <= width_i - CoordW'(2);
+      for (int c = 1; c <= Lanes; c++) begin
+        end_q[CoordW*(c-1) +: CoordW] <= width_i - CoordW'(c);
+      end
       last_row_q <= height_i - CoordW'(1);
     end
     if (flush_q && out_free) begin
-      word_q <= {56'd0, acc_q[7:0]};
+      word_q <= {8'd0, acc_q};
       acc_q  <= '0;
     end
     if (take) begin
-      acc_q <= completes ? (spill ? {48'd0, b1} : 56'd0) : word_d[55:0];
+      acc_q <= completes ? (spill ? acc_d : 56'd0) : word_d[55:0];
       if (completes) begin
         word_q <= word_d;
       end
@@ -158,7 +172,7 @@ module eslam_row_packer #(
       out_valid_o && !out_ready_i && !start_i |=> out_valid_o && $stable({out_data_o, out_last_o}));
   // An input never runs past its row.
   a_in_row: assert property (@(posedge clk_i) disable iff (!rst_ni)
-      in_valid_i && in_ready_o && two |-> x_q != end1_q);
+      in_valid_i && in_ready_o |-> 32'(x_q) + 32'(n) <= 32'(end_q[0 +: CoordW]) + 1);
 `endif
 
 endmodule

@@ -75,7 +75,7 @@ TEST(RowPackerRtl, WidthsAroundWordBoundaries) {
   eslam::sim::SimCtrl<Veslam_row_packer> sim;
   eslam::test::reset_idle(sim);
   uint32_t seed = 1;
-  for (int w : {1, 2, 7, 8, 9, 10, 15, 16, 17, 18, 25, 53, 533, 1280}) {
+  for (int w : {1, 2, 3, 5, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 25, 53, 533, 1280}) {
     for (const bool full : {false, true}) {
       run_frame(sim, eslam::test::noise_image(w, w > 100 ? 3 : 5, seed), seed, 0.8, 0.6, full);
       ++seed;
