@@ -19,7 +19,7 @@
 //             AXI_ADDR_BITS 32, AXI_DATA_BITS 64, AXI_ID_BITS 1 (`make lint`
 //             fails on a concatenation wider or narrower than its struct).
 module eslam_top #(
-  // Pixels a clock through the ORB Extractor's level pipeline: 1 or 2
+  // Pixels a clock through the ORB Extractor's level pipeline: 1, 2 or 4
   // (docs/rtl-architecture.md, the table of configurations).
   parameter integer EXTRACT_LANES = 1
 ) (
