@@ -258,14 +258,8 @@ module eslam_feature_pipeline #(
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       push_q <= '0;
-      wt_q   <= 1'b0;
     end else begin
       push_q <= (!start_i && nms_valid && nms_ready) ? keep_sel : '0;
-      if (start_i) begin
-        wt_q <= 1'b0;
-      end else if (Heads > 1 && push_q[0] && !push_q[Heads-1]) begin
-        wt_q <= !wt_q;
-      end
     end
   end
 
@@ -458,16 +452,17 @@ module eslam_feature_pipeline #(
   end
   assign em_ready = em_valid && bin_in_ready && side_in_ready;
 
+  // The banks' turns (Heads 2): each moves on when one of its two banks
+  // alone takes or gives a word; the survivor banks' start over with a frame.
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      rt_q <= 1'b0;
-      ew_q <= 1'b0;
-      er_q <= 1'b0;
+      {wt_q, rt_q, ew_q, er_q} <= '0;
     end else begin
       if (start_i) begin
-        rt_q <= 1'b0;
-      end else if (Heads > 1 && bank_pop[0] != bank_pop[Heads-1]) begin
-        rt_q <= !rt_q;
+        {wt_q, rt_q} <= '0;
+      end else if (Heads > 1) begin
+        wt_q <= wt_q ^ (push_q[0] && !push_q[Heads-1]);
+        rt_q <= rt_q ^ (bank_pop[0] != bank_pop[Heads-1]);
       end
       if (Heads > 1 && emit[0] && !emit[Heads-1]) begin
         ew_q <= !ew_q;
