@@ -17,7 +17,9 @@
 // Throughput: one source beat per cycle; 25 of 36 pixels produce an output.
 // Stalls:     in_ready_o = !out_valid_o || out_ready_i; a beat that keeps no
 //             pixel is accepted without an output. start_i (one cycle,
-//             nothing in flight) restarts at source pixel (0, 0).
+//             nothing in flight) restarts at source pixel (0, 0); width_i,
+//             next_width_i and next_height_i hold from start_i to the frame's
+//             end (they are read at start_i and at each row's end).
 module eslam_image_resizer #(
   parameter int CoordW = 11,
   parameter int Lanes  = 1
@@ -46,55 +48,70 @@ module eslam_image_resizer #(
     $error("eslam_image_resizer: Lanes must be 1, 2 or 4");
   end
 
-  logic [CoordW-1:0] x_q;              // source column of the next beat's lane 0
+  // The row's remaining source columns and output columns, kept as counts
+  // down from the extents (issue 16: no add in front of a lane's compare):
+  // lane k is inside the row while k < x_left_q, and a column that is not
+  // dropped is kept while the output columns before it in the beat are fewer
+  // than ox_left_q (signed: it goes below 0 once the output row is full).
+  logic [CoordW-1:0] x_left_q;         // width_i - source column of the next beat's lane 0
   logic [2:0]        xm_q, ym_q;       // x mod 6, y mod 6
-  logic [CoordW-1:0] ox_q, oy_q;       // output position of the next kept pixel
-  logic              valid_q;
+  logic signed [CoordW+1:0] ox_left_q; // next_width_i - output column of the next kept pixel
+  logic [CoordW-1:0] oy_q;             // output row
+  logic              valid_q, row_on_q; // row_on_q: oy_q < next_height_i and this row is not dropped
   logic [8*Lanes-1:0] data_q, data_d;
   logic [CntW-1:0]   count_q, count_d;
   logic              load, row_last;
   logic [2:0]        xm_next;
-  logic [CoordW-1:0] ox_next;
+  logic [2:0]        ox_step;          // columns of the beat that are not dropped
 
   assign in_ready_o = !valid_q || out_ready_i;
   assign load       = in_valid_i && in_ready_o;
-  assign row_last   = x_q >= width_i - CoordW'(Lanes);   // the row's last beat
+  assign row_last   = x_left_q <= CoordW'(Lanes);   // the row's last beat
 
-  // Each lane's column mod 6 and output column; the kept pixels packed low.
-  logic [2:0]        xm;
-  logic [CoordW-1:0] ox;
-  logic              keep;
+  // Each lane's column mod 6 and the output columns before it; the kept
+  // pixels packed low.
+  logic [2:0] xm;
+  logic [2:0] ahead;
+  logic       keep;
   always_comb begin
     xm      = xm_q;
-    ox      = ox_q;
+    ahead  = '0;
     count_d = '0;
     data_d  = '0;
     for (int k = 0; k < Lanes; k++) begin
-      keep = (x_q + CoordW'(k) < width_i) && (xm != 3'd5) && (ym_q != 3'd5) &&
-             (ox < next_width_i) && (oy_q < next_height_i);
+      keep = (x_left_q > CoordW'(k)) && (xm != 3'd5) && row_on_q &&
+             (ox_left_q > $signed({{(CoordW-1){1'b0}}, ahead}));
       if (keep) begin
         for (int i = 0; i < Lanes; i++) begin
           if (count_d == CntW'(i)) data_d[8*i +: 8] = in_data_i[8*k +: 8];
         end
         count_d = count_d + CntW'(1);
       end
-      if (xm != 3'd5) ox = ox + CoordW'(1);
+      if (xm != 3'd5) ahead = ahead + 3'd1;
       xm = (xm == 3'd5) ? 3'd0 : xm + 3'd1;
     end
     xm_next = xm;
-    ox_next = ox;
+    ox_step = ahead;
   end
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      x_q     <= '0;
-      xm_q    <= 3'd0;
-      ym_q    <= 3'd0;
-      ox_q    <= '0;
-      oy_q    <= '0;
-      valid_q <= 1'b0;
+      x_left_q  <= '0;
+      xm_q      <= 3'd0;
+      ym_q      <= 3'd0;
+      ox_left_q <= '0;
+      oy_q      <= '0;
+      row_on_q  <= 1'b0;
+      valid_q   <= 1'b0;
     end else if (start_i) begin
-      {x_q, xm_q, ym_q, ox_q, oy_q, valid_q} <= '0;   // as after reset
+      // As after reset, at source pixel (0, 0) of a frame of these extents.
+      x_left_q  <= width_i;
+      xm_q      <= 3'd0;
+      ym_q      <= 3'd0;
+      ox_left_q <= (CoordW+2)'(next_width_i);
+      oy_q      <= '0;
+      row_on_q  <= next_height_i != '0;
+      valid_q   <= 1'b0;
     end else begin
       if (in_ready_o) begin
         valid_q <= load && (count_d != '0);
@@ -103,24 +120,30 @@ module eslam_image_resizer #(
         if (row_last) begin
           // End of a source row: the next row, and the output row advances
           // unless this source row was the dropped one.
-          x_q  <= '0;
-          xm_q <= 3'd0;
-          ox_q <= '0;
-          ym_q <= (ym_q == 3'd5) ? 3'd0 : ym_q + 3'd1;
+          x_left_q  <= width_i;
+          xm_q      <= 3'd0;
+          ox_left_q <= (CoordW+2)'(next_width_i);
+          ym_q      <= (ym_q == 3'd5) ? 3'd0 : ym_q + 3'd1;
           if (ym_q != 3'd5) begin
             oy_q <= oy_q + CoordW'(1);
           end
+          // The next source row is kept if it is not the dropped one (its
+          // y mod 6 is not 5) and the output rows are not all made.
+          row_on_q <= (ym_q != 3'd4) &&
+                      (((ym_q != 3'd5) ? oy_q + CoordW'(1) : oy_q) < next_height_i);
         end else begin
-          x_q  <= x_q + CoordW'(Lanes);
-          xm_q <= xm_next;
-          ox_q <= ox_next;
+          x_left_q  <= x_left_q - CoordW'(Lanes);
+          xm_q      <= xm_next;
+          ox_left_q <= ox_left_q - (CoordW+2)'(ox_step);
         end
       end
     end
   end
 
+  // Loaded with every beat taken (a beat that keeps none leaves valid_q low,
+  // so its data is never shown): no keep test in the enable.
   always_ff @(posedge clk_i) begin
-    if (load && count_d != '0) begin
+    if (load) begin
       data_q  <= data_d;
       count_q <= count_d;
     end
