@@ -350,7 +350,8 @@ module eslam_feature_pipeline #(
   localparam int EmitW = 44 + SideW;
   logic [CoordW-1:0]      wx, wy;
   logic                   rt_q;            // the bank of the oldest survivor (Heads 2)
-  logic [Heads-1:0]       head_valid, in_beat, match, emit, rec_fifo_ready, head_fetching;
+  logic [Heads-1:0]       in_beat, match, emit, rec_fifo_ready, head_fetching;
+  logic                   oldest_valid;    // the oldest head is in place
   logic                   after;           // the oldest head lies past this beat
   logic [EmitW*Heads-1:0] emit_data;
   logic                   fetching, take_heads;
@@ -358,30 +359,44 @@ module eslam_feature_pipeline #(
   assign wx = mom_x;
   assign wy = mom_y;
 
-  for (genvar h = 0; h < Heads; h++) begin : gen_head
-    logic              bsel;
+  // Each bank's head against the beat, then head h is bank h + rt: the turn
+  // selects single bits and the records' data, never a head before its
+  // compares (issue 16: rt_q through a head mux and the subtract was 6.2 ns).
+  logic [Heads-1:0]       bank_in_beat, bank_after;
+  logic [EmitW*Heads-1:0] bank_emit_data;
+  for (genvar j = 0; j < Heads; j++) begin : gen_bank_head
     logic [SurvW-1:0]  head;
     logic [CoordW-1:0] hx, hy, hd;
     logic [LaneW-1:0]  hk;
-    assign bsel          = (Heads > 1) ? (1'(h) ^ rt_q) : 1'b0;
-    assign head          = bank_data[SurvW*bsel +: SurvW];
-    assign head_valid[h] = bank_valid[bsel];
-    assign head_fetching[h] = !bank_valid[bsel] && bank_behind[bsel];
-    assign hx = head[CoordW-1:0];
-    assign hy = head[2*CoordW-1:CoordW];
-    assign hd = hx - wx;
-    assign hk = (Lanes > 1) ? LaneW'(hd) : '0;
-    // Head h is at a full window's centre of this beat.
-    assign in_beat[h] = head_valid[h] && (hy == wy) && !hd[CoordW-1] && (hd < CoordW'(Lanes)) &&
-                        mom_full[hk];
-    if (h == 0) begin : gen_oldest
-      assign after = head_valid[h] &&
-                     ((hy > wy) || ((hy == wy) && !hd[CoordW-1] && (hd >= CoordW'(Lanes))));
-    end
-    assign emit[h]  = desc_take && match[h];
-    assign emit_data[EmitW*h +: EmitW] = {m10s[22*hk +: 22], m01s[22*hk +: 22], raws[256*hk +: 256],
-                                          head[2*CoordW +: 33], hy + CoordW'(4), hx + CoordW'(4)};
+    assign head = bank_data[SurvW*j +: SurvW];
+    assign hx   = head[CoordW-1:0];
+    assign hy   = head[2*CoordW-1:CoordW];
+    assign hd   = hx - wx;
+    assign hk   = (Lanes > 1) ? LaneW'(hd) : '0;
+    // The head is at a full window's centre of this beat, or past the beat.
+    assign bank_in_beat[j] = bank_valid[j] && (hy == wy) && !hd[CoordW-1] &&
+                             (hd < CoordW'(Lanes)) && mom_full[hk];
+    assign bank_after[j]   = bank_valid[j] &&
+                             ((hy > wy) || ((hy == wy) && !hd[CoordW-1] && (hd >= CoordW'(Lanes))));
+    assign bank_emit_data[EmitW*j +: EmitW] = {m10s[22*hk +: 22], m01s[22*hk +: 22],
+                                               raws[256*hk +: 256], head[2*CoordW +: 33],
+                                               hy + CoordW'(4), hx + CoordW'(4)};
   end
+
+  if (Heads > 1) begin : gen_heads2
+    assign oldest_valid = rt_q ? bank_valid[1] : bank_valid[0];
+    assign in_beat    = rt_q ? {bank_in_beat[0], bank_in_beat[1]} : bank_in_beat;
+    assign after      = rt_q ? bank_after[1] : bank_after[0];
+    assign emit_data  = rt_q ? {bank_emit_data[0 +: EmitW], bank_emit_data[EmitW +: EmitW]}
+                             : bank_emit_data;
+  end else begin : gen_heads1
+    assign oldest_valid = bank_valid[0];
+    assign in_beat    = bank_in_beat;
+    assign after      = bank_after[0];
+    assign emit_data  = bank_emit_data;
+  end
+  assign head_fetching = ~bank_valid & bank_behind;   // by bank: every head must be in place
+  assign emit          = {Heads{desc_take}} & match;
 
   // A beat's window is dropped unless it is full and a survivor at its
   // centre is a head, which then goes with it into the record FIFO (at most
@@ -401,16 +416,13 @@ module eslam_feature_pipeline #(
   assign desc_take  = desc_valid && (&rec_fifo_ready) && !fetching;
   // A head behind the windows cannot happen (a_head_not_behind); if it did,
   // popping it with the beat keeps the stream going instead of hanging.
-  assign take_heads = desc_take && (|mom_full) && head_valid[0] && !after;
+  assign take_heads = desc_take && (|mom_full) && oldest_valid && !after;
 
-  always_comb begin
-    bank_pop = '0;
-    for (int h = 0; h < Heads; h++) begin
-      // Head 0 goes with the beat (matched, or behind); a later head only matched.
-      if ((h == 0) ? take_heads : emit[h]) begin
-        bank_pop[(Heads > 1) ? (1'(h) ^ rt_q) : 1'b0] = 1'b1;
-      end
-    end
+  // Head 0 goes with the beat (matched, or behind); head 1 only matched.
+  if (Heads > 1) begin : gen_pop2
+    assign bank_pop = rt_q ? {take_heads, emit[1]} : {emit[1], take_heads};
+  end else begin : gen_pop1
+    assign bank_pop = take_heads;
   end
 
   // ----------------------------- orientation bin and BRIEF Rotator, records
@@ -590,7 +602,7 @@ module eslam_feature_pipeline #(
   // A survivor always finds its window: the oldest head never falls behind
   // the windows.
   a_head_not_behind: assert property (@(posedge clk_i) disable iff (!rst_ni)
-      desc_valid && (|mom_full) && head_valid[0] |-> match[0] || after);
+      desc_valid && (|mom_full) && oldest_valid |-> match[0] || after);
   // The survivor banks are never full when a survivor comes (the bound above).
   a_survivors_fit: assert property (@(posedge clk_i) disable iff (!rst_ni)
       |bank_push |-> &(bank_push_ready | ~bank_push));
