@@ -205,7 +205,13 @@ module eslam_feature_pipeline #(
   // most one and a beat of 4 at most two (Heads): they go in raster order
   // into Heads FIFO banks in turn (survivor i into bank (i + wt) mod Heads),
   // so the oldest Heads survivors are the banks' heads, each in a register.
-  localparam int SurvW = 2 * CoordW + 33;
+  // A survivor: {lane, strong, score, y, beat column}, y and the column in
+  // the window stream's coordinates (the level's minus 4): the window beat
+  // that holds it starts at the beat column (b * Lanes - 15, the Smoothened
+  // Image Cache's lane 0) and the survivor is its lane (no lane bits at
+  // Lanes 1), so the merge tests it with equalities (issue 16).
+  localparam int KW    = (Lanes > 1) ? LaneW : 0;
+  localparam int SurvW = 2 * CoordW + 33 + KW;
   localparam int BankDepth = (FifoDepth + Heads - 1) / Heads;
   logic [Heads-1:0]       keep_sel, bank_push, bank_push_ready, bank_valid, bank_pop, bank_behind;
   logic [SurvW*Heads-1:0] keep_data, bank_push_data, bank_data;
@@ -213,13 +219,24 @@ module eslam_feature_pipeline #(
   logic [Lanes-1:0]       keep_lane;
   logic                   keep_extra;   // a third survivor in a beat: impossible (a_keep_fits)
 
+  logic [SurvW*Lanes-1:0] lane_surv;
   assign nms_y = nms_cy + CoordW'(4);
   for (genvar k = 0; k < Lanes; k++) begin : gen_keep
-    logic [CoordW-1:0] x;
+    logic [CoordW-1:0] x, cx, bx;
+    logic [LaneW-1:0]  kw;
     assign x            = nms_cx + CoordW'(4 + k);
     assign keep_lane[k] = nms_inside[k] && nms_survive[k] &&
                           (x >= CoordW'(Border)) && (x < x_hi_q) &&
                           (nms_y >= CoordW'(Border)) && (nms_y < y_hi_q);
+    // Its column, lane in the window beats ((cx + 15) mod Lanes) and beat column.
+    assign cx = nms_cx + CoordW'(k);
+    assign kw = (Lanes > 1) ? LaneW'(cx + CoordW'(15)) : '0;
+    assign bx = cx - CoordW'(kw);
+    if (Lanes > 1) begin : gen_lane
+      assign lane_surv[SurvW*k +: SurvW] = {kw, nms_strong[k], nms_score[32*k +: 32], nms_cy, bx};
+    end else begin : gen_one
+      assign lane_surv[SurvW*k +: SurvW] = {nms_strong[k], nms_score[32*k +: 32], nms_cy, bx};
+    end
   end
 
   // The beat's surviving lanes, left to right: survivor h's {strong, score,
@@ -232,12 +249,10 @@ module eslam_feature_pipeline #(
       if (keep_lane[k]) begin
         if (!keep_sel[0]) begin
           keep_sel[0]           = 1'b1;
-          keep_data[0 +: SurvW] = {nms_strong[k], nms_score[32*k +: 32], nms_cy,
-                                   nms_cx + CoordW'(k)};
+          keep_data[0 +: SurvW] = lane_surv[SurvW*k +: SurvW];
         end else if (Heads > 1 && !keep_sel[Heads-1]) begin
           keep_sel[Heads-1]                 = 1'b1;
-          keep_data[SurvW*(Heads-1) +: SurvW] = {nms_strong[k], nms_score[32*k +: 32], nms_cy,
-                                                 nms_cx + CoordW'(k)};
+          keep_data[SurvW*(Heads-1) +: SurvW] = lane_surv[SurvW*k +: SurvW];
         end else begin
           keep_extra = 1'b1;
         end
@@ -366,21 +381,24 @@ module eslam_feature_pipeline #(
   logic [EmitW*Heads-1:0] bank_emit_data;
   for (genvar j = 0; j < Heads; j++) begin : gen_bank_head
     logic [SurvW-1:0]  head;
-    logic [CoordW-1:0] hx, hy, hd;
+    logic [CoordW-1:0] hbx, hy;
     logic [LaneW-1:0]  hk;
     assign head = bank_data[SurvW*j +: SurvW];
-    assign hx   = head[CoordW-1:0];
+    assign hbx  = head[CoordW-1:0];
     assign hy   = head[2*CoordW-1:CoordW];
-    assign hd   = hx - wx;
-    assign hk   = (Lanes > 1) ? LaneW'(hd) : '0;
+    if (Lanes > 1) begin : gen_lane
+      assign hk = head[SurvW-1 -: KW];
+    end else begin : gen_one
+      assign hk = '0;
+    end
     // The head is at a full window's centre of this beat, or past the beat.
-    assign bank_in_beat[j] = bank_valid[j] && (hy == wy) && !hd[CoordW-1] &&
-                             (hd < CoordW'(Lanes)) && mom_full[hk];
-    assign bank_after[j]   = bank_valid[j] &&
-                             ((hy > wy) || ((hy == wy) && !hd[CoordW-1] && (hd >= CoordW'(Lanes))));
+    // Only beats with a full window are compared (take_heads): their beat
+    // columns are 12 or more, so the unsigned compare needs no sign.
+    assign bank_in_beat[j] = bank_valid[j] && (hy == wy) && (hbx == wx) && mom_full[hk];
+    assign bank_after[j]   = bank_valid[j] && ((hy > wy) || ((hy == wy) && (hbx > wx)));
     assign bank_emit_data[EmitW*j +: EmitW] = {m10s[22*hk +: 22], m01s[22*hk +: 22],
                                                raws[256*hk +: 256], head[2*CoordW +: 33],
-                                               hy + CoordW'(4), hx + CoordW'(4)};
+                                               hy + CoordW'(4), hbx + CoordW'(hk) + CoordW'(4)};
   end
 
   if (Heads > 1) begin : gen_heads2
