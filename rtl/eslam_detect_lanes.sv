@@ -1,13 +1,15 @@
 // eslam_detect_lanes: the detect stage of the ORB Extractor for Lanes window
 // centres a clock (issue 17, docs/rtl-architecture.md "Toward 200,000 cycles
-// a frame", step 2): FAST (two thresholds) and the Image Smoother of each lane
-// in lockstep, on the window region of eslam_wide_window_buffer.
+// a frame", step 2): FAST (two thresholds) of each lane and the Image
+// Smoother of all lanes (their column sums shared) in lockstep, on the window
+// region of eslam_wide_window_buffer.
 //
 // Job:        region_i is Size 9 rows by 8 + Lanes columns (element (r, c) at
 //             [8 * (r * (8 + Lanes) + c) +: 8], as eslam_wide_window_buffer
 //             emits it); lane k's 7x7 window, centred on region element
-//             (4, k + 4), goes to its own eslam_fast_detector and
-//             eslam_image_smoother (docs/spec.md 2 and 5). Per lane the
+//             (4, k + 4), goes to its own eslam_fast_detector, and rows
+//             1..7, columns 1..Lanes+6 to one eslam_image_smoother #(Lanes)
+//             (docs/spec.md 2 and 5). Per lane the
 //             output is corner (at thresh_lo_i), strong (also at thresh_hi_i)
 //             and the smoothed centre pixel, lane k at bit k / bits
 //             [8k +: 8]; tag_i (the beat's position and full mask, say) comes
@@ -48,7 +50,7 @@ module eslam_detect_lanes #(
   end
 
   // Every part takes and gives in the same cycles: one handshake for all.
-  logic [Lanes-1:0] fast_ready, smooth_ready, fast_valid, smooth_valid;
+  logic [Lanes-1:0] fast_ready, fast_valid;
   logic             tag_ready, tag_valid;
 
   for (genvar k = 0; k < Lanes; k++) begin : gen_lane
@@ -68,14 +70,27 @@ module eslam_detect_lanes #(
       .out_valid_o(fast_valid[k]), .out_ready_i(out_valid_o && out_ready_i),
       .corner_o(corner_o[k]), .strong_o(strong_o[k])
     );
-
-    eslam_image_smoother #(.Latency(Latency)) u_smoother (
-      .clk_i, .rst_ni,
-      .in_valid_i(in_valid_i && in_ready_o), .in_ready_o(smooth_ready[k]), .win_i(win7),
-      .out_valid_o(smooth_valid[k]), .out_ready_i(out_valid_o && out_ready_i),
-      .pixel_o(smooth_o[8*k +: 8])
-    );
   end
+
+  // The lanes' smoothed pixels from one smoother that shares their columns:
+  // rows 1..7 and columns 1..Lanes+6 of the region (lane k's window is its
+  // columns k + 1 .. k + 7).
+  logic [7*(6+Lanes)*8-1:0] smooth_win;
+  logic                     smooth_ready, smooth_valid;
+  always_comb begin
+    for (int r = 0; r < 7; r++) begin
+      for (int c = 0; c < 6 + Lanes; c++) begin
+        smooth_win[8 * (r * (6 + Lanes) + c) +: 8] = region_i[8 * ((r + 1) * Cols + c + 1) +: 8];
+      end
+    end
+  end
+
+  eslam_image_smoother #(.Lanes(Lanes), .Latency(Latency)) u_smoother (
+    .clk_i, .rst_ni,
+    .in_valid_i(in_valid_i && in_ready_o), .in_ready_o(smooth_ready), .win_i(smooth_win),
+    .out_valid_o(smooth_valid), .out_ready_i(out_valid_o && out_ready_i),
+    .pixel_o(smooth_o)
+  );
 
   eslam_pipe_delay #(.Width(TagW), .Stages(Latency)) u_tag (
     .clk_i, .rst_ni,
@@ -83,7 +98,7 @@ module eslam_detect_lanes #(
     .out_valid_o(tag_valid), .out_ready_i(out_valid_o && out_ready_i), .out_data_o(tag_o)
   );
 
-  assign in_ready_o  = (&fast_ready) && (&smooth_ready) && tag_ready;
-  assign out_valid_o = (&fast_valid) && (&smooth_valid) && tag_valid;
+  assign in_ready_o  = (&fast_ready) && smooth_ready && tag_ready;
+  assign out_valid_o = (&fast_valid) && smooth_valid && tag_valid;
 
 endmodule

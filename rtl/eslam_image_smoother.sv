@@ -1,32 +1,42 @@
 // eslam_image_smoother: the Image Smoother of the ORB Extractor (paper Fig. 4):
-// 7x7 Gaussian (sigma 2) of one window, the separable integer kernel
-// GAUSS_WEIGHTS (sums to 256) and one rounding (docs/spec.md, 5).
+// 7x7 Gaussian (sigma 2) of Lanes adjacent windows a clock, the separable
+// integer kernel GAUSS_WEIGHTS (sums to 256) and one rounding (docs/spec.md, 5).
 //
-// Job:        S = (sum_{i,j} w[i] w[j] p(i, j) + 2^15) >> 16, 0..255. Window
-//             pixel (dx, dy), dx, dy in -3..3, is at bits
-//             [8 * ((dy + 3) * 7 + dx + 3) +: 8] of win_i (as eslam_fast_detector).
+// Job:        win_i is 7 rows by Cols = 6 + Lanes columns, element (r, c) at
+//             [8 * (r * Cols + c) +: 8]; lane k's window is columns k .. k + 6,
+//             its pixel (dx, dy), dx, dy in -3..3, at (dy + 3, k + dx + 3) (at
+//             Lanes 1 the region is one window, laid out as for
+//             eslam_fast_detector). Lane k's pixel_o [8k +: 8] is
+//             S = (sum_{i,j} w[i] w[j] p(i, j) + 2^15) >> 16, 0..255. The
+//             vertical pass is exact (no rounding), so each of the Cols
+//             columns is weighted once and the lanes share it: Cols column
+//             sums a beat instead of 7 Lanes (issue 17).
 // Latency:    Latency cycles (>= 6): vertical pairs (rows 3 - k and 3 + k
 //             share a weight), the column sums (an eslam_sum_tree, 2 stages),
-//             horizontal pairs, the rounded sum (2 stages, and Latency - 6
-//             more that only delay it). No multiplier: each weight is split into its bits
-//             and the tree adds the shifted pair sums.
-// Throughput: one window per cycle.
+//             each lane's horizontal pairs, its rounded sum (2 stages, and
+//             Latency - 6 more that only delay it). No multiplier: each
+//             weight is split into its bits and the trees add the shifted
+//             pair sums.
+// Throughput: one beat (Lanes windows) per cycle.
 // Stalls:     the pipeline holds while out_valid_o && !out_ready_i;
 //             in_ready_o = !out_valid_o || out_ready_i.
 module eslam_image_smoother #(
+  parameter int Lanes   = 4,
   parameter int Latency = 6   // >= 6: extra stages delay the result, e.g. to run beside the Harris score
 ) (
-  input  logic         clk_i,
-  input  logic         rst_ni,
+  input  logic                      clk_i,
+  input  logic                      rst_ni,
 
-  input  logic         in_valid_i,
-  output logic         in_ready_o,
-  input  logic [391:0] win_i,
+  input  logic                      in_valid_i,
+  output logic                      in_ready_o,
+  input  logic [7*(6+Lanes)*8-1:0]  win_i,
 
-  output logic         out_valid_o,
-  input  logic         out_ready_i,
-  output logic [7:0]   pixel_o
+  output logic                      out_valid_o,
+  input  logic                      out_ready_i,
+  output logic [8*Lanes-1:0]        pixel_o
 );
+
+  localparam int Cols = 6 + Lanes;
 
   localparam int Taps = 4;                 // weight k = 0..3 of w[3 - k] = w[3 + k]
 
@@ -51,13 +61,13 @@ module eslam_image_smoother #(
 
   logic                  advance;
   logic [Latency-1:0]    valid_q;
-  logic [VW*Taps*7-1:0]  v_d, v_q;         // column c, tap k at [VW*(Taps*c + k) +: VW]
-  logic [ColTermW*Terms*7-1:0] col_terms;
-  logic [CW*7-1:0]       cols;             // column c at [CW*c +: CW]
-  logic [HW*Taps-1:0]    h_d, h_q;
-  logic [SumTermW*(Terms+1)-1:0] sum_terms;
-  logic signed [24:0]    sum;
-  logic                  unused_bits;      // the bits the rounding shift drops
+  logic [VW*Taps*Cols-1:0] v_d, v_q;       // column c, tap k at [VW*(Taps*c + k) +: VW]
+  logic [ColTermW*Terms*Cols-1:0] col_terms;
+  logic [CW*Cols-1:0]    cols;             // column c at [CW*c +: CW]
+  logic [HW*Taps*Lanes-1:0] h_d, h_q;      // lane l, tap k at [HW*(Taps*l + k) +: HW]
+  logic [SumTermW*(Terms+1)*Lanes-1:0] sum_terms;
+  logic [25*Lanes-1:0]   sums;             // lane l at [25*l +: 25]
+  logic [Lanes-1:0]      unused_bits;      // the bits the rounding shift drops
 
   if (eslam_pkg::SMOOTH_SHIFT != 16) begin : gen_shift_check
     $error("eslam_image_smoother: the pixel is bits 23:16 of the sum (SMOOTH_SHIFT 16)");
@@ -77,10 +87,10 @@ module eslam_image_smoother #(
 
   // Stage 1: per column, the sums of the rows that share a weight.
   always_comb begin
-    for (int c = 0; c < 7; c++) begin
+    for (int c = 0; c < Cols; c++) begin
       for (int k = 0; k < Taps; k++) begin
-        v_d[VW*(Taps*c + k) +: VW] = (k == 0) ? VW'(win_i[8*(7*3 + c) +: 8])
-            : VW'(win_i[8*(7*(3-k) + c) +: 8]) + VW'(win_i[8*(7*(3+k) + c) +: 8]);
+        v_d[VW*(Taps*c + k) +: VW] = (k == 0) ? VW'(win_i[8*(Cols*3 + c) +: 8])
+            : VW'(win_i[8*(Cols*(3-k) + c) +: 8]) + VW'(win_i[8*(Cols*(3+k) + c) +: 8]);
       end
     end
   end
@@ -88,7 +98,7 @@ module eslam_image_smoother #(
   // Stages 2-3: column c = sum_k w_k v_k, each weight bit a shifted term.
   always_comb begin
     col_terms = '0;
-    for (int c = 0; c < 7; c++) begin
+    for (int c = 0; c < Cols; c++) begin
       for (int k = 0; k < Taps; k++) begin
         for (int b = 0; b < 8; b++) begin
           if (((weight(k) >> b) & 1) == 1) begin
@@ -100,40 +110,49 @@ module eslam_image_smoother #(
     end
   end
 
-  for (genvar c = 0; c < 7; c++) begin : gen_col
+  for (genvar c = 0; c < Cols; c++) begin : gen_col
     eslam_sum_tree #(.N(Terms), .InW(ColTermW), .OutW(CW), .MinStages(2)) u_col (
       .clk_i, .en_i(advance), .terms_i(col_terms[ColTermW*Terms*c +: ColTermW*Terms]),
       .sum_o(cols[CW*c +: CW])
     );
   end
 
-  // Stage 4: the columns that share a weight.
+  // Stage 4: lane l's columns that share a weight (its centre column l + 3).
   always_comb begin
-    for (int k = 0; k < Taps; k++) begin
-      h_d[HW*k +: HW] = (k == 0) ? HW'(cols[CW*3 +: CW])
-                                 : HW'(cols[CW*(3-k) +: CW]) + HW'(cols[CW*(3+k) +: CW]);
+    for (int l = 0; l < Lanes; l++) begin
+      for (int k = 0; k < Taps; k++) begin
+        h_d[HW*(Taps*l + k) +: HW] = (k == 0) ? HW'(cols[CW*(l+3) +: CW])
+            : HW'(cols[CW*(l+3-k) +: CW]) + HW'(cols[CW*(l+3+k) +: CW]);
+      end
     end
   end
 
-  // Stages 5-6: sum_k w_k h_k + 2^15; the pixel is bits 23:16.
+  // Stages 5-6: per lane, sum_k w_k h_k + 2^15; the pixel is bits 23:16.
   always_comb begin
     sum_terms = '0;
-    for (int k = 0; k < Taps; k++) begin
-      for (int b = 0; b < 8; b++) begin
-        if (((weight(k) >> b) & 1) == 1) begin
-          sum_terms[SumTermW*term(k, b) +: SumTermW] = SumTermW'(h_q[HW*k +: HW]) << b;
+    for (int l = 0; l < Lanes; l++) begin
+      for (int k = 0; k < Taps; k++) begin
+        for (int b = 0; b < 8; b++) begin
+          if (((weight(k) >> b) & 1) == 1) begin
+            sum_terms[SumTermW*((Terms+1)*l + term(k, b)) +: SumTermW] =
+                SumTermW'(h_q[HW*(Taps*l + k) +: HW]) << b;
+          end
         end
       end
+      sum_terms[SumTermW*((Terms+1)*l + Terms) +: SumTermW] =
+          SumTermW'(1 << (eslam_pkg::SMOOTH_SHIFT - 1));
     end
-    sum_terms[SumTermW*Terms +: SumTermW] = SumTermW'(1 << (eslam_pkg::SMOOTH_SHIFT - 1));
   end
 
   // Its stages beyond the second are the delay to Latency.
-  eslam_sum_tree #(.N(Terms + 1), .InW(SumTermW), .OutW(25), .MinStages(Latency - 4)) u_sum (
-    .clk_i, .en_i(advance), .terms_i(sum_terms), .sum_o(sum)
-  );
-
-  assign unused_bits = ^{sum[24], sum[15:0]};
+  for (genvar l = 0; l < Lanes; l++) begin : gen_lane
+    eslam_sum_tree #(.N(Terms + 1), .InW(SumTermW), .OutW(25), .MinStages(Latency - 4)) u_sum (
+      .clk_i, .en_i(advance), .terms_i(sum_terms[SumTermW*(Terms+1)*l +: SumTermW*(Terms+1)]),
+      .sum_o(sums[25*l +: 25])
+    );
+    assign pixel_o[8*l +: 8] = sums[25*l + 16 +: 8];
+    assign unused_bits[l]    = ^{sums[25*l + 24], sums[25*l +: 16]};
+  end
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
@@ -149,8 +168,6 @@ module eslam_image_smoother #(
       h_q <= h_d;
     end
   end
-
-  assign pixel_o = sum[23:16];
 
   assign out_valid_o = valid_q[Latency-1];
 

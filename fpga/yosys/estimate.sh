@@ -33,11 +33,19 @@ b36=$(count '^RAMB36E1$')
 b18=$(count '^RAMB18E1$')
 lutram=$(count '^RAM(32|64|128|256)[MX0-9]*$')
 srl=$(count '^SRL(16E|C32E)$')
+# LUTs as memory, as Vivado's "Slice LUTs" counts them beside the logic: a
+# RAM32M / RAM64M (the LUT RAM Yosys maps to) fills the four LUTs of a slice,
+# a shift register one LUT.
+ram4=$(count '^RAM(32M|64M|128X1D|256X1S)$')
+ram2=$(count '^RAM(32X1D|64X1D|128X1S)$')
+ram1=$(count '^RAM(32X1S|64X1S)$')
+lutmem=$((4 * ram4 + 2 * ram2 + ram1 + srl))
+luts=$((lut + lutmem))
 bram=$(awk -v a="$b36" -v b="$b18" 'BEGIN {printf "%.1f", a + b / 2}')
 printf '\n| %-22s | %10s | %10s | %6s | %14s |\n' "$eslam_tag" LUT FF DSP48E1 "BRAM (36 Kb)"
 printf '|%s|%s|%s|%s|%s|\n' "------------------------" "------------" "------------" "--------" "----------------"
-printf '| %-22s | %10s | %10s | %6s | %14s |\n' "yosys estimate" "$lut" "$ff" "$dsp" "$bram"
+printf '| %-22s | %10s | %10s | %6s | %14s |\n' "yosys estimate" "$luts" "$ff" "$dsp" "$bram"
 printf '| %-22s | %10s | %10s | %6s | %14s |\n' "paper, Table 1" 56954 67809 111 78
 echo
-echo "($b36 RAMB36E1 + $b18 RAMB18E1; $lutram LUT-RAM and $srl shift-register LUTs (SRL16E, up to"
-echo " 16 flip-flops each) are counted in neither the LUT nor the FF column)"
+echo "(LUT: $lut as logic + $lutmem as memory: $lutram LUT-RAM cells and $srl shift registers"
+echo " (SRL16E, up to 16 flip-flops in one LUT); $b36 RAMB36E1 + $b18 RAMB18E1)"
