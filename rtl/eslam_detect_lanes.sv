@@ -14,14 +14,14 @@
 //             and the smoothed centre pixel, lane k at bit k / bits
 //             [8k +: 8]; tag_i (the beat's position and full mask, say) comes
 //             out beside them unchanged.
-// Latency:    Latency cycles (>= 6, 13 beside the Harris score).
+// Latency:    Latency cycles (>= 6, 14 beside the Harris score).
 // Throughput: one beat (Lanes windows) per cycle.
 // Stalls:     the pipeline holds while out_valid_o && !out_ready_i;
 //             in_ready_o = !out_valid_o || out_ready_i (every lane and the
 //             tag delay move together).
 module eslam_detect_lanes #(
   parameter int Lanes   = 4,
-  parameter int Latency = 13,
+  parameter int Latency = 14,
   parameter int TagW    = 26
 ) (
   input  logic                      clk_i,

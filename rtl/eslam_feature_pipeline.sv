@@ -136,8 +136,8 @@ module eslam_feature_pipeline #(
     .x_o(w9_x), .y_o(w9_y), .row_start_o(w9_row_start), .col_o(w9_col), .full_o(w9_full)
   );
 
-  // ------------------------------ FAST, smoother, Harris: 13-stage lockstep
-  localparam int DetectLatency = 13;
+  // ------------------------------ FAST, smoother, Harris: 14-stage lockstep
+  localparam int DetectLatency = 14;
   logic detect_in_ready, harris_in_ready, detect_ready;
   logic det_valid, harris_valid, detect_valid, detect_take;
   logic [Lanes-1:0]       fast_corner, fast_strong, harris_full;

@@ -25,20 +25,23 @@
 //             is not meaningful. Whether a lane lies inside the image is the
 //             buffer's full mask, which travels beside (eslam_detect_lanes'
 //             tag): a padding lane's score is not meaningful either.
-//             Products without multipliers: Ix^2 and Iy^2 are LUT squarers of
-//             |Ix|, |Iy| (at most 1020, 10 bits), and since Ix + Iy = 2 D
+//             Three squares a pixel: Ix^2 and Iy^2 are squares of |Ix|, |Iy|
+//             (at most 1020, 10 bits), and since Ix + Iy = 2 D
 //             with D = (I(q+(1,1)) + I(q+(0,1)) + I(q+(1,0))) - (I(q+(-1,-1))
 //             + I(q+(0,-1)) + I(q+(-1,0))), |D| <= 765, Ix Iy =
 //             ((Ix + Iy)^2 - Ix^2 - Iy^2) / 2 = 2 D^2 - (Ix^2 + Iy^2) / 2, so
 //             the third square is |D|^2 (10 bits too) and the cross sum of a
 //             column is 2 sum D^2 - (sum Ix^2 + sum Iy^2) / 2 (Ix and Iy
 //             have the parity of Ix + Iy, so the halving is exact): 3 Lanes
-//             x 7 squarers a beat, no DSP; a b, c^2 and (a + b)^2 of each
-//             lane are DSP48E1s (3 a lane), inputs and outputs registered.
-// Latency:    13 cycles (eslam_detect_lanes'), each
+//             x 7 squares a beat, each a DSP48E1 (a 10-bit LUT squarer is
+//             about 73 LUT; issue 17's area); a b, c^2 and (a + b)^2 of each
+//             lane are DSP48E1s too (3 a lane): 24 Lanes DSP48E1 in all,
+//             inputs and outputs registered.
+// Latency:    14 cycles (eslam_detect_lanes'), each
 //             stage registered: gradients (the vertical and horizontal
 //             [1 2 1] sums shared by neighbouring columns); |Ix|, |Iy|, |D|;
-//             the squares; column sums (an eslam_sum_tree, 2 stages); the
+//             the squares (the DSP's M register) and again (its P register);
+//             column sums (an eslam_sum_tree, 2 stages); the
 //             column's cross sum; box sums over the 7 columns (2 stages; at
 //             4 lanes from partial sums they share); a, b, c and a + b; their
 //             products (the DSP's M register) and again (its P register);
@@ -64,7 +67,7 @@ module eslam_harris_lanes #(
 );
 
   localparam int Cols   = 8 + Lanes;       // region columns
-  localparam int Stages = 13;
+  localparam int Stages = 14;
   localparam int Hist   = Lanes + 6;       // column sums a beat's lanes reach
 
   if (Lanes < 1) begin : gen_lanes_check
@@ -142,46 +145,44 @@ module eslam_harris_lanes #(
     end
   end
 
-  // --------------------------------------------------------- Stage 3: squares
-  // x^2 = sum_i x_i (2^(2i) + sum_{j>i} x_j 2^(i+j+1)): one row a bit, the
-  // symmetric half of the partial products; Yosys sums the rows carry-save.
-  function automatic logic [19:0] sq10(input logic [9:0] x);
-    logic [19:0] acc;
-    acc = '0;
-    for (int i = 0; i < 10; i++) begin
-      acc = acc + ((20'({x >> (i + 1), 2'b01}) << (2 * i)) & {20{x[i]}});
-    end
-    sq10 = acc;
-  endfunction
+  // ------------------------------------------------------ Stages 3-4: squares
+  // The 3 Lanes x 7 squares of a beat in DSP48E1s: |Ix|, |Iy|, |D| are the
+  // registered inputs, the product is registered in the DSP (its M register)
+  // and again (its P register), so that no add is packed behind a product in
+  // the cycle. 21-bit terms (a zero on top) for the signed sum trees, pixel p
+  // at [21p +: 21].
+  logic [21*NPix-1:0] xx_q, yy_q, dd_q, xx2_q, yy2_q, dd2_q;
 
-  // 21-bit terms (a zero on top) for the signed sum trees, pixel p at [21p +: 21].
-  logic [21*NPix-1:0] xx_d, xx_q, yy_d, yy_q, dd_d, dd_q;
-
-  always_comb begin
-    for (int p = 0; p < NPix; p++) begin
-      xx_d[21*p +: 21] = {1'b0, sq10(mx_q[10*p +: 10])};
-      yy_d[21*p +: 21] = {1'b0, sq10(my_q[10*p +: 10])};
-      dd_d[21*p +: 21] = {1'b0, sq10(md_q[10*p +: 10])};
+  always_ff @(posedge clk_i) begin
+    if (advance) begin
+      for (int p = 0; p < NPix; p++) begin
+        xx_q[21*p +: 21] <= 21'(mx_q[10*p +: 10]) * 21'(mx_q[10*p +: 10]);
+        yy_q[21*p +: 21] <= 21'(my_q[10*p +: 10]) * 21'(my_q[10*p +: 10]);
+        dd_q[21*p +: 21] <= 21'(md_q[10*p +: 10]) * 21'(md_q[10*p +: 10]);
+      end
+      xx2_q <= xx_q;
+      yy2_q <= yy_q;
+      dd2_q <= dd_q;
     end
   end
 
-  // ---------------------------------------------------- Stages 4-5: column sums
+  // ---------------------------------------------------- Stages 5-6: column sums
   // Column j's sums (< 7 * 1020^2 < 2^23) at [24j +: 24].
   logic [24*Lanes-1:0] cxx, cyy, cdd;
 
   for (genvar j = 0; j < Lanes; j++) begin : gen_col
     eslam_sum_tree #(.N(7), .InW(21), .OutW(24)) u_cxx (
-      .clk_i, .en_i(advance), .terms_i(xx_q[21*7*j +: 21*7]), .sum_o(cxx[24*j +: 24])
+      .clk_i, .en_i(advance), .terms_i(xx2_q[21*7*j +: 21*7]), .sum_o(cxx[24*j +: 24])
     );
     eslam_sum_tree #(.N(7), .InW(21), .OutW(24)) u_cyy (
-      .clk_i, .en_i(advance), .terms_i(yy_q[21*7*j +: 21*7]), .sum_o(cyy[24*j +: 24])
+      .clk_i, .en_i(advance), .terms_i(yy2_q[21*7*j +: 21*7]), .sum_o(cyy[24*j +: 24])
     );
     eslam_sum_tree #(.N(7), .InW(21), .OutW(24)) u_cdd (
-      .clk_i, .en_i(advance), .terms_i(dd_q[21*7*j +: 21*7]), .sum_o(cdd[24*j +: 24])
+      .clk_i, .en_i(advance), .terms_i(dd2_q[21*7*j +: 21*7]), .sum_o(cdd[24*j +: 24])
     );
   end
 
-  // ------------------------------------------ Stage 6: the column's cross sum
+  // ------------------------------------------ Stage 7: the column's cross sum
   // Quantity g (0: xx, 1: yy, 2: xy) of column j at [25 * (g * Lanes + j) +: 25],
   // signed: sum Ix Iy = (4 sum D^2 - sum Ix^2 - sum Iy^2) / 2.
   logic [25*3*Lanes-1:0] col_d, col_q;
@@ -198,16 +199,16 @@ module eslam_harris_lanes #(
     end
   end
 
-  // -------------------------------------------------- Stages 7-8: box sums
+  // -------------------------------------------------- Stages 8-9: box sums
   // The history of a quantity: entry i (0..Hist-1) is the column sum of
   // column x - 3 + i: entries 6..Hist-1 this beat's, 0..5 kept from the beats
   // before. Lane k sums entries k..k+6 in two stages: at 4 lanes from partial
   // sums the lanes share,
-  //   m = e3 + e4 + e5 + e6, p = e1 + e2, q = e7 + e8   (stage 7)
+  //   m = e3 + e4 + e5 + e6, p = e1 + e2, q = e7 + e8   (stage 8)
   //   lane 0 = m + p + e0, lane 1 = m + p + e7, lane 2 = m + q + e2,
-  //   lane 3 = m + q + e9                               (stage 8)
+  //   lane 3 = m + q + e9                               (stage 9)
   // otherwise each lane's own lo = e(k) + .. + e(k+3), hi = e(k+4) + .. + e(k+6)
-  // (stage 7) and lo + hi (stage 8): the same depth.
+  // (stage 8) and lo + hi (stage 9): the same depth.
   // Beats a row needs before every lane's 7 columns are in: ceil(Hist / Lanes).
   localparam int CountMax = (Hist + Lanes - 1) / Lanes;
   localparam int CountW   = $clog2(CountMax + 1);
@@ -217,7 +218,7 @@ module eslam_harris_lanes #(
   logic [28*3*Lanes-1:0] box;              // quantity g, lane k at [28 * (g * Lanes + k) +: 28]
 
   always_comb begin
-    count_d = row_start_q[5] ? CountW'(1) :
+    count_d = row_start_q[6] ? CountW'(1) :
               (count_q == CountW'(CountMax) ? count_q : count_q + CountW'(1));
     for (int k = 0; k < Lanes; k++) begin
       // Lane k reaches back to entry k: the newest Lanes * count_d entries are this row's.
@@ -238,7 +239,7 @@ module eslam_harris_lanes #(
     assign hist_d = {col_q[25 * g * Lanes +: 25 * Lanes], hist_q};
 
     always_ff @(posedge clk_i) begin
-      if (advance && valid_q[5]) begin
+      if (advance && valid_q[6]) begin
         hist_q <= hist_d[25*Lanes +: 25*(Hist-Lanes)];
       end
     end
@@ -248,7 +249,7 @@ module eslam_harris_lanes #(
 
       always_ff @(posedge clk_i) begin
         if (advance) begin
-          // Stage 7.
+          // Stage 8.
           m_q  <= ent(hist_d, 3) + ent(hist_d, 4) + ent(hist_d, 5) + ent(hist_d, 6);
           p_q  <= ent(hist_d, 1) + ent(hist_d, 2);
           q_q  <= ent(hist_d, 7) + ent(hist_d, 8);
@@ -256,7 +257,7 @@ module eslam_harris_lanes #(
           e2_q <= ent(hist_d, 2);
           e7_q <= ent(hist_d, 7);
           e9_q <= ent(hist_d, 9);
-          // Stage 8.
+          // Stage 9.
           box_q[28*0 +: 28] <= m_q + p_q + e0_q;
           box_q[28*1 +: 28] <= m_q + p_q + e7_q;
           box_q[28*2 +: 28] <= m_q + q_q + e2_q;
@@ -269,11 +270,11 @@ module eslam_harris_lanes #(
       always_ff @(posedge clk_i) begin
         if (advance) begin
           for (int k = 0; k < Lanes; k++) begin
-            // Stage 7.
+            // Stage 8.
             lo_q[28*k +: 28] <= ent(hist_d, k) + ent(hist_d, k + 1) + ent(hist_d, k + 2) +
                                 ent(hist_d, k + 3);
             hi_q[28*k +: 28] <= ent(hist_d, k + 4) + ent(hist_d, k + 5) + ent(hist_d, k + 6);
-            // Stage 8.
+            // Stage 9.
             box_q[28*k +: 28] <= lo_q[28*k +: 28] + hi_q[28*k +: 28];
           end
         end
@@ -283,7 +284,7 @@ module eslam_harris_lanes #(
     assign box[28 * g * Lanes +: 28 * Lanes] = box_q;
   end
 
-  // ------------------------------------ Stages 9-13: the score (eslam_harris_response)
+  // ----------------------------------- Stages 10-14: the score (eslam_harris_response)
 
   for (genvar k = 0; k < Lanes; k++) begin : gen_lane
     eslam_harris_response u_response (
@@ -294,10 +295,10 @@ module eslam_harris_lanes #(
   end
 
   // ----------------------------------------------------------- control, pipeline
-  logic [7*Lanes-1:0] full_q;   // full_q[Lanes*i +: Lanes]: stage i + 7
+  logic [7*Lanes-1:0] full_q;   // full_q[Lanes*i +: Lanes]: stage i + 8
   logic               unused_bits;
 
-  assign unused_bits = ^{unused_abs, unused_col, row_start_q[Stages-1:6]};
+  assign unused_bits = ^{unused_abs, unused_col, row_start_q[Stages-1:7]};
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
@@ -305,7 +306,7 @@ module eslam_harris_lanes #(
       count_q <= '0;
     end else if (advance) begin
       valid_q <= {valid_q[Stages-2:0], in_valid_i};
-      if (valid_q[5]) begin
+      if (valid_q[6]) begin
         count_q <= count_d;
       end
     end
@@ -319,9 +320,6 @@ module eslam_harris_lanes #(
       mx_q        <= mx_d;
       my_q        <= my_d;
       md_q        <= md_d;
-      xx_q        <= xx_d;
-      yy_q        <= yy_d;
-      dd_q        <= dd_d;
       col_q       <= col_d;
       full_q      <= {full_q[6*Lanes-1:0], full_d};
     end

@@ -1,4 +1,4 @@
-// eslam_detect_lanes (Lanes centres a beat, latency 13; built at 4 lanes here,
+// eslam_detect_lanes (Lanes centres a beat, latency 14; built at 4 lanes here,
 // at 2 by the __lanes2 variant): each lane's FAST flags at both thresholds and
 // smoothed pixel against is_fast9_corner and smooth_pixel (docs/spec.md 2 and
 // 5), with the tag beside them, for every beat of a real frame's region and of

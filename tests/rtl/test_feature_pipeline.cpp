@@ -207,17 +207,19 @@ TEST(FeaturePipelineRtl, BackToBackSmallestHeights) {
             run_frame(sim, blocks(w, h, seed), 0, cfg, seed, rate, rate, idle);
         if (rate == 1.0) {
           // With no stall, frame_done_o waits for the last NMS result (H <= 38:
-          // 19 cycles, 12 before the Harris score took 13 stages instead of
-          // 6; it once came after 1), else for the last descriptor window (26
-          // cycles: 14 before the 7 Harris and 3 moments stages were added, 24
-          // before the moments took eslam_moments_lanes' 8 stages instead of
-          // 6) and the records of the last feature row still leaving (up to 9
-          // more: the record FIFO takes 3 cycles, the orientation bin 5).
+          // 20 cycles, 19 before the Harris squares moved into DSP48E1s (14
+          // stages instead of 13), 12 before the Harris score took 13 stages
+          // instead of 6; it once came after 1), else for the last descriptor
+          // window (27 cycles: 14 before the 7 Harris and 3 moments stages
+          // were added, 24 before the moments took eslam_moments_lanes' 8
+          // stages instead of 6, 26 before the squares' stage) and the records
+          // of the last feature row still leaving (up to 9 more: the record
+          // FIFO takes 3 cycles, the orientation bin 5).
           if (h <= 38) {
-            EXPECT_EQ(small.drain, 19u);
+            EXPECT_EQ(small.drain, 20u);
           } else {
-            EXPECT_GE(small.drain, 26u);
-            EXPECT_LE(small.drain, 35u);
+            EXPECT_GE(small.drain, 27u);
+            EXPECT_LE(small.drain, 36u);
           }
         }
         ++seed;

@@ -1,4 +1,4 @@
-// eslam_harris_lanes (Lanes centres a beat, latency 13; built at 4 lanes here,
+// eslam_harris_lanes (Lanes centres a beat, latency 14; built at 4 lanes here,
 // at 1 and 2 by the __lanes1 / __lanes2 variants): each lane's score and full
 // flag against harris_score (docs/spec.md 3) on every beat of an image's rows,
 // as eslam_wide_window_buffer gives them (lane 0 at 4, 4 + Lanes, ...; the
