@@ -52,7 +52,8 @@
 module eslam_brief_matcher #(
   parameter int CacheSize  = eslam_pkg::MATCH_CACHE_SIZE,  // map descriptors per tile
   parameter int Lanes      = eslam_pkg::MATCH_LANES,       // map descriptors compared per cycle
-  parameter int MaxQueries = eslam_pkg::MAX_FEATURES       // query (and result) cache entries
+  parameter int MaxQueries = eslam_pkg::MAX_FEATURES,      // query (and result) cache entries
+  parameter int LutLanes   = 0                             // Descriptor Cache lanes in LUT RAM
 ) (
   input  logic        clk_i,
   input  logic        rst_ni,
@@ -384,7 +385,7 @@ module eslam_brief_matcher #(
 
   logic core_map_bad;   // guided: the loaded map was refused
   logic [35:0] qg_rd_q;  // the fetched query's geometry
-  eslam_match_core #(.CacheSize(CacheSize), .Lanes(Lanes)) u_core (
+  eslam_match_core #(.CacheSize(CacheSize), .Lanes(Lanes), .LutLanes(LutLanes)) u_core (
     .clk_i, .rst_ni,
     .load_i(core_load), .map_count_i(tile_n),
     .map_valid_i(map_valid), .map_ready_o(map_ready), .map_desc_i(map_desc),

@@ -112,7 +112,12 @@ module eslam_core #(
     .axi_req_o(ext_req), .axi_rsp_i(ext_rsp)
   );
 
-  eslam_brief_matcher u_matcher (
+  // A wider extractor's line stores and survivor banks take block RAM that
+  // the paper's Table 1 (78 BRAM36) does not leave: two of the matcher's
+  // Descriptor Cache lanes are LUT RAM there (8 BRAM36 for about 1,900 LUT).
+  localparam int MatchLutLanes = (ExtractLanes > 1) ? 2 : 0;
+
+  eslam_brief_matcher #(.LutLanes(MatchLutLanes)) u_matcher (
     .clk_i, .rst_ni, .start_i(m_start), .follow_i(m_follow),
     .map_base_i(map_base), .map_stride_i(16'(map_stride)), .map_count_i(24'(map_count)),
     .query_base_i(query_base), .query_stride_i(16'(query_stride)),

@@ -59,10 +59,14 @@
 //             2 x 256 query copies, Lanes x (48 + 9) popcount registers,
 //             97 bits of tile inputs per pipeline stage, result and output.
 //             Yosys synth_xilinx estimate (fpga/yosys/estimate.sh), defaults:
-//             4,983 LUT, 1,247 FF, 0 DSP, 32 BRAM36 (8 lanes x 4).
+//             4,983 LUT, 1,247 FF, 0 DSP, 32 BRAM36 (8 lanes x 4). LutLanes
+//             of the lanes keep their descriptors in LUT RAM instead (for a
+//             build whose block RAM goes to a wider extractor: 4 BRAM36 fewer
+//             a lane at CacheSize 1024, and about 950 LUT more).
 module eslam_match_core #(
   parameter int CacheSize = 1024,  // map descriptors the cache holds
-  parameter int Lanes     = 8      // map descriptors compared per cycle
+  parameter int Lanes     = 8,     // map descriptors compared per cycle
+  parameter int LutLanes  = 0      // lanes of the Descriptor Cache in LUT RAM (0..Lanes)
 ) (
   input  logic                         clk_i,
   input  logic                         rst_ni,
@@ -342,7 +346,8 @@ module eslam_match_core #(
   );
 
   // --------------------------------------------------------------------
-  // Descriptor Cache: Lanes block RAMs, one write and one registered read.
+  // Descriptor Cache: Lanes RAMs (block RAM, the first LutLanes LUT RAM), one
+  // write and one registered read.
   logic [AW-1:0]         wr_word;
   logic [LW-1:0]         wr_lane;
   logic [Lanes*256-1:0]  rd_data;           // lane l at [256*l +: 256]
@@ -355,7 +360,7 @@ module eslam_match_core #(
   assign wr_geom = {map_geom_i[41:40], map_geom_i[33:32], map_geom_i[31:0]};
 
   for (genvar l = 0; l < Lanes; l++) begin : gen_cache
-    eslam_ram_1r1w #(.Width(256), .Depth(Words)) u_lane (
+    eslam_ram_1r1w #(.Width(256), .Depth(Words), .InLut(l < LutLanes)) u_lane (
       .clk_i, .we_i(map_take && wr_lane == LW'(l)), .waddr_i(wr_word), .wdata_i(map_desc_i),
       .re_i(issue), .raddr_i(word_q), .rdata_o(rd_data[256*l +: 256])
     );

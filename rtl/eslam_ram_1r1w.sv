@@ -1,6 +1,8 @@
 // eslam_ram_1r1w: a simple dual-port RAM, one write port and one registered
 // read port: the block RAM template of the heap banks, the FIFO and the
-// Descriptor Cache.
+// Descriptor Cache. InLut 1 asks the tools for LUT RAM (ram_style
+// "distributed", which Yosys and Vivado both take; otherwise "auto", their
+// own choice): the same behaviour, LUTs instead of block RAM.
 //
 // Job:        we_i writes wdata_i to word waddr_i. re_i reads word raddr_i
 //             into rdata_o, which holds until the next re_i. A read of the
@@ -11,7 +13,8 @@
 // Stalls:     none; the caller holds rdata_o by keeping re_i low.
 module eslam_ram_1r1w #(
   parameter int Width = 8,
-  parameter int Depth = 16     // words, at least 2
+  parameter int Depth = 16,    // words, at least 2
+  parameter bit InLut = 1'b0   // LUT RAM rather than block RAM
 ) (
   input  logic                     clk_i,
 
@@ -28,7 +31,10 @@ module eslam_ram_1r1w #(
     $error("eslam_ram_1r1w: Depth must be at least 2");
   end
 
-  logic [Width-1:0] mem_q [Depth];
+  // "auto" leaves the choice to the tool, as without the attribute.
+  localparam RamStyle = InLut ? "distributed" : "auto";
+
+  (* ram_style = RamStyle *) logic [Width-1:0] mem_q [Depth];
   logic [Width-1:0] rdata_q;
 
   always_ff @(posedge clk_i) begin
