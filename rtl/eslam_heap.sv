@@ -153,6 +153,8 @@ module eslam_heap #(
   // block RAM address (the address arithmetic once sat on that path: 5.0 ns).
   logic [ReqW-1:0] dn_req0_q, dn_req1_q;     // StDn: the children of child 0 / 1
   logic            dn_kids0_q, dn_kids1_q;   // StDn: child 0 / 1 has children
+  logic            dn_c3_q;                  // StDn: the node has a second child (a
+                                             // register: that compare led into the read select)
   logic [ReqW-1:0] up_req_q;                 // StUp: the grandparent
   logic            up_odd_q, up_root_q;      // StUp: the parent is odd / the root
   logic            wr_en;
@@ -257,7 +259,7 @@ module eslam_heap #(
     done_state = sorting_q ? StSortRead : StFill;
     parent     = pos_q >> 1;
     // Sift down: the three comparisons side by side.
-    c3_ok      = {pos_q, 1'b1} <= {1'b0, size_q};
+    c3_ok      = dn_c3_q;
     gt01       = key_rd0 > key_rd1;
     rec_gt0    = key_rec > key_rd0;
     rec_gt1    = key_rec > key_rd1;
@@ -490,8 +492,8 @@ module eslam_heap #(
 
   // The next step's reads (see dn_req0_q): StUpWait always precedes StUp,
   // StDnWait or StSortSwap (the sift from the root, position 1 in a heap of
-  // size_q - 1: child 2 has children when 4 < size_q, both when 5 < size_q)
-  // StDn.
+  // size_q - 1: child 3 exists when 3 < size_q, child 2 has children when
+  // 4 < size_q, both when 5 < size_q) StDn.
   always_ff @(posedge clk_i) begin
     if (state_q == StUpWait) begin
       up_req_q  <= one_req(pos_q >> 2);
@@ -503,11 +505,13 @@ module eslam_heap #(
       dn_req1_q  <= pair_req({pos_q[NW-2:0], 1'b1}, {pos_q[NW-2:0], 2'b11} <= {1'b0, size_q});
       dn_kids0_q <= {pos_q[NW-2:0], 2'b00} <= {1'b0, size_q};
       dn_kids1_q <= {pos_q[NW-2:0], 2'b10} <= {1'b0, size_q};
+      dn_c3_q    <= {pos_q, 1'b1} <= {1'b0, size_q};
     end else if (state_q == StSortSwap) begin
       dn_req0_q  <= pair_req(NW'(2), size_q > NW'(5));
       dn_req1_q  <= pair_req(NW'(3), size_q > NW'(7));
       dn_kids0_q <= size_q > NW'(4);
       dn_kids1_q <= size_q > NW'(6);
+      dn_c3_q    <= size_q > NW'(3);
     end
   end
 
