@@ -62,7 +62,7 @@
 //             4,983 LUT, 1,247 FF, 0 DSP, 32 BRAM36 (8 lanes x 4). LutLanes
 //             of the lanes keep their descriptors in LUT RAM instead (for a
 //             build whose block RAM goes to a wider extractor: 4 BRAM36 fewer
-//             a lane at CacheSize 1024, and about 950 LUT more).
+//             a lane at CacheSize 1024, and about 940 LUT more).
 module eslam_match_core #(
   parameter int CacheSize = 1024,  // map descriptors the cache holds
   parameter int Lanes     = 8,     // map descriptors compared per cycle
