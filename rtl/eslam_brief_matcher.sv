@@ -4,7 +4,7 @@
 //
 // Job:        start_i (while idle) latches the setup. The query descriptors
 //             come from the ORB Extractor (follow_i = 1: every descriptor
-//             shown on ext_desc_* until ext_done_i, in rank order; the caller
+//             shown on ext_desc_* until ext_done_i, in the heap's order; the caller
 //             starts the extractor in the same cycle) or from memory
 //             (follow_i = 0: query_count_i descriptors, k at query_base_i +
 //             k * query_stride_i); they are stored in the query cache

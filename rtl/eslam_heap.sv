@@ -1,5 +1,5 @@
 // eslam_heap: the Heap of the ORB Extractor (paper Fig. 4): keeps the best
-// n_i feature records of a frame and returns them in rank order.
+// n_i feature records of a frame and returns them, in heap order.
 //
 // Job:        start_i (one cycle) clears the heap and latches n_i (records
 //             to keep: 0..MaxN, larger values are taken as MaxN). Records
@@ -14,7 +14,10 @@
 //             order is total (positions are unique), the result does not
 //             depend on the arrival order (records equal in all five fields
 //             would leave their relative order open). After flush_i the kept
-//             records go out on out_* best first, out_last_o on the last one;
+//             records go out on out_* in heap order (positions 1..count:
+//             the worst kept record first, the rest in no order that
+//             docs/spec.md defines; the driver puts them in rank order),
+//             out_last_o on the last one;
 //             then done_o is high and count_o = the number sent (min(n_i,
 //             received)) until the next start_i. With nothing kept, done_o
 //             comes without any output record. During the frame count_o is
@@ -28,11 +31,10 @@
 //             write port. A copy of the root sits in a register.
 //             Not full: insert at size + 1 and sift up. Full and ranking
 //             before the root: replace the root and sift down. Otherwise the
-//             record is dropped. Flush: in-place heapsort (move the root to
-//             the last position, sift the last record down from the root,
-//             shrink), which leaves position 1..count in rank order; they
-//             are then read out in order. Only positions written in this
-//             frame are ever read.
+//             record is dropped. Flush: positions 1..count are read out
+//             as they are (the paper's heap sends its records as they lie;
+//             a heapsort here took 16,500 cycles a frame of 1,024, issue
+//             17). Only positions written in this frame are ever read.
 // Cost:       m = levels a record moves (at most log2(n_i)); "busy" = cycles
 //             from the handshake until in_ready_o is high again, counting
 //             the handshake cycle. Each level of a sift takes 2 cycles: the
@@ -46,12 +48,9 @@
 //             Measured, n_i = 1024, 6000 records at full rate: 7.6 cycles a
 //             record in random order, 17.1 ascending (every record replaces
 //             the root, worst case 22), 4.7 descending.
-//             Flush (heap idle at flush_i): heapsort steps of about 2 + 2m_s
-//             cycles (the read of the last position goes with the previous
-//             step's last write), then one record per cycle.
-//             Measured, count = 1024: the first record 16,481 cycles after
-//             flush_i, done_o after 17,505 (10,654 and 11,678 with one cycle
-//             a level; the whole frame about 6,800 cycles, 0.9 %, longer).
+//             Flush (heap idle at flush_i; else after the sift in
+//             progress): one record a cycle. Measured, count = 1024: the
+//             first record 4 cycles after flush_i, done_o after 1,028.
 //             Memory: 2 banks x ceil(MaxN / 2) words x 384 bits (MaxN 1024:
 //             393,216 bits, 2 x 512 x 384), plus 9 x 384-bit registers (root
 //             and its two children, record in flight, output, 2 read
@@ -110,18 +109,14 @@ module eslam_heap #(
                  // with the root)
     StDn,        // ... and are in rd0_r / rd1_r
     StPlace,     // write rec_q to pos_q
-    StSortRead,  // heapsort step: read the last position
-    StSortSwap,  // last position <- root, sift the last record down
     StOut,       // send positions 1..count
     StDone
   } state_e;
 
   state_e          state_d, state_q;
-  logic            sorting_d, sorting_q;     // the flush has begun
   logic            flush_d, flush_q;         // flush_i seen, not yet acted on
   logic [NW-1:0]   n_d, n_q;
   logic [NW-1:0]   count_d, count_q;         // records kept
-  logic [NW-1:0]   size_d, size_q;           // heap size (shrinks while sorting)
   logic [NW-1:0]   pos_d, pos_q;             // the hole being sifted
   logic [NW-1:0]   rd_pos_d, rd_pos_q;       // next position to send
   logic            rd_done_d, rd_done_q;     // every position was read
@@ -150,8 +145,7 @@ module eslam_heap #(
   localparam int ReqW = 2 + 2 * AW;
   logic [ReqW-1:0] rd_req;
   // A sift step's next read, made in the cycle before the step from the
-  // registers it depends on (the wait state; for the sift from the root,
-  // StSortSwap), so that the step's compare drives only a select into the
+  // registers it depends on (the wait state), so that the step's compare drives only a select into the
   // block RAM address (the address arithmetic once sat on that path: 5.0 ns).
   logic [ReqW-1:0] dn_req0_q, dn_req1_q;     // StDn: the children of child 0 / 1
   logic            dn_kids0_q, dn_kids1_q;   // StDn: child 0 / 1 has children
@@ -212,8 +206,8 @@ module eslam_heap #(
   endfunction
 
   logic collecting;  // a frame's records may still come
-  assign collecting = !sorting_q && (state_q == StFill || state_q == StUpWait || state_q == StUp ||
-                                     state_q == StDnWait || state_q == StDn || state_q == StPlace);
+  assign collecting = state_q == StFill || state_q == StUpWait || state_q == StUp ||
+                      state_q == StDnWait || state_q == StDn || state_q == StPlace;
 
   assign in_ready_o = state_q == StFill && !flush_q;
 
@@ -222,18 +216,15 @@ module eslam_heap #(
   // computed from registers only, so the compare result drives only
   // selects: a step takes 2 cycles (read, compare).
   always_comb begin
-    state_e                  done_state;   // where a finished sift returns
     logic [NW-1:0]           parent, child0, child1;
-    logic                    up_go, dn_go;  // the hole moves to up_pos / dn_pos
-    logic [NW-1:0]           up_pos, dn_pos, dn_size;
+    logic                    up_go;         // the hole moves to up_pos
+    logic [NW-1:0]           up_pos;
     logic                    pick1, c3_ok, gt01, rec_gt0, rec_gt1, par_gt0, par_gt1;
 
     state_d     = state_q;
-    sorting_d   = sorting_q;
     flush_d     = flush_q;
     n_d         = n_q;
     count_d     = count_q;
-    size_d      = size_q;
     pos_d       = pos_q;
     rd_pos_d    = rd_pos_q;
     rd_done_d   = rd_done_q;
@@ -254,11 +245,7 @@ module eslam_heap #(
     wr_data     = rec_q;
     up_go       = 1'b0;
     up_pos      = pos_q;
-    dn_go       = 1'b0;
-    dn_pos      = pos_q;
-    dn_size     = size_q;
 
-    done_state = sorting_q ? StSortRead : StFill;
     parent     = pos_q >> 1;
     // Sift down: the three comparisons side by side.
     c3_ok      = dn_c3_q;
@@ -282,19 +269,21 @@ module eslam_heap #(
 
       StFill: begin
         if (flush_q) begin
-          flush_d   = 1'b0;
-          sorting_d = 1'b1;
-          state_d   = StSortRead;
+          // Positions 1..count go out as they lie.
+          flush_d    = 1'b0;
+          rd_pos_d   = NW'(1);
+          rd_done_d  = 1'b0;
+          rd_valid_d = 1'b0;
+          state_d    = count_q == '0 ? StDone : StOut;
         end else if (in_valid_i) begin
           rec_load = 1'b1;
           if (count_q < n_q) begin
             // Insert at size + 1, then sift up.
             count_d = count_q + NW'(1);
-            size_d  = size_q + NW'(1);
             up_go   = 1'b1;
-            up_pos  = size_q + NW'(1);
-            if (size_q != '0) begin
-              rd_req = one_req((size_q + NW'(1)) >> 1);
+            up_pos  = count_q + NW'(1);
+            if (count_q != '0) begin
+              rd_req = one_req((count_q + NW'(1)) >> 1);
             end
           end else begin
             // Full: the root's children are read whether or not the record
@@ -303,9 +292,9 @@ module eslam_heap #(
             // The comparison with the root is registered too: StDnWait
             // drops the record or sifts it down from the root (whose
             // children are in kid2_q, kid3_q).
-            replace_d   = size_q != '0 && key_in > key_root;
+            replace_d   = count_q != '0 && key_in > key_root;
             tentative_d = 1'b1;
-            kids_d      = size_q >= NW'(2);
+            kids_d      = count_q >= NW'(2);
             pos_d       = NW'(1);
             state_d     = StDnWait;
           end
@@ -330,7 +319,7 @@ module eslam_heap #(
             state_d = StUpWait;
           end
         end else begin
-          state_d = done_state;
+          state_d = StFill;
         end
       end
 
@@ -356,46 +345,13 @@ module eslam_heap #(
             state_d = StPlace;
           end
         end else begin
-          state_d = done_state;
+          state_d = StFill;
         end
       end
 
       StPlace: begin
         wr_en   = 1'b1;
-        state_d = done_state;
-        // Sorting: the next step's read of the last position goes with this
-        // write unless it is the word written (then StSortRead reads it).
-        if (sorting_q && size_q > NW'(1) && pos_q != size_q) begin
-          rd_req  = one_req(size_q);
-          state_d = StSortSwap;
-        end
-      end
-
-      StSortRead: begin
-        if (size_q <= NW'(1)) begin
-          // Positions 1..count are in rank order.
-          rd_pos_d   = NW'(1);
-          rd_done_d  = 1'b0;
-          rd_valid_d = 1'b0;
-          state_d    = count_q == '0 ? StDone : StOut;
-        end else begin
-          rd_req  = one_req(size_q);
-          state_d = StSortSwap;
-        end
-      end
-
-      StSortSwap: begin
-        // The root (worst) goes to the last position, which leaves the heap;
-        // the last record is sifted down from the root.
-        rec_load = 1'b1;
-        rec_d    = size_q[0] ? rd1_q : rd0_q;
-        wr_en    = 1'b1;
-        wr_pos   = size_q;
-        wr_data  = root_q;
-        size_d   = size_q - NW'(1);
-        dn_go    = 1'b1;
-        dn_pos   = NW'(1);
-        dn_size  = size_q - NW'(1);
+        state_d = StFill;
       end
 
       StOut: begin
@@ -425,27 +381,18 @@ module eslam_heap #(
       end
     endcase
 
-    // The first step of a sift (from StFill or StSortSwap, which issue its
-    // read): the hole at up_pos (wait for its parent, or place at the root)
-    // or at dn_pos = 1 (wait for its children in a heap of dn_size, or place
-    // at a leaf).
+    // The first step of a sift up (from StFill, which issues its read): the
+    // hole at up_pos (wait for its parent, or place at the root).
     if (up_go) begin
       pos_d   = up_pos;
       state_d = (up_pos == NW'(1)) ? StPlace : StUpWait;
     end
-    if (dn_go) begin
-      // From the root (StSortSwap): its children are the copies, no wait.
-      pos_d   = dn_pos;
-      state_d = ({dn_pos, 1'b0} <= {1'b0, dn_size}) ? StDn : StPlace;
-    end
 
     if (start_i) begin
       state_d     = StFill;
-      sorting_d   = 1'b0;
       flush_d     = 1'b0;
       n_d         = n_i > NW'(MaxN) ? NW'(MaxN) : n_i;
       count_d     = '0;
-      size_d      = '0;
       rd_valid_d  = 1'b0;
       out_valid_d = 1'b0;
       out_last_d  = 1'b0;
@@ -455,17 +402,15 @@ module eslam_heap #(
   // The phase, the sizes and the hole, the read-out, the output register and
   // the sift's decisions.
   `ESLAM_FF(state_q, state_d, StIdle)
-  `ESLAM_FF({sorting_q, flush_q}, {sorting_d, flush_d}, 2'b00)
-  `ESLAM_FF({n_q, count_q, size_q, pos_q, rd_pos_q}, {n_d, count_d, size_d, pos_d, rd_pos_d}, '0)
+  `ESLAM_FF(flush_q, flush_d, 1'b0)
+  `ESLAM_FF({n_q, count_q, pos_q, rd_pos_q}, {n_d, count_d, pos_d, rd_pos_d}, '0)
   `ESLAM_FF({rd_done_q, rd_valid_q, rd_bank_q, rd_last_q},
             {rd_done_d, rd_valid_d, rd_bank_d, rd_last_d}, '0)
   `ESLAM_FF({out_valid_q, out_last_q}, {out_valid_d, out_last_d}, 2'b00)
   `ESLAM_FF({tentative_q, replace_q, kids_q}, {tentative_d, replace_d, kids_d}, 3'b000)
 
   // The next step's reads (see dn_req0_q): StUpWait always precedes StUp,
-  // StDnWait or StSortSwap (the sift from the root, position 1 in a heap of
-  // size_q - 1: child 3 exists when 3 < size_q, child 2 has children when
-  // 4 < size_q, both when 5 < size_q) StDn.
+  // StDnWait StDn.
   always_ff @(posedge clk_i) begin
     if (state_q == StUpWait) begin
       up_req_q  <= one_req(pos_q >> 2);
@@ -473,17 +418,11 @@ module eslam_heap #(
       up_root_q <= (pos_q >> 1) == NW'(1);
     end
     if (state_q == StDnWait) begin
-      dn_req0_q  <= pair_req({pos_q[NW-2:0], 1'b0}, {pos_q[NW-2:0], 2'b01} <= {1'b0, size_q});
-      dn_req1_q  <= pair_req({pos_q[NW-2:0], 1'b1}, {pos_q[NW-2:0], 2'b11} <= {1'b0, size_q});
-      dn_kids0_q <= {pos_q[NW-2:0], 2'b00} <= {1'b0, size_q};
-      dn_kids1_q <= {pos_q[NW-2:0], 2'b10} <= {1'b0, size_q};
-      dn_c3_q    <= {pos_q, 1'b1} <= {1'b0, size_q};
-    end else if (state_q == StSortSwap) begin
-      dn_req0_q  <= pair_req(NW'(2), size_q > NW'(5));
-      dn_req1_q  <= pair_req(NW'(3), size_q > NW'(7));
-      dn_kids0_q <= size_q > NW'(4);
-      dn_kids1_q <= size_q > NW'(6);
-      dn_c3_q    <= size_q > NW'(3);
+      dn_req0_q  <= pair_req({pos_q[NW-2:0], 1'b0}, {pos_q[NW-2:0], 2'b01} <= {1'b0, count_q});
+      dn_req1_q  <= pair_req({pos_q[NW-2:0], 1'b1}, {pos_q[NW-2:0], 2'b11} <= {1'b0, count_q});
+      dn_kids0_q <= {pos_q[NW-2:0], 2'b00} <= {1'b0, count_q};
+      dn_kids1_q <= {pos_q[NW-2:0], 2'b10} <= {1'b0, count_q};
+      dn_c3_q    <= {pos_q, 1'b1} <= {1'b0, count_q};
     end
   end
 
@@ -505,7 +444,7 @@ module eslam_heap #(
     .re_i(rd1_en), .raddr_i(rd1_addr), .rdata_o(rd1_q)
   );
 
-  // Datapath registers: qualified by the state (root_q by size_q != 0).
+  // Datapath registers: qualified by the state (root_q by count_q != 0).
   always_ff @(posedge clk_i) begin
     if (wr_en && wr_pos == NW'(1)) begin
       root_q <= wr_data;
@@ -523,7 +462,7 @@ module eslam_heap #(
       kid3_q <= wr_data;
     end
     // What the next StDn compares: the root's children from their copies.
-    if (state_q == StSortSwap || (state_q == StDnWait && pos_q == NW'(1))) begin
+    if (state_q == StDnWait && pos_q == NW'(1)) begin
       rd0_r <= kid2_q;
       rd1_r <= kid3_q;
     end else begin
@@ -547,13 +486,12 @@ module eslam_heap #(
       in_rec_i.level[7:2] == '0 && in_rec_i.orientation[7:5] == '0 &&
       in_rec_i.flags[7:1] == '0 && in_rec_i.reserved0 == '0 && in_rec_i.reserved1 == '0);
   a_kept_bound: assert property (@(posedge clk_i) disable iff (!rst_ni)
-      count_q <= n_q && size_q <= count_q && n_q <= NW'(MaxN));
+      count_q <= n_q && n_q <= NW'(MaxN));
   a_no_read_of_written_word: assert property (@(posedge clk_i) disable iff (!rst_ni)
       !(wr_en && (wr_pos[0] ? rd1_en && rd1_addr == wr_addr : rd0_en && rd0_addr == wr_addr)));
   a_write_in_heap: assert property (@(posedge clk_i) disable iff (!rst_ni)
       wr_en |-> wr_pos != '0 && wr_pos <= NW'(MaxN));
-  // Every position read is one of this frame's (the heap only shrinks
-  // below count_q while sorting).
+  // Every position read is one of this frame's.
   a_read_in_heap: assert property (@(posedge clk_i) disable iff (!rst_ni)
       (!rd0_en || (NW+1)'({rd0_addr, 1'b0}) + (NW+1)'(2) <= (NW+1)'(count_q)) &&
       (!rd1_en || (NW+1)'({rd1_addr, 1'b1}) <= (NW+1)'(count_q)));

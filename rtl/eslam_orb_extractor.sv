@@ -8,13 +8,14 @@
 //             and, for l < 3, into the Image Resizing module, whose level l+1
 //             the row packer and the AXI write master store in the scratch
 //             buffer while level l is processed. Every record goes to the
-//             heap; after level 3 the heap's best n records (rank order) are
+//             heap; after level 3 the heap's best n records (in heap order,
+//             not sorted: docs/spec.md, 8; the driver ranks them) are
 //             written to [result_base, result_base + result_size) as 48-byte
 //             records (6 little-endian 64-bit words each), never beyond it.
 //             Each record taken from the heap also shows its descriptor on
 //             desc_* for one cycle (the paper's "descriptors delivered to the
-//             BRIEF Matcher"), in rank order, whether or not the buffer had
-//             room for it.
+//             BRIEF Matcher"), in the same order, whether or not the buffer
+//             had room for it.
 //             Scratch layout: level l (l = 1..3) at scratch_base + off_l, rows
 //             of stride S_l = W_l rounded up to 8 bytes, off_1 = 0,
 //             off_{l+1} = off_l + S_l H_l; it needs off_3 + S_3 H_3 bytes.
@@ -24,7 +25,8 @@
 //             size not a multiple of 8, or stride < width), 2 BAD_N (not
 //             1..MAX_FEATURES), 3 BAD_THRESHOLD (fallback > main), 4 AXI read
 //             error, 5 AXI write error, 6 RESULT_TRUNCATED (the buffer holds
-//             fewer records than were kept), 8 SCRATCH_TOO_SMALL, 9 BAD_RANGE
+//             fewer records than were kept: it holds the first heap
+//             positions), 8 SCRATCH_TOO_SMALL, 9 BAD_RANGE
 //             (scratch or result base + size above 2^32 at setup, or the
 //             image rows reaching past 2^32 when read). A setup error
 //             ends the run at once with no bus traffic; an AXI error ends it

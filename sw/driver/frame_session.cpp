@@ -7,6 +7,7 @@
 
 #include "common/tables.h"
 #include "driver/buffers.h"
+#include "feature/rank_order.h"
 #include "io/records.h"
 
 namespace eslam::driver {
@@ -98,7 +99,8 @@ Extraction FrameSession::extract(const GreyImage& image, const ExtractorConfig& 
   const RunResult r = device_.run(extraction_config(buffers_, image, config), budgets_.extraction);
   Extraction out;
   out.cycles = r.cycles;
-  out.features = read_features(r.feature_count);
+  // The device writes its heap's order; the spec's is rank order.
+  out.features = in_rank_order(read_features(r.feature_count));
   return out;
 }
 
@@ -217,10 +219,18 @@ FrameRun FrameSession::run_frame(const GreyImage& image, const ExtractorConfig& 
   FrameRun out;
   const RunResult e = device_.result();
   out.extraction.cycles = e.cycles;
-  out.extraction.features = read_features(e.feature_count);
+  const std::vector<Feature> features = read_features(e.feature_count);
   const MatchRunResult m = device_.match_result();
   out.matching.cycles = m.cycles;
-  out.matching.matches = read_matches(m.match_count);
+  if (m.match_count != features.size())
+    throw std::runtime_error("the matcher wrote " + std::to_string(m.match_count) +
+                             " records for the extraction's " + std::to_string(features.size()) +
+                             " features");
+  // The device writes features and their matches in its heap's order; the
+  // spec's is rank order, for both lists alike.
+  const std::vector<uint32_t> order = rank_permutation(features);
+  out.extraction.features = permuted(features, order);
+  out.matching.matches = permuted(read_matches(m.match_count), order);
   return out;
 }
 

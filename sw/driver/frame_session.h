@@ -3,7 +3,10 @@
 // to padded_stride) and the descriptor lists into DeviceMemory, fills the
 // ExtractionConfig / MatchConfig from where the buffers lie (BufferMap), runs
 // the device through Accelerator, and unpacks the feature and match records
-// (io/records.h, the layout of docs/spec.md).
+// (io/records.h, the layout of docs/spec.md). The device writes the features
+// in its heap's order (and a following matching run's records in the same
+// order); the session returns both in rank order (feature/rank_order.h), the
+// golden model's.
 //
 // Queries beyond kMaxFeatures run as several matching runs against the same
 // map. Throws std::runtime_error on a descriptor kind the accelerator lacks, a

@@ -1,5 +1,7 @@
 // Heap (feature/top_n.h): the total order ranks_before and select_top_n,
-// which keeps the first n of that order whatever the input order.
+// which keeps the first n of that order whatever the input order; and
+// feature/rank_order.h, which puts the device's heap-ordered records (and
+// their match records) in that order.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,6 +13,7 @@
 #include <tuple>
 #include <vector>
 
+#include "feature/rank_order.h"
 #include "feature/top_n.h"
 
 namespace eslam {
@@ -178,6 +181,38 @@ TEST(SelectTopN, NZero) {
   std::mt19937_64 rng(9);
   EXPECT_TRUE(select_top_n(random_candidates(rng, 50, 3), 0).empty());
   EXPECT_TRUE(select_top_n({}, 0).empty());
+}
+
+TEST(RankOrder, PutsAnyOrderOfAKeptSetInRankOrder) {
+  std::mt19937_64 rng(10);
+  const std::vector<Candidate> kept = select_top_n(random_candidates(rng, 400, 3), 250);
+  std::vector<Feature> want;
+  for (const Candidate& c : kept) {
+    Feature f;
+    f.level = c.level;
+    f.x = c.x;
+    f.y = c.y;
+    f.score = c.score;
+    f.strong = c.strong;
+    f.orientation = static_cast<int>(want.size() % 32);
+    f.descriptor[0] = static_cast<uint8_t>(want.size());
+    want.push_back(f);
+  }
+  // The device's order: any permutation; a second list (its match records,
+  // here the rank each feature should get) goes along.
+  std::vector<uint32_t> device(want.size());
+  for (uint32_t i = 0; i < device.size(); ++i) device[i] = i;
+  std::shuffle(device.begin(), device.end(), rng);
+  const std::vector<Feature> got = permuted(want, device);
+  const std::vector<uint32_t> order = rank_permutation(got);
+  EXPECT_TRUE(permuted(got, order) == want);
+  EXPECT_TRUE(in_rank_order(got) == want);
+  EXPECT_EQ(permuted(device, order), [&] {
+    std::vector<uint32_t> ranks(want.size());
+    for (uint32_t i = 0; i < ranks.size(); ++i) ranks[i] = i;
+    return ranks;
+  }());
+  EXPECT_TRUE(in_rank_order({}).empty());
 }
 
 }  // namespace

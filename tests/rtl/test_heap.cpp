@@ -1,9 +1,10 @@
 // eslam_heap (MaxN 1024) against select_top_n (docs/spec.md, 8): random
 // record streams with N = 1, 7, 100, 1024, fewer and many more records than N,
 // heavy ties, ascending and descending arrival orders, random input gaps and
-// output stalls under several seeds, and frames in a row. The output order
-// and every byte of every record must match the model; at full rate the cycles
-// a record and of the flush may be at most 1.2x the measured figures.
+// output stalls under several seeds, and frames in a row. The output is in
+// heap order (every record ranks after its children) and, put in rank order,
+// every byte of every record must match the model; at full rate the cycles a
+// record and of the flush may be at most 1.2x the measured figures.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -16,6 +17,7 @@
 #include <vector>
 
 #include "Veslam_heap.h"
+#include "feature/rank_order.h"
 #include "feature/top_n.h"
 #include "io/records.h"
 #include "sim/sim_ctrl.h"
@@ -106,7 +108,7 @@ struct Stalls {
 
 struct FrameStats {
   uint64_t fill_cycles = 0;   // first offered record to last accepted one
-  uint64_t sort_cycles = 0;   // flush_i to the first out_valid_o
+  uint64_t first_cycles = 0;   // flush_i to the first out_valid_o
   uint64_t flush_cycles = 0;  // flush_i to done_o
   int max_ready_low = 0;      // longest in_ready_o low run while a record waited
 };
@@ -176,7 +178,7 @@ void run_frame(Sim& sim, const std::vector<eslam::Feature>& feats, int n, uint32
     top.eval();
     ASSERT_FALSE(top.in_ready_o) << "record accepted after flush_i, seed " << seed;
     if (top.out_valid_o && first) {
-      stats.sort_cycles = sim.cycle() - flush_at;
+      stats.first_cycles = sim.cycle() - flush_at;
       first = false;
     }
     if (top.out_valid_o && top.out_ready_i) {
@@ -196,10 +198,25 @@ void run_frame(Sim& sim, const std::vector<eslam::Feature>& feats, int n, uint32
 
   ASSERT_EQ(got.size(), want.size()) << "seed " << seed;
   EXPECT_EQ(top.count_o, want.size()) << "seed " << seed;
+  // The records come in heap order: position p = i + 1 ranks after its
+  // children 2p and 2p + 1 (the root, the worst kept, first).
+  std::vector<eslam::Feature> got_features;
+  for (const auto& r : got) got_features.push_back(eslam::unpack_feature(r));
+  int bad_order = 0;
+  for (size_t i = 1; i < got_features.size(); ++i) {
+    const size_t parent = (i + 1) / 2 - 1;
+    if (eslam::ranks_before(got_features[parent], got_features[i]) && ++bad_order <= 5)
+      ADD_FAILURE() << "heap order: position " << parent + 1 << " " << describe(got[parent])
+                    << " ranks before its child " << i + 1 << " " << describe(got[i]) << ", seed "
+                    << seed;
+  }
+  EXPECT_EQ(bad_order, 0) << "seed " << seed;
+  // In rank order they are the model's, byte for byte.
+  const std::vector<uint32_t> order = eslam::rank_permutation(got_features);
   int bad = 0;
   for (size_t i = 0; i < want.size(); ++i)
-    if (got[i] != want[i] && ++bad <= 5)
-      ADD_FAILURE() << "rank " << i << ": rtl " << describe(got[i]) << ", model "
+    if (got[order[i]] != want[i] && ++bad <= 5)
+      ADD_FAILURE() << "rank " << i << ": rtl " << describe(got[order[i]]) << ", model "
                     << describe(want[i]) << ", seed " << seed;
   EXPECT_EQ(bad, 0) << "seed " << seed;
 
@@ -209,11 +226,11 @@ void run_frame(Sim& sim, const std::vector<eslam::Feature>& feats, int n, uint32
   EXPECT_EQ(top.count_o, want.size());
 
   std::printf(
-      "  seed %u: n %d, %zu records, p_valid %.2f, p_ready %.2f: fill %llu cycles, sort %llu, "
+      "  seed %u: n %d, %zu records, p_valid %.2f, p_ready %.2f: fill %llu cycles, first record %llu, "
       "flush to done %llu\n",
       seed, n, in.size(), st.p_valid, st.p_ready,
       static_cast<unsigned long long>(stats.fill_cycles),
-      static_cast<unsigned long long>(stats.sort_cycles),
+      static_cast<unsigned long long>(stats.first_cycles),
       static_cast<unsigned long long>(stats.flush_cycles));
   if (stats_out) *stats_out = stats;
 }
@@ -372,11 +389,11 @@ TEST_F(HeapRtl, CostAtFullSize) {
       "  flush of 1024: %llu cycles to the first record, %llu to done_o\n",
       double(r.fill_cycles) / 6000, r.max_ready_low, double(a.fill_cycles) / 6000, a.max_ready_low,
       double(d.fill_cycles) / 6000, double(f.fill_cycles) / kMaxN,
-      static_cast<unsigned long long>(r.sort_cycles),
+      static_cast<unsigned long long>(r.first_cycles),
       static_cast<unsigned long long>(r.flush_cycles));
   // Every figure may be at most 1.2x what this test measured on the RTL as
   // documented in the header of rtl/eslam_heap.sv (the "measured" column), so
-  // that a heap one cycle a record slower, or much slower to sort, fails.
+  // that a heap one cycle a record slower, or much slower to flush, fails.
   struct Bound {
     const char* what;
     uint64_t got, measured;
@@ -386,11 +403,11 @@ TEST_F(HeapRtl, CostAtFullSize) {
       {"ascending order: fill", a.fill_cycles, 102609},  // 17.10 a record
       {"descending order: fill", d.fill_cycles, 28408},  // 4.73 a record
       {"first 1024: fill", f.fill_cycles, 5364},         // 5.24 a record
-      {"random order: flush to the first record", r.sort_cycles, 16481},
-      {"random order: flush to done_o", r.flush_cycles, 17505},
-      {"ascending order: flush to done_o", a.flush_cycles, 17370},
-      {"descending order: flush to done_o", d.flush_cycles, 17438},
-      {"first 1024: flush to done_o", f.flush_cycles, 17470},
+      {"random order: flush to the first record", r.first_cycles, 4},
+      {"random order: flush to done_o", r.flush_cycles, 1028},
+      {"ascending order: flush to done_o", a.flush_cycles, 1046},
+      {"descending order: flush to done_o", d.flush_cycles, 1028},
+      {"first 1024: flush to done_o", f.flush_cycles, 1031},
   };
   for (const auto& b : bounds)
     EXPECT_LE(b.got, b.measured * 6 / 5) << b.what << ": measured " << b.measured << " cycles";

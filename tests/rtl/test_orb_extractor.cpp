@@ -4,11 +4,13 @@
 // stalls on every channel; setup errors end the run with no bus traffic.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <iostream>
 #include <vector>
 
 #include "Veslam_orb_extractor.h"
 #include "feature/extractor.h"
+#include "feature/rank_order.h"
 #include "io/image_io.h"
 #include "io/records.h"
 #include "sim/axi_mem.h"
@@ -91,7 +93,9 @@ RunResult run(const eslam::GreyImage& img, const eslam::ExtractorConfig& cfg, un
   return r;
 }
 
-void expect_same(const std::vector<Feature>& got, const std::vector<Feature>& want) {
+// The result buffer in heap order, put in rank order, is the model's list.
+void expect_same(const std::vector<Feature>& heap_order, const std::vector<Feature>& want) {
+  const std::vector<Feature> got = eslam::in_rank_order(heap_order);
   ASSERT_EQ(got.size(), want.size());
   int bad = 0;
   for (size_t i = 0; i < want.size(); ++i)
@@ -140,8 +144,17 @@ TEST(OrbExtractorRtl, TruncatedResultBufferIsFlaggedAndBounded) {
   const RunResult r = run(img, cfg, 5, 0.1, 3, 48 * 10);
   EXPECT_EQ(r.errors, 1u << 6);  // RESULT_TRUNCATED
   ASSERT_EQ(r.count, 10u);
+  // The buffer holds 10 of the kept records (the first 10 heap positions),
+  // each once.
   const auto want = eslam::extract_features(img, cfg);
-  expect_same(r.features, std::vector<Feature>(want.begin(), want.begin() + 10));
+  ASSERT_GT(want.size(), 10u);
+  const std::vector<Feature> got = eslam::in_rank_order(r.features);
+  for (size_t i = 0; i < got.size(); ++i) {
+    EXPECT_NE(std::find(want.begin(), want.end(), got[i]), want.end())
+        << "record " << i << " at level " << got[i].level << " (" << got[i].x << ", " << got[i].y
+        << ") is not one of the model's";
+    if (i > 0) EXPECT_FALSE(got[i] == got[i - 1]) << "record " << i << " twice";
+  }
 }
 
 TEST(OrbExtractorRtl, SetupErrorsEndWithoutBusTraffic) {

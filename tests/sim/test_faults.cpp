@@ -30,6 +30,7 @@
 #include "driver/accelerator.h"
 #include "driver/buffers.h"
 #include "feature/extractor.h"
+#include "feature/rank_order.h"
 #include "io/records.h"
 #include "match/brief_matcher.h"
 #include "sim/axi_mem.h"
@@ -152,6 +153,22 @@ std::vector<Feature> features_at(const eslam::sim::AxiMem& m, uint64_t base, uin
 
 std::vector<MatchResult> matches_at(const eslam::sim::AxiMem& m, uint64_t base, uint32_t count) {
   return records_at(m, base, count, eslam::unpack_match);
+}
+
+// The feature records at `base` (the device writes its heap's order) in rank
+// order, the golden model's.
+std::vector<Feature> ranked_features_at(const eslam::sim::AxiMem& m, uint64_t base,
+                                        uint32_t count) {
+  return eslam::in_rank_order(features_at(m, base, count));
+}
+
+// The match records of a run that followed an extraction, put in the rank
+// order of that extraction's features (both lists are in its heap's order).
+std::vector<MatchResult> ranked_matches_at(const eslam::sim::AxiMem& m, uint64_t feature_base,
+                                           uint32_t feature_count, uint64_t match_base,
+                                           uint32_t match_count) {
+  return eslam::permuted(matches_at(m, match_base, match_count),
+                         eslam::rank_permutation(features_at(m, feature_base, feature_count)));
 }
 
 // The descriptors the golden model extracts from block_noise_image(w, h,
@@ -359,8 +376,8 @@ TEST(Faults, StartWhileBusyIsIgnoredAndFlagged) {
     const std::string m = error_of([&] { d.result(); });
     EXPECT_EQ(flags_explained(m), std::vector<std::string>{"ERROR_FLAGS.START_WHILE_BUSY"}) << m;
     ASSERT_EQ(bus.read32(t::kRegFeatureCount), want.size());
-    EXPECT_TRUE(features_at(mem, RtlAccelerator::kResultBase, bus.read32(t::kRegFeatureCount)) ==
-                want)
+    EXPECT_TRUE(ranked_features_at(mem, RtlAccelerator::kResultBase,
+                                   bus.read32(t::kRegFeatureCount)) == want)
         << "the run's records differ from the golden model's";
     EXPECT_EQ(acc.session().extract(img, cfg).features, want);  // START cleared the flag
   }
@@ -403,11 +420,12 @@ TEST(Faults, StartWhileBusyIsIgnoredAndFlagged) {
     d.wait_done(budget);
     EXPECT_EQ(bus.read32(t::kRegErrorFlags), 0u);
     EXPECT_EQ(bus.read32(t::kRegMatchErrorFlags), t::kRegMatchErrorFlagsStartWhileBusyMask);
-    EXPECT_TRUE(features_at(mem, RtlAccelerator::kResultBase, bus.read32(t::kRegFeatureCount)) ==
-                want)
+    EXPECT_TRUE(ranked_features_at(mem, RtlAccelerator::kResultBase,
+                                   bus.read32(t::kRegFeatureCount)) == want)
         << "the frame's feature records differ from the golden model's";
-    EXPECT_TRUE(matches_at(mem, RtlAccelerator::kMatchResultBase, bus.read32(t::kRegMatchCount)) ==
-                want_matches)
+    EXPECT_TRUE(ranked_matches_at(mem, RtlAccelerator::kResultBase, bus.read32(t::kRegFeatureCount),
+                                  RtlAccelerator::kMatchResultBase,
+                                  bus.read32(t::kRegMatchCount)) == want_matches)
         << "the frame's match records differ from the golden model's";
     const eslam::sim::RtlFrameRun next = acc.session().extract_and_match(img, cfg, q);  // flag cleared
     EXPECT_EQ(next.extraction.features, want);
@@ -449,10 +467,12 @@ template <typename Record>
 struct Outcome {
   uint32_t flags = 0;
   std::vector<Record> records;
+  std::vector<Record> kept;  // every record, before truncate_to
 
   // Cuts the records to the `room` of the result buffer, raising `truncated`
   // (the RESULT_TRUNCATED flag) when some do not fit.
   void truncate_to(size_t room, uint32_t truncated) {
+    kept = records;
     if (records.size() <= room) return;
     flags |= truncated;
     records.resize(room);
@@ -604,8 +624,18 @@ uint32_t run_raw(RtlAccelerator& acc, const RawConfig& c, const std::string& wha
   const uint32_t count = bus.read32(t::kRegFeatureCount);
   EXPECT_EQ(count, want.records.size());
   if (count == want.records.size()) {
-    EXPECT_TRUE(features_at(acc.memory(), c.result_base, count) == want.records)
-        << "the records differ from the golden model's";
+    const std::vector<Feature> got = ranked_features_at(acc.memory(), c.result_base, count);
+    if (want.flags & t::kRegErrorFlagsResultTruncatedMask) {
+      // The buffer's room of the kept records (the first heap positions),
+      // each once.
+      for (size_t i = 0; i < got.size(); ++i) {
+        EXPECT_NE(std::find(want.kept.begin(), want.kept.end(), got[i]), want.kept.end())
+            << "record " << i << " is not one the golden model keeps";
+        if (i > 0) EXPECT_FALSE(got[i] == got[i - 1]) << "record " << i << " twice";
+      }
+    } else {
+      EXPECT_TRUE(got == want.records) << "the records differ from the golden model's";
+    }
   }
   watch.expect_writes_only_in({{c.scratch_base, c.scratch_size}, {c.result_base, c.result_size}},
                               "the scratch and result buffers");
@@ -819,7 +849,12 @@ TEST(Faults, RandomMatcherRegisterValuesNeverWriteOutsideTheResultBuffer) {
   const GreyImage img = block_noise_image(160, 120, 10);
   prime(acc, img, 160);
   const RawConfig extraction;  // for the runs that follow the extractor
-  const std::vector<Feature> extracted = eslam::extract_features(img, small_config());
+  // Their queries come in the extractor's heap order (the same for every run
+  // of one image): the golden model's features as the device writes them.
+  ASSERT_EQ(run_raw(acc, extraction, "the extraction the matcher follows"), 0u);
+  const std::vector<Feature> extracted =
+      features_at(mem, extraction.result_base, bus.read32(t::kRegFeatureCount));
+  ASSERT_TRUE(eslam::in_rank_order(extracted) == eslam::extract_features(img, small_config()));
   std::mt19937 rng(77);
   auto pick = [&](uint32_t lo, uint32_t hi) {
     return std::uniform_int_distribution<uint32_t>(lo, hi)(rng);
