@@ -4,7 +4,9 @@
 //
 // Job:        start_i (while idle) latches the setup. The query descriptors
 //             come from the ORB Extractor (follow_i = 1: every descriptor
-//             shown on ext_desc_* until ext_done_i, in the heap's order; the caller
+//             shown on ext_desc_* until ext_done_i goes to query ext_slot_i,
+//             a slot shown again holds the later one, and ext_count_i at
+//             ext_done_i is the number of queries; the caller
 //             starts the extractor in the same cycle) or from memory
 //             (follow_i = 0: query_count_i descriptors, k at query_base_i +
 //             k * query_stride_i); they are stored in the query cache
@@ -77,6 +79,8 @@ module eslam_brief_matcher #(
   input  logic        ext_desc_valid_i,
   input  logic [255:0] ext_desc_i,
   input  logic [39:0] ext_pos_i,       // its record's {level, y, x}
+  input  logic [$clog2(MaxQueries)-1:0] ext_slot_i,     // its query index
+  input  logic [$clog2(MaxQueries+1)-1:0] ext_count_i,  // with ext_done_i: the queries
   input  logic        ext_done_i,      // one cycle
   input  logic        ext_error_i,     // with ext_done_i: the extraction failed
 
@@ -260,10 +264,10 @@ module eslam_brief_matcher #(
     qc_wdata  = ext_desc_i;
     pos_valid = 1'b0;
     pos       = ext_pos_i;
-    pos_idx   = QA'(tap_count_q);
+    pos_idx   = ext_slot_i;
     if (follow_q) begin
-      qc_waddr = QA'(tap_count_q);
-      if (ext_desc_valid_i && !ext_done_q && busy_o && tap_count_q != QW'(MaxQueries)) begin
+      qc_waddr = ext_slot_i;
+      if (ext_desc_valid_i && !ext_done_q && busy_o) begin
         qc_we     = 4'b1111;
         pos_valid = guided_q;
       end
@@ -628,10 +632,10 @@ module eslam_brief_matcher #(
     tile_index_d = tile_index_q;
 
     // The extractor's descriptors and end, while following.
-    if (qc_we == 4'b1111) tap_count_d = tap_count_q + QW'(1);
     if (busy_o && follow_q && ext_done_i && !ext_done_q) begin
-      ext_done_d = 1'b1;
-      ext_err_d  = ext_error_i;
+      ext_done_d  = 1'b1;
+      ext_err_d   = ext_error_i;
+      tap_count_d = ext_error_i ? '0 : ext_count_i;
     end
     if (l0_valid) l0_cnt_d = l0_cnt_q + QW'(1);
     if (q_rd && rd_take) begin

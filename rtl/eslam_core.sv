@@ -62,6 +62,8 @@ module eslam_core #(
   logic        desc_valid;
   logic [255:0] desc;
   logic [39:0]  desc_pos;
+  logic [$clog2(eslam_pkg::MAX_FEATURES)-1:0]   desc_slot;
+  logic [$clog2(eslam_pkg::MAX_FEATURES+1)-1:0] desc_count;
   logic [eslam_pkg::REG_MATCH_GUIDE_BITS-1:0] m_guide;
   logic [31:0]  m_window;
 
@@ -109,6 +111,7 @@ module eslam_core #(
     .busy_o(busy), .done_o(done), .error_o(errors), .feature_count_o(feature_count),
     .cycles_o(cycles),
     .desc_valid_o(desc_valid), .desc_o(desc), .desc_pos_o(desc_pos),
+    .desc_slot_o(desc_slot), .desc_count_o(desc_count),
     .axi_req_o(ext_req), .axi_rsp_i(ext_rsp)
   );
 
@@ -124,7 +127,8 @@ module eslam_core #(
     .query_count_i(12'(query_count)),
     .result_base_i(m_result_base), .result_size_i(m_result_size),
     .guide_i(m_guide), .window_i(m_window),
-    .ext_desc_valid_i(desc_valid), .ext_desc_i(desc), .ext_pos_i(desc_pos), .ext_done_i(done),
+    .ext_desc_valid_i(desc_valid), .ext_desc_i(desc), .ext_pos_i(desc_pos),
+    .ext_slot_i(desc_slot), .ext_count_i(desc_count), .ext_done_i(done),
     .ext_error_i(errors != '0),
     .busy_o(m_busy), .done_o(m_done), .error_o(m_errors), .match_count_o(m_count),
     .cycles_o(m_cycles),

@@ -1,5 +1,5 @@
 // eslam_heap: the Heap of the ORB Extractor (paper Fig. 4): keeps the best
-// n_i feature records of a frame and returns them, in heap order.
+// n_i feature records of a frame, each in a slot of the result buffer.
 //
 // Job:        start_i (one cycle) clears the heap and latches n_i (records
 //             to keep: 0..MaxN, larger values are taken as MaxN). Records
@@ -8,59 +8,57 @@
 //             records received in the total order of docs/spec.md, section 8:
 //             a ranks before b iff (a.strong, a.score signed) >
 //             (b.strong, b.score), or they are equal and
-//             (a.level, a.y, a.x) < (b.level, b.y, b.x); as a 73-bit unsigned
+//             (a.level, a.y, a.x) < (b.level, b.y, b.x); as a 57-bit unsigned
 //             key, a ranks before b iff key(a) > key(b), key =
 //             {flags[0], ~score[31], score[30:0], ~level, ~y, ~x}. Since the
-//             order is total (positions are unique), the result does not
-//             depend on the arrival order (records equal in all five fields
-//             would leave their relative order open). After flush_i the kept
-//             records go out on out_* in heap order (positions 1..count:
-//             the worst kept record first, the rest in no order that
-//             docs/spec.md defines; the driver puts them in rank order),
-//             out_last_o on the last one;
-//             then done_o is high and count_o = the number sent (min(n_i,
-//             received)) until the next start_i. With nothing kept, done_o
-//             comes without any output record. During the frame count_o is
-//             the number kept so far. After reset nothing is taken until
-//             start_i; flush_i outside a frame's input phase is ignored.
-//             Structure: a binary min-heap (root = worst kept record) at
-//             positions 1..size, children of k at 2k and 2k+1. An even
-//             position p is word p/2 - 1 of bank 0, an odd one word (p - 1)/2
-//             of bank 1, so both children of a node are read in one cycle;
-//             each bank is a block RAM with one read (registered) and one
-//             write port. A copy of the root sits in a register.
-//             Not full: insert at size + 1 and sift up. Full and ranking
-//             before the root: replace the root and sift down. Otherwise the
-//             record is dropped. Flush: positions 1..count are read out
-//             as they are (the paper's heap sends its records as they lie;
-//             a heapsort here took 16,500 cycles a frame of 1,024, issue
-//             17). Only positions written in this frame are ever read.
+//             order is total (positions are unique), the kept set does not
+//             depend on the arrival order.
+//             Every record the heap keeps, when it keeps it, goes out on
+//             kept_* with its slot (0..n_i - 1): while the heap fills, the
+//             next free slot (the k-th record kept takes slot k - 1); once it
+//             is full, a record that ranks before the worst kept one takes
+//             that one's slot (the worst is dropped). So after the frame,
+//             the last record sent for each slot 0..count_o - 1 is the kept
+//             set, one record a slot (the extractor writes each to its slot
+//             of the result buffer as it comes: no output phase at the end,
+//             issue 17). done_o is high from the end of the frame (flush_i
+//             taken, the last kept record sent) until the next start_i;
+//             count_o is the number kept (min(n_i, received)). After reset
+//             nothing is taken until start_i; flush_i outside a frame's input
+//             phase is ignored.
+//             Structure: a binary min-heap of {key, slot} entries (root = the
+//             worst kept record) at positions 1..count, children of k at 2k
+//             and 2k+1. An even position p is word p/2 - 1 of bank 0, an odd
+//             one word (p - 1)/2 of bank 1, so both children of a node are
+//             read in one cycle; each bank is a block RAM with one read
+//             (registered) and one write port. A copy of the root sits in a
+//             register. Not full: insert at count + 1 and sift up. Full and
+//             ranking before the root: replace the root and sift down.
+//             Otherwise the record is dropped. The records themselves are
+//             not stored: only the 67-bit entries move.
 // Cost:       m = levels a record moves (at most log2(n_i)); "busy" = cycles
 //             from the handshake until in_ready_o is high again, counting
 //             the handshake cycle. Each level of a sift takes 2 cycles: the
 //             block RAM read, then the comparison of its registered copy (the
-//             RAM's clock-to-out and a 73-bit compare do not fit one 10 ns
+//             RAM's clock-to-out and a 57-bit compare do not fit one 10 ns
 //             cycle with room for routing: issue 16); a sift from the root
 //             compares the copies of positions 2 and 3 without a read.
 //             drop (full, ranks after the root): 2 cycles (the comparison
 //             with the root is registered); insert while not full: 2 + 2m;
-//             replace the root: 3 + 2m - 1.
+//             replace the root: 3 + 2m - 1; more while kept_ready_i is low.
 //             Measured, n_i = 1024, 6000 records at full rate: 7.6 cycles a
 //             record in random order, 17.1 ascending (every record replaces
 //             the root, worst case 22), 4.7 descending.
-//             Flush (heap idle at flush_i; else after the sift in
-//             progress): one record a cycle. Measured, count = 1024: the
-//             first record 4 cycles after flush_i, done_o after 1,028.
-//             Memory: 2 banks x ceil(MaxN / 2) words x 384 bits (MaxN 1024:
-//             393,216 bits, 2 x 512 x 384), plus 9 x 384-bit registers (root
-//             and its two children, record in flight, output, 2 read
-//             registers and their copies).
-// Latency:    see Cost; done_o follows the last output handshake by 1 cycle.
+//             Memory: 2 banks x ceil(MaxN / 2) words x 67 bits (MaxN 1024:
+//             2 x 512 x 67, one RAMB36 each), plus 7 x 67-bit registers and
+//             the kept record (318 bits).
+// Latency:    a kept record is on kept_* from the cycle after its handshake
+//             (not full) or the one after that (full: the registered compare
+//             with the root); done_o rises 1 cycle after flush_i is acted on.
 // Stalls:     in_ready_o is high only while the heap is idle in a frame (not
-//             sifting, not flushing). The output is a 2-stage pipeline (block
-//             RAM read register, output register) that holds while
-//             out_valid_o && !out_ready_i. start_i must not come while
-//             out_valid_o is high and not taken (it aborts the frame).
+//             sifting, no kept record waiting on kept_*). kept_valid_o holds,
+//             with its record and slot, until kept_ready_i. start_i aborts
+//             the frame (a kept record not taken is dropped).
 `include "eslam_registers.svh"
 
 module eslam_heap #(
@@ -77,29 +75,31 @@ module eslam_heap #(
   output logic                      in_ready_o,
   input  eslam_pkg::feature_rec_t   in_rec_i,
 
-  output logic                      out_valid_o,
-  input  logic                      out_ready_i,
-  output eslam_pkg::feature_rec_t   out_rec_o,
-  output logic                      out_last_o,
+  output logic                      kept_valid_o,  // a record kept, to its slot
+  input  logic                      kept_ready_i,
+  output eslam_pkg::feature_rec_t   kept_rec_o,
+  output logic [$clog2(MaxN)-1:0]   kept_slot_o,
 
-  output logic                      done_o,    // all kept records sent
-  output logic [$clog2(MaxN+1)-1:0] count_o    // records kept (sent, once done_o)
+  output logic                      done_o,    // the frame is over, every kept record sent
+  output logic [$clog2(MaxN+1)-1:0] count_o    // records kept (slots 0..count_o - 1)
 );
 
   localparam int NW    = $clog2(MaxN + 1);     // bits of a position or count
+  localparam int SW    = $clog2(MaxN);         // bits of a slot
   localparam int Depth = (MaxN + 1) / 2;       // words per bank
   localparam int AW    = $clog2(Depth);
-  // Inside, a record keeps only the bits its fields use (RecW of the 384):
-  // {descriptor, score, strong, orientation (5), level (2), y (11), x (11)};
-  // the zero bits are put back on the way out (a_record_fits).
-  localparam int RecW  = 256 + 32 + 1 + 5 + 2 + 11 + 11;   // 318
+  // An entry: {score (32), strong, level (2), y (11), x (11), slot}; the
+  // kept record keeps only the bits its fields use, {descriptor,
+  // orientation (5)} beside them, and the zero bits are put back on the way
+  // out (a_record_fits).
   localparam int KeyW  = 1 + 32 + 2 + 11 + 11;             // 57
+  localparam int RecW  = KeyW + SW;                        // 67 (MaxN 1024)
 
   if (MaxN < 4) begin : gen_param_check
     $error("eslam_heap: MaxN must be at least 4");
   end
 
-  typedef enum logic [3:0] {
+  typedef enum logic [2:0] {
     StIdle,      // after reset: waits for start_i
     StFill,      // frame open, heap idle: accepts a record
     StUpWait,    // sift up: the parent of pos_q is being read
@@ -109,7 +109,6 @@ module eslam_heap #(
                  // with the root)
     StDn,        // ... and are in rd0_r / rd1_r
     StPlace,     // write rec_q to pos_q
-    StOut,       // send positions 1..count
     StDone
   } state_e;
 
@@ -118,26 +117,21 @@ module eslam_heap #(
   logic [NW-1:0]   n_d, n_q;
   logic [NW-1:0]   count_d, count_q;         // records kept
   logic [NW-1:0]   pos_d, pos_q;             // the hole being sifted
-  logic [NW-1:0]   rd_pos_d, rd_pos_q;       // next position to send
-  logic            rd_done_d, rd_done_q;     // every position was read
-  logic            rd_valid_d, rd_valid_q;   // the read register holds a record to send
-  logic            rd_bank_d, rd_bank_q;     // ... in this bank
-  logic            rd_last_d, rd_last_q;     // ... and it is the last one
-  logic            out_valid_d, out_valid_q;
-  logic            out_last_d, out_last_q;
   logic            tentative_d, tentative_q; // StDnWait: the record may still be dropped
   logic            replace_d, replace_q;     // ... it ranks before the root
   logic            kids_d, kids_q;           // StDnWait: the hole has children
+  logic            kept_d, kept_q;           // kept_* holds a record not yet taken
 
   logic [RecW-1:0]         rd0_q, rd1_q;     // registered read data of banks 0 (even), 1 (odd)
   logic [RecW-1:0]         rd0_r, rd1_r;     // ... one cycle later: what the sift compares
   logic [RecW-1:0]         root_q;           // copy of position 1
   logic [RecW-1:0]         kid2_q, kid3_q;   // copies of positions 2 and 3: a sift
                                              // from the root needs no read
-  logic [RecW-1:0]         in_packed;
-  logic [RecW-1:0]         rec_d, rec_q;     // the record being sifted
-  eslam_pkg::feature_rec_t out_q;
-  logic                    rec_load, out_load;
+  logic [RecW-1:0]         in_entry;
+  logic [RecW-1:0]         rec_q;            // the entry being sifted
+  logic [255:0]            desc_q;           // the record taken: its descriptor
+  logic [4:0]              orient_q;         // ... and orientation
+  logic                    rec_load;
 
   // Memory requests of the state machine: {bank 0 enable, bank 1 enable,
   // bank 0 word, bank 1 word} for one position (one_req) or both children of
@@ -145,8 +139,9 @@ module eslam_heap #(
   localparam int ReqW = 2 + 2 * AW;
   logic [ReqW-1:0] rd_req;
   // A sift step's next read, made in the cycle before the step from the
-  // registers it depends on (the wait state), so that the step's compare drives only a select into the
-  // block RAM address (the address arithmetic once sat on that path: 5.0 ns).
+  // registers it depends on (the wait state), so that the step's compare
+  // drives only a select into the block RAM address (the address arithmetic
+  // once sat on that path: 5.0 ns).
   logic [ReqW-1:0] dn_req0_q, dn_req1_q;     // StDn: the children of child 0 / 1
   logic            dn_kids0_q, dn_kids1_q;   // StDn: child 0 / 1 has children
   logic            dn_c3_q;                  // StDn: the node has a second child (a
@@ -154,39 +149,26 @@ module eslam_heap #(
   logic [ReqW-1:0] up_req_q;                 // StUp: the grandparent
   logic            up_odd_q, up_root_q;      // StUp: the parent is odd / the root
   logic            wr_en;
-  logic [NW-1:0]   wr_pos;
-  logic [RecW-1:0]         wr_data;
+  logic [RecW-1:0] wr_data;
   logic            rd0_en, rd1_en;
   logic [AW-1:0]   rd0_addr, rd1_addr, wr_addr;
 
   // Rank keys: a ranks before b iff key(a) > key(b).
   logic [KeyW-1:0] key_in, key_root, key_rec, key_rd0, key_rd1;
-  // Packed on the way in, rebuilt on the way out (Yosys 0.23 takes no
-  // struct-typed function arguments).
-  eslam_pkg::feature_rec_t out_d;
-  logic [RecW-1:0]         out_sel;
 
-  assign in_packed = {in_rec_i.descriptor, in_rec_i.score, in_rec_i.flags[0], in_rec_i.orientation[4:0],
-                      in_rec_i.level[1:0], in_rec_i.y[10:0], in_rec_i.x[10:0]};
-
-  always_comb begin
-    out_sel           = rd_bank_q ? rd1_q : rd0_q;
-    out_d             = '0;
-    out_d.descriptor  = out_sel[RecW-1 -: 256];
-    out_d.score       = out_sel[61:30];
-    out_d.flags       = {7'd0, out_sel[29]};
-    out_d.orientation = {3'd0, out_sel[28:24]};
-    out_d.level       = {6'd0, out_sel[23:22]};
-    out_d.y           = {5'd0, out_sel[21:11]};
-    out_d.x           = {5'd0, out_sel[10:0]};
-  end
+  // The entry of the record on in_*: its slot is the next free one while
+  // the heap fills, else the root's (which it replaces if it is kept).
+  logic [SW-1:0] in_slot;
+  assign in_slot  = (count_q < n_q) ? SW'(count_q) : root_q[SW-1:0];
+  assign in_entry = {in_rec_i.score, in_rec_i.flags[0], in_rec_i.level[1:0], in_rec_i.y[10:0],
+                     in_rec_i.x[10:0], in_slot};
 
   // {strong, score offset to unsigned, ~level, ~y, ~x}.
   function automatic logic [KeyW-1:0] key(input logic [RecW-1:0] p);
-    key = {p[29], ~p[61], p[60:30], ~p[23:0]};
+    key = {p[SW+24], ~p[RecW-1], p[RecW-2:SW+25], ~p[SW+23:SW]};
   endfunction
 
-  assign key_in    = key(in_packed);
+  assign key_in    = key(in_entry);
   assign key_root  = key(root_q);
   assign key_rec   = key(rec_q);
   assign key_rd0   = key(rd0_r);
@@ -209,7 +191,8 @@ module eslam_heap #(
   assign collecting = state_q == StFill || state_q == StUpWait || state_q == StUp ||
                       state_q == StDnWait || state_q == StDn || state_q == StPlace;
 
-  assign in_ready_o = state_q == StFill && !flush_q;
+  // A kept record waits on kept_* while the next one would need its register.
+  assign in_ready_o = state_q == StFill && !flush_q && !kept_q;
 
   // A sift step compares registered copies of the read data (rd0_r, rd1_r:
   // the block RAM's output is slow) and picks its next read among requests
@@ -226,22 +209,13 @@ module eslam_heap #(
     n_d         = n_q;
     count_d     = count_q;
     pos_d       = pos_q;
-    rd_pos_d    = rd_pos_q;
-    rd_done_d   = rd_done_q;
-    rd_valid_d  = rd_valid_q;
-    rd_bank_d   = rd_bank_q;
-    rd_last_d   = rd_last_q;
-    out_valid_d = out_valid_q;
-    out_last_d  = out_last_q;
     tentative_d = 1'b0;
     replace_d   = replace_q;
     kids_d      = 1'b1;
+    kept_d      = kept_q && !kept_ready_i;
     rec_load    = 1'b0;
-    rec_d       = in_packed;
-    out_load    = 1'b0;
     rd_req      = '0;
     wr_en       = 1'b0;
-    wr_pos      = pos_q;
     wr_data     = rec_q;
     up_go       = 1'b0;
     up_pos      = pos_q;
@@ -269,16 +243,16 @@ module eslam_heap #(
 
       StFill: begin
         if (flush_q) begin
-          // Positions 1..count go out as they lie.
-          flush_d    = 1'b0;
-          rd_pos_d   = NW'(1);
-          rd_done_d  = 1'b0;
-          rd_valid_d = 1'b0;
-          state_d    = count_q == '0 ? StDone : StOut;
-        end else if (in_valid_i) begin
+          // The frame ends once the last kept record is taken.
+          if (!kept_q) begin
+            flush_d = 1'b0;
+            state_d = StDone;
+          end
+        end else if (in_valid_i && !kept_q) begin
           rec_load = 1'b1;
           if (count_q < n_q) begin
-            // Insert at size + 1, then sift up.
+            // Kept: insert at count + 1, then sift up.
+            kept_d  = 1'b1;
             count_d = count_q + NW'(1);
             up_go   = 1'b1;
             up_pos  = count_q + NW'(1);
@@ -327,6 +301,10 @@ module eslam_heap #(
         if (tentative_q && !replace_q) begin
           state_d = StFill;         // ranks after every kept record: dropped
         end else begin
+          // Kept (into the root's slot) when it came to a full heap.
+          if (tentative_q) begin
+            kept_d = 1'b1;
+          end
           state_d = kids_q ? StDn : StPlace;
         end
       end
@@ -354,25 +332,6 @@ module eslam_heap #(
         state_d = StFill;
       end
 
-      StOut: begin
-        if (!out_valid_q || out_ready_i) begin
-          out_valid_d = rd_valid_q;
-          out_last_d  = rd_last_q;
-          out_load    = rd_valid_q;
-          rd_valid_d  = !rd_done_q;
-          if (!rd_done_q) begin
-            rd_req     = one_req(rd_pos_q);
-            rd_bank_d  = rd_pos_q[0];
-            rd_last_d  = rd_pos_q == count_q;
-            rd_done_d  = rd_pos_q == count_q;
-            rd_pos_d   = rd_pos_q + NW'(1);
-          end
-        end
-        if (out_valid_q && out_ready_i && out_last_q) begin
-          state_d = StDone;
-        end
-      end
-
       StDone: begin
       end
 
@@ -389,24 +348,19 @@ module eslam_heap #(
     end
 
     if (start_i) begin
-      state_d     = StFill;
-      flush_d     = 1'b0;
-      n_d         = n_i > NW'(MaxN) ? NW'(MaxN) : n_i;
-      count_d     = '0;
-      rd_valid_d  = 1'b0;
-      out_valid_d = 1'b0;
-      out_last_d  = 1'b0;
+      state_d = StFill;
+      flush_d = 1'b0;
+      n_d     = n_i > NW'(MaxN) ? NW'(MaxN) : n_i;
+      count_d = '0;
+      kept_d  = 1'b0;
     end
   end
 
-  // The phase, the sizes and the hole, the read-out, the output register and
-  // the sift's decisions.
+  // The phase, the count and the hole, the kept record's valid and the
+  // sift's decisions.
   `ESLAM_FF(state_q, state_d, StIdle)
-  `ESLAM_FF(flush_q, flush_d, 1'b0)
-  `ESLAM_FF({n_q, count_q, pos_q, rd_pos_q}, {n_d, count_d, pos_d, rd_pos_d}, '0)
-  `ESLAM_FF({rd_done_q, rd_valid_q, rd_bank_q, rd_last_q},
-            {rd_done_d, rd_valid_d, rd_bank_d, rd_last_d}, '0)
-  `ESLAM_FF({out_valid_q, out_last_q}, {out_valid_d, out_last_d}, 2'b00)
+  `ESLAM_FF({flush_q, kept_q}, {flush_d, kept_d}, 2'b00)
+  `ESLAM_FF({n_q, count_q, pos_q}, {n_d, count_d, pos_d}, '0)
   `ESLAM_FF({tentative_q, replace_q, kids_q}, {tentative_d, replace_d, kids_d}, 3'b000)
 
   // The next step's reads (see dn_req0_q): StUpWait always precedes StUp,
@@ -429,36 +383,35 @@ module eslam_heap #(
   // Bank requests and the write address.
   always_comb begin
     {rd0_en, rd1_en, rd0_addr, rd1_addr} = rd_req;
-    wr_addr = wr_pos[0] ? AW'(wr_pos >> 1) : AW'((wr_pos >> 1) - NW'(1));
+    wr_addr = pos_q[0] ? AW'(pos_q >> 1) : AW'((pos_q >> 1) - NW'(1));
   end
 
   // Block RAMs: one registered read and one write port each. Datapath only:
   // everything read was written in this frame. Plain vectors inside: Yosys
   // 0.23 turns an array of packed structs into one register.
   eslam_ram_1r1w #(.Width(RecW), .Depth(Depth)) u_bank0 (
-    .clk_i, .we_i(wr_en && !wr_pos[0]), .waddr_i(wr_addr), .wdata_i(wr_data),
+    .clk_i, .we_i(wr_en && !pos_q[0]), .waddr_i(wr_addr), .wdata_i(wr_data),
     .re_i(rd0_en), .raddr_i(rd0_addr), .rdata_o(rd0_q)
   );
   eslam_ram_1r1w #(.Width(RecW), .Depth(Depth)) u_bank1 (
-    .clk_i, .we_i(wr_en && wr_pos[0]), .waddr_i(wr_addr), .wdata_i(wr_data),
+    .clk_i, .we_i(wr_en && pos_q[0]), .waddr_i(wr_addr), .wdata_i(wr_data),
     .re_i(rd1_en), .raddr_i(rd1_addr), .rdata_o(rd1_q)
   );
 
   // Datapath registers: qualified by the state (root_q by count_q != 0).
   always_ff @(posedge clk_i) begin
-    if (wr_en && wr_pos == NW'(1)) begin
+    if (wr_en && pos_q == NW'(1)) begin
       root_q <= wr_data;
     end
     if (rec_load) begin
-      rec_q <= rec_d;
+      rec_q    <= in_entry;
+      desc_q   <= in_rec_i.descriptor;
+      orient_q <= in_rec_i.orientation[4:0];
     end
-    if (out_load) begin
-      out_q <= out_d;
-    end
-    if (wr_en && wr_pos == NW'(2)) begin
+    if (wr_en && pos_q == NW'(2)) begin
       kid2_q <= wr_data;
     end
-    if (wr_en && wr_pos == NW'(3)) begin
+    if (wr_en && pos_q == NW'(3)) begin
       kid3_q <= wr_data;
     end
     // What the next StDn compares: the root's children from their copies.
@@ -471,15 +424,27 @@ module eslam_heap #(
     end
   end
 
-  assign out_valid_o = out_valid_q;
-  assign out_rec_o   = out_q;
-  assign out_last_o  = out_last_q;
-  assign done_o      = state_q == StDone;
-  assign count_o     = count_q;
+  // The kept record: the one taken last (rec_q holds it with its slot until
+  // the next handshake, which waits for kept_q to fall).
+  always_comb begin
+    kept_rec_o             = '0;
+    kept_rec_o.descriptor  = desc_q;
+    kept_rec_o.score       = rec_q[RecW-1 -: 32];
+    kept_rec_o.flags       = {7'd0, rec_q[SW+24]};
+    kept_rec_o.orientation = {3'd0, orient_q};
+    kept_rec_o.level       = {6'd0, rec_q[SW+23:SW+22]};
+    kept_rec_o.y           = {5'd0, rec_q[SW+21:SW+11]};
+    kept_rec_o.x           = {5'd0, rec_q[SW+10:SW]};
+  end
+  assign kept_valid_o = kept_q;
+  assign kept_slot_o  = rec_q[SW-1:0];
+  assign done_o       = state_q == StDone;
+  assign count_o      = count_q;
 
 `ifndef SYNTHESIS
-  a_out_stable: assert property (@(posedge clk_i) disable iff (!rst_ni)
-      out_valid_o && !out_ready_i && !start_i |=> out_valid_o && $stable({out_rec_o, out_last_o}));
+  a_kept_stable: assert property (@(posedge clk_i) disable iff (!rst_ni)
+      kept_valid_o && !kept_ready_i && !start_i |=>
+      kept_valid_o && $stable({kept_rec_o, kept_slot_o}));
   // Every record fits the bits the heap keeps (docs/spec.md, the record).
   a_record_fits: assert property (@(posedge clk_i) disable iff (!rst_ni)
       in_valid_i && in_ready_o |-> in_rec_i.x[15:11] == '0 && in_rec_i.y[15:11] == '0 &&
@@ -487,10 +452,12 @@ module eslam_heap #(
       in_rec_i.flags[7:1] == '0 && in_rec_i.reserved0 == '0 && in_rec_i.reserved1 == '0);
   a_kept_bound: assert property (@(posedge clk_i) disable iff (!rst_ni)
       count_q <= n_q && n_q <= NW'(MaxN));
+  a_slot_bound: assert property (@(posedge clk_i) disable iff (!rst_ni)
+      kept_valid_o |-> NW'(kept_slot_o) < count_q);
   a_no_read_of_written_word: assert property (@(posedge clk_i) disable iff (!rst_ni)
-      !(wr_en && (wr_pos[0] ? rd1_en && rd1_addr == wr_addr : rd0_en && rd0_addr == wr_addr)));
+      !(wr_en && (pos_q[0] ? rd1_en && rd1_addr == wr_addr : rd0_en && rd0_addr == wr_addr)));
   a_write_in_heap: assert property (@(posedge clk_i) disable iff (!rst_ni)
-      wr_en |-> wr_pos != '0 && wr_pos <= NW'(MaxN));
+      wr_en |-> pos_q != '0 && pos_q <= NW'(MaxN));
   // Every position read is one of this frame's.
   a_read_in_heap: assert property (@(posedge clk_i) disable iff (!rst_ni)
       (!rd0_en || (NW+1)'({rd0_addr, 1'b0}) + (NW+1)'(2) <= (NW+1)'(count_q)) &&

@@ -8,14 +8,17 @@
 //             and, for l < 3, into the Image Resizing module, whose level l+1
 //             the row packer and the AXI write master store in the scratch
 //             buffer while level l is processed. Every record goes to the
-//             heap; after level 3 the heap's best n records (in heap order,
-//             not sorted: docs/spec.md, 8; the driver ranks them) are
-//             written to [result_base, result_base + result_size) as 48-byte
-//             records (6 little-endian 64-bit words each), never beyond it.
-//             Each record taken from the heap also shows its descriptor on
-//             desc_* for one cycle (the paper's "descriptors delivered to the
-//             BRIEF Matcher"), in the same order, whether or not the buffer
-//             had room for it.
+//             heap, which keeps the best n, each in a slot 0..n-1; every
+//             record it keeps is written, as it is kept, to its slot of
+//             [result_base, result_base + result_size) as a 48-byte record
+//             (6 little-endian 64-bit words, eslam_axi_record_writer), never
+//             beyond it, so at the end slot k holds the k-th kept record in
+//             no defined order (docs/spec.md, 10; the driver ranks them).
+//             Each record kept also shows its descriptor and slot on desc_*
+//             for one cycle (the paper's "descriptors delivered to the BRIEF
+//             Matcher": a slot shown twice holds the later one), whether or
+//             not the buffer had room for it; desc_count_o is the number
+//             kept once done_o.
 //             Scratch layout: level l (l = 1..3) at scratch_base + off_l, rows
 //             of stride S_l = W_l rounded up to 8 bytes, off_1 = 0,
 //             off_{l+1} = off_l + S_l H_l; it needs off_3 + S_3 H_3 bytes.
@@ -25,21 +28,21 @@
 //             size not a multiple of 8, or stride < width), 2 BAD_N (not
 //             1..MAX_FEATURES), 3 BAD_THRESHOLD (fallback > main), 4 AXI read
 //             error, 5 AXI write error, 6 RESULT_TRUNCATED (the buffer holds
-//             fewer records than were kept: it holds the first heap
-//             positions), 8 SCRATCH_TOO_SMALL, 9 BAD_RANGE
+//             fewer records than were kept: it holds slots 0..room - 1),
+//             8 SCRATCH_TOO_SMALL, 9 BAD_RANGE
 //             (scratch or result base + size above 2^32 at setup, or the
 //             image rows reaching past 2^32 when read). A setup error
 //             ends the run at once with no bus traffic; an AXI error ends it
-//             after the masters have drained (the heap's records are dropped).
+//             after the masters have drained (the records not yet written
+//             are dropped, FEATURE_COUNT 0).
 //             Lanes (1, 2 or 4) pixels a clock: the AXI read master gives
 //             beats of Lanes pixels (PadLast: a row of ceil(W / Lanes) beats,
 //             the last padded with the next bytes of its 8-byte beat), which
 //             the level pipeline, the resizer and the row packer take one a
 //             clock.
-// Latency:    about 771,000 / Lanes + 17,500 (heap flush) cycles for
-//             640x480 (levels in sequence): 794,100 at Lanes 1, 408,700 at
-//             Lanes 2, 218,300 at Lanes 4 (test_orb_extractor, read latency
-//             40, no stalls).
+// Latency:    about 771,000 / Lanes cycles for 640x480 (levels in
+//             sequence) and the last records' writes (test_orb_extractor,
+//             read latency 40, no stalls, prints it).
 // Throughput: one run at a time; start_i while busy is ignored (and reported
 //             by the register file).
 // Stalls:     any AXI stall holds the pixel stream; nothing is dropped.
@@ -74,6 +77,8 @@ module eslam_orb_extractor #(
   output logic        desc_valid_o,
   output logic [255:0] desc_o,
   output logic [39:0] desc_pos_o,       // ... and their records' {level, y, x}
+  output logic [$clog2(eslam_pkg::MAX_FEATURES)-1:0] desc_slot_o,   // ... and slots
+  output logic [$clog2(eslam_pkg::MAX_FEATURES+1)-1:0] desc_count_o, // records kept (once done_o)
 
   // AXI4 master (64-bit data); the read and write channels are independent.
   output eslam_pkg::axi_req_t axi_req_o,
@@ -85,7 +90,7 @@ module eslam_orb_extractor #(
 
   typedef enum logic [3:0] {
     StIdle, StSize, StCheck, StLevelStart, StLevelRun,
-    StFlush, StResults, StAbort, StDone
+    StFlush, StAbort, StDone
   } state_e;
 
   state_e state_d, state_q;
@@ -124,12 +129,17 @@ module eslam_orb_extractor #(
   logic pk_start, pk_valid, pk_ready, pk_last;
   logic [63:0] pk_data;
 
-  eslam_pkg::axi_req_t rd_req, wr_req;
-  eslam_pkg::axi_rsp_t rd_rsp, wr_rsp;
+  eslam_pkg::axi_req_t rd_req, wr_req, rdwr_req, rec_req;
+  eslam_pkg::axi_rsp_t rd_rsp, wr_rsp, rdwr_rsp, rec_rsp;
 
-  logic hp_start, hp_flush, hp_in_valid, hp_in_ready, hp_out_valid, hp_out_ready, hp_last, hp_done;
-  eslam_pkg::feature_rec_t hp_in_rec, hp_out_rec;
+  localparam int SlotW = $clog2(eslam_pkg::MAX_FEATURES);
+  logic hp_start, hp_flush, hp_in_valid, hp_in_ready, hp_kept_valid, hp_kept_ready, hp_done;
+  eslam_pkg::feature_rec_t hp_in_rec, hp_kept_rec;
+  logic [SlotW-1:0] hp_slot;
   logic [NW-1:0] hp_count;
+
+  logic rw_start, rw_abort, rw_busy, rw_error, rw_overflow;
+  logic [SlotW:0] rw_slots;
 
   logic resize;   // this level also makes the next one
   assign resize = level_q != 2'd3;
@@ -227,35 +237,31 @@ module eslam_orb_extractor #(
   eslam_heap u_heap (
     .clk_i, .rst_ni, .start_i(hp_start), .n_i(NW'(n_q)), .flush_i(hp_flush),
     .in_valid_i(hp_in_valid), .in_ready_o(hp_in_ready), .in_rec_i(hp_in_rec),
-    .out_valid_o(hp_out_valid), .out_ready_i(hp_out_ready), .out_rec_o(hp_out_rec),
-    .out_last_o(hp_last), .done_o(hp_done), .count_o(hp_count)
+    .kept_valid_o(hp_kept_valid), .kept_ready_i(hp_kept_ready), .kept_rec_o(hp_kept_rec),
+    .kept_slot_o(hp_slot), .done_o(hp_done), .count_o(hp_count)
   );
 
-  // Records leave the heap as 6 words each.
-  logic [2:0]   word_d, word_q;
-  logic [383:0] rec_bits;
-  logic         rec_word_valid, rec_word_last;
-  logic [63:0]  rec_word;
-  assign rec_bits       = hp_out_rec;
-  always_comb begin
-    rec_word = '0;
-    for (int k = 0; k < 6; k++) begin
-      if (word_q == 3'(k)) rec_word = rec_bits[64*k +: 64];
-    end
-  end
-  assign rec_word_valid = hp_out_valid;
-  assign rec_word_last  = hp_last && (word_q == 3'd5);
-  assign hp_out_ready   = (state_q == StResults) && wr_ready && (word_q == 3'd5);
-  assign desc_valid_o   = hp_out_valid && hp_out_ready;
-  assign desc_o         = rec_bits[128 +: 256];
-  assign desc_pos_o     = rec_bits[39:0];
+  // Every kept record goes to its slot of the result buffer as it is kept,
+  // and to the matcher.
+  eslam_axi_record_writer #(.SlotW(SlotW)) u_records (
+    .clk_i, .rst_ni, .start_i(rw_start), .base_i(res_base_q), .size_i(res_size_q),
+    .abort_i(rw_abort), .busy_o(rw_busy), .error_o(rw_error), .overflow_o(rw_overflow),
+    .slots_o(rw_slots),
+    .in_valid_i(hp_kept_valid), .in_ready_o(hp_kept_ready), .in_rec_i(hp_kept_rec),
+    .in_slot_i(hp_slot),
+    .axi_req_o(rec_req), .axi_rsp_i(rec_rsp)
+  );
+  assign rw_start = hp_start;
+  assign rw_abort = state_q == StAbort;
 
-  // The record's word going out: 0 outside StResults, on with each taken.
-  assign word_d = (state_q != StResults || word_q == 3'd5) ? 3'd0 : word_q + 3'd1;
-  `ESLAM_FFL(word_q, word_d, state_q != StResults || (rec_word_valid && wr_ready), 3'd0)
+  assign desc_valid_o = hp_kept_valid && hp_kept_ready;
+  assign desc_o       = hp_kept_rec.descriptor;
+  assign desc_pos_o   = hp_kept_rec[39:0];
+  assign desc_slot_o  = hp_slot;
+  assign desc_count_o = hp_count;
 
-  // The write master's stream: the packer while levels run, the records at
-  // the end, a dummy last word to close it after an error.
+  // The write master's stream: the packer while levels run, a dummy last
+  // word to close it after an error.
   always_comb begin
     wr_valid = 1'b0;
     wr_data  = 64'd0;
@@ -267,11 +273,6 @@ module eslam_orb_extractor #(
         wr_data  = pk_data;
         wr_last  = pk_last;
         pk_ready = wr_ready;
-      end
-      StResults: begin
-        wr_valid = rec_word_valid;
-        wr_data  = rec_word;
-        wr_last  = rec_word_last;
       end
       StAbort: begin
         wr_valid = wr_busy;
@@ -291,19 +292,19 @@ module eslam_orb_extractor #(
 
   eslam_axi_rw_join u_axi_join (
     .rd_req_i(rd_req), .rd_rsp_o(rd_rsp), .wr_req_i(wr_req), .wr_rsp_o(wr_rsp),
-    .axi_req_o, .axi_rsp_i
+    .axi_req_o(rdwr_req), .axi_rsp_i(rdwr_rsp)
   );
 
-  // Scratch target of the level being made, or the result buffer.
-  always_comb begin
-    if (state_q == StFlush || state_q == StResults) begin
-      wr_base = res_base_q;
-      wr_size = res_size_q;
-    end else begin
-      wr_base = scr_base_q + nxt_off;
-      wr_size = nxt_bytes;
-    end
-  end
+  // The pixels and levels (port 0) and the records (port 1) share the port.
+  eslam_axi_arbiter u_axi_arb (
+    .clk_i, .rst_ni,
+    .slv0_req_i(rdwr_req), .slv0_rsp_o(rdwr_rsp), .slv1_req_i(rec_req), .slv1_rsp_o(rec_rsp),
+    .mst_req_o(axi_req_o), .mst_rsp_i(axi_rsp_i)
+  );
+
+  // Scratch target of the level being made.
+  assign wr_base = scr_base_q + nxt_off;
+  assign wr_size = nxt_bytes;
 
   // --------------------------------------------------------- control
   logic level_finished;
@@ -340,7 +341,7 @@ module eslam_orb_extractor #(
         state_d = StLevelRun;
       end
       StLevelRun: begin
-        if (rd_error || wr_error) begin
+        if (rd_error || wr_error || rw_error) begin
           state_d = StAbort;
         end else if (level_finished) begin
           if (resize) begin
@@ -352,16 +353,12 @@ module eslam_orb_extractor #(
         end
       end
       StFlush: begin
-        // The heap sorts; with nothing kept it is done without output.
-        if (hp_done) begin
+        // The heap's last records, then their writes.
+        if (hp_done && !rw_busy) begin
           state_d = StDone;
-        end else if (hp_out_valid) begin
-          wr_start = 1'b1;
-          state_d  = StResults;
         end
       end
-      StResults: if (wr_done) state_d = StDone;
-      StAbort:   if (!rd_busy && !wr_busy) state_d = StDone;
+      StAbort:   if (!rd_busy && !wr_busy && !rw_busy) state_d = StDone;
       StDone:    state_d = StIdle;
       default:   state_d = StIdle;
     endcase
@@ -371,7 +368,8 @@ module eslam_orb_extractor #(
     level_d = level_q;
     if (state_q == StIdle && start_i) begin
       level_d = 2'd0;
-    end else if (state_q == StLevelRun && level_finished && resize && !rd_error && !wr_error) begin
+    end else if (state_q == StLevelRun && level_finished && resize && !rd_error && !wr_error &&
+                 !rw_error) begin
       level_d = level_q + 2'd1;
     end
   end
@@ -415,13 +413,17 @@ module eslam_orb_extractor #(
       StLevelRun, StAbort: begin
         if (rd_error && !rd_range) err_d[4] = 1'b1;
         if (rd_error && rd_range) err_d[9] = 1'b1;
-        if (wr_error) err_d[5] = 1'b1;
+        if (wr_error || rw_error) err_d[5] = 1'b1;
       end
-      StResults: begin
-        if (wr_error) err_d[5] = 1'b1;
-        if (wr_done) begin
-          count_d = recs_q + 32'(new_recs);
-          if (wr_overflow) err_d[6] = 1'b1;
+      StFlush: begin
+        // The records in the buffer: slots 0..min(kept, room) - 1.
+        if (hp_done && !rw_busy) begin
+          if (rw_error) begin
+            err_d[5] = 1'b1;
+          end else begin
+            count_d = 32'(rw_slots);
+          end
+          if (rw_overflow) err_d[6] = 1'b1;
         end
       end
       default: ;
@@ -432,45 +434,6 @@ module eslam_orb_extractor #(
   `ESLAM_FF(level_q, level_d, 2'd0)
   `ESLAM_FF(err_q, err_d, 10'd0)
   `ESLAM_FF(count_q, count_d, 32'd0)
-
-  // The feature count, floor(words written / 6) (a record is 6 words), kept
-  // as the write master's count grows rather than divided at the end (a
-  // 32-bit divider was the accelerator's longest path, 72 ns): the count grows
-  // by one burst, at most 16 words, at a time, so each step adds
-  // (words of the record in progress + new words) / 6, 0..3 records, to the
-  // whole records so far. Cleared by every start of the write master.
-  logic [4:0]  words_seen_q;  // wr_words[4:0] as last seen
-  logic [2:0]  rec_words_q;   // words of the record in progress, 0..5
-  logic [31:0] recs_q;        // whole records so far
-  logic [4:0]  new_words;     // words since the last cycle, 0..16
-  logic [4:0]  pending;       // rec_words_q + new_words, 0..21
-  logic [1:0]  new_recs;      // pending / 6
-  logic [2:0]  pending_left;  // pending % 6
-  logic        unused_words;  // the count's high bits: only its growth is used
-  assign unused_words = ^wr_words[31:5];
-
-  assign new_words = wr_words[4:0] - words_seen_q;
-  assign pending   = 5'(rec_words_q) + new_words;
-  always_comb begin
-    if (pending >= 5'd18) begin
-      new_recs = 2'd3;
-      pending_left = 3'(pending - 5'd18);
-    end else if (pending >= 5'd12) begin
-      new_recs = 2'd2;
-      pending_left = 3'(pending - 5'd12);
-    end else if (pending >= 5'd6) begin
-      new_recs = 2'd1;
-      pending_left = 3'(pending - 5'd6);
-    end else begin
-      new_recs = 2'd0;
-      pending_left = pending[2:0];
-    end
-  end
-
-  // wr_start clears them: the write master's count is 0 from the next cycle.
-  `ESLAM_FF(words_seen_q, wr_start ? 5'd0 : wr_words[4:0], 5'd0)
-  `ESLAM_FF(rec_words_q, wr_start ? 3'd0 : pending_left, 3'd0)
-  `ESLAM_FF(recs_q, wr_start ? 32'd0 : recs_q + 32'(new_recs), 32'd0)
 
   // The setup, latched at the start (the level sizes: u_sizes below).
   always_ff @(posedge clk_i) begin
@@ -513,6 +476,6 @@ module eslam_orb_extractor #(
   assign feature_count_o = count_q;
 
   logic unused_setup;
-  assign unused_setup = ^{hp_count, n_q[11]};
+  assign unused_setup = ^{n_q[11], wr_overflow, wr_words};
 
 endmodule

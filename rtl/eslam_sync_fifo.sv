@@ -16,7 +16,8 @@
 
 module eslam_sync_fifo #(
   parameter int Width = 8,
-  parameter int Depth = 16   // at least 2 (a power of two or not: the pointers wrap at Depth)
+  parameter int Depth = 16,  // at least 2 (a power of two or not: the pointers wrap at Depth)
+  parameter bit InLut = 1'b0 // the memory in LUT RAM (eslam_ram_1r1w), else the tool's choice
 ) (
   input  logic                     clk_i,
   input  logic                     rst_ni,
@@ -83,7 +84,7 @@ module eslam_sync_fifo #(
 
   `ESLAM_FFLNR(b_q, a_data, a_to_b)
 
-  eslam_ram_1r1w #(.Width(Width), .Depth(Depth)) u_mem (
+  eslam_ram_1r1w #(.Width(Width), .Depth(Depth), .InLut(InLut)) u_mem (
     .clk_i, .we_i(push), .waddr_i(wr_q), .wdata_i(push_data_i),
     .re_i(fetch), .raddr_i(rd_q), .rdata_o(a_data)
   );

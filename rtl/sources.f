@@ -25,6 +25,7 @@ rtl/eslam_run_cycles.sv
 rtl/eslam_axi_addr_chan.sv
 rtl/eslam_axi_read_master.sv
 rtl/eslam_axi_write_master.sv
+rtl/eslam_axi_record_writer.sv
 rtl/eslam_axi_rw_join.sv
 rtl/eslam_axi_grant.sv
 rtl/eslam_axi_arbiter.sv

@@ -99,7 +99,7 @@ Extraction FrameSession::extract(const GreyImage& image, const ExtractorConfig& 
   const RunResult r = device_.run(extraction_config(buffers_, image, config), budgets_.extraction);
   Extraction out;
   out.cycles = r.cycles;
-  // The device writes its heap's order; the spec's is rank order.
+  // The device writes its heap's slots in order; the spec's is rank order.
   out.features = in_rank_order(read_features(r.feature_count));
   return out;
 }
@@ -226,7 +226,7 @@ FrameRun FrameSession::run_frame(const GreyImage& image, const ExtractorConfig& 
     throw std::runtime_error("the matcher wrote " + std::to_string(m.match_count) +
                              " records for the extraction's " + std::to_string(features.size()) +
                              " features");
-  // The device writes features and their matches in its heap's order; the
+  // The device writes features and their matches in its heap's slot order; the
   // spec's is rank order, for both lists alike.
   const std::vector<uint32_t> order = rank_permutation(features);
   out.extraction.features = permuted(features, order);

@@ -4,7 +4,7 @@
 // ExtractionConfig / MatchConfig from where the buffers lie (BufferMap), runs
 // the device through Accelerator, and unpacks the feature and match records
 // (io/records.h, the layout of docs/spec.md). The device writes the features
-// in its heap's order (and a following matching run's records in the same
+// in the order of its heap's slots (and a following matching run's records in the same
 // order); the session returns both in rank order (feature/rank_order.h), the
 // golden model's.
 //

@@ -1,5 +1,5 @@
 // Rank order of a kept feature set (docs/spec.md, section 8): the accelerator
-// writes the features its heap keeps in an order of its own (heap positions),
+// writes the features its heap keeps in an order of its own (the heap's slots),
 // and the driver returns them best first, as the golden model does. The
 // permutation also puts the match records of a matching run that followed
 // the extraction (one per query, in the accelerator's query order) in step.

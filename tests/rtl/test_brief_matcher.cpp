@@ -105,7 +105,10 @@ class Bench {
     mem_.connect(eslam::sim::axi_read_port(sim_.top()));
     mem_.connect(eslam::sim::axi_write_port(sim_.top()));
     mem_.attach(sim_);
-    // The extractor's side: one descriptor in a random cycle, then done.
+    // The extractor's side: one descriptor in a random cycle, each to its
+    // slot (query index) in a shuffled order, some slots first with a junk
+    // descriptor that a later one replaces (as the heap does), then done with
+    // the count.
     sim_.on_sample([this] {
       if (sim_.top().ext_desc_valid_i) ++tapped_;
     });
@@ -119,17 +122,21 @@ class Bench {
         --tap_wait_;
         return;
       }
-      if (tapped_ < job_.query_n()) {
+      if (tapped_ < feed_.size()) {
+        const Feed& f = feed_[tapped_];
         t.ext_desc_valid_i = 1;
+        t.ext_slot_i = f.slot;
         if (job_.guided) {
-          const eslam::GuidedQuery& q = job_.gqueries[tapped_];
-          set_desc(t.ext_desc_i, q.descriptor);
-          t.ext_pos_i = uint64_t{q.x} | uint64_t{q.y} << 16 | uint64_t{q.level} << 32;
+          const eslam::GuidedQuery& q = job_.gqueries[f.slot];
+          set_desc(t.ext_desc_i, f.junk ? junk_ : q.descriptor);
+          t.ext_pos_i = f.junk ? uint64_t{3} << 32 | uint64_t{f.slot} << 16 | f.slot
+                               : uint64_t{q.x} | uint64_t{q.y} << 16 | uint64_t{q.level} << 32;
         } else {
-          set_desc(t.ext_desc_i, job_.queries[tapped_]);
+          set_desc(t.ext_desc_i, f.junk ? junk_ : job_.queries[f.slot]);
         }
         tap_wait_ = 5 + rng_() % 9;  // a record is 6 words: at most one each 6 cycles
       } else {
+        t.ext_count_i = static_cast<uint32_t>(job_.query_n());
         t.ext_done_i = 1;
         t.ext_error_i = job_.ext_error;
         feeding_ = false;
@@ -205,6 +212,17 @@ class Bench {
     tapped_ = 0;
     tap_wait_ = rng_() % 200;  // the extractor's records come later
     feeding_ = j.follow;
+    feed_.clear();
+    if (j.follow) {
+      std::vector<uint32_t> slots(j.query_n());
+      for (uint32_t k = 0; k < slots.size(); ++k) slots[k] = k;
+      std::shuffle(slots.begin(), slots.end(), rng_);
+      for (uint32_t k : slots) {
+        if (rng_() % 8 == 0) feed_.push_back({k, true});
+        feed_.push_back({k, false});
+      }
+      for (auto& b : junk_) b = static_cast<uint8_t>(rng_());
+    }
     const uint64_t start = sim_.cycle();
     sim_.run_until([&t] { return !t.busy_o; }, max_cycles);
     return sim_.cycle() - start + 1;
@@ -232,6 +250,12 @@ class Bench {
   AxiMem mem_;
   std::mt19937 rng_;
   Job job_;
+  struct Feed {
+    uint32_t slot;
+    bool junk;  // a descriptor that a later one for the slot replaces
+  };
+  std::vector<Feed> feed_;
+  eslam::Descriptor junk_{};
   size_t tapped_ = 0;
   unsigned tap_wait_ = 0;
   bool feeding_ = false;

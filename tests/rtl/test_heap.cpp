@@ -1,9 +1,9 @@
 // eslam_heap (MaxN 1024) against select_top_n (docs/spec.md, 8): random
 // record streams with N = 1, 7, 100, 1024, fewer and many more records than N,
 // heavy ties, ascending and descending arrival orders, random input gaps and
-// output stalls under several seeds, and frames in a row. The output is in
-// heap order (every record ranks after its children) and, put in rank order,
-// every byte of every record must match the model; at full rate the cycles a
+// stalls of the kept records' taker under several seeds, and frames in a row.
+// Every kept record comes with its slot; the last record of each slot, put in
+// rank order, must match the model byte for byte; at full rate the cycles a
 // record and of the flush may be at most 1.2x the measured figures.
 #include <gtest/gtest.h>
 
@@ -108,14 +108,16 @@ struct Stalls {
 
 struct FrameStats {
   uint64_t fill_cycles = 0;   // first offered record to last accepted one
-  uint64_t first_cycles = 0;   // flush_i to the first out_valid_o
   uint64_t flush_cycles = 0;  // flush_i to done_o
   int max_ready_low = 0;      // longest in_ready_o low run while a record waited
+  size_t kept_sent = 0;       // records sent on kept_* (every keep, replaced or not)
 };
 
 // One frame: start_i with n_i = n (or n_port), the records, flush_i (with the
-// last handshake or after it), the output until done_o. Compares with the
-// model; the cycle counts go to *stats_out.
+// last handshake or after it), until done_o; kept_ready_i is random
+// (p_ready). Every kept record goes to its slot, as the result writer does;
+// the slots 0..count - 1 at the end, put in rank order, must be the model's
+// records byte for byte. The cycle counts go to *stats_out.
 void run_frame(Sim& sim, const std::vector<eslam::Feature>& feats, int n, uint32_t seed, Stalls st,
                bool flush_with_last = false, int n_port = -1, FrameStats* stats_out = nullptr) {
   auto& top = sim.top();
@@ -124,99 +126,95 @@ void run_frame(Sim& sim, const std::vector<eslam::Feature>& feats, int n, uint32
   std::vector<FeatureRecord> in;
   for (const auto& f : feats) in.push_back(eslam::pack_feature(f));
   const std::vector<FeatureRecord> want = expected_top_n(feats, n);
-  const uint64_t limit = sim.cycle() + 64ull * (in.size() + 1) + 64ull * kMaxN * 16 + 10000;
+  const uint64_t limit = sim.cycle() + 64ull * (in.size() + 1) * 16 + 10000;
   FrameStats stats;
+  std::vector<FeatureRecord> slots(kMaxN);
+  std::vector<bool> written(kMaxN, false);
 
   top.n_i = static_cast<uint16_t>(n_port >= 0 ? n_port : n);
   top.start_i = 1;
   top.flush_i = 0;
   top.in_valid_i = 0;
-  top.out_ready_i = 0;
+  top.kept_ready_i = 0;
   sim.tick();
   top.start_i = 0;
   EXPECT_EQ(top.count_o, 0) << "start_i clears, seed " << seed;
   EXPECT_FALSE(top.done_o) << "seed " << seed;
+  EXPECT_FALSE(top.kept_valid_o) << "seed " << seed;
 
-  // Input phase.
+  // A kept record taken this cycle goes to its slot; the slot must be one
+  // of the kept ones so far.
+  auto take_kept = [&] {
+    if (!(top.kept_valid_o && top.kept_ready_i)) return;
+    const uint32_t slot = top.kept_slot_o;
+    if (slot >= top.count_o) {
+      ADD_FAILURE() << "slot " << slot << " with " << top.count_o << " kept, seed " << seed;
+      return;
+    }
+    slots[slot] = get_record(top.kept_rec_o);
+    written[slot] = true;
+    ++stats.kept_sent;
+  };
+
+  // Input phase, then the end (a stray record offered after flush_i must
+  // not be taken).
   size_t next = 0;
   bool have = false, flushed = false;
   int ready_low = 0;
   const uint64_t fill_start = sim.cycle();
-  while (!flushed) {
-    if (!have && next < in.size() && valid_coin(rng)) have = true;
-    top.in_valid_i = have;
-    if (have) put_record(top.in_rec_i, in[next]);
-    top.out_ready_i = ready_coin(rng);
-    top.eval();
-    ASSERT_FALSE(top.out_valid_o) << "output during the input phase, seed " << seed;
-    const bool accept = have && top.in_ready_o;
-    if (have && !top.in_ready_o) stats.max_ready_low = std::max(stats.max_ready_low, ++ready_low);
-    if (accept) {
-      ready_low = 0;
-      have = false;
-      ++next;
+  uint64_t flush_at = 0;
+  while (!top.done_o) {
+    if (!flushed) {
+      if (!have && next < in.size() && valid_coin(rng)) have = true;
+      top.in_valid_i = have;
+      if (have) put_record(top.in_rec_i, in[next]);
+    } else {
+      top.in_valid_i = 1;
+      put_record(top.in_rec_i, in.empty() ? FeatureRecord{} : in[0]);
     }
-    // flush_i after the last handshake, or with it.
-    if (next == in.size() && (accept ? flush_with_last : true)) {
-      top.flush_i = 1;
-      flushed = true;
-      stats.fill_cycles = sim.cycle() - fill_start + 1;
+    top.kept_ready_i = ready_coin(rng);
+    top.eval();
+    take_kept();
+    if (flushed) {
+      ASSERT_FALSE(top.in_ready_o) << "record accepted after flush_i, seed " << seed;
+    } else {
+      const bool accept = have && top.in_ready_o;
+      if (have && !top.in_ready_o)
+        stats.max_ready_low = std::max(stats.max_ready_low, ++ready_low);
+      if (accept) {
+        ready_low = 0;
+        have = false;
+        ++next;
+      }
+      // flush_i after the last handshake, or with it.
+      if (next == in.size() && (accept ? flush_with_last : true)) {
+        top.flush_i = 1;
+        flushed = true;
+        flush_at = sim.cycle();
+        stats.fill_cycles = sim.cycle() - fill_start + 1;
+      }
     }
     sim.tick();
     top.flush_i = 0;
-    ASSERT_LT(sim.cycle(), limit) << "hang in the input phase, seed " << seed;
-  }
-
-  // Output phase; a stray record offered now must not be taken.
-  const uint64_t flush_at = sim.cycle() - 1;
-  std::vector<FeatureRecord> got;
-  bool first = true;
-  top.in_valid_i = 1;
-  put_record(top.in_rec_i, in.empty() ? FeatureRecord{} : in[0]);
-  while (!top.done_o) {
-    top.out_ready_i = ready_coin(rng);
-    top.eval();
-    ASSERT_FALSE(top.in_ready_o) << "record accepted after flush_i, seed " << seed;
-    if (top.out_valid_o && first) {
-      stats.first_cycles = sim.cycle() - flush_at;
-      first = false;
-    }
-    if (top.out_valid_o && top.out_ready_i) {
-      got.push_back(get_record(top.out_rec_o));
-      const bool last = got.size() == want.size();
-      EXPECT_EQ(top.out_last_o != 0, last) << "out_last_o on record " << got.size() - 1 << " of "
-                                           << want.size() << ", seed " << seed;
-      ASSERT_LE(got.size(), want.size()) << "extra record, seed " << seed;
-    }
-    sim.tick();
-    ASSERT_LT(sim.cycle(), limit) << "hang in the output phase, seed " << seed;
+    ASSERT_LT(sim.cycle(), limit) << "hang, seed " << seed;
   }
   stats.flush_cycles = sim.cycle() - flush_at;
   top.in_valid_i = 0;
   top.eval();
-  EXPECT_FALSE(top.out_valid_o) << "seed " << seed;
+  EXPECT_FALSE(top.kept_valid_o) << "a kept record left at done_o, seed " << seed;
 
-  ASSERT_EQ(got.size(), want.size()) << "seed " << seed;
-  EXPECT_EQ(top.count_o, want.size()) << "seed " << seed;
-  // The records come in heap order: position p = i + 1 ranks after its
-  // children 2p and 2p + 1 (the root, the worst kept, first).
-  std::vector<eslam::Feature> got_features;
-  for (const auto& r : got) got_features.push_back(eslam::unpack_feature(r));
-  int bad_order = 0;
-  for (size_t i = 1; i < got_features.size(); ++i) {
-    const size_t parent = (i + 1) / 2 - 1;
-    if (eslam::ranks_before(got_features[parent], got_features[i]) && ++bad_order <= 5)
-      ADD_FAILURE() << "heap order: position " << parent + 1 << " " << describe(got[parent])
-                    << " ranks before its child " << i + 1 << " " << describe(got[i]) << ", seed "
-                    << seed;
+  ASSERT_EQ(top.count_o, want.size()) << "seed " << seed;
+  std::vector<eslam::Feature> kept;
+  for (size_t k = 0; k < want.size(); ++k) {
+    ASSERT_TRUE(written[k]) << "slot " << k << " never written, seed " << seed;
+    kept.push_back(eslam::unpack_feature(slots[k]));
   }
-  EXPECT_EQ(bad_order, 0) << "seed " << seed;
-  // In rank order they are the model's, byte for byte.
-  const std::vector<uint32_t> order = eslam::rank_permutation(got_features);
+  EXPECT_GE(stats.kept_sent, want.size()) << "seed " << seed;
+  const std::vector<uint32_t> order = eslam::rank_permutation(kept);
   int bad = 0;
   for (size_t i = 0; i < want.size(); ++i)
-    if (got[order[i]] != want[i] && ++bad <= 5)
-      ADD_FAILURE() << "rank " << i << ": rtl " << describe(got[order[i]]) << ", model "
+    if (slots[order[i]] != want[i] && ++bad <= 5)
+      ADD_FAILURE() << "rank " << i << ": rtl " << describe(slots[order[i]]) << ", model "
                     << describe(want[i]) << ", seed " << seed;
   EXPECT_EQ(bad, 0) << "seed " << seed;
 
@@ -226,12 +224,11 @@ void run_frame(Sim& sim, const std::vector<eslam::Feature>& feats, int n, uint32
   EXPECT_EQ(top.count_o, want.size());
 
   std::printf(
-      "  seed %u: n %d, %zu records, p_valid %.2f, p_ready %.2f: fill %llu cycles, first record %llu, "
-      "flush to done %llu\n",
+      "  seed %u: n %d, %zu records, p_valid %.2f, p_ready %.2f: fill %llu cycles, flush to done "
+      "%llu, %zu records sent to slots\n",
       seed, n, in.size(), st.p_valid, st.p_ready,
       static_cast<unsigned long long>(stats.fill_cycles),
-      static_cast<unsigned long long>(stats.first_cycles),
-      static_cast<unsigned long long>(stats.flush_cycles));
+      static_cast<unsigned long long>(stats.flush_cycles), stats.kept_sent);
   if (stats_out) *stats_out = stats;
 }
 
@@ -352,6 +349,7 @@ TEST_F(HeapRtl, FramesInARowAndRestart) {
   top.start_i = 1;
   sim.tick();
   top.start_i = 0;
+  top.kept_ready_i = 1;
   for (const auto& f : junk) {
     top.in_valid_i = 1;
     put_record(top.in_rec_i, eslam::pack_feature(f));
@@ -386,11 +384,10 @@ TEST_F(HeapRtl, CostAtFullSize) {
       "in_ready_o low %d)\n"
       "  descending order: %.2f cycles per record\n"
       "  first 1024 (heap filling only): %.2f cycles per record\n"
-      "  flush of 1024: %llu cycles to the first record, %llu to done_o\n",
+      "  flush_i to done_o: %llu cycles (%zu records sent to slots)\n",
       double(r.fill_cycles) / 6000, r.max_ready_low, double(a.fill_cycles) / 6000, a.max_ready_low,
       double(d.fill_cycles) / 6000, double(f.fill_cycles) / kMaxN,
-      static_cast<unsigned long long>(r.first_cycles),
-      static_cast<unsigned long long>(r.flush_cycles));
+      static_cast<unsigned long long>(r.flush_cycles), r.kept_sent);
   // Every figure may be at most 1.2x what this test measured on the RTL as
   // documented in the header of rtl/eslam_heap.sv (the "measured" column), so
   // that a heap one cycle a record slower, or much slower to flush, fails.
@@ -403,7 +400,6 @@ TEST_F(HeapRtl, CostAtFullSize) {
       {"ascending order: fill", a.fill_cycles, 102609},  // 17.10 a record
       {"descending order: fill", d.fill_cycles, 28408},  // 4.73 a record
       {"first 1024: fill", f.fill_cycles, 5364},         // 5.24 a record
-      {"random order: flush to the first record", r.first_cycles, 4},
       {"random order: flush to done_o", r.flush_cycles, 1028},
       {"ascending order: flush to done_o", a.flush_cycles, 1046},
       {"descending order: flush to done_o", d.flush_cycles, 1028},

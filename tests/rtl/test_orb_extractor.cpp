@@ -93,7 +93,7 @@ RunResult run(const eslam::GreyImage& img, const eslam::ExtractorConfig& cfg, un
   return r;
 }
 
-// The result buffer in heap order, put in rank order, is the model's list.
+// The result buffer in slot order, put in rank order, is the model's list.
 void expect_same(const std::vector<Feature>& heap_order, const std::vector<Feature>& want) {
   const std::vector<Feature> got = eslam::in_rank_order(heap_order);
   ASSERT_EQ(got.size(), want.size());
@@ -144,7 +144,7 @@ TEST(OrbExtractorRtl, TruncatedResultBufferIsFlaggedAndBounded) {
   const RunResult r = run(img, cfg, 5, 0.1, 3, 48 * 10);
   EXPECT_EQ(r.errors, 1u << 6);  // RESULT_TRUNCATED
   ASSERT_EQ(r.count, 10u);
-  // The buffer holds 10 of the kept records (the first 10 heap positions),
+  // The buffer holds 10 of the kept records (slots 0..9),
   // each once.
   const auto want = eslam::extract_features(img, cfg);
   ASSERT_GT(want.size(), 10u);
@@ -153,7 +153,9 @@ TEST(OrbExtractorRtl, TruncatedResultBufferIsFlaggedAndBounded) {
     EXPECT_NE(std::find(want.begin(), want.end(), got[i]), want.end())
         << "record " << i << " at level " << got[i].level << " (" << got[i].x << ", " << got[i].y
         << ") is not one of the model's";
-    if (i > 0) EXPECT_FALSE(got[i] == got[i - 1]) << "record " << i << " twice";
+    if (i > 0) {
+      EXPECT_FALSE(got[i] == got[i - 1]) << "record " << i << " twice";
+    }
   }
 }
 

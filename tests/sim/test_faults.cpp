@@ -155,7 +155,7 @@ std::vector<MatchResult> matches_at(const eslam::sim::AxiMem& m, uint64_t base, 
   return records_at(m, base, count, eslam::unpack_match);
 }
 
-// The feature records at `base` (the device writes its heap's order) in rank
+// The feature records at `base` (the device writes its heap's slots) in rank
 // order, the golden model's.
 std::vector<Feature> ranked_features_at(const eslam::sim::AxiMem& m, uint64_t base,
                                         uint32_t count) {
@@ -163,7 +163,7 @@ std::vector<Feature> ranked_features_at(const eslam::sim::AxiMem& m, uint64_t ba
 }
 
 // The match records of a run that followed an extraction, put in the rank
-// order of that extraction's features (both lists are in its heap's order).
+// order of that extraction's features (both lists are in its heap's slot order).
 std::vector<MatchResult> ranked_matches_at(const eslam::sim::AxiMem& m, uint64_t feature_base,
                                            uint32_t feature_count, uint64_t match_base,
                                            uint32_t match_count) {
@@ -626,12 +626,14 @@ uint32_t run_raw(RtlAccelerator& acc, const RawConfig& c, const std::string& wha
   if (count == want.records.size()) {
     const std::vector<Feature> got = ranked_features_at(acc.memory(), c.result_base, count);
     if (want.flags & t::kRegErrorFlagsResultTruncatedMask) {
-      // The buffer's room of the kept records (the first heap positions),
+      // The buffer's room of the kept records (slots 0..room - 1),
       // each once.
       for (size_t i = 0; i < got.size(); ++i) {
         EXPECT_NE(std::find(want.kept.begin(), want.kept.end(), got[i]), want.kept.end())
             << "record " << i << " is not one the golden model keeps";
-        if (i > 0) EXPECT_FALSE(got[i] == got[i - 1]) << "record " << i << " twice";
+        if (i > 0) {
+      EXPECT_FALSE(got[i] == got[i - 1]) << "record " << i << " twice";
+    }
       }
     } else {
       EXPECT_TRUE(got == want.records) << "the records differ from the golden model's";
@@ -849,7 +851,7 @@ TEST(Faults, RandomMatcherRegisterValuesNeverWriteOutsideTheResultBuffer) {
   const GreyImage img = block_noise_image(160, 120, 10);
   prime(acc, img, 160);
   const RawConfig extraction;  // for the runs that follow the extractor
-  // Their queries come in the extractor's heap order (the same for every run
+  // Their queries come in the extractor's slot order (the same for every run
   // of one image): the golden model's features as the device writes them.
   ASSERT_EQ(run_raw(acc, extraction, "the extraction the matcher follows"), 0u);
   const std::vector<Feature> extracted =
