@@ -80,6 +80,10 @@ test: build
 # runs of the RTL unit tests (rtl_*__randN) are left to `make test`: the
 # verilated models are not instrumented, so they would repeat the same check.
 ASAN_BUILD ?= build-asan
+# The sanitizer build verilates the 1-lane accelerator (make test's is the
+# default 4), so the two passes cover two configurations; the models are not
+# instrumented, so the C++ checks are the same.
+ASAN_CMAKE_FLAGS ?= -DESLAM_EXTRACT_LANES=1
 CI_ASAN_RTL_FRAMES := 2
 CI_ASAN_RTL_SLAM_FRAMES := 8
 # Under CI as sw/io/data_root.cpp reads it: CI set to anything but false/0/no/off.
@@ -89,7 +93,7 @@ ASAN_RTL_SLAM_FRAMES ?= $(if $(UNDER_CI),$(CI_ASAN_RTL_SLAM_FRAMES))
 test-asan:
 	@command -v cmake >/dev/null || { echo "cmake not found: run 'make setup' first"; exit 1; }
 	cmake -S . -B $(ASAN_BUILD) -DESLAM_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" $(CMAKE_FLAGS)
+	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" $(ASAN_CMAKE_FLAGS) $(CMAKE_FLAGS)
 	cmake --build $(ASAN_BUILD) -j $(JOBS)
 	cd $(ASAN_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 \
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
@@ -149,7 +153,7 @@ lint:
 # --list); under CI the blocks of FORMAL_CI_BLOCKS (the two read-master proofs,
 # about 8 minutes each, run in make formal only).
 FORMAL_OUT ?= $(BUILD)/formal
-FORMAL_CI_BLOCKS := axi_write_master axi_arbiter axi_grant regfile
+FORMAL_CI_BLOCKS := axi_write_master axi_record_writer axi_arbiter axi_grant regfile
 FORMAL_BLOCKS ?= $(if $(UNDER_CI),$(FORMAL_CI_BLOCKS))
 FORMAL_MUTANTS ?=
 formal:
@@ -255,12 +259,16 @@ timing-estimate:
 # pick another device (docs/fpga.md).
 FPGA_PART  ?= xc7z045ffg900-2
 FPGA_BOARD ?=
+# Pixels a clock through the ORB Extractor (eslam_top's EXTRACT_LANES, build.tcl
+# -extract_lanes): empty for the default 4; 1 or 2 for a Zynq-7020 board.
+EXTRACT_LANES ?=
 bitstream:
 	@command -v vivado >/dev/null || { echo "vivado not found on PATH: install Vivado 2022.2 or later and source its settings64.sh (docs/fpga.md)"; exit 1; }
 	mkdir -p $(BUILD)/fpga
 	cd $(BUILD)/fpga && vivado -mode batch -nojournal -log vivado.log \
 	  -source $(CURDIR)/fpga/vivado/build.tcl -tclargs -part $(FPGA_PART) \
-	  $(if $(FPGA_BOARD),-board $(FPGA_BOARD)) -out $(abspath $(BUILD))/fpga
+	  $(if $(FPGA_BOARD),-board $(FPGA_BOARD)) $(if $(EXTRACT_LANES),-extract_lanes $(EXTRACT_LANES)) \
+	  -out $(abspath $(BUILD))/fpga
 
 # Power and energy per frame (fpga/vivado/power.tcl): the routed checkpoint of
 # `make bitstream` with the switching activity of `eslam sim --activity F`.

@@ -11,8 +11,9 @@
 //             irq_o (level, IRQ_STATUS & IRQ_ENABLE). The extractor hands the
 //             descriptors of its kept features to the matcher as it writes
 //             their records (the paper's FE -> FM path without the CPU).
-// Latency:    a 640x480 frame takes about 795,000 cycles to extract at
-//             ExtractLanes 1, 409,000 at 2, 219,000 at 4; matching
+// Latency:    a 640x480 frame takes about 771,000 / ExtractLanes cycles
+//             to extract plus a few hundred (the levels one after another,
+//             the records written as they are kept); matching
 //             1024 x 1024 about 141,000 from memory, or 131,000 after the
 //             extraction when following it (docs/performance.md).
 // Throughput: one extraction and one matching run at a time (they may overlap
@@ -24,7 +25,7 @@
 //             Verilog, for Vivado's IP packager) spells them out as the flat
 //             s_axi_* / m_axi_* wires.
 module eslam_core #(
-  parameter int ExtractLanes = 1   // pixels a clock through the extractor's level pipeline: 1, 2 or 4
+  parameter int ExtractLanes = 4   // pixels a clock through the extractor's level pipeline: 1, 2 or 4
 ) (
   input  logic                     clk_i,
   input  logic                     rst_ni,

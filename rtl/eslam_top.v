@@ -20,8 +20,9 @@
 //             fails on a concatenation wider or narrower than its struct).
 module eslam_top #(
   // Pixels a clock through the ORB Extractor's level pipeline: 1, 2 or 4
-  // (docs/rtl-architecture.md, the table of configurations).
-  parameter integer EXTRACT_LANES = 1
+  // (docs/rtl-architecture.md, the table of configurations). 4, the default,
+  // is over a Zynq-7020's LUTs: 1 or 2 there.
+  parameter integer EXTRACT_LANES = 4
 ) (
   input  wire        clk_i,
   input  wire        rst_ni,

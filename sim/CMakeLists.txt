@@ -35,7 +35,7 @@ endforeach()
 # ESLAM_EXTRACT_LANES: the configuration simulated, eslam_top's EXTRACT_LANES
 # (pixels a clock through the extractor's level pipeline, 1, 2 or 4; a build
 # folder of its own per configuration: docs/rtl-architecture.md).
-set(ESLAM_EXTRACT_LANES 1 CACHE STRING "eslam_top's EXTRACT_LANES in the verilated accelerator (1, 2 or 4)")
+set(ESLAM_EXTRACT_LANES 4 CACHE STRING "eslam_top's EXTRACT_LANES in the verilated accelerator (1, 2 or 4)")
 if(NOT ESLAM_EXTRACT_LANES MATCHES "^[124]$")
   message(FATAL_ERROR "ESLAM_EXTRACT_LANES must be 1, 2 or 4, not '${ESLAM_EXTRACT_LANES}'")
 endif()

@@ -12,7 +12,7 @@
 # without one they are the PS7 defaults and must be fixed by hand.
 # Needs common.tcl.
 
-proc eslam::create_block_design {bd_dir bd_name ip_vlnv board reg_base} {
+proc eslam::create_block_design {bd_dir bd_name ip_vlnv board reg_base lanes} {
   set addr_bits [eslam::reg_addr_bits]
   # The window as IP integrator writes ranges (4K for 12 bits); Zynq GP
   # segments are at least 4K.
@@ -39,6 +39,9 @@ proc eslam::create_block_design {bd_dir bd_name ip_vlnv board reg_base} {
 
   set rst [create_bd_cell -type ip -vlnv [eslam::xilinx_ip proc_sys_reset] rst_fclk0]
   set eslam [create_bd_cell -type ip -vlnv $ip_vlnv eslam]
+  # eslam_top's EXTRACT_LANES (the packager makes each HDL parameter a user
+  # parameter of the IP).
+  set_property CONFIG.EXTRACT_LANES $lanes $eslam
   set gp [create_bd_cell -type ip -vlnv [eslam::xilinx_ip axi_interconnect] gp0_interconnect]
   set_property -dict [list CONFIG.NUM_SI 1 CONFIG.NUM_MI 1] $gp
   set hp [create_bd_cell -type ip -vlnv [eslam::xilinx_ip axi_interconnect] hp0_interconnect]

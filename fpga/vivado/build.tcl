@@ -13,6 +13,10 @@
 #                                  relative DIR is relative to the cwd)
 #   -reg_base A  ESLAM_REG_BASE    default 0x43C00000 (docs/fpga.md, the overlay)
 #   -jobs N      ESLAM_FPGA_JOBS   default 1 (threads for place and route)
+#   -extract_lanes L  ESLAM_EXTRACT_LANES  default 4: pixels a clock through the
+#                                  ORB Extractor (1, 2 or 4; eslam_top's
+#                                  EXTRACT_LANES). 4 is over a Zynq-7020's LUTs:
+#                                  take 1 or 2 there (docs/fpga.md, section 4)
 # Outputs in DIR: eslam.bit, eslam.bin (for the Linux FPGA manager), eslam.hwh
 # (same base name as the .bit, as PYNQ wants), eslam.xsa, reports/*.rpt,
 # checkpoints/*.dcp; ip_repo/ holds the packaged IP.
@@ -26,7 +30,7 @@ source [file join $script_dir package_ip.tcl]
 source [file join $script_dir block_design.tcl]
 
 # --- options ---------------------------------------------------------------
-set known {-part -board -out -reg_base -jobs}
+set known {-part -board -out -reg_base -jobs -extract_lanes}
 for {set i 0} {$i < [llength $argv]} {incr i 2} {
   if {[lsearch -exact $known [lindex $argv $i]] < 0} {
     eslam::fail "unknown option [lindex $argv $i]; known: $known"
@@ -38,6 +42,10 @@ set board    [eslam::option board ESLAM_FPGA_BOARD [expr {$part eq $default_part
 set out      [file normalize [eslam::option out ESLAM_FPGA_OUT [file join $eslam::root build fpga]]]
 set reg_base [eslam::option reg_base ESLAM_REG_BASE 0x43C00000]
 set jobs     [eslam::option jobs ESLAM_FPGA_JOBS 1]
+set lanes    [eslam::option extract_lanes ESLAM_EXTRACT_LANES 4]
+if {[lsearch -exact {1 2 4} $lanes] < 0} {
+  eslam::fail "-extract_lanes $lanes: the ORB Extractor takes 1, 2 or 4 pixels a clock"
+}
 
 if {[llength [get_parts -quiet $part]] == 0} {
   eslam::fail "part $part is not installed in this Vivado; add the Zynq-7000 devices (Help > Add Design Tools or Devices) or pass -part"
@@ -56,7 +64,7 @@ if {$board ne "" && [get_property PART_NAME [get_board_parts $board]] ne $part} 
   eslam::fail "board $board is for part [get_property PART_NAME [get_board_parts $board]], not $part"
 }
 set_param general.maxThreads $jobs
-puts "INFO: \[eslam\] part $part, board [expr {$board eq {} ? {none (PS7 defaults)} : $board}], registers at $reg_base, output $out"
+puts "INFO: \[eslam\] part $part, board [expr {$board eq {} ? {none (PS7 defaults)} : $board}], registers at $reg_base, $lanes pixels a clock, output $out"
 
 file mkdir $out
 set rpt [file join $out reports]
@@ -75,7 +83,7 @@ set_property target_language Verilog [current_project]
 set_property ip_repo_paths [file join $out ip_repo] [current_project]
 update_ip_catalog
 set bd_name eslam_bd
-set bd_file [eslam::create_block_design [file join $out bd] $bd_name $ip_vlnv $board $reg_base]
+set bd_file [eslam::create_block_design [file join $out bd] $bd_name $ip_vlnv $board $reg_base $lanes]
 # Global synthesis: the IPs are synthesised with the design by synth_design
 # (non-project mode has no out-of-context runs to launch).
 set_property synth_checkpoint_mode None $bd_file

@@ -19,6 +19,18 @@ ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 
 # name: (block, file in rtl/, text, replacement, what it breaks)
 MUTANTS = {
+    "rw_4k_ignored": ("axi_record_writer", "eslam_axi_record_writer.sv",
+        "a_split_q <= to_4k < 5'd6;",
+        "a_split_q <= 1'b0;",
+        "a record across a 4 KiB boundary as one burst"),
+    "rw_fits_off_by_8": ("axi_record_writer", "eslam_axi_record_writer.sv",
+        "a_fits_q <= h_off + 33'd48 <= size_q;",
+        "a_fits_q <= h_off + 33'd40 <= size_q;",
+        "a record 8 bytes past the buffer written"),
+    "rw_wlast_split": ("axi_record_writer", "eslam_axi_record_writer.sv",
+        "w_last_q <= beat_q == 3'd5 || (b_split_q && beat_q == b_first_q - 3'd1);",
+        "w_last_q <= beat_q == 3'd5;",
+        "no WLAST at the end of a split record's first burst"),
     "wm_addr_off_by_one": ("axi_write_master", "eslam_axi_write_master.sv",
         "addr_d          = aw_load ? addr_q + {24'd0, burst_beats, 3'd0} : addr_q;",
         "addr_d          = aw_load ? addr_q + {24'd0, burst_beats, 3'd0} + 32'd8 : addr_q;",

@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "sim/rtl_accelerator.h"
 #include "sim/rtl_front_end.h"
 #include "slam/front_end.h"
 #include "slam/runner.h"
@@ -53,8 +54,11 @@ TEST(RtlSlam, TrajectoryEqualsTheGoldenBackEndOnRealFrames) {
   }
   const CycleTotals cycles = rtl.cycle_totals();
   EXPECT_EQ(cycles.fe_calls, n);
-  EXPECT_GT(cycles.fe_cycles / cycles.fe_calls, 700'000u);
-  EXPECT_LT(cycles.fe_cycles / cycles.fe_calls, 900'000u);
+  // A 640x480 frame is about 771,000 pixel beats at 1 pixel a clock, a
+  // lane count's share of that at 2 or 4 (the configuration verilated).
+  const uint64_t lanes = sim::RtlAccelerator::kExtractLanes;
+  EXPECT_GT(cycles.fe_cycles / cycles.fe_calls, 700'000u / lanes);
+  EXPECT_LT(cycles.fe_cycles / cycles.fe_calls, 900'000u / lanes);
   // The first frame has no map; from the second on FM is one run a frame,
   // after MU, never redone (the refine search after PO is software).
   EXPECT_EQ(cycles.fm_calls, n - 1);

@@ -112,7 +112,8 @@ void check_sequence(const std::string& sequence) {
             << "record " << k << " differs (level " << got.features[k].level << " ("
             << got.features[k].x << ", " << got.features[k].y << ") against level " << want[k].level
             << " (" << want[k].x << ", " << want[k].y << "))";
-      EXPECT_LT(got.cycles, 900'000u);
+      // About 771,000 pixel beats at 1 pixel a clock, a lane count's share at 2 or 4.
+      EXPECT_LT(got.cycles, 900'000u / eslam::sim::RtlAccelerator::kExtractLanes);
 
       std::vector<eslam::Descriptor> queries;
       for (const auto& f : want) queries.push_back(f.descriptor);
