@@ -188,13 +188,7 @@ TEST(RankOrder, PutsAnyOrderOfAKeptSetInRankOrder) {
   const std::vector<Candidate> kept = select_top_n(random_candidates(rng, 400, 3), 250);
   std::vector<Feature> want;
   for (const Candidate& c : kept) {
-    Feature f;
-    f.level = c.level;
-    f.x = c.x;
-    f.y = c.y;
-    f.score = c.score;
-    f.strong = c.strong;
-    f.orientation = static_cast<int>(want.size() % 32);
+    Feature f{c.level, c.x, c.y, c.score, c.strong, static_cast<int>(want.size() % 32), {}};
     f.descriptor[0] = static_cast<uint8_t>(want.size());
     want.push_back(f);
   }
