@@ -26,8 +26,9 @@
 //                   and its B back
 //   a_no_read, a_b_ready   AR idle, BREADY high
 // Internal invariants (a_inv_*): the relations between stage A, stage B, the
-// AW register and the counters and the reference queue that make the
-// properties inductive.
+// W register, the AW register, the counters and the reference queue (which
+// bursts it holds, in which order, with which AWLEN and how many beats of its
+// head were sent) that make the properties inductive (4-induction).
 module eslam_axi_record_writer_fv #(
   parameter int SlotW     = 10,
   parameter int FifoDepth = 16,
@@ -216,8 +217,63 @@ module eslam_axi_record_writer_fv #(
       if (a_valid_q && a_new_q) begin
         a_inv_a_new: assert (!a_second_q && !a_issued_q);
       end
-      // The reference queue: B's bursts whose WLAST is not yet out, then A's.
       if (!busy_o) a_inv_idle: assert (!a_valid_q && !b_valid_q && !w_valid_q && outstanding_q == '0);
+    end
+  end
+
+  // The reference queue (bursts offered, WLAST not sent), oldest first: the
+  // last burst of the record before B's while its last beat waits in the W
+  // register (old), B's bursts not finished, then A's bursts offered.
+  logic       old;            // the W register holds the last beat of the record before B's
+  logic [2:0] sent;           // beats of B's record accepted
+  logic [1:0] b_n, a_n;       // B's / A's bursts in the queue
+  logic [2:0] b_head_len, b_head_beat;
+  logic [QW-1:0] i_b, i_a;    // queue positions of B's first and A's first entry
+  assign old  = w_valid_q && (!b_valid_q || beat_q == 3'd0);
+  assign sent = beat_q - 3'((w_valid_q && !old) ? 1 : 0);
+  assign b_n  = !b_valid_q ? 2'd0 : (b_split_q && sent < b_first_q) ? 2'd2 : 2'd1;
+  assign b_head_len  = (b_split_q && sent >= b_first_q) ? 3'd5 - b_first_q : b_len0;
+  assign b_head_beat = (b_split_q && sent >= b_first_q) ? sent - b_first_q : sent;
+  assign a_n  = a_loaded - 2'((aw_valid && aw_first) ? 1 : 0);
+  assign i_b  = f_lq_rd[QW-1:0] + QW'(old);
+  assign i_a  = i_b + QW'(b_n);
+  logic [4:0] f_to_4k;
+  assign f_to_4k = eslam_pkg::beats_to_4k(a_addr_q[11:3]);
+
+  always @* begin
+    if (f_on) begin
+      a_inv_q_count: assert (f_lq_count == (QW+1)'(old) + (QW+1)'(b_n) + (QW+1)'(a_n));
+      a_inv_q_out: assert ((QW+2)'(f_lq_count) ==
+                           f_aw_out - f_wl_out + (QW+2)'(aw_valid && !aw_first));
+      if (old) a_inv_old: assert (w_last_q && f_wbeat == f_head_len);
+      if (b_valid_q) begin
+        a_inv_b_sent: assert (beat_q <= 3'd5 && (old || !w_valid_q || beat_q != 3'd0));
+        a_inv_b_len: assert (f_lenq[i_b] == b_head_len);
+        if (b_n == 2'd2) a_inv_b_len1: assert (f_lenq[i_b + QW'(1)] == b_len1);
+        if (!old) a_inv_b_beat: assert (f_wbeat == b_head_beat);
+        else a_inv_b_fresh: assert (beat_q == 3'd0);
+        if (w_valid_q && !old) begin
+          a_inv_w_last: assert (w_last_q == (b_split_q && beat_q == b_first_q));
+        end
+      end else if (!old) begin
+        a_inv_no_b: assert (f_wbeat == '0);
+      end
+      if (a_n >= 2'd1) a_inv_a_len0: assert (f_lenq[i_a] == (a_split_q ? a_first_q - 3'd1 : 3'd5));
+      if (a_n == 2'd2) a_inv_a_len1: assert (f_lenq[i_a + QW'(1)] == 3'd5 - a_first_q);
+      if (aw_valid) begin
+        a_inv_aw_a: assert (a_valid_q && !a_new_q && a_fits_q && a_second_q);
+        if (a_issued_q && a_split_q) begin
+          a_inv_aw_second: assert (aw.addr == a_addr_q + {26'd0, a_first_q, 3'd0} &&
+                                   aw.len[2:0] == 3'd5 - a_first_q);
+        end else begin
+          a_inv_aw_first: assert (aw.addr == a_addr_q &&
+                                  aw.len[2:0] == (a_split_q ? a_first_q - 3'd1 : 3'd5));
+        end
+        if (!aw_first) a_inv_aw_tail: assert (f_lenq[f_lq_wr[QW-1:0] - QW'(1)] == aw.len[2:0]);
+      end
+      if (a_valid_q && !a_new_q && a_fits_q) begin
+        a_inv_a_first: assert (a_first_q == ((f_to_4k < 5'd6) ? f_to_4k[2:0] : 3'd6));
+      end
     end
   end
 

@@ -70,9 +70,7 @@ BLOCKS = {
     # default 16 and 16 (the depths only size counters and the LUT RAM).
     "axi_record_writer": block(
         "axi_record_writer", ["axi_addr_chan", "ram_1r1w", "sync_fifo"], bmc=16, ind=4,
-        params=dict(FifoDepth=2, MaxBursts=4),
-        bounded_only="4-induction does not close yet: the invariants that tie the reference's "
-                     "burst queue to stages A and B and the W register are still to be written"),
+        params=dict(FifoDepth=2, MaxBursts=4)),
     "axi_arbiter": block("axi_arbiter", ["axi_grant"]),
     "axi_grant": block("axi_grant"),
     "regfile": block("regfile"),
