@@ -147,7 +147,7 @@ module eslam_brief_matcher #(
   logic [31:0] window_q;
   logic        qlevel_bad_d, qlevel_bad_q; // a query record in memory with a level above 3
   logic        stream;           // guided from memory: map first, then queries as they arrive
-  logic [QW-1:0] tap_count_d, tap_count_q;
+  logic [QW-1:0] ext_count_d, ext_count_q;   // following: the queries the extractor kept (at its done)
 
   logic [TW-1:0] tile_n;
   logic          last_tile;
@@ -499,7 +499,7 @@ module eslam_brief_matcher #(
     end
   end
 
-  assign run_queries = follow_q ? tap_count_q : q_count_q;
+  assign run_queries = follow_q ? ext_count_q : q_count_q;
 
   always_comb begin
     setup_bad_align = (result_base_i[2:0] != 3'd0) || (result_size_i[2:0] != 3'd0);
@@ -617,7 +617,7 @@ module eslam_brief_matcher #(
     count_d      = count_q;
     ext_done_d   = ext_done_q;
     ext_err_d    = ext_err_q;
-    tap_count_d  = tap_count_q;
+    ext_count_d  = ext_count_q;
     qword_d      = qword_q;
     qv_d         = qv_q;
     avail_d      = avail_q;
@@ -635,7 +635,7 @@ module eslam_brief_matcher #(
     if (busy_o && follow_q && ext_done_i && !ext_done_q) begin
       ext_done_d  = 1'b1;
       ext_err_d   = ext_error_i;
-      tap_count_d = ext_error_i ? '0 : ext_count_i;
+      ext_count_d = ext_error_i ? '0 : ext_count_i;
     end
     if (l0_valid) l0_cnt_d = l0_cnt_q + QW'(1);
     if (q_rd && rd_take) begin
@@ -686,7 +686,7 @@ module eslam_brief_matcher #(
           count_d      = 32'd0;
           ext_done_d   = 1'b0;
           ext_err_d    = 1'b0;
-          tap_count_d  = '0;
+          ext_count_d  = '0;
           l0_cnt_d     = '0;
           qword_d      = '0;
           q_count_d    = follow_i ? '0 : QW'(query_count_i);
@@ -741,8 +741,8 @@ module eslam_brief_matcher #(
   `ESLAM_FF({follow_q, guided_q, qlevel_bad_q}, {follow_d, guided_d, qlevel_bad_d}, 3'b000)
   `ESLAM_FF({err_q, count_q}, {err_d, count_d}, '0)
   `ESLAM_FF({ext_done_q, ext_err_q}, {ext_done_d, ext_err_d}, 2'b00)
-  `ESLAM_FF({qrec_q, qsub_q, qword_q, tap_count_q, l0_cnt_q, q_count_q},
-            {qrec_d, qsub_d, qword_d, tap_count_d, l0_cnt_d, q_count_d}, '0)
+  `ESLAM_FF({qrec_q, qsub_q, qword_q, ext_count_q, l0_cnt_q, q_count_q},
+            {qrec_d, qsub_d, qword_d, ext_count_d, l0_cnt_d, q_count_d}, '0)
   `ESLAM_FF({qv_q, avail_q, fetch_idx_q, out_idx_q}, {qv_d, avail_d, fetch_idx_d, out_idx_d}, '0)
   `ESLAM_FF({dv_q, drain_idx_q}, {dv_d, drain_idx_d}, '0)
   `ESLAM_FF({map_left_q, more_q, tile_index_q}, {map_left_d, more_d, tile_index_d}, '0)
