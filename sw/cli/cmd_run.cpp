@@ -26,15 +26,16 @@ namespace {
 constexpr const char* kHelp =
     "usage: eslam run --dataset DIR [--backend golden|rtl|fpga|opencv] [--descriptor rsbrief|orb]\n"
     "                 [--frames N] [--out FILE] [--settings FILE.yaml] [--no-pipeline]\n"
-    "                 [--ba-window K] [--tiled-fm] [--strict]\n"
+    "                 [--ba-window K] [--no-final-ba] [--tiled-fm] [--strict]\n"
     "\n"
     "Tracks the camera through the TUM RGB-D sequence in DIR (rgb.txt, depth.txt):\n"
     "feature extraction (FE) and matching (FM) by the front end, pose estimation\n"
     "(PE: PnP + RANSAC), pose optimisation (PO: Levenberg-Marquardt, Ceres) and,\n"
     "on key frames, map updating (MU, with a local bundle adjustment of the last\n"
-    "key frames and their points). FE of the next frame runs beside PE, PO and MU\n"
-    "of this one (a second thread) unless --no-pipeline, and FM follows MU: one\n"
-    "matcher run a frame; the trajectory is the same either way.\n"
+    "key frames and their points); after the last frame, one bundle adjustment of\n"
+    "every key frame of the map and its points. FE of the next frame runs beside\n"
+    "PE, PO and MU of this one (a second thread) unless --no-pipeline, and FM\n"
+    "follows MU: one matcher run a frame; the trajectory is the same either way.\n"
     "\n"
     "  --dataset DIR       TUM sequence folder\n"
     "  --backend B         golden (the bit-exact model; default), rtl (the verilated\n"
@@ -52,6 +53,9 @@ constexpr const char* kHelp =
     "  --no-pipeline       run the stages one after the other\n"
     "  --ba-window K       key frames whose poses local BA refines (default 10;\n"
     "                      0: no local BA)\n"
+    "  --no-final-ba       no bundle adjustment of the whole map after the last\n"
+    "                      frame: each frame's pose is then as tracking and local\n"
+    "                      BA left it\n"
     "  --tiled-fm          FM as one matcher run per 80-pixel tile and pyramid level\n"
     "                      (about 190 a frame) instead of the one guided run a\n"
     "                      frame (docs/spec.md 9.1: each feature against the map\n"
@@ -69,7 +73,8 @@ constexpr const char* kHelp =
     "every frame bad) stop the run.\n"
     "\n"
     "Output: the trajectory in TUM format, one line per frame (T_w_c, each frame\n"
-    "held to its reference key frame as local BA left it, as ORB-SLAM writes it:\n"
+    "held to its reference key frame as local BA and the final bundle adjustment\n"
+    "left it, as ORB-SLAM writes it:\n"
     "'timestamp tx ty tz qx qy qz qw'; a skipped frame has none); progress,\n"
     "warnings, the skipped frames and a table of mean milliseconds per stage\n"
     "for normal and key frames on standard error; with the rtl and fpga back\n"
@@ -112,6 +117,11 @@ void print_summary(std::ostream& os, const slam::RunResult& run, const std::stri
       key.ms[slam::kPe] + key.ms[slam::kPo] + key.ms[slam::kMu]);
   os << std::left << std::setw(14) << "frames" << std::right << std::setw(12) << normal.frames
      << std::setw(13) << key.frames << '\n';
+  const slam::LocalBundleStats& ba = run.final_bundle;
+  if (ba.keyframes > 0)
+    os << "final bundle adjustment: " << ba.keyframes << " key frames (" << ba.fixed_keyframes
+       << " held), " << ba.points << " points, " << ba.observations << " observations ("
+       << ba.outliers << " removed as outliers), " << run.final_bundle_ms << " ms\n";
   const double fps = run.wall_s > 0 ? handled / run.wall_s : 0;
   os << "frame rate: " << fps << " fps (" << handled << " frames in " << run.wall_s
      << " s, loading included)\n";
@@ -138,6 +148,7 @@ int run_run(const std::vector<std::string>& words) {
                    {"settings", true},
                    {"no-pipeline", false},
                    {"ba-window", true},
+                   {"no-final-ba", false},
                    {"tiled-fm", false},
                    {"strict", false}});
   const std::string dir = args.require("dataset");
@@ -152,6 +163,7 @@ int run_run(const std::vector<std::string>& words) {
   const bool pipeline = !args.has("no-pipeline");
   slam::TrackerConfig tracker;
   tracker.bundle.window = args.get_int("ba-window", tracker.bundle.window, 0, 1000);
+  tracker.final_bundle_enabled = !args.has("no-final-ba");
   if (args.has("tiled-fm") || backend == "opencv") slam::use_tiled_fm(tracker);
 
   const TumSequence sequence(dir);

@@ -134,9 +134,13 @@ void map_update(Tracker& tracker, const Prepared& p, Tracked& t) {
   t.result.map_points = static_cast<int>(tracker.map().points().size());
 }
 
-// Every frame's pose from its reference key frame as local BA left it (the
+// The final bundle adjustment of the whole map (Tracker::adjust_whole_map),
+// then every frame's pose from its reference key frame as it left it (the
 // tracker's frame i is out.frames[i]).
-void finish(const Tracker& tracker, RunResult& out) {
+void finish(Tracker& tracker, RunResult& out) {
+  const Stopwatch ba;
+  out.final_bundle = tracker.adjust_whole_map();
+  out.final_bundle_ms = ba.ms();
   for (size_t i = 0; i < out.frames.size(); ++i)
     out.frames[i].T_w_c = tracker.refined_pose(static_cast<int>(i));
 }

@@ -43,7 +43,8 @@ struct FrameResult {
   double timestamp = 0;
   std::string timestamp_text;
   // In RunOptions::on_frame, the pose as tracked; in RunResult, the pose
-  // with the later corrections of local BA (Tracker::refined_pose).
+  // with the later corrections of local BA and of the final bundle
+  // adjustment (Tracker::refined_pose).
   Pose T_w_c = Pose::Identity();
   TrackState state = TrackState::kLost;
   bool keyframe = false;
@@ -75,6 +76,11 @@ struct RunResult {
   // (stamp): " and why, naming the file); `frames` are those before it.
   // Empty when the run went through.
   std::string stopped;
+  // The bundle adjustment of the whole map after the last frame
+  // (Tracker::adjust_whole_map; zeros when TrackerConfig turns it off), and
+  // its time, which wall_s includes.
+  LocalBundleStats final_bundle;
+  double final_bundle_ms = 0;
   double wall_s = 0;
 };
 

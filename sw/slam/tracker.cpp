@@ -298,6 +298,23 @@ double Tracker::update_map(const Frame& frame, const Estimate& e) {
   return mu.ms();
 }
 
+LocalBundleStats Tracker::adjust_whole_map() {
+  if (!config_.final_bundle_enabled) return {};
+  LocalBundleConfig whole = config_.final_bundle;
+  // Every key frame of the map moves but its first: nothing older observes
+  // its points, so adjust_local_map holds the window's oldest.
+  whole.window = static_cast<int>(map_.keyframes().size());
+  whole.covisible = false;
+  const LocalBundleStats ba = adjust_local_map(map_, camera_, whole);
+  const std::vector<KeyFrame>& kfs = map_.keyframes();
+  if (map_keyframes_offset_ + kfs.size() != keyframe_poses_.size())
+    throw std::runtime_error("adjust_whole_map: the map has " + std::to_string(kfs.size()) +
+                             " key frames, the tracker expected " +
+                             std::to_string(keyframe_poses_.size() - map_keyframes_offset_));
+  for (size_t j = 0; j < kfs.size(); ++j) keyframe_poses_[map_keyframes_offset_ + j] = kfs[j].T_w_c;
+  return ba;
+}
+
 Pose Tracker::refined_pose(int index) const {
   if (index < 0 || index >= frames())
     throw std::runtime_error("refined_pose: frame " + std::to_string(index) + " of " +

@@ -95,6 +95,14 @@ class Tracker {
   // tracked carry over to it (as ORB-SLAM writes its trajectories). T_w_c.
   Pose refined_pose(int index) const;
 
+  // After the last frame (config.final_bundle_enabled): one bundle
+  // adjustment of every key frame of the map and every point they observe
+  // (config.final_bundle; the map's first key frame held), so refined_pose()
+  // gives each frame the whole map's correction. Key frames of maps restarted
+  // before this one keep their poses. Returns what it refined (all zero when
+  // off or the map has one key frame).
+  LocalBundleStats adjust_whole_map();
+
  private:
   // PE (PnP + RANSAC with `pnp`) then PO.
   bool track_with(const Frame& frame, const MatchSet& matches, Estimate& out,

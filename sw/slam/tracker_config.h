@@ -26,6 +26,20 @@ struct TrackerConfig {
   MapUpdateConfig map;
   FusionConfig fusion;       // MU: unmatched features searched against the local map first
   LocalBundleConfig bundle;  // local BA at the end of MU
+  // After the last frame, one bundle adjustment of every key frame of the
+  // map (Tracker::adjust_whole_map; its window is the map, the first key
+  // frame held). Its depth term is four times local BA's and PO's virtual
+  // baseline (0.32 m, weight x 16: a depth sigma of 6 mm at 1 m, against the
+  // 0.08 m term's 2.4 cm; a Kinect's own noise is about 1.4 mm at 1 m):
+  // chosen on the fr1/rpy excerpt and its cuts, where 0.08 -> 0.32 m made
+  // every run better, smoothly (docs/accuracy.md, issue 19). Tracking keeps
+  // 0.08, where a stronger term did not give a smooth response.
+  bool final_bundle_enabled = true;
+  LocalBundleConfig final_bundle = [] {
+    LocalBundleConfig c;
+    c.depth_baseline_m = 0.32;
+    return c;
+  }();
   // The key frames whose points FM, fusion and relocalisation search.
   LocalMapConfig local_map;
   // A frame FM does not track is searched again (software matcher) with this

@@ -108,6 +108,30 @@ TEST_F(RunBadFramesCli, BadFramesAreSkippedAndEveryOtherFrameHasAPose) {
   EXPECT_EQ(trajectories[0], trajectories[1]);
 }
 
+// The bundle adjustment of the whole map after the last frame: the summary
+// says what it refined; --no-final-ba turns it off, which moves the poses and
+// keeps the stamps.
+TEST_F(RunBadFramesCli, TheFinalBundleAdjustmentIsReportedAndCanBeTurnedOff) {
+  ESLAM_REQUIRE_RPY(real);
+  const std::string dir = sequence_dir(kRpy);
+  std::string trajectory[2], err[2];
+  for (int off = 0; off < 2; ++off) {
+    const std::string out = dir_.file("final" + std::to_string(off) + ".txt");
+    std::vector<std::string> args = {"run", "--dataset", dir, "--frames", "30", "--out", out};
+    if (off) args.push_back("--no-final-ba");
+    const Result r = run(args);
+    ASSERT_EQ(r.status, 0) << r.err;
+    trajectory[off] = slurp(out);
+    err[off] = r.err;
+  }
+  EXPECT_NE(err[0].find("final bundle adjustment: "), std::string::npos) << err[0];
+  EXPECT_NE(err[0].find(" held), "), std::string::npos) << err[0];
+  EXPECT_EQ(err[1].find("final bundle adjustment"), std::string::npos) << err[1];
+  EXPECT_EQ(stamps_of(trajectory[0]), stamps_of(trajectory[1]));
+  EXPECT_EQ(stamps_of(trajectory[0]).size(), 30u);
+  EXPECT_NE(trajectory[0], trajectory[1]);
+}
+
 // --strict: exit 1 at the first bad frame, naming it, the poses of the frames
 // before it in --out (as a run of just those frames writes them).
 TEST_F(RunBadFramesCli, StrictStopsAtTheFirstBadFrameAndWritesTheTrajectorySoFar) {

@@ -114,17 +114,21 @@ TEST_P(EndToEnd, First60FramesOfFr1Rpy) {
 
 // Measured with this code (60 frames, 29 RPE pairs); standing still
 // scores ATE 0.0436 m, RPE translation 0.0830 m, RPE rotation 58.09 deg:
-//   golden/rsbrief  ATE 0.0257 m = 0.589, RPE t 0.0462 m = 0.557, RPE r 2.40 deg = 0.0414
-//   golden/orb      ATE 0.0293 m = 0.672, RPE t 0.0514 m = 0.619, RPE r 2.50 deg = 0.0431
-//   opencv/rsbrief  ATE 0.0262 m = 0.600, RPE t 0.0474 m = 0.571, RPE r 2.12 deg = 0.0365
-// (issue 19's map: fusion, covisible local map, recent-point culling, local BA over 10).
-// The bounds leave about 10 % on the ATE and the translational RPE, and 25 %
-// on the rotational RPE (0.05 of standing still = 2.9 deg).
+//   golden/rsbrief  ATE 0.0217 m = 0.497, RPE t 0.0474 m = 0.570, RPE r 2.38 deg = 0.0409
+//   golden/orb      ATE 0.0314 m = 0.720, RPE t 0.0590 m = 0.711, RPE r 2.31 deg = 0.0397
+//   opencv/rsbrief  ATE 0.0281 m = 0.643, RPE t 0.0552 m = 0.665, RPE r 2.22 deg = 0.0382
+// (issue 19's map, with the bundle adjustment of the whole map after the last
+// frame; before it: 0.551 / 0.533, 0.660 / 0.607, 0.591 / 0.566. On these 60
+// frames it helps RS-BRIEF and costs the other two; on the 250 and their cuts
+// it helps both descriptors and leaves cv::ORB's mean as it was:
+// docs/accuracy.md.) The bounds leave about 10 % on the ATE and the
+// translational RPE, and 25 % on the rotational RPE (0.05 of standing still =
+// 2.9 deg).
 INSTANTIATE_TEST_SUITE_P(
     BackEnds, EndToEnd,
-    ::testing::Values(Case{"golden", DescriptorKind::kRsBrief, 0.64, 0.60, 0.05},
-                      Case{"golden", DescriptorKind::kSteeredBrief, 0.74, 0.66, 0.05},
-                      Case{"opencv", DescriptorKind::kRsBrief, 0.73, 0.71, 0.05}),
+    ::testing::Values(Case{"golden", DescriptorKind::kRsBrief, 0.55, 0.63, 0.05},
+                      Case{"golden", DescriptorKind::kSteeredBrief, 0.79, 0.78, 0.05},
+                      Case{"opencv", DescriptorKind::kRsBrief, 0.71, 0.73, 0.05}),
     [](const ::testing::TestParamInfo<Case>& info) { return name_of(info.param); });
 
 }  // namespace

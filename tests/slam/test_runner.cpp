@@ -97,13 +97,58 @@ TEST(Runner, FramesFollowTheCorrectionsOfTheirKeyFrame) {
   EXPECT_GT(corrected, 2);
   EXPECT_GT(checked, 10);
 
-  // Without local BA the trajectory is the tracked poses.
+  // Without local BA and the final one the trajectory is the tracked poses.
   TrackerConfig no_ba;
   no_ba.bundle.window = 0;
+  no_ba.final_bundle_enabled = false;
   tracked.clear();
   const RunResult plain = run(*seq, 20, false, "golden", no_ba, &tracked);
   for (size_t i = 0; i < tracked.size(); ++i)
     EXPECT_TRUE(plain.frames[i].T_w_c.isApprox(tracked[i].T_w_c, 1e-12)) << "frame " << i;
+}
+
+// The bundle adjustment of the whole map after the last frame moves every key
+// frame but the first, and each other frame with its reference key frame; it
+// changes nothing that tracking saw.
+TEST(Runner, TheFinalBundleAdjustmentMovesTheKeyFramesAndTheirFrames) {
+  ESLAM_REQUIRE_SEQUENCE(seq, test::kRpy);
+  TrackerConfig off;
+  off.final_bundle_enabled = false;
+  std::vector<FrameResult> tracked_on, tracked_off;
+  const RunResult on = run(*seq, 40, false, "golden", TrackerConfig{}, &tracked_on);
+  const RunResult plain = run(*seq, 40, false, "golden", off, &tracked_off);
+  EXPECT_EQ(plain.final_bundle.keyframes, 0);
+  ASSERT_EQ(on.frames.size(), plain.frames.size());
+  ASSERT_EQ(tracked_on.size(), tracked_off.size());
+  for (size_t i = 0; i < tracked_on.size(); ++i)
+    EXPECT_TRUE(tracked_on[i].T_w_c.matrix() == tracked_off[i].T_w_c.matrix()) << "frame " << i;
+
+  int keyframes = 0, moved = 0, followed = 0;
+  size_t reference = 0;
+  for (size_t i = 0; i < on.frames.size(); ++i) {
+    const Pose& a = on.frames[i].T_w_c;
+    const Pose& b = plain.frames[i].T_w_c;
+    if (on.frames[i].keyframe) {
+      reference = i;
+      ++keyframes;
+      if (i == 0) {
+        EXPECT_TRUE(a.matrix() == b.matrix()) << "the first key frame holds the gauge";
+      } else {
+        moved += (a.translation() - b.translation()).norm() > 1e-5 ? 1 : 0;
+      }
+      continue;
+    }
+    const Pose rel_on = on.frames[reference].T_w_c.inverse() * a;
+    const Pose rel_off = plain.frames[reference].T_w_c.inverse() * b;
+    EXPECT_TRUE(rel_on.isApprox(rel_off, 1e-9)) << "frame " << i;
+    ++followed;
+  }
+  EXPECT_EQ(on.final_bundle.keyframes, keyframes - 1);
+  EXPECT_EQ(on.final_bundle.fixed_keyframes, 1);
+  EXPECT_GT(on.final_bundle.points, 100);
+  EXPECT_GT(moved, keyframes / 2);
+  EXPECT_GT(followed, 20);
+  EXPECT_GE(on.final_bundle_ms, 0);
 }
 
 // Synthetic source: a blank frame has no features, and the run goes on.
