@@ -43,8 +43,13 @@ set(ESLAM_DEFAULT_DATA "${CMAKE_SOURCE_DIR}/../shared/data/tum")
 
 # Verilator's own optimisation flags for every verilated model (sim/ and
 # tests/rtl); their C++ is compiled with the build type's flags (-O3 in
-# Release). The figures behind the default: docs/performance.md, Verilator.
-set(ESLAM_VERILATOR_OPT "-O2" CACHE STRING "Verilator optimisation flags of the verilated models")
+# Release). The unroll limits let Verilator unroll the RTL's loops over a
+# window's rows and columns (up to 31 x 31), whose variable-index writes into
+# wide vectors otherwise run as library calls each cycle: the 4-lane model
+# simulates twice as fast. The figures behind the default: docs/performance.md,
+# Verilator flags.
+set(ESLAM_VERILATOR_OPT "-O2 --unroll-count 1024 --unroll-stmts 100000" CACHE STRING
+    "Verilator optimisation flags of the verilated models")
 separate_arguments(ESLAM_VERILATOR_OPT_LIST UNIX_COMMAND "${ESLAM_VERILATOR_OPT}")
 
 include(cmake/verilate_fresh.cmake)
