@@ -17,8 +17,9 @@
 // Cost: up to `rounds` Ceres solves (a round with the loss of the last one is
 // skipped when that one found no new outlier) of `iterations` at most, each
 // with a Schur complement on the window's poses (DENSE_SCHUR, 6 x window
-// unknowns). On fr1/rpy about 10 ms a key frame over 5 key frames
-// (docs/performance.md); MU about 41 ms over 10 (docs/accuracy.md, issue 19).
+// unknowns; SPARSE_SCHUR above dense_max_keyframes). On fr1/rpy about 10 ms
+// a key frame over 5 key frames (docs/performance.md); MU about 41 ms over 10
+// (docs/accuracy.md, issue 19).
 #pragma once
 
 #include "camera/camera.h"
@@ -46,6 +47,10 @@ struct LocalBundleConfig {
   double chi2_threshold = 5.991;
   double chi2_threshold_depth = 7.815;
   double depth_baseline_m = 0.08;  // as OptimizerConfig; 0: reprojection only
+  // Above this many moving key frames the Schur complement is solved as a
+  // sparse matrix (its dense form grows with the square of the key frames and
+  // its factorisation with the cube): the whole-map BA of a long sequence.
+  int dense_max_keyframes = 100;
 };
 
 struct LocalBundleStats {
@@ -54,6 +59,7 @@ struct LocalBundleStats {
   int points = 0;
   int observations = 0;  // reprojection residuals
   int outliers = 0;      // observations removed afterwards
+  bool sparse = false;   // solved with the sparse Schur complement (dense_max_keyframes)
 };
 
 LocalBundleStats adjust_local_map(Map& map, const Camera& camera, const LocalBundleConfig& config);

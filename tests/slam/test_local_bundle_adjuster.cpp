@@ -247,6 +247,39 @@ TEST(LocalBundleAdjuster, TheLossLeavesEvenWhenTheFirstRoundFindsNoOutlier) {
   EXPECT_LT(point_move, 1e-8);
 }
 
+// Above dense_max_keyframes moving key frames the Schur complement is sparse;
+// it finds what the dense one finds: the scene, up to the held first key frame.
+TEST(LocalBundleAdjuster, ALargeWindowIsSolvedSparseToTheSameResult) {
+  const int keyframes = 12;
+  World w = make_world(keyframes, 300, 9);
+  std::mt19937 rng(10);
+  std::normal_distribution<double> noise(0, 0.005);
+  for (size_t k = 1; k < w.map.keyframes().size(); ++k)
+    w.map.keyframes()[k].T_w_c =
+        test::make_pose(0.005, {1, 0, 1}, {noise(rng), noise(rng), noise(rng)}) *
+        w.map.keyframes()[k].T_w_c;
+  for (MapPoint& p : w.map.points()) p.p_w += Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
+  Map dense_map = w.map, sparse_map = w.map;
+  LocalBundleConfig dense;
+  dense.window = keyframes;
+  LocalBundleConfig sparse = dense;
+  sparse.dense_max_keyframes = 4;
+  const LocalBundleStats a = adjust_local_map(dense_map, w.camera, dense);
+  const LocalBundleStats b = adjust_local_map(sparse_map, w.camera, sparse);
+  EXPECT_FALSE(a.sparse);
+  EXPECT_TRUE(b.sparse);
+  EXPECT_EQ(b.keyframes, keyframes - 1);
+  EXPECT_EQ(b.fixed_keyframes, 1);
+  EXPECT_EQ(b.points, a.points);
+  EXPECT_EQ(b.outliers, 0);
+  for (size_t k = 0; k < w.T_w_c.size(); ++k) {
+    SCOPED_TRACE(k);
+    EXPECT_LT(position_error(sparse_map.keyframes()[k].T_w_c, w.T_w_c[k]), 1e-6);
+    EXPECT_LT(
+        position_error(sparse_map.keyframes()[k].T_w_c, dense_map.keyframes()[k].T_w_c), 1e-7);
+  }
+}
+
 TEST(LocalBundleAdjuster, CulledPointsAndWindowZeroAreHarmless) {
   World w = make_world(4, 100, 6);
   w.map.remove_points_if([](const MapPoint& p) { return p.id % 2 == 0; });
