@@ -49,8 +49,9 @@ struct LocalBundleConfig {
   double depth_baseline_m = 0.08;  // as OptimizerConfig; 0: reprojection only
   // Above this many moving key frames the Schur complement is solved as a
   // sparse matrix (its dense form grows with the square of the key frames and
-  // its factorisation with the cube): the whole-map BA of a long sequence.
-  int dense_max_keyframes = 100;
+  // its factorisation with the cube): the whole-map BA of a long sequence. At
+  // 178 key frames dense was still twice as fast (docs/accuracy.md).
+  int dense_max_keyframes = 300;
 };
 
 struct LocalBundleStats {
