@@ -15,8 +15,9 @@
 #   -jobs N      ESLAM_FPGA_JOBS   default 1 (threads for place and route)
 #   -extract_lanes L  ESLAM_EXTRACT_LANES  default 4: pixels a clock through the
 #                                  ORB Extractor (1, 2 or 4; eslam_top's
-#                                  EXTRACT_LANES). 4 is over a Zynq-7020's LUTs:
-#                                  take 1 or 2 there (docs/fpga.md, section 4)
+#                                  EXTRACT_LANES). 4 leaves no room on a
+#                                  Zynq-7020 (99.8 % of its LUTs by Yosys's
+#                                  count): take 1 or 2 there (docs/fpga.md, 4)
 # Outputs in DIR: eslam.bit, eslam.bin (for the Linux FPGA manager), eslam.hwh
 # (same base name as the .bit, as PYNQ wants), eslam.xsa, reports/*.rpt,
 # checkpoints/*.dcp; ip_repo/ holds the packaged IP.

@@ -157,19 +157,11 @@ LocalBundleStats adjust_local_map(Map& map, const Camera& camera,
   ceres::EigenQuaternionManifold quaternion;
   const ceres::Problem::Options problem_options = borrowing_problem_options();
   // The reduced camera system is 6 x (moving key frames) wide: dense up to
-  // dense_max_keyframes, sparse beyond (the whole-map BA of a long sequence),
-  // with SuiteSparse when Ceres has it, else iteratively.
-  ceres::LinearSolverType solver = ceres::DENSE_SCHUR;
-  if (stats.keyframes > config.dense_max_keyframes) {
-    solver = ceres::IsSparseLinearAlgebraLibraryTypeAvailable(ceres::SUITE_SPARSE)
-                 ? ceres::SPARSE_SCHUR
-                 : ceres::ITERATIVE_SCHUR;
-    stats.sparse = true;
-  }
-  ceres::Solver::Options options = lm_options(config.iterations, solver);
-  if (solver == ceres::SPARSE_SCHUR)
-    options.sparse_linear_algebra_library_type = ceres::SUITE_SPARSE;
-  if (solver == ceres::ITERATIVE_SCHUR) options.preconditioner_type = ceres::SCHUR_JACOBI;
+  // dense_max_keyframes, sparse beyond (the whole-map BA of a long sequence;
+  // Ceres's default sparse library, SuiteSparse in Debian's build).
+  stats.sparse = stats.keyframes > config.dense_max_keyframes;
+  const ceres::Solver::Options options =
+      lm_options(config.iterations, stats.sparse ? ceres::SPARSE_SCHUR : ceres::DENSE_SCHUR);
 
   bool changed = true;  // inlier set differs from the last solve's (or none yet)
   for (int round = 0; round < config.rounds; ++round) {

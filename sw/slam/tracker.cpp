@@ -288,14 +288,18 @@ double Tracker::update_map(const Frame& frame, const Estimate& e) {
                            std::max(config_.relocalisation_keyframes,
                                     config_.relocalisation_max_keyframes));
   if (ba.keyframes == 0) return mu.ms();
+  take_keyframe_poses("update_map");
+  motion_.correct_last(map_.keyframes().back().T_w_c.inverse());
+  return mu.ms();
+}
+
+void Tracker::take_keyframe_poses(const char* caller) {
   const std::vector<KeyFrame>& kfs = map_.keyframes();
   if (map_keyframes_offset_ + kfs.size() != keyframe_poses_.size())
-    throw std::runtime_error("update_map: the map has " + std::to_string(kfs.size()) +
+    throw std::runtime_error(std::string(caller) + ": the map has " + std::to_string(kfs.size()) +
                              " key frames, the tracker expected " +
                              std::to_string(keyframe_poses_.size() - map_keyframes_offset_));
   for (size_t j = 0; j < kfs.size(); ++j) keyframe_poses_[map_keyframes_offset_ + j] = kfs[j].T_w_c;
-  motion_.correct_last(kfs.back().T_w_c.inverse());
-  return mu.ms();
 }
 
 LocalBundleStats Tracker::adjust_whole_map() {
@@ -306,12 +310,7 @@ LocalBundleStats Tracker::adjust_whole_map() {
   whole.window = static_cast<int>(map_.keyframes().size());
   whole.covisible = false;
   const LocalBundleStats ba = adjust_local_map(map_, camera_, whole);
-  const std::vector<KeyFrame>& kfs = map_.keyframes();
-  if (map_keyframes_offset_ + kfs.size() != keyframe_poses_.size())
-    throw std::runtime_error("adjust_whole_map: the map has " + std::to_string(kfs.size()) +
-                             " key frames, the tracker expected " +
-                             std::to_string(keyframe_poses_.size() - map_keyframes_offset_));
-  for (size_t j = 0; j < kfs.size(); ++j) keyframe_poses_[map_keyframes_offset_ + j] = kfs[j].T_w_c;
+  take_keyframe_poses("adjust_whole_map");
   return ba;
 }
 

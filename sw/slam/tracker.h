@@ -104,6 +104,9 @@ class Tracker {
   LocalBundleStats adjust_whole_map();
 
  private:
+  // keyframe_poses_ of the map's key frames from the map's (after a bundle
+  // adjustment); `caller` names the step in the error when they disagree.
+  void take_keyframe_poses(const char* caller);
   // PE (PnP + RANSAC with `pnp`) then PO.
   bool track_with(const Frame& frame, const MatchSet& matches, Estimate& out,
                   const PnpConfig& pnp) const;
