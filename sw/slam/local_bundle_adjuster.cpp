@@ -4,6 +4,7 @@
 #include <memory>
 #include <unordered_map>
 
+#include "slam/analytic_costs.h"
 #include "slam/covisibility.h"
 #include "slam/reprojection_error.h"
 
@@ -143,15 +144,13 @@ LocalBundleStats adjust_local_map(Map& map, const Camera& camera,
     return e2 > (depth ? config.chi2_threshold_depth : config.chi2_threshold);
   };
 
-  // Each observation's residuals are made once and shared by both rounds'
+  // Each observation's residual is made once and shared by both rounds'
   // problems (a round's problem holds the inliers, in entry order).
-  std::vector<std::unique_ptr<ceres::CostFunction>> reprojection(entries.size()),
-      depth(entries.size());
+  std::vector<std::unique_ptr<AnalyticPointObservationError>> residual(entries.size());
   for (size_t i = 0; i < entries.size(); ++i) {
     const Observation& o = kfs[entries[i].kf].observations[entries[i].obs];
-    reprojection[i].reset(PointReprojectionError::Create(o.uv, o.sigma_px, K));
-    if (fx_b > 0 && o.depth_m > 0)
-      depth[i].reset(PointDepthError::Create(o.depth_m, o.sigma_px, fx_b));
+    residual[i] =
+        std::make_unique<AnalyticPointObservationError>(o.uv, o.depth_m, o.sigma_px, K, fx_b);
   }
   ceres::HuberLoss huber(config.huber_delta);
   ceres::EigenQuaternionManifold quaternion;
@@ -176,8 +175,7 @@ LocalBundleStats adjust_local_map(Map& map, const Camera& camera,
       if (!e.inlier) continue;
       double* pose = &pose_params[e.kf * kPoseSize];
       double* point = &point_params[e.point * 3];
-      problem.AddResidualBlock(reprojection[i].get(), loss, pose, pose + 4, point);
-      if (depth[i]) problem.AddResidualBlock(depth[i].get(), loss, pose, pose + 4, point);
+      problem.AddResidualBlock(residual[i].get(), loss, pose, pose + 4, point);
       if (pose_added[e.kf]) continue;
       pose_added[e.kf] = 1;
       problem.SetManifold(pose, &quaternion);

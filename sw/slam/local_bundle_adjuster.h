@@ -17,7 +17,8 @@
 // Cost: up to `rounds` Ceres solves (a round with the loss of the last one is
 // skipped when that one found no new outlier) of `iterations` at most, each
 // with a Schur complement on the window's poses (DENSE_SCHUR, 6 x window
-// unknowns; SPARSE_SCHUR above dense_max_keyframes). On fr1/rpy about 10 ms
+// unknowns; SPARSE_SCHUR above dense_max_keyframes); the residuals'
+// Jacobians are hand-written (analytic_costs.h). On fr1/rpy about 10 ms
 // a key frame over 5 key frames (docs/performance.md); MU about 41 ms over 10
 // (docs/accuracy.md, issue 19).
 #pragma once
@@ -43,7 +44,11 @@ struct LocalBundleConfig {
   // new outlier.
   int robust_rounds = 1;
   int min_observations = 2;
-  double huber_delta = 2.4477;  // sqrt(5.991), in sigmas
+  // Huber's delta, in sigmas, on each observation's whole whitened error
+  // (reprojection and depth together: PointObservationError). ORB-SLAM's
+  // sqrt(7.815) for the 3-row ones made the seven runs worse (0.0255 m mean
+  // ATE against 0.0238, docs/accuracy.md).
+  double huber_delta = 2.4477;  // sqrt(5.991)
   double chi2_threshold = 5.991;
   double chi2_threshold_depth = 7.815;
   double depth_baseline_m = 0.08;  // as OptimizerConfig; 0: reprojection only

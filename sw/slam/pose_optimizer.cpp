@@ -3,7 +3,7 @@
 #include <memory>
 #include <stdexcept>
 
-#include "slam/analytic_pose_costs.h"
+#include "slam/analytic_costs.h"
 #include "slam/reprojection_error.h"
 
 namespace eslam::slam {

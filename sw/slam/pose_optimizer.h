@@ -6,7 +6,7 @@
 // its own solution, which moved poses by less than 1e-7). Features with a depth
 // reading also get a DepthError term when depth_baseline_m > 0 (then the test
 // is against chi2_threshold_depth, 3 degrees of freedom). The residuals'
-// Jacobians are hand-written (analytic_pose_costs.h).
+// Jacobians are hand-written (analytic_costs.h).
 #pragma once
 
 #include <vector>

@@ -5,9 +5,8 @@
 // with pi(x, y, z) = (x / z, y / z). Parameters: q_c_w as 4 doubles in Eigen's
 // order (x, y, z, w; use ceres::EigenQuaternionManifold), then t_c_w (3).
 // DepthError adds, for a feature with a depth reading, the RGB-D camera's
-// measurement along the ray (same parameters). PointReprojectionError and
-// PointDepthError are the same residuals with the point g_w a third parameter
-// block (3 doubles), for bundle adjustment.
+// measurement along the ray (same parameters). PointObservationError is both
+// with the point a parameter, for bundle adjustment.
 #pragma once
 
 #include <ceres/ceres.h>
@@ -91,54 +90,57 @@ void reprojection_residual(const Eigen::Matrix<T, 3, 1>& p_c, const Eigen::Vecto
 }
 
 template <typename T>
-Eigen::Matrix<T, 3, 1> to_camera(const T* const q_c_w, const T* const t_c_w,
-                                 const T* const g_w) {
+Eigen::Matrix<T, 3, 1> to_camera(const T* const q_c_w, const T* const t_c_w, const T* const g_w) {
   const Eigen::Map<const Eigen::Quaternion<T>> q(q_c_w);
   const Eigen::Map<const Eigen::Matrix<T, 3, 1>> t(t_c_w);
   const Eigen::Map<const Eigen::Matrix<T, 3, 1>> g(g_w);
   return q * g + t;
 }
 
-class PointReprojectionError {
+// Bundle adjustment's residual of one key-frame observation: both of the
+// above with the point g_w a third parameter block (3 doubles), as one
+// residual of 3 rows (reprojection, then depth; the depth row is 0 where the
+// key frame had no reading). Every observation is then one residual block of
+// one shape, and Ceres's Schur eliminator runs its fixed-size code (blocks of
+// 2 and 1 rows mixed take its dynamic-size one): half the instructions of
+// local BA (docs/performance.md). A robust loss then acts on the
+// observation's whole whitened error, as on ORB-SLAM's RGB-D edges. PO keeps
+// its two residuals apart: one 3-row block there made the seven runs of
+// docs/accuracy.md worse (mean ATE 0.0250 m against 0.0238).
+class PointObservationError {
  public:
-  PointReprojectionError(const Eigen::Vector2d& c, double sigma, const Intrinsics& K)
-      : c_(c), inv_sigma_(1.0 / sigma), K_(K) {}
+  // z <= 0 or fx_b <= 0: no depth term.
+  PointObservationError(const Eigen::Vector2d& c, double z, double sigma, const Intrinsics& K,
+                        double fx_b)
+      : c_(c),
+        inv_sigma_(1.0 / sigma),
+        K_(K),
+        depth_(z > 0 && fx_b > 0),
+        inv_z_(depth_ ? 1.0 / z : 0.0),
+        scale_(fx_b / sigma) {}
 
   template <typename T>
   bool operator()(const T* const q_c_w, const T* const t_c_w, const T* const g_w,
                   T* residual) const {
-    reprojection_residual(to_camera(q_c_w, t_c_w, g_w), c_, inv_sigma_, K_, residual);
+    const Eigen::Matrix<T, 3, 1> p_c = to_camera(q_c_w, t_c_w, g_w);
+    reprojection_residual(p_c, c_, inv_sigma_, K_, residual);
+    residual[2] = depth_ ? (T(inv_z_) - T(1.0) / p_c.z()) * T(scale_) : T(0);
     return true;
   }
 
-  static ceres::CostFunction* Create(const Eigen::Vector2d& c, double sigma, const Intrinsics& K) {
-    return new ceres::AutoDiffCostFunction<PointReprojectionError, 2, 4, 3, 3>(
-        new PointReprojectionError(c, sigma, K));
+  static ceres::CostFunction* Create(const Eigen::Vector2d& c, double z, double sigma,
+                                     const Intrinsics& K, double fx_b) {
+    return new ceres::AutoDiffCostFunction<PointObservationError, 3, 4, 3, 3>(
+        new PointObservationError(c, z, sigma, K, fx_b));
   }
+
+  bool has_depth() const { return depth_; }
 
  private:
   Eigen::Vector2d c_;
   double inv_sigma_;
   Intrinsics K_;
-};
-
-class PointDepthError {
- public:
-  PointDepthError(double z, double sigma, double fx_b) : inv_z_(1.0 / z), scale_(fx_b / sigma) {}
-
-  template <typename T>
-  bool operator()(const T* const q_c_w, const T* const t_c_w, const T* const g_w,
-                  T* residual) const {
-    residual[0] = (T(inv_z_) - T(1.0) / to_camera(q_c_w, t_c_w, g_w).z()) * T(scale_);
-    return true;
-  }
-
-  static ceres::CostFunction* Create(double z, double sigma, double fx_b) {
-    return new ceres::AutoDiffCostFunction<PointDepthError, 1, 4, 3, 3>(
-        new PointDepthError(z, sigma, fx_b));
-  }
-
- private:
+  bool depth_;
   double inv_z_;
   double scale_;
 };

@@ -168,8 +168,10 @@ TEST(LocalBundleAdjuster, ObservationsThatDoNotFitAreDropped) {
   KeyFrame& last = w.map.keyframes().back();
   const size_t before = last.observations.size();
   const std::vector<int> all_views = views(w.map);
+  // Points seen three times or more: with two views either could be the
+  // wrong one (the robust solve may drop both).
   for (size_t j = 0, moved = 0; moved < 5; ++j)
-    if (all_views[last.observations.at(j).point_id] >= 2) {
+    if (all_views[last.observations.at(j).point_id] >= 3) {
       last.observations[j].uv += Eigen::Vector2d(40, -30);
       ++moved;
     }
