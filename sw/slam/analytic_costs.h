@@ -1,11 +1,11 @@
 // The residuals of reprojection_error.h as Ceres cost functions with
 // hand-written Jacobians: autodiff was a good part of PO's time, and then of
 // local BA's (docs/performance.md, SLAM speed). PO's costs (pose only) are
-// ReprojectionError / DepthError's; bundle adjustment's (pose and point)
-// PointObservationError's. The residuals are the
-// functors' own (evaluated through them); the Jacobians are those of the same
-// formulas, with p_c = q * g + t written as Eigen evaluates q * g for the 4
-// stored coefficients (x, y, z, w) = (u, w):
+// ReprojectionError / DepthError's, bundle adjustment's (pose and point)
+// PointObservationError's. The residuals are the functors' own (evaluated
+// through them); the Jacobians are those of the same formulas, with
+// p_c = q * g + t written as Eigen evaluates q * g for the 4 stored
+// coefficients (x, y, z, w) = (u, w):
 //   p_c = g + 2 w (u x g) + 2 u x (u x g) + t,
 //   d p_c / d w = 2 (u x g),
 //   d p_c / d u = -2 w [g]x + 2 (u g^T + (u . g) I - 2 g u^T),

@@ -134,8 +134,6 @@ class PointObservationError {
         new PointObservationError(c, z, sigma, K, fx_b));
   }
 
-  bool has_depth() const { return depth_; }
-
  private:
   Eigen::Vector2d c_;
   double inv_sigma_;
