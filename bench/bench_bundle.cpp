@@ -25,8 +25,9 @@ namespace {
 using namespace eslam;
 using namespace eslam::slam;
 
-const Intrinsics kK{517.3, 516.5, 318.6, 255.3};
+// The freiburg1 intrinsics without distortion.
 const Camera kCamera{"synthetic", 640, 480, 517.3, 516.5, 318.6, 255.3};
+const Intrinsics kK{kCamera.fx, kCamera.fy, kCamera.cx, kCamera.cy};
 
 struct CostCase {
   Eigen::Vector4d q;

@@ -39,6 +39,23 @@ Eigen::Matrix3d d_point(const double* q_c_w) {
   return Eigen::Matrix3d::Identity() + 2 * q.w() * u + 2 * u * u;
 }
 
+// r = (c - (fx X / Z + cx, fy Y / Z + cy)) inv_sigma.
+Eigen::Matrix<double, 2, 3, Eigen::RowMajor> reprojection_d_residual(const Eigen::Vector3d& p_c,
+                                                                     double inv_sigma,
+                                                                     const Intrinsics& K) {
+  const double inv_z = 1.0 / p_c.z();
+  Eigen::Matrix<double, 2, 3, Eigen::RowMajor> d_p;
+  d_p << -K.fx * inv_z, 0, K.fx * p_c.x() * inv_z * inv_z,  //
+      0, -K.fy * inv_z, K.fy * p_c.y() * inv_z * inv_z;
+  return d_p * inv_sigma;
+}
+
+// r = (1 / z - 1 / Z) scale.
+Eigen::Matrix<double, 1, 3, Eigen::RowMajor> depth_d_residual(const Eigen::Vector3d& p_c,
+                                                              double scale) {
+  return {0, 0, scale / (p_c.z() * p_c.z())};
+}
+
 // The pose blocks both kinds of cost share: d r / d q and d r / d t.
 template <int R>
 void write_pose_jacobians(const Eigen::Matrix<double, R, 3, Eigen::RowMajor>& d_p,
@@ -55,45 +72,45 @@ void write_pose_jacobians(const Eigen::Matrix<double, R, 3, Eigen::RowMajor>& d_
 
 }  // namespace
 
-ReprojectionJacobian::Matrix ReprojectionJacobian::operator()(const Eigen::Vector3d& p_c) const {
-  const double inv_z = 1.0 / p_c.z();
-  // r = (c - (fx X / Z + cx, fy Y / Z + cy)) / sigma.
-  Matrix d_p;
-  d_p << -K.fx * inv_z, 0, K.fx * p_c.x() * inv_z * inv_z,  //
-      0, -K.fy * inv_z, K.fy * p_c.y() * inv_z * inv_z;
-  return d_p * inv_sigma;
+Eigen::Matrix<double, 2, 3, Eigen::RowMajor> ReprojectionError::d_residual(
+    const Eigen::Vector3d& p_c) const {
+  return reprojection_d_residual(p_c, inv_sigma_, K_);
 }
 
-DepthJacobian::Matrix DepthJacobian::operator()(const Eigen::Vector3d& p_c) const {
-  return Matrix(0, 0, scale / (p_c.z() * p_c.z()));
+Eigen::Matrix<double, 1, 3, Eigen::RowMajor> DepthError::d_residual(
+    const Eigen::Vector3d& p_c) const {
+  return depth_d_residual(p_c, scale_);
 }
 
-ObservationJacobian::Matrix ObservationJacobian::operator()(const Eigen::Vector3d& p_c) const {
-  Matrix d_p;
-  d_p.topRows<2>() = reprojection(p_c);
-  d_p.row(2) = has_depth ? depth(p_c) : DepthJacobian::Matrix::Zero();
+Eigen::Matrix<double, 3, 3, Eigen::RowMajor> PointObservationError::d_residual(
+    const Eigen::Vector3d& p_c) const {
+  Eigen::Matrix<double, 3, 3, Eigen::RowMajor> d_p;
+  d_p.topRows<2>() = reprojection_d_residual(p_c, inv_sigma_, K_);
+  if (depth_)
+    d_p.row(2) = depth_d_residual(p_c, scale_);
+  else
+    d_p.row(2).setZero();
   return d_p;
 }
 
-template <class Functor, class Jacobian, int R>
-bool AnalyticPoseCost<Functor, Jacobian, R>::Evaluate(double const* const* parameters,
-                                                      double* residuals, double** jacobians) const {
+template <class Functor, int R>
+bool AnalyticPoseCost<Functor, R>::Evaluate(double const* const* parameters, double* residuals,
+                                            double** jacobians) const {
   functor_(parameters[0], parameters[1], residuals);
   if (!jacobians) return true;
   const Transformed x = transform(parameters[0], parameters[1], g_w_);
-  write_pose_jacobians<R>(jacobian_(x.p_c), x, jacobians);
+  write_pose_jacobians<R>(functor_.d_residual(x.p_c), x, jacobians);
   return true;
 }
 
-template <class Functor, class Jacobian, int R>
-bool AnalyticPointCost<Functor, Jacobian, R>::Evaluate(double const* const* parameters,
-                                                       double* residuals,
-                                                       double** jacobians) const {
+template <class Functor, int R>
+bool AnalyticPointCost<Functor, R>::Evaluate(double const* const* parameters, double* residuals,
+                                             double** jacobians) const {
   functor_(parameters[0], parameters[1], parameters[2], residuals);
   if (!jacobians) return true;
   const Transformed x =
       transform(parameters[0], parameters[1], Eigen::Map<const Eigen::Vector3d>(parameters[2]));
-  const Eigen::Matrix<double, R, 3, Eigen::RowMajor> d_p = jacobian_(x.p_c);
+  const Eigen::Matrix<double, R, 3, Eigen::RowMajor> d_p = functor_.d_residual(x.p_c);
   write_pose_jacobians<R>(d_p, x, jacobians);
   if (jacobians[2]) {
     Eigen::Map<Eigen::Matrix<double, R, 3, Eigen::RowMajor>> j_g(jacobians[2]);
@@ -102,8 +119,8 @@ bool AnalyticPointCost<Functor, Jacobian, R>::Evaluate(double const* const* para
   return true;
 }
 
-template class AnalyticPoseCost<ReprojectionError, ReprojectionJacobian, 2>;
-template class AnalyticPoseCost<DepthError, DepthJacobian, 1>;
-template class AnalyticPointCost<PointObservationError, ObservationJacobian, 3>;
+template class AnalyticPoseCost<ReprojectionError, 2>;
+template class AnalyticPoseCost<DepthError, 1>;
+template class AnalyticPointCost<PointObservationError, 3>;
 
 }  // namespace eslam::slam

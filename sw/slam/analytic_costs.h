@@ -23,85 +23,55 @@
 
 namespace eslam::slam {
 
-// d r / d p_c of the reprojection residual (2 x 3) at the camera point p_c.
-struct ReprojectionJacobian {
-  using Matrix = Eigen::Matrix<double, 2, 3, Eigen::RowMajor>;
-  Intrinsics K;
-  double inv_sigma = 1;
-  Matrix operator()(const Eigen::Vector3d& p_c) const;
-};
-
-// d r / d p_c of the depth residual (1 x 3): r = (1 / z - 1 / Z) scale.
-struct DepthJacobian {
-  using Matrix = Eigen::Matrix<double, 1, 3, Eigen::RowMajor>;
-  double scale = 0;
-  Matrix operator()(const Eigen::Vector3d& p_c) const;
-};
-
-// d r / d p_c of PointObservationError (3 x 3): the reprojection rows, then
-// the depth row (0 without a reading).
-struct ObservationJacobian {
-  using Matrix = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
-  ReprojectionJacobian reprojection;
-  DepthJacobian depth;
-  bool has_depth = false;
-  Matrix operator()(const Eigen::Vector3d& p_c) const;
-};
-
 // PO's costs: the point g_w is a constant of the residual. Each Jacobian
-// block is d r / d p_c times d p_c / d q or d p_c / d t = I.
-template <class Functor, class Jacobian, int R>
+// block is d r / d p_c (the functor's d_residual) times d p_c / d q or
+// d p_c / d t = I.
+template <class Functor, int R>
 class AnalyticPoseCost : public ceres::SizedCostFunction<R, 4, 3> {
  public:
   bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const final;
 
  protected:
-  AnalyticPoseCost(const Functor& functor, const Jacobian& jacobian, const Eigen::Vector3d& g_w)
-      : functor_(functor), jacobian_(jacobian), g_w_(g_w) {}
+  AnalyticPoseCost(const Functor& functor, const Eigen::Vector3d& g_w)
+      : functor_(functor), g_w_(g_w) {}
 
  private:
   Functor functor_;
-  Jacobian jacobian_;
   Eigen::Vector3d g_w_;
 };
 
 // Bundle adjustment's costs: the point is the third parameter block, its
 // Jacobian d r / d p_c times d p_c / d g.
-template <class Functor, class Jacobian, int R>
+template <class Functor, int R>
 class AnalyticPointCost : public ceres::SizedCostFunction<R, 4, 3, 3> {
  public:
   bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const final;
 
  protected:
-  AnalyticPointCost(const Functor& functor, const Jacobian& jacobian)
-      : functor_(functor), jacobian_(jacobian) {}
+  explicit AnalyticPointCost(const Functor& functor) : functor_(functor) {}
 
  private:
   Functor functor_;
-  Jacobian jacobian_;
 };
 
-class AnalyticReprojectionError
-    : public AnalyticPoseCost<ReprojectionError, ReprojectionJacobian, 2> {
+class AnalyticReprojectionError : public AnalyticPoseCost<ReprojectionError, 2> {
  public:
   AnalyticReprojectionError(const Eigen::Vector2d& c, const Eigen::Vector3d& g_w, double sigma,
                             const Intrinsics& K)
-      : AnalyticPoseCost(ReprojectionError(c, g_w, sigma, K), {K, 1.0 / sigma}, g_w) {}
+      : AnalyticPoseCost(ReprojectionError(c, g_w, sigma, K), g_w) {}
 };
 
-class AnalyticDepthError : public AnalyticPoseCost<DepthError, DepthJacobian, 1> {
+class AnalyticDepthError : public AnalyticPoseCost<DepthError, 1> {
  public:
   AnalyticDepthError(double z, const Eigen::Vector3d& g_w, double sigma, double fx_b)
-      : AnalyticPoseCost(DepthError(z, g_w, sigma, fx_b), {fx_b / sigma}, g_w) {}
+      : AnalyticPoseCost(DepthError(z, g_w, sigma, fx_b), g_w) {}
 };
 
-class AnalyticPointObservationError
-    : public AnalyticPointCost<PointObservationError, ObservationJacobian, 3> {
+class AnalyticPointObservationError : public AnalyticPointCost<PointObservationError, 3> {
  public:
   AnalyticPointObservationError(const Eigen::Vector2d& c, double z, double sigma,
                                 const Intrinsics& K, double fx_b)
-      : AnalyticPointCost(PointObservationError(c, z, sigma, K, fx_b),
-                          {{K, 1.0 / sigma}, {fx_b / sigma}, z > 0 && fx_b > 0}) {}
+      : AnalyticPointCost(PointObservationError(c, z, sigma, K, fx_b)) {}
 };
 
 }  // namespace eslam::slam

@@ -43,6 +43,8 @@ class ReprojectionError {
     return new ceres::AutoDiffCostFunction<ReprojectionError, 2, 4, 3>(
         new ReprojectionError(c, g_w, sigma, K));
   }
+  // d residual / d p_c at the camera point p_c (analytic_costs.cpp).
+  Eigen::Matrix<double, 2, 3, Eigen::RowMajor> d_residual(const Eigen::Vector3d& p_c) const;
 
  private:
   Eigen::Vector2d c_;
@@ -74,6 +76,7 @@ class DepthError {
     return new ceres::AutoDiffCostFunction<DepthError, 1, 4, 3>(
         new DepthError(z, g_w, sigma, fx_b));
   }
+  Eigen::Matrix<double, 1, 3, Eigen::RowMajor> d_residual(const Eigen::Vector3d& p_c) const;
 
  private:
   double inv_z_;
@@ -133,6 +136,7 @@ class PointObservationError {
     return new ceres::AutoDiffCostFunction<PointObservationError, 3, 4, 3, 3>(
         new PointObservationError(c, z, sigma, K, fx_b));
   }
+  Eigen::Matrix<double, 3, 3, Eigen::RowMajor> d_residual(const Eigen::Vector3d& p_c) const;
 
  private:
   Eigen::Vector2d c_;
