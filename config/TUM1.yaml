@@ -19,6 +19,11 @@ Camera.p1: -0.005358
 Camera.p2: 0.002628
 Camera.k3: 1.163314
 
+# Rolling shutter: seconds from the first row's exposure to the last's (0 or
+# absent: a global shutter). Not part of TUM's calibration: estimated on
+# fr1/rpy (docs/accuracy.md), as the freiburg1 preset has it.
+Camera.readout_s: 0.017
+
 Camera.width: 640
 Camera.height: 480
 

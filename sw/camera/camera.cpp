@@ -80,9 +80,14 @@ cv::Point2d Camera::distort(double u, double v) const {
 Camera camera_preset(const std::string& name) {
   // TUM RGB-D's published calibration of each Kinect (Sturm et al., IROS 2012;
   // the dataset's "file formats" page), as in ORB-SLAM's TUM1/TUM2/TUM3.yaml.
-  if (name == "freiburg1")
-    return make_camera(name, 517.306408, 516.469215, 318.643040, 255.313989, 0.262383, -0.953104,
-                       -0.005358, 0.002628, 1.163314);
+  if (name == "freiburg1") {
+    Camera c = make_camera(name, 517.306408, 516.469215, 318.643040, 255.313989, 0.262383,
+                           -0.953104, -0.005358, 0.002628, 1.163314);
+    // Not in TUM's calibration: the rolling shutter's readout, estimated on
+    // fr1/rpy (docs/accuracy.md: ATE against readouts of 0 to 25 ms).
+    c.readout_s = kFreiburg1ReadoutS;
+    return c;
+  }
   if (name == "freiburg2")
     return make_camera(name, 520.908620, 521.007327, 325.141442, 249.701764, 0.231222, -0.784899,
                        -0.003257, -0.000105, 0.917205);
@@ -124,6 +129,7 @@ Camera load_camera_settings(const std::string& yaml_path) {
   c.width = w >= 1 && w <= max_size ? static_cast<int>(w) : 0;
   c.height = h >= 1 && h <= max_size ? static_cast<int>(h) : 0;
   c.depth_factor = read_number(fs, yaml_path, "DepthMapFactor", nullptr);
+  c.readout_s = read_number(fs, yaml_path, "Camera.readout_s", &zero);
   const cv::FileNode name = lookup(fs, yaml_path, "Camera.name");
   c.name = name.isString() ? static_cast<std::string>(name)
                            : std::filesystem::path(yaml_path).stem().string();
@@ -133,6 +139,10 @@ Camera load_camera_settings(const std::string& yaml_path) {
   if (c.width <= 0 || c.height <= 0)
     throw std::runtime_error("camera settings " + yaml_path +
                              ": Camera.width and Camera.height must be > 0 (and fit an int)");
+  if (!(c.readout_s >= 0 && c.readout_s < 1))
+    throw std::runtime_error("camera settings " + yaml_path +
+                             ": Camera.readout_s must be >= 0 and < 1 s (the rolling shutter's "
+                             "time from the first row to the last; 0 for a global shutter)");
   if (!(c.depth_factor > 0))
     throw std::runtime_error("camera settings " + yaml_path +
                              ": DepthMapFactor must be > 0 (TUM: 5000)");

@@ -66,11 +66,14 @@ struct Tracked {
   Estimate estimate;
 };
 
+// The frame's rolling-shutter rectification (Tracker::rectify: its uv move,
+// after FM, which matches raw pixels), then PE, PO and the key-frame decision.
 // `last_stamp`: the time stamp of the frame before (none for the first),
 // `last_dt` the interval before it (0: not known yet).
-Tracked track_frame(Tracker& tracker, const Prepared& p, const Matched& m,
+Tracked track_frame(Tracker& tracker, Prepared& p, const Matched& m,
                     std::optional<double>& last_stamp, double& last_dt) {
   Tracked t;
+  tracker.rectify(p.frame);
   t.estimate = tracker.estimate(p.frame, m.matches);
   const Estimate& e = t.estimate;
   FrameResult& r = t.result;
@@ -211,7 +214,7 @@ RunResult run_slam(FrameSource& source, FrontEnd& front_end, const Camera& camer
         continue;
       }
       const int t = tracker.frames();
-      const Prepared p = prepare(loaded, k, t, front_end, camera, config);
+      Prepared p = prepare(loaded, k, t, front_end, camera, config);
       const Matched m = feature_matching(p.frame, tracker.map(), tracker.fm_prediction(t), camera,
                                          config, front_end);
       Tracked tracked = track_frame(tracker, p, m, last_stamp, last_dt);

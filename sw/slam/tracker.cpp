@@ -40,6 +40,19 @@ std::optional<Pose> Tracker::fm_prediction(int index) const {
   return motion_.predict(static_cast<size_t>(index), static_cast<size_t>(index));
 }
 
+void Tracker::rectify(Frame& frame) const {
+  if (frame.index != frames())
+    throw std::runtime_error("rectify: frame " + std::to_string(frame.index) +
+                             " given but the next frame is " + std::to_string(frames()));
+  const size_t n = timestamps_.size();
+  if (camera_.readout_s == 0 || n < 2) return;
+  const double dt = timestamps_[n - 1] - timestamps_[n - 2];
+  if (!(dt > 0)) return;
+  const Eigen::Vector3d omega = angular_velocity(motion_.velocity(n), dt);
+  if (!(omega.norm() * camera_.readout_s <= kMaxReadoutTurnRad)) return;
+  rectify_rolling_shutter(frame, camera_, omega);
+}
+
 bool Tracker::optimize_on(const Frame& frame, const MatchSet& matches, const Pose& T_c_w,
                           const OptimizerConfig& optimizer, Estimate& out) const {
   const std::vector<MapPoint>& points = map_.points();
@@ -207,6 +220,7 @@ bool Tracker::commit(const Frame& frame, const Estimate& e) {
     throw std::runtime_error("commit: frame " + std::to_string(frame.index) +
                              " given but the next frame is " + std::to_string(frames()));
   motion_.push(e.T_c_w);
+  timestamps_.push_back(frame.timestamp);
   std::vector<MapPoint>& points = map_.points();
   if (e.state == TrackState::kTracked || e.state == TrackState::kRelocalised) {
     for (int j : e.matches.visible_points) ++points[static_cast<size_t>(j)].visible_count;

@@ -44,6 +44,7 @@
 #include "slam/local_map_matcher.h"
 #include "slam/map.h"
 #include "slam/motion_model.h"
+#include "slam/rolling_shutter.h"
 #include "slam/tracker_config.h"
 
 namespace eslam::slam {
@@ -80,6 +81,15 @@ class Tracker {
 
   // The pose prior FM of frame `index` (= frames()) must use; see above.
   std::optional<Pose> fm_prediction(int index) const;
+
+  // Rolling-shutter rectification (rolling_shutter.h) of frame frames()'s
+  // features, with the motion model's angular velocity over the last two
+  // frames; call it after FM and before estimate(). Nothing moves for a
+  // global-shutter camera, before two frames are known, when their stamps do
+  // not increase, or at a velocity no camera turns at (more than
+  // kMaxReadoutTurnRad over the readout: a jump after relocalisation).
+  void rectify(Frame& frame) const;
+  static constexpr double kMaxReadoutTurnRad = 0.1;
 
   // PE + PO (and relocalisation) of frame frames(). Reads only.
   Estimate estimate(const Frame& frame, const MatchSet& fm) const;
@@ -149,6 +159,7 @@ class Tracker {
   // -1 before the first) and its pose relative to it, T_kf_c.
   std::vector<int> reference_keyframe_;
   std::vector<Pose> T_kf_c_;
+  std::vector<double> timestamps_;  // per committed frame
 };
 
 }  // namespace eslam::slam

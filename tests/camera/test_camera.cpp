@@ -36,7 +36,8 @@ void expect_same(const Camera& a, const Camera& b) {
   const std::pair<const char*, double Camera::*> doubles[] = {
       {"fx", &Camera::fx}, {"fy", &Camera::fy}, {"cx", &Camera::cx}, {"cy", &Camera::cy},
       {"k1", &Camera::k1}, {"k2", &Camera::k2}, {"p1", &Camera::p1}, {"p2", &Camera::p2},
-      {"k3", &Camera::k3}, {"depth_factor", &Camera::depth_factor}};
+      {"k3", &Camera::k3}, {"depth_factor", &Camera::depth_factor},
+      {"readout_s", &Camera::readout_s}};
   for (const auto& [name, field] : doubles) EXPECT_DOUBLE_EQ(a.*field, b.*field) << name;
 }
 
@@ -58,6 +59,8 @@ TEST(CameraPreset, PublishedTumCalibrations) {
   EXPECT_DOUBLE_EQ(fr1.cy, 255.313989);
   EXPECT_DOUBLE_EQ(fr1.k3, 1.163314);
   EXPECT_TRUE(fr1.distorted());
+  EXPECT_DOUBLE_EQ(fr1.readout_s, kFreiburg1ReadoutS);
+  EXPECT_GT(fr1.readout_s, 0);
   const Camera fr2 = camera_preset("freiburg2");
   EXPECT_DOUBLE_EQ(fr2.fy, 521.007327);
   EXPECT_DOUBLE_EQ(fr2.p2, -0.000105);
@@ -66,6 +69,8 @@ TEST(CameraPreset, PublishedTumCalibrations) {
   EXPECT_DOUBLE_EQ(fr3.cx, 320.1);
   EXPECT_FALSE(fr3.distorted());
   EXPECT_DOUBLE_EQ(fr3.depth_factor, 5000);
+  EXPECT_DOUBLE_EQ(fr2.readout_s, 0);
+  EXPECT_DOUBLE_EQ(fr3.readout_s, 0);
   EXPECT_EQ(fr3.width, 640);
   EXPECT_EQ(fr3.height, 480);
 
@@ -104,6 +109,18 @@ TEST_F(CameraFiles, SettingsOptionalKeysAndErrors) {
   EXPECT_DOUBLE_EQ(c.k3, 0);
   EXPECT_EQ(c.width, 640);
   EXPECT_DOUBLE_EQ(c.depth_factor, 1000);
+  EXPECT_DOUBLE_EQ(c.readout_s, 0);  // absent: a global shutter
+
+  const std::string rs =
+      write("rs.yaml", "%YAML:1.0\n" + body + "DepthMapFactor: 1000.0\nCamera.readout_s: 0.03\n");
+  EXPECT_DOUBLE_EQ(load_camera_settings(rs).readout_s, 0.03);
+  for (const char* bad : {"-0.01", "1.5", ".nan"}) {
+    const std::string pb = write("bad_readout.yaml", "%YAML:1.0\n" + body +
+                                 "DepthMapFactor: 1000.0\nCamera.readout_s: " + bad + "\n");
+    const std::string eb = error_of([&] { load_camera_settings(pb); });
+    EXPECT_NE(eb.find("Camera.readout_s must be >= 0 and < 1 s"), std::string::npos)
+        << bad << ": " << eb;
+  }
 
   std::string no_cy = "%YAML:1.0\n" + body + "DepthMapFactor: 1000.0\n";
   no_cy.erase(no_cy.find("Camera.cy"), std::string("Camera.cy: 240.5\n").size());

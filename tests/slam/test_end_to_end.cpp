@@ -114,21 +114,18 @@ TEST_P(EndToEnd, First60FramesOfFr1Rpy) {
 
 // Measured with this code (60 frames, 29 RPE pairs); standing still
 // scores ATE 0.0436 m, RPE translation 0.0830 m, RPE rotation 58.09 deg:
-//   golden/rsbrief  ATE 0.0217 m = 0.497, RPE t 0.0474 m = 0.570, RPE r 2.38 deg = 0.0409
-//   golden/orb      ATE 0.0314 m = 0.720, RPE t 0.0590 m = 0.711, RPE r 2.31 deg = 0.0397
-//   opencv/rsbrief  ATE 0.0281 m = 0.643, RPE t 0.0552 m = 0.665, RPE r 2.22 deg = 0.0382
-// (issue 19's map, with the bundle adjustment of the whole map after the last
-// frame; before it: 0.551 / 0.533, 0.660 / 0.607, 0.591 / 0.566. On these 60
-// frames it helps RS-BRIEF and costs the other two; on the 250 and their cuts
-// it helps both descriptors and leaves cv::ORB's mean as it was:
-// docs/accuracy.md.) The bounds leave about 10 % on the ATE and the
-// translational RPE, and 25 % on the rotational RPE (0.05 of standing still =
-// 2.9 deg).
+//   golden/rsbrief  ATE 0.0123 m = 0.281, RPE t 0.0252 m = 0.304, RPE r 2.09 deg = 0.0360
+//   golden/orb      ATE 0.0119 m = 0.273, RPE t 0.0279 m = 0.337, RPE r 2.14 deg = 0.0368
+//   opencv/rsbrief  ATE 0.0111 m = 0.255, RPE t 0.0261 m = 0.314, RPE r 2.00 deg = 0.0345
+// (with the freiburg1 preset's rolling-shutter rectification; without it:
+// 0.497 / 0.570, 0.720 / 0.711, 0.643 / 0.665, docs/accuracy.md.) The bounds
+// leave about 10 % on the ATE and the translational RPE, and 25 % on the
+// rotational RPE (0.045 of standing still = 2.6 deg).
 INSTANTIATE_TEST_SUITE_P(
     BackEnds, EndToEnd,
-    ::testing::Values(Case{"golden", DescriptorKind::kRsBrief, 0.55, 0.63, 0.05},
-                      Case{"golden", DescriptorKind::kSteeredBrief, 0.79, 0.78, 0.05},
-                      Case{"opencv", DescriptorKind::kRsBrief, 0.71, 0.73, 0.05}),
+    ::testing::Values(Case{"golden", DescriptorKind::kRsBrief, 0.31, 0.34, 0.045},
+                      Case{"golden", DescriptorKind::kSteeredBrief, 0.30, 0.37, 0.046},
+                      Case{"opencv", DescriptorKind::kRsBrief, 0.28, 0.35, 0.043}),
     [](const ::testing::TestParamInfo<Case>& info) { return name_of(info.param); });
 
 }  // namespace

@@ -120,5 +120,85 @@ TEST_F(TrackerTest, AFrameNothingMatchesIsLostAndTheMapStays) {
   }
 }
 
+// A rolling-shutter camera at rest until t = 0, then turning at omega (rad/s,
+// its own frame) about its centre: frame k's middle row is seen at
+// t_k = k / 30 s from T_c_w(t) = Exp(omega t) T_c_w(0), and a point on raw row
+// v at t_k + readout * (v / (height - 1) - 1/2) (found by fixed-point
+// iteration). Frame 0, at rest, starts the map with the scene as it is; a
+// camera turning from the start would give the map its shear, and later
+// frames would then match it best unrectified.
+Pose turning_pose(const Eigen::Vector3d& omega, double t) {
+  Pose T = Pose::Identity();
+  const double angle = omega.norm() * t;
+  if (angle != 0) T.linear() = Eigen::AngleAxisd(angle, omega.normalized()).toRotationMatrix();
+  return T;  // T_c_w(t), with T_c_w(0) the identity
+}
+
+Frame rolling_view(const World& w, int index, const Eigen::Vector3d& omega, double readout) {
+  const double t = index / 30.0;
+  Frame f = view(w, index, turning_pose(omega, t).inverse());  // which points are in view
+  f.timestamp = t;
+  f.uv.clear();
+  f.depth_m.clear();
+  std::vector<Feature> features;
+  std::vector<double> sigma;
+  const Pose T_c_w = turning_pose(omega, t);
+  for (size_t i = 0; i < w.points.size(); ++i) {
+    double tau = 0;
+    Eigen::Vector3d p;
+    Eigen::Vector2d uv;
+    for (int it = 0; it < 30; ++it) {
+      p = turning_pose(omega, tau) * (T_c_w * w.points[i]);
+      uv = {w.cam.fx * p.x() / p.z() + w.cam.cx, w.cam.fy * p.y() / p.z() + w.cam.cy};
+      tau = readout * (uv.y() / (w.cam.height - 1) - 0.5);
+    }
+    if (p.z() < 0.5 || uv.x() < 5 || uv.y() < 5 || uv.x() > f.width - 5 || uv.y() > f.height - 5)
+      continue;
+    Feature feat;
+    feat.descriptor = w.descriptors[i];
+    features.push_back(feat);
+    f.uv.push_back(uv);
+    f.depth_m.push_back(p.z());
+    sigma.push_back(1.0);
+  }
+  f.features = std::move(features);
+  f.sigma_px = std::move(sigma);
+  return f;
+}
+
+// The largest rotation error (degrees) of frames 5..11 of the turning camera
+// tracked with `tracker_readout` (the images' is 30 ms). Frame 1 is not
+// rectified (no velocity is known before it): its pose is 0.8 degrees off and
+// its points carry its shear, so the rectified frames after it keep about
+// 0.1 degree of error; unrectified, every frame is 0.7 degrees off.
+double turning_error_deg(const World& w, double tracker_readout, GoldenFrontEnd& fe) {
+  const Eigen::Vector3d omega(0.3, 1.5, 0.4);  // rad/s: fr1/rpy's pace
+  Camera cam = w.cam;
+  cam.readout_s = tracker_readout;
+  const TrackerConfig config;
+  Tracker tracker(cam, config);
+  double worst = 0;
+  for (int k = 0; k < 12; ++k) {
+    Frame f = rolling_view(w, k, k == 0 ? Eigen::Vector3d::Zero() : omega, 0.030);
+    const MatchSet fm = k == 0 ? MatchSet{}
+                               : match_local_map(f, tracker.map(), tracker.fm_prediction(k), cam,
+                                                 config.matcher, fe);
+    tracker.rectify(f);
+    const Estimate e = tracker.estimate(f, fm);
+    EXPECT_NE(e.state, TrackState::kLost) << "frame " << k;
+    if (tracker.commit(f, e)) tracker.update_map(f, e);
+    const Pose error = e.T_c_w * turning_pose(omega, k / 30.0).inverse();
+    if (k >= 5) worst = std::max(worst, rotation_angle(error) * 180 / M_PI);
+  }
+  return worst;
+}
+
+TEST_F(TrackerTest, RectifiedRollingShutterFramesTrackTheirMiddleRow) {
+  const double rectified = turning_error_deg(world_, 0.030, fe_);
+  const double global = turning_error_deg(world_, 0, fe_);
+  EXPECT_LT(rectified, 0.2);
+  EXPECT_GT(global, 3 * rectified);
+}
+
 }  // namespace
 }  // namespace eslam::slam
