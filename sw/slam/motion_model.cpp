@@ -4,7 +4,32 @@
 
 namespace eslam::slam {
 
-void MotionModel::push(const Pose& T_c_w) { poses_.push_back(T_c_w); }
+namespace {
+
+// The rotation part of T made orthonormal again when rounding has moved it
+// more than 1e-9 from a rotation. A lost frame pushes the model's own
+// prediction V T, with V from the two poses before it, so a run of lost
+// frames feeds the model its own output, and the drift of the rotation part
+// doubled every frame or two: after about 60 lost frames the poses ran to inf
+// and NaN. The poses PE and PO give are orthonormal to about 1e-15 and are
+// kept bit for bit.
+Pose rigid(const Pose& T) {
+  const Eigen::Matrix3d R = T.linear();
+  if ((R.transpose() * R - Eigen::Matrix3d::Identity()).norm() <= 1e-9) return T;
+  Pose out = T;
+  out.linear() = Eigen::Quaterniond(R).normalized().toRotationMatrix();
+  return out;
+}
+
+}  // namespace
+
+void MotionModel::push(const Pose& T_c_w) {
+  if (!T_c_w.matrix().allFinite())
+    throw std::runtime_error(
+        "motion model: a frame pose that is not finite (inf or NaN) was pushed: an internal "
+        "error, please report it with the sequence");
+  poses_.push_back(rigid(T_c_w));
+}
 
 void MotionModel::correct_last(const Pose& T_c_w) {
   if (poses_.empty()) throw std::runtime_error("motion model: no pose to correct");

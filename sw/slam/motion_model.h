@@ -12,7 +12,10 @@ namespace eslam::slam {
 
 class MotionModel {
  public:
-  // Appends the pose of the next frame (T_c_w).
+  // Appends the pose of the next frame (T_c_w), its rotation part made
+  // orthonormal again when rounding has moved it by more than 1e-9 (a long run
+  // of lost frames pushes predictions from predictions). Throws
+  // std::runtime_error for a pose that is not finite.
   void push(const Pose& T_c_w);
   size_t known() const { return poses_.size(); }
   // Replaces the last pose by T_c_w and moves the one before it by the same

@@ -65,6 +65,28 @@ TEST(MotionModel, CorrectingTheLastPoseKeepsTheVelocity) {
   EXPECT_THROW(empty.correct_last(T0), std::runtime_error);
 }
 
+// A frame that is lost pushes the model's own prediction; a long run of them
+// (the camera covered, a blank wall) feeds the model its own output frame
+// after frame. The rounding error of the rotation then doubled every frame or
+// two, and after about 60 frames the poses ran to inf and NaN (found with a
+// rolling-shutter readout of the wrong sign that lost 219 of 250 frames).
+TEST(MotionModel, ALongRunOfPredictionsStaysARigidMotion) {
+  const Pose V = test::make_pose(0.07, {0.3, 1, -0.2}, {0.02, -0.01, 0.03});
+  Pose T = test::make_pose(0.3, {1, 1, 0}, {1, 2, 3});
+  MotionModel m;
+  m.push(T);
+  m.push(V * T);
+  for (size_t k = 2; k < 500; ++k) m.push(*m.predict(k, k));
+  const Pose last = *m.last(500);
+  ASSERT_TRUE(last.matrix().allFinite());
+  const Eigen::Matrix3d R = last.linear();
+  EXPECT_LT((R.transpose() * R - Eigen::Matrix3d::Identity()).norm(), 1e-8);
+  EXPECT_NEAR(R.determinant(), 1, 1e-8);
+  EXPECT_LT((m.velocity(500).linear() - V.linear()).norm(), 1e-6);
+  // A screw motion stays on its helix: about 500 x 3.7 cm along its axis at most.
+  EXPECT_LT(last.translation().norm(), 25);
+}
+
 TEST(MotionModel, AskingBeyondTheKnownPosesThrows) {
   MotionModel m;
   m.push(Pose::Identity());
