@@ -73,6 +73,26 @@ TEST_F(Subsequences, VariantsHaveTheirFramesAndLinkTheRest) {
   EXPECT_EQ(odd[1], "103.0");
 }
 
+TEST_F(Subsequences, HeldOutCutsHaveTheirFrames) {
+  const ScriptRun r =
+      run("bash " + kScript + " --held-out " + seq_.string() + " " + dir_.file("held"));
+  ASSERT_EQ(r.status, 0) << r.out;
+  const std::map<std::string, std::pair<size_t, std::string>> expected = {
+      {"from10", {190, "110.0"}}, {"from75", {125, "175.0"}}, {"from150", {50, "250.0"}},
+      {"to100", {100, "100.0"}},  {"to200", {200, "100.0"}},  {"third", {67, "100.0"}}};
+  for (const auto& [v, want] : expected) {
+    SCOPED_TRACE(v);
+    const fs::path d = dir_.path() / "held" / ("rgbd_dataset_freiburg1_tiny_" + v);
+    const std::vector<std::string> frames = frames_of(d / "rgb.txt");
+    ASSERT_EQ(frames.size(), want.first);
+    EXPECT_EQ(frames.front(), want.second);
+    EXPECT_TRUE(fs::is_symlink(d / "rgb"));
+  }
+  EXPECT_EQ(frames_of(dir_.path() / "held" / "rgbd_dataset_freiburg1_tiny_third" / "rgb.txt")[1],
+            "103.0");
+  EXPECT_FALSE(fs::exists(dir_.path() / "held" / "rgbd_dataset_freiburg1_tiny_even"));
+}
+
 TEST_F(Subsequences, BadFoldersStopWithAMessage) {
   ScriptRun r = run("bash " + kScript + " " + dir_.file("none") + " " + dir_.file("out"));
   EXPECT_NE(r.status, 0);
