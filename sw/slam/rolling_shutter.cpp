@@ -11,12 +11,14 @@ Eigen::Vector3d angular_velocity(const Pose& V, double dt) {
   return aa.angle() / dt * aa.axis();
 }
 
+double row_time_s(const Camera& camera, double raw_row) {
+  return camera.readout_s * (raw_row / (camera.height - 1) - 0.5);
+}
+
 void rectify_rolling_shutter(Frame& frame, const Camera& camera, const Eigen::Vector3d& omega_c) {
   if (camera.readout_s == 0 || camera.height < 2) return;
-  const double last_row = camera.height - 1;
   for (Eigen::Vector2d& uv : frame.uv) {
-    const double raw_row = camera.distort(uv.x(), uv.y()).y;
-    const double tau = camera.readout_s * (raw_row / last_row - 0.5);
+    const double tau = row_time_s(camera, camera.distort(uv.x(), uv.y()).y);
     const Eigen::Vector3d turn = -tau * omega_c;  // Exp(-omega tau)
     const double angle = turn.norm();
     if (angle == 0) continue;

@@ -26,6 +26,9 @@ namespace eslam::slam {
 // rotation vector of V's rotation over dt. dt must be > 0.
 Eigen::Vector3d angular_velocity(const Pose& V, double dt);
 
+// tau(v) above: the time (s) raw row v is exposed after the middle row.
+double row_time_s(const Camera& camera, double raw_row);
+
 // Moves each feature's uv (undistorted level-0 pixel) to the middle row's
 // time, as above; the raw row of a feature is where camera.distort() puts its
 // uv. Nothing moves when camera.readout_s is 0. The depth readings stay: they

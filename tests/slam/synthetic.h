@@ -52,6 +52,14 @@ inline Pose make_pose(double angle, const Eigen::Vector3d& axis, const Eigen::Ve
   return T;
 }
 
+// The pure rotation Exp(rotation_vector) (the identity for a zero vector).
+inline Pose rotation_pose(const Eigen::Vector3d& rotation_vector) {
+  Pose T = Pose::Identity();
+  const double angle = rotation_vector.norm();
+  if (angle != 0) T.linear() = Eigen::AngleAxisd(angle, rotation_vector / angle).toRotationMatrix();
+  return T;
+}
+
 // A map point that projects to pixel (u, v) at depth z for the identity pose.
 inline MapPoint point_at(const Camera& cam, double u, double v, double z, const Descriptor& d) {
   MapPoint p;

@@ -11,13 +11,6 @@
 namespace eslam::slam {
 namespace {
 
-Pose turn(const Eigen::Vector3d& rotation_vector) {
-  Pose T = Pose::Identity();
-  const double angle = rotation_vector.norm();
-  if (angle != 0) T.linear() = Eigen::AngleAxisd(angle, rotation_vector / angle).toRotationMatrix();
-  return T;
-}
-
 struct Seen {
   Frame frame;                          // uv as the rolling shutter saw them
   std::vector<Eigen::Vector2d> middle;  // uv of the same points at the middle row's time
@@ -36,8 +29,8 @@ Seen rolling_view(const Camera& cam, const Eigen::Vector3d& omega, int n, unsign
                             depth);
     Eigen::Vector2d uv = m;
     for (int it = 0; it < 50; ++it) {
-      const double tau = cam.readout_s * (cam.distort(uv.x(), uv.y()).y / (cam.height - 1) - 0.5);
-      const Eigen::Vector3d q = turn(omega * tau) * p;
+      const double tau = row_time_s(cam, cam.distort(uv.x(), uv.y()).y);
+      const Eigen::Vector3d q = test::rotation_pose(omega * tau) * p;
       uv = {cam.fx * q.x() / q.z() + cam.cx, cam.fy * q.y() / q.z() + cam.cy};
     }
     s.frame.uv.push_back(uv);

@@ -4,9 +4,11 @@
 // matches is lost without the map restarting at once.
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <random>
 
 #include "slam/golden_front_end.h"
+#include "slam/rolling_shutter.h"
 #include "slam/tracker.h"
 #include "synthetic.h"
 
@@ -33,18 +35,17 @@ World make_world(int n, unsigned seed) {
   return w;
 }
 
-// The frame a camera at T_w_c sees: one level-0 feature per point in view,
-// with its depth.
-Frame view(const World& w, int index, const Pose& T_w_c) {
+// The frame whose point i is at camera coordinates p_c(i): one level-0
+// feature per point in view, with its depth.
+Frame view_of(const World& w, int index, const std::function<Eigen::Vector3d(size_t)>& p_c) {
   Frame f;
   f.index = index;
   f.timestamp = index;
   f.timestamp_text = std::to_string(index);
   f.width = w.cam.width;
   f.height = w.cam.height;
-  const Pose T_c_w = T_w_c.inverse();
   for (size_t i = 0; i < w.points.size(); ++i) {
-    const Eigen::Vector3d p = T_c_w * w.points[i];
+    const Eigen::Vector3d p = p_c(i);
     if (p.z() < 0.5) continue;
     const Eigen::Vector2d uv(w.cam.fx * p.x() / p.z() + w.cam.cx,
                              w.cam.fy * p.y() / p.z() + w.cam.cy);
@@ -57,6 +58,12 @@ Frame view(const World& w, int index, const Pose& T_w_c) {
     f.sigma_px.push_back(1.0);
   }
   return f;
+}
+
+// The frame a camera at T_w_c sees.
+Frame view(const World& w, int index, const Pose& T_w_c) {
+  const Pose T_c_w = T_w_c.inverse();
+  return view_of(w, index, [&](size_t i) { return T_c_w * w.points[i]; });
 }
 
 class TrackerTest : public ::testing::Test {
@@ -123,46 +130,23 @@ TEST_F(TrackerTest, AFrameNothingMatchesIsLostAndTheMapStays) {
 // A rolling-shutter camera at rest until t = 0, then turning at omega (rad/s,
 // its own frame) about its centre: frame k's middle row is seen at
 // t_k = k / 30 s from T_c_w(t) = Exp(omega t) T_c_w(0), and a point on raw row
-// v at t_k + readout * (v / (height - 1) - 1/2) (found by fixed-point
-// iteration). Frame 0, at rest, starts the map with the scene as it is; a
-// camera turning from the start would give the map its shear, and later
-// frames would then match it best unrectified.
-Pose turning_pose(const Eigen::Vector3d& omega, double t) {
-  Pose T = Pose::Identity();
-  const double angle = omega.norm() * t;
-  if (angle != 0) T.linear() = Eigen::AngleAxisd(angle, omega.normalized()).toRotationMatrix();
-  return T;  // T_c_w(t), with T_c_w(0) the identity
-}
-
+// v at t_k + row_time_s(v) (found by fixed-point iteration). Frame 0, at rest,
+// starts the map with the scene as it is; a camera turning from the start
+// would give the map its shear, and later frames would then match it best
+// unrectified.
 Frame rolling_view(const World& w, int index, const Eigen::Vector3d& omega, double readout) {
   const double t = index / 30.0;
-  Frame f = view(w, index, turning_pose(omega, t).inverse());  // which points are in view
+  Camera cam = w.cam;
+  cam.readout_s = readout;
+  const Pose T_c_w = test::rotation_pose(omega * t);  // T_c_w(0) the identity
+  Frame f = view_of(w, index, [&](size_t i) {
+    const Eigen::Vector3d p_mid = T_c_w * w.points[i];
+    Eigen::Vector3d p = p_mid;
+    for (int it = 0; it < 30; ++it)
+      p = test::rotation_pose(omega * row_time_s(cam, cam.fy * p.y() / p.z() + cam.cy)) * p_mid;
+    return p;
+  });
   f.timestamp = t;
-  f.uv.clear();
-  f.depth_m.clear();
-  std::vector<Feature> features;
-  std::vector<double> sigma;
-  const Pose T_c_w = turning_pose(omega, t);
-  for (size_t i = 0; i < w.points.size(); ++i) {
-    double tau = 0;
-    Eigen::Vector3d p;
-    Eigen::Vector2d uv;
-    for (int it = 0; it < 30; ++it) {
-      p = turning_pose(omega, tau) * (T_c_w * w.points[i]);
-      uv = {w.cam.fx * p.x() / p.z() + w.cam.cx, w.cam.fy * p.y() / p.z() + w.cam.cy};
-      tau = readout * (uv.y() / (w.cam.height - 1) - 0.5);
-    }
-    if (p.z() < 0.5 || uv.x() < 5 || uv.y() < 5 || uv.x() > f.width - 5 || uv.y() > f.height - 5)
-      continue;
-    Feature feat;
-    feat.descriptor = w.descriptors[i];
-    features.push_back(feat);
-    f.uv.push_back(uv);
-    f.depth_m.push_back(p.z());
-    sigma.push_back(1.0);
-  }
-  f.features = std::move(features);
-  f.sigma_px = std::move(sigma);
   return f;
 }
 
@@ -187,7 +171,7 @@ double turning_error_deg(const World& w, double tracker_readout, GoldenFrontEnd&
     const Estimate e = tracker.estimate(f, fm);
     EXPECT_NE(e.state, TrackState::kLost) << "frame " << k;
     if (tracker.commit(f, e)) tracker.update_map(f, e);
-    const Pose error = e.T_c_w * turning_pose(omega, k / 30.0).inverse();
+    const Pose error = e.T_c_w * test::rotation_pose(omega * (k / 30.0)).inverse();
     if (k >= 5) worst = std::max(worst, rotation_angle(error) * 180 / M_PI);
   }
   return worst;

@@ -44,53 +44,59 @@ class Subsequences : public ::testing::Test {
     std::ofstream(seq_ / "groundtruth.txt") << "# gt\n100.0 0 0 0 0 0 0 1\n";
   }
 
+  // Runs the script (flags before the folders) into dir_/out, then checks
+  // each variant of `expected` (name -> frame count, first stamp): its
+  // frames, its links to the sequence's images and ground truth, its header.
+  using Expected = std::map<std::string, std::pair<size_t, std::string>>;
+  void expect_variants(const std::string& flags, const std::string& out,
+                       const Expected& expected) {
+    const ScriptRun r =
+        run("bash " + kScript + flags + " " + seq_.string() + " " + dir_.file(out));
+    ASSERT_EQ(r.status, 0) << r.out;
+    for (const auto& [v, want] : expected) {
+      SCOPED_TRACE(v);
+      const fs::path d = variant(out, v);
+      const std::vector<std::string> frames = frames_of(d / "rgb.txt");
+      ASSERT_EQ(frames.size(), want.first);
+      EXPECT_EQ(frames.front(), want.second);
+      for (const char* link : {"rgb", "depth", "depth.txt", "groundtruth.txt"})
+        EXPECT_TRUE(fs::is_symlink(d / link)) << link;
+      EXPECT_EQ(fs::canonical(d / "groundtruth.txt"), fs::canonical(seq_ / "groundtruth.txt"));
+      std::ifstream in(d / "rgb.txt");
+      std::string first;
+      std::getline(in, first);
+      EXPECT_EQ(first, "# color images");  // the header is kept
+    }
+  }
+  fs::path variant(const std::string& out, const std::string& v) const {
+    return dir_.path() / out / ("rgbd_dataset_freiburg1_tiny_" + v);
+  }
+
   eslam::test::TempDir dir_{"subsequences"};
   fs::path seq_;
 };
 
 TEST_F(Subsequences, VariantsHaveTheirFramesAndLinkTheRest) {
-  const ScriptRun r = run("bash " + kScript + " " + seq_.string() + " " + dir_.file("out"));
-  ASSERT_EQ(r.status, 0) << r.out;
-  const std::map<std::string, std::pair<size_t, std::string>> expected = {
-      {"even", {100, "100.0"}},  {"odd", {100, "101.0"}},    {"from25", {175, "125.0"}},
-      {"from50", {150, "150.0"}}, {"from100", {100, "200.0"}}, {"to150", {150, "100.0"}}};
-  for (const auto& [v, want] : expected) {
-    SCOPED_TRACE(v);
-    const fs::path d = dir_.path() / "out" / ("rgbd_dataset_freiburg1_tiny_" + v);
-    const std::vector<std::string> frames = frames_of(d / "rgb.txt");
-    ASSERT_EQ(frames.size(), want.first);
-    EXPECT_EQ(frames.front(), want.second);
-    for (const char* link : {"rgb", "depth", "depth.txt", "groundtruth.txt"})
-      EXPECT_TRUE(fs::is_symlink(d / link)) << link;
-    EXPECT_EQ(fs::canonical(d / "groundtruth.txt"), fs::canonical(seq_ / "groundtruth.txt"));
-    std::ifstream in(d / "rgb.txt");
-    std::string first;
-    std::getline(in, first);
-    EXPECT_EQ(first, "# color images");  // the header is kept
-  }
-  const std::vector<std::string> odd =
-      frames_of(dir_.path() / "out" / "rgbd_dataset_freiburg1_tiny_odd" / "rgb.txt");
-  EXPECT_EQ(odd[1], "103.0");
+  expect_variants("", "out",
+                  {{"even", {100, "100.0"}},
+                   {"odd", {100, "101.0"}},
+                   {"from25", {175, "125.0"}},
+                   {"from50", {150, "150.0"}},
+                   {"from100", {100, "200.0"}},
+                   {"to150", {150, "100.0"}}});
+  EXPECT_EQ(frames_of(variant("out", "odd") / "rgb.txt")[1], "103.0");
 }
 
 TEST_F(Subsequences, HeldOutCutsHaveTheirFrames) {
-  const ScriptRun r =
-      run("bash " + kScript + " --held-out " + seq_.string() + " " + dir_.file("held"));
-  ASSERT_EQ(r.status, 0) << r.out;
-  const std::map<std::string, std::pair<size_t, std::string>> expected = {
-      {"from10", {190, "110.0"}}, {"from75", {125, "175.0"}}, {"from150", {50, "250.0"}},
-      {"to100", {100, "100.0"}},  {"to200", {200, "100.0"}},  {"third", {67, "100.0"}}};
-  for (const auto& [v, want] : expected) {
-    SCOPED_TRACE(v);
-    const fs::path d = dir_.path() / "held" / ("rgbd_dataset_freiburg1_tiny_" + v);
-    const std::vector<std::string> frames = frames_of(d / "rgb.txt");
-    ASSERT_EQ(frames.size(), want.first);
-    EXPECT_EQ(frames.front(), want.second);
-    EXPECT_TRUE(fs::is_symlink(d / "rgb"));
-  }
-  EXPECT_EQ(frames_of(dir_.path() / "held" / "rgbd_dataset_freiburg1_tiny_third" / "rgb.txt")[1],
-            "103.0");
-  EXPECT_FALSE(fs::exists(dir_.path() / "held" / "rgbd_dataset_freiburg1_tiny_even"));
+  expect_variants(" --held-out", "held",
+                  {{"from10", {190, "110.0"}},
+                   {"from75", {125, "175.0"}},
+                   {"from150", {50, "250.0"}},
+                   {"to100", {100, "100.0"}},
+                   {"to200", {200, "100.0"}},
+                   {"third", {67, "100.0"}}});
+  EXPECT_EQ(frames_of(variant("held", "third") / "rgb.txt")[1], "103.0");
+  EXPECT_FALSE(fs::exists(variant("held", "even")));
 }
 
 TEST_F(Subsequences, BadFoldersStopWithAMessage) {
